@@ -1,0 +1,1 @@
+# (duloc_bag: filled in by this module)

@@ -1,0 +1,42 @@
+# Helpers shared by every target of the project.
+
+# duloc_target_defaults(<target>): C++17 and warnings as errors for our own code.
+# Generated code (fastddsgen) and third-party headers do not go through here.
+function(duloc_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wnon-virtual-dtor -Werror)
+endfunction()
+
+# duloc_fastddsgen(<target> IDL <file.idl>... [INCLUDE_DIR <dir>]): runs fastddsgen at
+# build time and builds the generated type support into the static library <target>.
+function(duloc_fastddsgen target)
+  cmake_parse_arguments(ARG "" "INCLUDE_DIR" "IDL" ${ARGN})
+  find_program(FASTDDSGEN fastddsgen REQUIRED)
+  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_gen)
+  file(MAKE_DIRECTORY ${out_dir})
+  set(sources)
+  foreach(idl ${ARG_IDL})
+    get_filename_component(name ${idl} NAME_WE)
+    get_filename_component(idl_abs ${idl} ABSOLUTE)
+    set(gen ${out_dir}/${name}.cxx ${out_dir}/${name}.h
+            ${out_dir}/${name}PubSubTypes.cxx ${out_dir}/${name}PubSubTypes.h)
+    set(include_flag)
+    if(ARG_INCLUDE_DIR)
+      set(include_flag -I ${ARG_INCLUDE_DIR})
+    endif()
+    add_custom_command(
+      OUTPUT ${gen}
+      COMMAND ${FASTDDSGEN} -replace -cs -typeros2 ${include_flag} -d ${out_dir} ${idl_abs}
+      DEPENDS ${idl_abs}
+      COMMENT "fastddsgen ${name}.idl"
+      VERBATIM)
+    list(APPEND sources ${gen})
+  endforeach()
+  add_library(${target} STATIC ${sources})
+  target_include_directories(${target} SYSTEM PUBLIC ${out_dir})
+  target_link_libraries(${target} PUBLIC fastcdr fastrtps)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE -w)
+endfunction()

@@ -1,0 +1,10 @@
+# duloc_common: logging facade, time and pose types shared by the core and the adapters (no I/O).
+add_library(duloc_common src/logger.cpp src/time.cpp src/trajectory.cpp)
+target_include_directories(duloc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(duloc_common PUBLIC Eigen3::Eigen fmt::fmt)
+duloc_target_defaults(duloc_common)
+
+# duloc_trajectory_io: TUM trajectory files (an adapter: file I/O stays out of duloc_common).
+add_library(duloc_trajectory_io src/tum.cpp)
+target_link_libraries(duloc_trajectory_io PUBLIC duloc_common)
+duloc_target_defaults(duloc_trajectory_io)

@@ -1,0 +1,23 @@
+// Time stamps: int64 nanoseconds everywhere (bags, DDS, the core); seconds only at the edges.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace duloc {
+
+using StampNs = std::int64_t;  ///< nanoseconds since the Unix epoch (or since sim start)
+
+constexpr StampNs kNsPerSecond = 1'000'000'000;
+
+constexpr double toSeconds(StampNs stamp) { return static_cast<double>(stamp) * 1e-9; }
+
+inline StampNs fromSeconds(double seconds) {
+  return static_cast<StampNs>(std::llround(seconds * 1e9));
+}
+
+/// "1700000000.123456789": exact nine-decimal text of a stamp, as TUM files carry it.
+std::string formatSeconds(StampNs stamp);
+
+}  // namespace duloc

@@ -1,0 +1,15 @@
+// Exact text form of nanosecond stamps.
+#include "duloc/common/time.hpp"
+
+#include <fmt/format.h>
+
+namespace duloc {
+
+std::string formatSeconds(StampNs stamp) {
+  const bool negative = stamp < 0;
+  const auto magnitude = static_cast<unsigned long long>(negative ? -stamp : stamp);
+  return fmt::format("{}{}.{:09d}", negative ? "-" : "", magnitude / 1'000'000'000ULL,
+                     magnitude % 1'000'000'000ULL);
+}
+
+}  // namespace duloc

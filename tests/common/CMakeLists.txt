@@ -1,0 +1,2 @@
+duloc_add_test(test_common SOURCES test_trajectory.cpp test_tum.cpp
+               LIBS duloc_common duloc_trajectory_io)

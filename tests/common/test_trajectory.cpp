@@ -1,0 +1,47 @@
+// Trajectory ordering and SE(3) interpolation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "duloc/common/trajectory.hpp"
+
+namespace duloc {
+namespace {
+
+StampedPose poseAt(StampNs stamp, double x, double yaw) {
+  StampedPose pose;
+  pose.stamp = stamp;
+  pose.position = Eigen::Vector3d(x, 0.0, 0.0);
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return pose;
+}
+
+TEST(Trajectory, RejectsNonIncreasingStamps) {
+  EXPECT_THROW(Trajectory({poseAt(10, 0, 0), poseAt(10, 1, 0)}), std::invalid_argument);
+  EXPECT_THROW(Trajectory({poseAt(10, 0, 0), poseAt(5, 1, 0)}), std::invalid_argument);
+}
+
+TEST(Trajectory, InterpolatesPositionAndYaw) {
+  const Trajectory trajectory({poseAt(0, 0.0, 0.0), poseAt(1'000'000'000, 2.0, 1.0)});
+  const auto mid = trajectory.interpolate(250'000'000, kNsPerSecond);
+  ASSERT_TRUE(mid.has_value());
+  EXPECT_NEAR(mid->position.x(), 0.5, 1e-12);
+  const double yaw = Eigen::AngleAxisd(mid->orientation).angle();
+  EXPECT_NEAR(yaw, 0.25, 1e-9);
+}
+
+TEST(Trajectory, RefusesOutsideRangeAndAcrossGaps) {
+  const Trajectory trajectory({poseAt(0, 0.0, 0.0), poseAt(1'000'000'000, 2.0, 0.0)});
+  EXPECT_FALSE(trajectory.interpolate(-1, kNsPerSecond).has_value());
+  EXPECT_FALSE(trajectory.interpolate(1'000'000'001, kNsPerSecond).has_value());
+  EXPECT_FALSE(trajectory.interpolate(500'000'000, 100'000'000).has_value());
+  EXPECT_TRUE(trajectory.interpolate(1'000'000'000, 1).has_value());
+}
+
+TEST(Time, FormatsNineDecimals) {
+  EXPECT_EQ(formatSeconds(1'700'000'000'000'000'001LL), "1700000000.000000001");
+  EXPECT_EQ(formatSeconds(-1'500'000'000LL), "-1.500000000");
+}
+
+}  // namespace
+}  // namespace duloc

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The test command: installs dependencies, configures a Release build, builds, runs every test.
+# Works from any current directory. Set DULOC_BUILD_DIR to build elsewhere (default: build/).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${DULOC_BUILD_DIR:-$root/build}
+jobs=${DULOC_JOBS:-$(nproc)}
+
+"$root/deploy/install-deps.sh"
+
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
+cmake --build "$build" -j "$jobs"
+cd "$build"
+ctest --output-on-failure -j "$jobs" --timeout 900

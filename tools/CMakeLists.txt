@@ -1,0 +1,4 @@
+# Programs around the core: simulator, evaluator, bag inspection.
+add_subdirectory(sim)
+add_subdirectory(eval)
+add_subdirectory(bag)
