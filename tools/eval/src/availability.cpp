@@ -12,8 +12,7 @@ namespace {
 void requirePositive(double value, const char* field, bool allow_zero) {
   if (!std::isfinite(value) || value < 0.0 || (!allow_zero && value == 0.0)) {
     throw std::invalid_argument(std::string("AvailabilityParams.") + field + " must be " +
-                                (allow_zero ? ">= 0" : "> 0") + ", got " +
-                                std::to_string(value));
+                                (allow_zero ? ">= 0" : "> 0") + ", got " + std::to_string(value));
   }
 }
 
@@ -49,9 +48,8 @@ Availability computeAvailability(const Trajectory& gt, const std::vector<PoseErr
   Availability result;
   result.gt_time_s = toSeconds(gt_time_ns);
   result.covered_s = toSeconds(covered_ns);
-  result.share = gt_time_ns > 0
-                     ? static_cast<double>(covered_ns) / static_cast<double>(gt_time_ns)
-                     : 0.0;
+  result.share =
+      gt_time_ns > 0 ? static_cast<double>(covered_ns) / static_cast<double>(gt_time_ns) : 0.0;
   return result;
 }
 

@@ -1,9 +1,10 @@
 // The evaluation pipeline: associate, align (optionally), score, summarize.
 #include "duloc/eval/evaluation.hpp"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
+
+#include <stdexcept>
+#include <string>
 
 #include "duloc/eval/alignment.hpp"
 #include "duloc/eval/association.hpp"
@@ -25,6 +26,19 @@ std::string spanText(const Trajectory& trajectory) {
                      formatSeconds(trajectory.startStamp()), formatSeconds(trajectory.endStamp()));
 }
 
+std::string noPairsMessage(const Trajectory& gt, const Trajectory& est,
+                           const Association& association, const EvalParams& params) {
+  if (association.skipped_gt_gap == 0) {
+    return fmt::format("the trajectories do not overlap in time (ground truth: {}; estimate: {})",
+                       spanText(gt), spanText(est));
+  }
+  return fmt::format(
+      "no estimate pose can be scored: {} lie outside the ground-truth span and {} in "
+      "ground-truth gaps longer than {} s (ground truth: {}; estimate: {})",
+      association.skipped_outside_gt, association.skipped_gt_gap, params.max_gt_gap_s, spanText(gt),
+      spanText(est));
+}
+
 }  // namespace
 
 void EvalParams::validate() const {
@@ -36,13 +50,8 @@ EvalReport evaluate(const Trajectory& gt, const Trajectory& est, const EvalParam
                     const Logger& logger) {
   params.validate();
   Association association = associate(gt, est, AssociationParams{params.max_gt_gap_s});
-  if (association.pairs.empty()) {
-    throw std::runtime_error(fmt::format(
-        "no estimate pose overlaps the ground truth in time (ground truth: {}; estimate: {}; "
-        "{} outside the ground-truth span, {} in ground-truth gaps longer than {} s)",
-        spanText(gt), spanText(est), association.skipped_outside_gt, association.skipped_gt_gap,
-        params.max_gt_gap_s));
-  }
+  if (association.pairs.empty())
+    throw std::runtime_error(noPairsMessage(gt, est, association, params));
   if (association.skipped_outside_gt + association.skipped_gt_gap > 0) {
     logger.info("skipped {} of {} estimate poses: {} outside the ground-truth span, {} in gaps",
                 association.skipped_outside_gt + association.skipped_gt_gap,

@@ -26,8 +26,8 @@ ErrorStats computeStats(std::vector<double> values) {
   stats.min = values.front();
   stats.max = values.back();
   const std::size_t middle = values.size() / 2;
-  stats.median = values.size() % 2 == 1 ? values[middle]
-                                         : 0.5 * (values[middle - 1] + values[middle]);
+  stats.median =
+      values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
   return stats;
 }
 

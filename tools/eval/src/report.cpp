@@ -1,9 +1,9 @@
 // JSON and table forms of an evaluation report.
 #include "duloc/eval/report.hpp"
 
-#include <Eigen/Geometry>
-
 #include <fmt/format.h>
+
+#include <Eigen/Geometry>
 
 namespace duloc::eval {
 namespace {
@@ -58,12 +58,18 @@ std::string formatTable(const EvalReport& report) {
                        m.translation_m.rmse, m.translation_m.max);
   table += fmt::format("{:<14}{:>10.4f}{:>10.4f}{:>10.4f}  m\n", "lateral", m.lateral_abs_m.mean,
                        m.lateral_abs_m.rmse, m.lateral_abs_m.max);
-  table += fmt::format("{:<14}{:>10.4f}{:>10.4f}{:>10.4f}  m\n", "longitudinal",
-                       m.longitudinal_abs_m.mean, m.longitudinal_abs_m.rmse,
-                       m.longitudinal_abs_m.max);
+  table +=
+      fmt::format("{:<14}{:>10.4f}{:>10.4f}{:>10.4f}  m\n", "longitudinal",
+                  m.longitudinal_abs_m.mean, m.longitudinal_abs_m.rmse, m.longitudinal_abs_m.max);
   table += fmt::format("{:<14}{:>10.4f}{:>10.4f}{:>10.4f}  deg\n", "yaw",
                        m.yaw_abs_rad.mean * kDegPerRad, m.yaw_abs_rad.rmse * kDegPerRad,
                        m.yaw_abs_rad.max * kDegPerRad);
+  if (report.params.align) {
+    const Eigen::Vector3d t = report.T_map_estmap.translation();
+    table +=
+        fmt::format("alignment       [{:.4f}, {:.4f}, {:.4f}] m, {:.4f} deg\n", t.x(), t.y(), t.z(),
+                    Eigen::AngleAxisd(report.T_map_estmap.rotation()).angle() * kDegPerRad);
+  }
   table += fmt::format("availability    {:.2f} % of {:.2f} s (error <= {} m)\n",
                        100.0 * report.availability.share, report.availability.gt_time_s,
                        report.params.threshold_m);

@@ -25,10 +25,10 @@ struct PosePair {
 };
 
 struct Association {
-  std::vector<PosePair> pairs;        ///< in estimate order (increasing stamp)
-  std::size_t estimates_total = 0;    ///< poses in the estimate trajectory
-  std::size_t skipped_outside_gt = 0; ///< estimates before the first or after the last GT pose
-  std::size_t skipped_gt_gap = 0;     ///< estimates inside a GT interval longer than max_gt_gap_s
+  std::vector<PosePair> pairs;         ///< in estimate order (increasing stamp)
+  std::size_t estimates_total = 0;     ///< poses in the estimate trajectory
+  std::size_t skipped_outside_gt = 0;  ///< estimates before the first or after the last GT pose
+  std::size_t skipped_gt_gap = 0;      ///< estimates inside a GT interval longer than max_gt_gap_s
 };
 
 /// Pairs every estimate pose with the ground truth interpolated at its stamp

@@ -17,7 +17,7 @@
 namespace duloc::eval {
 
 struct AvailabilityParams {
-  double threshold_m = 0.2;   ///< [m] largest translation error that counts as available
+  double threshold_m = 0.2;  ///< [m] largest translation error that counts as available
   /// [s] how far outside a GT interval an estimate may lie and still cover it, so that estimates
   /// slower than the ground truth (10-20 Hz against 50 Hz) can cover every interval.
   double max_dt_s = 0.05;

@@ -17,10 +17,10 @@
 namespace duloc::eval {
 
 struct EvalParams {
-  bool align = false;          ///< SE(3) Umeyama alignment of the estimate onto GT (evo's -a)
-  double max_gt_gap_s = 0.1;   ///< [s] see AssociationParams
-  double threshold_m = 0.2;    ///< [m] availability error threshold, see AvailabilityParams
-  double max_dt_s = 0.05;      ///< [s] availability time tolerance, see AvailabilityParams
+  bool align = false;         ///< SE(3) Umeyama alignment of the estimate onto GT (evo's -a)
+  double max_gt_gap_s = 0.1;  ///< [s] see AssociationParams
+  double threshold_m = 0.2;   ///< [m] availability error threshold, see AvailabilityParams
+  double max_dt_s = 0.05;     ///< [s] availability time tolerance, see AvailabilityParams
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;

@@ -24,11 +24,11 @@ ErrorStats computeStats(std::vector<double> values);
 /// Statistics over all scored poses. Lateral, longitudinal and yaw are taken as absolute values
 /// (the paper reports mean and max of their magnitude); translation is a norm already.
 struct Metrics {
-  ErrorStats translation_m;      ///< [m]
-  ErrorStats lateral_abs_m;      ///< [m]
-  ErrorStats longitudinal_abs_m; ///< [m]
-  ErrorStats yaw_abs_rad;        ///< [rad]
-  std::size_t poses = 0;         ///< scored estimate poses
+  ErrorStats translation_m;       ///< [m]
+  ErrorStats lateral_abs_m;       ///< [m]
+  ErrorStats longitudinal_abs_m;  ///< [m]
+  ErrorStats yaw_abs_rad;         ///< [rad]
+  std::size_t poses = 0;          ///< scored estimate poses
 };
 
 /// Throws std::invalid_argument when `errors` is empty.
