@@ -1,0 +1,3 @@
+# The vehicle side: the core estimator library (no DDS, ROS, bag or file I/O) and, around it,
+# the duloc-agent role.
+add_subdirectory(core)
