@@ -1,0 +1,37 @@
+// Limits and choices of the simulated vehicles' motion: how fast and how hard they accelerate
+// and steer, how often they stop, and how the body sits on the ground. Defaults are those of a
+// loaded port IGV on a container terminal's lanes.
+#pragma once
+
+namespace duloc::sim {
+
+/// Kinematic limits that a route and its speed profile respect.
+struct MotionLimits {
+  double max_speed = 6.0;             ///< [m/s]
+  double max_accel = 0.8;             ///< longitudinal acceleration [m/s^2]
+  double max_decel = 1.2;             ///< longitudinal deceleration, positive [m/s^2]
+  double max_jerk = 1.0;              ///< longitudinal jerk [m/s^3]
+  double max_lateral_accel = 1.0;     ///< [m/s^2]; sets the speed through turns
+  double min_turn_radius = 12.0;      ///< radius of the corner arcs [m]
+  double max_curvature_rate = 0.01;   ///< d(curvature)/ds of the clothoid transitions [1/m^2]
+};
+
+/// How a route is chosen and how the trajectory is sampled.
+struct RouteParams {
+  double stop_probability = 0.3;  ///< chance of a dwell at each node passed (crane, lashing) [0..1]
+  double min_dwell_s = 5.0;       ///< [s]
+  double max_dwell_s = 20.0;      ///< [s]
+  double initial_rest_s = 2.0;    ///< at rest from t = 0, as an estimator's initialisation wants [s]
+  /// Wheel base / body length: the contact rectangle whose fitted plane gives z, roll and pitch.
+  /// 0 (with footprint_width_ratio 0) uses the ground at the body centre instead.
+  double footprint_length_ratio = 0.6;
+  double footprint_width_ratio = 0.85;  ///< track / body width
+  double lane_margin = 0.05;      ///< corners stay this far inside lane_width / 2 [m]
+  double grid_rate_hz = 100.0;    ///< rate of the precomputed states, 144 bytes each [Hz]
+};
+
+/// Throw std::invalid_argument naming the first field out of range.
+void validate(const MotionLimits& limits);
+void validate(const RouteParams& params);
+
+}  // namespace duloc::sim
