@@ -53,6 +53,8 @@ struct RotationCase {
   double angle_rad;
 };
 
+void PrintTo(const RotationCase& c, std::ostream* os) { *os << c.name; }
+
 class RotationAboutStart : public ::testing::TestWithParam<RotationCase> {};
 
 TEST_P(RotationAboutStart, IsRemoved) {

@@ -18,6 +18,8 @@ struct RateCase {
   StampNs est_period_ns;
 };
 
+void PrintTo(const RateCase& c, std::ostream* os) { *os << c.name; }
+
 class InterpolationAtRate : public ::testing::TestWithParam<RateCase> {};
 
 // Linear interpolation is exact on a constant-velocity straight line, so an estimate sampled
