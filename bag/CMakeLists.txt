@@ -1,1 +1,26 @@
-# (duloc_bag: filled in by this module)
+# duloc_bag: rosbag2 (sqlite3 storage) reader and writer, CDR codecs between the project's sensor
+# types and the ROS 2 messages, and a SensorSource over a vehicle bag. An adapter at the edge:
+# the estimator core never links it.
+add_library(duloc_bag
+  src/bag_files.cpp
+  src/bag_info_format.cpp
+  src/bag_metadata.cpp
+  src/bag_reader.cpp
+  src/bag_sensor_source.cpp
+  src/bag_writer.cpp
+  src/db_file_reader.cpp
+  src/imu_codec.cpp
+  src/message_definitions.cpp
+  src/point_field_reader.cpp
+  src/pointcloud_codec.cpp
+  src/pose_codecs.cpp
+  src/sqlite_db.cpp
+  src/sqlite_header.cpp
+  src/stamp_codec.cpp
+  src/zstd_codec.cpp)
+target_include_directories(duloc_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(duloc_bag
+  PUBLIC duloc_common
+  PRIVATE duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+duloc_target_defaults(duloc_bag)

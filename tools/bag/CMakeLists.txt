@@ -1,1 +1,4 @@
-# (filled in by this module)
+# duloc-bag: bag inspection from the command line; bag write benchmark (built, not run in CI).
+add_executable(duloc-bag src/duloc_bag_main.cpp)
+target_link_libraries(duloc-bag PRIVATE duloc_bag CLI11::CLI11)
+duloc_target_defaults(duloc-bag)

@@ -1,0 +1,58 @@
+// A vehicle bag as a SensorSource: sweeps, IMU samples and initial poses (and, on request,
+// ground truth) in record-time order, skipping messages that cannot be decoded.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "duloc/bag/bag_reader.hpp"
+#include "duloc/bag/vehicle_topics.hpp"
+#include "duloc/common/logger.hpp"
+#include "duloc/common/sensor_data.hpp"
+
+namespace duloc::bag {
+
+struct BagSensorSourceOptions {
+  std::string lidar_topic = kLidarTopic;
+  std::string imu_topic = kImuTopic;
+  std::string initial_pose_topic = kInitialPoseTopic;
+  std::string ground_truth_topic = kGroundTruthOdomTopic;
+  bool read_ground_truth = false;  ///< the agent never reads ground truth; the evaluator may
+};
+
+struct BagSensorSourceStats {
+  std::size_t frames = 0;              ///< frames returned so far
+  std::size_t skipped_messages = 0;    ///< undecodable or corrupt messages left out
+  std::size_t dropped_points = 0;      ///< NaN/Inf points left out of the sweeps
+};
+
+class BagSensorSource : public SensorSource {
+ public:
+  /// Opens the bag (throws BagError when it cannot be read). Topics missing from the bag or
+  /// carrying an unexpected type are reported through `logger` and ignored.
+  explicit BagSensorSource(const std::string& bag_path, BagSensorSourceOptions options = {},
+                           Logger logger = {});
+
+  /// The next frame; undecodable messages are counted, logged and skipped. Throws BagError
+  /// only when the bag file itself is damaged.
+  std::optional<SensorFrame> next() override;
+
+  const BagSensorSourceStats& stats() const { return stats_; }
+  const BagInfo& info() const { return reader_.info(); }
+
+ private:
+  enum class Kind { kLidar, kImu, kInitialPose, kGroundTruth, kOther };
+
+  void selectTopics();
+  Kind kindOf(const std::string& topic) const;
+  std::optional<SensorFrame> decode(const BagMessage& message);
+  void skip(const std::string& topic, StampNs recv_time, const std::string& reason);
+
+  BagSensorSourceOptions options_;
+  Logger logger_;
+  BagReader reader_;
+  BagSensorSourceStats stats_;
+};
+
+}  // namespace duloc::bag

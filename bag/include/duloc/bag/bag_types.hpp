@@ -1,0 +1,55 @@
+// Plain data exchanged with the bag reader and writer: byte views, topic descriptions and
+// stored messages, mirroring rosbag2's TopicMetadata and SerializedBagMessage.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "duloc/common/time.hpp"
+
+namespace duloc::bag {
+
+/// A non-owning view of serialized bytes (C++17 has no std::span).
+struct ByteView {
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+
+  ByteView() = default;
+  ByteView(const std::uint8_t* bytes, std::size_t count) : data(bytes), size(count) {}
+  ByteView(const std::vector<std::uint8_t>& bytes)  // NOLINT: implicit on purpose
+      : data(bytes.data()), size(bytes.size()) {}
+};
+
+/// One topic of a bag, as rosbag2 stores it in the `topics` and `message_definitions` tables.
+struct TopicInfo {
+  std::string name;                           ///< e.g. "/imu/data"
+  std::string type;                           ///< e.g. "sensor_msgs/msg/Imu"
+  std::string serialization_format = "cdr";
+  std::string offered_qos_profiles;           ///< YAML text of the QoS list; "" when unknown
+  std::string type_description_hash;          ///< "RIHS01_<64 hex>"; "" when unknown
+  std::string message_definition_encoding;    ///< "ros2msg", "ros2idl" or "" when unknown
+  std::string message_definition;             ///< full definition text incl. dependencies
+};
+
+/// A topic with the number of messages stored on it.
+struct TopicSummary {
+  TopicInfo topic;
+  std::uint64_t message_count = 0;
+};
+
+/// One stored message: topic, receive (record) time and the CDR bytes, already decompressed.
+struct BagMessage {
+  std::string topic;
+  StampNs recv_time = 0;
+  std::vector<std::uint8_t> data;
+};
+
+/// How message blobs are stored.
+enum class Compression {
+  kNone,  ///< raw CDR bytes
+  kZstd,  ///< rosbag2 "MESSAGE" mode: every blob is one zstd frame
+};
+
+}  // namespace duloc::bag

@@ -1,0 +1,58 @@
+// CDR codecs between the sensor types of duloc/common/sensor_data.hpp and the ROS 2 messages
+// our bags carry, byte for byte as rmw_fastrtps serializes them (encapsulation 00 01 00 00,
+// little-endian CDR). Decoders throw BagError naming the message type on malformed input.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "duloc/bag/bag_types.hpp"
+#include "duloc/common/sensor_data.hpp"
+
+namespace duloc::bag {
+
+/// A decoded sweep and the points left out because x, y, z or time was NaN or infinite.
+struct DecodedSweep {
+  LidarSweep sweep;
+  std::size_t dropped_points = 0;
+};
+
+/// sensor_msgs/msg/PointCloud2, frame "lidar", height 1, fields x y z intensity (FLOAT32),
+/// ring (UINT16), time (FLOAT32) at offsets 0 4 8 12 16 20 and point_step 24: every field
+/// naturally aligned with 2 bytes of padding after ring, 25% smaller than Velodyne's
+/// 32-byte layout. is_dense is true when every point is finite.
+std::vector<std::uint8_t> encodeLidarSweep(const LidarSweep& sweep);
+
+/// Any PointCloud2 layout: fields found by name (x y z required; intensity, ring, time
+/// optional, 0 when absent), any offsets, point_step and row_step, any numeric datatype,
+/// either endianness. object_ids stays empty. Throws BagError when data is shorter than the
+/// layout needs, a field does not fit point_step or x, y or z is missing.
+DecodedSweep decodeLidarSweep(ByteView cdr);
+
+/// sensor_msgs/msg/PointCloud2 with one UINT32 field `object_id` per point (frame "lidar",
+/// the sweep's stamp), for /ground_truth/point_labels.
+std::vector<std::uint8_t> encodePointLabels(const LidarSweep& sweep);
+
+struct PointLabels {
+  StampNs stamp = 0;
+  std::vector<std::uint32_t> object_ids;
+};
+/// Throws BagError if there is no integral `object_id` field or the data is short.
+PointLabels decodePointLabels(ByteView cdr);
+
+/// sensor_msgs/msg/Imu, frame "imu", orientation_covariance[0] = -1 ("no orientation").
+std::vector<std::uint8_t> encodeImu(const ImuSample& sample);
+/// Ignores orientation; throws BagError on non-finite rates or accelerations.
+ImuSample decodeImu(ByteView cdr);
+
+/// nav_msgs/msg/Odometry, frame "map", child "imu"; the twist is expressed in "imu".
+std::vector<std::uint8_t> encodeGroundTruthOdom(const GroundTruthOdom& odom);
+GroundTruthOdom decodeGroundTruthOdom(ByteView cdr);
+
+/// geometry_msgs/msg/PoseWithCovarianceStamped, frame "map"; covariance over x y z roll
+/// pitch yaw, row-major as ROS stores it.
+std::vector<std::uint8_t> encodeInitialPose(const InitialPose& pose);
+InitialPose decodeInitialPose(ByteView cdr);
+
+}  // namespace duloc::bag

@@ -1,0 +1,182 @@
+// BagReader: merges the files of a bag in receive-time order and reconciles their contents
+// with metadata.yaml.
+#include "duloc/bag/bag_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "bag_files.hpp"
+#include "db_file_reader.hpp"
+#include "duloc/bag/bag_error.hpp"
+#include "zstd_codec.hpp"
+
+namespace duloc::bag {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class BlobMode { kRaw, kZstd, kSniff };
+
+BlobMode blobMode(const detail::BagFiles& files) {
+  if (!files.metadata) return BlobMode::kSniff;  // without metadata, zstd frames betray themselves
+  const bool message_mode = files.metadata->compression_mode == "MESSAGE";
+  return message_mode ? BlobMode::kZstd : BlobMode::kRaw;
+}
+
+TopicSummary* findTopic(std::vector<TopicSummary>& topics, const std::string& name) {
+  auto it = std::find_if(topics.begin(), topics.end(),
+                         [&](const TopicSummary& t) { return t.topic.name == name; });
+  return it == topics.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+class BagReader::Impl {
+ public:
+  Impl(const std::string& path, Logger logger) : logger_(std::move(logger)) {
+    detail::locateBagFiles(path, logger_, files_);
+    for (const auto& database : files_.databases) {
+      databases_.push_back(std::make_unique<detail::DbFileReader>(database.string()));
+    }
+    mode_ = blobMode(files_);
+    buildInfo();
+    startIteration();
+  }
+
+  const BagInfo& info() const { return info_; }
+
+  const TopicInfo* topic(const std::string& name) const {
+    for (const auto& summary : info_.metadata.topics_with_message_count) {
+      if (summary.topic.name == name) return &summary.topic;
+    }
+    return nullptr;
+  }
+
+  void setTopicFilter(std::vector<std::string> topics) {
+    filter_ = std::move(topics);
+    startIteration();
+  }
+
+  std::optional<BagMessage> next() {
+    detail::DbFileReader* source = nullptr;
+    for (auto& database : databases_) {
+      if (database->hasRow() && (!source || database->rowStamp() < source->rowStamp())) {
+        source = database.get();
+      }
+    }
+    if (!source) return std::nullopt;
+    BagMessage message;
+    message.topic = source->rowTopic().info.name;
+    message.recv_time = source->rowStamp();
+    const std::int64_t id = source->rowId();
+    const ByteView blob = source->rowData();
+    message.data.assign(blob.data, blob.data + blob.size);
+    source->advance();  // before decompressing, so a bad blob does not stall the reader
+    if (mode_ == BlobMode::kZstd || (mode_ == BlobMode::kSniff && detail::looksLikeZstdFrame(message.data))) {
+      decompress(message, *source, id);
+    }
+    return message;
+  }
+
+ private:
+  void startIteration() {
+    for (auto& database : databases_) database->startIteration(filter_);
+  }
+
+  void decompress(BagMessage& message, const detail::DbFileReader& source, std::int64_t id) {
+    try {
+      message.data = decompressor_.decompress(ByteView(message.data));
+    } catch (const std::exception& e) {
+      throw CorruptMessageError(fmt::format("{}: message id {} on '{}' at {}: {}", source.path(),
+                                            id, message.topic, formatSeconds(message.recv_time),
+                                            e.what()));
+    }
+  }
+
+  void buildInfo() {
+    info_.directory = files_.directory.string();
+    info_.has_metadata_file = files_.metadata.has_value();
+    BagMetadata& metadata = info_.metadata;
+    if (files_.metadata) metadata = *files_.metadata;
+    metadata.storage_identifier = "sqlite3";
+    metadata.relative_file_paths = files_.relative_paths;
+    info_.db_schema_version = databases_.front()->schemaVersion();
+    if (metadata.ros_distro.empty()) metadata.ros_distro = databases_.front()->rosDistro();
+    const std::uint64_t listed_count = metadata.message_count;
+    summarizeDatabases(metadata);
+    for (const auto& stored : files_.stored) {
+      std::error_code error;
+      const auto size = fs::file_size(stored, error);
+      if (!error) info_.bag_size_bytes += size;
+    }
+    if (files_.metadata && listed_count != metadata.message_count) {
+      logger_.warn("{}: metadata.yaml lists {} messages but the database holds {}",
+                   info_.directory, listed_count, metadata.message_count);
+    }
+  }
+
+  void summarizeDatabases(BagMetadata& metadata) {
+    std::vector<TopicSummary> topics;
+    std::vector<BagFileInfo> files;
+    StampNs first = std::numeric_limits<StampNs>::max();
+    StampNs last = std::numeric_limits<StampNs>::min();
+    std::uint64_t total = 0;
+    for (std::size_t i = 0; i < databases_.size(); ++i) {
+      BagFileInfo file{files_.relative_paths[i], 0, 0, 0};
+      StampNs file_first = std::numeric_limits<StampNs>::max();
+      StampNs file_last = std::numeric_limits<StampNs>::min();
+      for (const auto& topic : databases_[i]->topics()) {
+        TopicSummary* summary = findTopic(topics, topic.info.name);
+        if (!summary) summary = &topics.emplace_back(TopicSummary{topic.info, 0});
+        summary->message_count += topic.count;
+        if (topic.count == 0) continue;
+        file.message_count += topic.count;
+        file_first = std::min(file_first, topic.first_stamp);
+        file_last = std::max(file_last, topic.last_stamp);
+      }
+      if (file.message_count > 0) {
+        file.starting_time = file_first;
+        file.duration = file_last - file_first;
+        first = std::min(first, file_first);
+        last = std::max(last, file_last);
+      }
+      total += file.message_count;
+      files.push_back(file);
+    }
+    metadata.topics_with_message_count = std::move(topics);
+    metadata.files = std::move(files);
+    metadata.message_count = total;
+    metadata.starting_time = total > 0 ? first : 0;
+    metadata.duration = total > 0 ? last - first : 0;
+  }
+
+  Logger logger_;
+  detail::BagFiles files_;
+  std::vector<std::unique_ptr<detail::DbFileReader>> databases_;
+  BlobMode mode_ = BlobMode::kRaw;
+  detail::ZstdDecompressor decompressor_;
+  BagInfo info_;
+  std::vector<std::string> filter_;
+};
+
+BagReader::BagReader(const std::string& path, Logger logger)
+    : impl_(std::make_unique<Impl>(path, std::move(logger))) {}
+BagReader::~BagReader() = default;
+BagReader::BagReader(BagReader&&) noexcept = default;
+BagReader& BagReader::operator=(BagReader&&) noexcept = default;
+
+BagReader::Impl& BagReader::impl() const {
+  if (!impl_) throw BagError("use of a moved-from BagReader");
+  return *impl_;
+}
+
+const BagInfo& BagReader::info() const { return impl().info(); }
+const TopicInfo* BagReader::topic(const std::string& name) const { return impl().topic(name); }
+void BagReader::setTopicFilter(std::vector<std::string> topics) {
+  impl().setTopicFilter(std::move(topics));
+}
+std::optional<BagMessage> BagReader::next() { return impl().next(); }
+
+}  // namespace duloc::bag

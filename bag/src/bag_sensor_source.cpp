@@ -1,0 +1,107 @@
+// BagSensorSource: topic selection, decoding and skip accounting.
+#include "duloc/bag/bag_sensor_source.hpp"
+
+#include <vector>
+
+#include "duloc/bag/bag_error.hpp"
+#include "duloc/bag/ros_codecs.hpp"
+
+namespace duloc::bag {
+
+BagSensorSource::BagSensorSource(const std::string& bag_path, BagSensorSourceOptions options,
+                                 Logger logger)
+    : options_(std::move(options)), logger_(std::move(logger)), reader_(bag_path, logger_) {
+  selectTopics();
+}
+
+void BagSensorSource::selectTopics() {
+  struct Wanted {
+    const std::string* name;
+    const char* type;
+  };
+  std::vector<Wanted> wanted = {{&options_.lidar_topic, kPointCloud2Type},
+                                {&options_.imu_topic, kImuType},
+                                {&options_.initial_pose_topic, kPoseWithCovarianceStampedType}};
+  if (options_.read_ground_truth) wanted.push_back({&options_.ground_truth_topic, kOdometryType});
+  std::vector<std::string> selected;
+  for (const auto& topic : wanted) {
+    const TopicInfo* info = reader_.topic(*topic.name);
+    if (!info) {
+      logger_.warn("{}: no topic {}", reader_.info().directory, *topic.name);
+    } else if (info->type != topic.type) {
+      logger_.warn("{}: topic {} has type {}, expected {}; ignoring it", reader_.info().directory,
+                   *topic.name, info->type, topic.type);
+    } else {
+      selected.push_back(*topic.name);
+    }
+  }
+  if (selected.empty()) {
+    // An empty filter would mean "all topics"; a name no bag has means none.
+    selected.push_back("");
+  }
+  reader_.setTopicFilter(std::move(selected));
+}
+
+BagSensorSource::Kind BagSensorSource::kindOf(const std::string& topic) const {
+  if (topic == options_.lidar_topic) return Kind::kLidar;
+  if (topic == options_.imu_topic) return Kind::kImu;
+  if (topic == options_.initial_pose_topic) return Kind::kInitialPose;
+  if (options_.read_ground_truth && topic == options_.ground_truth_topic) return Kind::kGroundTruth;
+  return Kind::kOther;
+}
+
+std::optional<SensorFrame> BagSensorSource::next() {
+  while (true) {
+    std::optional<BagMessage> message;
+    try {
+      message = reader_.next();
+    } catch (const CorruptMessageError& e) {
+      skip("", 0, e.what());
+      continue;
+    }
+    if (!message) return std::nullopt;
+    try {
+      if (auto frame = decode(*message)) {
+        ++stats_.frames;
+        return frame;
+      }
+    } catch (const BagError& e) {
+      skip(message->topic, message->recv_time, e.what());
+    }
+  }
+}
+
+std::optional<SensorFrame> BagSensorSource::decode(const BagMessage& message) {
+  switch (kindOf(message.topic)) {
+    case Kind::kLidar: {
+      DecodedSweep decoded = decodeLidarSweep(message.data);
+      if (decoded.dropped_points > 0) {
+        stats_.dropped_points += decoded.dropped_points;
+        logger_.debug("{} at {}: dropped {} non-finite points", message.topic,
+                      formatSeconds(message.recv_time), decoded.dropped_points);
+      }
+      return SensorFrame(std::move(decoded.sweep));
+    }
+    case Kind::kImu:
+      return SensorFrame(decodeImu(message.data));
+    case Kind::kInitialPose:
+      return SensorFrame(decodeInitialPose(message.data));
+    case Kind::kGroundTruth:
+      return SensorFrame(decodeGroundTruthOdom(message.data));
+    case Kind::kOther:
+      break;
+  }
+  return std::nullopt;
+}
+
+void BagSensorSource::skip(const std::string& topic, StampNs recv_time, const std::string& reason) {
+  ++stats_.skipped_messages;
+  if (topic.empty()) {
+    logger_.warn("skipping a corrupt message: {}", reason);
+  } else {
+    logger_.warn("skipping undecodable message on {} recorded at {}: {}", topic,
+                 formatSeconds(recv_time), reason);
+  }
+}
+
+}  // namespace duloc::bag

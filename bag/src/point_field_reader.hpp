@@ -1,0 +1,53 @@
+// Reading named fields out of PointCloud2 data of any layout (sensor_msgs/PointField types).
+#pragma once
+
+#include <ros2_msgs.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace duloc::bag::detail {
+
+/// sensor_msgs/msg/PointField datatype constants.
+enum PointFieldType : std::uint8_t {
+  kInt8 = 1, kUint8 = 2, kInt16 = 3, kUint16 = 4, kInt32 = 5, kUint32 = 6, kFloat32 = 7,
+  kFloat64 = 8,
+};
+
+/// True on a big-endian host: point data is written in host order and flagged accordingly.
+bool hostIsBigEndian();
+
+/// Bytes of one value of `datatype`; 0 for an unknown datatype.
+std::size_t pointFieldSize(std::uint8_t datatype);
+
+class FieldReader {
+ public:
+  /// The field called `name`, or nullopt. Throws BagError naming `what` when the field has an
+  /// unknown datatype or does not fit inside `point_step`.
+  static std::optional<FieldReader> find(const sensor_msgs::msg::PointCloud2& cloud,
+                                         const std::string& name, const char* what);
+
+  /// The first value of the field in the point starting at `point`, converted to double.
+  double read(const std::uint8_t* point) const;
+  bool isIntegral() const { return datatype_ != kFloat32 && datatype_ != kFloat64; }
+
+ private:
+  std::uint32_t offset_ = 0;
+  std::uint8_t datatype_ = kFloat32;
+  bool swap_ = false;
+};
+
+/// Throws BagError naming `what` unless data holds width x height points of point_step bytes
+/// laid out in rows of row_step bytes.
+void checkCloudGeometry(const sensor_msgs::msg::PointCloud2& cloud, const char* what);
+
+/// Start of point (row, column) in the data; geometry must have been checked.
+inline const std::uint8_t* pointAt(const sensor_msgs::msg::PointCloud2& cloud, std::uint32_t row,
+                                   std::uint32_t column) {
+  return cloud.data().data() + static_cast<std::size_t>(row) * cloud.row_step() +
+         static_cast<std::size_t>(column) * cloud.point_step();
+}
+
+}  // namespace duloc::bag::detail
