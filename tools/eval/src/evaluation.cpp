@@ -50,8 +50,9 @@ EvalReport evaluate(const Trajectory& gt, const Trajectory& est, const EvalParam
                     const Logger& logger) {
   params.validate();
   Association association = associate(gt, est, AssociationParams{params.max_gt_gap_s});
-  if (association.pairs.empty())
+  if (association.pairs.empty()) {
     throw std::runtime_error(noPairsMessage(gt, est, association, params));
+  }
   if (association.skipped_outside_gt + association.skipped_gt_gap > 0) {
     logger.info("skipped {} of {} estimate poses: {} outside the ground-truth span, {} in gaps",
                 association.skipped_outside_gt + association.skipped_gt_gap,
