@@ -9,43 +9,61 @@
 
 namespace duloc::bag::detail {
 
-SqliteStatement::SqliteStatement(sqlite3* db, const std::string& sql, std::string context)
-    : db_(db), context_(std::move(context)) {
+namespace {
+
+/// What an SQLite result code means for a bag file, beyond SQLite's own words.
+const char* hint(int code) {
+  switch (code & 0xFF) {
+    case SQLITE_CORRUPT: return " (the file is damaged)";
+    case SQLITE_NOTADB: return " (not an SQLite database)";
+    case SQLITE_FULL: return " (disk full)";
+    case SQLITE_IOERR: return " (I/O error)";
+    default: return "";
+  }
+}
+
+}  // namespace
+
+SqliteStatement::SqliteStatement(sqlite3* db, const std::string& sql, std::string file,
+                                 std::string context)
+    : db_(db), file_(std::move(file)), context_(std::move(context)) {
   const int rc = sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
-  if (rc != SQLITE_OK) fail(rc, "cannot prepare statement");
+  if (rc != SQLITE_OK) fail(rc, "preparing the statement");
 }
 
 SqliteStatement::~SqliteStatement() { sqlite3_finalize(stmt_); }
 
 SqliteStatement::SqliteStatement(SqliteStatement&& other) noexcept
-    : db_(other.db_), stmt_(std::exchange(other.stmt_, nullptr)), context_(std::move(other.context_)) {}
+    : db_(other.db_),
+      stmt_(std::exchange(other.stmt_, nullptr)),
+      file_(std::move(other.file_)),
+      context_(std::move(other.context_)) {}
 
 SqliteStatement& SqliteStatement::operator=(SqliteStatement&& other) noexcept {
   if (this != &other) {
     sqlite3_finalize(stmt_);
     db_ = other.db_;
     stmt_ = std::exchange(other.stmt_, nullptr);
+    file_ = std::move(other.file_);
     context_ = std::move(other.context_);
   }
   return *this;
 }
 
 void SqliteStatement::fail(int code, const std::string& what) const {
-  const char* db_file = db_ ? sqlite3_db_filename(db_, "main") : nullptr;
-  throw BagError(fmt::format("{}: {} ({}): {} [sqlite code {}]",
-                             db_file && *db_file ? db_file : "<sqlite>", context_, what,
-                             db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code), code));
+  throw BagError(fmt::format("{}: cannot {} ({}): {}{} [sqlite code {}]", file_, context_, what,
+                             db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code), hint(code), code));
 }
 
 void SqliteStatement::bindInt64(int index, std::int64_t value) {
   const int rc = sqlite3_bind_int64(stmt_, index, value);
-  if (rc != SQLITE_OK) fail(rc, "cannot bind integer");
+  if (rc != SQLITE_OK) fail(rc, "binding an integer");
 }
 
 void SqliteStatement::bindText(int index, const std::string& value) {
   const int rc = sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT,
                                      SQLITE_UTF8);
-  if (rc != SQLITE_OK) fail(rc, "cannot bind text");
+  if (rc != SQLITE_OK) fail(rc, "binding text");
 }
 
 void SqliteStatement::bindBlobNoCopy(int index, ByteView bytes) {
@@ -53,14 +71,14 @@ void SqliteStatement::bindBlobNoCopy(int index, ByteView bytes) {
   static const std::uint8_t kEmpty = 0;
   const void* data = bytes.size == 0 ? &kEmpty : bytes.data;
   const int rc = sqlite3_bind_blob64(stmt_, index, data, bytes.size, SQLITE_STATIC);
-  if (rc != SQLITE_OK) fail(rc, "cannot bind blob");
+  if (rc != SQLITE_OK) fail(rc, "binding a blob");
 }
 
 bool SqliteStatement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  fail(rc, "step failed");
+  fail(rc, "executing the statement");
 }
 
 void SqliteStatement::reset() {
@@ -107,17 +125,18 @@ void SqliteDb::exec(const std::string& sql) {
   if (rc != SQLITE_OK) {
     const std::string message = error ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw BagError(fmt::format("{}: '{}' failed: {} [sqlite code {}]", path_, sql, message, rc));
+    throw BagError(fmt::format("{}: '{}' failed: {}{} [sqlite code {}]", path_, sql, message,
+                               hint(rc), rc));
   }
 }
 
 SqliteStatement SqliteDb::prepare(const std::string& sql, const std::string& context) {
-  return SqliteStatement(db_, sql, context);
+  return SqliteStatement(db_, sql, path_, context);
 }
 
 bool SqliteDb::tableExists(const std::string& table) {
   auto statement =
-      prepare("SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?;", "look up table");
+      prepare("SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?;", "look up table " + table);
   statement.bindText(1, table);
   return statement.step() && statement.columnInt64(0) > 0;
 }

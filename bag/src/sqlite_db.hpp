@@ -15,7 +15,8 @@ namespace duloc::bag::detail {
 /// A prepared statement; move-only, finalized on destruction.
 class SqliteStatement {
  public:
-  SqliteStatement(sqlite3* db, const std::string& sql, std::string context);
+  /// `file` and `context` ("read topics") only serve error messages.
+  SqliteStatement(sqlite3* db, const std::string& sql, std::string file, std::string context);
   ~SqliteStatement();
   SqliteStatement(SqliteStatement&& other) noexcept;
   SqliteStatement& operator=(SqliteStatement&& other) noexcept;
@@ -43,6 +44,7 @@ class SqliteStatement {
 
   sqlite3* db_ = nullptr;
   sqlite3_stmt* stmt_ = nullptr;
+  std::string file_;
   std::string context_;
 };
 
@@ -58,7 +60,7 @@ class SqliteDb {
 
   /// Runs SQL without results (DDL, pragmas, BEGIN/COMMIT).
   void exec(const std::string& sql);
-  /// `context` says what the statement is for, for error messages.
+  /// `context` says what the statement is for ("read topics"), for error messages.
   SqliteStatement prepare(const std::string& sql, const std::string& context);
 
   bool tableExists(const std::string& table);
