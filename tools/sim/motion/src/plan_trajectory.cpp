@@ -51,9 +51,15 @@ struct Drive {
   }
 };
 
-std::vector<TimedStop> timedStops(const SpeedProfile& profile, const Route& route, double duration) {
+// Rests shrunk by one grid step at each end: the grid cell where the vehicle comes to rest
+// interpolates between a moving and a resting sample.
+std::vector<TimedStop> timedStops(const SpeedProfile& profile, const Route& route, double duration,
+                                  double step) {
   std::vector<TimedStop> stops;
-  for (const SpeedProfile::Rest& rest : profile.rests()) {
+  for (SpeedProfile::Rest rest : profile.rests()) {
+    rest.begin_s += step;
+    rest.end_s -= step;
+    if (rest.end_s <= rest.begin_s) continue;
     if (rest.begin_s > duration) break;
     int node = -1;
     double best = 1e300;
@@ -92,7 +98,7 @@ VehicleTrajectory planBodyTrajectory(const LaneGraph& graph, const Terrain& terr
     samples[i] = drive.sample(static_cast<double>(i) / params.grid_rate_hz);
   }
   VehicleTrajectory trajectory(std::move(samples), params.grid_rate_hz, duration_s);
-  trajectory.setRouteInfo(route.nodes, timedStops(profile, route, duration_s), route.path.length());
+  trajectory.setRouteInfo(route.nodes, timedStops(profile, route, duration_s, 1.0 / params.grid_rate_hz), route.path.length());
   logger.debug("planned {:.0f} s from node {}: {} nodes, {:.0f} m of route, {} stops", duration_s,
                start_node, route.nodes.size(), route.path.length(), trajectory.stops().size());
   return trajectory;

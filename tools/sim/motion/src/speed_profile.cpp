@@ -9,6 +9,9 @@ namespace duloc::sim {
 namespace {
 
 constexpr double kCell = 0.1;  // [m] grid of the forward/backward pass
+// The trajectory's quintic interpolation overshoots a jerk step by ~2 %; the wider window
+// keeps the interpolated jerk under the limit.
+constexpr double kWindowMargin = 1.05;
 
 struct Zone {
   double s_begin = 0.0;
@@ -54,7 +57,7 @@ std::vector<double> speedCaps(const Path& path, const MotionLimits& limits, doub
 SpeedProfile::SpeedProfile(const Path& path, const std::vector<RouteStop>& stops,
                            const MotionLimits& limits, double initial_rest_s) {
   validate(limits);
-  window_ = (limits.max_accel + limits.max_decel) / limits.max_jerk;
+  window_ = kWindowMargin * (limits.max_accel + limits.max_decel) / limits.max_jerk;
   end_s_ = path.length();
   const auto cells = static_cast<std::size_t>(std::max(1.0, std::ceil(path.length() / kCell)));
   const double cell = path.length() / static_cast<double>(cells);

@@ -3,9 +3,10 @@
 // and jerk. Built in two steps:
 //  1. an acceleration-limited profile s0(t) (forward/backward pass over speed caps on a 0.1 m
 //     grid; piecewise constant acceleration in time), and
-//  2. its moving average over a window T = (max_accel + max_decel) / max_jerk:
+//  2. its moving average over a window T = 1.05 * (max_accel + max_decel) / max_jerk:
 //     s(t) = 1/T * integral of s0 over [t - T/2, t + T/2]. Averaging keeps speed and
-//     acceleration within their limits, bounds jerk by (max_accel + max_decel) / T, makes s(t)
+//     acceleration within their limits, bounds jerk by (max_accel + max_decel) / T (5 % under
+//     max_jerk, room for the trajectory's interpolation), makes s(t)
 //     C2, and leaves stop positions exact (a dwell longer than T keeps s constant). Corner caps are
 //     widened by max_speed * T on both sides so that averaging never carries a faster speed into
 //     a corner.
