@@ -2,4 +2,12 @@
 # sensor source and the duloc-bag program run as a process.
 duloc_add_test(test_bag
   SOURCES test_bag_roundtrip.cpp test_ros_fixture.cpp test_bag_corrupt.cpp
+    test_pointcloud_decoder.cpp test_bag_sensor_source.cpp
   LIBS duloc_bag SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+
+# The command-line program, run as a process.
+duloc_add_test(test_bag_cli
+  SOURCES test_bag_info_cli.cpp
+  LIBS duloc_bag)
+target_compile_definitions(test_bag_cli PRIVATE DULOC_BAG_EXE="$<TARGET_FILE:duloc-bag>")
+add_dependencies(test_bag_cli duloc-bag)

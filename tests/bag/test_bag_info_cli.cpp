@@ -1,0 +1,120 @@
+// `duloc-bag info` run as a separate process: the ros2 bag info layout with the right counts,
+// and a non-zero exit with a clear message on a bad bag.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+
+#include "bag_test_support.hpp"
+#include "duloc/bag/bag_info_format.hpp"
+#include "duloc/bag/bag_writer.hpp"
+#include "duloc/bag/message_definitions.hpp"
+#include "duloc/bag/ros_codecs.hpp"
+#include "duloc/bag/vehicle_topics.hpp"
+
+#ifndef DULOC_BAG_EXE
+#error "DULOC_BAG_EXE must name the duloc-bag executable"
+#endif
+
+namespace duloc::bag {
+namespace {
+
+using test::TempDir;
+
+struct ProcessResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+ProcessResult runDulocBag(const std::string& arguments) {
+  const std::string command = std::string("TZ=UTC '") + DULOC_BAG_EXE + "' " + arguments + " 2>&1";
+  ProcessResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, got);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+void writeBag(const std::string& dir) {
+  BagWriter writer(dir);
+  const int imu = writer.addTopic(standardTopicInfo(kImuTopic, kImuType));
+  const int lidar = writer.addTopic(standardTopicInfo(kLidarTopic, kPointCloud2Type));
+  const StampNs t0 = 1'767'225'600'000'000'000LL;  // 2026-01-01T00:00:00Z
+  for (int i = 0; i < 25; ++i) {
+    const StampNs t = t0 + i * 5'000'000LL;
+    writer.write(imu, t, encodeImu(test::makeImu(t, i)));
+    if (i % 10 == 0) writer.write(lidar, t, encodeLidarSweep(test::makeSweep(t, 100, 1)));
+  }
+}
+
+TEST(DulocBagInfo, PrintsTheRos2BagInfoSummary) {
+  TempDir temp;
+  writeBag(temp.sub("IGV07"));
+  const ProcessResult result = runDulocBag("info '" + temp.sub("IGV07") + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string& out = result.output;
+  EXPECT_NE(out.find("Files:             IGV07_0.db3\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("Storage id:        sqlite3\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("ROS Distro:        jazzy\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("Duration:          0.120000000s\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("Start:             Jan  1 2026 00:00:00.000000000 (1767225600.000000000)\n"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("End:               Jan  1 2026 00:00:00.120000000 (1767225600.120000000)\n"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("Messages:          28\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("Topic information: Topic: /imu/data | Type: sensor_msgs/msg/Imu | Count: 25 | "
+                     "Serialization Format: cdr\n"
+                     "                   Topic: /lidar/points | Type: sensor_msgs/msg/PointCloud2 | "
+                     "Count: 3 | Serialization Format: cdr\n"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("Bag size:          "), std::string::npos) << out;
+}
+
+TEST(DulocBagInfo, FailsClearlyOnABadBag) {
+  TempDir temp;
+  writeBag(temp.sub("bad"));
+  std::ofstream(temp.sub("bad/bad_0.db3"), std::ios::trunc) << "not a database at all, sorry";
+  const ProcessResult result = runDulocBag("info '" + temp.sub("bad") + "'");
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.output.find("bad_0.db3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("not an SQLite database"), std::string::npos) << result.output;
+  const ProcessResult missing = runDulocBag("info '" + temp.sub("missing") + "'");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("does not exist"), std::string::npos) << missing.output;
+}
+
+TEST(DulocBagInfo, HelpAndUsageErrors) {
+  const ProcessResult help = runDulocBag("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("info"), std::string::npos) << help.output;
+  EXPECT_NE(runDulocBag("").exit_code, 0);
+  EXPECT_NE(runDulocBag("info").exit_code, 0);
+}
+
+TEST(BagInfoFormat, SizesAndTimesAsRosbag2PrintsThem) {
+  EXPECT_EQ(formatFileSize(512), "512 B");
+  EXPECT_EQ(formatFileSize(1536), "1.5 KiB");
+  EXPECT_EQ(formatFileSize(3ULL << 30), "3.0 GiB");
+  EXPECT_EQ(formatDurationSeconds(12'000'000'001LL), "12.000000001");
+  // formatTimePoint uses local time; compare with what the C library gives for the same zone.
+  const std::time_t seconds = 1'679'988'354;
+  std::tm local{};
+  localtime_r(&seconds, &local);
+  char expected[64];
+  std::strftime(expected, sizeof(expected), "%b %e %Y %H:%M:%S", &local);
+  EXPECT_EQ(formatTimePoint(1'679'988'354'559'472'320LL),
+            std::string(expected) + ".559472320 (1679988354.559472320)");
+}
+
+}  // namespace
+}  // namespace duloc::bag
