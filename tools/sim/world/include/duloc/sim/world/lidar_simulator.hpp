@@ -1,0 +1,88 @@
+// Two VLP-16 heads ray cast into a PortScene: one fused, motion-distorted LidarSweep per
+// revolution in the `lidar` (body) frame, with per-point time, ring, intensity and object id.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "duloc/common/sensor_data.hpp"
+#include "duloc/sim/vehicle_rig.hpp"
+#include "duloc/sim/world/port_scene.hpp"
+#include "duloc/sim/world/vlp16.hpp"
+
+namespace duloc::sim {
+
+/// T_map_body at `t_s` seconds (the caller's time base).
+using PoseAtTime = std::function<Eigen::Isometry3d(double t_s)>;
+
+struct LidarParams {
+  double rate_hz = 10.0;                            ///< rotation rate, one sweep per turn [Hz]
+  std::array<bool, 2> head_enabled{{true, true}};   ///< false: that head is dead (no points)
+  std::uint64_t noise_seed = 1;                     ///< range noise, mixed with each sweep stamp
+  double self_mask_margin = 0.05;                   ///< body box inflation for the self-hit mask [m]
+  Reflectivity reflectivity = defaultReflectivity();  ///< per ObjectKind, 0..1
+};
+
+class LidarSimulator {
+ public:
+  /// The scene must outlive the simulator. Throws std::invalid_argument if the rate is not
+  /// positive or a head sits inside the body box.
+  LidarSimulator(const PortScene& scene, const VehicleRig& rig, const LidarParams& params = {});
+
+  /// One sweep starting at `sweep_stamp` (the same instant is `sweep_start_s` in the time base of
+  /// `T_map_body_at`). The pose is evaluated once per firing cycle; every ray leaves the head at
+  /// that pose and its point is expressed in the body frame of that same instant. The sweep's
+  /// stamp is its first point (point times are relative to it, in [0, 1/rate)). Points are in
+  /// time order. Not thread-safe (reuses buffers); the scene must be committed.
+  LidarSweep scan(StampNs sweep_stamp, double sweep_start_s, const PoseAtTime& T_map_body_at);
+
+  int firingsPerSweep() const { return firings_; }
+  /// Rays cast per sweep: enabled heads x 16 x firings, less the self-masked ones.
+  std::size_t raysPerSweep() const;
+  std::size_t selfMaskedRays() const;
+
+ private:
+  /// Structure-of-arrays x, y, z, so packet set-up vectorises.
+  struct Vectors {
+    std::vector<float> x, y, z;
+    void resize(std::size_t n) {
+      x.resize(n);
+      y.resize(n);
+      z.resize(n);
+    }
+  };
+  /// Per-firing table index of (head, laser, firing); firings padded to whole packets.
+  std::size_t tableIndex(int head, int laser, int firing) const {
+    return (static_cast<std::size_t>(head) * vlp16::kLasers + static_cast<std::size_t>(laser)) * padded_firings_ +
+           static_cast<std::size_t>(firing);
+  }
+  /// Output slot of a ray, in time order (firing, laser, head).
+  std::size_t slotIndex(int head, int laser, int firing) const {
+    return (static_cast<std::size_t>(firing) * vlp16::kLasers + static_cast<std::size_t>(laser)) * 2 +
+           static_cast<std::size_t>(head);
+  }
+  void posesForSweep(double sweep_start_s, const PoseAtTime& T_map_body_at);
+  void traceHead(int head, std::uint64_t sweep_seed);
+  LidarSweep compact(StampNs sweep_stamp) const;
+
+  const PortScene& scene_;
+  VehicleRig rig_;
+  LidarParams params_;
+  int firings_ = 0;
+  std::size_t padded_firings_ = 0;
+  std::array<Eigen::Vector3f, 2> p_lidar_head_{};
+  Vectors d_lidar_;                  ///< per (head, laser, firing): unit beam direction in `lidar`
+  std::vector<int> valid_template_;  ///< per (head, laser, firing): -1 cast, 0 self-masked or padding
+  // Per-sweep scratch, reused between sweeps.
+  std::array<std::vector<float>, 9> R_map_body_;  ///< per firing, row-major entries of R_map_body
+  std::array<Vectors, 2> origin_map_;             ///< per head and firing: ray origin in `map`
+  std::vector<LidarPoint> slot_points_;           ///< per output slot
+  std::vector<std::uint32_t> slot_ids_;
+  std::vector<std::uint8_t> slot_valid_;
+};
+
+}  // namespace duloc::sim
