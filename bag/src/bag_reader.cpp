@@ -99,7 +99,11 @@ class BagReader::Impl {
     info_.directory = files_.directory.string();
     info_.has_metadata_file = files_.metadata.has_value();
     BagMetadata& metadata = info_.metadata;
-    if (files_.metadata) metadata = *files_.metadata;
+    if (files_.metadata) {
+      metadata = *files_.metadata;
+    } else {
+      metadata.version = 0;  // no metadata.yaml to have a version
+    }
     metadata.storage_identifier = "sqlite3";
     metadata.relative_file_paths = files_.relative_paths;
     info_.db_schema_version = databases_.front()->schemaVersion();

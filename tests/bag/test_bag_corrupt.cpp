@@ -146,6 +146,7 @@ TEST(CorruptBag, MissingMetadataIsAWarningOnly) {
   BagReader reader(temp.sub("bag"), log.logger());
   EXPECT_TRUE(log.contains("metadata.yaml is missing")) << (log.lines->empty() ? "" : log.lines->front());
   EXPECT_FALSE(reader.info().has_metadata_file);
+  EXPECT_EQ(reader.info().metadata.version, 0);
   EXPECT_EQ(reader.info().metadata.message_count, 8U);
   std::size_t count = 0;
   while (auto message = reader.next()) {

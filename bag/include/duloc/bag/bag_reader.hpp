@@ -19,7 +19,8 @@ namespace duloc::bag {
 struct BagInfo {
   std::string directory;
   /// Counts, times and topics (with QoS, hashes and message definitions) from the db files;
-  /// version, compression, custom_data and relative_file_paths from metadata.yaml.
+  /// version (0 without metadata.yaml), compression, custom_data and relative_file_paths from
+  /// metadata.yaml.
   BagMetadata metadata;
   std::uint64_t bag_size_bytes = 0;  ///< [bytes] sum of the stored files as they lie on disk
   bool has_metadata_file = false;
