@@ -29,6 +29,24 @@ inline LaneGraph gridGraph(int cols, int rows, double spacing, double lane_width
   return graph;
 }
 
+/// Lane rows at y = 0, 14, 34 and 80 m, three columns 120 m apart: like the port's quay lane with
+/// short connectors, where a 90 degree corner with the preferred transitions (~16 m of tangent)
+/// does not fit.
+inline LaneGraph ladderGraph() {
+  LaneGraph graph;
+  const double rows[] = {0.0, 14.0, 34.0, 80.0};
+  for (double y : rows) {
+    for (int i = 0; i < 3; ++i) graph.nodes.emplace_back(120.0 * i, y);
+  }
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      if (i + 1 < 3) graph.edges.emplace_back(3 * j + i, 3 * j + i + 1);
+      if (j + 1 < 4) graph.edges.emplace_back(3 * j + i, 3 * (j + 1) + i);
+    }
+  }
+  return graph;
+}
+
 inline Terrain flatTerrain() {
   TerrainParams params;
   params.grade_x = 0.0;

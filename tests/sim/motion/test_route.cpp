@@ -85,6 +85,29 @@ TEST(Route, NarrowLanesForbidTurnsAndEndInADeadEnd) {
   EXPECT_TRUE(warnings.empty());
 }
 
+TEST(Route, ShortLanesTakeSharperTransitionsAndNeverTrapTheDrive) {
+  const LaneGraph graph = testing::ladderGraph();
+  const MotionLimits limits;
+  const RouteParams params;
+  bool used_sharper = false;
+  for (int start = 0; start < static_cast<int>(graph.nodes.size()); ++start) {
+    const Route route = planRoute(graph, limits, params, 3000.0, static_cast<std::uint64_t>(start) + 40, start);
+    EXPECT_FALSE(route.dead_end) << "start " << start;
+    EXPECT_GE(route.path.length(), 3000.0);
+    for (const PathPiece& piece : route.path.pieces()) {
+      EXPECT_LE(std::abs(piece.sharpness), limits.max_curvature_rate + 1e-12);
+      EXPECT_LE(std::abs(piece.curvature0), 1.0 / limits.min_turn_radius + 1e-12);
+      if (std::abs(piece.sharpness) > 1.01 * limits.curvature_rate) used_sharper = true;
+    }
+    double worst = 0.0;
+    for (double s = 0.0; s <= route.path.length(); s += 0.5) {
+      worst = std::max(worst, distanceToLanes(graph, route.path.at(s).position));
+    }
+    EXPECT_LT(worst, 0.5 * graph.lane_width - params.lane_margin + 1e-9) << "start " << start;
+  }
+  EXPECT_TRUE(used_sharper) << "the 14 m connectors need sharper transitions";
+}
+
 TEST(Route, DeadEndStopsTheRoute) {
   LaneGraph graph;
   graph.nodes = {{0.0, 0.0}, {80.0, 0.0}};

@@ -25,50 +25,84 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& m) {
   return 0.5 * Eigen::Vector3d(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
 }
 
-TEST(VehicleTrajectory, KinematicLimitsOverALongDrive) {
-  const Drive d;
-  const double duration = 900.0;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, duration, 42, 8);
-  double max_speed = 0.0, max_accel = 0.0, max_decel = 0.0, max_lat = 0.0, max_curv = 0.0, max_jerk = 0.0;
-  double distance = 0.0;
+// Largest values of the limited quantities along a drive, from the horizontal motion.
+struct Extremes {
+  double distance = 0.0, speed = 0.0, accel = 0.0, decel = 0.0, lateral = 0.0, curvature = 0.0;
+  double curvature_change = 0.0, jerk = 0.0;
+};
+
+Extremes measure(const VehicleTrajectory& traj) {
+  Extremes e;
   const double dt = 0.005;
   double previous_along = 0.0;
+  double previous_curvature = 0.0;
+  bool previous_moving = false;
   Eigen::Vector2d previous_p = traj.at(0.0).T_map_body.translation().head<2>();
-  for (double t = 0.0; t <= duration; t += dt) {
+  for (double t = 0.0; t <= traj.duration(); t += dt) {
     const BodyState s = traj.at(t);
     const Eigen::Vector2d v = s.v_map.head<2>();
     const Eigen::Vector2d a = s.a_map.head<2>();
     const double speed = v.norm();
-    max_speed = std::max(max_speed, speed);
+    e.speed = std::max(e.speed, speed);
     const Eigen::Vector2d p = s.T_map_body.translation().head<2>();
-    distance += (p - previous_p).norm();
+    e.distance += (p - previous_p).norm();
     previous_p = p;
     // Along-track acceleration is d2s/dt2 (0 at rest), its derivative the longitudinal jerk.
     const double along = speed > 1e-9 ? a.dot(v / speed) : a.norm();
-    if (t > 0.0) max_jerk = std::max(max_jerk, std::abs(along - previous_along) / dt);
+    if (t > 0.0) e.jerk = std::max(e.jerk, std::abs(along - previous_along) / dt);
     previous_along = along;
     if (speed > 0.3) {
       const Eigen::Vector2d dir = v / speed;
       const double lateral = dir.x() * a.y() - dir.y() * a.x();
-      max_accel = std::max(max_accel, along);
-      max_decel = std::max(max_decel, -along);
-      max_lat = std::max(max_lat, std::abs(lateral));
-      max_curv = std::max(max_curv, std::abs(lateral) / (speed * speed));
+      e.accel = std::max(e.accel, along);
+      e.decel = std::max(e.decel, -along);
+      e.lateral = std::max(e.lateral, std::abs(lateral));
+      const double curvature = lateral / (speed * speed);
+      e.curvature = std::max(e.curvature, std::abs(curvature));
+      if (previous_moving) {
+        e.curvature_change = std::max(e.curvature_change, std::abs(curvature - previous_curvature) / dt);
+      }
+      previous_curvature = curvature;
     }
+    previous_moving = speed > 0.3;
   }
-  RecordProperty("distance_m", std::to_string(distance));
   std::printf("drive of %.0f s: %.0f m, max speed %.3f m/s, accel %.3f, decel %.3f, lateral %.3f m/s^2, "
-              "curvature %.5f 1/m, jerk %.3f m/s^3\n",
-              duration, distance, max_speed, max_accel, max_decel, max_lat, max_curv, max_jerk);
-  EXPECT_GT(distance, 1500.0) << "the vehicle should drive most of the time";
-  EXPECT_LE(max_speed, d.limits.max_speed + 1e-6);
-  EXPECT_GT(max_speed, 0.95 * d.limits.max_speed);
-  EXPECT_LE(max_accel, d.limits.max_accel + 1e-3);
-  EXPECT_LE(max_decel, d.limits.max_decel + 1e-3);
-  EXPECT_LE(max_lat, d.limits.max_lateral_accel + 1e-3);
-  EXPECT_LE(max_curv, 1.0 / d.limits.min_turn_radius * 1.001);
-  EXPECT_GT(max_curv, 0.9 / d.limits.min_turn_radius) << "the drive should take corners";
-  EXPECT_LE(max_jerk, d.limits.max_jerk);
+              "curvature %.5f 1/m, its change %.4f 1/(m s), jerk %.3f m/s^3\n",
+              traj.duration(), e.distance, e.speed, e.accel, e.decel, e.lateral, e.curvature,
+              e.curvature_change, e.jerk);
+  return e;
+}
+
+void expectWithinLimits(const Extremes& e, const MotionLimits& limits) {
+  EXPECT_LE(e.speed, limits.max_speed + 1e-6);
+  EXPECT_LE(e.accel, limits.max_accel + 1e-3);
+  EXPECT_LE(e.decel, limits.max_decel + 1e-3);
+  EXPECT_LE(e.lateral, limits.max_lateral_accel + 1e-3);
+  EXPECT_LE(e.curvature, 1.0 / limits.min_turn_radius * 1.001);
+  EXPECT_LE(e.jerk, limits.max_jerk);
+  EXPECT_LE(e.curvature_change, limits.max_curvature_change * 1.01);
+}
+
+TEST(VehicleTrajectory, KinematicLimitsOverALongDrive) {
+  const Drive d;
+  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 900.0, 42, 8);
+  const Extremes e = measure(traj);
+  expectWithinLimits(e, d.limits);
+  EXPECT_GT(e.distance, 1500.0) << "the vehicle should drive most of the time";
+  EXPECT_GT(e.speed, 0.95 * d.limits.max_speed);
+  EXPECT_GT(e.curvature, 0.9 / d.limits.min_turn_radius) << "the drive should take corners";
+}
+
+TEST(VehicleTrajectory, SharpTransitionsOnShortLanesSlowTheSteering) {
+  Drive d;
+  d.graph = testing::ladderGraph();
+  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 600.0, 4, 1);
+  const Extremes e = measure(traj);
+  expectWithinLimits(e, d.limits);
+  // With the preferred transitions d(curvature)/dt stays near 0.035 1/(m s); the connectors'
+  // sharper ones reach the steering limit.
+  EXPECT_GT(e.curvature_change, 0.5 * d.limits.max_curvature_change);
+  EXPECT_GT(e.distance, 1000.0);
 }
 
 TEST(VehicleTrajectory, StaysOnLanesAndStops) {

@@ -13,6 +13,7 @@ add_library(duloc_sim_motion
   src/speed_profile.cpp
   src/terrain_contact.cpp
   src/traffic.cpp
+  src/turn_options.cpp
   src/vehicle_trajectory.cpp)
 target_include_directories(duloc_sim_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duloc_sim_motion PUBLIC duloc_sim_base duloc_common Eigen3::Eigen fmt::fmt)

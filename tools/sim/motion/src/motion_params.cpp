@@ -31,7 +31,9 @@ void validate(const MotionLimits& limits) {
   requirePositive(limits.max_jerk, "MotionLimits.max_jerk");
   requirePositive(limits.max_lateral_accel, "MotionLimits.max_lateral_accel");
   requirePositive(limits.min_turn_radius, "MotionLimits.min_turn_radius");
-  requirePositive(limits.max_curvature_rate, "MotionLimits.max_curvature_rate");
+  requirePositive(limits.curvature_rate, "MotionLimits.curvature_rate");
+  requireRange(limits.max_curvature_rate, limits.curvature_rate, 1e3, "MotionLimits.max_curvature_rate");
+  requirePositive(limits.max_curvature_change, "MotionLimits.max_curvature_change");
 }
 
 void validate(const RouteParams& params) {

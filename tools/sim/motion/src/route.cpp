@@ -1,5 +1,5 @@
-// Route planning: a random walk over the lane graph that only takes corners which fit, turned
-// into a path of lines and rounded corners.
+// Route planning: a random walk over the lane graph that only takes corners which fit and keep
+// the drive going (see TurnOptions), turned into a path of lines and rounded corners.
 #include "duloc/sim/motion/route.hpp"
 
 #include <fmt/format.h>
@@ -10,66 +10,24 @@
 #include <stdexcept>
 
 #include "duloc/sim/motion/corner.hpp"
+#include "turn_options.hpp"
 
 namespace duloc::sim {
 namespace {
 
-struct Candidate {
-  int node = -1;
-  CornerShape corner;
-  bool fits = false;      // tangent lengths fit both edges
-  bool in_lane = false;   // lane offset within the lane
-  bool dead_end = false;  // the candidate node has no other lane
-};
-
-double signedAngle(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-  return std::atan2(from.x() * to.y() - from.y() * to.x(), from.dot(to));
-}
-
-Eigen::Vector2d direction(const LaneGraph& graph, int a, int b) {
-  const auto& nodes = graph.nodes;
-  return (nodes[static_cast<std::size_t>(b)] - nodes[static_cast<std::size_t>(a)]).normalized();
-}
-
-double edgeLength(const LaneGraph& graph, int a, int b) {
-  const auto& nodes = graph.nodes;
-  return (nodes[static_cast<std::size_t>(b)] - nodes[static_cast<std::size_t>(a)]).norm();
-}
-
-std::vector<Candidate> candidates(const LaneGraph& graph, const MotionLimits& limits,
-                                  const RouteParams& params, int from, int at, double used_tangent) {
-  std::vector<Candidate> result;
-  const double max_offset = 0.5 * graph.lane_width - params.lane_margin;
-  for (int next : graph.neighbours(at)) {
-    if (next == from) continue;
-    Candidate c;
-    c.node = next;
-    const double turn = signedAngle(direction(graph, from, at), direction(graph, at, next));
-    if (std::abs(turn) > M_PI - 1e-3) continue;  // a U-turn along a doubled edge
-    c.corner = designCorner(turn, limits.min_turn_radius, limits.max_curvature_rate);
-    c.fits = used_tangent + c.corner.tangent_length <= edgeLength(graph, from, at) &&
-             c.corner.tangent_length <= edgeLength(graph, at, next);
-    c.in_lane = c.corner.lane_offset <= max_offset;
-    const auto onward = graph.neighbours(next);
-    c.dead_end = std::all_of(onward.begin(), onward.end(), [at](int n) { return n == at; });
-    result.push_back(c);
-  }
-  return result;
-}
-
-// Uniform among the best class: fitting, in lane and not a dead end; else fitting and in lane;
-// else fitting with the smallest lane offset. nullopt-like -1 when nothing fits.
-int pick(const std::vector<Candidate>& options, std::mt19937_64& rng, const Logger& logger, int at) {
+// Uniform among the viable options; else among those that fit and stay in lane; else the fitting
+// one with the smallest lane offset (reported). -1 when nothing fits.
+int pick(const std::vector<TurnOption>& options, std::mt19937_64& rng, const Logger& logger, int at) {
   std::vector<int> good;
   std::vector<int> ok;
   int least_offset = -1;
   for (int i = 0; i < static_cast<int>(options.size()); ++i) {
-    const Candidate& c = options[static_cast<std::size_t>(i)];
-    if (!c.fits) continue;
-    if (c.in_lane && !c.dead_end) good.push_back(i);
-    if (c.in_lane) ok.push_back(i);
+    const TurnOption& o = options[static_cast<std::size_t>(i)];
+    if (!o.fits) continue;
+    if (o.viable) good.push_back(i);
+    if (o.in_lane) ok.push_back(i);
     if (least_offset < 0 ||
-        c.corner.lane_offset < options[static_cast<std::size_t>(least_offset)].corner.lane_offset) {
+        o.corner.lane_offset < options[static_cast<std::size_t>(least_offset)].corner.lane_offset) {
       least_offset = i;
     }
   }
@@ -104,7 +62,8 @@ void validateLaneGraph(const LaneGraph& graph) {
       throw std::invalid_argument(fmt::format(
           "LaneGraph.edges[{}] = ({}, {}) names a node outside 0..{}", i, a, b, count - 1));
     }
-    if (edgeLength(graph, a, b) < 1e-6) {
+    const auto& nodes = graph.nodes;
+    if ((nodes[static_cast<std::size_t>(a)] - nodes[static_cast<std::size_t>(b)]).norm() < 1e-6) {
       throw std::invalid_argument(
           fmt::format("LaneGraph.edges[{}] = ({}, {}) has zero length", i, a, b));
     }
@@ -128,33 +87,44 @@ Route planRoute(const LaneGraph& graph, const MotionLimits& limits, const RouteP
     throw std::invalid_argument(fmt::format("planRoute: start node {} has no lane", start_node));
   }
   std::mt19937_64 rng(seed ^ 0x5eedf00dULL);
-  std::uniform_int_distribution<std::size_t> first_index(0, first.size() - 1);
+  TurnOptions turns(graph, limits, params);
+  // First lane: uniform among those from which the drive can go on.
+  std::vector<int> first_viable;
+  for (int n : first) {
+    for (const TurnOption& o : turns.at(start_node, n, 0.0)) {
+      if (o.viable) {
+        first_viable.push_back(n);
+        break;
+      }
+    }
+  }
+  const std::vector<int>& first_pool = first_viable.empty() ? first : first_viable;
+  std::uniform_int_distribution<std::size_t> first_index(0, first_pool.size() - 1);
   int from = start_node;
-  int at = first[first_index(rng)];
+  int at = first_pool[first_index(rng)];
   Route route;
   route.nodes = {start_node};
-  route.path = Path(graph.nodes[static_cast<std::size_t>(from)], std::atan2(direction(graph, from, at).y(),
-                                                                             direction(graph, from, at).x()));
+  route.path = Path(graph.nodes[static_cast<std::size_t>(from)], turns.heading(from, at));
   double used_tangent = 0.0;
-  while (route.path.length() + edgeLength(graph, from, at) - used_tangent < min_length) {
-    const std::vector<Candidate> options = candidates(graph, limits, params, from, at, used_tangent);
+  while (route.path.length() + turns.edgeLength(from, at) - used_tangent < min_length) {
+    const std::vector<TurnOption> options = turns.at(from, at, used_tangent);
     const int chosen = pick(options, rng, logger, at);
     if (chosen < 0) {
       route.dead_end = true;
       logger.warn("route from node {} ends at node {} after {:.0f} m: no way on", start_node, at,
-                  route.path.length() + edgeLength(graph, from, at) - used_tangent);
+                  route.path.length() + turns.edgeLength(from, at) - used_tangent);
       break;
     }
-    const Candidate& next = options[static_cast<std::size_t>(chosen)];
-    route.path.appendLine(edgeLength(graph, from, at) - used_tangent - next.corner.tangent_length);
+    const TurnOption& next = options[static_cast<std::size_t>(chosen)];
+    route.path.appendLine(turns.edgeLength(from, at) - used_tangent - next.corner.tangent_length);
     maybeStop(route, params, rng, at);
     appendCorner(route.path, next.corner);
     route.nodes.push_back(at);
     used_tangent = next.corner.tangent_length;
     from = at;
-    at = next.node;
+    at = next.next;
   }
-  route.path.appendLine(edgeLength(graph, from, at) - used_tangent);
+  route.path.appendLine(turns.edgeLength(from, at) - used_tangent);
   route.nodes.push_back(at);
   return route;
 }

@@ -17,6 +17,7 @@ struct Zone {
   double s_begin = 0.0;
   double s_end = 0.0;
   double peak_curvature = 0.0;
+  double peak_sharpness = 0.0;
 };
 
 // Runs of consecutive curved pieces (a corner's clothoid-arc-clothoid) as zones.
@@ -34,6 +35,7 @@ std::vector<Zone> curvedZones(const Path& path) {
     open = true;
     zones.back().s_end = piece.s_begin + piece.length;
     zones.back().peak_curvature = std::max(zones.back().peak_curvature, peak);
+    zones.back().peak_sharpness = std::max(zones.back().peak_sharpness, std::abs(piece.sharpness));
   }
   return zones;
 }
@@ -42,7 +44,8 @@ std::vector<double> speedCaps(const Path& path, const MotionLimits& limits, doub
                               std::size_t cells, double cell) {
   std::vector<double> caps(cells + 1, limits.max_speed);
   for (const Zone& zone : curvedZones(path)) {
-    const double cap = std::min(limits.max_speed, std::sqrt(limits.max_lateral_accel / zone.peak_curvature));
+    double cap = std::min(limits.max_speed, std::sqrt(limits.max_lateral_accel / zone.peak_curvature));
+    if (zone.peak_sharpness > 0.0) cap = std::min(cap, limits.max_curvature_change / zone.peak_sharpness);
     const auto first = static_cast<std::size_t>(std::max(0.0, std::floor((zone.s_begin - margin) / cell)));
     const auto last = std::min(cells, static_cast<std::size_t>(std::ceil((zone.s_end + margin) / cell)));
     for (std::size_t i = first; i <= last; ++i) caps[i] = std::min(caps[i], cap);

@@ -13,7 +13,11 @@ struct MotionLimits {
   double max_jerk = 1.0;              ///< longitudinal jerk [m/s^3]
   double max_lateral_accel = 1.0;     ///< [m/s^2]; sets the speed through turns
   double min_turn_radius = 12.0;      ///< radius of the corner arcs [m]
-  double max_curvature_rate = 0.01;   ///< d(curvature)/ds of the clothoid transitions [1/m^2]
+  double curvature_rate = 0.01;       ///< preferred d(curvature)/ds of the clothoid transitions [1/m^2]
+  /// Sharpest transitions, taken where a lane is too short for the preferred ones [1/m^2].
+  double max_curvature_rate = 0.05;
+  /// Bound on d(curvature)/dt (steering speed): slows the vehicle through sharp transitions [1/(m s)].
+  double max_curvature_change = 0.1;
 };
 
 /// How a route is chosen and how the trajectory is sampled.

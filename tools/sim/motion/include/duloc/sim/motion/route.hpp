@@ -28,9 +28,12 @@ struct Route {
 
 /// Plans a route of at least min_length metres from start_node: at each node a uniformly
 /// random next node other than the one just left, among those whose rounded corner fits the
-/// lanes (radius limits.min_turn_radius, offset <= lane_width / 2 - lane_margin) and does not
-/// lead into a dead end when something else is possible. Stops lie at the node, or just before
-/// its corner. Throws std::invalid_argument for a malformed graph or start node.
+/// lanes (radius limits.min_turn_radius; transitions as mild as the edge lengths allow, from
+/// limits.curvature_rate up to limits.max_curvature_rate; offset <= lane_width / 2 - lane_margin)
+/// and from which some way on exists for a few more nodes. When nothing qualifies it takes the
+/// corner with the least lane offset (logged as a warning), or ends the route (dead_end).
+/// Stops lie at the node, or just before its corner. Throws std::invalid_argument for a
+/// malformed graph or start node.
 Route planRoute(const LaneGraph& graph, const MotionLimits& limits, const RouteParams& params,
                 double min_length, std::uint64_t seed, int start_node,
                 const Logger& logger = Logger{});

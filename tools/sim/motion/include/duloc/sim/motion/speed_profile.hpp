@@ -1,5 +1,5 @@
 // Arc length over time along a route: speed up to the limit, slower through corners so that the
-// lateral acceleration stays bounded, dwells at the stops, bounded acceleration, deceleration
+// lateral acceleration and the steering speed d(curvature)/dt stay bounded, dwells at the stops, bounded acceleration, deceleration
 // and jerk. Built in two steps:
 //  1. an acceleration-limited profile s0(t) (forward/backward pass over speed caps on a 0.1 m
 //     grid; piecewise constant acceleration in time), and
