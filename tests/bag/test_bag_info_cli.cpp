@@ -78,6 +78,7 @@ TEST(DulocBagInfo, PrintsTheRos2BagInfoSummary) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("Bag size:          "), std::string::npos) << out;
+  EXPECT_NE(out.find("Service:           0\nService information: \n"), std::string::npos) << out;
 }
 
 TEST(DulocBagInfo, FailsClearlyOnABadBag) {
@@ -99,6 +100,29 @@ TEST(DulocBagInfo, HelpAndUsageErrors) {
   EXPECT_NE(help.output.find("info"), std::string::npos) << help.output;
   EXPECT_NE(runDulocBag("").exit_code, 0);
   EXPECT_NE(runDulocBag("info").exit_code, 0);
+}
+
+TEST(BagInfoFormat, ListsServiceEventTopicsAsServices) {
+  BagInfo info;
+  info.metadata.relative_file_paths = {"a_0.db3", "a_1.db3"};
+  info.metadata.message_count = 17;
+  TopicInfo topic;
+  topic.name = "/odom";
+  topic.type = "nav_msgs/msg/Odometry";
+  TopicInfo service;
+  service.name = "/add_two_ints/_service_event";
+  service.type = "example_interfaces/srv/AddTwoInts_Event";
+  info.metadata.topics_with_message_count = {{service, 4}, {topic, 13}};
+  const std::string text = formatBagInfo(info);
+  EXPECT_EQ(text.rfind("\nFiles:             a_0.db3\n                   a_1.db3\n", 0), 0U) << text;
+  EXPECT_NE(text.find("Messages:          13\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("Topic information: Topic: /odom | Type: nav_msgs/msg/Odometry | Count: 13 | "
+                      "Serialization Format: cdr\nService:           1\n"
+                      "Service information: Service: /add_two_ints | Type: "
+                      "example_interfaces/srv/AddTwoInts | Event Count: 4 | Serialization Format: "
+                      "cdr\n"),
+            std::string::npos)
+      << text;
 }
 
 TEST(BagInfoFormat, SizesAndTimesAsRosbag2PrintsThem) {

@@ -203,6 +203,32 @@ TEST(RosFixture, HandPackedImuMatchesOurEncoderByteForByte) {
   EXPECT_EQ(encodeImu(sample), cdr.bytes());
 }
 
+TEST(RosFixture, HandPackedOdometryAndInitialPoseMatchOurEncoders) {
+  const GroundTruthOdom odom = test::makeOdom(3'000'000'007LL, 1.0);
+  CdrPacker expected_odom;
+  expected_odom.i32(3).u32(7).str("map").str("imu");
+  const auto& p = odom.pose.position;
+  const auto& q = odom.pose.orientation;
+  expected_odom.f64(p.x()).f64(p.y()).f64(p.z()).f64(q.x()).f64(q.y()).f64(q.z()).f64(q.w());
+  for (int i = 0; i < 36; ++i) expected_odom.f64(0.0);
+  expected_odom.f64(odom.v_imu.x()).f64(odom.v_imu.y()).f64(odom.v_imu.z());
+  expected_odom.f64(odom.w_imu.x()).f64(odom.w_imu.y()).f64(odom.w_imu.z());
+  for (int i = 0; i < 36; ++i) expected_odom.f64(0.0);
+  EXPECT_EQ(encodeGroundTruthOdom(odom), expected_odom.bytes());
+
+  const InitialPose initial = test::makeInitialPose(-1);  // before the epoch: sec -1, nanosec 999999999
+  CdrPacker expected_pose;
+  expected_pose.i32(-1).u32(999'999'999).str("map");
+  const auto& ip = initial.pose.position;
+  const auto& iq = initial.pose.orientation;
+  expected_pose.f64(ip.x()).f64(ip.y()).f64(ip.z()).f64(iq.x()).f64(iq.y()).f64(iq.z()).f64(iq.w());
+  for (int row = 0; row < 6; ++row) {
+    for (int col = 0; col < 6; ++col) expected_pose.f64(initial.covariance(row, col));
+  }
+  EXPECT_EQ(encodeInitialPose(initial), expected_pose.bytes());
+  EXPECT_EQ(decodeInitialPose(expected_pose.bytes()).pose.stamp, -1);
+}
+
 TEST(RosFixture, FoxyBagWithoutSchemaTableOrQosColumn) {
   TempDir temp;
   const std::string dir = temp.sub("foxy");

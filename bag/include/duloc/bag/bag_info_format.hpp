@@ -8,9 +8,10 @@
 
 namespace duloc::bag {
 
-/// "Files:", "Bag size:", "Storage id:", "ROS Distro:", "Duration:", "Start:", "End:",
-/// "Messages:" and "Topic information:" lines (topics sorted by name), values aligned at
-/// column 19, dates in local time.
+/// An empty line, then "Files:", "Bag size:", "Storage id:", "ROS Distro:", "Duration:",
+/// "Start:", "End:", "Messages:", "Topic information:", "Service:" and "Service information:"
+/// lines (sorted by name; service event topics listed as services, as Jazzy does), values
+/// aligned at column 19, dates in local time.
 std::string formatBagInfo(const BagInfo& info);
 
 /// "512 B", "1.5 KiB", "3.2 GiB" as rosbag2 rounds them.

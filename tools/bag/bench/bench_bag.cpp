@@ -1,6 +1,6 @@
 // Bag throughput: writing 30k-point sweeps (uncompressed and zstd MESSAGE mode), writing IMU
 // samples, encoding a sweep and reading sweeps back. Built with DULOC_BUILD_BENCHMARKS, not
-// run in CI. Run: build/bin/bench_bag_write --benchmark_counters_tabular=true
+// run in CI. Run: build/bin/bench_bag --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
