@@ -58,7 +58,8 @@ class VehicleTrajectory {
   /// Pose only (cheaper), same range and values as at(t).T_map_body.
   Eigen::Isometry3d poseAt(double t_s) const;
 
-  /// Route information (set by the planner; empty for a hand-made trajectory).
+  /// Route information (set by the planner; empty for a hand-made trajectory). The nodes are
+  /// those planned, a few of which lie beyond what the drive reaches within the duration.
   const std::vector<int>& routeNodes() const { return route_nodes_; }
   const std::vector<TimedStop>& stops() const { return stops_; }
   double routeLength() const { return route_length_; }
