@@ -1,0 +1,73 @@
+// One simulated day in the port for a fleet: the world of the day, the scene with everything that
+// moves, each fleet vehicle's trajectory, LiDAR and IMU. Advances one sweep period at a time and
+// hands out each vehicle's sensor data of that period, so that a bag recorder and a live
+// SensorSource share the same simulation.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/common/sensor_data.hpp"
+#include "duloc/sim/sim_config.hpp"
+#include "duloc/sim/vehicle_rig.hpp"
+
+namespace duloc::sim {
+
+struct World;
+struct DayChanges;
+struct ScenarioSetup;
+
+/// A vehicle's sensor data of one sweep period [t_k, t_k + 0.1 s).
+struct VehiclePeriod {
+  std::vector<ImuSample> imu;                ///< header stamps (jitter included), by nominal time
+  std::vector<StampNs> imu_arrival;          ///< when each sample arrives (nominal time)
+  std::vector<GroundTruthOdom> ground_truth; ///< 50 Hz T_map_imu
+  std::optional<LidarSweep> sweep;           ///< absent in a LiDAR dropout or a skipped survey sweep
+  StampNs sweep_arrival = 0;                 ///< end of the sweep, when a driver publishes it
+};
+
+/// Counters for --stats.
+struct SimulationStats {
+  std::uint64_t rays_cast = 0;
+  std::uint64_t sweeps = 0;
+  std::uint64_t points = 0;
+  std::uint64_t imu_samples = 0;
+  double raycast_seconds = 0.0;  ///< wall time inside the LiDAR simulator [s]
+};
+
+class FleetSimulation {
+ public:
+  FleetSimulation(const SimConfig& config, const VehicleRig& rig, Logger logger = {});
+  ~FleetSimulation();
+  FleetSimulation(const FleetSimulation&) = delete;
+  FleetSimulation& operator=(const FleetSimulation&) = delete;
+
+  const SimConfig& config() const;
+  const World& world() const;
+  const DayChanges* changes() const;  ///< nullptr on the survey day
+  /// The day's setup: ids of fleet vehicles, traffic and working cranes (trajectories moved out).
+  const ScenarioSetup& setup() const;
+  const VehicleRig& rig() const;
+  int vehicleCount() const;
+  int periodCount() const;            ///< sweep periods in the run
+  int currentPeriod() const;          ///< the next period simulate() works on
+  double periodSeconds() const;       ///< 0.1 s at 10 Hz
+
+  /// The perturbed start pose an operator would give (0.5 m, 2 deg class), per vehicle.
+  InitialPose initialPose(int vehicle) const;
+
+  /// Sensor data of the current period for `vehicles` (indices from 0); other vehicles still move.
+  std::vector<VehiclePeriod> simulatePeriod(const std::vector<int>& vehicles);
+  /// Moves to the next period (dynamic objects follow). Returns false after the last one.
+  bool advance();
+
+  const SimulationStats& stats() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace duloc::sim

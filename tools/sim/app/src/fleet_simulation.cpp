@@ -1,0 +1,205 @@
+// The simulated day: builds the world, scene, trajectories and sensors once, then steps through
+// sweep periods. Each fleet vehicle is also an instance in the scene, so vehicles see each other;
+// its own instance is disabled while its LiDAR scans (its own body is masked by the LiDAR model).
+#include "duloc/sim/fleet_simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "duloc/sim/motion/ground_truth.hpp"
+#include "duloc/sim/motion/imu_simulator.hpp"
+#include "duloc/sim/motion/vehicle_trajectory.hpp"
+#include "duloc/sim/scenario_setup.hpp"
+#include "duloc/sim/world/day_changes.hpp"
+#include "duloc/sim/world/lidar_simulator.hpp"
+#include "duloc/sim/world/port_scene.hpp"
+#include "duloc/sim/world/world_actors.hpp"
+
+namespace duloc::sim {
+namespace {
+constexpr double kSweepPeriodS = 0.1;        // 10 Hz spinning heads [s]
+constexpr double kGroundTruthPeriodS = 0.02; // 50 Hz [s]
+}  // namespace
+
+struct FleetVehicle {
+  VehicleTrajectory trajectory;
+  std::unique_ptr<ImuSimulator> imu;
+  std::unique_ptr<LidarSimulator> lidar;
+  InstanceId instance = 0;
+  InitialPose initial_pose;
+};
+
+class FleetSimulation::Impl {
+ public:
+  Impl(const SimConfig& config, const VehicleRig& rig, Logger logger)
+      : config_(config), rig_(rig), logger_(std::move(logger)), setup_(buildScenario(config, rig, logger_)) {
+    periods_ = static_cast<int>(std::floor(config_.duration_s / kSweepPeriodS + 1e-9));
+    scene_ = std::make_unique<PortScene>(setup_.world, SceneParams{}, setup_.actors.replaced_static_ids);
+    animated_ = addActorsToScene(*scene_, setup_.actors);
+    addTraffic();
+    addFleet();
+    moveDynamicObjects();
+  }
+
+  const SimConfig& config() const { return config_; }
+  const ScenarioSetup& setup() const { return setup_; }
+  const VehicleRig& rig() const { return rig_; }
+  int vehicleCount() const { return static_cast<int>(fleet_.size()); }
+  int periodCount() const { return periods_; }
+  int currentPeriod() const { return period_; }
+  const SimulationStats& stats() const { return stats_; }
+  const InitialPose& initialPose(int vehicle) const { return fleet_.at(checked(vehicle)).initial_pose; }
+
+  std::vector<VehiclePeriod> simulatePeriod(const std::vector<int>& vehicles) {
+    std::vector<VehiclePeriod> result;
+    result.reserve(vehicles.size());
+    for (int vehicle : vehicles) result.push_back(simulateVehicle(fleet_.at(checked(vehicle))));
+    return result;
+  }
+
+  bool advance() {
+    if (period_ >= periods_) return false;
+    ++period_;
+    if (period_ >= periods_) return false;
+    moveDynamicObjects();
+    return true;
+  }
+
+ private:
+  std::size_t checked(int vehicle) const {
+    if (vehicle < 0 || vehicle >= vehicleCount()) {
+      throw std::out_of_range(fmt::format("vehicle index {} outside 0..{}", vehicle, vehicleCount() - 1));
+    }
+    return static_cast<std::size_t>(vehicle);
+  }
+
+  double periodStart() const { return period_ * kSweepPeriodS; }
+  StampNs stampAt(double t_s) const { return config_.start_stamp + fromSeconds(t_s); }
+
+  void addTraffic() {
+    for (const TrafficVehicle& other : setup_.traffic) {
+      const PrototypeId prototype = scene_->registerPrototype(other.shapes_in_object, other.kind);
+      const InstanceId instance =
+          scene_->createInstance(prototype, other.object_id, other.T_map_object_at(0.0));
+      animated_.push_back({instance, other.T_map_object_at});
+    }
+  }
+
+  void addFleet() {
+    const PrototypeId prototype = scene_->registerPrototype(setup_.fleet_shapes, ObjectKind::kIgv);
+    const std::uint64_t day_seed = config_.effectiveDaySeed();
+    fleet_.resize(setup_.fleet_trajectories.size());
+    for (std::size_t i = 0; i < fleet_.size(); ++i) {
+      FleetVehicle& vehicle = fleet_[i];
+      vehicle.trajectory = std::move(setup_.fleet_trajectories[i]);
+      ImuSimulatorParams imu_params;
+      for (const TimeWindow& window : config_.faults.imu_dropouts) {
+        imu_params.faults.dropouts.push_back({window.start_s, window.duration_s});
+      }
+      imu_params.faults.stamp_jitter_sigma_s = config_.faults.imu_jitter_sigma_s;
+      vehicle.imu = std::make_unique<ImuSimulator>(vehicle.trajectory, rig_, imu_params,
+                                                   day_seed + 1000 * (i + 1), config_.start_stamp);
+      LidarParams lidar_params;
+      lidar_params.noise_seed = day_seed + 2000 * (i + 1);
+      if (config_.faults.dead_lidar_head >= 0) {
+        lidar_params.head_enabled[static_cast<std::size_t>(config_.faults.dead_lidar_head)] = false;
+      }
+      vehicle.lidar = std::make_unique<LidarSimulator>(*scene_, rig_, lidar_params);
+      vehicle.instance = scene_->createInstance(prototype, setup_.fleet_object_ids[i],
+                                                vehicle.trajectory.poseAt(0.0));
+      vehicle.initial_pose = makeInitialPose(vehicle.trajectory, rig_.T_lidar_imu, config_.start_stamp,
+                                             InitialPoseNoise{}, day_seed + 3000 * (i + 1));
+    }
+    setup_.fleet_trajectories.clear();
+  }
+
+  void moveDynamicObjects() {
+    const double t_mid = periodStart() + 0.5 * kSweepPeriodS;
+    updateAnimatedInstances(*scene_, animated_, t_mid);
+    for (FleetVehicle& vehicle : fleet_) {
+      scene_->setPose(vehicle.instance, vehicle.trajectory.poseAt(std::min(t_mid, vehicle.trajectory.duration())));
+    }
+  }
+
+  bool sweepRecorded() const {
+    const double t = periodStart();
+    for (const TimeWindow& window : config_.faults.lidar_dropouts) {
+      if (window.contains(t)) return false;
+    }
+    if (config_.day == SimDay::kSurvey) {
+      const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config_.survey_sweep_rate_hz * kSweepPeriodS))));
+      return period_ % keep_every == 0;
+    }
+    return true;
+  }
+
+  VehiclePeriod simulateVehicle(FleetVehicle& vehicle) {
+    const double t0 = periodStart();
+    const double t1 = t0 + kSweepPeriodS;
+    VehiclePeriod out;
+    out.imu = vehicle.imu->generateUntil(t1);
+    const double imu_period = 1.0 / rig_.imu.rate_hz;
+    for (const ImuSample& sample : out.imu) {
+      // Nominal sample time on the IMU's grid: the arrival order a driver gives, whatever the jitter.
+      const double t = toSeconds(sample.stamp - config_.start_stamp);
+      out.imu_arrival.push_back(stampAt(std::round(t / imu_period) * imu_period));
+    }
+    const int first_gt = static_cast<int>(std::ceil(t0 / kGroundTruthPeriodS - 1e-9));
+    for (int k = first_gt; k * kGroundTruthPeriodS < t1 - 1e-9; ++k) {
+      const double t = k * kGroundTruthPeriodS;
+      out.ground_truth.push_back(groundTruthAt(vehicle.trajectory, rig_.T_lidar_imu, config_.start_stamp, t));
+    }
+    out.sweep_arrival = stampAt(t1);
+    stats_.imu_samples += out.imu.size();
+    if (!sweepRecorded()) return out;
+    scene_->setEnabled(vehicle.instance, false);
+    scene_->commit();
+    const auto start = std::chrono::steady_clock::now();
+    const VehicleTrajectory& trajectory = vehicle.trajectory;
+    out.sweep = vehicle.lidar->scan(stampAt(t0), t0, [&trajectory](double t) { return trajectory.poseAt(std::min(t, trajectory.duration())); });
+    stats_.raycast_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    scene_->setEnabled(vehicle.instance, true);
+    stats_.rays_cast += vehicle.lidar->raysPerSweep();
+    stats_.sweeps += 1;
+    stats_.points += out.sweep->points.size();
+    return out;
+  }
+
+  SimConfig config_;
+  VehicleRig rig_;
+  Logger logger_;
+  ScenarioSetup setup_;
+  std::unique_ptr<PortScene> scene_;
+  std::vector<AnimatedInstance> animated_;
+  std::vector<FleetVehicle> fleet_;
+  int periods_ = 0;
+  int period_ = 0;
+  SimulationStats stats_;
+};
+
+FleetSimulation::FleetSimulation(const SimConfig& config, const VehicleRig& rig, Logger logger)
+    : impl_(std::make_unique<Impl>(config, rig, std::move(logger))) {}
+FleetSimulation::~FleetSimulation() = default;
+
+const SimConfig& FleetSimulation::config() const { return impl_->config(); }
+const World& FleetSimulation::world() const { return impl_->setup().world; }
+const DayChanges* FleetSimulation::changes() const {
+  return impl_->setup().changes ? &*impl_->setup().changes : nullptr;
+}
+const ScenarioSetup& FleetSimulation::setup() const { return impl_->setup(); }
+const VehicleRig& FleetSimulation::rig() const { return impl_->rig(); }
+int FleetSimulation::vehicleCount() const { return impl_->vehicleCount(); }
+int FleetSimulation::periodCount() const { return impl_->periodCount(); }
+int FleetSimulation::currentPeriod() const { return impl_->currentPeriod(); }
+double FleetSimulation::periodSeconds() const { return kSweepPeriodS; }
+InitialPose FleetSimulation::initialPose(int vehicle) const { return impl_->initialPose(vehicle); }
+std::vector<VehiclePeriod> FleetSimulation::simulatePeriod(const std::vector<int>& vehicles) {
+  return impl_->simulatePeriod(vehicles);
+}
+bool FleetSimulation::advance() { return impl_->advance(); }
+const SimulationStats& FleetSimulation::stats() const { return impl_->stats(); }
+
+}  // namespace duloc::sim

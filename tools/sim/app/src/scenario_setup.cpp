@@ -1,0 +1,83 @@
+// Builds a simulated day from the run configuration.
+#include "duloc/sim/scenario_setup.hpp"
+
+#include <fmt/format.h>
+
+#include "duloc/sim/motion/route.hpp"
+#include "duloc/sim/motion/traffic.hpp"
+#include "duloc/sim/world/structure_shapes.hpp"
+#include "duloc/sim/world/world_generator.hpp"
+#include "duloc/sim/world/world_layout.hpp"
+
+namespace duloc::sim {
+namespace {
+
+std::vector<TrafficVehicle> makeTraffic(const World& world, const SimConfig& config,
+                                        const std::vector<int>& fleet_nodes, std::uint32_t first_id,
+                                        const Logger& logger) {
+  std::vector<TrafficVehicle> traffic;
+  if (config.dynamic_objects == 0) return traffic;
+  const std::vector<TrafficActor> actors =
+      planTraffic(world.lanes, world.terrain, config.dynamic_objects, config.duration_s,
+                  config.effectiveDaySeed() + 17, TrafficParams{}, fleet_nodes, logger);
+  VehicleBody traffic_body;  // the box frame is at mid-height, as igvShapes' frame is for 1.7 m / 0.85 m
+  std::uint32_t id = first_id;
+  for (const TrafficActor& actor : actors) {
+    TrafficVehicle vehicle;
+    vehicle.object_id = id++;
+    vehicle.name = actor.name;
+    if (actor.kind == ActorKind::kTruck) {
+      vehicle.kind = ObjectKind::kTruck;
+      // truckShapes() stand on the ground; the actor's frame is at mid-height of its box.
+      vehicle.shapes_in_object = placeShapes(truckShapes(), Eigen::Vector3d(0.0, 0.0, -0.5 * actor.size.z()), 0.0);
+    } else {
+      vehicle.kind = ObjectKind::kIgv;
+      traffic_body.height = actor.size.z();
+      traffic_body.lidar_height = 0.5 * actor.size.z();
+      vehicle.shapes_in_object = igvShapes(traffic_body);
+    }
+    const VehicleTrajectory trajectory = actor.trajectory;
+    vehicle.T_map_object_at = [trajectory](double t_s) {
+      return trajectory.poseAt(std::min(std::max(t_s, 0.0), trajectory.duration()));
+    };
+    traffic.push_back(std::move(vehicle));
+  }
+  return traffic;
+}
+
+}  // namespace
+
+ScenarioSetup buildScenario(const SimConfig& config, const VehicleRig& rig, const Logger& logger) {
+  config.validate();
+  const WorldPreset preset = parsePreset(config.world);
+  ScenarioSetup setup{generateWorld(preset, config.seed), std::nullopt, {}, {}, {}, {}, {}};
+  const std::uint64_t day_seed = config.effectiveDaySeed();
+  if (config.day == SimDay::kDrive) {
+    setup.changes = applyDayChanges(setup.world, config.changed_fraction, day_seed);
+    logger.info("drive day: {} of {} container slots changed ({:.0f} %), {} objects flagged changed",
+                setup.changes->slot_changes.size(), setup.world.slots.size(),
+                100.0 * config.changed_fraction, setup.changes->changed_ids.size());
+  }
+  ActorParams actor_params;
+  if (config.day == SimDay::kSurvey) actor_params.moving_crane_share = 0.0;  // a quiet survey day
+  setup.actors = makeWorldActors(setup.world, actor_params, day_seed + 5);
+
+  const int vehicles = config.day == SimDay::kSurvey ? 1 : config.vehicles;
+  const std::vector<int> start_nodes = chooseStartNodes(setup.world.lanes, vehicles, day_seed + 11);
+  std::uint32_t next_id = std::max(setup.actors.next_free_id, setup.world.next_object_id);
+  for (int i = 0; i < vehicles; ++i) {
+    setup.fleet_trajectories.push_back(planVehicleTrajectory(
+        setup.world.lanes, setup.world.terrain, rig, MotionLimits{}, config.duration_s,
+        day_seed + 101 * static_cast<std::uint64_t>(i + 1), start_nodes[static_cast<std::size_t>(i)],
+        RouteParams{}, logger));
+    setup.fleet_object_ids.push_back(next_id++);
+  }
+  setup.fleet_shapes = igvShapes(rig.body);
+  setup.traffic = makeTraffic(setup.world, config, start_nodes, next_id, logger);
+  logger.info("world '{}' seed {}: {} objects, {} lanes, {} working cranes, {} traffic vehicles, {} fleet vehicles",
+              config.world, config.seed, setup.world.objects.size(), setup.world.lanes.edges.size(),
+              setup.actors.actors.size(), setup.traffic.size(), vehicles);
+  return setup;
+}
+
+}  // namespace duloc::sim

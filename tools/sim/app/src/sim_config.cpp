@@ -1,0 +1,74 @@
+// Validation and parsing of the simulator's run configuration.
+#include "duloc/sim/sim_config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace duloc::sim {
+
+TimeWindow parseTimeWindow(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw std::invalid_argument("time window '" + text + "' must be START:DURATION in seconds");
+  }
+  TimeWindow window;
+  try {
+    std::size_t used = 0;
+    const std::string start = text.substr(0, colon);
+    const std::string duration = text.substr(colon + 1);
+    window.start_s = std::stod(start, &used);
+    if (used != start.size()) throw std::invalid_argument("trailing text");
+    window.duration_s = std::stod(duration, &used);
+    if (used != duration.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("time window '" + text + "' must be START:DURATION in seconds");
+  }
+  if (!(window.start_s >= 0.0) || !(window.duration_s > 0.0) || !std::isfinite(window.start_s) ||
+      !std::isfinite(window.duration_s)) {
+    throw std::invalid_argument("time window '" + text + "': START must be >= 0 and DURATION > 0");
+  }
+  return window;
+}
+
+void SimConfig::validate() const {
+  if (world != "yard" && world != "port") {
+    throw std::invalid_argument("world '" + world + "' is unknown (expected yard or port)");
+  }
+  if (vehicles < 1 || vehicles > 99) {
+    throw std::invalid_argument(fmt::format("vehicles = {} must be within 1..99", vehicles));
+  }
+  if (!(duration_s > 0.0) || duration_s > 24.0 * 3600.0) {
+    throw std::invalid_argument(fmt::format("duration = {} s must be within (0, 86400]", duration_s));
+  }
+  if (!(changed_fraction >= 0.0 && changed_fraction <= 1.0)) {
+    throw std::invalid_argument(fmt::format("changed = {} must be within [0, 1]", changed_fraction));
+  }
+  if (dynamic_objects < 0 || dynamic_objects > 500) {
+    throw std::invalid_argument(fmt::format("dynamic = {} must be within 0..500", dynamic_objects));
+  }
+  if (!(survey_sweep_rate_hz > 0.0 && survey_sweep_rate_hz <= 10.0)) {
+    throw std::invalid_argument(
+        fmt::format("survey sweep rate = {} Hz must be within (0, 10]", survey_sweep_rate_hz));
+  }
+  if (faults.dead_lidar_head < -1 || faults.dead_lidar_head > 1) {
+    throw std::invalid_argument(
+        fmt::format("dead LiDAR head = {} must be 0 (front left) or 1 (rear right)", faults.dead_lidar_head));
+  }
+  if (!(faults.imu_jitter_sigma_s >= 0.0 && faults.imu_jitter_sigma_s < 0.05)) {
+    throw std::invalid_argument(
+        fmt::format("IMU jitter = {} s must be within [0, 0.05)", faults.imu_jitter_sigma_s));
+  }
+  if (out_dir.empty()) throw std::invalid_argument("an output directory (--out) is required");
+}
+
+std::uint64_t SimConfig::effectiveDaySeed() const {
+  if (day_seed != 0) return day_seed;
+  // Distinct from the world seed, but fixed by it, so a drive is reproducible from --seed alone.
+  return seed * 0x9e3779b97f4a7c15ULL + (day == SimDay::kSurvey ? 1U : 2U);
+}
+
+std::string vehicleId(int index_from_one) { return fmt::format("IGV{:02d}", index_from_one); }
+
+}  // namespace duloc::sim

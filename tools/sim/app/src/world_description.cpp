@@ -1,0 +1,57 @@
+// world.json: the world module's description, extended with the day's moving objects.
+#include "world_description.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "duloc/sim/world/world_json.hpp"
+
+namespace duloc::sim {
+
+void writeWorldDescription(const ScenarioSetup& setup, const SimConfig& config, const std::string& path) {
+  writeWorldJson(setup.world, setup.changes ? &*setup.changes : nullptr, path);
+  nlohmann::json json;
+  {
+    std::ifstream in(path);
+    json = nlohmann::json::parse(in);
+  }
+  json["day"] = config.day == SimDay::kSurvey ? "survey" : "drive";
+  json["day_seed"] = config.effectiveDaySeed();
+  nlohmann::json fleet = nlohmann::json::array();
+  for (std::size_t i = 0; i < setup.fleet_object_ids.size(); ++i) {
+    fleet.push_back({{"vehicle", config.day == SimDay::kSurvey ? std::string("survey")
+                                                               : vehicleId(static_cast<int>(i) + 1)},
+                     {"object_id", setup.fleet_object_ids[i]},
+                     {"static", false}});
+  }
+  json["fleet"] = fleet;
+  nlohmann::json traffic = nlohmann::json::array();
+  for (const TrafficVehicle& vehicle : setup.traffic) {
+    traffic.push_back({{"name", vehicle.name},
+                       {"object_id", vehicle.object_id},
+                       {"kind", std::string(kindName(vehicle.kind))},
+                       {"static", false}});
+  }
+  json["traffic"] = traffic;
+  nlohmann::json actors = nlohmann::json::array();
+  for (const WorldActor& actor : setup.actors.actors) {
+    actors.push_back({{"object_id", actor.object_id},
+                      {"kind", std::string(kindName(actor.kind))},
+                      {"static", false}});
+  }
+  json["working_cranes_and_loads"] = actors;
+  json["replaced_static_ids"] = setup.actors.replaced_static_ids;
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp);
+    if (!out) throw std::runtime_error("cannot write '" + temp + "'");
+    out << json.dump(1) << '\n';
+    if (!out) throw std::runtime_error("error while writing '" + temp + "'");
+  }
+  std::filesystem::rename(temp, path);
+}
+
+}  // namespace duloc::sim

@@ -1,0 +1,15 @@
+// world.json of a simulated day: the world module's description plus the moving things of the day.
+#pragma once
+
+#include <string>
+
+#include "duloc/sim/fleet_simulation.hpp"
+#include "duloc/sim/scenario_setup.hpp"
+
+namespace duloc::sim {
+
+/// Writes DIR/world.json: objects (ids, kind, static, changed, shapes), lanes, slots, the day's
+/// changes, and the fleet, traffic and working cranes with their object ids.
+void writeWorldDescription(const ScenarioSetup& setup, const SimConfig& config, const std::string& path);
+
+}  // namespace duloc::sim
