@@ -36,7 +36,7 @@ class FleetSimulation::Impl {
  public:
   Impl(const SimConfig& config, const VehicleRig& rig, Logger logger)
       : config_(config), rig_(rig), logger_(std::move(logger)), setup_(buildScenario(config, rig, logger_)) {
-    periods_ = static_cast<int>(std::floor(config_.duration_s / kSweepPeriodS + 1e-9));
+    periods_ = static_cast<int>(std::floor(setup_.duration_s / kSweepPeriodS + 1e-9));
     scene_ = std::make_unique<PortScene>(setup_.world, SceneParams{}, setup_.actors.replaced_static_ids);
     animated_ = addActorsToScene(*scene_, setup_.actors);
     addTraffic();

@@ -40,7 +40,9 @@ void addCommonOptions(CLI::App& command, CliOptions& options, bool drive) {
       ->capture_default_str();
   command.add_option("--day-seed", c.day_seed, "seed of the day (changes, routes, noise); 0: derived from --seed")
       ->capture_default_str();
-  command.add_option("--duration", c.duration_s, "simulated time [s]")->capture_default_str();
+  command.add_option("--duration", c.duration_s,
+                     drive ? "simulated time [s]" : "longest survey [s]; it stops once every lane is driven")
+      ->capture_default_str();
   command.add_option("--dynamic", c.dynamic_objects, "other IGVs and trucks driving the lanes")
       ->capture_default_str();
   command.add_option("--out", c.out_dir, "output directory (world.json and one bag per vehicle)")->required();
@@ -105,6 +107,7 @@ int run(CliOptions& options) {
     recorders.back()->recordInitialPose(sim.initialPose(v));
     all.push_back(v);
   }
+  const double simulated_s = sim.periodCount() * sim.periodSeconds();
   const auto loop_start = Clock::now();
   auto last_report = loop_start;
   do {
@@ -114,7 +117,7 @@ int run(CliOptions& options) {
     if (now - last_report > std::chrono::seconds(5)) {
       const double sim_t = (sim.currentPeriod() + 1) * sim.periodSeconds();
       const double wall = std::chrono::duration<double>(now - loop_start).count();
-      logger.info("sim time {:.1f} / {:.1f} s, real-time factor {:.1f}", sim_t, config.duration_s, sim_t / wall);
+      logger.info("sim time {:.1f} / {:.1f} s, real-time factor {:.1f}", sim_t, simulated_s, sim_t / wall);
       last_report = now;
     }
   } while (sim.advance());
@@ -123,15 +126,15 @@ int run(CliOptions& options) {
   for (auto& recorder : recorders) bag_bytes.push_back(recorder->close());
   const double loop_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
   const auto& stats = sim.stats();
-  const double rtf = config.duration_s / loop_s;
+  const double rtf = simulated_s / loop_s;
   const double rays_per_s = stats.raycast_seconds > 0 ? static_cast<double>(stats.rays_cast) / stats.raycast_seconds : 0.0;
   logger.info("done: {} sweeps, {:.0f} points per sweep, {:.1f} M rays/s, real-time factor {:.1f} ({:.1f} s for {:.1f} s)",
               stats.sweeps, stats.sweeps ? static_cast<double>(stats.points) / static_cast<double>(stats.sweeps) : 0.0,
-              rays_per_s * 1e-6, rtf, loop_s, config.duration_s);
+              rays_per_s * 1e-6, rtf, loop_s, simulated_s);
   if (!options.stats_path.empty()) {
     nlohmann::json json = {
         {"world", config.world}, {"seed", config.seed}, {"vehicles", sim.vehicleCount()},
-        {"duration_s", config.duration_s}, {"setup_s", setup_s}, {"simulate_s", loop_s},
+        {"duration_s", simulated_s}, {"lane_coverage", sim.setup().lane_coverage}, {"setup_s", setup_s}, {"simulate_s", loop_s},
         {"real_time_factor", rtf}, {"sweeps", stats.sweeps}, {"rays_cast", stats.rays_cast},
         {"raycast_s", stats.raycast_seconds}, {"rays_per_s", rays_per_s},
         {"points_per_sweep_mean", stats.sweeps ? static_cast<double>(stats.points) / static_cast<double>(stats.sweeps) : 0.0},
@@ -150,7 +153,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CliOptions survey_options;
   survey_options.config.day = duloc::sim::SimDay::kSurvey;
-  survey_options.config.duration_s = 600.0;
+  survey_options.config.duration_s = 1800.0;
   CliOptions drive_options;
   auto* survey = app.add_subcommand("survey", "the mapping day: one vehicle drives the lanes (bag in DIR/survey)");
   auto* drive = app.add_subcommand("drive", "a drive day: the fleet drives a changed port (bags in DIR/IGVnn)");

@@ -1,6 +1,8 @@
 // Builds a simulated day from the run configuration.
 #include "duloc/sim/scenario_setup.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "duloc/sim/motion/route.hpp"
@@ -45,6 +47,46 @@ std::vector<TrafficVehicle> makeTraffic(const World& world, const SimConfig& con
   return traffic;
 }
 
+/// The time each lane is first driven (its midpoint passed within half a lane width); negative for
+/// lanes never driven. Sampled every 0.5 s, fine for lanes tens of metres long at <= 6 m/s.
+std::vector<double> laneFirstDriven(const LaneGraph& lanes, const VehicleTrajectory& trajectory) {
+  std::vector<double> first(lanes.edges.size(), -1.0);
+  for (double t = 0.0; t <= trajectory.duration(); t += 0.5) {
+    const Eigen::Vector2d p = trajectory.poseAt(t).translation().head<2>();
+    for (std::size_t e = 0; e < lanes.edges.size(); ++e) {
+      if (first[e] >= 0.0) continue;
+      const auto [a, b] = lanes.edges[e];
+      const Eigen::Vector2d mid = 0.5 * (lanes.nodes[static_cast<std::size_t>(a)] + lanes.nodes[static_cast<std::size_t>(b)]);
+      if ((p - mid).norm() < 0.5 * lanes.lane_width) first[e] = t;
+    }
+  }
+  return first;
+}
+
+void measureCoverage(ScenarioSetup& setup, bool trim_to_coverage, const Logger& logger) {
+  std::vector<double> first(setup.world.lanes.edges.size(), -1.0);
+  for (const VehicleTrajectory& trajectory : setup.fleet_trajectories) {
+    const std::vector<double> mine = laneFirstDriven(setup.world.lanes, trajectory);
+    for (std::size_t e = 0; e < first.size(); ++e) {
+      if (mine[e] >= 0.0 && (first[e] < 0.0 || mine[e] < first[e])) first[e] = mine[e];
+    }
+  }
+  const auto driven = static_cast<double>(std::count_if(first.begin(), first.end(), [](double t) { return t >= 0.0; }));
+  setup.lane_coverage = first.empty() ? 0.0 : driven / static_cast<double>(first.size());
+  if (!trim_to_coverage) return;
+  if (setup.lane_coverage < 1.0) {
+    logger.warn("survey covers {:.0f} % of the lanes in {:.0f} s; a longer --duration covers more",
+                100.0 * setup.lane_coverage, setup.duration_s);
+    return;
+  }
+  constexpr double kMarginS = 5.0;  // finish the last lane, not just its midpoint [s]
+  const double done = *std::max_element(first.begin(), first.end()) + kMarginS;
+  if (done < setup.duration_s) {
+    logger.info("survey covers every lane by {:.0f} s; stopping there", done);
+    setup.duration_s = done;
+  }
+}
+
 }  // namespace
 
 ScenarioSetup buildScenario(const SimConfig& config, const VehicleRig& rig, const Logger& logger) {
@@ -65,13 +107,20 @@ ScenarioSetup buildScenario(const SimConfig& config, const VehicleRig& rig, cons
   const int vehicles = config.day == SimDay::kSurvey ? 1 : config.vehicles;
   const std::vector<int> start_nodes = chooseStartNodes(setup.world.lanes, vehicles, day_seed + 11);
   std::uint32_t next_id = std::max(setup.actors.next_free_id, setup.world.next_object_id);
+  RouteParams route;
+  if (config.day == SimDay::kSurvey) {
+    route.cover_lanes = true;      // drive every lane once before repeating any
+    route.stop_probability = 0.05; // a survey vehicle rarely waits
+  }
   for (int i = 0; i < vehicles; ++i) {
     setup.fleet_trajectories.push_back(planVehicleTrajectory(
         setup.world.lanes, setup.world.terrain, rig, MotionLimits{}, config.duration_s,
         day_seed + 101 * static_cast<std::uint64_t>(i + 1), start_nodes[static_cast<std::size_t>(i)],
-        RouteParams{}, logger));
+        route, logger));
     setup.fleet_object_ids.push_back(next_id++);
   }
+  setup.duration_s = config.duration_s;
+  measureCoverage(setup, config.day == SimDay::kSurvey, logger);
   setup.fleet_shapes = igvShapes(rig.body);
   setup.traffic = makeTraffic(setup.world, config, start_nodes, next_id, logger);
   logger.info("world '{}' seed {}: {} objects, {} lanes, {} working cranes, {} traffic vehicles, {} fleet vehicles",

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
+#include <utility>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -15,9 +17,31 @@
 namespace duloc::sim {
 namespace {
 
-// Uniform among the viable options; else among those that fit and stay in lane; else the fitting
-// one with the smallest lane offset (reported). -1 when nothing fits.
-int pick(const std::vector<TurnOption>& options, std::mt19937_64& rng, const Logger& logger, int at) {
+using LaneVisits = std::map<std::pair<int, int>, int>;  // undirected lane -> times driven
+
+std::pair<int, int> laneKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// Keeps the options whose lane was driven least often (a greedy walk that covers the graph).
+std::vector<int> leastVisited(const std::vector<int>& pool, const std::vector<TurnOption>& options,
+                              const LaneVisits& visits, int at) {
+  auto count = [&](int i) {
+    const auto it = visits.find(laneKey(at, options[static_cast<std::size_t>(i)].next));
+    return it == visits.end() ? 0 : it->second;
+  };
+  int fewest = -1;
+  for (int i : pool) fewest = fewest < 0 ? count(i) : std::min(fewest, count(i));
+  std::vector<int> kept;
+  for (int i : pool) {
+    if (count(i) == fewest) kept.push_back(i);
+  }
+  return kept;
+}
+
+// Uniform among the viable options (the least driven ones when covering); else among those that
+// fit and stay in lane; else the fitting one with the smallest lane offset (reported). -1 when
+// nothing fits.
+int pick(const std::vector<TurnOption>& options, std::mt19937_64& rng, const Logger& logger, int at,
+         const LaneVisits* visits) {
   std::vector<int> good;
   std::vector<int> ok;
   int least_offset = -1;
@@ -31,7 +55,8 @@ int pick(const std::vector<TurnOption>& options, std::mt19937_64& rng, const Log
       least_offset = i;
     }
   }
-  const std::vector<int>& pool = !good.empty() ? good : ok;
+  std::vector<int> pool = !good.empty() ? good : ok;
+  if (visits != nullptr && !pool.empty()) pool = leastVisited(pool, options, *visits, at);
   if (!pool.empty()) {
     std::uniform_int_distribution<std::size_t> index(0, pool.size() - 1);
     return pool[index(rng)];
@@ -106,9 +131,11 @@ Route planRoute(const LaneGraph& graph, const MotionLimits& limits, const RouteP
   route.nodes = {start_node};
   route.path = Path(graph.nodes[static_cast<std::size_t>(from)], turns.heading(from, at));
   double used_tangent = 0.0;
+  LaneVisits visits;
+  ++visits[laneKey(from, at)];
   while (route.path.length() + turns.edgeLength(from, at) - used_tangent < min_length) {
     const std::vector<TurnOption> options = turns.at(from, at, used_tangent);
-    const int chosen = pick(options, rng, logger, at);
+    const int chosen = pick(options, rng, logger, at, params.cover_lanes ? &visits : nullptr);
     if (chosen < 0) {
       route.dead_end = true;
       logger.warn("route from node {} ends at node {} after {:.0f} m: no way on", start_node, at,
@@ -123,6 +150,7 @@ Route planRoute(const LaneGraph& graph, const MotionLimits& limits, const RouteP
     used_tangent = next.corner.tangent_length;
     from = at;
     at = next.next;
+    ++visits[laneKey(from, at)];
   }
   route.path.appendLine(turns.edgeLength(from, at) - used_tangent);
   route.nodes.push_back(at);

@@ -37,6 +37,10 @@ struct ScenarioSetup {
   std::vector<VehicleTrajectory> fleet_trajectories;  ///< T_map_body of IGV01.. (body = lidar)
   std::vector<std::uint32_t> fleet_object_ids;
   std::vector<Shape> fleet_shapes;        ///< the IGV body in its `lidar` frame
+  /// Simulated length [s]: the configured duration, or on the survey day the time by which every
+  /// lane has been driven (plus a margin) when that comes first.
+  double duration_s = 0.0;
+  double lane_coverage = 0.0;             ///< share of lanes the fleet drives within duration_s
 };
 
 /// Throws std::invalid_argument when the world cannot hold the requested fleet and traffic.

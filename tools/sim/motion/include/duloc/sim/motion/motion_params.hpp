@@ -32,6 +32,9 @@ struct RouteParams {
   double footprint_width_ratio = 0.85;  ///< track / body width
   double lane_margin = 0.05;      ///< corners stay this far inside lane_width / 2 [m]
   double grid_rate_hz = 100.0;    ///< rate of the precomputed states, 144 bytes each [Hz]
+  /// Prefer, at each node, the lane driven least often so far: a survey drive that covers the
+  /// whole graph instead of a random walk.
+  bool cover_lanes = false;
 };
 
 /// Throw std::invalid_argument naming the first field out of range.
