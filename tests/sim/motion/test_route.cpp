@@ -166,3 +166,36 @@ TEST(StartNodes, CrowdedGraphStillDistinctAndTooManyThrows) {
 
 }  // namespace
 }  // namespace duloc::sim
+
+namespace duloc::sim {
+namespace {
+
+std::size_t lanesDriven(const Route& route) {
+  std::set<std::pair<int, int>> driven;
+  for (std::size_t i = 0; i + 1 < route.nodes.size(); ++i) {
+    driven.insert({std::min(route.nodes[i], route.nodes[i + 1]), std::max(route.nodes[i], route.nodes[i + 1])});
+  }
+  return driven.size();
+}
+
+TEST(Route, CoveringDriveReachesEveryLaneSoonerThanARandomWalk) {
+  const LaneGraph graph = gridGraph(5, 4, 60.0);
+  const MotionLimits limits;
+  RouteParams covering;
+  covering.cover_lanes = true;
+  double total_lane_length = 0.0;
+  for (const auto& [a, b] : graph.edges) {
+    total_lane_length += (graph.nodes[static_cast<std::size_t>(a)] - graph.nodes[static_cast<std::size_t>(b)]).norm();
+  }
+  std::size_t random_total = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    // Twice the lane length is ample for a walk that prefers new lanes on a grid.
+    const Route cover = planRoute(graph, limits, covering, 2.0 * total_lane_length, seed, 0);
+    EXPECT_EQ(lanesDriven(cover), graph.edges.size()) << "seed " << seed;
+    random_total += lanesDriven(planRoute(graph, limits, RouteParams{}, 2.0 * total_lane_length, seed, 0));
+  }
+  EXPECT_LT(random_total, 5 * graph.edges.size()) << "a random walk covered as much: the test shows nothing";
+}
+
+}  // namespace
+}  // namespace duloc::sim
