@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "duloc/sim/world/lidar_simulator.hpp"
+#include "duloc/sim/world/standard_prototypes.hpp"
 #include "duloc/sim/world/structure_shapes.hpp"
 #include "duloc/sim/world/world_generator.hpp"
 #include "world_test_utils.hpp"
@@ -184,8 +185,8 @@ TEST(LidarSimulator, MovingInstanceShowsItsIdUntilDisabled) {
   const World world = test::makeFlatWorld();
   PortScene scene(world);
   const VehicleRig rig;
-  const PrototypeId truck = scene.registerPrototype(truckShapes(), ObjectKind::kTruck);
-  const InstanceId other = scene.createInstance(truck, 777, test::pose(0.0, 12.0, 0.0));
+  const StandardPrototypes prototypes = registerStandardPrototypes(scene, rig.body, world.layout);
+  const InstanceId other = scene.createInstance(prototypes.truck, 777, test::pose(0.0, 12.0, 2.0));  // box centre
   scene.commit();
   LidarSimulator lidar(scene, rig);
   const PoseAtTime here = standing(0.0, 0.0, rig);
@@ -199,6 +200,7 @@ TEST(LidarSimulator, MovingInstanceShowsItsIdUntilDisabled) {
     EXPECT_GT(p.y, 10.75 - 0.1);
     EXPECT_LT(p.y, 13.25 + 0.1);
     EXPECT_LT(p.z + rig.body.lidar_height, 4.0 + 0.1);
+    EXPECT_GT(p.z + rig.body.lidar_height, -0.1);
   }
   EXPECT_GT(on_truck, 300U);
   scene.setEnabled(other, false);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "duloc/sim/world/port_scene.hpp"
+#include "duloc/sim/world/standard_prototypes.hpp"
 #include "duloc/sim/world/structure_shapes.hpp"
 #include "world_test_utils.hpp"
 
@@ -114,6 +115,33 @@ TEST(PortScene, ObjectIdsAreCheckedAndExcludedObjectsLeftOut) {
   ASSERT_TRUE(girder.has_value());
   EXPECT_EQ(girder->label.object_id, crane);
   EXPECT_NEAR(girder->range, 40.0 - (spec.girder_height + 3.0), 1e-3);
+}
+
+TEST(PortScene, StandardPrototypesHaveTheirSizesAndFrames) {
+  const World world = test::makeFlatWorld();
+  PortScene scene(world);
+  const VehicleBody body;
+  const StandardPrototypes p = registerStandardPrototypes(scene, body, world.layout);
+  // Each placed on the ground as its frame says, 40 m apart along x.
+  scene.createInstance(p.igv, 101, test::pose(0.0, 0.0, body.lidar_height));
+  scene.createInstance(p.truck, 102, test::pose(40.0, 0.0, 2.0));
+  scene.createInstance(p.container_40ft, 103, test::pose(80.0, 0.0, 0.0));
+  scene.createInstance(p.container_20ft, 104, test::pose(-40.0, 0.0, 0.0, M_PI / 2.0));
+  scene.commit();
+  const auto top = [&](double x, double y) {
+    const auto hit = scene.castRay(Eigen::Vector3d(x, y, 60.0), kDown, 100.0);
+    return hit.has_value() ? std::make_pair(hit->label.object_id, 60.0 - hit->range) : std::make_pair(0U, -1.0);
+  };
+  EXPECT_EQ(top(7.4, 1.4).first, 101U);
+  EXPECT_NEAR(top(7.4, 1.4).second, body.height, 1e-4);
+  EXPECT_EQ(top(7.6, 0.0).first, world.groundId());                    // 15 m long
+  EXPECT_EQ(top(40.0 - 1.8, 0.0).first, 102U);
+  EXPECT_NEAR(top(40.0 - 1.8, 0.0).second, 4.0, 1e-4);                 // 4 m tall on its container
+  EXPECT_EQ(top(40.0 + 8.2, 0.0).first, 102U);                         // cab at the front
+  EXPECT_EQ(top(40.0 + 8.4, 0.0).first, world.groundId());             // 16.5 m long
+  EXPECT_NEAR(top(80.0 + 6.0, 1.1).second, 2.59, 1e-4);
+  EXPECT_EQ(top(-40.0, 2.9).first, 104U);                              // turned: 6.06 m along y
+  EXPECT_EQ(top(-40.0, 3.1).first, world.groundId());
 }
 
 TEST(PortScene, BadShapesAreRejected) {

@@ -53,54 +53,44 @@ bool rayHitsBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, const E
   return t_enter <= t_exit;
 }
 
-/// Inputs of one packet: beam directions in `lidar`, ray origins in `map`, the validity template.
-struct PacketInputs {
-  const float* dx;
-  const float* dy;
-  const float* dz;
-  const float* ox;
-  const float* oy;
-  const float* oz;
+/// Where one packet's rays come from: origins in `map` and the validity template (self mask).
+struct PacketOrigins {
+  const float* x;
+  const float* y;
+  const float* z;
   const int* valid_template;
 };
 
-/// Fills 16 rays: directions turned into `map` by each firing's R_map_body. Restrict pointers and
-/// no branches, so the compiler vectorises it.
-void fillPacket(const PacketInputs& in, const std::array<std::vector<float>, 9>& R_map_body, std::size_t k0,
-                float max_range, int* __restrict valid, RTCRayHit16& packet) {
-  const float* __restrict dx = in.dx;
-  const float* __restrict dy = in.dy;
-  const float* __restrict dz = in.dz;
-  const float* __restrict r0 = &R_map_body[0][k0];
-  const float* __restrict r1 = &R_map_body[1][k0];
-  const float* __restrict r2 = &R_map_body[2][k0];
-  const float* __restrict r3 = &R_map_body[3][k0];
-  const float* __restrict r4 = &R_map_body[4][k0];
-  const float* __restrict r5 = &R_map_body[5][k0];
-  const float* __restrict r6 = &R_map_body[6][k0];
-  const float* __restrict r7 = &R_map_body[7][k0];
-  const float* __restrict r8 = &R_map_body[8][k0];
-  float* __restrict org_x = packet.ray.org_x;
-  float* __restrict org_y = packet.ray.org_y;
-  float* __restrict org_z = packet.ray.org_z;
+/// Fills 16 rays: beam directions (dx, dy, dz in `lidar`) turned into `map` by each firing's
+/// R_map_body (`R`: nine row-major entries, each an array over the packet's firings). Restrict
+/// pointers and no branches, so the compiler vectorises the rotation.
+void fillPacket(const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
+                const float* const* R, const PacketOrigins& origins, float max_range, int* valid,
+                RTCRayHit16& packet) {
+  const float* __restrict r0 = R[0];
+  const float* __restrict r1 = R[1];
+  const float* __restrict r2 = R[2];
+  const float* __restrict r3 = R[3];
+  const float* __restrict r4 = R[4];
+  const float* __restrict r5 = R[5];
+  const float* __restrict r6 = R[6];
+  const float* __restrict r7 = R[7];
+  const float* __restrict r8 = R[8];
   float* __restrict dir_x = packet.ray.dir_x;
   float* __restrict dir_y = packet.ray.dir_y;
   float* __restrict dir_z = packet.ray.dir_z;
-  float* __restrict tfar = packet.ray.tfar;
-  unsigned* __restrict geom_id = packet.hit.geomID;
-  unsigned* __restrict inst_id = packet.hit.instID[0];
   for (int i = 0; i < kPacket; ++i) {
-    valid[i] = in.valid_template[i];
-    org_x[i] = in.ox[i];
-    org_y[i] = in.oy[i];
-    org_z[i] = in.oz[i];
     dir_x[i] = r0[i] * dx[i] + r1[i] * dy[i] + r2[i] * dz[i];
     dir_y[i] = r3[i] * dx[i] + r4[i] * dy[i] + r5[i] * dz[i];
     dir_z[i] = r6[i] * dx[i] + r7[i] * dy[i] + r8[i] * dz[i];
-    tfar[i] = max_range;
-    geom_id[i] = RTC_INVALID_GEOMETRY_ID;
-    inst_id[i] = RTC_INVALID_GEOMETRY_ID;
   }
+  std::copy_n(origins.valid_template, kPacket, valid);
+  std::copy_n(origins.x, kPacket, packet.ray.org_x);
+  std::copy_n(origins.y, kPacket, packet.ray.org_y);
+  std::copy_n(origins.z, kPacket, packet.ray.org_z);
+  std::fill_n(packet.ray.tfar, kPacket, max_range);
+  std::fill_n(packet.hit.geomID, kPacket, RTC_INVALID_GEOMETRY_ID);
+  std::fill_n(packet.hit.instID[0], kPacket, RTC_INVALID_GEOMETRY_ID);
 }
 
 /// Time [s] after the sweep start of output slot `index` (slots run firing, laser, head).
@@ -250,9 +240,11 @@ void LidarSimulator::traceHead(int head, std::uint64_t sweep_seed) {
       const std::size_t base = tableIndex(head, laser, 0) + k0;
       const int* templ = &valid_template_[base];
       if (std::none_of(templ, templ + kPacket, [](int v) { return v != 0; })) continue;
-      fillPacket(PacketInputs{&d_lidar_.x[base], &d_lidar_.y[base], &d_lidar_.z[base], &origin_map_[h].x[k0],
-                              &origin_map_[h].y[k0], &origin_map_[h].z[k0], templ},
-                 R_map_body_, k0, max_range, valid, packet);
+      const float* R[9];
+      for (std::size_t e = 0; e < 9; ++e) R[e] = &R_map_body_[e][k0];
+      const Vectors& o = origin_map_[h];
+      fillPacket(&d_lidar_.x[base], &d_lidar_.y[base], &d_lidar_.z[base], R,
+                 PacketOrigins{&o.x[k0], &o.y[k0], &o.z[k0], templ}, max_range, valid, packet);
       rtcIntersect16(valid, scene, &context, &packet);
       for (int i = 0; i < kPacket; ++i) {
         if (valid[i] == 0 || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;

@@ -39,8 +39,8 @@ std::vector<Shape> gantryCraneShapes(const GantryCraneSpec& spec);
 std::vector<Shape> containerShapes(ContainerType type);
 /// The IGV body box in the body (`lidar`) frame: centred, z from -lidar_height to height - lidar_height.
 std::vector<Shape> igvShapes(const VehicleBody& body);
-/// A 16.5 m x 2.5 m x 4 m tractor, trailer and 40 ft container. Origin on the ground under the
-/// footprint centre, x forward.
+/// A 16.5 m x 2.5 m x 4 m tractor, trailer and 40 ft container. Origin at the centre of that
+/// box (2 m above the ground: the traffic actors' `box` frame of the motion module), x forward.
 std::vector<Shape> truckShapes();
 
 }  // namespace duloc::sim
