@@ -1,0 +1,104 @@
+// The embedded tile store: a directory holding manifest.json and one file per tile version
+// ("t_+0003_-0002.v000004.tile"). Every write is atomic (temp file, fsync, rename, fsync of the
+// directory), so a crash never leaves a torn tile or manifest. A manifest only ever names files
+// that are complete; the files of the previous manifest are kept one generation so a reader
+// holding it (a map server mid-reload) can still serve them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/map_tiles/manifest.hpp"
+#include "duloc/map_tiles/tile.hpp"
+#include "duloc/map_tiles/tile_codec.hpp"
+#include "duloc/map_tiles/tile_error.hpp"
+#include "duloc/map_tiles/tile_id.hpp"
+
+namespace duloc::map_tiles {
+
+constexpr const char* kManifestFileName = "manifest.json";
+
+/// One problem verify() found.
+struct TileProblem {
+  std::string tile;     ///< tile name (or the file name for stray/unlisted files)
+  TileErrorKind kind;
+  std::string message;
+};
+
+struct VerifyReport {
+  std::size_t tiles_checked = 0;
+  std::vector<TileProblem> problems;
+  bool ok() const { return problems.empty(); }
+};
+
+/// Writes `bytes` to `path` atomically: temp file in the same directory, fsync, rename, fsync
+/// of the directory. Throws TileError(kIo) naming the path; on failure the old file is intact.
+void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
+
+/// Whole file; throws TileError(kIo / kNotFound) naming the path.
+std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path);
+
+class TileStore {
+ public:
+  /// Opens the store in `dir`, reading its manifest; throws TileError naming the directory or
+  /// manifest at fault.
+  static TileStore open(const std::filesystem::path& dir, Logger logger = {});
+
+  /// Creates `dir` (if needed) with an empty manifest (version 0, not written until commit());
+  /// opens the existing store instead when `dir` already has a manifest of the same map id and
+  /// grid, and throws TileError(kWrongMap / kInvalidArgument) when it has another.
+  static TileStore openOrCreate(const std::filesystem::path& dir, const std::string& map_id,
+                                double tile_size_m, double voxel_size_m, Logger logger = {});
+
+  const std::filesystem::path& directory() const { return dir_; }
+  /// The committed manifest plus any staged (written but not yet committed) tiles.
+  const Manifest& manifest() const { return manifest_; }
+
+  /// The tile file's bytes exactly as listed in the manifest, checked against its size and
+  /// SHA-256 (TileError kHashMismatch otherwise); kNotFound for an unlisted id.
+  std::vector<std::uint8_t> readTileBytes(const TileId& id) const;
+
+  /// readTileBytes() + decodeTile() checked against the manifest's map id, id and version.
+  Tile readTile(const TileId& id) const;
+
+  /// Stages `tile` (whose map id must be the store's): when its content hash equals the listed
+  /// tile's, nothing is written and false is returned; otherwise the tile gets version
+  /// (listed version + 1, or 1), is written atomically under a new file name and listed in the
+  /// in-memory manifest, and true is returned. Readers see it only after commit().
+  bool putTile(Tile tile, const EncodeOptions& options = {});
+
+  /// Stages removal of a tile from the manifest (its file goes at a later commit).
+  void removeTile(const TileId& id);
+
+  /// True when putTile()/removeTile() staged a change not yet committed.
+  bool dirty() const { return dirty_; }
+
+  /// When dirty: bumps the manifest version, writes manifest.json atomically, then deletes tile
+  /// files that neither the new nor the previous manifest names. Returns the manifest version.
+  std::uint64_t commit();
+
+  /// Re-reads manifest.json (e.g. after duloc-tiler changed the store under a running server);
+  /// returns true when its version differs from the one held. Drops staged changes.
+  bool reload();
+
+  /// Checks every listed tile (file present, size, file hash, decode, map id, id, version and
+  /// content hash as listed) and reports tile files no manifest entry names.
+  VerifyReport verify() const;
+
+  std::filesystem::path pathOf(const ManifestEntry& entry) const { return dir_ / entry.file; }
+
+ private:
+  TileStore(std::filesystem::path dir, Manifest manifest, Logger logger);
+
+  std::filesystem::path dir_;
+  Manifest manifest_;
+  std::vector<std::string> previous_files_;  ///< files of the manifest before the last commit
+  bool dirty_ = false;
+  Logger logger_;
+};
+
+}  // namespace duloc::map_tiles
