@@ -2,6 +2,7 @@
 // disappear; ids are checked; changes need a commit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "duloc/sim/world/port_scene.hpp"
@@ -142,6 +143,15 @@ TEST(PortScene, StandardPrototypesHaveTheirSizesAndFrames) {
   EXPECT_NEAR(top(80.0 + 6.0, 1.1).second, 2.59, 1e-4);
   EXPECT_EQ(top(-40.0, 2.9).first, 104U);                              // turned: 6.06 m along y
   EXPECT_EQ(top(-40.0, 3.1).first, world.groundId());
+  // truckShapes() itself stands on the ground, 4 m tall.
+  double bottom = 1e9;
+  double top_z = -1e9;
+  for (const Shape& shape : truckShapes()) {
+    bottom = std::min(bottom, shape.centre.z() - 0.5 * shape.size.z());
+    top_z = std::max(top_z, shape.centre.z() + 0.5 * shape.size.z());
+  }
+  EXPECT_NEAR(bottom, 0.0, 1e-12);
+  EXPECT_NEAR(top_z, kTruckHeight, 1e-12);
 }
 
 TEST(PortScene, BadShapesAreRejected) {

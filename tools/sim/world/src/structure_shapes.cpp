@@ -76,16 +76,14 @@ std::vector<Shape> igvShapes(const VehicleBody& body) {
 std::vector<Shape> truckShapes() {
   constexpr double kLength = 16.5;
   constexpr double kHalf = 0.5 * kLength;
-  constexpr double kMid = 2.0;  // half the 4 m height: the frame sits at the box centre
   std::vector<Shape> shapes;
-  shapes.push_back(upright(kHalf - 1.3, 0.0, 2.6, 2.5, 0.5 - kMid, 3.5 - kMid));     // cab
-  shapes.push_back(upright(-0.1, 0.0, kLength - 0.2, 2.4, 0.9 - kMid, 1.41 - kMid));  // chassis, trailer bed
+  shapes.push_back(upright(kHalf - 1.3, 0.0, 2.6, 2.5, 0.5, 3.5));          // cab
+  shapes.push_back(upright(-0.1, 0.0, kLength - 0.2, 2.4, 0.9, 1.41));      // chassis and trailer bed
   for (const double x : {kHalf - 1.2, kHalf - 4.0, -kHalf + 1.0, -kHalf + 2.4, -kHalf + 3.8}) {
-    shapes.push_back(upright(x, 0.0, 1.0, 2.5, -kMid, 1.0 - kMid));                 // axles
+    shapes.push_back(upright(x, 0.0, 1.0, 2.5, 0.0, 1.0));                  // axles
   }
   const Eigen::Vector3d box = containerSize(ContainerType::k40ft);
-  const double bottom = 4.0 - box.z();
-  shapes.push_back(upright(-kHalf + 0.3 + 0.5 * box.x(), 0.0, box.x(), box.y(), bottom - kMid, 4.0 - kMid));
+  shapes.push_back(upright(-kHalf + 0.3 + 0.5 * box.x(), 0.0, box.x(), box.y(), kTruckHeight - box.z(), kTruckHeight));
   return shapes;
 }
 

@@ -32,6 +32,8 @@ struct GantryCraneSpec {
 
 /// Extra depth every structure reaches below its ground point, so it meets a sloped ground.
 inline constexpr double kFoundationDepth = 0.5;  ///< [m]
+/// Height of truckShapes(): the top of the container it carries.
+inline constexpr double kTruckHeight = 4.0;  ///< [m]
 
 std::vector<Shape> quayCraneShapes(const QuayCraneSpec& spec);
 std::vector<Shape> gantryCraneShapes(const GantryCraneSpec& spec);
@@ -39,8 +41,8 @@ std::vector<Shape> gantryCraneShapes(const GantryCraneSpec& spec);
 std::vector<Shape> containerShapes(ContainerType type);
 /// The IGV body box in the body (`lidar`) frame: centred, z from -lidar_height to height - lidar_height.
 std::vector<Shape> igvShapes(const VehicleBody& body);
-/// A 16.5 m x 2.5 m x 4 m tractor, trailer and 40 ft container. Origin at the centre of that
-/// box (2 m above the ground: the traffic actors' `box` frame of the motion module), x forward.
+/// A 16.5 m x 2.5 m x 4 m tractor, trailer and 40 ft container. Origin on the ground under the
+/// footprint centre, x forward (registerStandardPrototypes lifts it to the box centre).
 std::vector<Shape> truckShapes();
 
 }  // namespace duloc::sim
