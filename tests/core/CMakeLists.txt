@@ -1,1 +1,2 @@
-duloc_add_test(test_core SOURCES test_so3.cpp test_state.cpp LIBS duloc_core)
+duloc_add_test(test_core SOURCES test_so3.cpp test_state.cpp test_process_model.cpp test_measurements.cpp
+               LIBS duloc_core)

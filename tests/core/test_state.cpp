@@ -4,35 +4,13 @@
 
 #include <random>
 
-#include "duloc/core/so3.hpp"
-#include "duloc/core/state.hpp"
+#include "core_test_states.hpp"
 
 namespace duloc::core {
 namespace {
 
-State randomState(std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  auto vec = [&]() { return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)); };
-  State x;
-  x.R_map_imu = expSO3(vec());
-  x.p_map_imu = 100.0 * vec();
-  x.v_map = vec();
-  x.w_imu = 0.1 * vec();
-  x.a_imu = vec();
-  x.b_w = 0.01 * vec();
-  x.b_a = 0.1 * vec();
-  x.g_map = 9.80665 * vec().normalized();
-  x.R_imu_lidar = expSO3(0.1 * vec());
-  x.p_imu_lidar = vec();
-  return x;
-}
-
-ErrorVector randomStep(std::mt19937& rng, double scale) {
-  std::normal_distribution<double> normal(0.0, scale);
-  ErrorVector dx;
-  for (int i = 0; i < ErrorIndex::kDim; ++i) dx(i) = normal(rng);
-  return dx;
-}
+using testing::randomState;
+using testing::randomStep;
 
 TEST(State, BoxplusOfZeroIsIdentity) {
   std::mt19937 rng(1);
