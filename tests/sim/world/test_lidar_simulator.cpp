@@ -210,6 +210,39 @@ TEST(LidarSimulator, MovingInstanceShowsItsIdUntilDisabled) {
   EXPECT_GT(std::count(without.object_ids.begin(), without.object_ids.end(), world.groundId()), 1000);
 }
 
+TEST(LidarSimulator, OwnInstanceIsIgnoredWithoutACommit) {
+  const World world = test::makeFlatWorld();
+  PortScene scene(world);
+  const VehicleRig rig;
+  const StandardPrototypes prototypes = registerStandardPrototypes(scene, rig.body, world.layout);
+  // Driving at 12 m/s; the scenario poses its instance once per sweep, at the sweep start.
+  const PoseAtTime here = [&](double t) { return test::pose(5.0 + 12.0 * t, -3.0, rig.body.lidar_height, 0.3); };
+  const InstanceId self = scene.createInstance(prototypes.igv, 900, here(0.0));
+  const InstanceId neighbour = scene.createInstance(prototypes.igv, 901, test::pose(5.0, 12.0, rig.body.lidar_height));
+  scene.commit();
+  LidarSimulator lidar(scene, rig);
+  const LidarSweep blind = lidar.scan(kStamp, 0.0, here);
+  // The rays that meet the body are masked, but later in the sweep the vehicle has left its
+  // instance behind, and the LiDAR sees that stale copy of itself.
+  EXPECT_GT(std::count(blind.object_ids.begin(), blind.object_ids.end(), 900U), 20);
+
+  lidar.setOwnInstance(self);
+  const LidarSweep ignoring = lidar.scan(kStamp, 0.0, here);
+  EXPECT_EQ(std::count(ignoring.object_ids.begin(), ignoring.object_ids.end(), 900U), 0);
+  EXPECT_GT(std::count(ignoring.object_ids.begin(), ignoring.object_ids.end(), 901U), 100);  // others stay
+
+  // The same sweep as with the instance disabled and committed.
+  scene.setEnabled(self, false);
+  scene.commit();
+  lidar.setOwnInstance(std::nullopt);
+  const LidarSweep disabled = lidar.scan(kStamp, 0.0, here);
+  ASSERT_EQ(ignoring.points.size(), disabled.points.size());
+  EXPECT_EQ(ignoring.object_ids, disabled.object_ids);
+  for (std::size_t i = 0; i < disabled.points.size(); ++i) ASSERT_TRUE(samePoint(ignoring.points[i], disabled.points[i]));
+  (void)neighbour;
+  EXPECT_THROW(lidar.setOwnInstance(InstanceId{7}), std::out_of_range);
+}
+
 TEST(LidarSimulator, StaticScanOfAWallReproducesItsPlane) {
   std::uint32_t wall = 0;
   const World world = wallWorld(20.0, wall);

@@ -93,6 +93,20 @@ void fillPacket(const float* __restrict dx, const float* __restrict dy, const fl
   std::fill_n(packet.hit.instID[0], kPacket, RTC_INVALID_GEOMETRY_ID);
 }
 
+/// An intersection context that also names the instance whose hits the filter drops (Embree
+/// hands the filter the context pointer; the context is the first member, so it casts back).
+struct OwnInstanceContext {
+  RTCIntersectContext context;
+  unsigned own_instance = RTC_INVALID_GEOMETRY_ID;
+};
+
+void ignoreOwnInstance(const RTCFilterFunctionNArguments* args) {
+  const auto* own = reinterpret_cast<const OwnInstanceContext*>(args->context);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != 0 && RTCHitN_instID(args->hit, args->N, i, 0) == own->own_instance) args->valid[i] = 0;
+  }
+}
+
 /// Time [s] after the sweep start of output slot `index` (slots run firing, laser, head).
 double slotTime(std::size_t index) {
   const auto laser = static_cast<int>((index / 2) % vlp16::kLasers);
@@ -138,6 +152,10 @@ LidarSimulator::LidarSimulator(const PortScene& scene, const VehicleRig& rig, co
   slot_points_.resize(slots);
   slot_ids_.resize(slots);
   slot_valid_.resize(slots);
+}
+
+void LidarSimulator::setOwnInstance(std::optional<InstanceId> instance) {
+  own_instance_ = instance.has_value() ? scene_.embreeInstanceId(*instance) : RTC_INVALID_GEOMETRY_ID;
 }
 
 std::size_t LidarSimulator::selfMaskedRays() const {
@@ -219,9 +237,13 @@ void LidarSimulator::traceHead(int head, std::uint64_t sweep_seed) {
   std::uint64_t noise_state = sweep_seed;
   const detail::NormalTable& normal = detail::NormalTable::get();
   RTCScene scene = scene_.rtcScene();
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  OwnInstanceContext own;
+  rtcInitIntersectContext(&own.context);
+  own.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  if (own_instance_ != RTC_INVALID_GEOMETRY_ID) {
+    own.context.filter = ignoreOwnInstance;
+    own.own_instance = own_instance_;
+  }
   alignas(64) RTCRayHit16 packet{};
   alignas(64) int valid[kPacket];
   for (int i = 0; i < kPacket; ++i) {  // fields Embree does not write
@@ -245,7 +267,7 @@ void LidarSimulator::traceHead(int head, std::uint64_t sweep_seed) {
       const Vectors& o = origin_map_[h];
       fillPacket(&d_lidar_.x[base], &d_lidar_.y[base], &d_lidar_.z[base], R,
                  PacketOrigins{&o.x[k0], &o.y[k0], &o.z[k0], templ}, max_range, valid, packet);
-      rtcIntersect16(valid, scene, &context, &packet);
+      rtcIntersect16(valid, scene, &own.context, &packet);
       for (int i = 0; i < kPacket; ++i) {
         if (valid[i] == 0 || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
         const float range = packet.ray.tfar[i];

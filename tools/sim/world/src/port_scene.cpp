@@ -109,6 +109,8 @@ PrototypeId PortScene::registerPrototype(const std::vector<Shape>& shapes_in_obj
   Prototype prototype;
   prototype.kind = kind;
   prototype.scene.reset(rtcNewScene(device_.get()));
+  // Lets a LiDAR ignore its own vehicle's instance through the context filter, with no commit.
+  rtcSetSceneFlags(prototype.scene.get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   const embree::Geometry geometry = makeTriangleGeometry(device_.get(), mesh, RTC_BUILD_QUALITY_HIGH);
   embree::check(device_.get(), *error_log_, "prototype geometry");
   rtcAttachGeometryByID(prototype.scene.get(), geometry.get(), 0);
@@ -187,6 +189,13 @@ std::uint32_t PortScene::instanceObjectId(InstanceId instance) const {
     throw std::out_of_range("PortScene::instanceObjectId: no instance " + std::to_string(instance));
   }
   return instances_[instance].object_id;
+}
+
+unsigned PortScene::embreeInstanceId(InstanceId instance) const {
+  if (instance >= instances_.size()) {
+    throw std::out_of_range("PortScene::embreeInstanceId: no instance " + std::to_string(instance));
+  }
+  return instance + 1;
 }
 
 std::optional<RayHit> PortScene::castRay(const Eigen::Vector3d& origin_map, const Eigen::Vector3d& direction_map,

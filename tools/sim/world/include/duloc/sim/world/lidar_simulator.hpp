@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "duloc/common/sensor_data.hpp"
@@ -39,6 +40,10 @@ class LidarSimulator {
   /// stamp is its first point (point times are relative to it, in [0, 1/rate)). Points are in
   /// time order. Not thread-safe (reuses buffers); the scene must be committed.
   LidarSweep scan(StampNs sweep_stamp, double sweep_start_s, const PoseAtTime& T_map_body_at);
+
+  /// The instance of the vehicle carrying this LiDAR (when fleet vehicles are instances too): its
+  /// hits are ignored, so it need not be disabled and committed around each scan. nullopt: none.
+  void setOwnInstance(std::optional<InstanceId> instance);
 
   int firingsPerSweep() const { return firings_; }
   /// Rays cast per sweep: enabled heads x 16 x firings, less the self-masked ones.
@@ -74,6 +79,7 @@ class LidarSimulator {
   LidarParams params_;
   int firings_ = 0;
   std::size_t padded_firings_ = 0;
+  unsigned own_instance_ = RTC_INVALID_GEOMETRY_ID;  ///< Embree instID of the own vehicle
   std::array<Eigen::Vector3f, 2> p_lidar_head_{};
   Vectors d_lidar_;                  ///< per (head, laser, firing): unit beam direction in `lidar`
   std::vector<int> valid_template_;  ///< per (head, laser, firing): -1 cast, 0 self-masked or padding

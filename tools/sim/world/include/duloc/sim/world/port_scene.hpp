@@ -81,6 +81,8 @@ class PortScene {
   std::size_t staticTriangleCount() const { return static_triangles_; }
   std::size_t instanceCount() const { return instances_.size(); }
   std::uint32_t instanceObjectId(InstanceId instance) const;
+  /// Embree's instID[0] of an instance's hits (std::out_of_range for an unknown instance).
+  unsigned embreeInstanceId(InstanceId instance) const;
 
  private:
   static constexpr unsigned kStaticInstance = 0;
