@@ -1,6 +1,6 @@
 // The simulated day: builds the world, scene, trajectories and sensors once, then steps through
 // sweep periods. Each fleet vehicle is also an instance in the scene, so vehicles see each other;
-// its own instance is disabled while its LiDAR scans (its own body is masked by the LiDAR model).
+// its LiDAR ignores its own instance (and masks rays into its own body).
 #include "duloc/sim/fleet_simulation.hpp"
 
 #include <chrono>
@@ -110,6 +110,7 @@ class FleetSimulation::Impl {
       vehicle.lidar = std::make_unique<LidarSimulator>(*scene_, rig_, lidar_params);
       vehicle.instance = scene_->createInstance(prototype, setup_.fleet_object_ids[i],
                                                 vehicle.trajectory.poseAt(0.0));
+      vehicle.lidar->setOwnInstance(vehicle.instance);  // rays skip its own body, no re-commit
       vehicle.initial_pose = makeInitialPose(vehicle.trajectory, rig_.T_lidar_imu, config_.start_stamp,
                                              InitialPoseNoise{}, day_seed + 3000 * (i + 1));
     }
@@ -155,13 +156,11 @@ class FleetSimulation::Impl {
     out.sweep_arrival = stampAt(t1);
     stats_.imu_samples += out.imu.size();
     if (!sweepRecorded()) return out;
-    scene_->setEnabled(vehicle.instance, false);
-    scene_->commit();
+    if (!scene_->committed()) scene_->commit();
     const auto start = std::chrono::steady_clock::now();
     const VehicleTrajectory& trajectory = vehicle.trajectory;
     out.sweep = vehicle.lidar->scan(stampAt(t0), t0, [&trajectory](double t) { return trajectory.poseAt(std::min(t, trajectory.duration())); });
     stats_.raycast_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    scene_->setEnabled(vehicle.instance, true);
     stats_.rays_cast += vehicle.lidar->raysPerSweep();
     stats_.sweeps += 1;
     stats_.points += out.sweep->points.size();
