@@ -29,6 +29,7 @@ pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(bag)
+add_subdirectory(map_tiles)
 add_subdirectory(agent)
 add_subdirectory(tools)
 

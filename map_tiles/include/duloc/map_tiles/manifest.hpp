@@ -46,6 +46,9 @@ struct Manifest {
   std::vector<TileId> tilesWithin(double x_map, double y_map, double radius_m) const;
 };
 
+/// "t_+0003_-0002.v000004.tile": the store's file of one tile version.
+std::string tileFileName(const TileId& id, std::uint64_t version);
+
 /// Pretty JSON with units in key names ("tile_size_m", "size_bytes", ...).
 std::string manifestToJson(const Manifest& manifest);
 

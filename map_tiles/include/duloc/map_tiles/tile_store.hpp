@@ -32,6 +32,9 @@ struct TileProblem {
 struct VerifyReport {
   std::size_t tiles_checked = 0;
   std::vector<TileProblem> problems;
+  /// Tile files no entry names: the previous generation (kept for readers mid-reload) or
+  /// leftovers of an interrupted run; harmless, removed by the next commit.
+  std::vector<std::string> unlisted_files;
   bool ok() const { return problems.empty(); }
 };
 
@@ -65,10 +68,12 @@ class TileStore {
   /// readTileBytes() + decodeTile() checked against the manifest's map id, id and version.
   Tile readTile(const TileId& id) const;
 
-  /// Stages `tile` (whose map id must be the store's): when its content hash equals the listed
-  /// tile's, nothing is written and false is returned; otherwise the tile gets version
-  /// (listed version + 1, or 1), is written atomically under a new file name and listed in the
-  /// in-memory manifest, and true is returned. Readers see it only after commit().
+  /// Stages `tile` (whose map id and grid must be the store's): when its content hash equals the
+  /// listed tile's, nothing is written and false is returned; otherwise the tile gets the
+  /// version of the coming commit (committed manifest version + 1, so a tile's versions only
+  /// ever rise, even across removal and re-adding), its creation time (now, unless set), is
+  /// written atomically under a new file name and listed in the in-memory manifest, and true is
+  /// returned. Readers see it only after commit().
   bool putTile(Tile tile, const EncodeOptions& options = {});
 
   /// Stages removal of a tile from the manifest (its file goes at a later commit).
@@ -78,7 +83,8 @@ class TileStore {
   bool dirty() const { return dirty_; }
 
   /// When dirty: bumps the manifest version, writes manifest.json atomically, then deletes tile
-  /// files that neither the new nor the previous manifest names. Returns the manifest version.
+  /// files (and temp files of interrupted writes) that neither the new nor the replaced manifest
+  /// names. Returns the manifest version.
   std::uint64_t commit();
 
   /// Re-reads manifest.json (e.g. after duloc-tiler changed the store under a running server);
@@ -93,10 +99,11 @@ class TileStore {
 
  private:
   TileStore(std::filesystem::path dir, Manifest manifest, Logger logger);
+  void removeUnreferencedFiles(const Manifest& replaced) const;
 
   std::filesystem::path dir_;
-  Manifest manifest_;
-  std::vector<std::string> previous_files_;  ///< files of the manifest before the last commit
+  Manifest manifest_;   ///< committed + staged
+  Manifest committed_;  ///< as in manifest.json
   bool dirty_ = false;
   Logger logger_;
 };

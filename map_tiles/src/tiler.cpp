@@ -1,0 +1,103 @@
+// Map -> tiles: split on the grid, fit voxel planes, write changed tiles, commit the manifest.
+#include "duloc/map_tiles/tiler.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "duloc/map_tiles/tile_error.hpp"
+
+namespace duloc::map_tiles {
+
+void validate(const TilerParams& params) {
+  validateMapId(params.map_id);
+  if (!(params.tile_size_m > 0.0) || !std::isfinite(params.tile_size_m)) {
+    throw TileError(TileErrorKind::kInvalidArgument,
+                    fmt::format("tiler: tile_size_m = {} must be > 0", params.tile_size_m));
+  }
+  validate(params.planes);
+  if (params.encode.zstd_level < 1 || params.encode.zstd_level > 19) {
+    throw TileError(TileErrorKind::kInvalidArgument,
+                    fmt::format("tiler: zstd_level = {} must be in 1..19",
+                                params.encode.zstd_level));
+  }
+}
+
+std::map<TileId, std::vector<TilePoint>> splitIntoTiles(const std::vector<TilePoint>& points,
+                                                        double tile_size_m, std::size_t* dropped) {
+  // Hash first, order once at the end: a std::map look-up per point is the slow part otherwise.
+  std::unordered_map<TileId, std::vector<TilePoint>, TileIdHash> cells;
+  std::size_t skipped = 0;
+  for (const TilePoint& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+        !std::isfinite(p.intensity)) {
+      ++skipped;
+      continue;
+    }
+    cells[tileIdAt(p.x, p.y, tile_size_m)].push_back(p);
+  }
+  if (dropped != nullptr) *dropped = skipped;
+  std::map<TileId, std::vector<TilePoint>> tiles;
+  for (auto& [id, cell] : cells) tiles.emplace(id, std::move(cell));
+  return tiles;
+}
+
+Tile buildTile(const TileId& id, std::vector<TilePoint> points, const TilerParams& params,
+               StampNs created_ns) {
+  Tile tile;
+  TileHeader& h = tile.header;
+  h.map_id = params.map_id;
+  h.id = id;
+  h.tile_size_m = params.tile_size_m;
+  h.voxel_size_m = params.planes.voxel_size_m;
+  h.created_ns = created_ns;
+  tile.points = std::move(points);
+  tile.planes = fitVoxelPlanes(tile.points, params.planes);
+  canonicalize(tile);
+  return tile;
+}
+
+TilingReport tileMap(const std::vector<TilePoint>& points, const std::string& store_dir,
+                     const TilerParams& params, const Logger& logger,
+                     const TilerProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  validate(params);
+  TilingReport report;
+  report.points_in = points.size();
+  std::map<TileId, std::vector<TilePoint>> cells =
+      splitIntoTiles(points, params.tile_size_m, &report.points_dropped);
+  report.tiles_total = cells.size();
+  TileStore store = TileStore::openOrCreate(store_dir, params.map_id, params.tile_size_m,
+                                            params.planes.voxel_size_m, logger);
+  std::size_t done = 0;
+  for (auto& [id, cell] : cells) {
+    Tile tile = buildTile(id, std::move(cell), params, 0);
+    report.planes_total += tile.planes.size();
+    if (store.putTile(std::move(tile), params.encode)) {
+      ++report.tiles_written;
+    } else {
+      ++report.tiles_unchanged;
+    }
+    if (progress) progress(++done, cells.size());
+  }
+  if (params.remove_missing) {
+    std::vector<TileId> gone;
+    for (const ManifestEntry& e : store.manifest().tiles) {
+      if (cells.count(e.id) == 0) gone.push_back(e.id);
+    }
+    for (const TileId& id : gone) store.removeTile(id);
+    report.tiles_removed = gone.size();
+  }
+  report.manifest_version = store.commit();
+  for (const ManifestEntry& e : store.manifest().tiles) report.bytes_on_disk += e.size_bytes;
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  logger.info("{} tiles: {} written, {} unchanged, {} removed; manifest v{}", report.tiles_total,
+              report.tiles_written, report.tiles_unchanged, report.tiles_removed,
+              report.manifest_version);
+  return report;
+}
+
+}  // namespace duloc::map_tiles
