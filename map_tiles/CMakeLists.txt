@@ -24,3 +24,11 @@ target_link_libraries(duloc_map_tiles
   PRIVATE OpenSSL::Crypto PkgConfig::ZSTD nlohmann_json::nlohmann_json CGAL::CGAL
           CGAL::Eigen3_support)
 duloc_target_defaults(duloc_map_tiles)
+
+# duloc-tiler: PCL only here, to read the PCD map.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+add_executable(duloc-tiler app/tiler_main.cpp app/pcd_reader.cpp)
+target_link_libraries(duloc-tiler PRIVATE duloc_map_tiles CLI11::CLI11
+                                          nlohmann_json::nlohmann_json pcl_common pcl_io)
+target_include_directories(duloc-tiler SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+duloc_target_defaults(duloc-tiler)

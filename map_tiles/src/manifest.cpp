@@ -32,8 +32,9 @@ T field(const json& object, const char* key, const std::string& where) {
   }
 }
 
-json entryToJson(const ManifestEntry& e) {
-  return json{{"name", e.name},
+// ordered_json keeps the keys in the written order, which reads better than sorted keys.
+nlohmann::ordered_json entryToJson(const ManifestEntry& e) {
+  return nlohmann::ordered_json{{"name", e.name},
               {"ix", e.id.ix},
               {"iy", e.id.iy},
               {"file", e.file},
@@ -115,9 +116,9 @@ std::vector<TileId> Manifest::tilesWithin(double x_map, double y_map, double rad
 }
 
 std::string manifestToJson(const Manifest& m) {
-  json tiles = json::array();
+  nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
   for (const ManifestEntry& e : m.tiles) tiles.push_back(entryToJson(e));
-  const json j{{"format_version", kManifestFormatVersion},
+  const nlohmann::ordered_json j{{"format_version", kManifestFormatVersion},
                {"map_id", m.map_id},
                {"manifest_version", m.manifest_version},
                {"tile_size_m", m.tile_size_m},
