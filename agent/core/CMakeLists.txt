@@ -1,6 +1,7 @@
 # duloc_core: filter state and math of the DuLoc estimator (paper Sec. III). Pure computation.
 add_library(duloc_core src/so3.cpp src/state.cpp src/process_model.cpp src/imu_measurement.cpp
-  src/point_to_plane.cpp src/iterated_update.cpp)
+  src/point_to_plane.cpp src/iterated_update.cpp src/prior_map.cpp src/sweep_preprocessing.cpp
+  src/motion_compensation.cpp)
 target_include_directories(duloc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_core PUBLIC Eigen3::Eigen)
+target_link_libraries(duloc_core PUBLIC Eigen3::Eigen duloc_common)
 duloc_target_defaults(duloc_core)

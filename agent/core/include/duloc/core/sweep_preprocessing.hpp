@@ -1,0 +1,37 @@
+// A raw sweep made ready for the update: finite points in the usable range, thinned to one point
+// per voxel (the point nearest the voxel's centre keeps its own capture time for deskewing).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "duloc/common/sensor_data.hpp"
+
+namespace duloc::core {
+
+struct PreprocessParams {
+  double min_range = 2.0;      ///< [m] nearer returns (the own vehicle's fittings, rain) are dropped
+  double max_range = 100.0;    ///< [m]
+  double voxel_size = 0.6;     ///< [m] one point per voxel of this edge
+};
+
+/// A point of the thinned sweep, still in the `lidar` frame at its own capture time.
+struct TimedPoint {
+  Eigen::Vector3d p_lidar = Eigen::Vector3d::Zero();  ///< [m]
+  double time = 0.0;  ///< [s] after the sweep stamp
+};
+
+struct PreprocessedSweep {
+  std::vector<TimedPoint> points;
+  double end_time = 0.0;          ///< [s] after the stamp: the latest point time
+  std::size_t input_points = 0;
+  std::size_t non_finite = 0;     ///< NaN / Inf points dropped
+  std::size_t out_of_range = 0;
+  std::size_t bad_time = 0;       ///< point times outside [0, 0.2] s dropped
+};
+
+PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParams& params);
+
+}  // namespace duloc::core

@@ -1,0 +1,90 @@
+// Sweep preprocessing, motion compensation (a distorted straight wall comes out straight) and the
+// prior-map plane lookup.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "duloc/core/motion_compensation.hpp"
+#include "duloc/core/prior_map.hpp"
+#include "duloc/core/so3.hpp"
+#include "duloc/core/sweep_preprocessing.hpp"
+
+namespace duloc::core {
+namespace {
+
+TEST(SweepPreprocessing, DropsBadPointsAndThinsByVoxel) {
+  LidarSweep sweep;
+  for (int i = 0; i < 1000; ++i) {  // 1000 points within one 0.6 m voxel at 10 m
+    sweep.points.push_back({10.0F + 0.0005F * static_cast<float>(i % 10), 0.1F, 0.1F, 10.0F, 3, 0.001F * static_cast<float>(i % 100)});
+  }
+  sweep.points.push_back({std::numeric_limits<float>::quiet_NaN(), 0.0F, 0.0F, 0.0F, 0, 0.01F});
+  sweep.points.push_back({0.5F, 0.0F, 0.0F, 0.0F, 0, 0.01F});     // too near
+  sweep.points.push_back({30.0F, 0.0F, 0.0F, 0.0F, 0, 5.0F});     // time far outside the sweep
+  sweep.points.push_back({30.0F, 5.0F, 1.0F, 0.0F, 0, 0.099F});   // a second voxel
+  const PreprocessedSweep out = preprocessSweep(sweep, PreprocessParams{});
+  EXPECT_EQ(out.input_points, 1004u);
+  EXPECT_EQ(out.non_finite, 1u);
+  EXPECT_EQ(out.out_of_range, 1u);
+  EXPECT_EQ(out.bad_time, 1u);
+  EXPECT_EQ(out.points.size(), 2u);
+  EXPECT_NEAR(out.end_time, 0.099, 1e-6);
+}
+
+TEST(MotionCompensation, RestoresAStraightWall) {
+  State x0;
+  x0.v_map = Eigen::Vector3d(6.0, 0.0, 0.0);
+  x0.w_imu = Eigen::Vector3d(0.0, 0.0, 0.5);  // turning while it scans: the worst distortion
+  const Eigen::Isometry3d T_imu_lidar(Eigen::Translation3d(0.6, -0.2, -0.35));
+  const StampNs t0 = 1'000'000'000;
+  StateHistory history;
+  State x = x0;
+  for (int k = 0; k <= 11; ++k) {
+    history.push(t0 + k * 10'000'000, x, PropagationMode::kConstantVelocity);
+    x = predictState(x, 0.01, PropagationMode::kConstantVelocity);
+  }
+  // Points on the wall y = 10 m, each seen from the pose at its own time.
+  std::vector<TimedPoint> points;
+  for (int j = 0; j < 100; ++j) {
+    const double t = 0.001 * j;
+    const Eigen::Isometry3d T_map_lidar = history.poseAt(t0 + fromSeconds(t)) * T_imu_lidar;
+    const Eigen::Vector3d p_map(-5.0 + 0.3 * j, 10.0, 0.5 + 0.01 * j);
+    points.push_back({T_map_lidar.inverse() * p_map, t});
+  }
+  const StampNs t_end = t0 + fromSeconds(0.099);
+  const Eigen::Isometry3d T_map_lidar_end = history.poseAt(t_end) * T_imu_lidar;
+  double distorted = 0.0;
+  for (const TimedPoint& point : points) distorted = std::max(distorted, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
+  deskewToSweepEnd(points, t0, t_end, history, T_imu_lidar);
+  double deskewed = 0.0;
+  for (const TimedPoint& point : points) deskewed = std::max(deskewed, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
+  EXPECT_GT(distorted, 0.1) << "the test sweep is not distorted";
+  EXPECT_LT(deskewed, 1e-6);
+}
+
+TEST(PriorMap, FindsTheNearestUsablePlaneAndForgetsRemovedTiles) {
+  PriorMap map;
+  PriorPlane ground;
+  ground.centroid = Eigen::Vector3f(0.5F, 0.5F, 0.02F);
+  ground.normal = Eigen::Vector3f::UnitZ();
+  ground.planarity = 0.9F;
+  ground.point_count = 40;
+  ground.thickness = 0.02F;
+  PriorPlane rough = ground;
+  rough.centroid = Eigen::Vector3f(1.5F, 0.5F, 0.02F);
+  rough.planarity = 0.05F;  // a bush: not a plane
+  map.setTile(7, {ground, rough});
+  EXPECT_EQ(map.planeCount(), 1u);
+  const auto match = map.findPlane(Eigen::Vector3d(0.7, 0.4, 0.1));
+  ASSERT_TRUE(match.has_value());
+  EXPECT_EQ(match->tile_tag, 7);
+  EXPECT_NEAR(match->plane.normal.dot(Eigen::Vector3d(0.7, 0.4, 0.1) - match->plane.point), 0.08, 1e-6);
+  EXPECT_TRUE(map.findPlane(Eigen::Vector3d(0.9, 0.9, 0.6)).has_value());  // neighbouring voxel above
+  EXPECT_FALSE(map.findPlane(Eigen::Vector3d(1.7, 0.5, 0.0)).has_value()) << "the rough plane was kept";
+  EXPECT_FALSE(map.findPlane(Eigen::Vector3d(5.0, 5.0, 0.0)).has_value());
+  map.removeTile(7);
+  EXPECT_FALSE(map.findPlane(Eigen::Vector3d(0.7, 0.4, 0.1)).has_value());
+}
+
+}  // namespace
+}  // namespace duloc::core
