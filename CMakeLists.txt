@@ -32,6 +32,7 @@ add_subdirectory(bag)
 add_subdirectory(map_tiles)
 add_subdirectory(agent)
 add_subdirectory(tools)
+add_subdirectory(server)
 
 if(DULOC_BUILD_TESTS)
   enable_testing()
