@@ -32,3 +32,4 @@ target_link_libraries(duloc-tiler PRIVATE duloc_map_tiles CLI11::CLI11
                                           nlohmann_json::nlohmann_json pcl_common pcl_io)
 target_include_directories(duloc-tiler SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 duloc_target_defaults(duloc-tiler)
+add_subdirectory(fuzz)
