@@ -113,6 +113,12 @@ dds::DataWriter* MapParticipant::createWriter(Endpoint endpoint, dds::DataWriter
     logger_.warn("profile {} not in {}: built-in QoS for it", profileName(endpoint), qos_source_);
     qos = builtinWriterQos(endpoint, builtin_);
   }
+  if (endpoint == Endpoint::kReplyWriter) {
+    // Not expressible in the 2.9 XML schema: beyond this many filtered readers Fast DDS stops
+    // filtering on the writer side and sends every reply to every client.
+    qos.writer_resource_limits().reader_filters_allocation =
+        eprosima::fastrtps::ResourceLimitedContainerConfig(0, builtin_.max_filtered_readers, 1);
+  }
   return required(publisher_->create_datawriter(topicOf(endpoint), qos, listener),
                   std::string("data writer ") + profileName(endpoint));
 }

@@ -1,0 +1,33 @@
+// TileTransport over DDS: reads the map server's durable manifest, writes tile requests and
+// receives the replies routed to this participant (map_service/reply_filter.hpp).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/map_service/map_participant.hpp"
+#include "duloc/tile_client/tile_transport.hpp"
+
+namespace duloc::tile_client {
+
+class DdsTileTransport final : public TileTransport {
+ public:
+  /// `client_id` goes into every request (e.g. "IGV07"); throws naming the DDS entity at fault.
+  DdsTileTransport(const map_service::MapParticipantConfig& participant, std::string client_id,
+                   const Logger& logger = {});
+  ~DdsTileTransport() override;
+
+  void start(CatalogHandler on_catalog, ResponseHandler on_response) override;
+  void stop() override;
+  bool ready() const override;
+  bool send(std::uint64_t request_id, const std::string& map_id, const std::string& name,
+            std::uint64_t version) override;
+  std::string describe() const override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace duloc::tile_client

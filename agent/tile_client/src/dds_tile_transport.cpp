@@ -1,0 +1,168 @@
+// DDS side of the tile client (see dds_tile_transport.hpp).
+#include "duloc/tile_client/dds_tile_transport.hpp"
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <map_service.h>
+
+#include <atomic>
+#include <mutex>
+#include <utility>
+
+#include "duloc/map_service/catalog_msgs.hpp"
+#include "duloc/map_service/topics.hpp"
+
+namespace duloc::tile_client {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+ReplyStatus fromMsg(msg::TileStatus status) {
+  switch (status) {
+    case msg::TILE_OK: return ReplyStatus::kOk;
+    case msg::TILE_NOT_FOUND: return ReplyStatus::kNotFound;
+    case msg::TILE_BAD_REQUEST: return ReplyStatus::kBadRequest;
+    case msg::TILE_UNAVAILABLE: return ReplyStatus::kUnavailable;
+  }
+  return ReplyStatus::kUnavailable;
+}
+
+// Fast DDS listener bases have no virtual destructor; this one is final and held by value.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+
+class Listener final : public dds::DataReaderListener, public dds::DataWriterListener {
+ public:
+  Listener(std::string client_id, const Logger& logger)
+      : client_id_(std::move(client_id)), logger_(logger) {}
+
+  void setHandlers(CatalogHandler on_catalog, ResponseHandler on_response) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    on_catalog_ = std::move(on_catalog);
+    on_response_ = std::move(on_response);
+  }
+
+  void on_data_available(dds::DataReader* reader) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // By topic, not by reader pointer: the durable manifest can arrive inside create_datareader.
+    if (reader->get_topicdescription()->get_name() == map_service::kManifestTopic) {
+      takeManifests(reader);
+    } else {
+      takeReplies(reader);
+    }
+  }
+
+  void on_subscription_matched(dds::DataReader* /*reader*/,
+                               const dds::SubscriptionMatchedStatus& status) override {
+    reply_writers_matched = status.current_count;
+    logger_.debug("reply reader: {} server writer(s) matched", status.current_count);
+  }
+
+  void on_publication_matched(dds::DataWriter* /*writer*/,
+                              const dds::PublicationMatchedStatus& status) override {
+    request_readers_matched = status.current_count;
+    logger_.debug("request writer: {} server reader(s) matched", status.current_count);
+  }
+
+  std::atomic<int> reply_writers_matched{0};
+  std::atomic<int> request_readers_matched{0};
+
+ private:
+  void takeManifests(dds::DataReader* reader) {
+    msg::TileManifest manifest;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&manifest, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && on_catalog_) on_catalog_(map_service::fromMsg(manifest));
+    }
+  }
+
+  void takeReplies(dds::DataReader* reader) {
+    msg::TileReply reply;
+    dds::SampleInfo info;
+    while (reader->take_next_sample(&reply, &info) == ReturnCode_t::RETCODE_OK) {
+      // Routing already filtered by participant; the client id guards against a mis-set filter.
+      if (!info.valid_data || reply.client_id() != client_id_ || !on_response_) continue;
+      TileResponse response;
+      response.request_id = reply.request_id();
+      response.status = fromMsg(reply.status());
+      response.map_id = reply.map_id();
+      response.name = reply.tile_id();
+      response.version = reply.version();
+      response.sha256 = reply.sha256();
+      response.message = reply.message();
+      response.source = "dds";
+      response.data = std::move(reply.data());
+      on_response_(std::move(response));
+    }
+  }
+
+  std::string client_id_;
+  Logger logger_;
+  std::mutex mutex_;  ///< handlers are (re)set and called under it, so stop() can fence them
+  CatalogHandler on_catalog_;
+  ResponseHandler on_response_;
+};
+
+#pragma GCC diagnostic pop
+
+}  // namespace
+
+struct DdsTileTransport::Impl {
+  Impl(const map_service::MapParticipantConfig& config, std::string id, const Logger& log)
+      : client_id(std::move(id)), logger(log), listener(client_id, log),
+        participant(config, log) {
+    request_writer = participant.createWriter(map_service::Endpoint::kRequestWriter, &listener);
+    reply_reader = participant.createReader(map_service::Endpoint::kReplyReader, &listener);
+    describe = "dds:domain " + std::to_string(config.domain_id) + " (" + participant.qosSource() + ")";
+  }
+
+  std::string client_id;
+  Logger logger;
+  Listener listener;  // declared before participant: outlives the entities using it
+  map_service::MapParticipant participant;
+  dds::DataWriter* request_writer = nullptr;
+  dds::DataReader* reply_reader = nullptr;
+  dds::DataReader* manifest_reader = nullptr;
+  std::string describe;
+  std::mutex send_mutex;
+};
+
+DdsTileTransport::DdsTileTransport(const map_service::MapParticipantConfig& participant,
+                                   std::string client_id, const Logger& logger)
+    : impl_(std::make_unique<Impl>(participant, std::move(client_id), logger)) {}
+
+DdsTileTransport::~DdsTileTransport() { stop(); }
+
+void DdsTileTransport::start(CatalogHandler on_catalog, ResponseHandler on_response) {
+  impl_->listener.setHandlers(std::move(on_catalog), std::move(on_response));
+  if (impl_->manifest_reader == nullptr) {
+    // Created after the handlers are set: the durable manifest arrives right at creation.
+    impl_->manifest_reader =
+        impl_->participant.createReader(map_service::Endpoint::kManifestReader, &impl_->listener);
+  }
+}
+
+void DdsTileTransport::stop() { impl_->listener.setHandlers({}, {}); }
+
+bool DdsTileTransport::ready() const {
+  return impl_->listener.request_readers_matched > 0 && impl_->listener.reply_writers_matched > 0;
+}
+
+bool DdsTileTransport::send(std::uint64_t request_id, const std::string& map_id,
+                            const std::string& name, std::uint64_t version) {
+  msg::TileRequest request;
+  request.request_id(request_id);
+  request.client_id(impl_->client_id);
+  request.map_id(map_id);
+  request.tile_id(name);
+  request.version(version);
+  std::lock_guard<std::mutex> lock(impl_->send_mutex);
+  return impl_->request_writer->write(&request);
+}
+
+std::string DdsTileTransport::describe() const { return impl_->describe; }
+
+}  // namespace duloc::tile_client

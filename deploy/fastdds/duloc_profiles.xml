@@ -1,0 +1,168 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  Fast DDS 2.9 profiles of the DuLoc Fleet map-tile service (duloc-mapserver and the agents'
+  tile clients). The programs load this file with load_XML_profiles_file (or the one given with
+  --profiles); when it is absent they use the built-in equivalents in
+  server/src/dds_qos.cpp and say so. Keep the two in step.
+
+  Why these values (measured on a 2-core host with Fast DDS 2.9.1, see server/README.md):
+  - Tiles are ~1 MB replies. With the default 512 KB shared-memory segment a 1 MB reply takes
+    ~11 ms and 32 clients cold-starting take ~15 s; a 16 MB segment holds many whole replies in
+    flight. The port queue is doubled so bursts of 64 KB fragments are not dropped.
+  - Between hosts UDPv4 carries them: the default 208 KB socket buffers overflow on one tile's
+    fragments (~21 ms per 1 MB with repairs); 4 MB buffers (net.core.rmem_max / wmem_max must
+    allow it) fix that.
+  - Replies are RELIABLE, KEEP_ALL and SYNCHRONOUS: asynchronous publishing without a flow
+    controller lost half the tiles under 32 clients. The server writes from its own sender
+    thread, never from a listener, so a slow reader cannot stall request intake.
+  - Heartbeats every 50 ms and a 1 ms NACK response: a lost fragment is repaired in tens of
+    milliseconds instead of the default 3 s heartbeat.
+  - The manifest and the requests are TRANSIENT_LOCAL: late joiners get the manifest, and a
+    request written when the client sees "matched" but the server has not matched it yet is
+    still delivered. The 5 s lifespan keeps a restarted server from answering stale requests.
+  - A 5 s discovery lease lets clients notice a killed server quickly.
+  - Not expressible here in 2.9: the reply writer filters for up to 64 readers
+    (writer_resource_limits.reader_filters_allocation, default 32); the code sets it.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>duloc_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>16777216</segment_size>
+        <port_queue_capacity>1024</port_queue_capacity>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>duloc_udp</transport_id>
+        <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="duloc_map_participant">
+      <rtps>
+        <userTransports>
+          <transport_id>duloc_shm</transport_id>
+          <transport_id>duloc_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <sendSocketBufferSize>4194304</sendSocketBufferSize>
+        <listenSocketBufferSize>4194304</listenSocketBufferSize>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <data_writer profile_name="duloc_manifest_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+    </data_writer>
+
+    <data_reader profile_name="duloc_manifest_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <data_writer profile_name="duloc_tile_request_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <lifespan><duration><sec>5</sec></duration></lifespan>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+    </data_writer>
+
+    <data_reader profile_name="duloc_tile_request_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>4096</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <lifespan><duration><sec>5</sec></duration></lifespan>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <data_writer profile_name="duloc_tile_reply_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="duloc_tile_reply_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,17 @@
+# Tests of the map-tile service: unit tests of the pure parts, in-process DDS tests, and
+# multi-process tests with a real duloc-mapserver and several duloc-tilefetch clients.
+add_library(duloc_map_service_test_support STATIC map_service_support.cpp)
+target_include_directories(duloc_map_service_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(duloc_map_service_test_support PUBLIC duloc_map_tiles)
+duloc_target_defaults(duloc_map_service_test_support)
+
+if(DULOC_BUILD_BENCHMARKS)
+  add_executable(bench_map_service bench/bench_map_service.cpp)
+  target_link_libraries(bench_map_service PRIVATE duloc_map_service_test_support CLI11::CLI11
+                                                  nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_map_service PRIVATE
+    DULOC_MAPSERVER_BIN="$<TARGET_FILE:duloc-mapserver>"
+    DULOC_TILEFETCH_BIN="$<TARGET_FILE:duloc-tilefetch>")
+  add_dependencies(bench_map_service duloc-mapserver duloc-tilefetch)
+  duloc_target_defaults(bench_map_service)
+endif()

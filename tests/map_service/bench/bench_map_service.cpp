@@ -1,0 +1,130 @@
+// Benchmark of the map-tile service over loopback (not run in CI): a real duloc-mapserver and N
+// duloc-tilefetch processes cold-starting at once, each fetching the same M tiles of ~1 MB.
+// Reports per-tile fetch latency p50/p99 over all clients, total time, losses, the server's
+// write statistics and RSS.
+//   bench_map_service --clients 1 --tiles 20 --tile-mb 1
+//   bench_map_service --clients 32 --tiles 20 --tile-mb 1
+//   bench_map_service --store DIR --clients 1 --tiles all   (an existing store, e.g. the port map)
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "map_service_support.hpp"
+
+namespace mst = duloc::map_service::testing;
+using Ms = std::chrono::milliseconds;
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench_map_service: tile fetch latency and cold start over loopback"};
+  int clients = 1;
+  std::string tiles = "20";
+  double tile_mb = 1.0;
+  std::string store;
+  std::string profiles;
+  std::string keep_store;
+  int max_in_flight = 4;
+  bool no_decode = false;
+  app.add_option("--clients", clients, "client processes started at once")->capture_default_str();
+  app.add_option("--tiles", tiles, "tiles per client (a number, or all)")->capture_default_str();
+  app.add_option("--tile-mb", tile_mb, "[MB] synthetic tile file size")->capture_default_str();
+  app.add_option("--store", store, "use this tile store instead of a synthetic one");
+  app.add_option("--write-store", keep_store, "only write the synthetic store here and exit");
+  app.add_option("--profiles", profiles, "Fast DDS XML profiles for every process");
+  app.add_option("--max-in-flight", max_in_flight, "requests outstanding per client")->capture_default_str();
+  app.add_flag("--no-decode", no_decode, "clients only hash-check tiles");
+  CLI11_PARSE(app, argc, argv);
+
+  mst::TempDir work("bench_map_service");
+  std::string tiles_dir = store;
+  mst::SyntheticStoreParams params;
+  const int count = tiles == "all" ? 0 : std::stoi(tiles);
+  if (tiles_dir.empty() || !keep_store.empty()) {
+    params.tiles_x = std::max(1, count == 0 ? 20 : count);
+    params.tiles_y = 1;
+    params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / 15.0);
+    tiles_dir = keep_store.empty() ? (work.path() / "tiles").string() : keep_store;
+    const auto manifest = mst::writeSyntheticStore(tiles_dir, params);
+    std::fprintf(stderr, "synthetic store: %zu tiles of %.2f MB\n", manifest.tiles.size(),
+                 static_cast<double>(manifest.tiles.front().size_bytes) / 1048576.0);
+    if (!keep_store.empty()) return 0;
+  }
+  const int domain = mst::testDomain();
+  std::vector<std::string> common{"--domain", std::to_string(domain)};
+  if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
+  std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir, "--stats-interval", "0"};
+  server_argv.insert(server_argv.end(), common.begin(), common.end());
+  auto server = std::make_unique<mst::ChildProcess>(server_argv, work.path() / "server.out", work.path() / "server.err");
+  std::this_thread::sleep_for(Ms(500));
+  const auto rss_idle = mst::rssOf(server->pid());
+
+  std::vector<std::unique_ptr<mst::ChildProcess>> fetchers;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < clients; ++i) {
+    char id[16];
+    std::snprintf(id, sizeof id, "IGV%02d", i + 1);
+    std::vector<std::string> a{DULOC_TILEFETCH_BIN, "--client-id", id, "--tiles",
+                               count == 0 ? "all" : "first:" + std::to_string(count), "--timeout", "60",
+                               "--max-in-flight", std::to_string(max_in_flight)};
+    if (no_decode) a.push_back("--no-decode");
+    a.insert(a.end(), common.begin(), common.end());
+    fetchers.push_back(std::make_unique<mst::ChildProcess>(a, work.path() / (std::string(id) + ".out"),
+                                                           work.path() / (std::string(id) + ".err")));
+  }
+  std::set<std::string> shm = server->mappedShmFiles();
+  std::vector<double> latencies;
+  double slowest_ms = 0.0;
+  int failed = 0;
+  std::uint64_t loaded = 0;
+  std::uint64_t retries = 0;
+  std::uint64_t rejected = 0;
+  for (auto& f : fetchers) {
+    const int rc = f->wait(Ms(120000));
+    failed += rc == 0 ? 0 : 1;
+    try {
+      const auto report = nlohmann::json::parse(f->output());
+      for (double l : report.at("latencies_ms")) latencies.push_back(l);
+      slowest_ms = std::max(slowest_ms, report.at("first_load_ms").get<double>());
+      loaded += report.at("stats").at("tiles_loaded").get<std::uint64_t>();
+      retries += report.at("stats").at("retries").get<std::uint64_t>();
+      rejected += report.at("stats").at("hash_mismatches").get<std::uint64_t>();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "client report unreadable: %s\n%s\n", e.what(), f->errors().c_str());
+    }
+  }
+  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto rss = mst::rssOf(server->pid());
+  server->signal(SIGINT);
+  server->wait(Ms(10000));
+  mst::removeShmFiles(shm, domain);
+  nlohmann::json out{{"clients", clients}, {"tiles_per_client", count}, {"tile_mb", tile_mb},
+                     {"profiles", profiles.empty() ? "default" : profiles},
+                     {"total_ms", total_ms}, {"slowest_client_ms", slowest_ms},
+                     {"tiles_loaded", loaded}, {"clients_failed", failed}, {"retries", retries},
+                     {"hash_mismatches", rejected},
+                     {"latency_p50_ms", percentile(latencies, 0.5)},
+                     {"latency_p99_ms", percentile(latencies, 0.99)},
+                     {"latency_max_ms", percentile(latencies, 1.0)},
+                     {"server_rss_idle_mb", static_cast<double>(rss_idle.current) / 1048576.0},
+                     {"server_rss_mb", static_cast<double>(rss.current) / 1048576.0},
+                     {"server_rss_peak_mb", static_cast<double>(rss.peak) / 1048576.0}};
+  std::cout << out.dump(2) << std::endl;
+  std::cerr << server->errors().substr(server->errors().size() > 2000 ? server->errors().size() - 2000 : 0);
+  return failed == 0 ? 0 : 2;
+}
