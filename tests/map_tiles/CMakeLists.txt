@@ -30,3 +30,14 @@ if(TARGET fuzz_tile_decoder AND TARGET fuzz_manifest)
   set_tests_properties(map_tiles_fuzz_tile_decoder map_tiles_fuzz_manifest PROPERTIES
                        FIXTURES_REQUIRED map_tiles_corpus TIMEOUT 120 LABELS fuzz)
 endif()
+
+# bench_map_tiles: not a test; run by hand for docs/BENCHMARKS.md (tiler throughput, 1 MB tile
+# encode/decode).
+if(DULOC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_map_tiles bench_map_tiles.cpp)
+    target_link_libraries(bench_map_tiles PRIVATE duloc_map_tiles benchmark::benchmark Eigen3::Eigen)
+    duloc_target_defaults(bench_map_tiles)
+  endif()
+endif()
