@@ -15,3 +15,7 @@ if(DULOC_BUILD_BENCHMARKS)
   add_dependencies(bench_map_service duloc-mapserver duloc-tilefetch)
   duloc_target_defaults(bench_map_service)
 endif()
+
+duloc_add_test(test_map_service_unit
+  SOURCES test_catalog_and_requests.cpp test_client_parts.cpp test_dir_client.cpp
+  LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)

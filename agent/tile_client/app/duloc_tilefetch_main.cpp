@@ -122,6 +122,8 @@ int fetch(const Options& options, const duloc::Logger& logger) {
   client.want({names.begin(), names.begin() + static_cast<long>(half)});
   bool loaded = client.waitUntilLoaded(timeout);
   servers.push_back(client.stats().server_id);
+  // Tests wait for this line before they change the store or kill the server.
+  logger.info("initial load: {} of {} tiles held", half - client.missingTiles().size(), half);
   if (options.pause_s > 0.0) {
     std::this_thread::sleep_for(std::chrono::duration<double>(options.pause_s));
     client.want(names);
