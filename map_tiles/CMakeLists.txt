@@ -14,6 +14,7 @@ add_library(duloc_map_tiles
   src/tile_error.cpp
   src/tile_header_codec.cpp
   src/tile_id.cpp
+  src/tile_partition.cpp
   src/tile_store.cpp
   src/tiler.cpp
   src/voxel_key.cpp)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "duloc/common/logger.hpp"
 #include "duloc/map_tiles/tile_error.hpp"
@@ -78,12 +79,13 @@ nlohmann::json reportJson(const mt::TilingReport& r, double read_s) {
 int runTile(Options options, const duloc::Logger& logger) {
   options.params.map_id = options.map_id.empty() ? defaultMapId(options) : options.map_id;
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<mt::TilePoint> points = mt::readPcdMap(options.map_path);
+  std::vector<mt::TilePoint> points = mt::readPcdMap(options.map_path);
   const double read_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   logger.info("read {} points from {} in {:.2f} s", points.size(), options.map_path, read_s);
+  // Moved in: the tiler reorders the map in place instead of holding a second copy.
   const mt::TilingReport report =
-      mt::tileMap(points, options.out_dir, options.params, logger, makeProgress());
+      mt::tileMap(std::move(points), options.out_dir, options.params, logger, makeProgress());
   const nlohmann::json json = reportJson(report, read_s);
   std::cout << json.dump(1) << "\n";
   if (!options.json_path.empty()) {
@@ -113,7 +115,8 @@ int runVerify(const std::string& dir) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{"duloc-tiler: split a PCD prior map into versioned, checksummed tiles"};
-  app.add_option("--map", options.map_path, "prior map (PCD, map frame)")->check(CLI::ExistingFile);
+  app.add_option("--map", options.map_path, "prior map (PCD, map frame)")
+      ->check(CLI::ExistingFile);
   app.add_option("--out", options.out_dir, "tile store directory (created or updated)");
   app.add_option("--verify", options.verify_dir, "check every tile of this store and exit")
       ->check(CLI::ExistingDirectory);

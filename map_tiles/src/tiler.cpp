@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <unordered_map>
 
 #include "duloc/map_tiles/tile_error.hpp"
@@ -59,33 +60,36 @@ Tile buildTile(const TileId& id, std::vector<TilePoint> points, const TilerParam
   return tile;
 }
 
-TilingReport tileMap(const std::vector<TilePoint>& points, const std::string& store_dir,
+TilingReport tileMap(std::vector<TilePoint> points, const std::string& store_dir,
                      const TilerParams& params, const Logger& logger,
                      const TilerProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
   validate(params);
   TilingReport report;
   report.points_in = points.size();
-  std::map<TileId, std::vector<TilePoint>> cells =
-      splitIntoTiles(points, params.tile_size_m, &report.points_dropped);
-  report.tiles_total = cells.size();
   TileStore store = TileStore::openOrCreate(store_dir, params.map_id, params.tile_size_m,
                                             params.planes.voxel_size_m, logger);
-  std::size_t done = 0;
-  for (auto& [id, cell] : cells) {
-    Tile tile = buildTile(id, std::move(cell), params, 0);
+  const std::vector<TileRange> ranges =
+      partitionByTile(points, params.tile_size_m, &report.points_dropped);
+  report.tiles_total = ranges.size();
+  std::set<TileId> covered;
+  for (const TileRange& r : ranges) {
+    const auto first = points.begin() + static_cast<std::ptrdiff_t>(r.begin);
+    const auto last = points.begin() + static_cast<std::ptrdiff_t>(r.end);
+    Tile tile = buildTile(r.id, std::vector<TilePoint>(first, last), params, 0);
     report.planes_total += tile.planes.size();
     if (store.putTile(std::move(tile), params.encode)) {
       ++report.tiles_written;
     } else {
       ++report.tiles_unchanged;
     }
-    if (progress) progress(++done, cells.size());
+    covered.insert(r.id);
+    if (progress) progress(covered.size(), ranges.size());
   }
   if (params.remove_missing) {
     std::vector<TileId> gone;
     for (const ManifestEntry& e : store.manifest().tiles) {
-      if (cells.count(e.id) == 0) gone.push_back(e.id);
+      if (covered.count(e.id) == 0) gone.push_back(e.id);
     }
     for (const TileId& id : gone) store.removeTile(id);
     report.tiles_removed = gone.size();

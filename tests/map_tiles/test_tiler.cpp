@@ -3,7 +3,9 @@
 // removed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <tuple>
 
 #include "duloc/map_tiles/tile_error.hpp"
 #include "duloc/map_tiles/tiler.hpp"
@@ -42,6 +44,36 @@ TEST(Tiler, SplitPutsEveryFinitePointInItsCell) {
   EXPECT_EQ(total, points.size() - 2);
   EXPECT_EQ(tiles.size(), 5u * 4u);  // x: [-75,-50)..[25,50); y: [-50,-25)..[25,50)
   EXPECT_EQ(tiles.begin()->first, (TileId{-3, -2}));
+}
+
+TEST(Tiler, PartitionInPlaceMatchesTheSplit) {
+  std::vector<TilePoint> points = test::groundMap(-60.0, 40.0, -30.0, 30.0, 3.0, 11);
+  points.insert(points.begin() + 100, TilePoint{1.0f, std::nanf(""), 0.0f, 0.0f});
+  const auto split = splitIntoTiles(points, 25.0);
+  std::size_t dropped = 0;
+  std::vector<TilePoint> partitioned = points;
+  const std::vector<TileRange> ranges = partitionByTile(partitioned, 25.0, &dropped);
+  EXPECT_EQ(dropped, 1u);
+  EXPECT_EQ(partitioned.size(), points.size() - 1);
+  ASSERT_EQ(ranges.size(), split.size());
+  auto it = split.begin();
+  const auto byValue = [](const TilePoint& a, const TilePoint& b) {
+    return std::tie(a.x, a.y, a.z, a.intensity) < std::tie(b.x, b.y, b.z, b.intensity);
+  };
+  for (std::size_t i = 0; i < ranges.size(); ++i, ++it) {
+    EXPECT_EQ(ranges[i].id, it->first);
+    if (i > 0) {
+      EXPECT_EQ(ranges[i].begin, ranges[i - 1].end);
+    }
+    std::vector<TilePoint> mine(partitioned.begin() + static_cast<long>(ranges[i].begin),
+                                partitioned.begin() + static_cast<long>(ranges[i].end));
+    std::vector<TilePoint> theirs = it->second;
+    std::sort(mine.begin(), mine.end(), byValue);
+    std::sort(theirs.begin(), theirs.end(), byValue);
+    EXPECT_EQ(mine, theirs) << tileName(ranges[i].id);
+  }
+  std::vector<TilePoint> none;
+  EXPECT_TRUE(partitionByTile(none, 25.0).empty());
 }
 
 TEST(Tiler, WritesAStoreThatReadsBackTheMap) {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "duloc/map_tiles/tile_store.hpp"
@@ -56,6 +57,35 @@ TEST(DulocTiler, TilesAPcdMapAndVerifiesIt) {
   const ProcessResult v = runTiler("--verify " + temp.sub("tiles"));
   EXPECT_EQ(v.exit_code, 0) << v.out;
   EXPECT_NE(v.out.find("0 bad"), std::string::npos) << v.out;
+}
+
+TEST(DulocTiler, ReadsAsciiPcdWithOtherFieldsAndNoIntensity) {
+  TempDir temp;
+  {
+    std::ofstream out(temp.sub("ascii.pcd"));
+    out << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 8 4\nTYPE F F F U\n"
+        << "COUNT 1 1 1 1\nWIDTH 400\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 400\n"
+        << "DATA ascii\n";
+    for (int i = 0; i < 400; ++i) {
+      out << 0.25 * (i % 20) << " " << -0.25 * (i / 20) - 0.1 << " " << 0.001 * i << " 255\n";
+    }
+  }
+  const ProcessResult r =
+      runTiler("--map " + temp.sub("ascii.pcd") + " --out " + temp.sub("tiles") + " --tile-size 2");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const TileStore store = TileStore::open(temp.sub("tiles"));
+  EXPECT_EQ(store.manifest().map_id, "ascii");  // from the file name
+  std::size_t total = 0;
+  for (const ManifestEntry& e : store.manifest().tiles) {
+    const Tile t = store.readTile(e.id);
+    for (const TilePoint& p : t.points) {
+      ASSERT_EQ(p.intensity, 0.0f);
+      ASSERT_LE(p.x, 4.75f);
+      ASSERT_LE(p.z, 0.4f);  // a double z field read as a value, not as raw bytes
+    }
+    total += t.points.size();
+  }
+  EXPECT_EQ(total, 400u);
 }
 
 TEST(DulocTiler, VerifyExitsNonZeroNamingEachBadTile) {

@@ -51,6 +51,20 @@ std::map<TileId, std::vector<TilePoint>> splitIntoTiles(const std::vector<TilePo
                                                         double tile_size_m,
                                                         std::size_t* dropped = nullptr);
 
+/// The points of one tile: [begin, end) of a partitioned point vector.
+struct TileRange {
+  TileId id;
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+/// splitIntoTiles() without a second copy of the map: drops non-finite points and reorders
+/// `points` in place so that each tile's points are contiguous (order within a tile is not
+/// kept; the tile's canonical order restores determinism). Ranges are sorted by tile id.
+/// Extra memory: 4 bytes per point.
+std::vector<TileRange> partitionByTile(std::vector<TilePoint>& points, double tile_size_m,
+                                       std::size_t* dropped = nullptr);
+
 /// Builds one tile (canonical order, planes fitted, header identity filled, version left for
 /// the store to set).
 Tile buildTile(const TileId& id, std::vector<TilePoint> points, const TilerParams& params,
@@ -59,7 +73,8 @@ Tile buildTile(const TileId& id, std::vector<TilePoint> points, const TilerParam
 /// Tiles `points` into `store_dir` (created if missing) and commits: changed and new tiles get a
 /// bumped version, unchanged ones keep theirs, the manifest version rises only if anything
 /// changed. Throws TileError when the store belongs to another map id or grid.
-TilingReport tileMap(const std::vector<TilePoint>& points, const std::string& store_dir,
+/// Takes the map by value: pass it with std::move to tile without a copy of it.
+TilingReport tileMap(std::vector<TilePoint> points, const std::string& store_dir,
                      const TilerParams& params, const Logger& logger = {},
                      const TilerProgress& progress = {});
 
