@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <unordered_map>
 
@@ -67,6 +68,10 @@ TilingReport tileMap(std::vector<TilePoint> points, const std::string& store_dir
   validate(params);
   TilingReport report;
   report.points_in = points.size();
+  std::error_code ec;
+  std::filesystem::create_directories(store_dir, ec);
+  if (ec) throw TileError(TileErrorKind::kIo, store_dir + ": " + ec.message());
+  const StoreWriteLock lock(store_dir);  // before reading the manifest the new one replaces
   TileStore store = TileStore::openOrCreate(store_dir, params.map_id, params.tile_size_m,
                                             params.planes.voxel_size_m, logger);
   const std::vector<TileRange> ranges =

@@ -8,6 +8,7 @@
 
 #include "duloc/map_tiles/tile_error.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
+#include "duloc/map_tiles/tiler.hpp"
 #include "tiles_test_support.hpp"
 
 namespace duloc::map_tiles {
@@ -191,6 +192,27 @@ TEST(TileStore, ATileOfAnotherMapUnderTheRightNameIsCaught) {
     EXPECT_EQ(e.kind(), TileErrorKind::kWrongMap) << e.what();
   }
   EXPECT_EQ(reader.verify().problems.at(0).kind, TileErrorKind::kWrongMap);
+}
+
+TEST(StoreWriteLock, OneWriterAtATime) {
+  TempDir temp;
+  {
+    const StoreWriteLock first(temp.path());
+    try {
+      const StoreWriteLock second(temp.path());
+      ADD_FAILURE() << "a second writer got the lock";
+    } catch (const TileError& e) {
+      EXPECT_EQ(e.kind(), TileErrorKind::kIo);
+      EXPECT_NE(std::string(e.what()).find("another writer"), std::string::npos) << e.what();
+    }
+    TilerParams params;
+    params.map_id = "yard";
+    EXPECT_THROW(tileMap(test::groundMap(0.0, 10.0, 0.0, 10.0, 1.0, 1), temp.path().string(),
+                         params),
+                 TileError);
+  }
+  const StoreWriteLock again(temp.path());  // released with its holder
+  EXPECT_THROW(StoreWriteLock(temp.path() / "missing" / "dir"), TileError);
 }
 
 // Sets RLIMIT_FSIZE for the scope: writes beyond it fail with EFBIG (SIGXFSZ ignored), which

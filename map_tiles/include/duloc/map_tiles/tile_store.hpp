@@ -2,7 +2,8 @@
 // ("t_+0003_-0002.v000004.tile"). Every write is atomic (temp file, fsync, rename, fsync of the
 // directory), so a crash never leaves a torn tile or manifest. A manifest only ever names files
 // that are complete; the files of the previous manifest are kept one generation so a reader
-// holding it (a map server mid-reload) can still serve them.
+// holding it (a map server mid-reload) can still serve them. Any number of readers; one writer,
+// which holds a StoreWriteLock (tileMap() does).
 #pragma once
 
 #include <cstdint>
@@ -44,6 +45,20 @@ void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::u
 
 /// Whole file; throws TileError(kIo / kNotFound) naming the path.
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path);
+
+/// One writer per store at a time: an exclusive advisory lock (flock) on DIR/.writer.lock, held
+/// for the object's lifetime and released by the kernel if the process dies. Throws
+/// TileError(kIo) naming the directory when another writer holds it (no waiting).
+class StoreWriteLock {
+ public:
+  explicit StoreWriteLock(const std::filesystem::path& dir);
+  ~StoreWriteLock();
+  StoreWriteLock(const StoreWriteLock&) = delete;
+  StoreWriteLock& operator=(const StoreWriteLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 class TileStore {
  public:
