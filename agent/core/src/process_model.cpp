@@ -77,6 +77,19 @@ void propagate(State& x, ErrorMatrix& P, double dt, PropagationMode mode, const 
   if (mode == PropagationMode::kConstantVelocity) {
     add(I::kVelocity, noise.cv_velocity_walk);
     add(I::kAngularVelocity, noise.cv_angular_velocity_walk);
+    // Without the IMU nothing observes a, the biases or gravity; their correlations with the pose
+    // from before the outage would let LiDAR updates push them anywhere, to be paid for in a jump
+    // when the IMU returns. Keep their variances, drop the correlations.
+    for (int block : {I::kAcceleration, I::kGyroBias, I::kAccelBias}) {
+      const Eigen::Matrix3d own = P.block<3, 3>(block, block);
+      P.middleRows<3>(block).setZero();
+      P.middleCols<3>(block).setZero();
+      P.block<3, 3>(block, block) = own;
+    }
+    const Eigen::Matrix2d gravity = P.block<2, 2>(I::kGravity, I::kGravity);
+    P.middleRows<2>(I::kGravity).setZero();
+    P.middleCols<2>(I::kGravity).setZero();
+    P.block<2, 2>(I::kGravity, I::kGravity) = gravity;
   }
   P = 0.5 * (P + P.transpose());
   x = predictState(x, dt, mode);

@@ -1,0 +1,144 @@
+// duloc-agent (offline): localizes one vehicle from a rosbag2 bag against a prior-map tile store
+// and writes the 100 Hz T_map_imu trajectory (TUM) and run statistics.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "duloc/agent/localization_run.hpp"
+#include "duloc/agent/prior_map_tiles.hpp"
+#include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/common/logger.hpp"
+#include "duloc/common/tum.hpp"
+
+namespace {
+
+struct Options {
+  std::string bag;
+  std::string tiles;
+  std::string mode = "dual";
+  std::string out;
+  std::string stats;
+  std::string initial_pose;
+  std::string log_level = "info";
+};
+
+/// "x,y,z,yaw" (m, m, m, deg) -> a start pose with the default 0.5 m / 2 deg uncertainty.
+duloc::InitialPose parseInitialPose(const std::string& text) {
+  std::stringstream in(text);
+  double v[4];
+  char comma = 0;
+  in >> v[0] >> comma >> v[1] >> comma >> v[2] >> comma >> v[3];
+  if (!in) throw std::invalid_argument("--initial-pose '" + text + "' must be x,y,z,yaw (m, m, m, deg)");
+  duloc::InitialPose pose;
+  pose.pose.position = Eigen::Vector3d(v[0], v[1], v[2]);
+  pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(v[3] * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  return pose;
+}
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto index = static_cast<std::size_t>(std::min<double>(static_cast<double>(values.size() - 1),
+                                                                std::floor(q * static_cast<double>(values.size()))));
+  return values[index];
+}
+
+double peakRssMb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
+
+duloc::core::MatchMode parseMode(const std::string& mode) {
+  if (mode == "dual") return duloc::core::MatchMode::kDual;
+  if (mode == "lio") return duloc::core::MatchMode::kLio;
+  return duloc::core::MatchMode::kMap;
+}
+
+void writeStats(const std::string& path, const duloc::agent::LocalizationRun& run, const std::string& mode) {
+  const auto& summary = run.summary();
+  const auto& counters = run.estimator().counters();
+  double prior = 0.0;
+  double local = 0.0;
+  for (const auto& report : summary.reports) {
+    prior += report.update.matches[0];
+    local += report.update.matches[1];
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(summary.reports.size()));
+  const nlohmann::json json = {
+      {"mode", mode},
+      {"frames", summary.reports.size()},
+      {"frame_ms_median", percentile(summary.sweep_ms, 0.5)},
+      {"frame_ms_p99", percentile(summary.sweep_ms, 0.99)},
+      {"frame_ms_max", percentile(summary.sweep_ms, 1.0)},
+      {"rss_mb", peakRssMb()},
+      {"poses", summary.poses.size()},
+      {"cv_poses", summary.cv_poses},
+      {"prior_matches_mean", prior / n},
+      {"local_matches_mean", local / n},
+      {"non_finite_points", summary.non_finite_points},
+      {"imu_used", counters.imu_used},
+      {"imu_duplicate", counters.imu_duplicate},
+      {"imu_out_of_order", counters.imu_out_of_order},
+      {"imu_late_used", counters.imu_late_used},
+      {"sweeps_skipped", counters.sweeps_skipped},
+      {"cv_sweeps", counters.cv_sweeps}};
+  std::ofstream out(path);
+  out << json.dump(1) << '\n';
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+int run(const Options& options) {
+  const duloc::Logger logger(duloc::makeStderrSink(), "duloc-agent", duloc::parseLogLevel(options.log_level));
+  duloc::agent::RunOptions run_options;
+  run_options.estimator.mode = parseMode(options.mode);
+  if (!options.initial_pose.empty()) run_options.initial_pose = parseInitialPose(options.initial_pose);
+  duloc::core::PriorMap prior;
+  {  // lio mode also starts from the prior map (the start-pose refinement), then runs as odometry
+    const auto store = duloc::map_tiles::TileStore::open(options.tiles, logger);
+    const std::size_t planes = duloc::agent::loadAllTiles(store, prior);
+    logger.info("prior map '{}': {} tiles, {} usable planes", store.manifest().map_id, store.manifest().tiles.size(), planes);
+  }
+  duloc::bag::BagSensorSource source(options.bag, {}, logger);
+  duloc::agent::LocalizationRun localization(run_options, &prior, logger);
+  localization.run(source);
+  const auto& poses = localization.summary().poses;
+  if (poses.empty()) throw std::runtime_error("no pose was estimated (no start pose, or no usable sweep in the bag)");
+  duloc::writeTum(options.out, duloc::Trajectory(poses));
+  logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", poses.size(), options.out,
+              localization.summary().reports.size(), percentile(localization.summary().sweep_ms, 0.5));
+  if (!options.stats.empty()) writeStats(options.stats, localization, options.mode);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"duloc-agent: DuLoc localization of one vehicle (offline on a bag)"};
+  Options options;
+  app.add_option("--bag", options.bag, "rosbag2 directory with /lidar/points, /imu/data, /initialpose")->required();
+  app.add_option("--tiles", options.tiles, "prior-map tile store directory")->required();
+  app.add_option("--mode", options.mode, "dual (prior + local map), lio (local map only), map (prior map only)")
+      ->check(CLI::IsMember({"dual", "lio", "map"}))
+      ->capture_default_str();
+  app.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)")->required();
+  app.add_option("--stats", options.stats, "run statistics (JSON)");
+  app.add_option("--initial-pose", options.initial_pose, "start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");
+  app.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(options);
+  } catch (const std::exception& error) {
+    std::cerr << "duloc-agent: " << error.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,96 @@
+// The DuLoc estimator (paper Sec. III): an iterated error-state Kalman filter driven by IMU
+// measurements (eqs. (8)-(12)) and, per sweep, by point-to-plane residuals against both the static
+// prior map and the live local map in one update (eq. (7)); the constant-velocity model (eq. (5))
+// carries it through IMU outages. Feed it frames in arrival order; ask it for poses at any time.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "duloc/common/sensor_data.hpp"
+#include "duloc/core/estimator_params.hpp"
+#include "duloc/core/local_map.hpp"
+#include "duloc/core/motion_compensation.hpp"
+#include "duloc/core/prior_map.hpp"
+#include "duloc/core/sweep_matcher.hpp"
+
+namespace duloc::core {
+
+/// What one sweep did to the filter: the health signals of the paper's "dual map" update.
+struct SweepReport {
+  StampNs end_stamp = 0;
+  bool used = false;                 ///< false: skipped (no start pose yet, empty, out of order)
+  bool initialization = false;       ///< this sweep set the start pose
+  bool constant_velocity = false;    ///< propagated by the CV model (no IMU)
+  PreprocessedSweep input;           ///< counts of dropped points (points themselves cleared)
+  std::size_t points_used = 0;
+  UpdateReport update;
+  std::map<CellIndex, ChangeEvidence> change_evidence;  ///< per evidence cell (dual mode)
+  std::size_t local_map_points = 0;
+};
+
+/// Counters of bad or unusual input, for logs and health.
+struct InputCounters {
+  std::uint64_t imu_used = 0;
+  std::uint64_t imu_duplicate = 0;     ///< same stamp as the previous sample
+  std::uint64_t imu_out_of_order = 0;  ///< older than the filter by more than the tolerance
+  std::uint64_t imu_late_used = 0;     ///< slightly older than the filter, applied at the filter time
+  std::uint64_t imu_non_finite = 0;
+  std::uint64_t imu_gated = 0;         ///< rejected by the innovation gate
+  std::uint64_t sweeps_used = 0;
+  std::uint64_t sweeps_skipped = 0;
+  std::uint64_t cv_sweeps = 0;         ///< sweeps reached by the CV model
+};
+
+class Estimator {
+ public:
+  /// `prior` may be null; it must outlive the estimator and may change between sweeps. In lio mode
+  /// it only refines the start pose.
+  Estimator(const EstimatorParams& params, const PriorMap* prior);
+
+  /// A rough start pose (operator, coarse GNSS, /initialpose). Tracking starts at the next sweep,
+  /// after aligning gravity and the gyro bias from the IMU and refining the pose on the prior map.
+  void setInitialPose(const InitialPose& pose);
+
+  void processImu(const ImuSample& sample);
+  SweepReport processSweep(const LidarSweep& sweep);
+
+  bool tracking() const { return initialized_; }
+  /// T_map_imu predicted to `stamp` (IMU model, or CV when the IMU is silent); nullopt before tracking.
+  std::optional<Eigen::Isometry3d> poseAt(StampNs stamp) const;
+  /// Whether a prediction to `stamp` runs on the constant-velocity model (the IMU is silent).
+  bool imuSilentAt(StampNs stamp) const;
+
+  const State& state() const { return x_; }
+  const ErrorMatrix& covariance() const { return P_; }
+  StampNs time() const { return t_; }
+  const InputCounters& counters() const { return counters_; }
+  const LocalMap& localMap() const { return local_map_; }
+
+ private:
+  void propagateTo(StampNs stamp);
+  SweepReport initialize(const LidarSweep& sweep, PreprocessedSweep input);
+  void insertIntoLocalMap(const std::vector<TimedPoint>& points, std::uint64_t frame);
+  PropagationMode modeAt(StampNs stamp) const;
+
+  EstimatorParams params_;
+  const PriorMap* prior_;
+  LocalMap local_map_;
+  State x_;
+  ErrorMatrix P_ = ErrorMatrix::Identity();
+  StampNs t_ = 0;
+  StampNs last_imu_stamp_ = 0;
+  bool have_imu_ = false;
+  bool initialized_ = false;
+  std::optional<InitialPose> initial_pose_;
+  std::vector<ImuSample> startup_imu_;   ///< readings before tracking, for the static alignment
+  StateHistory history_;
+  InputCounters counters_;
+  std::uint64_t frame_ = 0;
+};
+
+}  // namespace duloc::core

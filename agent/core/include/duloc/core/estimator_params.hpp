@@ -1,0 +1,73 @@
+// Every setting of the DuLoc estimator, with its default and unit. Filled from YAML or the command
+// line at the edge (agent), validated once.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "duloc/core/imu_measurement.hpp"
+#include "duloc/core/iterated_update.hpp"
+#include "duloc/core/local_map.hpp"
+#include "duloc/core/local_map_plane.hpp"
+#include "duloc/core/prior_map.hpp"
+#include "duloc/core/process_model.hpp"
+#include "duloc/core/sweep_preprocessing.hpp"
+
+namespace duloc::core {
+
+/// Which maps the LiDAR update matches against (paper Table I compares them).
+enum class MatchMode {
+  kDual,  ///< prior map and local map in one update (eq. (7)): DuLoc
+  kLio,   ///< local map only: LiDAR-inertial odometry in the map frame (FAST-LIO2-like)
+  kMap    ///< prior map only: map-based localization
+};
+
+/// One standard deviation of the initial uncertainty of each state block.
+struct InitialUncertainty {
+  double position = 0.5;          ///< [m]
+  double yaw = 0.035;             ///< [rad] (2 deg)
+  double roll_pitch = 0.02;       ///< [rad]
+  double velocity = 0.3;          ///< [m/s]
+  double angular_velocity = 0.05; ///< [rad/s]
+  double acceleration = 0.5;      ///< [m/s^2]
+  double gyro_bias = 0.005;       ///< [rad/s]
+  double accel_bias = 0.1;        ///< [m/s^2]
+  double gravity = 0.005;         ///< [rad] of direction
+  double extrinsic_rotation = 0.005;     ///< [rad]
+  double extrinsic_translation = 0.02;   ///< [m]
+};
+
+struct EstimatorParams {
+  MatchMode mode = MatchMode::kDual;
+  /// Nominal LiDAR pose in the IMU frame (the config's extrinsic; the filter refines it).
+  Eigen::Isometry3d T_imu_lidar = Eigen::Isometry3d(Eigen::Translation3d(-0.6, 0.2, 0.35));
+  double gravity = 9.80665;            ///< [m/s^2]
+  double imu_timeout = 0.025;          ///< [s] without IMU: the constant-velocity model takes over
+  double cv_step = 0.01;               ///< [s] the 100 Hz timer of the CV model (eq. (5))
+  double late_imu_tolerance = 0.005;   ///< [s] a sample this much older than the filter is still used
+  double late_sweep_tolerance = 0.05;  ///< [s] a sweep ending this much before the filter time is still used
+  ProcessNoise process;
+  ImuMeasurementParams imu;
+  IteratedUpdateParams update;         ///< the LiDAR update
+  PreprocessParams preprocess;
+  InitialUncertainty initial;
+  int initial_refine_iterations = 15;  ///< iterations of the first, prior-map refinement of the start pose
+
+  double prior_sigma = 0.04;           ///< [m] point-to-plane std against the prior map (plus plane thickness)
+  /// [m] ... against the local map: looser than the prior map's, so that the static prior map pins
+  /// the absolute pose and the local map cannot lock in an error it was built with.
+  double local_sigma = 0.08;
+  double prior_gate = 0.8;             ///< [m] larger prior-map distances are not associated
+  double local_gate = 0.5;             ///< [m] ... local-map distances
+  int local_neighbours = 5;            ///< k of the local plane fit (FAST-LIO)
+  double local_max_neighbour_distance = 0.7;  ///< [m] farther neighbours make no plane
+  LocalMapParams local_map;
+  PlaneFitParams local_plane;          ///< a neighbour 0.1 m off the fitted plane rejects it
+  double reassociate_translation = 0.10;  ///< [m] iterate moved more: associate again
+  double reassociate_rotation = 0.010;    ///< [rad]
+  double evidence_cell = 50.0;         ///< [m] grid of the per-tile map-change evidence (the tile size)
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+}  // namespace duloc::core

@@ -1,0 +1,132 @@
+// The estimator's event loop: IMU measurements, propagation (IMU or CV model), and the per-sweep
+// deskew + dual-map iterated update + local-map insertion.
+#include "duloc/core/estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace duloc::core {
+
+Estimator::Estimator(const EstimatorParams& params, const PriorMap* prior)
+    : params_(params), prior_(prior), local_map_(params.local_map) {
+  params_.validate();
+}
+
+void Estimator::setInitialPose(const InitialPose& pose) { initial_pose_ = pose; }
+
+PropagationMode Estimator::modeAt(StampNs stamp) const {
+  return imuSilentAt(stamp) ? PropagationMode::kConstantVelocity : PropagationMode::kImu;
+}
+
+bool Estimator::imuSilentAt(StampNs stamp) const {
+  return !have_imu_ || toSeconds(stamp - last_imu_stamp_) > params_.imu_timeout;
+}
+
+void Estimator::propagateTo(StampNs stamp) {
+  // eq. (5): without IMU the 100 Hz timer steps the CV model; with IMU one step to the stamp.
+  while (stamp > t_) {
+    const PropagationMode mode = modeAt(stamp);
+    const StampNs step = mode == PropagationMode::kImu ? stamp - t_ : std::min(stamp - t_, fromSeconds(params_.cv_step));
+    propagate(x_, P_, toSeconds(step), mode, params_.process);
+    t_ += step;
+    history_.push(t_, x_, mode);
+  }
+}
+
+void Estimator::processImu(const ImuSample& sample) {
+  if (!sample.angular_velocity.allFinite() || !sample.linear_acceleration.allFinite()) {
+    ++counters_.imu_non_finite;
+    return;
+  }
+  if (have_imu_ && sample.stamp == last_imu_stamp_) {
+    ++counters_.imu_duplicate;
+    return;
+  }
+  if (!initialized_) {
+    startup_imu_.push_back(sample);
+    if (startup_imu_.size() > 400) startup_imu_.erase(startup_imu_.begin());
+    last_imu_stamp_ = std::max(last_imu_stamp_, sample.stamp);
+    have_imu_ = true;
+    return;
+  }
+  if (sample.stamp < t_) {
+    if (toSeconds(t_ - sample.stamp) > params_.late_imu_tolerance) {
+      ++counters_.imu_out_of_order;
+      return;
+    }
+    ++counters_.imu_late_used;  // jitter: apply at the filter's time rather than lose it
+  } else {
+    propagateTo(sample.stamp);
+  }
+  const ImuUpdateResult result = updateWithImu(x_, P_, sample.angular_velocity, sample.linear_acceleration, params_.imu);
+  if (result.rejected) {
+    ++counters_.imu_gated;
+  } else {
+    ++counters_.imu_used;
+  }
+  last_imu_stamp_ = std::max(last_imu_stamp_, sample.stamp);
+  have_imu_ = true;
+  history_.push(t_, x_, PropagationMode::kImu);
+}
+
+SweepReport Estimator::processSweep(const LidarSweep& sweep) {
+  PreprocessedSweep input = preprocessSweep(sweep, params_.preprocess);
+  StampNs end_stamp = sweep.stamp + fromSeconds(input.end_time);
+  // IMU samples stamped after the sweep's last point may already be in (same arrival time): then
+  // the sweep is deskewed to the filter's time instead. Older sweeps are out of order.
+  const bool stale = initialized_ && t_ - end_stamp > fromSeconds(params_.late_sweep_tolerance);
+  if (input.points.empty() || !initial_pose_ || stale) {
+    ++counters_.sweeps_skipped;
+    SweepReport skipped;
+    skipped.end_stamp = end_stamp;
+    input.points.clear();
+    skipped.input = std::move(input);
+    return skipped;
+  }
+  if (!initialized_) return initialize(sweep, std::move(input));
+
+  end_stamp = std::max(end_stamp, t_);
+  SweepReport report;
+  report.end_stamp = end_stamp;
+  report.constant_velocity = imuSilentAt(end_stamp);
+  counters_.cv_sweeps += report.constant_velocity ? 1 : 0;
+  propagateTo(end_stamp);
+  deskewToSweepEnd(input.points, sweep.stamp, end_stamp, history_, params_.T_imu_lidar);
+
+  // lio mode uses the prior map only to refine the start pose, then runs as odometry.
+  const LocalMap* local = params_.mode == MatchMode::kMap ? nullptr : &local_map_;
+  const PriorMap* prior = params_.mode == MatchMode::kLio ? nullptr : prior_;
+  SweepMatcher matcher(params_, prior, local, input.points, params_.prior_gate);
+  report.update = iteratedUpdate(
+      x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); }, params_.update);
+  if (params_.mode == MatchMode::kDual) report.change_evidence = matcher.changeEvidence(x_);
+  if (local != nullptr) insertIntoLocalMap(input.points, ++frame_);
+
+  history_ = StateHistory();
+  history_.push(t_, x_, modeAt(t_));
+  report.used = true;
+  report.points_used = input.points.size();
+  report.local_map_points = local_map_.size();
+  input.points.clear();
+  report.input = std::move(input);
+  ++counters_.sweeps_used;
+  return report;
+}
+
+void Estimator::insertIntoLocalMap(const std::vector<TimedPoint>& points, std::uint64_t frame) {
+  std::vector<Eigen::Vector3d> points_map;
+  points_map.reserve(points.size());
+  for (const TimedPoint& point : points) points_map.push_back(pointInMap(x_, point.p_lidar));
+  local_map_.insert(points_map, x_.p_map_imu, frame);
+}
+
+std::optional<Eigen::Isometry3d> Estimator::poseAt(StampNs stamp) const {
+  if (!initialized_) return std::nullopt;
+  const State x = stamp > t_ ? predictState(x_, toSeconds(stamp - t_), modeAt(stamp)) : x_;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = x.R_map_imu;
+  T.translation() = x.p_map_imu;
+  return T;
+}
+
+}  // namespace duloc::core

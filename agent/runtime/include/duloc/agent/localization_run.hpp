@@ -1,0 +1,55 @@
+// Runs the estimator over a stream of sensor frames (a bag, the simulator) as the vehicle would
+// live: frames in arrival order, a 100 Hz pose stream that never waits for a sweep or the IMU,
+// per-sweep health, and the processing time of every sweep.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/common/sensor_data.hpp"
+#include "duloc/core/estimator.hpp"
+
+namespace duloc::agent {
+
+struct RunOptions {
+  core::EstimatorParams estimator;
+  std::optional<InitialPose> initial_pose;  ///< overrides the stream's /initialpose
+  double output_rate_hz = 100.0;            ///< [Hz] of the pose stream
+};
+
+struct RunSummary {
+  std::vector<StampedPose> poses;           ///< T_map_imu at output_rate_hz from the start of tracking
+  std::vector<double> sweep_ms;             ///< processing time per used sweep [ms]
+  std::vector<core::SweepReport> reports;   ///< per used sweep (points cleared)
+  std::size_t cv_poses = 0;                 ///< poses predicted by the constant-velocity model
+  std::size_t non_finite_points = 0;
+  std::size_t empty_sweeps = 0;
+};
+
+class LocalizationRun {
+ public:
+  LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger = {});
+
+  /// Consumes the source to its end.
+  void run(SensorSource& source);
+  /// One frame (for live sources driven from outside).
+  void process(const SensorFrame& frame);
+
+  const RunSummary& summary() const { return summary_; }
+  const core::Estimator& estimator() const { return estimator_; }
+
+ private:
+  void emitPosesUntil(StampNs arrival);
+  void onSweep(const LidarSweep& sweep);
+
+  RunOptions options_;
+  core::Estimator estimator_;
+  Logger logger_;
+  RunSummary summary_;
+  StampNs next_tick_ = 0;
+  StampNs tick_period_ = 10'000'000;
+  bool have_initial_pose_ = false;
+};
+
+}  // namespace duloc::agent

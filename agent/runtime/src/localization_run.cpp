@@ -1,0 +1,78 @@
+// The estimator driven by a frame stream, with the 100 Hz pose output.
+#include "duloc/agent/localization_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace duloc::agent {
+
+LocalizationRun::LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger)
+    : options_(options), estimator_(options.estimator, prior), logger_(std::move(logger)) {
+  tick_period_ = fromSeconds(1.0 / options.output_rate_hz);
+  if (options_.initial_pose) {
+    estimator_.setInitialPose(*options_.initial_pose);
+    have_initial_pose_ = true;
+  }
+}
+
+void LocalizationRun::run(SensorSource& source) {
+  while (auto frame = source.next()) process(*frame);
+}
+
+void LocalizationRun::process(const SensorFrame& frame) {
+  if (const auto* imu = std::get_if<ImuSample>(&frame)) {
+    emitPosesUntil(imu->stamp);
+    estimator_.processImu(*imu);
+  } else if (const auto* sweep = std::get_if<LidarSweep>(&frame)) {
+    onSweep(*sweep);
+  } else if (const auto* pose = std::get_if<InitialPose>(&frame)) {
+    if (!have_initial_pose_) {
+      estimator_.setInitialPose(*pose);
+      have_initial_pose_ = true;
+      logger_.info("start pose from the stream: x {:.2f} y {:.2f} z {:.2f} m", pose->pose.position.x(),
+                   pose->pose.position.y(), pose->pose.position.z());
+    }
+  }
+}
+
+void LocalizationRun::onSweep(const LidarSweep& sweep) {
+  float end = 0.0F;
+  for (const LidarPoint& p : sweep.points) end = std::isfinite(p.time) ? std::max(end, p.time) : end;
+  emitPosesUntil(sweep.stamp + fromSeconds(end));
+  const auto start = std::chrono::steady_clock::now();
+  core::SweepReport report = estimator_.processSweep(sweep);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  summary_.non_finite_points += report.input.non_finite;
+  if (report.input.input_points == 0) ++summary_.empty_sweeps;
+  if (!report.used) return;
+  if (report.initialization) {
+    next_tick_ = (report.end_stamp / tick_period_ + 1) * tick_period_;
+    logger_.info("tracking from {} s: {} prior-map matches after refinement, residual {:.3f} m",
+                 formatSeconds(report.end_stamp), report.update.matches[0], report.update.residual_rms[0]);
+  }
+  if (logger_.enabled(LogLevel::kDebug)) {
+    const core::State& x = estimator_.state();
+    logger_.debug("sweep {}: {} pts, prior {} / local {} matches, rms {:.3f} / {:.3f} m, {} it{}, {:.2f} ms; "
+                  "p ({:.2f} {:.2f} {:.3f}) m v ({:.2f} {:.2f} {:.2f}) m/s b_a ({:.3f} {:.3f} {:.3f}) a_z {:.2f}",
+                  formatSeconds(report.end_stamp), report.points_used, report.update.matches[0],
+                  report.update.matches[1], report.update.residual_rms[0], report.update.residual_rms[1],
+                  report.update.iterations, report.constant_velocity ? " CV" : "", ms, x.p_map_imu.x(),
+                  x.p_map_imu.y(), x.p_map_imu.z(), x.v_map.x(), x.v_map.y(), x.v_map.z(), x.b_a.x(), x.b_a.y(),
+                  x.b_a.z(), x.a_imu.z());
+  }
+  summary_.sweep_ms.push_back(ms);
+  summary_.reports.push_back(std::move(report));
+}
+
+void LocalizationRun::emitPosesUntil(StampNs arrival) {
+  if (!estimator_.tracking()) return;
+  while (next_tick_ <= arrival) {
+    if (const auto T = estimator_.poseAt(next_tick_)) {
+      summary_.poses.push_back(StampedPose::fromTransform(next_tick_, *T));
+      summary_.cv_poses += estimator_.imuSilentAt(next_tick_) ? 1 : 0;
+    }
+    next_tick_ += tick_period_;
+  }
+}
+
+}  // namespace duloc::agent
