@@ -135,7 +135,8 @@ dds::DataReader* MapParticipant::createReader(Endpoint endpoint, dds::DataReader
     if (routed_reply_topic_ == nullptr) {
       routed_reply_topic_ = required(
           participant_->create_contentfilteredtopic(std::string(kReplyTopic) + "/routed", reply_topic_,
-                                                    kReplyFilterExpression, {}, kReplyFilterClass),
+                                                    kReplyFilterExpression, {toHex(guidPrefix())},
+                                                    kReplyFilterClass),
           "content filtered reply topic");
     }
     topic = routed_reply_topic_;

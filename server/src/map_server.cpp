@@ -46,6 +46,9 @@ void validate(const MapServerConfig& config) {
   if (!(config.match_wait_s > 0.0)) throw std::invalid_argument("map server: match_wait_s must be > 0");
   if (config.max_queued_requests == 0) throw std::invalid_argument("map server: max_queued_requests must be > 0");
   if (config.stats_interval_s < 0.0) throw std::invalid_argument("map server: stats_interval_s must be >= 0");
+  if (config.reply_chunk_bytes < 1024 || config.reply_chunk_bytes > 63000) {
+    throw std::invalid_argument("map server: reply_chunk_bytes must be in 1024..63000");
+  }
 }
 
 struct MapServer::Impl {
@@ -74,6 +77,8 @@ struct MapServer::Impl {
   void watchStore();
   void senderLoop();
   void servePark(std::deque<QueuedRequest>& parked);
+  bool writeChunks(msg::TileReply& reply, const TileBytes& bytes,
+                   const eprosima::fastrtps::rtps::SampleIdentity& identity);
   void serve(const QueuedRequest& queued);
   TileBytes loadBytes(const std::string& name, std::uint64_t version);
   void recordWrite(double ms, bool ok);
@@ -172,9 +177,10 @@ void MapServer::Impl::serve(const QueuedRequest& queued) {
       reply.sha256(verdict.entry->sha256);
     }
   }
+  TileBytes bytes;
   if (verdict.status == msg::TILE_OK) {
     try {
-      reply.data() = *loadBytes(request.tile_id(), reply.version());
+      bytes = loadBytes(request.tile_id(), reply.version());
     } catch (const TileSourceError& e) {
       verdict.status = msg::TILE_UNAVAILABLE;
       verdict.message = e.what();
@@ -183,21 +189,48 @@ void MapServer::Impl::serve(const QueuedRequest& queued) {
   }
   reply.status(verdict.status);
   reply.message(verdict.message);
-  eprosima::fastrtps::rtps::WriteParams params;
-  params.related_sample_identity(queued.identity);
-  const auto t0 = Clock::now();
-  const bool ok = reply_writer->write(&reply, params);
-  recordWrite(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), ok);
+  const bool ok = writeChunks(reply, bytes, queued.identity);
   std::lock_guard<std::mutex> lock(stats_mutex);
   switch (verdict.status) {
     case msg::TILE_OK:
+      if (!ok) break;
       stats.replies_ok++;
-      stats.bytes_sent += reply.data().size();
+      stats.bytes_sent += bytes->size();
       break;
     case msg::TILE_NOT_FOUND: stats.not_found++; break;
     case msg::TILE_BAD_REQUEST: stats.bad_request++; break;
     case msg::TILE_UNAVAILABLE: stats.unavailable++; break;
   }
+}
+
+bool MapServer::Impl::writeChunks(msg::TileReply& reply, const TileBytes& bytes,
+                                  const eprosima::fastrtps::rtps::SampleIdentity& identity) {
+  const std::size_t total = bytes ? bytes->size() : 0;
+  const std::size_t chunk = config.reply_chunk_bytes;
+  const auto count = static_cast<std::uint32_t>(total == 0 ? 1 : (total + chunk - 1) / chunk);
+  reply.chunk_count(count);
+  reply.total_bytes(total);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    // Fresh per sample: write() overwrites the params' identities with the written sample's.
+    eprosima::fastrtps::rtps::WriteParams params;
+    params.related_sample_identity(identity);
+    reply.chunk_index(i);
+    const std::size_t begin = std::min(total, std::size_t{i} * chunk);
+    const std::size_t end = std::min(total, begin + chunk);
+    if (bytes) {
+      reply.data().assign(bytes->begin() + static_cast<long>(begin),
+                          bytes->begin() + static_cast<long>(end));
+    } else {
+      reply.data().clear();
+    }
+    const auto t0 = Clock::now();
+    const bool ok = reply_writer->write(&reply, params);
+    recordWrite(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), ok);
+    if (!ok) return false;  // the client's attempt times out and it asks again
+  }
+  std::lock_guard<std::mutex> lock(stats_mutex);
+  stats.chunks_sent += count;
+  return true;
 }
 
 void MapServer::Impl::servePark(std::deque<QueuedRequest>& parked) {

@@ -23,3 +23,11 @@ duloc_add_test(test_map_service_unit
 duloc_add_test(test_map_service_dds
   SOURCES test_map_service_dds.cpp
   LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)
+
+duloc_add_test(test_map_service_processes
+  SOURCES test_map_service_processes.cpp
+  LIBS duloc_map_service_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(test_map_service_processes PRIVATE
+  DULOC_MAPSERVER_BIN="$<TARGET_FILE:duloc-mapserver>"
+  DULOC_TILEFETCH_BIN="$<TARGET_FILE:duloc-tilefetch>")
+add_dependencies(test_map_service_processes duloc-mapserver duloc-tilefetch)

@@ -7,6 +7,8 @@
 #include <map_service.h>
 
 #include <atomic>
+#include <map>
+#include <optional>
 #include <mutex>
 #include <utility>
 
@@ -55,8 +57,9 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
     }
   }
 
-  void on_subscription_matched(dds::DataReader* /*reader*/,
+  void on_subscription_matched(dds::DataReader* reader,
                                const dds::SubscriptionMatchedStatus& status) override {
+    if (reader->get_topicdescription()->get_name() == map_service::kManifestTopic) return;
     reply_writers_matched = status.current_count;
     logger_.debug("reply reader: {} server writer(s) matched", status.current_count);
   }
@@ -85,8 +88,21 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
     while (reader->take_next_sample(&reply, &info) == ReturnCode_t::RETCODE_OK) {
       // Routing already filtered by participant; the client id guards against a mis-set filter.
       if (!info.valid_data || reply.client_id() != client_id_ || !on_response_) continue;
+      if (auto complete = reassemble(reply)) on_response_(std::move(*complete));
+    }
+  }
+
+  /// Collects a reply's chunks (in order, from one writer); returns the response once whole.
+  /// An incomplete run (a chunk lost to a full writer history) is dropped when the next run for
+  /// that request starts or when too many are open; the client's attempt then times out.
+  std::optional<TileResponse> reassemble(msg::TileReply& reply) {
+    constexpr std::size_t kMaxOpen = 64;
+    constexpr std::uint64_t kMaxTileBytes = 1ull << 30;
+    const std::uint64_t id = reply.request_id();
+    if (reply.chunk_index() == 0) {
+      if (reply.total_bytes() > kMaxTileBytes || reply.chunk_count() == 0) return std::nullopt;
       TileResponse response;
-      response.request_id = reply.request_id();
+      response.request_id = id;
       response.status = fromMsg(reply.status());
       response.map_id = reply.map_id();
       response.name = reply.tile_id();
@@ -94,10 +110,31 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
       response.sha256 = reply.sha256();
       response.message = reply.message();
       response.source = "dds";
-      response.data = std::move(reply.data());
-      on_response_(std::move(response));
+      response.data.reserve(static_cast<std::size_t>(reply.total_bytes()));
+      if (open_.size() >= kMaxOpen) open_.erase(open_.begin());
+      open_[id] = Partial{std::move(response), 0, reply.chunk_count(), reply.total_bytes()};
     }
+    const auto it = open_.find(id);
+    if (it == open_.end() || it->second.next_chunk != reply.chunk_index()) {
+      if (it != open_.end()) open_.erase(it);
+      return std::nullopt;
+    }
+    Partial& partial = it->second;
+    partial.response.data.insert(partial.response.data.end(), reply.data().begin(), reply.data().end());
+    if (++partial.next_chunk < partial.chunk_count) return std::nullopt;
+    std::optional<TileResponse> done;
+    if (partial.response.data.size() == partial.total_bytes) done = std::move(partial.response);
+    open_.erase(it);
+    return done;
   }
+
+  struct Partial {
+    TileResponse response;
+    std::uint32_t next_chunk = 0;
+    std::uint32_t chunk_count = 0;
+    std::uint64_t total_bytes = 0;
+  };
+  std::map<std::uint64_t, Partial> open_;  ///< by request id; ids grow, so begin() is the oldest
 
   std::string client_id_;
   Logger logger_;

@@ -23,6 +23,10 @@ struct MapServerConfig {
   /// (discovery is not symmetric in time); older ones are dropped and the client retries.
   double match_wait_s = 3.0;
   std::size_t max_queued_requests = 4096;  ///< beyond this requests are dropped (counted)
+  /// [bytes] tile bytes per reply sample. Kept below Fast DDS's ~64 KB fragment size: 2.9 does
+  /// not reserve room for the content-filter inline QoS when fragmenting, so fragmented replies
+  /// to several filtered readers overflow the message buffer and are never delivered.
+  std::uint32_t reply_chunk_bytes = 60000;
   double stats_interval_s = 10.0;       ///< [s] period of the statistics log line; 0: never
 };
 
@@ -39,6 +43,7 @@ struct MapServerStats {
   std::uint64_t bad_request = 0;
   std::uint64_t unavailable = 0;     ///< listed tile unreadable or corrupt on disk
   std::uint64_t write_failures = 0;  ///< write() returned false (history full past max_blocking_time)
+  std::uint64_t chunks_sent = 0;     ///< reply samples written
   std::uint64_t bytes_sent = 0;      ///< [bytes] tile payload of OK replies
   double max_write_ms = 0.0;         ///< [ms] longest single write() call
   std::uint64_t manifests_published = 0;

@@ -1,0 +1,197 @@
+// Multi-process tests with a real duloc-mapserver and several duloc-tilefetch clients on a
+// domain of this test's own: concurrent fetches arrive intact, an unknown tile gets NOT_FOUND,
+// re-tiling under the running server raises the version at the clients, and a server killed and
+// restarted mid-run loses no client. Every process is ended and its shared-memory files removed.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "duloc/map_tiles/tile_id.hpp"
+#include "map_service_support.hpp"
+
+namespace duloc::map_service {
+namespace {
+
+namespace mst = testing;
+using std::chrono::milliseconds;
+
+class MapServiceProcesses : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    domain_ = mst::testDomain();
+    params_.tiles_x = 4;
+    params_.tiles_y = 2;
+    params_.points_per_tile = 20000;  // ~300 KB tiles: several fragments each
+    manifest_ = mst::writeSyntheticStore(tiles(), params_);
+  }
+
+  void TearDown() override {
+    for (auto& p : processes_) {
+      if (p->running()) {
+        shm_.merge(p->mappedShmFiles());
+        p->wait(milliseconds(0));  // kills what is left
+      }
+    }
+    processes_.clear();
+    mst::removeShmFiles(shm_, domain_);
+  }
+
+  std::filesystem::path tiles() const { return dir_.path() / "tiles"; }
+
+  mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv) {
+    argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
+    processes_.push_back(std::make_unique<mst::ChildProcess>(
+        argv, dir_.path() / (name + ".out"), dir_.path() / (name + ".err")));
+    return *processes_.back();
+  }
+
+  mst::ChildProcess& startServer(const std::string& name) {
+    return spawn(name, {DULOC_MAPSERVER_BIN, "--tiles", tiles().string(), "--poll-interval", "0.1",
+                        "--log-level", "info"});
+  }
+
+  mst::ChildProcess& startClient(const std::string& id, std::vector<std::string> extra,
+                                 const std::string& timeout_s = "30") {
+    std::vector<std::string> argv{DULOC_TILEFETCH_BIN, "--client-id", id, "--log-level", "info",
+                                  "--timeout", timeout_s};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return spawn(id, argv);
+  }
+
+  /// Waits until the process's stderr contains `text`.
+  static bool waitForLog(mst::ChildProcess& p, const std::string& text, milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (p.errors().find(text) == std::string::npos) {
+      if (std::chrono::steady_clock::now() > deadline || !p.running()) {
+        return p.errors().find(text) != std::string::npos;
+      }
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    return true;
+  }
+
+  static nlohmann::json report(mst::ChildProcess& p) {
+    try {
+      return nlohmann::json::parse(p.output());
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "no JSON report: " << e.what() << "\n" << p.errors();
+      return nlohmann::json::object();
+    }
+  }
+
+  void expectIntact(const nlohmann::json& r, const map_tiles::Manifest& manifest) const {
+    ASSERT_TRUE(r.contains("tiles")) << r.dump();
+    EXPECT_EQ(r["tiles"].size(), manifest.tiles.size());
+    for (const auto& t : r["tiles"]) {
+      EXPECT_TRUE(t["intact"].get<bool>()) << t.dump();
+      const auto* entry = manifest.find(t["name"].get<std::string>());
+      ASSERT_NE(entry, nullptr);
+      EXPECT_EQ(t["version"].get<std::uint64_t>(), entry->version) << t.dump();
+      EXPECT_EQ(t["points"].get<std::size_t>(), params_.points_per_tile);
+    }
+  }
+
+  mst::TempDir dir_{"map_service_processes"};
+  int domain_ = 0;
+  mst::SyntheticStoreParams params_;
+  map_tiles::Manifest manifest_;
+  std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
+  std::set<std::string> shm_;
+};
+
+TEST_F(MapServiceProcesses, SeveralClientsFetchConcurrentlyAndEveryTileArrivesIntact) {
+  auto& server = startServer("server");
+  std::vector<mst::ChildProcess*> clients;
+  for (int i = 1; i <= 4; ++i) clients.push_back(&startClient("IGV0" + std::to_string(i), {"--tiles", "all"}));
+  for (auto* c : clients) {
+    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    const auto r = report(*c);
+    expectIntact(r, manifest_);
+    EXPECT_EQ(r["stats"]["hash_mismatches"], 0);
+    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size());
+  }
+  ASSERT_TRUE(server.running()) << server.errors();
+  server.signal(SIGTERM);
+  EXPECT_EQ(server.wait(milliseconds(10000)), 0) << server.errors();
+  EXPECT_NE(server.errors().find("stopping"), std::string::npos);
+}
+
+TEST_F(MapServiceProcesses, UnknownTileGetsNotFoundAndServerSurvives) {
+  auto& server = startServer("server");
+  auto& bad = startClient("IGV05", {"--tiles", "t_+0999_+0999"}, "5");
+  EXPECT_EQ(bad.wait(milliseconds(30000)), 2);  // missing, not a crash or a hang
+  const auto r = report(bad);
+  EXPECT_EQ(r["stats"]["not_found"], 1) << r.dump();
+  EXPECT_FALSE(r["tiles"][0]["held"].get<bool>());
+  auto& good = startClient("IGV06", {"--tiles", "all"});
+  EXPECT_EQ(good.wait(milliseconds(30000)), 0) << good.errors();
+  EXPECT_TRUE(server.running());
+}
+
+TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
+  auto& server = startServer("server");
+  const std::uint64_t next = manifest_.manifest_version + 1;
+  std::vector<mst::ChildProcess*> clients;
+  for (int i = 1; i <= 2; ++i) {
+    clients.push_back(&startClient("IGV1" + std::to_string(i), {"--tiles", "all", "--wait-version", std::to_string(next)}));
+  }
+  for (auto* c : clients) ASSERT_TRUE(waitForLog(*c, "initial load: 8 of 8", milliseconds(30000))) << c->errors();
+  const std::vector<std::string> changed{map_tiles::tileName({1, 0}), map_tiles::tileName({2, 1})};
+  const auto after = mst::changeTiles(tiles(), changed, params_, 42);
+  ASSERT_EQ(after.manifest_version, next);
+  for (auto* c : clients) {
+    EXPECT_EQ(c->wait(milliseconds(30000)), 0) << c->errors();
+    const auto r = report(*c);
+    EXPECT_TRUE(r["saw_version"].get<bool>());
+    EXPECT_EQ(r["stats"]["manifest_version"], next);
+    EXPECT_EQ(r["stats"]["outdated_seen"], changed.size());
+    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size() + changed.size());
+    expectIntact(r, after);
+    for (const auto& name : changed) {
+      EXPECT_GT(after.find(name)->version, manifest_.find(name)->version);
+    }
+  }
+  EXPECT_NE(server.errors().find("hot reload"), std::string::npos);
+}
+
+TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient) {
+  auto* server = &startServer("server_a");
+  std::vector<mst::ChildProcess*> clients;
+  for (int i = 1; i <= 3; ++i) {
+    clients.push_back(&startClient("IGV2" + std::to_string(i), {"--tiles", "all", "--pause", "3", "--attempt-timeout", "0.5"}));
+  }
+  for (auto* c : clients) ASSERT_TRUE(waitForLog(*c, "initial load: 4 of 4", milliseconds(30000))) << c->errors();
+  shm_.merge(server->mappedShmFiles());
+  server->signal(SIGKILL);
+  EXPECT_EQ(server->wait(milliseconds(5000)), -SIGKILL);
+  std::this_thread::sleep_for(milliseconds(1500));  // clients resume their fetches with no server
+  server = &startServer("server_b");
+  for (auto* c : clients) {
+    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    const auto r = report(*c);
+    expectIntact(r, manifest_);
+    ASSERT_EQ(r["server_ids"].size(), 2u);
+    EXPECT_NE(r["server_ids"][0], r["server_ids"][1]);  // the second half came from server B
+    // The first half was kept across the restart, not fetched again.
+    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size());
+  }
+  EXPECT_TRUE(server->running());
+}
+
+TEST_F(MapServiceProcesses, ClientsStartedBeforeTheServerGetTheirTiles) {
+  std::vector<mst::ChildProcess*> clients;
+  for (int i = 1; i <= 2; ++i) clients.push_back(&startClient("IGV3" + std::to_string(i), {"--tiles", "all"}));
+  std::this_thread::sleep_for(milliseconds(1000));
+  startServer("server");
+  for (auto* c : clients) {
+    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    expectIntact(report(*c), manifest_);
+  }
+}
+
+}  // namespace
+}  // namespace duloc::map_service
