@@ -11,6 +11,7 @@ add_library(duloc_map_tiles
   src/plane_fit.cpp
   src/sha256.cpp
   src/store_lock.cpp
+  src/tile_change.cpp
   src/tile_codec.cpp
   src/tile_error.cpp
   src/tile_header_codec.cpp

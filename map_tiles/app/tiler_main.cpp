@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -67,6 +68,7 @@ nlohmann::json reportJson(const mt::TilingReport& r, double read_s) {
           {"tiles_total", r.tiles_total},
           {"tiles_written", r.tiles_written},
           {"tiles_unchanged", r.tiles_unchanged},
+          {"tiles_similar", r.tiles_similar},
           {"tiles_removed", r.tiles_removed},
           {"planes_total", r.planes_total},
           {"bytes_on_disk", r.bytes_on_disk},
@@ -128,6 +130,18 @@ int main(int argc, char** argv) {
   app.add_option("--map-id", options.map_id,
                  "map id (default: the existing store's, else the PCD file name)");
   app.add_option("--zstd-level", options.params.encode.zstd_level, "1..19")->capture_default_str();
+  app.add_option("--change", options.params.change_detection,
+                 "when a listed tile counts as changed: exact (any point differs) or geometric "
+                 "(voxel planes appeared, vanished or moved; for a map from a new survey)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, mt::ChangeDetection>{
+              {"exact", mt::ChangeDetection::kContentHash},
+              {"geometric", mt::ChangeDetection::kGeometric}},
+          CLI::ignore_case))
+      ->default_str("exact");
+  app.add_option("--change-cluster", options.params.change.min_cluster_voxels,
+                 "geometric: connected changed voxels that make a tile changed")
+      ->capture_default_str();
   app.add_flag("!--keep-missing", options.params.remove_missing,
                "keep tiles the new map no longer covers");
   app.add_option("--json", options.json_path, "also write the tiling report to this file");

@@ -64,7 +64,9 @@ class TempFile {
   bool released_ = false;
 };
 
-void fsyncDirectory(const fs::path& dir) {
+}  // namespace
+
+void syncDirectory(const fs::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
   if (fd < 0) throw ioError(dir, "opening the directory", errno);
   const int rc = ::fsync(fd);
@@ -73,14 +75,13 @@ void fsyncDirectory(const fs::path& dir) {
   if (rc != 0) throw ioError(dir, "fsync of the directory", error_number);
 }
 
-}  // namespace
-
-void writeFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
+void writeFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes,
+                     bool sync_directory) {
   const fs::path target = path.parent_path().empty() ? fs::path(".") / path : path;
   TempFile temp(target);
   temp.writeAll(bytes);
   temp.renameTo(target);
-  fsyncDirectory(target.parent_path());
+  if (sync_directory) syncDirectory(target.parent_path());
 }
 
 std::vector<std::uint8_t> readFileBytes(const fs::path& path) {

@@ -155,12 +155,20 @@ bool TileStore::putTile(Tile tile, const EncodeOptions& options) {
                                 tileName(h.id)));
   }
   const ManifestEntry* listed = manifest_.find(h.id);
-  if (listed != nullptr && listed->content_sha256 == toHex(contentHash(tile))) return false;
+  if (listed != nullptr && listed->content_sha256 == toHex(contentHash(tile))) {
+    try {
+      readTileBytes(h.id);  // same content and an intact file: nothing to do
+      return false;
+    } catch (const TileError& e) {
+      logger_.warn("rewriting {}: {}", listed->name, e.what());  // repairs a damaged file
+    }
+  }
   h.tile_version = committed_.manifest_version + 1;
   if (h.created_ns == 0) h.created_ns = nowNs();
   const std::vector<std::uint8_t> file = encodeTile(tile, options);
   const ManifestEntry entry = entryFor(tile, file);
-  writeFileAtomic(pathOf(entry), file);
+  // The directory is synced once at commit(), before the manifest that names this file.
+  writeFileAtomic(pathOf(entry), file, /*sync_directory=*/false);
   auto it = std::lower_bound(manifest_.tiles.begin(), manifest_.tiles.end(), entry.id,
                              [](const ManifestEntry& e, const TileId& k) { return e.id < k; });
   if (it != manifest_.tiles.end() && it->id == entry.id) {
@@ -186,6 +194,7 @@ std::uint64_t TileStore::commit() {
   manifest_.manifest_version = committed_.manifest_version + 1;
   manifest_.updated_ns = nowNs();
   const std::string json = manifestToJson(manifest_);
+  syncDirectory(dir_);  // the staged tiles' renames are durable before a manifest names them
   writeFileAtomic(dir_ / kManifestFileName, std::vector<std::uint8_t>(json.begin(), json.end()));
   const Manifest replaced = std::move(committed_);
   committed_ = manifest_;

@@ -20,12 +20,34 @@ void validate(const TilerParams& params) {
                     fmt::format("tiler: tile_size_m = {} must be > 0", params.tile_size_m));
   }
   validate(params.planes);
+  validate(params.change);
   if (params.encode.zstd_level < 1 || params.encode.zstd_level > 19) {
     throw TileError(TileErrorKind::kInvalidArgument,
                     fmt::format("tiler: zstd_level = {} must be in 1..19",
                                 params.encode.zstd_level));
   }
 }
+
+namespace {
+
+// True when the store lists this tile and its planes match the new ones; an unreadable listed
+// tile counts as changed, so re-tiling also repairs a damaged store.
+bool similarToListed(const TileStore& store, const Tile& tile, const ChangeParams& change,
+                     const Logger& logger) {
+  if (store.manifest().find(tile.header.id) == nullptr) return false;
+  try {
+    const TileChange c = compareTiles(store.readTile(tile.header.id), tile, change);
+    logger.debug("{}: {} appeared, {} vanished, {} moved of {} planes, largest cluster {}",
+                 tileName(tile.header.id), c.appeared, c.disappeared, c.moved, c.firm_old,
+                 c.largest_cluster);
+    return !c.changed;
+  } catch (const TileError& e) {
+    logger.warn("rewriting {}: {}", tileName(tile.header.id), e.what());
+    return false;
+  }
+}
+
+}  // namespace
 
 std::map<TileId, std::vector<TilePoint>> splitIntoTiles(const std::vector<TilePoint>& points,
                                                         double tile_size_m, std::size_t* dropped) {
@@ -83,7 +105,11 @@ TilingReport tileMap(std::vector<TilePoint> points, const std::string& store_dir
     const auto last = points.begin() + static_cast<std::ptrdiff_t>(r.end);
     Tile tile = buildTile(r.id, std::vector<TilePoint>(first, last), params, 0);
     report.planes_total += tile.planes.size();
-    if (store.putTile(std::move(tile), params.encode)) {
+    if (params.change_detection == ChangeDetection::kGeometric &&
+        similarToListed(store, tile, params.change, logger)) {
+      ++report.tiles_unchanged;
+      ++report.tiles_similar;
+    } else if (store.putTile(std::move(tile), params.encode)) {
       ++report.tiles_written;
     } else {
       ++report.tiles_unchanged;

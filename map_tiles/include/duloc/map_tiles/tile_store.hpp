@@ -39,9 +39,14 @@ struct VerifyReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Writes `bytes` to `path` atomically: temp file in the same directory, fsync, rename, fsync
-/// of the directory. Throws TileError(kIo) naming the path; on failure the old file is intact.
-void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
+/// Writes `bytes` to `path` atomically: temp file in the same directory, fsync, rename, and
+/// (unless `sync_directory` is false) fsync of the directory, which makes the rename itself
+/// durable. Throws TileError(kIo) naming the path; on failure the old file is intact.
+void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
+                     bool sync_directory = true);
+
+/// fsync of a directory: makes the renames done in it durable. Throws TileError(kIo).
+void syncDirectory(const std::filesystem::path& dir);
 
 /// Whole file; throws TileError(kIo / kNotFound) naming the path.
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path);
@@ -84,7 +89,8 @@ class TileStore {
   Tile readTile(const TileId& id) const;
 
   /// Stages `tile` (whose map id and grid must be the store's): when its content hash equals the
-  /// listed tile's, nothing is written and false is returned; otherwise the tile gets the
+  /// listed tile's and that file is intact, nothing is written and false is returned; otherwise
+  /// (a damaged file is rewritten too) the tile gets the
   /// version of the coming commit (committed manifest version + 1, so a tile's versions only
   /// ever rise, even across removal and re-adding), its creation time (now, unless set), is
   /// written atomically under a new file name and listed in the in-memory manifest, and true is

@@ -11,12 +11,19 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/map_tiles/plane_fit.hpp"
+#include "duloc/map_tiles/tile_change.hpp"
 #include "duloc/map_tiles/tile.hpp"
 #include "duloc/map_tiles/tile_codec.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 
 namespace duloc::map_tiles {
+
+/// How a re-tiling run decides that a listed tile has changed (and gets a new version).
+enum class ChangeDetection {
+  kContentHash,  ///< any difference in points or planes: for maps rebuilt from the same data
+  kGeometric,    ///< voxel planes appeared, vanished or moved (compareTiles): for re-surveys
+};
 
 struct TilerParams {
   std::string map_id = "map";  ///< written into every tile and the manifest
@@ -25,6 +32,8 @@ struct TilerParams {
   EncodeOptions encode;        ///< zstd level
   /// Re-tiling removes tiles of the store that the new map no longer covers.
   bool remove_missing = true;
+  ChangeDetection change_detection = ChangeDetection::kContentHash;
+  ChangeParams change;         ///< limits of kGeometric
 };
 
 /// Throws TileError(kInvalidArgument) naming the field when a value is out of range.
@@ -36,6 +45,7 @@ struct TilingReport {
   std::size_t tiles_total = 0;      ///< tiles the map covers
   std::size_t tiles_written = 0;    ///< new or changed (their version bumped)
   std::size_t tiles_unchanged = 0;  ///< content hash as before: version kept
+  std::size_t tiles_similar = 0;    ///< of those, kGeometric found the same planes (old kept)
   std::size_t tiles_removed = 0;    ///< listed before, not covered any more
   std::size_t planes_total = 0;
   std::uint64_t bytes_on_disk = 0;  ///< [bytes] sum of the listed tile files
