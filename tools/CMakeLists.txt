@@ -2,3 +2,4 @@
 add_subdirectory(sim)
 add_subdirectory(eval)
 add_subdirectory(bag)
+add_subdirectory(mapbuild)

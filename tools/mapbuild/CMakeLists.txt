@@ -1,0 +1,34 @@
+# duloc_mapbuild: the prior-map algorithm (INS-like reference poses, deskew, free-space carving,
+# dynamic-point removal, interval sampling, voxel filter, scan-to-map refinement); no file I/O.
+# duloc_mapbuild_app + duloc-mapbuild: the survey bag, labels, world.json, PCD and report around it.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters)
+
+add_library(duloc_mapbuild
+  src/deskew.cpp
+  src/dynamic_filter.cpp
+  src/free_space_grid.cpp
+  src/ground_grid.cpp
+  src/ins_noise.cpp
+  src/map_builder.cpp
+  src/scan_refiner.cpp
+  src/voxel_filter.cpp)
+target_include_directories(duloc_mapbuild PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(duloc_mapbuild PUBLIC duloc_common Eigen3::Eigen PRIVATE pcl_common pcl_filters)
+duloc_target_defaults(duloc_mapbuild)
+
+add_library(duloc_mapbuild_app
+  app/src/mapbuild_app.cpp
+  app/src/pcd_io.cpp
+  app/src/progress.cpp
+  app/src/removal_score.cpp
+  app/src/survey_reader.cpp
+  app/src/world_labels.cpp)
+target_include_directories(duloc_mapbuild_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
+target_link_libraries(duloc_mapbuild_app
+  PUBLIC duloc_mapbuild duloc_common nlohmann_json::nlohmann_json
+  PRIVATE duloc_bag duloc_trajectory_io duloc_sim_base pcl_common pcl_io fmt::fmt)
+duloc_target_defaults(duloc_mapbuild_app)
+
+add_executable(duloc-mapbuild app/src/main.cpp)
+target_link_libraries(duloc-mapbuild PRIVATE duloc_mapbuild_app CLI11::CLI11)
+duloc_target_defaults(duloc-mapbuild)

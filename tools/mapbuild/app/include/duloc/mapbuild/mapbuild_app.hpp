@@ -1,0 +1,51 @@
+// The duloc-mapbuild role: survey bag in, map.pcd and a report out. main() fills the config
+// from the command line and calls run().
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/mapbuild/deskew.hpp"
+#include "duloc/mapbuild/ins_noise.hpp"
+#include "duloc/mapbuild/map_builder.hpp"
+#include "duloc/mapbuild/scan_refiner.hpp"
+
+namespace duloc::mapbuild {
+
+struct MapBuildConfig {
+  std::string survey_dir;   ///< the survey bag directory (DIR/survey)
+  std::string out_pcd;      ///< the map to write
+  std::string world_json;   ///< labels for scoring; "" : <survey_dir>/../world.json when it exists
+  std::string report_json;  ///< "" : no JSON report file
+  std::string removed_pcd;  ///< "" : none; else the removed points with their object id as `label`
+  InsNoiseParams ins;
+  bool refine = false;      ///< scan-to-map refinement of every sweep before mapping
+  RefineParams refine_params;
+  DeskewParams deskew;      ///< head positions: the simulator rig's (defaultMapBuildConfig)
+  Eigen::Isometry3d T_lidar_imu = Eigen::Isometry3d::Identity();  ///< the rig's LiDAR-IMU extrinsic
+  MapBuilderParams builder;
+};
+
+/// Defaults with the simulator rig's heads and T_lidar_imu (duloc::sim::VehicleRig).
+MapBuildConfig defaultMapBuildConfig();
+
+class MapBuildApp {
+ public:
+  MapBuildApp(MapBuildConfig config, Logger logger = {});
+  /// Builds and writes the map; returns the report (also written to report_json if set).
+  /// Throws SurveyError or std::runtime_error naming the file at fault.
+  nlohmann::json run();
+
+ private:
+  MapBuildConfig config_;
+  Logger logger_;
+};
+
+/// The human summary of a report, a few lines for stdout.
+std::string formatSummary(const nlohmann::json& report);
+
+}  // namespace duloc::mapbuild

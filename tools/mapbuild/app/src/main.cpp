@@ -1,0 +1,67 @@
+// duloc-mapbuild: builds the prior map (binary PCD, `map` frame) from a survey bag.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/mapbuild/mapbuild_app.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"duloc-mapbuild: the prior map from a survey bag: reference poses (ground truth + INS-like noise), "
+               "motion compensation, dynamic-object removal by free-space carving, interval sampling, voxel filter"};
+  duloc::mapbuild::MapBuildConfig config = duloc::mapbuild::defaultMapBuildConfig();
+  duloc::mapbuild::MapBuilderParams& builder = config.builder;
+  double ins_deg = config.ins.angle_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  double carve_angle_deg = builder.free_space.angular_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  std::string log_level = "info";
+  app.add_option("--survey", config.survey_dir, "survey bag directory (DIR/survey of duloc-sim survey)")->required();
+  app.add_option("--out", config.out_pcd, "map to write (binary PCD, x y z intensity, map frame)")->required();
+  app.add_option("--world", config.world_json, "world.json for scoring the removal [default: next to the survey]");
+  app.add_option("--report", config.report_json, "write the report as JSON");
+  app.add_option("--removed-out", config.removed_pcd,
+                 "write the removed points as PCD with their simulator object id as label");
+  app.add_option("--voxel", builder.voxel_filter.leaf_size_m, "voxel filter leaf [m]")->capture_default_str();
+  app.add_option("--interval", builder.interval, "interval sampling: keep every k-th point of a sweep")
+      ->capture_default_str();
+  app.add_option("--ins-noise-pos", config.ins.position_sigma_m, "INS-like position error per axis [m]")
+      ->capture_default_str();
+  app.add_option("--ins-noise-deg", ins_deg, "INS-like attitude error per axis [deg]")->capture_default_str();
+  app.add_option("--ins-seed", config.ins.seed, "seed of the INS-like error")->capture_default_str();
+  app.add_flag("--refine", config.refine, "scan-to-map refinement of each sweep (point-to-plane, INS prior)");
+  app.add_option("--carve-voxel", builder.free_space.voxel_size_m, "free-space evidence voxel [m]")
+      ->capture_default_str();
+  app.add_option("--carve-margin", builder.free_space.end_margin_m, "uncarved end of each ray [m]")
+      ->capture_default_str();
+  app.add_option("--carve-sigmas", builder.free_space.pass_sigmas,
+                 "a ray frees a voxel if it passes within this Mahalanobis distance of its hits")
+      ->capture_default_str();
+  app.add_option("--carve-noise", builder.free_space.noise_sigma_m, "noise added to the hits' spread [m]")
+      ->capture_default_str();
+  app.add_option("--carve-angle-deg", carve_angle_deg, "lateral ray uncertainty per metre travelled [deg]")
+      ->capture_default_str();
+  app.add_option("--carve-stride", builder.free_space.ray_stride, "carve with every n-th ray")->capture_default_str();
+  app.add_option("--min-free-sweeps", builder.dynamic.min_free_sweeps, "free sweeps needed to remove a point")
+      ->capture_default_str();
+  app.add_option("--free-hit-ratio", builder.dynamic.free_to_hit_ratio, "dynamic when free >= ratio x hit sweeps")
+      ->capture_default_str();
+  app.add_option("--min-free-outside", builder.dynamic.min_free_outside,
+                 "or: free sweeps before the first / after the last hit needed to remove a point")
+      ->capture_default_str();
+  app.add_option("--ground-band", builder.dynamic.ground_band_m, "points this close above the ground are kept [m]")
+      ->capture_default_str();
+  app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    config.ins.angle_sigma_rad = ins_deg * duloc::mapbuild::kRadPerDeg;
+    builder.free_space.angular_sigma_rad = carve_angle_deg * duloc::mapbuild::kRadPerDeg;
+    config.refine_params.prior_position_sigma_m = std::max(config.ins.position_sigma_m, 1e-3);
+    config.refine_params.prior_angle_sigma_rad = std::max(config.ins.angle_sigma_rad, 1e-4);
+    const duloc::Logger logger(duloc::makeStderrSink(), "duloc-mapbuild", duloc::parseLogLevel(log_level));
+    duloc::mapbuild::MapBuildApp role(config, logger);
+    std::cout << duloc::mapbuild::formatSummary(role.run()) << std::flush;
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "duloc-mapbuild: " << error.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,30 @@
+// INS-like reference poses: ground truth plus a smooth, bounded, seeded pose error, standing in
+// for the paper's FAST-LIO2 + high-precision INS survey trajectory.
+#pragma once
+
+#include <cstdint>
+
+#include "duloc/common/trajectory.hpp"
+
+namespace duloc::mapbuild {
+
+inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+/// The error is a second-order Gauss-Markov process per axis (white noise low-pass filtered
+/// twice with time constant `correlation_time_s`): it wanders like a random walk over seconds
+/// but stays bounded with the given standard deviation, and is smooth between 50 Hz poses.
+struct InsNoiseParams {
+  double position_sigma_m = 0.015;                        ///< per axis, stationary [m]
+  double angle_sigma_rad = 0.05 * kRadPerDeg;  ///< per axis, stationary [rad] (0.05 deg)
+  double correlation_time_s = 5.0;                        ///< [s]
+  std::uint64_t seed = 1;                                 ///< same seed: same error sequence
+
+  /// Throws std::invalid_argument naming the field if a value is negative or not finite.
+  void validate() const;
+};
+
+/// T_map_imu with the error applied: position + dp_map, orientation Exp(dtheta_map) * R_map_imu.
+/// Zero sigmas return the input unchanged.
+Trajectory addInsNoise(const Trajectory& T_map_imu, const InsNoiseParams& params);
+
+}  // namespace duloc::mapbuild

@@ -1,0 +1,259 @@
+// Hit statistics and ray carving (Amanatides & Woo voxel traversal) on a blocked voxel grid.
+#include "duloc/mapbuild/free_space_grid.hpp"
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace duloc::mapbuild {
+namespace {
+
+constexpr std::int32_t floorDiv(std::int32_t v, std::int32_t d) { return v >= 0 ? v / d : -((-v - 1) / d) - 1; }
+
+void increment(std::uint16_t& count) {
+  if (count < std::numeric_limits<std::uint16_t>::max()) ++count;
+}
+
+void requireRange(double value, double low, double high, const char* field) {
+  if (!std::isfinite(value) || value < low || value > high) {
+    throw std::invalid_argument(std::string("FreeSpaceParams.") + field + " must be in " + std::to_string(low) + ".." +
+                                std::to_string(high) + ", got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void FreeSpaceParams::validate() const {
+  requireRange(voxel_size_m, 0.05, 10.0, "voxel_size_m");
+  requireRange(end_margin_m, 0.0, 100.0, "end_margin_m");
+  requireRange(noise_sigma_m, 1e-3, 1.0, "noise_sigma_m");
+  requireRange(pass_sigmas, 0.1, 100.0, "pass_sigmas");
+  requireRange(angular_sigma_rad, 0.0, 0.1, "angular_sigma_rad");
+  if (ray_stride < 1) {
+    throw std::invalid_argument("FreeSpaceParams.ray_stride must be >= 1, got " + std::to_string(ray_stride));
+  }
+}
+
+FreeSpaceGrid::FreeSpaceGrid(const FreeSpaceParams& params) : params_(params) {
+  params_.validate();
+  inverse_voxel_ = static_cast<float>(1.0 / params_.voxel_size_m);
+}
+
+VoxelKey FreeSpaceGrid::blockOf(const VoxelKey& voxel) {
+  return {floorDiv(voxel.x, kBlockEdge), floorDiv(voxel.y, kBlockEdge), floorDiv(voxel.z, kBlockEdge)};
+}
+
+std::size_t FreeSpaceGrid::localIndex(const VoxelKey& voxel, const VoxelKey& block) {
+  return static_cast<std::size_t>(((voxel.x - block.x * kBlockEdge) * kBlockEdge + (voxel.y - block.y * kBlockEdge)) *
+                                      kBlockEdge +
+                                  (voxel.z - block.z * kBlockEdge));
+}
+
+const FreeSpaceGrid::Cell* FreeSpaceGrid::findCell(const VoxelKey& voxel) const {
+  const VoxelKey block = blockOf(voxel);
+  const auto it = block_index_.find(block);
+  if (it == block_index_.end()) return nullptr;
+  const std::uint32_t index = block_cells_[it->second * kBlockCells + localIndex(voxel, block)];
+  return index == kNoCell ? nullptr : &cells_[index];
+}
+
+FreeSpaceGrid::Cell* FreeSpaceGrid::findCell(const VoxelKey& voxel) {
+  return const_cast<Cell*>(static_cast<const FreeSpaceGrid&>(*this).findCell(voxel));
+}
+
+FreeSpaceGrid::Cell& FreeSpaceGrid::cellForHit(const VoxelKey& voxel) {
+  const VoxelKey block = blockOf(voxel);
+  const auto [it, inserted] = block_index_.try_emplace(block, static_cast<std::uint32_t>(block_index_.size()));
+  if (inserted) {
+    block_cells_.resize(block_cells_.size() + kBlockCells, kNoCell);
+    stats_.blocks = block_index_.size();
+  }
+  std::uint32_t& index = block_cells_[it->second * kBlockCells + localIndex(voxel, block)];
+  if (index == kNoCell) {
+    index = static_cast<std::uint32_t>(cells_.size());
+    cells_.emplace_back();
+    stats_.occupied_voxels = cells_.size();
+  }
+  return cells_[index];
+}
+
+void FreeSpaceGrid::addHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index) {
+  if (closed_) throw std::logic_error("FreeSpaceGrid::addHits after carve()");
+  if (sweep_index < 0) throw std::invalid_argument("FreeSpaceGrid::addHits: negative sweep index");
+  const float size = static_cast<float>(params_.voxel_size_m);
+  for (const Eigen::Vector3f& p : p_map) {
+    const VoxelKey key = voxelKeyOf(p, inverse_voxel_);
+    Cell& cell = cellForHit(key);
+    if (cell.final_hit != sweep_index) {
+      if (cell.first_hit < 0) cell.first_hit = sweep_index;
+      cell.final_hit = sweep_index;
+      increment(cell.hit_sweeps);
+    }
+    // Offsets from the voxel corner stay below one voxel, so float sums keep their precision.
+    const float x = p.x() - static_cast<float>(key.x) * size;
+    const float y = p.y() - static_cast<float>(key.y) * size;
+    const float z = p.z() - static_cast<float>(key.z) * size;
+    float* m = cell.moments;
+    m[0] += x;
+    m[1] += y;
+    m[2] += z;
+    m[3] += x * x;
+    m[4] += x * y;
+    m[5] += x * z;
+    m[6] += y * y;
+    m[7] += y * z;
+    m[8] += z * z;
+    ++cell.points;
+  }
+}
+
+void FreeSpaceGrid::closeCell(Cell& cell, const VoxelKey& voxel) const {
+  const double n = static_cast<double>(cell.points);
+  const float* m = cell.moments;
+  const Eigen::Vector3d mean(m[0] / n, m[1] / n, m[2] / n);
+  Eigen::Matrix3d second;
+  second << m[3], m[4], m[5], m[4], m[6], m[7], m[5], m[7], m[8];
+  Eigen::Matrix3d covariance = second / n - mean * mean.transpose();
+  covariance += params_.noise_sigma_m * params_.noise_sigma_m * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d information = covariance.inverse();
+  const double size = params_.voxel_size_m;
+  const Eigen::Vector3d corner(voxel.x * size, voxel.y * size, voxel.z * size);
+  const Eigen::Vector3d centre = corner + mean;
+  float* out = cell.moments;
+  out[0] = static_cast<float>(centre.x());
+  out[1] = static_cast<float>(centre.y());
+  out[2] = static_cast<float>(centre.z());
+  out[3] = static_cast<float>(information(0, 0));
+  out[4] = static_cast<float>(information(0, 1));
+  out[5] = static_cast<float>(information(0, 2));
+  out[6] = static_cast<float>(information(1, 1));
+  out[7] = static_cast<float>(information(1, 2));
+  out[8] = static_cast<float>(information(2, 2));
+}
+
+void FreeSpaceGrid::close() {
+  if (closed_) return;
+  closed_ = true;
+  for (const auto& [block, block_slot] : block_index_) {
+    for (std::size_t local = 0; local < kBlockCells; ++local) {
+      const std::uint32_t index = block_cells_[block_slot * kBlockCells + local];
+      if (index == kNoCell) continue;
+      const auto l = static_cast<std::int32_t>(local);
+      const VoxelKey voxel{block.x * kBlockEdge + l / (kBlockEdge * kBlockEdge),
+                           block.y * kBlockEdge + (l / kBlockEdge) % kBlockEdge, block.z * kBlockEdge + l % kBlockEdge};
+      closeCell(cells_[index], voxel);
+    }
+  }
+}
+
+void FreeSpaceGrid::markHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index) {
+  for (const Eigen::Vector3f& p : p_map) {
+    if (Cell* cell = findCell(voxelKeyOf(p, inverse_voxel_))) cell->marked_hit = sweep_index;
+  }
+}
+
+void FreeSpaceGrid::carve(const std::vector<Eigen::Vector3f>& origin_map, const std::vector<Eigen::Vector3f>& p_map,
+                          int sweep_index) {
+  if (origin_map.size() != p_map.size()) {
+    throw std::invalid_argument("FreeSpaceGrid::carve: " + std::to_string(origin_map.size()) + " origins for " +
+                                std::to_string(p_map.size()) + " points");
+  }
+  if (sweep_index < 0) throw std::invalid_argument("FreeSpaceGrid::carve: negative sweep index");
+  close();
+  markHits(p_map, sweep_index);
+  const auto stride = static_cast<std::size_t>(params_.ray_stride);
+  for (std::size_t i = 0; i < p_map.size(); i += stride) carveRay(origin_map[i], p_map[i], sweep_index);
+}
+
+bool FreeSpaceGrid::passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+                                  float stop) const {
+  // Closest approach of the line origin + t dir to the hits' Gaussian in the Mahalanobis
+  // metric S: t* = -(a'Sd)/(d'Sd), m^2 = a'Sa - (a'Sd)^2/(d'Sd), with a = origin - mean.
+  const float* m = cell.moments;
+  const Eigen::Vector3f a = origin - Eigen::Vector3f(m[0], m[1], m[2]);
+  const Eigen::Vector3f Sd(m[3] * dir.x() + m[4] * dir.y() + m[5] * dir.z(),
+                           m[4] * dir.x() + m[6] * dir.y() + m[7] * dir.z(),
+                           m[5] * dir.x() + m[7] * dir.y() + m[8] * dir.z());
+  const Eigen::Vector3f Sa(m[3] * a.x() + m[4] * a.y() + m[5] * a.z(), m[4] * a.x() + m[6] * a.y() + m[7] * a.z(),
+                           m[5] * a.x() + m[7] * a.y() + m[8] * a.z());
+  const float dSd = dir.dot(Sd);
+  const float aSd = a.dot(Sd);
+  if (dSd <= 0.0F) return false;
+  const float t = -aSd / dSd;
+  if (t >= stop) return false;
+  const float threshold = static_cast<float>(params_.pass_sigmas * params_.pass_sigmas);
+  const float noise_sq = static_cast<float>(params_.noise_sigma_m * params_.noise_sigma_m);
+  const float lateral = static_cast<float>(params_.angular_sigma_rad) * t;
+  return (a.dot(Sa) - aSd * aSd / dSd) * (noise_sq + lateral * lateral) < threshold * noise_sq;
+}
+
+void FreeSpaceGrid::carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int sweep_index) {
+  const Eigen::Vector3f d = end - origin;
+  const float length = d.norm();
+  const float stop = length - static_cast<float>(params_.end_margin_m);
+  if (stop <= 0.0F) return;
+  ++stats_.rays_carved;
+  const Eigen::Vector3f dir = d / length;
+  const float size = static_cast<float>(params_.voxel_size_m);
+  const VoxelKey start = voxelKeyOf(origin, inverse_voxel_);
+  std::int32_t v[3] = {start.x, start.y, start.z};
+  std::int32_t step[3];
+  float t_max[3];
+  float t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    if (dir[a] > 0.0F) {
+      step[a] = 1;
+      t_max[a] = (static_cast<float>(v[a] + 1) * size - origin[a]) / dir[a];
+      t_delta[a] = size / dir[a];
+    } else if (dir[a] < 0.0F) {
+      step[a] = -1;
+      t_max[a] = (static_cast<float>(v[a]) * size - origin[a]) / dir[a];
+      t_delta[a] = -size / dir[a];
+    } else {
+      step[a] = 0;
+      t_max[a] = std::numeric_limits<float>::infinity();
+      t_delta[a] = std::numeric_limits<float>::infinity();
+    }
+  }
+  // Consecutive voxels mostly share a block: look the block up only when it changes.
+  VoxelKey cached_block{std::numeric_limits<std::int32_t>::min(), 0, 0};
+  const std::uint32_t* cached_cells = nullptr;
+  for (;;) {
+    const VoxelKey voxel{v[0], v[1], v[2]};
+    const VoxelKey block = blockOf(voxel);
+    if (block != cached_block) {
+      cached_block = block;
+      const auto it = block_index_.find(block);
+      cached_cells = it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
+    }
+    ++stats_.voxel_steps;
+    if (cached_cells != nullptr) {
+      const std::uint32_t index = cached_cells[localIndex(voxel, block)];
+      if (index != kNoCell) {
+        Cell& cell = cells_[index];
+        if (cell.marked_hit != sweep_index && cell.last_free != sweep_index && passesThrough(cell, origin, dir, stop)) {
+          cell.last_free = sweep_index;
+          increment(cell.free_sweeps);
+          if (sweep_index < cell.first_hit) increment(cell.free_before);
+          if (sweep_index > cell.final_hit) increment(cell.free_after);
+          ++stats_.free_marks;
+        }
+      }
+    }
+    const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[axis] >= stop) break;
+    v[axis] += step[axis];
+    t_max[axis] += t_delta[axis];
+  }
+}
+
+VoxelEvidence FreeSpaceGrid::evidence(const Eigen::Vector3f& p_map) const {
+  const Cell* cell = findCell(voxelKeyOf(p_map, inverse_voxel_));
+  if (cell == nullptr) return {};
+  return {cell->hit_sweeps, cell->free_sweeps, cell->free_before, cell->free_after};
+}
+
+}  // namespace duloc::mapbuild

@@ -1,0 +1,154 @@
+// Point-to-plane Gauss-Newton against voxel planes, with an INS prior.
+#include "duloc/mapbuild/scan_refiner.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace duloc::mapbuild {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+Eigen::Matrix3d expSo3(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  if (angle < 1e-12) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
+}
+
+void requirePositive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument(std::string("RefineParams.") + field + " must be > 0, got " + std::to_string(value));
+  }
+}
+
+}  // namespace
+
+void RefineParams::validate() const {
+  requirePositive(map_voxel_m, "map_voxel_m");
+  requirePositive(max_plane_thickness_m, "max_plane_thickness_m");
+  requirePositive(max_residual_m, "max_residual_m");
+  requirePositive(residual_sigma_m, "residual_sigma_m");
+  requirePositive(huber_m, "huber_m");
+  requirePositive(prior_position_sigma_m, "prior_position_sigma_m");
+  requirePositive(prior_angle_sigma_rad, "prior_angle_sigma_rad");
+  requirePositive(convergence_m, "convergence_m");
+  if (max_points_per_voxel < 3 || min_points_for_plane < 3 || min_points_for_plane > max_points_per_voxel) {
+    throw std::invalid_argument("RefineParams: need 3 <= min_points_for_plane <= max_points_per_voxel");
+  }
+  if (point_stride < 1 || max_iterations < 1 || min_correspondences < 6) {
+    throw std::invalid_argument("RefineParams: point_stride and max_iterations must be >= 1, min_correspondences >= 6");
+  }
+}
+
+ScanRefiner::ScanRefiner(const RefineParams& params) : params_(params) {
+  params_.validate();
+  inverse_voxel_ = static_cast<float>(1.0 / params_.map_voxel_m);
+}
+
+void ScanRefiner::fitPlane(Voxel& voxel) const {
+  voxel.dirty = false;
+  voxel.planar = false;
+  if (static_cast<int>(voxel.points.size()) < params_.min_points_for_plane) return;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3f& p : voxel.points) mean += p.cast<double>();
+  mean /= static_cast<double>(voxel.points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3f& p : voxel.points) {
+    const Eigen::Vector3d d = p.cast<double>() - mean;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(voxel.points.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  // Eigenvalues ascend: the smallest is the variance across the plane.
+  const double thickness = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
+  voxel.centroid = mean;
+  voxel.normal = solver.eigenvectors().col(0);
+  voxel.planar = thickness <= params_.max_plane_thickness_m && solver.eigenvalues()(1) > 4.0 * solver.eigenvalues()(0);
+}
+
+const ScanRefiner::Voxel* ScanRefiner::planeAt(const Eigen::Vector3d& p_map) {
+  const auto it = voxels_.find(voxelKeyOf(p_map.cast<float>(), inverse_voxel_));
+  if (it == voxels_.end()) return nullptr;
+  if (it->second.dirty) fitPlane(it->second);
+  return it->second.planar ? &it->second : nullptr;
+}
+
+void ScanRefiner::addToMap(const DeskewedSweep& sweep, const Eigen::Isometry3d& T_correction) {
+  const Eigen::Isometry3f T = T_correction.cast<float>();
+  const auto stride = static_cast<std::size_t>(params_.point_stride);
+  for (std::size_t i = 0; i < sweep.size(); i += stride) {
+    const Eigen::Vector3f p = T * sweep.p_map[i];
+    Voxel& voxel = voxels_[voxelKeyOf(p, inverse_voxel_)];
+    if (static_cast<int>(voxel.points.size()) >= params_.max_points_per_voxel) continue;
+    voxel.points.push_back(p);
+    voxel.dirty = true;
+  }
+}
+
+RefineResult ScanRefiner::refine(const DeskewedSweep& sweep) {
+  RefineResult result;
+  if (sweep.size() == 0) return result;
+  // Rotate about the sweep's sensor position, not the map origin a kilometre away, so that
+  // rotation and translation stay decoupled and the prior means what it says.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3f& o : sweep.origin_map) centre += o.cast<double>();
+  centre /= static_cast<double>(sweep.size());
+  std::vector<Eigen::Vector3d> q;
+  const auto stride = static_cast<std::size_t>(params_.point_stride);
+  for (std::size_t i = 0; i < sweep.size(); i += stride) q.push_back(sweep.p_map[i].cast<double>() - centre);
+
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  Vector6d prior_information;
+  prior_information << Eigen::Vector3d::Constant(1.0 / (params_.prior_position_sigma_m * params_.prior_position_sigma_m)),
+      Eigen::Vector3d::Constant(1.0 / (params_.prior_angle_sigma_rad * params_.prior_angle_sigma_rad));
+  const double measurement_information = 1.0 / (params_.residual_sigma_m * params_.residual_sigma_m);
+  bool matched = !voxels_.empty();
+  for (int iteration = 0; matched && iteration < params_.max_iterations; ++iteration) {
+    Matrix6d H = prior_information.asDiagonal();
+    // Prior on the correction itself: residual [t; log R], linearised for small corrections.
+    const Eigen::AngleAxisd angle_axis(R);
+    Vector6d state;
+    state << t, angle_axis.angle() * angle_axis.axis();
+    Vector6d g = prior_information.cwiseProduct(state);
+    std::size_t correspondences = 0;
+    for (const Eigen::Vector3d& qi : q) {
+      const Eigen::Vector3d p = R * qi + t;
+      const Voxel* plane = planeAt(p + centre);
+      if (plane == nullptr) continue;
+      const double r = plane->normal.dot(p + centre - plane->centroid);
+      if (std::abs(r) > params_.max_residual_m) continue;
+      Vector6d J;
+      J << plane->normal, p.cross(plane->normal);  // d r / d (dt, dtheta) for p <- Exp(dtheta) p + dt
+      const double w = (std::abs(r) <= params_.huber_m ? 1.0 : params_.huber_m / std::abs(r)) * measurement_information;
+      H += w * J * J.transpose();
+      g += w * J * r;
+      ++correspondences;
+    }
+    result.correspondences = correspondences;
+    result.iterations = iteration + 1;
+    if (correspondences < static_cast<std::size_t>(params_.min_correspondences)) {
+      matched = false;
+      break;
+    }
+    const Vector6d delta = -H.ldlt().solve(g);
+    const Eigen::Matrix3d dR = expSo3(delta.tail<3>());
+    R = dR * R;
+    t = dR * t + delta.head<3>();
+    if (delta.head<3>().norm() + 10.0 * delta.tail<3>().norm() < params_.convergence_m) break;
+  }
+  if (matched) {
+    result.T_correction.linear() = R;
+    result.T_correction.translation() = t + centre - R * centre;
+  } else {
+    result.T_correction = Eigen::Isometry3d::Identity();
+  }
+  addToMap(sweep, result.T_correction);
+  return result;
+}
+
+}  // namespace duloc::mapbuild
