@@ -1,6 +1,6 @@
 # duloc_core: filter state and math of the DuLoc estimator (paper Sec. III). Pure computation.
 add_library(duloc_core src/so3.cpp src/state.cpp src/process_model.cpp src/imu_measurement.cpp
-  src/local_map_hash.cpp src/local_map.cpp src/local_map_plane.cpp
+  src/local_map_hash.cpp src/local_map.cpp src/local_map_search.cpp src/local_map_plane.cpp
   src/point_to_plane.cpp src/iterated_update.cpp src/prior_map.cpp src/sweep_preprocessing.cpp
   src/motion_compensation.cpp src/sweep_matcher.cpp src/estimator_params.cpp src/estimator.cpp
   src/estimator_init.cpp)

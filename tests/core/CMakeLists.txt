@@ -2,3 +2,14 @@ duloc_add_test(test_core SOURCES test_so3.cpp test_state.cpp test_process_model.
                test_local_map.cpp test_local_map_plane.cpp
                test_iterated_update.cpp test_sweep_pipeline.cpp
                LIBS duloc_core)
+
+# bench_local_map: not a test; run by hand. Needs nanoflann (Debian libnanoflann-dev) for the baseline.
+if(DULOC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  find_package(nanoflann QUIET)
+  if(benchmark_FOUND AND nanoflann_FOUND)
+    add_executable(bench_local_map bench_local_map.cpp)
+    target_link_libraries(bench_local_map PRIVATE duloc_core nanoflann::nanoflann benchmark::benchmark)
+    duloc_target_defaults(bench_local_map)
+  endif()
+endif()

@@ -271,29 +271,66 @@ TEST(LocalMap, MemoryIsReportedAndClearReleasesIt) {
   EXPECT_EQ(map.size(), 1u);
 }
 
-TEST(VoxelHashIndex, MatchesAStandardMapUnderInsertAndErase) {
-  VoxelHashIndex index;
+TEST(KeyTable, MatchesAStandardMapUnderInsertAndErase) {
+  KeyTable table;
   std::unordered_map<std::uint64_t, std::int32_t> reference;
   std::mt19937 rng(13);
   std::uniform_int_distribution<std::int32_t> coord(-20, 20);
   for (std::int32_t step = 0; step < 50000; ++step) {
     const std::uint64_t key = packVoxelKey(VoxelCoord{coord(rng), coord(rng), coord(rng) / 4});
     if (reference.count(key) != 0) {
-      EXPECT_TRUE(index.erase(key));
+      EXPECT_TRUE(table.erase(key));
       reference.erase(key);
     } else {
-      index.insert(key, step);
+      table.insert(key, step);
+      reference.emplace(key, step);
+    }
+    ASSERT_EQ(table.size(), reference.size());
+    if (step % 1000 == 0) {
+      for (const auto& [k, value] : reference) ASSERT_EQ(table.find(k), value);
+    }
+  }
+  for (const auto& [k, value] : reference) ASSERT_EQ(table.find(k), value);
+  EXPECT_FALSE(table.erase(packVoxelKey(VoxelCoord{100, 100, 100})));
+  EXPECT_EQ(table.find(packVoxelKey(VoxelCoord{100, 100, 100})), KeyTable::kNotFound);
+  EXPECT_NE(packVoxelKey(VoxelCoord{-1, 0, 0}), packVoxelKey(VoxelCoord{0, 0, -1}));
+}
+
+TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
+  VoxelIndex index;
+  std::unordered_map<std::uint64_t, std::int32_t> reference;
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<std::int32_t> coord(-9, 9);
+  std::size_t freed_blocks = 0;
+  for (std::int32_t step = 0; step < 40000; ++step) {
+    const VoxelCoord c{coord(rng), coord(rng), coord(rng)};
+    const std::uint64_t key = packVoxelKey(c);
+    if (reference.count(key) != 0) {
+      EXPECT_TRUE(index.erase(c));
+      EXPECT_FALSE(index.erase(c));
+      reference.erase(key);
+      freed_blocks += index.block(VoxelIndex::blockKey(c)) == nullptr ? 1 : 0;
+    } else {
+      EXPECT_EQ(index.find(c), VoxelIndex::kNotFound);
+      index.insert(c, step);
       reference.emplace(key, step);
     }
     ASSERT_EQ(index.size(), reference.size());
-    if (step % 1000 == 0) {
-      for (const auto& [k, slot] : reference) ASSERT_EQ(index.find(k), slot);
+    ASSERT_EQ(index.find(c), reference.count(key) != 0 ? reference[key] : VoxelIndex::kNotFound);
+  }
+  for (std::int32_t x = -10; x <= 10; ++x) {
+    for (std::int32_t y = -10; y <= 10; ++y) {
+      for (std::int32_t z = -10; z <= 10; ++z) {
+        const auto it = reference.find(packVoxelKey(VoxelCoord{x, y, z}));
+        ASSERT_EQ(index.find(VoxelCoord{x, y, z}), it == reference.end() ? VoxelIndex::kNotFound : it->second);
+      }
     }
   }
-  for (const auto& [k, slot] : reference) ASSERT_EQ(index.find(k), slot);
-  EXPECT_FALSE(index.erase(packVoxelKey(VoxelCoord{100, 100, 100})));
-  EXPECT_EQ(index.find(packVoxelKey(VoxelCoord{100, 100, 100})), VoxelHashIndex::kNotFound);
-  EXPECT_NE(packVoxelKey(VoxelCoord{-1, 0, 0}), packVoxelKey(VoxelCoord{0, 0, -1}));
+  EXPECT_GT(freed_blocks, 0u);  // emptied blocks leave the table
+  // -1 and 0 are in different blocks; -4 and -1 in the same one.
+  EXPECT_NE(VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}), VoxelIndex::blockKey(VoxelCoord{0, 0, 0}));
+  EXPECT_EQ(VoxelIndex::blockKey(VoxelCoord{-4, 0, 0}), VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}));
+  EXPECT_NE(VoxelIndex::cellOf(VoxelCoord{-4, 0, 0}), VoxelIndex::cellOf(VoxelCoord{-1, 0, 0}));
 }
 
 }  // namespace

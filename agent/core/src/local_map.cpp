@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -36,30 +37,16 @@ void LocalMapParams::validate() const {
   require(max_range > 0.0, "max_range", "> 0 [m]");
   require(std::isfinite(range_check_travel) && range_check_travel >= 0.0, "range_check_travel",
           ">= 0 [m]");
-  require(std::isfinite(max_search_radius) && max_search_radius > 0.0, "max_search_radius", "> 0 [m]");
+  require(std::isfinite(max_search_radius) && max_search_radius > 0.0 &&
+              max_search_radius <= kMaxSearchRings * voxel_size,
+          "max_search_radius", "> 0 and <= kMaxSearchRings * voxel_size [m]");
 }
-
-/// A neighbour candidate: squared distance in voxel-local float coordinates and where it lives.
-struct LocalMap::Candidate {
-  float distance_sq = 0.0f;
-  std::int32_t slot = -1;
-  std::uint32_t index = 0;
-};
 
 LocalMap::LocalMap(const LocalMapParams& params) : params_(params) {
   params_.validate();
   inv_voxel_size_ = 1.0 / params_.voxel_size;
-  stride_ = 3 * params_.max_points_per_voxel;
-}
-
-VoxelCoord LocalMap::coordOf(const Eigen::Vector3d& p) const {
-  return VoxelCoord{static_cast<std::int32_t>(std::floor(p.x() * inv_voxel_size_)),
-                    static_cast<std::int32_t>(std::floor(p.y() * inv_voxel_size_)),
-                    static_cast<std::int32_t>(std::floor(p.z() * inv_voxel_size_))};
-}
-
-Eigen::Vector3d LocalMap::originOf(const VoxelCoord& c) const {
-  return Eigen::Vector3d(c.x, c.y, c.z) * params_.voxel_size;
+  stride_ = 1 + 3 * params_.max_points_per_voxel;
+  initSearch();
 }
 
 void LocalMap::unlink(std::int32_t slot) {
@@ -71,22 +58,31 @@ void LocalMap::unlink(std::int32_t slot) {
   v.prev = v.next = -1;
 }
 
-void LocalMap::touch(std::int32_t slot, std::uint64_t frame) {
+void LocalMap::pushFront(std::int32_t slot) {
   Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-  v.last_seen = frame;
-  if (lru_head_ == slot) return;
-  if (v.prev >= 0) unlink(slot);  // a voxel other than the head is in the list iff it has a prev
+  v.prev = -1;
   v.next = lru_head_;
   if (lru_head_ >= 0) voxels_[static_cast<std::size_t>(lru_head_)].prev = slot;
   lru_head_ = slot;
   if (lru_tail_ < 0) lru_tail_ = slot;
 }
 
+void LocalMap::touch(std::int32_t slot, std::uint64_t frame) {
+  Voxel& v = voxels_[static_cast<std::size_t>(slot)];
+  // Seen already in this frame: it is among this frame's voxels at the head, where order is moot.
+  if (v.last_seen == frame) return;
+  v.last_seen = frame;
+  if (lru_head_ == slot) return;
+  unlink(slot);
+  pushFront(slot);
+}
+
 void LocalMap::removeVoxel(std::int32_t slot) {
   Voxel& v = voxels_[static_cast<std::size_t>(slot)];
   unlink(slot);
-  index_.erase(v.key);
-  point_count_ -= v.count;
+  index_.erase(v.coord);
+  point_count_ -= countOf(slot);
+  setCount(slot, 0);
   v = Voxel{};
   free_slots_.push_back(slot);
 }
@@ -105,11 +101,12 @@ std::int32_t LocalMap::acquireVoxel(const VoxelCoord& c, std::uint64_t frame, Lo
   const std::int32_t slot = free_slots_.back();
   free_slots_.pop_back();
   Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-  v.key = packVoxelKey(c);
   v.coord = c;
-  v.count = 0;
-  index_.insert(v.key, slot);
-  touch(slot, frame);
+  v.used = true;
+  v.last_seen = frame;
+  setCount(slot, 0);
+  index_.insert(c, slot);
+  pushFront(slot);
   return slot;
 }
 
@@ -127,31 +124,32 @@ void LocalMap::pruneRangeAndAge(const Eigen::Vector3d& p_map_vehicle, std::uint6
   range_origin_ = p_map_vehicle;
   const double half = 0.5 * params_.voxel_size;
   const double range_sq = params_.max_range * params_.max_range;
-  for (std::int32_t slot = lru_head_; slot >= 0;) {
-    const Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-    const std::int32_t next = v.next;
+  // The pool in memory order, not the LRU list: a sequential pass instead of a pointer chase.
+  for (std::size_t slot = 0; slot < voxels_.size(); ++slot) {
+    const Voxel& v = voxels_[slot];
+    if (!v.used) continue;
     const Eigen::Vector3d centre = originOf(v.coord) + Eigen::Vector3d::Constant(half);
     if ((centre - p_map_vehicle).squaredNorm() > range_sq) {
-      removeVoxel(slot);
+      removeVoxel(static_cast<std::int32_t>(slot));
       ++stats.evicted_voxels;
     }
-    slot = next;
   }
 }
 
 bool LocalMap::addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats) {
-  Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-  const std::size_t n = params_.max_points_per_voxel;
-  if (v.count >= n) {
+  const std::uint32_t count = countOf(slot);
+  if (count >= params_.max_points_per_voxel) {
     ++stats.rejected_full;
     return false;
   }
-  const Eigen::Vector3f local = (p_map - originOf(v.coord)).cast<float>();
-  float* xs = coordsOf(slot);
+  const Eigen::Vector3f local =
+      (p_map - originOf(voxels_[static_cast<std::size_t>(slot)].coord)).cast<float>();
+  const std::size_t n = params_.max_points_per_voxel;
+  float* xs = pointsOf(slot);
   float* ys = xs + n;
   float* zs = ys + n;
   const auto spacing_sq = static_cast<float>(params_.min_point_spacing * params_.min_point_spacing);
-  for (std::uint32_t i = 0; i < v.count; ++i) {
+  for (std::uint32_t i = 0; i < count; ++i) {
     const float dx = xs[i] - local.x();
     const float dy = ys[i] - local.y();
     const float dz = zs[i] - local.z();
@@ -160,10 +158,10 @@ bool LocalMap::addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMa
       return false;
     }
   }
-  xs[v.count] = local.x();
-  ys[v.count] = local.y();
-  zs[v.count] = local.z();
-  ++v.count;
+  xs[count] = local.x();
+  ys[count] = local.y();
+  zs[count] = local.z();
+  setCount(slot, count + 1);
   ++point_count_;
   ++stats.added;
   return true;
@@ -181,7 +179,7 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
   pruneRangeAndAge(p_map_vehicle, frame, stats);
   const double range_sq = params_.max_range * params_.max_range;
   const double limit = (kVoxelCoordLimit - 1) * params_.voxel_size;
-  std::uint64_t cached_key = kEmptyVoxelKey;
+  std::uint64_t cached_key = kEmptyKey;
   std::int32_t cached_slot = -1;
   for (const Eigen::Vector3d& p : points_map) {
     // The negated test also rejects NaN.
@@ -193,88 +191,13 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
     const std::uint64_t key = packVoxelKey(c);
     if (key != cached_key) {
       cached_key = key;
-      cached_slot = index_.find(key);
+      cached_slot = index_.find(c);
       if (cached_slot < 0) cached_slot = acquireVoxel(c, frame, stats);
       else touch(cached_slot, frame);
     }
     addPoint(cached_slot, p, stats);
   }
   return stats;
-}
-
-void LocalMap::scanVoxel(std::int32_t slot, const Eigen::Vector3d& p_map, std::size_t k, Candidate* best,
-                         std::size_t& found) const {
-  const Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-  const Eigen::Vector3f q = (p_map - originOf(v.coord)).cast<float>();
-  const std::size_t n = params_.max_points_per_voxel;
-  const float* xs = coordsOf(slot);
-  const float* ys = xs + n;
-  const float* zs = ys + n;
-  for (std::uint32_t i = 0; i < v.count; ++i) {
-    const float dx = xs[i] - q.x();
-    const float dy = ys[i] - q.y();
-    const float dz = zs[i] - q.z();
-    const float d2 = dx * dx + dy * dy + dz * dz;
-    // best[k-1] holds the search radius while the set is not full (see nearest()).
-    if (d2 >= best[k - 1].distance_sq && (found == k || d2 > best[k - 1].distance_sq)) continue;
-    std::size_t j = std::min(found, k - 1);
-    for (; j > 0 && best[j - 1].distance_sq > d2; --j) best[j] = best[j - 1];
-    best[j] = Candidate{d2, slot, i};
-    if (found < k) ++found;
-  }
-}
-
-std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, double max_distance,
-                              std::vector<Eigen::Vector3d>& neighbours,
-                              std::vector<double>* squared_distances) const {
-  if (k > kMaxNeighbours) {
-    throw std::invalid_argument("LocalMap::nearest: k = " + std::to_string(k) + " exceeds kMaxNeighbours");
-  }
-  neighbours.clear();
-  if (squared_distances != nullptr) squared_distances->clear();
-  const double radius = std::min(max_distance, params_.max_search_radius);
-  if (k == 0 || !(radius > 0.0) || index_.size() == 0 || !p_map.allFinite()) return 0;
-
-  // While fewer than k are found, the slots past `found` hold the squared radius as the bound, so
-  // best[k-1] is always the distance a candidate has to beat.
-  Candidate best[kMaxNeighbours];
-  const auto radius_sq = static_cast<float>(radius * radius);
-  for (std::size_t i = 0; i < k; ++i) best[i].distance_sq = radius_sq;
-  std::size_t found = 0;
-
-  const VoxelCoord home = coordOf(p_map);
-  const std::int32_t home_slot = index_.find(packVoxelKey(home));
-  if (home_slot >= 0) scanVoxel(home_slot, p_map, k, best, found);
-
-  // Only voxels whose box is nearer than the current bound can improve the set.
-  const double bound = std::sqrt(static_cast<double>(best[k - 1].distance_sq));
-  const VoxelCoord lo = coordOf(p_map - Eigen::Vector3d::Constant(bound));
-  const VoxelCoord hi = coordOf(p_map + Eigen::Vector3d::Constant(bound));
-  const double s = params_.voxel_size;
-  for (std::int32_t x = lo.x; x <= hi.x; ++x) {
-    const double ex = std::max({x * s - p_map.x(), 0.0, p_map.x() - (x + 1) * s});
-    for (std::int32_t y = lo.y; y <= hi.y; ++y) {
-      const double ey = std::max({y * s - p_map.y(), 0.0, p_map.y() - (y + 1) * s});
-      for (std::int32_t z = lo.z; z <= hi.z; ++z) {
-        if (x == home.x && y == home.y && z == home.z) continue;
-        const double ez = std::max({z * s - p_map.z(), 0.0, p_map.z() - (z + 1) * s});
-        const auto box_sq = static_cast<float>(ex * ex + ey * ey + ez * ez);
-        if (box_sq > best[k - 1].distance_sq) continue;
-        const std::int32_t slot = index_.find(packVoxelKey(VoxelCoord{x, y, z}));
-        if (slot >= 0) scanVoxel(slot, p_map, k, best, found);
-      }
-    }
-  }
-
-  for (std::size_t i = 0; i < found; ++i) {
-    const Voxel& v = voxels_[static_cast<std::size_t>(best[i].slot)];
-    const float* xs = coordsOf(best[i].slot);
-    const std::size_t n = params_.max_points_per_voxel;
-    const Eigen::Vector3d local(xs[best[i].index], xs[n + best[i].index], xs[2 * n + best[i].index]);
-    neighbours.push_back(originOf(v.coord) + local);
-    if (squared_distances != nullptr) squared_distances->push_back((neighbours.back() - p_map).squaredNorm());
-  }
-  return found;
 }
 
 std::size_t LocalMap::memoryBytes() const {
@@ -285,12 +208,13 @@ std::size_t LocalMap::memoryBytes() const {
 std::vector<Eigen::Vector3d> LocalMap::points() const {
   std::vector<Eigen::Vector3d> out;
   out.reserve(point_count_);
-  const std::size_t n = params_.max_points_per_voxel;
   for (std::size_t slot = 0; slot < voxels_.size(); ++slot) {
     const Voxel& v = voxels_[slot];
-    if (v.key == kEmptyVoxelKey) continue;
-    const float* xs = coordsOf(static_cast<std::int32_t>(slot));
-    for (std::uint32_t i = 0; i < v.count; ++i) {
+    if (!v.used) continue;
+    const auto s = static_cast<std::int32_t>(slot);
+    const float* xs = pointsOf(s);
+    const std::size_t n = params_.max_points_per_voxel;
+    for (std::uint32_t i = 0; i < countOf(s); ++i) {
       out.push_back(originOf(v.coord) + Eigen::Vector3d(xs[i], xs[n + i], xs[2 * n + i]));
     }
   }

@@ -7,13 +7,18 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "duloc/core/local_map_hash.hpp"
 
 namespace duloc::core {
+
+/// The search neighbourhood's half-width in voxels: max_search_radius <= this * voxel_size.
+constexpr int kMaxSearchRings = 8;
 
 struct LocalMapParams {
   double voxel_size = 0.5;                ///< edge of a hashed voxel [m]
@@ -23,7 +28,8 @@ struct LocalMapParams {
   double max_range = 100.0;               ///< voxels with the centre farther than this from the vehicle go [m]
   double range_check_travel = 1.0;        ///< the range rule is applied again once the vehicle moved this far [m]
   std::uint64_t max_age_frames = 0;       ///< voxels not seen in more frames than this go; 0: no age limit
-  double max_search_radius = 1.0;         ///< nearest() never reports a point farther than this [m]
+  double max_search_radius = 1.0;         ///< nearest() never reports a point farther than this [m];
+                                          ///< at most kMaxSearchRings voxel sizes
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -76,37 +82,59 @@ class LocalMap {
   const LocalMapParams& params() const { return params_; }
 
  private:
+  /// Book-keeping of a slot of the pool; the query path never reads it (see coords_).
   struct Voxel {
-    std::uint64_t key = kEmptyVoxelKey;
-    std::uint64_t last_seen = 0;  ///< frame
     VoxelCoord coord;
+    bool used = false;
     std::int32_t prev = -1;       ///< towards the most recently seen (LRU list)
     std::int32_t next = -1;       ///< towards the least recently seen
-    std::uint32_t count = 0;
+    std::uint64_t last_seen = 0;  ///< frame
   };
   struct Candidate;
 
-  VoxelCoord coordOf(const Eigen::Vector3d& p) const;
-  Eigen::Vector3d originOf(const VoxelCoord& c) const;
+  void initSearch();  ///< sets rings_
+  VoxelCoord coordOf(const Eigen::Vector3d& p) const {
+    return VoxelCoord{static_cast<std::int32_t>(std::floor(p.x() * inv_voxel_size_)),
+                      static_cast<std::int32_t>(std::floor(p.y() * inv_voxel_size_)),
+                      static_cast<std::int32_t>(std::floor(p.z() * inv_voxel_size_))};
+  }
+  Eigen::Vector3d originOf(const VoxelCoord& c) const {
+    return Eigen::Vector3d(c.x, c.y, c.z) * params_.voxel_size;
+  }
   std::int32_t acquireVoxel(const VoxelCoord& c, std::uint64_t frame, LocalMapInsertStats& stats);
   void touch(std::int32_t slot, std::uint64_t frame);
   void removeVoxel(std::int32_t slot);
   void unlink(std::int32_t slot);
+  void pushFront(std::int32_t slot);
   void pruneRangeAndAge(const Eigen::Vector3d& p_map_vehicle, std::uint64_t frame,
                         LocalMapInsertStats& stats);
   bool addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats);
-  void scanVoxel(std::int32_t slot, const Eigen::Vector3d& p_map, std::size_t k,
-                 Candidate* best, std::size_t& found) const;
-  float* coordsOf(std::int32_t slot) { return &coords_[static_cast<std::size_t>(slot) * stride_]; }
-  const float* coordsOf(std::int32_t slot) const {
-    return &coords_[static_cast<std::size_t>(slot) * stride_];
+  void scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
+                 std::size_t k, Candidate* best, std::size_t& found) const;
+
+  // Each slot's block in coords_: the point count (bits of a uint32), then x[N], y[N], z[N]
+  // (N = max_points_per_voxel) relative to the voxel's origin. Count and points share cache
+  // lines, so a query touches only the voxel index and this block per voxel; the split arrays let
+  // the distance loop vectorise.
+  std::uint32_t countOf(std::int32_t slot) const {
+    std::uint32_t count = 0;
+    std::memcpy(&count, &coords_[static_cast<std::size_t>(slot) * stride_], sizeof(count));
+    return count;
+  }
+  void setCount(std::int32_t slot, std::uint32_t count) {
+    std::memcpy(&coords_[static_cast<std::size_t>(slot) * stride_], &count, sizeof(count));
+  }
+  float* pointsOf(std::int32_t slot) { return &coords_[static_cast<std::size_t>(slot) * stride_ + 1]; }
+  const float* pointsOf(std::int32_t slot) const {
+    return &coords_[static_cast<std::size_t>(slot) * stride_ + 1];
   }
 
   LocalMapParams params_;
   double inv_voxel_size_ = 2.0;
-  std::size_t stride_ = 60;            ///< floats per voxel: x[N], y[N], z[N] relative to its origin
-  VoxelHashIndex index_;
-  std::vector<Voxel> voxels_;          ///< slot pool; a free slot has key kEmptyVoxelKey
+  std::size_t stride_ = 61;            ///< floats per block: 1 + 3 * max_points_per_voxel
+  std::int32_t rings_ = 2;             ///< ceil(max_search_radius / voxel_size)
+  VoxelIndex index_;
+  std::vector<Voxel> voxels_;          ///< slot pool
   std::vector<float> coords_;          ///< stride_ floats per slot
   std::vector<std::int32_t> free_slots_;
   std::int32_t lru_head_ = -1;         ///< most recently seen

@@ -1,9 +1,11 @@
-// The voxel index of the local map: integer voxel coordinates packed into one 64-bit key, and an
-// open-addressing hash table (linear probing, backward-shift deletion) from key to voxel slot.
-// std::unordered_map allocates a node per voxel and chases a pointer per lookup; the local map
-// does ~10 lookups per query point, so the table is flat and kept at most half full.
+// The voxel index of the local map: voxel coordinates -> voxel slot, as a hash of 4 x 4 x 4 voxel
+// blocks, each a flat array of 64 slots. A 5-NN query looks at up to ~30 neighbouring voxels; in
+// one hash of voxels each is a cache miss, in blocks most share the block of the home voxel, and
+// an empty neighbour is answered from the same cache lines. The hash is open addressing (linear
+// probing, backward-shift deletion, at most half full): no node per entry, no tombstones.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,10 +19,12 @@ struct VoxelCoord {
   std::int32_t z = 0;
 };
 
-/// 21 bits per axis: +-2^20 voxels, i.e. +-524 km at 0.5 m voxels.
+/// Coordinates must lie in [-kVoxelCoordLimit, kVoxelCoordLimit): +-524 km at 0.5 m voxels.
 constexpr std::int32_t kVoxelCoordLimit = 1 << 20;
 
-/// Packs coordinates in [-kVoxelCoordLimit, kVoxelCoordLimit) into 63 bits (never kEmptyVoxelKey).
+constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
+
+/// 21 bits per axis in 63 bits (never kEmptyKey).
 inline std::uint64_t packVoxelKey(const VoxelCoord& c) {
   constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
   const auto ux = static_cast<std::uint64_t>(c.x + kVoxelCoordLimit) & kMask;
@@ -29,25 +33,21 @@ inline std::uint64_t packVoxelKey(const VoxelCoord& c) {
   return (ux << 42) | (uy << 21) | uz;
 }
 
-constexpr std::uint64_t kEmptyVoxelKey = ~std::uint64_t{0};
-
-/// Key -> slot index. Slots are the caller's (the local map's voxel pool).
-class VoxelHashIndex {
+/// Open-addressing hash table from a 63-bit key to a non-negative int32 value.
+class KeyTable {
  public:
   static constexpr std::int32_t kNotFound = -1;
 
-  /// The slot stored for key, or kNotFound.
   std::int32_t find(std::uint64_t key) const {
     if (size_ == 0) return kNotFound;
     for (std::size_t i = bucketOf(key);; i = (i + 1) & mask_) {
       const Entry& e = entries_[i];
-      if (e.key == key) return e.slot;
-      if (e.key == kEmptyVoxelKey) return kNotFound;
+      if (e.key == key) return e.value;
+      if (e.key == kEmptyKey) return kNotFound;
     }
   }
-
-  /// Stores key -> slot; the key must not be present. Grows the table to stay at most half full.
-  void insert(std::uint64_t key, std::int32_t slot);
+  /// The key must not be present. Grows the table to stay at most half full.
+  void insert(std::uint64_t key, std::int32_t value);
   /// Removes key if present; returns whether it was.
   bool erase(std::uint64_t key);
   /// Removes every key and releases the table.
@@ -58,12 +58,12 @@ class VoxelHashIndex {
 
  private:
   struct Entry {
-    std::uint64_t key = kEmptyVoxelKey;
-    std::int32_t slot = kNotFound;
+    std::uint64_t key = kEmptyKey;
+    std::int32_t value = kNotFound;
   };
 
   std::size_t bucketOf(std::uint64_t key) const {
-    // Murmur3's finaliser: neighbouring voxels differ in low bits of one field only.
+    // Murmur3's finaliser: neighbouring blocks differ in low bits of one field only.
     key ^= key >> 33;
     key *= 0xff51afd7ed558ccdULL;
     key ^= key >> 33;
@@ -73,6 +73,63 @@ class VoxelHashIndex {
 
   std::vector<Entry> entries_;
   std::size_t mask_ = 0;
+  std::size_t size_ = 0;
+};
+
+/// Voxel coordinates -> slot (the caller's voxel pool), in blocks of 4 x 4 x 4 voxels.
+class VoxelIndex {
+ public:
+  static constexpr std::int32_t kNotFound = -1;
+  static constexpr int kBlockBits = 2;                    ///< 4 voxels per block edge
+  static constexpr int kBlockVoxels = 1 << (3 * kBlockBits);
+
+  /// The 64 slots of a block (kNotFound where a voxel is absent).
+  struct Block {
+    std::array<std::int32_t, kBlockVoxels> slots;
+    std::int32_t used = 0;
+  };
+
+  /// Coordinates offset to be non-negative, so shifts and masks round down for negative ones too.
+  static std::uint32_t biased(std::int32_t v) { return static_cast<std::uint32_t>(v + kVoxelCoordLimit); }
+  /// Key of the block with (biased) block coordinates b = biased(c) >> kBlockBits.
+  static std::uint64_t packBlockKey(std::uint32_t bx, std::uint32_t by, std::uint32_t bz) {
+    return (std::uint64_t{bx} << 42) | (std::uint64_t{by} << 21) | std::uint64_t{bz};
+  }
+  /// Key of the block holding c (coordinates inside kVoxelCoordLimit).
+  static std::uint64_t blockKey(const VoxelCoord& c) {
+    return packBlockKey(biased(c.x) >> kBlockBits, biased(c.y) >> kBlockBits, biased(c.z) >> kBlockBits);
+  }
+  /// Position of c inside its block.
+  static std::size_t cellOf(const VoxelCoord& c) {
+    constexpr std::uint32_t kMask = (1u << kBlockBits) - 1;
+    return static_cast<std::size_t>(((biased(c.x) & kMask) << (2 * kBlockBits)) |
+                                    ((biased(c.y) & kMask) << kBlockBits) | (biased(c.z) & kMask));
+  }
+
+  /// The block with this key, or nullptr.
+  const Block* block(std::uint64_t block_key) const {
+    const std::int32_t b = table_.find(block_key);
+    return b < 0 ? nullptr : &blocks_[static_cast<std::size_t>(b)];
+  }
+  std::int32_t find(const VoxelCoord& c) const {
+    const Block* b = block(blockKey(c));
+    return b == nullptr ? kNotFound : b->slots[cellOf(c)];
+  }
+  /// c must not be present; slot >= 0.
+  void insert(const VoxelCoord& c, std::int32_t slot);
+  /// Removes c if present; returns whether it was.
+  bool erase(const VoxelCoord& c);
+  void clear();
+
+  std::size_t size() const { return size_; }  ///< voxels
+  std::size_t memoryBytes() const {
+    return table_.memoryBytes() + blocks_.capacity() * sizeof(Block) + free_blocks_.capacity() * sizeof(std::int32_t);
+  }
+
+ private:
+  KeyTable table_;                       ///< block key -> index in blocks_
+  std::vector<Block> blocks_;
+  std::vector<std::int32_t> free_blocks_;
   std::size_t size_ = 0;
 };
 
