@@ -36,9 +36,7 @@ void RefineParams::validate() const {
   requirePositive(prior_position_sigma_m, "prior_position_sigma_m");
   requirePositive(prior_angle_sigma_rad, "prior_angle_sigma_rad");
   requirePositive(convergence_m, "convergence_m");
-  if (max_points_per_voxel < 3 || min_points_for_plane < 3 || min_points_for_plane > max_points_per_voxel) {
-    throw std::invalid_argument("RefineParams: need 3 <= min_points_for_plane <= max_points_per_voxel");
-  }
+  if (min_points_for_plane < 3) throw std::invalid_argument("RefineParams.min_points_for_plane must be >= 3");
   if (point_stride < 1 || max_iterations < 1 || min_correspondences < 6) {
     throw std::invalid_argument("RefineParams: point_stride and max_iterations must be >= 1, min_correspondences >= 6");
   }
@@ -49,47 +47,49 @@ ScanRefiner::ScanRefiner(const RefineParams& params) : params_(params) {
   inverse_voxel_ = static_cast<float>(1.0 / params_.map_voxel_m);
 }
 
-void ScanRefiner::fitPlane(Voxel& voxel) const {
-  voxel.dirty = false;
-  voxel.planar = false;
-  if (static_cast<int>(voxel.points.size()) < params_.min_points_for_plane) return;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3f& p : voxel.points) mean += p.cast<double>();
-  mean /= static_cast<double>(voxel.points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3f& p : voxel.points) {
-    const Eigen::Vector3d d = p.cast<double>() - mean;
-    covariance += d * d.transpose();
+void ScanRefiner::addToMap(const DeskewedSweep& sweep) {
+  if (fitted_) throw std::logic_error("ScanRefiner::addToMap after align()");
+  const double size = params_.map_voxel_m;
+  const auto stride = static_cast<std::size_t>(params_.point_stride);
+  for (std::size_t i = 0; i < sweep.size(); i += stride) {
+    const VoxelKey key = voxelKeyOf(sweep.p_map[i], inverse_voxel_);
+    Voxel& voxel = voxels_[key];
+    // Relative to the corner: a kilometre of map coordinates would eat the variance's digits.
+    const Eigen::Vector3d d = sweep.p_map[i].cast<double>() - Eigen::Vector3d(key.x, key.y, key.z) * size;
+    voxel.sum += d;
+    voxel.outer += d * d.transpose();
+    ++voxel.count;
   }
-  covariance /= static_cast<double>(voxel.points.size());
+}
+
+void ScanRefiner::fitPlane(const VoxelKey& key, Voxel& voxel) const {
+  voxel.planar = false;
+  if (voxel.count < static_cast<std::uint32_t>(params_.min_points_for_plane)) return;
+  const double n = static_cast<double>(voxel.count);
+  const Eigen::Vector3d mean = voxel.sum / n;
+  const Eigen::Matrix3d covariance = voxel.outer / n - mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   // Eigenvalues ascend: the smallest is the variance across the plane.
   const double thickness = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
-  voxel.centroid = mean;
+  voxel.centroid = Eigen::Vector3d(key.x, key.y, key.z) * params_.map_voxel_m + mean;
   voxel.normal = solver.eigenvectors().col(0);
-  voxel.planar = thickness <= params_.max_plane_thickness_m && solver.eigenvalues()(1) > 4.0 * solver.eigenvalues()(0);
+  voxel.planar = thickness <= params_.max_plane_thickness_m && solver.eigenvalues()(1) > 16.0 * solver.eigenvalues()(0);
 }
 
-const ScanRefiner::Voxel* ScanRefiner::planeAt(const Eigen::Vector3d& p_map) {
+void ScanRefiner::fitPlanes() {
+  if (fitted_) return;
+  fitted_ = true;
+  for (auto& [key, voxel] : voxels_) fitPlane(key, voxel);
+}
+
+const ScanRefiner::Voxel* ScanRefiner::planeAt(const Eigen::Vector3d& p_map) const {
   const auto it = voxels_.find(voxelKeyOf(p_map.cast<float>(), inverse_voxel_));
-  if (it == voxels_.end()) return nullptr;
-  if (it->second.dirty) fitPlane(it->second);
-  return it->second.planar ? &it->second : nullptr;
+  if (it == voxels_.end() || !it->second.planar) return nullptr;
+  return &it->second;
 }
 
-void ScanRefiner::addToMap(const DeskewedSweep& sweep, const Eigen::Isometry3d& T_correction) {
-  const Eigen::Isometry3f T = T_correction.cast<float>();
-  const auto stride = static_cast<std::size_t>(params_.point_stride);
-  for (std::size_t i = 0; i < sweep.size(); i += stride) {
-    const Eigen::Vector3f p = T * sweep.p_map[i];
-    Voxel& voxel = voxels_[voxelKeyOf(p, inverse_voxel_)];
-    if (static_cast<int>(voxel.points.size()) >= params_.max_points_per_voxel) continue;
-    voxel.points.push_back(p);
-    voxel.dirty = true;
-  }
-}
-
-RefineResult ScanRefiner::refine(const DeskewedSweep& sweep) {
+RefineResult ScanRefiner::align(const DeskewedSweep& sweep) {
+  fitPlanes();
   RefineResult result;
   if (sweep.size() == 0) return result;
   // Rotate about the sweep's sensor position, not the map origin a kilometre away, so that
@@ -147,7 +147,6 @@ RefineResult ScanRefiner::refine(const DeskewedSweep& sweep) {
   } else {
     result.T_correction = Eigen::Isometry3d::Identity();
   }
-  addToMap(sweep, result.T_correction);
   return result;
 }
 

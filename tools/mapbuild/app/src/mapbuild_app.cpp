@@ -114,17 +114,23 @@ nlohmann::json MapBuildApp::run() {
   std::size_t refine_matched = 0;
   if (config_.refine) {
     ScanRefiner refiner(config_.refine_params);
-    ProgressMeter progress(logger_, "refine (scan-to-map)", survey.sweepCount());
+    ProgressMeter mapping(logger_, "refine 1/2 plane map", survey.sweepCount());
     survey.forEachSweep([&](const LidarSweep& sweep) {
-      const RefineResult result = refiner.refine(deskewSweep(sweep, reference, T_imu_lidar, config_.deskew));
+      refiner.addToMap(deskewSweep(sweep, reference, T_imu_lidar, config_.deskew));
+      mapping.tick();
+    });
+    timing["refine_map_s"] = mapping.finish();
+    ProgressMeter progress(logger_, "refine 2/2 scan-to-map", survey.sweepCount());
+    survey.forEachSweep([&](const LidarSweep& sweep) {
+      const RefineResult result = refiner.align(deskewSweep(sweep, reference, T_imu_lidar, config_.deskew));
       corrections.emplace_back(sweep.stamp, result.T_correction);
-      if (!result.T_correction.isApprox(Eigen::Isometry3d::Identity())) ++refine_matched;
+      if (result.correspondences >= static_cast<std::size_t>(config_.refine_params.min_correspondences)) ++refine_matched;
       const auto T_truth = poseAt(truth, sweepMiddle(sweep));
       const auto T_reference = poseAt(reference, sweepMiddle(sweep));
       if (T_truth && T_reference) refined_error.add(*T_truth, result.T_correction * *T_reference);
       progress.tick();
     });
-    timing["refine_s"] = progress.finish();
+    timing["refine_align_s"] = progress.finish();
   }
   std::size_t sweep_index = 0;
   auto deskew = [&](const LidarSweep& sweep) {
