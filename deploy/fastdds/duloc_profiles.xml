@@ -13,14 +13,21 @@
     fragments (~21 ms per 1 MB with repairs); 4 MB buffers (net.core.rmem_max / wmem_max must
     allow it) fix that.
   - Replies are RELIABLE, KEEP_ALL and SYNCHRONOUS: asynchronous publishing without a flow
-    controller lost half the tiles under 32 clients. The server writes from its own sender
+    controller lost half the tiles under 32 clients. A tile travels as ~60 KB reply samples
+    (below the 64 KB fragment size: Fast DDS 2.9 does not reserve room for the content-filter
+    inline QoS when fragmenting, and fragmented replies to several filtered readers overflow
+    the message buffer). 4096 samples of history hold every chunk in flight to 32 clients, so
+    write() does not block waiting for acknowledgements. The server writes from its own sender
     thread, never from a listener, so a slow reader cannot stall request intake.
   - Heartbeats every 50 ms and a 1 ms NACK response: a lost fragment is repaired in tens of
     milliseconds instead of the default 3 s heartbeat.
   - The manifest and the requests are TRANSIENT_LOCAL: late joiners get the manifest, and a
     request written when the client sees "matched" but the server has not matched it yet is
     still delivered. The 5 s lifespan keeps a restarted server from answering stale requests.
-  - A 5 s discovery lease lets clients notice a killed server quickly.
+  - The discovery lease stays at its 20 s default: clients never wait for a dead server's lease
+    (they retry, and take a restarted server's manifest at once), and short leases make 2.9's
+    lease timer race participant removal (an assertion in check_remote_participant_liveliness
+    aborted clients when 32 of them came and went with a 5 s lease).
   - Not expressible here in 2.9: the reply writer filters for up to 64 readers
     (writer_resource_limits.reader_filters_allocation, default 32); the code sets it.
 -->
@@ -50,12 +57,6 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <sendSocketBufferSize>4194304</sendSocketBufferSize>
         <listenSocketBufferSize>4194304</listenSocketBufferSize>
-        <builtin>
-          <discovery_config>
-            <leaseDuration><sec>5</sec></leaseDuration>
-            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
-          </discovery_config>
-        </builtin>
       </rtps>
     </participant>
 
@@ -126,9 +127,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>256</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
+          <max_samples_per_instance>4096</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -152,9 +153,9 @@
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
-          <max_samples>64</max_samples>
+          <max_samples>256</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples_per_instance>256</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

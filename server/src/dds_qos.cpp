@@ -62,9 +62,10 @@ dds::DomainParticipantQos builtinParticipantQos(const std::string& name,
   qos.transport().user_transports.push_back(udp);
   qos.transport().send_socket_buffer_size = params.udp_buffer_bytes;
   qos.transport().listen_socket_buffer_size = params.udp_buffer_bytes;
-  auto& discovery = qos.wire_protocol().builtin.discovery_config;
-  discovery.leaseDuration = Duration_t(5, 0);
-  discovery.leaseDuration_announcementperiod = Duration_t(1, 0);
+  // The discovery lease stays at Fast DDS's 20 s: clients do not wait for a dead server's lease
+  // (they retry and take the next server's manifest), and shorter leases fire 2.9's lease timer
+  // often enough to hit its assertion in check_remote_participant_liveliness when many
+  // participants come and go.
   return qos;
 }
 
@@ -95,9 +96,11 @@ dds::DataWriterQos builtinWriterQos(Endpoint endpoint, const BuiltinTransportPar
       // makes write() fail after max_blocking_time, counted by the server, and the client retries.
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-      qos.resource_limits().max_samples = 256;
+      // Chunks of replies not yet acknowledged: 32 clients x 2 tiles x 17 chunks in flight,
+      // with room to spare so write() does not block waiting for acknowledgements.
+      qos.resource_limits().max_samples = 4096;
       qos.resource_limits().max_instances = 1;
-      qos.resource_limits().max_samples_per_instance = 256;
+      qos.resource_limits().max_samples_per_instance = 4096;
       qos.reliability().max_blocking_time = Duration_t(1, 0);
       qos.endpoint().history_memory_policy =
           eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
@@ -132,9 +135,9 @@ dds::DataReaderQos builtinReaderQos(Endpoint endpoint) {
     case Endpoint::kReplyReader:
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
       qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-      qos.resource_limits().max_samples = 64;
+      qos.resource_limits().max_samples = 256;  // chunks: taken at once by the listener
       qos.resource_limits().max_instances = 1;
-      qos.resource_limits().max_samples_per_instance = 64;
+      qos.resource_limits().max_samples_per_instance = 256;
       qos.endpoint().history_memory_policy =
           eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
       break;

@@ -276,15 +276,16 @@ MapServerStats MapServer::Impl::snapshot() const {
   out.requests = intake.counters().requests.load();
   out.malformed = intake.counters().malformed.load();
   out.queue_full = intake.counters().queue_full.load();
+  out.duplicates = intake.counters().duplicates.load();
   return out;
 }
 
 void MapServer::Impl::logStats() const {
   const MapServerStats s = snapshot();
-  logger.info("requests {} (malformed {}, queue full {}, unmatched {}), ok {} ({:.1f} MB), "
-              "not found {}, bad {}, unavailable {}, write failures {}, max write {:.1f} ms, "
-              "cache {:.1f} MB",
-              s.requests, s.malformed, s.queue_full, s.unmatched, s.replies_ok,
+  logger.info("requests {} (malformed {}, queue full {}, duplicate {}, unmatched {}), ok {} "
+              "({:.1f} MB), not found {}, bad {}, unavailable {}, write failures {}, max write "
+              "{:.1f} ms, cache {:.1f} MB",
+              s.requests, s.malformed, s.queue_full, s.duplicates, s.unmatched, s.replies_ok,
               static_cast<double>(s.bytes_sent) / 1048576.0, s.not_found, s.bad_request,
               s.unavailable, s.write_failures, s.max_write_ms,
               static_cast<double>(cache.bytes()) / 1048576.0);

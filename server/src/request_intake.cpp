@@ -1,6 +1,8 @@
 // Receiving side of the map server (see request_intake.hpp).
 #include "request_intake.hpp"
 
+#include <algorithm>
+
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -26,6 +28,17 @@ void RequestIntake::on_data_available(dds::DataReader* reader) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (queue_.size() >= max_queued_) {
       counters_.queue_full.fetch_add(1);
+      continue;
+    }
+    // A client retrying while its first request still waits here: one reply serves both (the
+    // client accepts a reply to any of its attempts), so the retry is not queued again.
+    const bool duplicate = std::any_of(queue_.begin(), queue_.end(), [&](const QueuedRequest& q) {
+      return q.request.tile_id() == request.tile_id() && q.request.version() == request.version() &&
+             q.request.client_id() == request.client_id() &&
+             q.identity.writer_guid() == info.sample_identity.writer_guid();
+    });
+    if (duplicate) {
+      counters_.duplicates.fetch_add(1);
       continue;
     }
     queue_.push_back(QueuedRequest{request, info.sample_identity, std::chrono::steady_clock::now()});

@@ -31,6 +31,7 @@ struct IntakeCounters {
   std::atomic<std::uint64_t> requests{0};
   std::atomic<std::uint64_t> malformed{0};
   std::atomic<std::uint64_t> queue_full{0};
+  std::atomic<std::uint64_t> duplicates{0};
 };
 
 // Fast DDS's listener base classes have no virtual destructor; these are final and owned by

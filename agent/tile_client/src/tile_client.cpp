@@ -41,7 +41,8 @@ TileClient::TileClient(const TileClientConfig& config, std::unique_ptr<TileTrans
       lock.unlock();
       s.tick();
       lock.lock();
-      s.cv.wait_for(lock, seconds(s.config.tick_s), [&s] { return s.stopping; });
+      s.cv.wait_for(lock, seconds(s.config.tick_s), [&s] { return s.stopping || s.kick; });
+      s.kick = false;
     }
   });
 }
@@ -62,12 +63,16 @@ void TileClient::update(const Eigen::Vector3d& p_map, const Eigen::Vector3d& v_m
   impl_->v_map = v_map;
   impl_->have_position = true;
   impl_->wanted_dirty = true;
+  impl_->kick = true;
+  impl_->cv.notify_all();
 }
 
 void TileClient::want(const std::vector<std::string>& names) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->explicit_wanted = names;
   impl_->wanted_dirty = true;
+  impl_->kick = true;
+  impl_->cv.notify_all();
 }
 
 std::shared_ptr<const HeldTile> TileClient::tile(const std::string& name) {

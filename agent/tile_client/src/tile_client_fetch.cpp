@@ -33,6 +33,7 @@ void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
       fetch.next_send = Clock::now();
     }
   }
+  kick = true;
   logger.info("manifest of map '{}' version {} from {}: {} tiles, {} held outdated",
               catalog->map_id, catalog->manifest_version,
               catalog->server_id.empty() ? "local directory" : catalog->server_id,
@@ -49,6 +50,10 @@ void TileClient::Impl::retryLaterLocked(const std::string& name, Fetch& fetch, C
     return;
   }
   fetch.next_send = at_once ? now : now + seconds(backoffDelay(config.retry, fetch.attempt, rng));
+  if (at_once) {
+    kick = true;
+    cv.notify_all();
+  }
 }
 
 void TileClient::Impl::failLocked(const std::string& name, Clock::time_point now) {
@@ -88,6 +93,7 @@ void TileClient::Impl::onResponse(TileResponse response) {
         for (const auto id : ft->second.request_ids) request_tile.erase(id);
         fetches.erase(ft);
         resting[name] = now + seconds(config.retry.failed_rest_s);
+        kick = true;
         cv.notify_all();
         return;
       case ReplyStatus::kUnavailable:
@@ -137,6 +143,7 @@ void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock:
     if (latencies_ms.size() > 100000) latencies_ms.erase(latencies_ms.begin());
   }
   stats.evictions += held.evict(config.memory_budget_bytes, wanted_set).size();
+  kick = true;  // a request slot is free
   cv.notify_all();
 }
 

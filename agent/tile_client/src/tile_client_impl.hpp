@@ -65,6 +65,7 @@ struct TileClient::Impl {
   std::uint64_t rng = 0;
   Clock::time_point started = Clock::now();
   bool stopping = false;
+  bool kick = false;  ///< something changed: the worker runs before its tick is over
   std::thread worker;
 
   VerifyOptions verifyOptions() const { return {config.decode, config.keep_file_bytes}; }

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::string store;
   std::string profiles;
   std::string keep_store;
-  int max_in_flight = 4;
+  int max_in_flight = 2;
   bool no_decode = false;
   app.add_option("--clients", clients, "client processes started at once")->capture_default_str();
   app.add_option("--tiles", tiles, "tiles per client (a number, or all)")->capture_default_str();
@@ -56,9 +56,15 @@ int main(int argc, char** argv) {
   mst::SyntheticStoreParams params;
   const int count = tiles == "all" ? 0 : std::stoi(tiles);
   if (tiles_dir.empty() || !keep_store.empty()) {
-    params.tiles_x = std::max(1, count == 0 ? 20 : count);
+    // Calibrate points per tile on a one-tile store: random points barely compress, but the
+    // format's exact ratio is the tile library's business.
+    params.tiles_x = 1;
     params.tiles_y = 1;
-    params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / 15.0);
+    params.points_per_tile = 10000;
+    const auto probe = mst::writeSyntheticStore(work.path() / "probe", params);
+    const double bytes_per_point = static_cast<double>(probe.tiles.front().size_bytes) / 10000.0;
+    params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / bytes_per_point);
+    params.tiles_x = std::max(1, count == 0 ? 20 : count);
     tiles_dir = keep_store.empty() ? (work.path() / "tiles").string() : keep_store;
     const auto manifest = mst::writeSyntheticStore(tiles_dir, params);
     std::fprintf(stderr, "synthetic store: %zu tiles of %.2f MB\n", manifest.tiles.size(),
@@ -97,6 +103,10 @@ int main(int argc, char** argv) {
   for (auto& f : fetchers) {
     const int rc = f->wait(Ms(120000));
     failed += rc == 0 ? 0 : 1;
+    if (rc != 0) {
+      const std::string err = f->errors();
+      std::fprintf(stderr, "client exit %d: %s\n", rc, err.substr(err.size() > 1500 ? err.size() - 1500 : 0).c_str());
+    }
     try {
       const auto report = nlohmann::json::parse(f->output());
       for (double l : report.at("latencies_ms")) latencies.push_back(l);

@@ -37,8 +37,8 @@ struct BuiltinTransportParams {
   std::uint32_t max_filtered_readers = 64;      ///< clients a reply writer filters for
 };
 
-/// Participant QoS equivalent to the XML participant profile: shared memory plus UDPv4, no
-/// built-in transports, 5 s discovery lease so a killed server is noticed quickly.
+/// Participant QoS equivalent to the XML participant profile: shared memory plus UDPv4 with
+/// large buffers, no built-in transports.
 eprosima::fastdds::dds::DomainParticipantQos builtinParticipantQos(
     const std::string& name, const BuiltinTransportParams& params = {});
 

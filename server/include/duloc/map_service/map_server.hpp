@@ -21,7 +21,7 @@ struct MapServerConfig {
   std::uint64_t cache_bytes = 256ull << 20;  ///< [bytes] verified tile files kept in memory
   /// [s] how long a request may wait for its client's reply reader to match the reply writer
   /// (discovery is not symmetric in time); older ones are dropped and the client retries.
-  double match_wait_s = 3.0;
+  double match_wait_s = 10.0;
   std::size_t max_queued_requests = 4096;  ///< beyond this requests are dropped (counted)
   /// [bytes] tile bytes per reply sample. Kept below Fast DDS's ~64 KB fragment size: 2.9 does
   /// not reserve room for the content-filter inline QoS when fragmenting, so fragmented replies
@@ -37,6 +37,7 @@ struct MapServerStats {
   std::uint64_t requests = 0;        ///< well-formed requests received
   std::uint64_t malformed = 0;       ///< dropped as malformed
   std::uint64_t queue_full = 0;      ///< dropped because the queue was full
+  std::uint64_t duplicates = 0;      ///< dropped: the same client already queued that tile
   std::uint64_t unmatched = 0;       ///< dropped: the client's reader never matched in time
   std::uint64_t replies_ok = 0;
   std::uint64_t not_found = 0;

@@ -7,7 +7,9 @@
 namespace duloc::tile_client {
 
 struct RetryParams {
-  double attempt_timeout_s = 2.0;  ///< [s] a request without reply by then counts as lost
+  /// [s] a request without reply by then counts as lost; long enough for a fleet's cold start
+  /// (32 clients x 20 tiles queue at the server for a few seconds).
+  double attempt_timeout_s = 4.0;
   double backoff_initial_s = 0.1;  ///< [s] delay before the first retry
   double backoff_max_s = 5.0;      ///< [s] cap of the delay
   double jitter = 0.2;             ///< +- fraction of the delay, so a fleet does not retry in step
