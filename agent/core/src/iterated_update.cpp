@@ -22,13 +22,14 @@ struct Normal {
   UpdateReport report;
 };
 
-Normal accumulate(const State& x, const std::vector<PlaneMatch>& matches, double huber_k) {
+Normal accumulate(const State& x, const std::vector<PlaneMatch>& matches, const double (&huber_ks)[2]) {
   Normal normal;
   double squared[2] = {0.0, 0.0};
   for (const PlaneMatch& match : matches) {
     const auto source = static_cast<int>(match.source);
     const double residual = -pointToPlaneDistance(x, match.p_lidar, match.plane);  // z - h with z = 0
     const double scaled = std::abs(residual) / match.sigma;
+    const double huber_k = huber_ks[source];
     const double huber = scaled <= huber_k ? 1.0 : huber_k / scaled;
     const double weight = huber / (match.sigma * match.sigma);
     const PlaneJacobian J = pointToPlaneJacobian(x, match.p_lidar, match.plane);

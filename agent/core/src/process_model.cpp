@@ -70,11 +70,13 @@ void propagate(State& x, ErrorMatrix& P, double dt, PropagationMode mode, const 
   auto add = [&](int block, double density) {
     P.block<3, 3>(block, block) += Eigen::Matrix3d::Identity() * density * density * dt;
   };
-  add(I::kAngularVelocity, noise.angular_velocity_walk);
   add(I::kAcceleration, noise.acceleration_walk);
   add(I::kGyroBias, noise.gyro_bias_walk);
   add(I::kAccelBias, noise.accel_bias_walk);
-  if (mode == PropagationMode::kConstantVelocity) {
+  if (mode == PropagationMode::kImu) {
+    add(I::kAngularVelocity, noise.angular_velocity_walk);
+  } else {
+    // The IMU no longer measures w: it may only wander as fast as a vehicle's turn rate changes.
     add(I::kVelocity, noise.cv_velocity_walk);
     add(I::kAngularVelocity, noise.cv_angular_velocity_walk);
     // Without the IMU nothing observes a, the biases or gravity; their correlations with the pose

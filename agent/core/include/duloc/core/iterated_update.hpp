@@ -31,7 +31,11 @@ struct IteratedUpdateParams {
   int max_iterations = 4;              ///< re-associations per sweep
   double converged_rotation = 1e-4;    ///< stop when the step's rotation is below this [rad]
   double converged_translation = 1e-3; ///< ... and its translation below this [m]
-  double huber_k = 1.5;                ///< Huber threshold in units of each match's sigma
+  /// Huber threshold in units of each match's sigma, per MapSource. The prior map is the absolute
+  /// anchor: its residuals keep their pull up to 4 sigma, so an estimate that drifted off it (through
+  /// an IMU outage, say) is drawn back rather than held by a local map built along the drift. The
+  /// local map's residuals are cut early: it also holds moving things seen a moment ago.
+  double huber_k[2] = {4.0, 1.5};
 };
 
 /// What the update saw: the health signals of one sweep (per map where it matters).
@@ -39,7 +43,7 @@ struct UpdateReport {
   int iterations = 0;
   bool converged = false;
   int matches[2] = {0, 0};             ///< per MapSource, at the last iterate
-  int inliers[2] = {0, 0};             ///< |r| <= huber_k * sigma, per MapSource
+  int inliers[2] = {0, 0};             ///< |r| <= huber_k[source] * sigma, per MapSource
   double residual_rms[2] = {0.0, 0.0}; ///< [m] per MapSource
   /// Smallest eigenvalue of the position block of H^T R^-1 H and its eigenvector: how well the
   /// planes pin the position down (small: degenerate, e.g. an open quay or a long container row).

@@ -16,8 +16,8 @@ struct ProcessNoise {
   double accel_bias_walk = 4.0e-4;      ///< n_ba [m/s^3/sqrt(Hz)]
   /// Constant-velocity mode only: the velocity and angular velocity are no longer measured, so
   /// they wander by these densities until a LiDAR update corrects them.
-  double cv_velocity_walk = 1.0;        ///< [m/s^2/sqrt(Hz)]
-  double cv_angular_velocity_walk = 0.3;  ///< [rad/s^2/sqrt(Hz)]
+  double cv_velocity_walk = 0.3;        ///< [m/s^2/sqrt(Hz)] (a vehicle's 1 m/s^2 over a sweep)
+  double cv_angular_velocity_walk = 0.1;  ///< [rad/s^2/sqrt(Hz)], replaces angular_velocity_walk
 };
 
 enum class PropagationMode {
