@@ -21,8 +21,9 @@ duloc_add_test(test_map_service_unit
   LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)
 
 duloc_add_test(test_map_service_dds
-  SOURCES test_map_service_dds.cpp
+  SOURCES test_map_service_dds.cpp test_dds_qos.cpp
   LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)
+target_compile_definitions(test_map_service_dds PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 duloc_add_test(test_map_service_processes
   SOURCES test_map_service_processes.cpp

@@ -108,6 +108,25 @@ TEST(DirTileClient, HoldsTilesAroundTheVehicleAndEvictsBehindIt) {
   EXPECT_EQ(client.tile(map_tiles::tileName({0, 0})), nullptr);
 }
 
+TEST(DirTileClient, PrefetchesAheadAlongTheVelocity) {
+  mst::TempDir dir("dir_prefetch");
+  mst::writeSyntheticStore(dir.path(), smallGrid());
+  TileClientConfig config = dirConfig();
+  config.selection.radius_m = 10.0;
+  config.selection.prefetch_horizon_s = 8.0;
+  config.selection.prefetch_radius_m = 3.0;
+  TileClient client(config, std::make_unique<DirTileTransport>(dir.path(), 0.1));
+  // At (25, 25) inside tile (0, 0); at 10 m/s along +x the look-ahead point is (105, 25).
+  client.update({25.0, 25.0, 0.0}, {10.0, 0.0, 0.0});
+  ASSERT_TRUE(client.waitUntilLoaded(milliseconds(5000)));
+  std::vector<std::string> held;
+  for (const auto& info : client.heldVersions()) held.push_back(info.name);
+  EXPECT_EQ(held, (std::vector<std::string>{map_tiles::tileName({0, 0}), map_tiles::tileName({2, 0})}));
+  client.update({25.0, 25.0, 0.0}, {0.0, 10.0, 0.0});  // along +y: (25, 105) is 5 m off the map
+  ASSERT_TRUE(client.waitUntilLoaded(milliseconds(5000)));
+  EXPECT_EQ(client.stats().wanted_tiles, 1u);
+}
+
 TEST(DirTileClient, RetiledTilesBecomeOutdatedThenRefetched) {
   mst::TempDir dir("dir_reload");
   const auto manifest = mst::writeSyntheticStore(dir.path(), smallGrid());
