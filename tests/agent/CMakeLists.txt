@@ -1,0 +1,8 @@
+# End-to-end localization on a simulated drive with known ground truth (the programs as processes).
+find_program(DULOC_AGENT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DULOC_AGENT_PYTHON)
+  find_program(DULOC_AGENT_PYTHON python3 REQUIRED)
+endif()
+add_test(NAME localization_e2e_yard
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_yard.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${DULOC_AGENT_PYTHON})
+set_tests_properties(localization_e2e_yard PROPERTIES TIMEOUT 900 LABELS e2e)

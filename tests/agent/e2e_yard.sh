@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# End to end on a small simulated port: survey -> prior map -> tiles -> a changed drive day with
+# traffic and an IMU dropout -> duloc-agent in dual, lio and map modes -> evaluator. Asserts the
+# dual-map accuracy and that the 100 Hz pose keeps flowing through the IMU dropout.
+set -euo pipefail
+bin=$1
+python=$2
+work=$(mktemp -d "${TMPDIR:-/tmp}/duloc_e2e_XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+
+"$bin/duloc-sim" survey --world yard --seed 21 --sweep-rate 1 --dynamic 3 --out s --log-level warn
+"$bin/duloc-mapbuild" --survey s/survey --out map.pcd --report map_report.json --log-level warn
+"$bin/duloc-tiler" --map map.pcd --tile-size 50 --out tiles --log-level warn > /dev/null
+"$bin/duloc-sim" drive --world yard --seed 21 --vehicles 1 --duration 40 --changed 0.3 --dynamic 5 \
+  --imu-dropout 15:3 --out d --log-level warn
+for mode in dual lio map; do
+  "$bin/duloc-agent" --bag d/IGV01 --tiles tiles --mode "$mode" --out "est_$mode.tum" \
+    --stats "stats_$mode.json" --log-level warn
+  "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est "est_$mode.tum" --json "eval_$mode.json" > /dev/null
+done
+
+"$python" - <<'PY'
+import json, sys
+ev = {m: json.load(open(f"eval_{m}.json")) for m in ("dual", "lio", "map")}
+st = {m: json.load(open(f"stats_{m}.json")) for m in ("dual", "lio", "map")}
+for m in ev:
+    print(f"{m:5s} ATE mean {ev[m]['ate_mean_m']:.3f} max {ev[m]['ate_max_m']:.3f} lateral max "
+          f"{ev[m]['lateral_max_m']:.3f} m, availability {ev[m]['availability']:.4f}, poses {ev[m]['poses']}, "
+          f"sweep {st[m]['frame_ms_median']:.1f} ms median")
+failures = []
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+d = ev["dual"]
+check(d["ate_mean_m"] <= 0.05, "dual ATE mean <= 0.05 m")
+check(d["ate_max_m"] <= 0.25, "dual ATE max <= 0.25 m")
+check(d["lateral_max_m"] <= 0.15, "dual lateral max <= 0.15 m")
+check(d["availability"] >= 0.97, "dual availability >= 0.97")
+# 40 s at 100 Hz from the first sweep: the pose never stalls, through the 3 s IMU dropout too.
+check(d["poses"] >= 3900, "100 Hz pose output through the IMU dropout")
+check(st["dual"]["cv_poses"] >= 250, "the constant-velocity model carried the dropout")
+check(ev["map"]["ate_mean_m"] <= 0.10, "map mode ATE mean <= 0.10 m")
+check(ev["lio"]["poses"] >= 3900, "lio mode runs the whole drive")
+if failures:
+    sys.exit("FAILED: " + "; ".join(failures))
+print("e2e: all checks passed")
+PY
