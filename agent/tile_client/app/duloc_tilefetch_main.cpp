@@ -144,6 +144,9 @@ int fetch(const Options& options, const duloc::Logger& logger) {
   report["latency_p99_ms"] = percentile(latencies, 0.99);
   report["latency_max_ms"] = percentile(latencies, 1.0);
   report["latencies_ms"] = latencies;
+  const auto ready = client.readyLatenciesMs();
+  report["ready_p50_ms"] = percentile(ready, 0.5);
+  report["ready_p99_ms"] = percentile(ready, 0.99);
   report["server_ids"] = servers;
   report["stats"] = statsJson(client.stats());
   report["all_loaded"] = loaded;

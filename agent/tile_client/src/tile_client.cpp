@@ -118,6 +118,11 @@ std::vector<double> TileClient::fetchLatenciesMs() const {
   return impl_->latencies_ms;
 }
 
+std::vector<double> TileClient::readyLatenciesMs() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->ready_latencies_ms;
+}
+
 bool TileClient::waitForManifest(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(impl_->mutex);
   return impl_->cv.wait_for(lock, timeout, [this] { return impl_->catalog.has_value(); });

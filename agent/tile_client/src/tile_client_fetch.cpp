@@ -72,6 +72,7 @@ void TileClient::Impl::failLocked(const std::string& name, Clock::time_point now
 }
 
 void TileClient::Impl::onResponse(TileResponse response) {
+  const auto arrived = Clock::now();
   std::optional<map_service::TileCatalogEntry> listed;
   std::string map_id;
   const std::string name = response.name;
@@ -125,10 +126,11 @@ void TileClient::Impl::onResponse(TileResponse response) {
   const auto first_sent = ft->second.first_sent;
   for (const auto id : ft->second.request_ids) request_tile.erase(id);
   fetches.erase(ft);
-  insertLocked(std::move(result.tile), first_sent);
+  insertLocked(std::move(result.tile), first_sent, arrived);
 }
 
-void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock::time_point first_sent) {
+void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock::time_point first_sent,
+                                    Clock::time_point arrived) {
   const std::string name = tile->name;
   const auto* entry = catalog ? catalog->find(name) : nullptr;
   if (entry != nullptr && entry->version == tile->version && entry->sha256 == tile->sha256) {
@@ -139,8 +141,13 @@ void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock:
   held.put(std::move(tile));
   stats.tiles_loaded++;
   if (first_sent != Clock::time_point{}) {
-    latencies_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - first_sent).count());
-    if (latencies_ms.size() > 100000) latencies_ms.erase(latencies_ms.begin());
+    const auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    latencies_ms.push_back(ms(arrived - first_sent));
+    ready_latencies_ms.push_back(ms(Clock::now() - first_sent));
+    if (latencies_ms.size() > 100000) {
+      latencies_ms.erase(latencies_ms.begin());
+      ready_latencies_ms.erase(ready_latencies_ms.begin());
+    }
   }
   stats.evictions += held.evict(config.memory_budget_bytes, wanted_set).size();
   kick = true;  // a request slot is free
@@ -255,7 +262,7 @@ void TileClient::Impl::runFallback(std::vector<std::string> names) {
     if (status == ReplyStatus::kOk && result.failure == VerifyFailure::kNone) {
       stats.fallback_loads++;
       logger.info("tile {} v{} from the fallback directory", name, result.tile->version);
-      insertLocked(std::move(result.tile), Clock::time_point{});
+      insertLocked(std::move(result.tile), Clock::time_point{}, Clock::time_point{});
     } else {
       resting[name] = Clock::now() + seconds(config.retry.failed_rest_s);
     }

@@ -60,7 +60,8 @@ struct TileClient::Impl {
   TileLru held;
   std::unordered_set<std::string> outdated;
   TileClientStats stats;
-  std::vector<double> latencies_ms;
+  std::vector<double> latencies_ms;        ///< first request -> last chunk arrived
+  std::vector<double> ready_latencies_ms;  ///< first request -> verified, decoded, held
   std::uint64_t next_request_id = 1;
   std::uint64_t rng = 0;
   Clock::time_point started = Clock::now();
@@ -82,7 +83,8 @@ struct TileClient::Impl {
   void sendLocked(Clock::time_point now);
   void retryLaterLocked(const std::string& name, Fetch& fetch, Clock::time_point now, bool at_once);
   void failLocked(const std::string& name, Clock::time_point now);
-  void insertLocked(std::shared_ptr<const HeldTile> tile, Clock::time_point first_sent);
+  void insertLocked(std::shared_ptr<const HeldTile> tile, Clock::time_point first_sent,
+                    Clock::time_point arrived);
   void runFallback(std::vector<std::string> names);
   bool allLoadedLocked() const;
 };

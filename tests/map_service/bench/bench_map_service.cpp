@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   }
   std::set<std::string> shm = server->mappedShmFiles();
   std::vector<double> latencies;
+  double ready_p99 = 0.0;
   double slowest_ms = 0.0;
   int failed = 0;
   std::uint64_t loaded = 0;
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
       const auto report = nlohmann::json::parse(f->output());
       for (double l : report.at("latencies_ms")) latencies.push_back(l);
       slowest_ms = std::max(slowest_ms, report.at("first_load_ms").get<double>());
+      ready_p99 = std::max(ready_p99, report.at("ready_p99_ms").get<double>());
       loaded += report.at("stats").at("tiles_loaded").get<std::uint64_t>();
       retries += report.at("stats").at("retries").get<std::uint64_t>();
       rejected += report.at("stats").at("hash_mismatches").get<std::uint64_t>();
@@ -131,6 +133,7 @@ int main(int argc, char** argv) {
                      {"latency_p50_ms", percentile(latencies, 0.5)},
                      {"latency_p99_ms", percentile(latencies, 0.99)},
                      {"latency_max_ms", percentile(latencies, 1.0)},
+                     {"ready_p99_ms_worst_client", ready_p99},
                      {"server_rss_idle_mb", static_cast<double>(rss_idle.current) / 1048576.0},
                      {"server_rss_mb", static_cast<double>(rss.current) / 1048576.0},
                      {"server_rss_peak_mb", static_cast<double>(rss.peak) / 1048576.0}};

@@ -90,8 +90,11 @@ class TileClient {
   /// Wanted tiles not held at the manifest's version.
   std::vector<std::string> missingTiles() const;
   TileClientStats stats() const;
-  /// [ms] time from the first request of each loaded tile to its arrival, in arrival order.
+  /// [ms] from the first request of each loaded tile to the arrival of its last byte, in arrival
+  /// order (the transport's part).
   std::vector<double> fetchLatenciesMs() const;
+  /// [ms] from the first request to the tile being held (hash checked and decoded).
+  std::vector<double> readyLatenciesMs() const;
 
   /// Waits until a manifest is in force; false on timeout.
   bool waitForManifest(std::chrono::milliseconds timeout) const;
