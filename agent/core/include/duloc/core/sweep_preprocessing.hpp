@@ -14,7 +14,7 @@ namespace duloc::core {
 struct PreprocessParams {
   double min_range = 2.0;      ///< [m] nearer returns (the own vehicle's fittings, rain) are dropped
   double max_range = 100.0;    ///< [m]
-  double voxel_size = 1.0;     ///< [m] one point per voxel of this edge
+  double voxel_size = 1.3;     ///< [m] one point per voxel of this edge
 };
 
 /// A point of the thinned sweep, still in the `lidar` frame at its own capture time.
