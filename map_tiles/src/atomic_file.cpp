@@ -1,6 +1,8 @@
 // Crash-safe file replacement: the new bytes go to a temp file in the same directory, are
 // fsynced, renamed over the target (atomic on POSIX) and the directory is fsynced so the rename
-// itself survives a power cut. A reader sees the old file or the new one, never a mix.
+// itself survives a power cut. A reader sees the old file or the new one, never a mix. Deferred
+// writes skip both fsyncs; the tile store makes them durable with one syncfs before it writes
+// the manifest that names them.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,7 +42,7 @@ class TempFile {
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;
 
-  void writeAll(const std::vector<std::uint8_t>& bytes) {
+  void writeAll(const std::vector<std::uint8_t>& bytes, bool sync) {
     std::size_t done = 0;
     while (done < bytes.size()) {
       const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
@@ -48,7 +50,7 @@ class TempFile {
       if (n <= 0) throw ioError(pattern_, "write", n < 0 ? errno : EIO);
       done += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd_) != 0) throw ioError(pattern_, "fsync", errno);
+    if (sync && ::fsync(fd_) != 0) throw ioError(pattern_, "fsync", errno);
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) throw ioError(pattern_, "close", errno);
@@ -75,13 +77,22 @@ void syncDirectory(const fs::path& dir) {
   if (rc != 0) throw ioError(dir, "fsync of the directory", error_number);
 }
 
+void syncFilesystem(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) throw ioError(dir, "opening the directory", errno);
+  const int rc = ::syncfs(fd);
+  const int error_number = errno;
+  ::close(fd);
+  if (rc != 0) throw ioError(dir, "syncfs", error_number);
+}
+
 void writeFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes,
-                     bool sync_directory) {
+                     FileSync sync) {
   const fs::path target = path.parent_path().empty() ? fs::path(".") / path : path;
   TempFile temp(target);
-  temp.writeAll(bytes);
+  temp.writeAll(bytes, sync == FileSync::kNow);
   temp.renameTo(target);
-  if (sync_directory) syncDirectory(target.parent_path());
+  if (sync == FileSync::kNow) syncDirectory(target.parent_path());
 }
 
 std::vector<std::uint8_t> readFileBytes(const fs::path& path) {

@@ -105,9 +105,13 @@ std::vector<VoxelPlane> fitVoxelPlanes(const std::vector<TilePoint>& points,
   for (std::size_t i = 0; i < points.size(); ++i) {
     keyed[i] = {voxelKeyOf(points[i], params.voxel_size_m), i};
   }
-  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+  const auto before = [](const auto& a, const auto& b) {
     return a.first == b.first ? a.second < b.second : a.first < b.first;
-  });
+  };
+  // A tile's points come in canonical (voxel) order already: then the sort is a scan.
+  if (!std::is_sorted(keyed.begin(), keyed.end(), before)) {
+    std::sort(keyed.begin(), keyed.end(), before);
+  }
   std::vector<VoxelPlane> planes;
   std::vector<TilePoint> voxel_points;
   for (std::size_t begin = 0; begin < keyed.size();) {

@@ -100,14 +100,20 @@ void canonicalize(Tile& tile) {
   std::vector<std::pair<VoxelKey, TilePoint>> keyed;
   keyed.reserve(tile.points.size());
   for (const TilePoint& p : tile.points) keyed.emplace_back(voxelKeyOf(p, voxel), p);
-  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+  const auto before = [](const auto& a, const auto& b) {
     if (!(a.first == b.first)) return a.first < b.first;
     return std::tie(a.second.x, a.second.y, a.second.z, a.second.intensity) <
            std::tie(b.second.x, b.second.y, b.second.z, b.second.intensity);
-  });
-  for (std::size_t i = 0; i < keyed.size(); ++i) tile.points[i] = keyed[i].second;
-  std::sort(tile.planes.begin(), tile.planes.end(),
-            [](const VoxelPlane& a, const VoxelPlane& b) { return a.key < b.key; });
+  };
+  // Tiles pass through here several times (build, content hash, encode): sort only once.
+  if (!std::is_sorted(keyed.begin(), keyed.end(), before)) {
+    std::sort(keyed.begin(), keyed.end(), before);
+    for (std::size_t i = 0; i < keyed.size(); ++i) tile.points[i] = keyed[i].second;
+  }
+  const auto by_key = [](const VoxelPlane& a, const VoxelPlane& b) { return a.key < b.key; };
+  if (!std::is_sorted(tile.planes.begin(), tile.planes.end(), by_key)) {
+    std::sort(tile.planes.begin(), tile.planes.end(), by_key);
+  }
 }
 
 Sha256Digest contentHash(Tile& tile) {

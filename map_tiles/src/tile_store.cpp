@@ -167,8 +167,8 @@ bool TileStore::putTile(Tile tile, const EncodeOptions& options) {
   if (h.created_ns == 0) h.created_ns = nowNs();
   const std::vector<std::uint8_t> file = encodeTile(tile, options);
   const ManifestEntry entry = entryFor(tile, file);
-  // The directory is synced once at commit(), before the manifest that names this file.
-  writeFileAtomic(pathOf(entry), file, /*sync_directory=*/false);
+  // Made durable once at commit(), before the manifest that names this file.
+  writeFileAtomic(pathOf(entry), file, FileSync::kDeferred);
   auto it = std::lower_bound(manifest_.tiles.begin(), manifest_.tiles.end(), entry.id,
                              [](const ManifestEntry& e, const TileId& k) { return e.id < k; });
   if (it != manifest_.tiles.end() && it->id == entry.id) {
@@ -194,7 +194,9 @@ std::uint64_t TileStore::commit() {
   manifest_.manifest_version = committed_.manifest_version + 1;
   manifest_.updated_ns = nowNs();
   const std::string json = manifestToJson(manifest_);
-  syncDirectory(dir_);  // the staged tiles' renames are durable before a manifest names them
+  // The staged tiles' data and renames are durable before a manifest names them.
+  syncFilesystem(dir_);
+  syncDirectory(dir_);
   writeFileAtomic(dir_ / kManifestFileName, std::vector<std::uint8_t>(json.begin(), json.end()));
   const Manifest replaced = std::move(committed_);
   committed_ = manifest_;

@@ -78,8 +78,8 @@ Tile buildTile(const TileId& id, std::vector<TilePoint> points, const TilerParam
   h.voxel_size_m = params.planes.voxel_size_m;
   h.created_ns = created_ns;
   tile.points = std::move(points);
+  canonicalize(tile);  // first: the plane fit then finds the points in voxel order
   tile.planes = fitVoxelPlanes(tile.points, params.planes);
-  canonicalize(tile);
   return tile;
 }
 

@@ -1,6 +1,7 @@
 // The embedded tile store: a directory holding manifest.json and one file per tile version
-// ("t_+0003_-0002.v000004.tile"). Every write is atomic (temp file, fsync, rename, fsync of the
-// directory), so a crash never leaves a torn tile or manifest. A manifest only ever names files
+// ("t_+0003_-0002.v000004.tile"). Every write is atomic (temp file + rename), and the manifest
+// is written only after the tiles it names are durable (one syncfs at commit), so a crash never
+// leaves a torn tile or a manifest naming one. A manifest only ever names files
 // that are complete; the files of the previous manifest are kept one generation so a reader
 // holding it (a map server mid-reload) can still serve them. Any number of readers; one writer,
 // which holds a StoreWriteLock (tileMap() does).
@@ -39,14 +40,25 @@ struct VerifyReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Writes `bytes` to `path` atomically: temp file in the same directory, fsync, rename, and
-/// (unless `sync_directory` is false) fsync of the directory, which makes the rename itself
-/// durable. Throws TileError(kIo) naming the path; on failure the old file is intact.
+enum class FileSync {
+  kNow,       ///< fsync the file before the rename and the directory after it: durable on return
+  kDeferred,  ///< neither: the caller makes it durable later (syncFilesystem + syncDirectory)
+};
+
+/// Writes `bytes` to `path` atomically: temp file in the same directory, (fsync,) rename(, fsync
+/// of the directory). Either way a reader sees the old file or the new one, never a mix; kNow
+/// also survives a power cut. Throws TileError(kIo) naming the path; on failure the old file is
+/// intact and the temp file removed.
 void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
-                     bool sync_directory = true);
+                     FileSync sync = FileSync::kNow);
 
 /// fsync of a directory: makes the renames done in it durable. Throws TileError(kIo).
 void syncDirectory(const std::filesystem::path& dir);
+
+/// syncfs() of the filesystem holding `dir`: one call makes every deferred write durable, where
+/// an fsync per tile would cost a disk flush each (a 400-tile port store: ~14 s). Throws
+/// TileError(kIo).
+void syncFilesystem(const std::filesystem::path& dir);
 
 /// Whole file; throws TileError(kIo / kNotFound) naming the path.
 std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path);
