@@ -9,7 +9,8 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen
   libpcl-dev libcgal-dev libembree-dev libtbb-dev
   libsqlite3-dev sqlite3 libzstd-dev libssl-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
+  clang libclang-rt-dev
   python3 python3-matplotlib python3-numpy python3-yaml
 )
 
