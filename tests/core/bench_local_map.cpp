@@ -397,10 +397,12 @@ void BM_KdTreeQuery5NN(benchmark::State& state) {
   state.counters["map_points"] = static_cast<double>(cloud.points.size());
 }
 
-// Settings: voxel [mm], spacing [mm], points per voxel. The first is LocalMapParams' default.
+// Settings: voxel [mm], spacing [mm], points per voxel. The first is LocalMapParams' default;
+// {500, 100, 20} is close to faster-lio's iVox (0.5 m voxels).
 void localMapSettings(benchmark::internal::Benchmark* b) {
   b->ArgNames({"voxel_mm", "spacing_mm", "max_pts"});
-  b->Args({500, 100, 20})->Args({500, 200, 10})->Args({500, 50, 40})->Args({1000, 200, 30})->Args({250, 100, 10});
+  b->Args({1000, 200, 30})->Args({1000, 300, 15})->Args({1000, 100, 60})->Args({750, 150, 25});
+  b->Args({500, 100, 20})->Args({500, 200, 10})->Args({250, 100, 10});
 }
 
 BENCHMARK(BM_LocalMapInsertSweep)->Apply(localMapSettings)->Unit(benchmark::kMicrosecond);

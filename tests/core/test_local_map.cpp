@@ -106,6 +106,7 @@ TEST(LocalMap, NearestOnEmptyMapAndZeroRadiusFindsNothing) {
 
 TEST(LocalMap, SpacingRuleKeepsPointsOfAVoxelApart) {
   LocalMapParams params;
+  params.voxel_size = 0.5;
   params.min_point_spacing = 0.1;
   params.max_points_per_voxel = 200;
   LocalMap map(params);
@@ -271,31 +272,6 @@ TEST(LocalMap, MemoryIsReportedAndClearReleasesIt) {
   EXPECT_EQ(map.size(), 1u);
 }
 
-TEST(KeyTable, MatchesAStandardMapUnderInsertAndErase) {
-  KeyTable table;
-  std::unordered_map<std::uint64_t, std::int32_t> reference;
-  std::mt19937 rng(13);
-  std::uniform_int_distribution<std::int32_t> coord(-20, 20);
-  for (std::int32_t step = 0; step < 50000; ++step) {
-    const std::uint64_t key = packVoxelKey(VoxelCoord{coord(rng), coord(rng), coord(rng) / 4});
-    if (reference.count(key) != 0) {
-      EXPECT_TRUE(table.erase(key));
-      reference.erase(key);
-    } else {
-      table.insert(key, step);
-      reference.emplace(key, step);
-    }
-    ASSERT_EQ(table.size(), reference.size());
-    if (step % 1000 == 0) {
-      for (const auto& [k, value] : reference) ASSERT_EQ(table.find(k), value);
-    }
-  }
-  for (const auto& [k, value] : reference) ASSERT_EQ(table.find(k), value);
-  EXPECT_FALSE(table.erase(packVoxelKey(VoxelCoord{100, 100, 100})));
-  EXPECT_EQ(table.find(packVoxelKey(VoxelCoord{100, 100, 100})), KeyTable::kNotFound);
-  EXPECT_NE(packVoxelKey(VoxelCoord{-1, 0, 0}), packVoxelKey(VoxelCoord{0, 0, -1}));
-}
-
 TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
   VoxelIndex index;
   std::unordered_map<std::uint64_t, std::int32_t> reference;
@@ -327,6 +303,8 @@ TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
     }
   }
   EXPECT_GT(freed_blocks, 0u);  // emptied blocks leave the table
+  EXPECT_LE(index.blockCount(), 216u);  // blocks -3 to 2 per axis hold [-9, 9]
+  EXPECT_NE(packVoxelKey(VoxelCoord{-1, 0, 0}), packVoxelKey(VoxelCoord{0, 0, -1}));
   // -1 and 0 are in different blocks; -4 and -1 in the same one.
   EXPECT_NE(VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}), VoxelIndex::blockKey(VoxelCoord{0, 0, 0}));
   EXPECT_EQ(VoxelIndex::blockKey(VoxelCoord{-4, 0, 0}), VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}));

@@ -57,13 +57,36 @@ struct LocalMap::Candidate {
   std::int32_t dz;
 };
 
+/// The k best so far, unordered (sorted once at the end): a better candidate replaces the worst,
+/// which avoids the unpredictable branches of keeping the set sorted on every insertion.
+struct LocalMap::Neighbourhood {
+  Candidate* best;
+  std::size_t k;
+  std::size_t found;
+  std::size_t worst;  ///< index of the farthest of best[0, k) once found == k
+  float bound;        ///< squared radius, then the farthest's squared distance once full
+
+  bool accepts(float d2) const { return found < k ? d2 <= bound : d2 < bound; }
+  void add(const Candidate& c) {
+    if (found < k) {
+      best[found++] = c;
+      if (found < k) return;
+    } else {
+      best[worst] = c;
+    }
+    worst = 0;
+    for (std::size_t i = 1; i < k; ++i) worst = best[i].distance_sq > best[worst].distance_sq ? i : worst;
+    bound = best[worst].distance_sq;
+  }
+};
+
 void LocalMap::initSearch() {
   rings_ = static_cast<std::int32_t>(std::ceil(params_.max_search_radius * inv_voxel_size_ - 1e-9));
   rings_ = std::clamp(rings_, 1, kMaxSearchRings);
 }
 
 void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
-                         std::size_t k, Candidate* best, std::size_t& found) const {
+                         Neighbourhood& hood) const {
   const std::uint32_t count = countOf(slot);
   const std::size_t n = params_.max_points_per_voxel;
   const float* xs = pointsOf(slot);
@@ -80,13 +103,7 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
       d2[i] = dx * dx + dy * dy + dz * dz;
     }
     for (std::uint32_t i = 0; i < m; ++i) {
-      // best[k-1] holds the search radius while the set is not full (see nearest()).
-      const float bound = best[k - 1].distance_sq;
-      if (d2[i] > bound || (d2[i] == bound && found == k)) continue;
-      std::size_t j = std::min(found, k - 1);
-      for (; j > 0 && best[j - 1].distance_sq > d2[i]; --j) best[j] = best[j - 1];
-      best[j] = Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]};
-      if (found < k) ++found;
+      if (hood.accepts(d2[i])) hood.add(Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]});
     }
   }
 }
@@ -105,12 +122,8 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
     return 0;
   }
 
-  // While fewer than k are found, the slots past `found` hold the squared radius as the bound, so
-  // best[k-1] is always the distance a candidate has to beat.
   Candidate best[kMaxNeighbours];
-  const auto radius_sq = static_cast<float>(radius * radius);
-  for (std::size_t i = 0; i < k; ++i) best[i].distance_sq = radius_sq;
-  std::size_t found = 0;
+  Neighbourhood hood{best, k, 0, 0, static_cast<float>(radius * radius)};
 
   const VoxelCoord home = coordOf(p_map);
   const Eigen::Vector3d q = p_map - originOf(home);  // in [0, voxel_size)^3
@@ -148,12 +161,12 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
     return ax.gap_sq[static_cast<std::size_t>(dx) + r] + ay.gap_sq[static_cast<std::size_t>(dy) + r] +
            az.gap_sq[static_cast<std::size_t>(dz) + r];
   };
-  const auto bound = [&] { return static_cast<double>(best[k - 1].distance_sq); };
+  const auto bound = [&] { return static_cast<double>(hood.bound); };
   const auto scan = [&](std::int32_t slot, std::int32_t dx, std::int32_t dy, std::int32_t dz) {
     const Eigen::Vector3f q_local(static_cast<float>(q.x() - dx * s), static_cast<float>(q.y() - dy * s),
                                   static_cast<float>(q.z() - dz * s));
     const std::int32_t offset[3] = {dx, dy, dz};
-    scanVoxel(slot, offset, q_local, k, best, found);
+    scanVoxel(slot, offset, q_local, hood);
   };
   const std::int32_t home_slot = slotAt(r, r, r);
   if (home_slot >= 0) scan(home_slot, 0, 0, 0);
@@ -211,6 +224,8 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
   }
 
   const std::size_t n = params_.max_points_per_voxel;
+  const std::size_t found = hood.found;
+  std::sort(best, best + found, [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
     const float* xs = pointsOf(c.slot);

@@ -20,11 +20,15 @@ namespace duloc::core {
 /// The search neighbourhood's half-width in voxels: max_search_radius <= this * voxel_size.
 constexpr int kMaxSearchRings = 8;
 
+/// Defaults chosen by measurement (tests/core/bench_local_map, a scanned street of ~2300-point sweeps):
+/// 1 m voxels answer a 5-NN query from ~3 voxels where 0.5 m ones need ~8, and 0.2 m spacing
+/// gives better normals than a denser map at half its memory.
 struct LocalMapParams {
-  double voxel_size = 0.5;                ///< edge of a hashed voxel [m]
-  std::size_t max_points_per_voxel = 20;  ///< a full voxel takes no more points
-  double min_point_spacing = 0.1;         ///< a point closer than this to one of its voxel is dropped [m]
-  std::size_t max_voxels = 100000;        ///< capacity; beyond it the least recently seen voxels go
+  double voxel_size = 1.0;                ///< edge of a hashed voxel [m]
+  std::size_t max_points_per_voxel = 30;  ///< a full voxel takes no more points
+  double min_point_spacing = 0.2;         ///< a point closer than this to one of its voxel is dropped [m]
+  std::size_t max_voxels = 50000;         ///< capacity (~20 MB at the defaults); beyond it the least
+                                          ///< recently seen voxels go
   double max_range = 100.0;               ///< voxels with the centre farther than this from the vehicle go [m]
   double range_check_travel = 1.0;        ///< the range rule is applied again once the vehicle moved this far [m]
   std::uint64_t max_age_frames = 0;       ///< voxels not seen in more frames than this go; 0: no age limit
@@ -91,6 +95,7 @@ class LocalMap {
     std::uint64_t last_seen = 0;  ///< frame
   };
   struct Candidate;
+  struct Neighbourhood;
 
   void initSearch();  ///< sets rings_
   VoxelCoord coordOf(const Eigen::Vector3d& p) const {
@@ -110,7 +115,7 @@ class LocalMap {
                         LocalMapInsertStats& stats);
   bool addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats);
   void scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
-                 std::size_t k, Candidate* best, std::size_t& found) const;
+                 Neighbourhood& hood) const;
 
   // Each slot's block in coords_: the point count (bits of a uint32), then x[N], y[N], z[N]
   // (N = max_points_per_voxel) relative to the voxel's origin. Count and points share cache

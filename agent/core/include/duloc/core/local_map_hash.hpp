@@ -1,8 +1,9 @@
 // The voxel index of the local map: voxel coordinates -> voxel slot, as a hash of 4 x 4 x 4 voxel
-// blocks, each a flat array of 64 slots. A 5-NN query looks at up to ~30 neighbouring voxels; in
-// one hash of voxels each is a cache miss, in blocks most share the block of the home voxel, and
-// an empty neighbour is answered from the same cache lines. The hash is open addressing (linear
-// probing, backward-shift deletion, at most half full): no node per entry, no tombstones.
+// blocks, each a flat array of 64 slots stored in the table itself. A 5-NN query looks at up to
+// ~30 neighbouring voxels; in a hash of voxels each is a cache miss, in blocks most share the
+// block of the home voxel, and an empty neighbour is answered from the same cache lines. Open
+// addressing (linear probing, backward-shift deletion, at most half full): no node per entry, no
+// pointer to chase, no tombstones.
 #pragma once
 
 #include <array>
@@ -33,60 +34,19 @@ inline std::uint64_t packVoxelKey(const VoxelCoord& c) {
   return (ux << 42) | (uy << 21) | uz;
 }
 
-/// Open-addressing hash table from a 63-bit key to a non-negative int32 value.
-class KeyTable {
- public:
-  static constexpr std::int32_t kNotFound = -1;
-
-  std::int32_t find(std::uint64_t key) const {
-    if (size_ == 0) return kNotFound;
-    for (std::size_t i = bucketOf(key);; i = (i + 1) & mask_) {
-      const Entry& e = entries_[i];
-      if (e.key == key) return e.value;
-      if (e.key == kEmptyKey) return kNotFound;
-    }
-  }
-  /// The key must not be present. Grows the table to stay at most half full.
-  void insert(std::uint64_t key, std::int32_t value);
-  /// Removes key if present; returns whether it was.
-  bool erase(std::uint64_t key);
-  /// Removes every key and releases the table.
-  void clear();
-
-  std::size_t size() const { return size_; }
-  std::size_t memoryBytes() const { return entries_.capacity() * sizeof(Entry); }
-
- private:
-  struct Entry {
-    std::uint64_t key = kEmptyKey;
-    std::int32_t value = kNotFound;
-  };
-
-  std::size_t bucketOf(std::uint64_t key) const {
-    // Murmur3's finaliser: neighbouring blocks differ in low bits of one field only.
-    key ^= key >> 33;
-    key *= 0xff51afd7ed558ccdULL;
-    key ^= key >> 33;
-    return static_cast<std::size_t>(key) & mask_;
-  }
-  void rehash(std::size_t buckets);
-
-  std::vector<Entry> entries_;
-  std::size_t mask_ = 0;
-  std::size_t size_ = 0;
-};
-
-/// Voxel coordinates -> slot (the caller's voxel pool), in blocks of 4 x 4 x 4 voxels.
+/// Voxel coordinates -> slot (the caller's voxel pool), in blocks of 4 x 4 x 4 voxels kept inline
+/// in an open-addressing table of blocks: one probe reaches the 64 slots with no pointer between.
 class VoxelIndex {
  public:
   static constexpr std::int32_t kNotFound = -1;
   static constexpr int kBlockBits = 2;                    ///< 4 voxels per block edge
   static constexpr int kBlockVoxels = 1 << (3 * kBlockBits);
 
-  /// The 64 slots of a block (kNotFound where a voxel is absent).
-  struct Block {
-    std::array<std::int32_t, kBlockVoxels> slots;
+  /// The 64 slots of a block (kNotFound where a voxel is absent); one table entry.
+  struct alignas(64) Block {
+    std::uint64_t key = kEmptyKey;
     std::int32_t used = 0;
+    std::array<std::int32_t, kBlockVoxels> slots;
   };
 
   /// Coordinates offset to be non-negative, so shifts and masks round down for negative ones too.
@@ -106,30 +66,50 @@ class VoxelIndex {
                                     ((biased(c.y) & kMask) << kBlockBits) | (biased(c.z) & kMask));
   }
 
-  /// The block with this key, or nullptr.
+  /// The block with this key, or nullptr. Valid until the next insert or erase.
   const Block* block(std::uint64_t block_key) const {
-    const std::int32_t b = table_.find(block_key);
-    return b < 0 ? nullptr : &blocks_[static_cast<std::size_t>(b)];
+    const std::size_t i = locate(block_key);
+    return i == kNoBucket ? nullptr : &table_[i];
   }
   std::int32_t find(const VoxelCoord& c) const {
     const Block* b = block(blockKey(c));
     return b == nullptr ? kNotFound : b->slots[cellOf(c)];
   }
-  /// c must not be present; slot >= 0.
+  /// c must not be present; slot >= 0. Grows the table to stay at most half full.
   void insert(const VoxelCoord& c, std::int32_t slot);
   /// Removes c if present; returns whether it was.
   bool erase(const VoxelCoord& c);
   void clear();
 
-  std::size_t size() const { return size_; }  ///< voxels
-  std::size_t memoryBytes() const {
-    return table_.memoryBytes() + blocks_.capacity() * sizeof(Block) + free_blocks_.capacity() * sizeof(std::int32_t);
-  }
+  std::size_t size() const { return size_; }         ///< voxels
+  std::size_t blockCount() const { return blocks_; }  ///< blocks holding at least one voxel
+  std::size_t memoryBytes() const { return table_.capacity() * sizeof(Block); }
 
  private:
-  KeyTable table_;                       ///< block key -> index in blocks_
-  std::vector<Block> blocks_;
-  std::vector<std::int32_t> free_blocks_;
+  static constexpr std::size_t kNoBucket = ~std::size_t{0};
+
+  /// The bucket holding key, or kNoBucket.
+  std::size_t locate(std::uint64_t key) const {
+    if (blocks_ == 0) return kNoBucket;
+    for (std::size_t i = bucketOf(key);; i = (i + 1) & mask_) {
+      if (table_[i].key == key) return i;
+      if (table_[i].key == kEmptyKey) return kNoBucket;
+    }
+  }
+  std::size_t bucketOf(std::uint64_t key) const {
+    // Murmur3's finaliser: neighbouring blocks differ in low bits of one field only.
+    key ^= key >> 33;
+    key *= 0xff51afd7ed558ccdULL;
+    key ^= key >> 33;
+    return static_cast<std::size_t>(key) & mask_;
+  }
+  Block& emplaceBlock(std::uint64_t key);  ///< a new, empty block (the key must be absent)
+  void eraseBlock(std::size_t bucket);     ///< backward-shift deletion
+  void rehash(std::size_t buckets);
+
+  std::vector<Block> table_;
+  std::size_t mask_ = 0;
+  std::size_t blocks_ = 0;
   std::size_t size_ = 0;
 };
 
