@@ -4,3 +4,10 @@ duloc_add_test(test_mapbuild
   SOURCES synthetic_scene.cpp test_deskew.cpp test_ins_noise.cpp test_free_space_grid.cpp test_ground_grid.cpp
           test_voxel_filter.cpp test_map_builder.cpp test_scan_refiner.cpp
   LIBS duloc_mapbuild)
+
+duloc_add_test(test_mapbuild_app
+  SOURCES test_survey_reader.cpp test_mapbuild_yard.cpp
+  LIBS duloc_mapbuild_app duloc_bag duloc_trajectory_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_mapbuild_app PRIVATE DULOC_SIM_BIN="$<TARGET_FILE:duloc-sim>"
+                                                     DULOC_MAPBUILD_BIN="$<TARGET_FILE:duloc-mapbuild>")
+add_dependencies(test_mapbuild_app duloc-sim duloc-mapbuild)

@@ -92,6 +92,7 @@ class SurveyReader::Impl {
     reader_->setTopicFilter({bag::kLidarTopic, bag::kPointLabelsTopic});
     stats_.sweeps = 0;
     stats_.labelled_sweeps = 0;
+    stats_.mismatched_labels = 0;
     // A plain value and a flag, not std::optional: GCC 12 warns falsely on optional<LidarSweep>.
     LidarSweep pending;
     bool has_pending = false;

@@ -24,7 +24,7 @@ struct SurveyReadStats {
   std::size_t sweeps = 0;              ///< sweeps delivered by the last pass
   std::size_t labelled_sweeps = 0;     ///< of which carried matching labels
   std::size_t skipped_messages = 0;    ///< undecodable messages left out (all passes)
-  std::size_t mismatched_labels = 0;   ///< label messages whose stamp or size did not match a sweep
+  std::size_t mismatched_labels = 0;   ///< label messages of the last pass that matched no sweep (stamp, size)
 };
 
 class SurveyReader {
