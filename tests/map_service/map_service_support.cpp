@@ -156,6 +156,28 @@ std::set<std::string> mappedShmFiles(const std::string& pid) {
   return files;
 }
 
+std::set<std::string> listShmFiles() {
+  std::set<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/dev/shm", ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool fast = name.rfind("fastrtps_", 0) == 0 || name.rfind("fast_datasharing_", 0) == 0;
+    const bool lock = name.size() > 3 && name.compare(name.size() - 3, 3, "_el") == 0;
+    if (fast && !lock && name.rfind("fastrtps_port", 0) != 0) files.insert(entry.path().string());
+  }
+  return files;
+}
+
+bool isShmFileMapped(const std::string& path) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (mappedShmFiles(pid).count(path) > 0) return true;
+  }
+  return false;
+}
+
 void removeShmFiles(const std::set<std::string>& files, int domain) {
   std::error_code ec;
   for (const auto& file : files) {

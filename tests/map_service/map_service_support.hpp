@@ -80,6 +80,12 @@ class ChildProcess {
 /// Fast DDS /dev/shm files mapped by process `pid` ("self" for this one).
 std::set<std::string> mappedShmFiles(const std::string& pid);
 
+/// Fast DDS segment files now in /dev/shm (full paths, without their "_el" lock companions).
+std::set<std::string> listShmFiles();
+
+/// True when some live process maps this file.
+bool isShmFileMapped(const std::string& path);
+
 /// Removes the given /dev/shm files and the port files of `domain`'s port range, once no process
 /// of the test uses them. Call after every process of the test has ended.
 void removeShmFiles(const std::set<std::string>& files, int domain);

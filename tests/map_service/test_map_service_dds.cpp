@@ -168,7 +168,11 @@ TEST_F(MapServiceDds, UnknownTileGetsNotFound) {
   auto c = client("IGV07");
   const std::string unknown = "t_+0999_+0999";
   c->want({unknown, manifest_.tiles.front().name});
-  ASSERT_TRUE(eventually([&] { return c->stats().not_found == 1 && c->stats().tiles_loaded == 1; }));
+  ASSERT_TRUE(eventually([&] { return c->stats().not_found == 1 && c->stats().tiles_loaded == 1; }))
+      << "not found " << c->stats().not_found << ", loaded " << c->stats().tiles_loaded << ", sent "
+      << c->stats().requests_sent << ", timeouts " << c->stats().timeouts << ", stale "
+      << c->stats().stale_replies << ", server not found " << server.server().stats().not_found
+      << ", server ok " << server.server().stats().replies_ok;
   EXPECT_EQ(c->missingTiles(), std::vector<std::string>{unknown});
   EXPECT_EQ(c->tile(unknown), nullptr);
   EXPECT_GE(server.server().stats().not_found, 1u);
@@ -232,12 +236,12 @@ TEST_F(MapServiceDds, CorruptReplyRejectedAndFetchedAgain) {
 TEST_F(MapServiceDds, FallbackDirectoryWithoutServer) {
   tile_client::TileClientConfig config;
   config.fallback_dir = tiles().string();
-  config.manifest_timeout_s = 0.3;
-  config.retry.attempt_timeout_s = 0.2;
-  config.retry.max_attempts = 1;
+  config.manifest_timeout_s = 0.3;  // default retries: no server ever answered, so no waiting
+  const auto t0 = std::chrono::steady_clock::now();
   auto c = client("IGV11", config);
   c->want(allNames());
   ASSERT_TRUE(c->waitUntilLoaded(milliseconds(10000))) << c->missingTiles().size() << " missing";
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, milliseconds(3000));
   expectAllIntact(*c);
   EXPECT_EQ(c->stats().fallback_loads, manifest_.tiles.size());
   for (const auto& info : c->heldVersions()) EXPECT_EQ(info.source.rfind("dir:", 0), 0u) << info.source;

@@ -16,6 +16,7 @@ void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
   }
   const bool new_server = catalog && catalog->server_id != fresh.server_id;
   catalog = std::move(fresh);
+  catalog_from_fallback = false;
   stats.manifests++;
   stats.manifest_version = catalog->manifest_version;
   stats.server_id = catalog->server_id;
@@ -63,7 +64,8 @@ void TileClient::Impl::failLocked(const std::string& name, Clock::time_point now
     for (const auto id : it->second.request_ids) request_tile.erase(id);
     fetches.erase(it);
   }
-  logger.warn("tile {} failed after {} attempts", name, config.retry.max_attempts);
+  logger.warn("tile {} not fetched from {}{}", name, transport->describe(),
+              fallback ? ": trying the fallback directory" : "");
   if (fallback) {
     fallback_queue.push_back(name);
   } else {
@@ -210,6 +212,9 @@ void TileClient::Impl::scheduleLocked(Clock::time_point now) {
 }
 
 void TileClient::Impl::sendLocked(Clock::time_point now) {
+  // Without a manifest there is no version or hash to ask for and check against: wait for one
+  // (or for the fallback directory's, after manifest_timeout_s).
+  if (!catalog) return;
   std::size_t in_flight = 0;
   for (const auto& [name, fetch] : fetches) in_flight += fetch.in_flight ? 1 : 0;
   const bool ready = transport->ready();
@@ -219,6 +224,10 @@ void TileClient::Impl::sendLocked(Clock::time_point now) {
     const auto it = fetches.find(name);
     if (it == fetches.end() || it->second.in_flight || now < it->second.next_send) continue;
     Fetch& fetch = it->second;
+    if (!ready && catalog_from_fallback) {
+      failLocked(name, now);  // no server has ever answered: straight to the directory
+      continue;
+    }
     if (!ready) {
       // No server to ask: after a whole attempt's time of waiting, count it as a lost attempt so
       // the fetch times out (and falls back) instead of waiting forever.
@@ -279,6 +288,7 @@ void TileClient::Impl::tick() {
                   transport->describe(), config.manifest_timeout_s);
       auto local = fallback->catalog();
       catalog = std::move(local);
+      catalog_from_fallback = true;
       stats.manifests++;
       stats.manifest_version = catalog->manifest_version;
       wanted_dirty = true;

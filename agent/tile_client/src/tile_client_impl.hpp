@@ -46,6 +46,7 @@ struct TileClient::Impl {
   mutable std::mutex mutex;
   mutable std::condition_variable cv;
   std::optional<map_service::TileCatalog> catalog;
+  bool catalog_from_fallback = false;  ///< no server manifest yet: the directory's is in force
   Eigen::Vector3d p_map = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_map = Eigen::Vector3d::Zero();
   bool have_position = false;

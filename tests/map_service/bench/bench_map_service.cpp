@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     if (!keep_store.empty()) return 0;
   }
   const int domain = mst::testDomain();
+  const auto shm_before = mst::listShmFiles();
   std::vector<std::string> common{"--domain", std::to_string(domain)};
   if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
   std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir, "--stats-interval", "0"};
@@ -124,6 +125,10 @@ int main(int argc, char** argv) {
   const auto rss = mst::rssOf(server->pid());
   server->signal(SIGINT);
   server->wait(Ms(10000));
+  // Also the files of clients that died without cleaning up: new since the start, mapped by none.
+  for (const auto& file : mst::listShmFiles()) {
+    if (shm_before.count(file) == 0 && !mst::isShmFileMapped(file)) shm.insert(file);
+  }
   mst::removeShmFiles(shm, domain);
   nlohmann::json out{{"clients", clients}, {"tiles_per_client", count}, {"tile_mb", tile_mb},
                      {"profiles", profiles.empty() ? "default" : profiles},
