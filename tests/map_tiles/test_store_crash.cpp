@@ -27,7 +27,7 @@ TilerParams params() {
 [[noreturn]] void retileForever(const std::string& dir) {
   for (std::uint32_t round = 1;; ++round) {
     try {
-      tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 40.0, round), dir, params());
+      tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, round), dir, params());
     } catch (...) {
       ::_exit(3);
     }
@@ -37,9 +37,9 @@ TilerParams params() {
 TEST(StoreCrash, AKilledWriterNeverLeavesATornStore) {
   test::TempDir temp;
   const std::string dir = temp.sub("tiles");
-  tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 40.0, 0), dir, params());
+  tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, 0), dir, params());
   std::uint64_t last_version = 1;
-  for (const int delay_ms : {15, 60, 130, 240, 410, 700}) {
+  for (const int delay_ms : {15, 60, 130, 240, 410, 700, 1100, 1600}) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) retileForever(dir);
@@ -57,7 +57,8 @@ TEST(StoreCrash, AKilledWriterNeverLeavesATornStore) {
     last_version = store.manifest().manifest_version;
   }
   // The lock died with the writer; a new run sweeps temp and stale files.
-  const TilingReport r = tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 40.0, 999), dir, params());
+  const TilingReport r =
+      tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, 999), dir, params());
   EXPECT_EQ(r.tiles_written, 16u);
   const VerifyReport after = TileStore::open(dir).verify();
   EXPECT_TRUE(after.ok());
