@@ -70,6 +70,50 @@ TEST(TileCodec, RoundTripKeepsEveryPointPlaneAndHeaderField) {
   EXPECT_EQ(decodeTileHeader(bytes.data(), kTileHeaderBytes).point_count, h.point_count);
 }
 
+// The byte layout map_tiles/README.md documents (other languages read tiles from it).
+TEST(TileCodec, HeaderLayoutIsTheDocumentedOne) {
+  Tile tile = sampleTile(TileId{-7, 12}, 3000, 12);
+  const std::vector<std::uint8_t> b = encodeTile(tile);
+  const auto at = [&](std::size_t offset, auto value) {
+    std::memcpy(&value, b.data() + offset, sizeof(value));
+    return value;
+  };
+  EXPECT_EQ(std::memcmp(b.data(), "DLTILE\0\1", 8), 0);
+  EXPECT_EQ(at(8, std::uint16_t{}), 1);
+  EXPECT_EQ(at(10, std::uint16_t{}), 256);
+  EXPECT_EQ(at(12, std::uint32_t{}), 1u);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(b.data() + 16)), "yard");
+  EXPECT_EQ(at(80, std::int32_t{}), -7);
+  EXPECT_EQ(at(84, std::int32_t{}), 12);
+  EXPECT_EQ(at(88, double{}), 50.0);
+  EXPECT_EQ(at(96, double{}), 1.0);
+  EXPECT_EQ(at(104, std::uint64_t{}), 3u);
+  EXPECT_EQ(at(112, std::int64_t{}), 1'797'000'000'000'000'000LL);
+  EXPECT_EQ(at(120, std::uint64_t{}), tile.points.size());
+  EXPECT_EQ(at(128, std::uint64_t{}), tile.planes.size());
+  EXPECT_EQ(at(136, float{}), tile.header.min_z_m);
+  EXPECT_EQ(at(140, float{}), tile.header.max_z_m);
+  EXPECT_EQ(at(144, std::uint64_t{}), tile.points.size() * 16 + tile.planes.size() * 48);
+  EXPECT_EQ(at(152, std::uint64_t{}), b.size() - 256);
+  EXPECT_EQ(std::memcmp(b.data() + 160, tile.header.content_sha256.data(), 32), 0);
+  const Sha256Digest payload = sha256(b.data() + 256, b.size() - 256);
+  EXPECT_EQ(std::memcmp(b.data() + 192, payload.data(), 32), 0);
+  const Sha256Digest header = sha256(b.data(), 224);
+  EXPECT_EQ(std::memcmp(b.data() + 224, header.data(), 32), 0);
+  // Payload: x column first, byte plane by byte plane; then 48-byte plane records.
+  std::vector<std::uint8_t> raw(at(144, std::uint64_t{}));
+  ASSERT_EQ(ZSTD_decompress(raw.data(), raw.size(), b.data() + 256, b.size() - 256), raw.size());
+  const std::size_t n = tile.points.size();
+  std::uint8_t x1[4];
+  for (std::size_t k = 0; k < 4; ++k) x1[k] = raw[k * n + 1];
+  float x = 0.0f;
+  std::memcpy(&x, x1, 4);
+  EXPECT_EQ(x, tile.points[1].x);
+  std::int32_t vx = 0;
+  std::memcpy(&vx, raw.data() + 16 * n + 48, 4);
+  EXPECT_EQ(vx, tile.planes[1].key.vx);
+}
+
 TEST(TileCodec, EmptyTileRoundTrips) {
   Tile tile;
   tile.header.map_id = "m";
