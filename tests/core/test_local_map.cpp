@@ -311,5 +311,35 @@ TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
   EXPECT_NE(VoxelIndex::cellOf(VoxelCoord{-4, 0, 0}), VoxelIndex::cellOf(VoxelCoord{-1, 0, 0}));
 }
 
+TEST(VoxelIndex, BlocksComeAndGoWithoutLosingOthers) {
+  // One voxel per block (coordinates 4 apart): every erase removes a block from the table, so the
+  // backward-shift deletion of colliding blocks is exercised on every step.
+  VoxelIndex index;
+  std::unordered_map<std::uint64_t, std::int32_t> reference;
+  std::mt19937 rng(19);
+  std::uniform_int_distribution<std::int32_t> coord(-12, 12);
+  for (std::int32_t step = 0; step < 30000; ++step) {
+    const VoxelCoord c{4 * coord(rng), 4 * coord(rng), 4 * (coord(rng) / 3) + 1};
+    const std::uint64_t key = packVoxelKey(c);
+    if (reference.count(key) != 0) {
+      ASSERT_TRUE(index.erase(c));
+      reference.erase(key);
+    } else {
+      index.insert(c, step);
+      reference.emplace(key, step);
+    }
+    ASSERT_EQ(index.blockCount(), reference.size());
+    if (step % 500 == 0) {
+      for (const auto& [k, slot] : reference) {
+        const VoxelCoord back{static_cast<std::int32_t>(k >> 42) - kVoxelCoordLimit,
+                              static_cast<std::int32_t>((k >> 21) & 0x1fffff) - kVoxelCoordLimit,
+                              static_cast<std::int32_t>(k & 0x1fffff) - kVoxelCoordLimit};
+        ASSERT_EQ(index.find(back), slot) << "step " << step;
+      }
+    }
+  }
+  EXPECT_GT(reference.size(), 1000u);
+}
+
 }  // namespace
 }  // namespace duloc::core

@@ -1,5 +1,5 @@
-// The local map's voxel pool: insertion with the spacing rule, LRU / range / age eviction, and the
-// exact k-NN search over the voxels that can hold a point nearer than the current k-th.
+// The local map's voxel pool: insertion with the spacing rule, and LRU / range / age eviction.
+// (The k-NN search is in local_map_search.cpp.)
 #include "duloc/core/local_map.hpp"
 
 #include <algorithm>
@@ -179,11 +179,13 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
   pruneRangeAndAge(p_map_vehicle, frame, stats);
   const double range_sq = params_.max_range * params_.max_range;
   const double limit = (kVoxelCoordLimit - 1) * params_.voxel_size;
+  const auto storable = [&](const Eigen::Vector3d& p) {  // false for NaN too
+    return (p - p_map_vehicle).squaredNorm() <= range_sq && p.cwiseAbs().maxCoeff() < limit;
+  };
   std::uint64_t cached_key = kEmptyKey;
   std::int32_t cached_slot = -1;
   for (const Eigen::Vector3d& p : points_map) {
-    // The negated test also rejects NaN.
-    if (!((p - p_map_vehicle).squaredNorm() <= range_sq) || !(p.cwiseAbs().maxCoeff() < limit)) {
+    if (!storable(p)) {
       ++stats.rejected_range;
       continue;
     }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -85,6 +86,140 @@ void LocalMap::initSearch() {
   rings_ = std::clamp(rings_, 1, kMaxSearchRings);
 }
 
+/// One query's search state: the per-axis tables, the blocks looked up so far, the k best, and
+/// the batch of voxels being prefetched.
+class LocalMap::Search {
+ public:
+  Search(const LocalMap& map, const Eigen::Vector3d& p_map, std::size_t k, float radius_sq, Candidate* best)
+      : map_(map),
+        home_(map.coordOf(p_map)),
+        q_(p_map - map.originOf(home_)),
+        s_(map.params_.voxel_size),
+        rings_(map.rings_),
+        reach_((rings_ + kBlockEdge - 1) / kBlockEdge),
+        block_width_(2 * reach_ + 1),
+        hood_{best, k, 0, 0, radius_sq} {
+    axes_[0] = axisTable(home_.x, q_.x(), s_, rings_, reach_, 2 * VoxelIndex::kBlockBits);
+    axes_[1] = axisTable(home_.y, q_.y(), s_, rings_, reach_, VoxelIndex::kBlockBits);
+    axes_[2] = axisTable(home_.z, q_.z(), s_, rings_, reach_, 0);
+    home_block_[0] = VoxelIndex::biased(home_.x) >> VoxelIndex::kBlockBits;
+    home_block_[1] = VoxelIndex::biased(home_.y) >> VoxelIndex::kBlockBits;
+    home_block_[2] = VoxelIndex::biased(home_.z) >> VoxelIndex::kBlockBits;
+    const auto blocks = static_cast<std::size_t>(block_width_ * block_width_ * block_width_);
+    std::fill_n(looked_up_.begin(), blocks, false);
+    std::fill_n(blocks_.begin(), blocks, nullptr);
+  }
+
+  /// The home voxel, then ring after ring until one lies beyond the bound. Returns how many found.
+  std::size_t run() {
+    const std::int32_t home_slot = slotAt(0, 0, 0);
+    if (home_slot >= 0) scan({home_slot, 0, 0, 0});
+    for (std::int32_t ring = 1; ring <= rings_ && visitRing(ring); ++ring) {
+    }
+    return hood_.found;
+  }
+  const VoxelCoord& home() const { return home_; }
+
+ private:
+  struct Pending {
+    std::int32_t slot, dx, dy, dz;
+  };
+  static constexpr std::size_t kBatch = 32;
+
+  std::size_t at(std::int32_t d) const { return static_cast<std::size_t>(d + rings_); }
+  double bound() const { return static_cast<double>(hood_.bound); }
+  double boxSq(std::int32_t dx, std::int32_t dy, std::int32_t dz) const {
+    return axes_[0].gap_sq[at(dx)] + axes_[1].gap_sq[at(dy)] + axes_[2].gap_sq[at(dz)];
+  }
+
+  /// The slot of voxel home + (dx, dy, dz), looking its block up on first use.
+  std::int32_t slotAt(std::int32_t dx, std::int32_t dy, std::int32_t dz) {
+    const std::int32_t bx = axes_[0].block[at(dx)];
+    const std::int32_t by = axes_[1].block[at(dy)];
+    const std::int32_t bz = axes_[2].block[at(dz)];
+    const auto b = static_cast<std::size_t>((bx * block_width_ + by) * block_width_ + bz);
+    if (!looked_up_[b]) {
+      looked_up_[b] = true;
+      blocks_[b] = map_.index_.block(VoxelIndex::packBlockKey(home_block_[0] + static_cast<std::uint32_t>(bx - reach_),
+                                                              home_block_[1] + static_cast<std::uint32_t>(by - reach_),
+                                                              home_block_[2] + static_cast<std::uint32_t>(bz - reach_)));
+    }
+    if (blocks_[b] == nullptr) return VoxelIndex::kNotFound;
+    return blocks_[b]->slots[axes_[0].cell[at(dx)] | axes_[1].cell[at(dy)] | axes_[2].cell[at(dz)]];
+  }
+
+  /// Visits the voxels at Chebyshev distance `ring` the bound reaches; false once none can.
+  bool visitRing(std::int32_t ring) {
+    std::int32_t lo[3];
+    std::int32_t hi[3];
+    double ring_min = std::numeric_limits<double>::infinity();  // one axis at +-ring, the others free
+    for (int a = 0; a < 3; ++a) {
+      const auto& g = axes_[a].gap_sq;
+      for (lo[a] = -ring; lo[a] < 0 && g[at(lo[a])] > bound(); ++lo[a]) {
+      }
+      for (hi[a] = ring; hi[a] > 0 && g[at(hi[a])] > bound(); --hi[a]) {
+      }
+      ring_min = std::min({ring_min, g[at(-ring)], g[at(ring)]});
+    }
+    if (ring_min > bound()) return false;
+    for (std::int32_t dx = lo[0]; dx <= hi[0]; ++dx) {
+      for (std::int32_t dy = lo[1]; dy <= hi[1]; ++dy) {
+        if (std::abs(dx) == ring || std::abs(dy) == ring) {
+          for (std::int32_t dz = lo[2]; dz <= hi[2]; ++dz) enqueue(dx, dy, dz);
+        } else {  // inside the ring in x and y: only its top and bottom faces are new
+          if (lo[2] == -ring) enqueue(dx, dy, -ring);
+          if (hi[2] == ring) enqueue(dx, dy, ring);
+        }
+      }
+    }
+    flush();
+    return true;
+  }
+
+  /// Starts loading an occupied voxel the bound reaches; scans the batch when it is full.
+  void enqueue(std::int32_t dx, std::int32_t dy, std::int32_t dz) {
+    if (boxSq(dx, dy, dz) > bound()) return;
+    const std::int32_t slot = slotAt(dx, dy, dz);
+    if (slot < 0) return;
+    const char* block = reinterpret_cast<const char*>(map_.pointsOf(slot) - 1);
+    const std::size_t bytes = map_.stride_ * sizeof(float);
+    for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(block + line);
+    batch_[pending_++] = Pending{slot, dx, dy, dz};
+    if (pending_ == kBatch) flush();
+  }
+
+  /// Scans the batch, skipping the voxels its earlier members have put out of reach.
+  void flush() {
+    for (std::size_t j = 0; j < pending_; ++j) {
+      const Pending& p = batch_[j];
+      if (boxSq(p.dx, p.dy, p.dz) <= bound()) scan(p);
+    }
+    pending_ = 0;
+  }
+
+  void scan(const Pending& p) {
+    const Eigen::Vector3f q_local(static_cast<float>(q_.x() - p.dx * s_), static_cast<float>(q_.y() - p.dy * s_),
+                                  static_cast<float>(q_.z() - p.dz * s_));
+    const std::int32_t offset[3] = {p.dx, p.dy, p.dz};
+    map_.scanVoxel(p.slot, offset, q_local, hood_);
+  }
+
+  const LocalMap& map_;
+  const VoxelCoord home_;
+  const Eigen::Vector3d q_;  ///< query relative to the home voxel's origin, in [0, voxel_size)^3
+  const double s_;
+  const std::int32_t rings_;
+  const std::int32_t reach_;        ///< blocks the rings can reach on either side of the home block
+  const std::int32_t block_width_;
+  AxisTable axes_[3];
+  std::uint32_t home_block_[3];
+  std::array<const VoxelIndex::Block*, kMaxBlockWidth * kMaxBlockWidth * kMaxBlockWidth> blocks_;
+  std::array<bool, kMaxBlockWidth * kMaxBlockWidth * kMaxBlockWidth> looked_up_;
+  Neighbourhood hood_;
+  Pending batch_[kBatch];
+  std::size_t pending_ = 0;
+};
+
 void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
                          Neighbourhood& hood) const {
   const std::uint32_t count = countOf(slot);
@@ -121,117 +256,17 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
       !(p_map.cwiseAbs().maxCoeff() < (kVoxelCoordLimit - kMaxSearchRings - 1) * params_.voxel_size)) {
     return 0;
   }
-
   Candidate best[kMaxNeighbours];
-  Neighbourhood hood{best, k, 0, 0, static_cast<float>(radius * radius)};
-
-  const VoxelCoord home = coordOf(p_map);
-  const Eigen::Vector3d q = p_map - originOf(home);  // in [0, voxel_size)^3
-  const double s = params_.voxel_size;
-  const std::int32_t reach = (rings_ + kBlockEdge - 1) / kBlockEdge;
-  const std::int32_t block_width = 2 * reach + 1;
-  const AxisTable ax = axisTable(home.x, q.x(), s, rings_, reach, 2 * VoxelIndex::kBlockBits);
-  const AxisTable ay = axisTable(home.y, q.y(), s, rings_, reach, VoxelIndex::kBlockBits);
-  const AxisTable az = axisTable(home.z, q.z(), s, rings_, reach, 0);
-  const std::uint32_t home_bx = VoxelIndex::biased(home.x) >> VoxelIndex::kBlockBits;
-  const std::uint32_t home_by = VoxelIndex::biased(home.y) >> VoxelIndex::kBlockBits;
-  const std::uint32_t home_bz = VoxelIndex::biased(home.z) >> VoxelIndex::kBlockBits;
-
-  // The blocks around the home voxel, each looked up once, when first needed.
-  std::array<const VoxelIndex::Block*, kMaxBlockWidth * kMaxBlockWidth * kMaxBlockWidth> blocks;
-  std::array<bool, kMaxBlockWidth * kMaxBlockWidth * kMaxBlockWidth> looked_up;
-  std::fill_n(looked_up.begin(), block_width * block_width * block_width, false);
-  std::fill_n(blocks.begin(), block_width * block_width * block_width, nullptr);
-  const auto slotAt = [&](std::size_t ix, std::size_t iy, std::size_t iz) {
-    const std::int32_t bx = ax.block[ix];
-    const std::int32_t by = ay.block[iy];
-    const std::int32_t bz = az.block[iz];
-    const auto b = static_cast<std::size_t>((bx * block_width + by) * block_width + bz);
-    if (!looked_up[b]) {
-      looked_up[b] = true;
-      blocks[b] = index_.block(VoxelIndex::packBlockKey(home_bx + static_cast<std::uint32_t>(bx - reach),
-                                                        home_by + static_cast<std::uint32_t>(by - reach),
-                                                        home_bz + static_cast<std::uint32_t>(bz - reach)));
-    }
-    return blocks[b] == nullptr ? VoxelIndex::kNotFound : blocks[b]->slots[ax.cell[ix] | ay.cell[iy] | az.cell[iz]];
-  };
-
-  const auto r = static_cast<std::size_t>(rings_);
-  const auto boxSq = [&](std::int32_t dx, std::int32_t dy, std::int32_t dz) {
-    return ax.gap_sq[static_cast<std::size_t>(dx) + r] + ay.gap_sq[static_cast<std::size_t>(dy) + r] +
-           az.gap_sq[static_cast<std::size_t>(dz) + r];
-  };
-  const auto bound = [&] { return static_cast<double>(hood.bound); };
-  const auto scan = [&](std::int32_t slot, std::int32_t dx, std::int32_t dy, std::int32_t dz) {
-    const Eigen::Vector3f q_local(static_cast<float>(q.x() - dx * s), static_cast<float>(q.y() - dy * s),
-                                  static_cast<float>(q.z() - dz * s));
-    const std::int32_t offset[3] = {dx, dy, dz};
-    scanVoxel(slot, offset, q_local, hood);
-  };
-  const std::int32_t home_slot = slotAt(r, r, r);
-  if (home_slot >= 0) scan(home_slot, 0, 0, 0);
-
-  constexpr std::size_t kBatch = 32;
-  struct Pending {
-    std::int32_t slot, dx, dy, dz;
-  };
-  Pending batch[kBatch];
-  std::size_t pending = 0;
-  const auto flush = [&] {
-    for (std::size_t j = 0; j < pending; ++j) {
-      const Pending& p = batch[j];
-      if (boxSq(p.dx, p.dy, p.dz) <= bound()) scan(p.slot, p.dx, p.dy, p.dz);
-    }
-    pending = 0;
-  };
-  const std::size_t block_bytes = stride_ * sizeof(float);
-  for (std::int32_t ring = 1; ring <= rings_; ++ring) {
-    // Per axis, the steps within the ring whose slab the bound still reaches.
-    std::int32_t lo[3];
-    std::int32_t hi[3];
-    const AxisTable* axes[3] = {&ax, &ay, &az};
-    double ring_min = 1e300;  // least distance to the ring: one axis at +-ring, the others free
-    for (int a = 0; a < 3; ++a) {
-      const auto& g = axes[a]->gap_sq;
-      lo[a] = -ring;
-      hi[a] = ring;
-      while (lo[a] < 0 && g[static_cast<std::size_t>(lo[a] + rings_)] > bound()) ++lo[a];
-      while (hi[a] > 0 && g[static_cast<std::size_t>(hi[a] + rings_)] > bound()) --hi[a];
-      ring_min = std::min({ring_min, g[static_cast<std::size_t>(rings_ - ring)], g[static_cast<std::size_t>(rings_ + ring)]});
-    }
-    if (ring_min > bound()) break;
-    for (std::int32_t dx = lo[0]; dx <= hi[0]; ++dx) {
-      for (std::int32_t dy = lo[1]; dy <= hi[1]; ++dy) {
-        const bool on_ring_xy = std::abs(dx) == ring || std::abs(dy) == ring;
-        for (std::int32_t dz = lo[2]; dz <= hi[2]; ++dz) {
-          // Only the ring's shell: the inside was visited by the rings before.
-          if (!on_ring_xy && std::abs(dz) != ring) {
-            dz = dz < ring ? std::max(dz, ring - 1) : dz;
-            continue;
-          }
-          if (boxSq(dx, dy, dz) > bound()) continue;
-          const std::int32_t slot = slotAt(static_cast<std::size_t>(dx) + r, static_cast<std::size_t>(dy) + r,
-                                           static_cast<std::size_t>(dz) + r);
-          if (slot < 0) continue;
-          const char* block = reinterpret_cast<const char*>(pointsOf(slot) - 1);
-          for (std::size_t line = 0; line < block_bytes; line += 64) __builtin_prefetch(block + line);
-          batch[pending++] = Pending{slot, dx, dy, dz};
-          if (pending == kBatch) flush();
-        }
-      }
-    }
-    flush();
-  }
-
-  const std::size_t n = params_.max_points_per_voxel;
-  const std::size_t found = hood.found;
+  Search search(*this, p_map, k, static_cast<float>(radius * radius), best);
+  const std::size_t found = search.run();
   std::sort(best, best + found, [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
+  const std::size_t n = params_.max_points_per_voxel;
+  const VoxelCoord& home = search.home();
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
     const float* xs = pointsOf(c.slot);
-    const std::size_t p = c.index;
     neighbours.push_back(originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) +
-                         Eigen::Vector3d(xs[p], xs[n + p], xs[2 * n + p]));
+                         Eigen::Vector3d(xs[c.index], xs[n + c.index], xs[2 * n + c.index]));
     if (squared_distances != nullptr) squared_distances->push_back((neighbours.back() - p_map).squaredNorm());
   }
   return found;

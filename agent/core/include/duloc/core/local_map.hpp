@@ -96,6 +96,7 @@ class LocalMap {
   };
   struct Candidate;
   struct Neighbourhood;
+  class Search;
 
   void initSearch();  ///< sets rings_
   VoxelCoord coordOf(const Eigen::Vector3d& p) const {
