@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "duloc/map_tiles/sha256.hpp"
@@ -21,15 +23,34 @@ TileError manifestError(const std::string& source, const std::string& message) {
   return TileError(TileErrorKind::kBadManifest, source + ": " + message);
 }
 
+// Integers are range-checked before conversion: nlohmann's get<int64_t>() of 1e30 (a float
+// in JSON) is an out-of-range cast, undefined behaviour the fuzzer found.
+template <typename T>
+bool representable(const json& value) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    return value.is_string();
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return value.is_number();
+  } else if constexpr (std::is_unsigned_v<T>) {
+    return value.is_number_unsigned() &&
+           value.get<std::uint64_t>() <= std::numeric_limits<T>::max();
+  } else {
+    if (value.is_number_unsigned()) {
+      return value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+    }
+    return value.is_number_integer() && value.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+           value.get<std::int64_t>() <= std::numeric_limits<T>::max();
+  }
+}
+
 template <typename T>
 T field(const json& object, const char* key, const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end()) throw manifestError(where, fmt::format("missing key '{}'", key));
-  try {
-    return it->get<T>();
-  } catch (const json::exception&) {
-    throw manifestError(where, fmt::format("key '{}' has the wrong type", key));
+  if (!representable<T>(*it)) {
+    throw manifestError(where, fmt::format("key '{}' has the wrong type or range", key));
   }
+  return it->get<T>();
 }
 
 // ordered_json keeps the keys in the written order, which reads better than sorted keys.

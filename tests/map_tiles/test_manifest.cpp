@@ -149,6 +149,22 @@ TEST(Manifest, InconsistentOrUnsafeEntriesAreRefused) {
   j = good;
   j["map_id"] = "has space";
   EXPECT_EQ(parseError(j.dump()), TileErrorKind::kBadManifest);
+  // Out-of-range numbers (found by fuzz_manifest: 1e30 cast to int64 was undefined behaviour).
+  j = good;
+  j["updated_ns"] = 1.797e30;
+  EXPECT_EQ(parseError(j.dump()), TileErrorKind::kBadManifest);
+  j = good;
+  j["tiles"][0]["ix"] = 4294967296LL;
+  EXPECT_EQ(parseError(j.dump()), TileErrorKind::kBadManifest);
+  j = good;
+  j["tiles"][0]["size_bytes"] = -5;
+  EXPECT_EQ(parseError(j.dump()), TileErrorKind::kBadManifest);
+  j = good;
+  j["tiles"][0]["version"] = 2.5;
+  EXPECT_EQ(parseError(j.dump()), TileErrorKind::kBadManifest);
+  j = good;
+  j["tile_size_m"] = 50;  // an integer where a float is expected is fine
+  EXPECT_NO_THROW(manifestFromJson(j.dump()));
   EXPECT_EQ(parseError("{ not json"), TileErrorKind::kBadManifest);
   EXPECT_EQ(parseError("[1, 2]"), TileErrorKind::kBadManifest);
 }
