@@ -225,6 +225,25 @@ void BM_LocalMapQuery5NN(benchmark::State& state) {
   state.counters["map_points"] = static_cast<double>(map.size());
 }
 
+/// The plane fit alone, on the neighbourhoods of the query sweep.
+void BM_FitPlane(benchmark::State& state) {
+  LocalMap map;
+  buildMap(map, kQuerySweep);
+  std::vector<std::vector<Eigen::Vector3d>> neighbourhoods;
+  std::vector<Eigen::Vector3d> neighbours;
+  for (const Eigen::Vector3d& p : streetSweeps()[kQuerySweep].points) {
+    if (map.nearest(p, kNeighbours, kMaxNeighbourDistance, neighbours) == kNeighbours) {
+      neighbourhoods.push_back(neighbours);
+    }
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fitPlane(neighbourhoods[i]));
+    if (++i == neighbourhoods.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 /// What the estimator does per sweep: 5-NN and a plane for every point, then the insertion.
 void BM_LocalMapEstimatorSweep(benchmark::State& state) {
   const auto& sweeps = streetSweeps();
@@ -311,29 +330,31 @@ const std::vector<std::vector<Eigen::Vector3d>>& acceptedPerSweep() {
   return accepted;
 }
 
+/// A dynamic k-d tree with its point storage (the tree keeps a reference to it).
+struct TreeMap {
+  std::unique_ptr<Cloud> cloud = std::make_unique<Cloud>();
+  std::unique_ptr<KdTree> tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  void add(const std::vector<Eigen::Vector3d>& points) { addToTree(*cloud, *tree, points); }
+};
+
 /// Insertion of the points the voxel map kept (no spacing test: the tree's best case).
 void BM_KdTreeInsertSweep(benchmark::State& state) {
   const auto& accepted = acceptedPerSweep();
-  auto cloud = std::make_unique<Cloud>();
-  auto tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  auto map = std::make_unique<TreeMap>();
   std::size_t i = 0;
   for (auto _ : state) {
     if (i == kSweeps) {
       state.PauseTiming();
-      tree.reset();
-      cloud = std::make_unique<Cloud>();
-      tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+      map = std::make_unique<TreeMap>();
       i = 0;
       state.ResumeTiming();
     }
-    addToTree(*cloud, *tree, accepted[i]);
-    ++i;
+    map->add(accepted[i++]);
   }
-  Cloud full_cloud;
-  KdTree full(3, full_cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  for (const auto& points : accepted) addToTree(full_cloud, full, points);
-  state.counters["map_points"] = static_cast<double>(full_cloud.points.size());
-  state.counters["memory_mb"] = static_cast<double>(treeMemoryBytes(full_cloud, full)) / 1e6;
+  TreeMap full;
+  for (const auto& points : accepted) full.add(points);
+  state.counters["map_points"] = static_cast<double>(full.cloud->points.size());
+  state.counters["memory_mb"] = static_cast<double>(treeMemoryBytes(*full.cloud, *full.tree)) / 1e6;
 }
 
 /// Insertion of the raw sweep with the spacing rule done by a 1-NN query per point, as a k-d tree
@@ -341,8 +362,7 @@ void BM_KdTreeInsertSweep(benchmark::State& state) {
 void BM_KdTreeInsertSweepWithSpacing(benchmark::State& state) {
   const auto& sweeps = streetSweeps();
   const double spacing = LocalMapParams{}.min_point_spacing;
-  auto cloud = std::make_unique<Cloud>();
-  auto tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  auto map = std::make_unique<TreeMap>();
   std::vector<Eigen::Vector3d> kept;
   std::array<std::size_t, kNeighbours> idx{};
   std::array<float, kNeighbours> d2{};
@@ -350,17 +370,15 @@ void BM_KdTreeInsertSweepWithSpacing(benchmark::State& state) {
   for (auto _ : state) {
     if (i == kSweeps) {
       state.PauseTiming();
-      tree.reset();
-      cloud = std::make_unique<Cloud>();
-      tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+      map = std::make_unique<TreeMap>();
       i = 0;
       state.ResumeTiming();
     }
     kept.clear();
     for (const Eigen::Vector3d& p : sweeps[i].points) {
-      if (treeNearest(*tree, p, 1, spacing, idx, d2) == 0) kept.push_back(p);
+      if (treeNearest(*map->tree, p, 1, spacing, idx, d2) == 0) kept.push_back(p);
     }
-    addToTree(*cloud, *tree, kept);
+    map->add(kept);
     ++i;
   }
 }
@@ -368,13 +386,13 @@ void BM_KdTreeInsertSweepWithSpacing(benchmark::State& state) {
 void BM_KdTreeQuery5NN(benchmark::State& state) {
   LocalMap map;
   buildMap(map, kQuerySweep);
-  Cloud cloud;
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  TreeMap trees;  // the same content, grown sweep-sized chunk by chunk
   const std::vector<Eigen::Vector3d> content = map.points();
-  for (std::size_t start = 0; start < content.size(); start += 2000) {  // grown sweep by sweep
-    addToTree(cloud, tree, {content.begin() + static_cast<std::ptrdiff_t>(start),
-                            content.begin() + static_cast<std::ptrdiff_t>(std::min(start + 2000, content.size()))});
+  for (std::size_t start = 0; start < content.size(); start += 2000) {
+    trees.add({content.begin() + static_cast<std::ptrdiff_t>(start),
+               content.begin() + static_cast<std::ptrdiff_t>(std::min(start + 2000, content.size()))});
   }
+  const KdTree& tree = *trees.tree;
   const Sweep& queries = streetSweeps()[kQuerySweep];
   std::array<std::size_t, kNeighbours> idx{};
   std::array<float, kNeighbours> d2{};
@@ -394,7 +412,7 @@ void BM_KdTreeQuery5NN(benchmark::State& state) {
     if (a != b || (a > 0 && std::abs(map_d2[a - 1] - static_cast<double>(d2[b - 1])) > 1e-4)) ++mismatches;
   }
   state.counters["mismatches"] = static_cast<double>(mismatches);
-  state.counters["map_points"] = static_cast<double>(cloud.points.size());
+  state.counters["map_points"] = static_cast<double>(trees.cloud->points.size());
 }
 
 // Settings: voxel [mm], spacing [mm], points per voxel. The first is LocalMapParams' default;
@@ -407,6 +425,7 @@ void localMapSettings(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_LocalMapInsertSweep)->Apply(localMapSettings)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LocalMapQuery5NN)->Apply(localMapSettings);
+BENCHMARK(BM_FitPlane);
 BENCHMARK(BM_LocalMapEstimatorSweep)->Apply(localMapSettings)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KdTreeInsertSweep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KdTreeInsertSweepWithSpacing)->Unit(benchmark::kMicrosecond);
