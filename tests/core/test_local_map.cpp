@@ -89,7 +89,9 @@ TEST_P(LocalMapBruteForce, NearestEqualsExhaustiveSearchWithinRadius) {
 
 INSTANTIATE_TEST_SUITE_P(VoxelAndRadius, LocalMapBruteForce,
                          ::testing::Values(BruteForceCase{0.5, 0.5}, BruteForceCase{0.5, 1.0},
-                                           BruteForceCase{0.3, 1.0}, BruteForceCase{1.0, 0.4}));
+                                           BruteForceCase{0.3, 1.0}, BruteForceCase{1.0, 0.4},
+                                           BruteForceCase{1.0, 1.0},    // the defaults
+                                           BruteForceCase{0.15, 1.05}));  // 7 rings: blocks 2 away
 
 TEST(LocalMap, NearestOnEmptyMapAndZeroRadiusFindsNothing) {
   LocalMap map;
