@@ -16,19 +16,23 @@
     controller lost half the tiles under 32 clients. A tile travels as ~60 KB reply samples
     (below the 64 KB fragment size: Fast DDS 2.9 does not reserve room for the content-filter
     inline QoS when fragmenting, and fragmented replies to several filtered readers overflow
-    the message buffer). 4096 samples of history hold every chunk in flight to 32 clients, so
-    write() does not block waiting for acknowledgements. The server writes from its own sender
+    the message buffer). A KEEP_LAST history of 4096 chunks holds every reply in flight to 32
+    clients many times over, so write() does not block waiting for acknowledgements. The server writes from its own sender
     thread, never from a listener, so a slow reader cannot stall request intake.
   - Heartbeats every 50 ms and a 1 ms NACK response: a lost fragment is repaired in tens of
     milliseconds instead of the default 3 s heartbeat.
   - The manifest and the requests are TRANSIENT_LOCAL: late joiners get the manifest, and a
     request written when the client sees "matched" but the server has not matched it yet is
     still delivered. The 5 s lifespan keeps a restarted server from answering stale requests.
-  - The discovery lease stays at its 20 s default: clients never wait for a dead server's lease
-    (they retry, and take a restarted server's manifest at once), and short leases make 2.9's
-    lease timer race participant removal (an assertion in check_remote_participant_liveliness
-    aborted clients when 32 of them came and went with a 5 s lease).
-  - Not expressible here in 2.9: the reply writer filters for up to 64 readers
+  - A 1 h discovery lease: in 2.9.1 the lease timer of a remote participant can fire on its
+    proxy after the participant left and abort on an assertion in
+    check_remote_participant_liveliness; with 32 clients coming and going it killed clients and
+    the server with a 5 s and with the default 20 s lease. The check runs once per lease per
+    peer, so an hour makes the race negligible while a crashed peer is still forgotten
+    eventually. Nothing waits for a lease: clients retry and take a restarted server's manifest
+    at once, and the reply history is KEEP_LAST, so a crashed client's unacknowledged chunks are
+    overwritten instead of blocking the writer.
+  - Not expressible here in 2.9: the reply writer filters for up to 128 readers
     (writer_resource_limits.reader_filters_allocation, default 32); the code sets it.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -57,6 +61,11 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <sendSocketBufferSize>4194304</sendSocketBufferSize>
         <listenSocketBufferSize>4194304</listenSocketBufferSize>
+        <builtin>
+          <discovery_config>
+            <leaseDuration><sec>3600</sec></leaseDuration>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
@@ -125,7 +134,7 @@
 
     <data_writer profile_name="duloc_tile_reply_writer">
       <topic>
-        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>4096</max_samples>
           <max_instances>1</max_instances>

@@ -51,11 +51,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--cache-mb", cache_mb, "[MB] verified tile files kept in memory")
       ->capture_default_str();
+  bool no_preload = false;
+  app.add_flag("--no-preload", no_preload, "do not read tiles into the cache before requests come");
   app.add_option("--stats-interval", config.stats_interval_s, "[s] statistics log period (0: off)")
       ->capture_default_str();
   app.add_option("--log-level", level, "debug, info, warn, error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   config.cache_bytes = static_cast<std::uint64_t>(cache_mb * 1048576.0);
+  config.preload = !no_preload;
 
   try {
     const duloc::Logger logger(duloc::makeStderrSink(), "duloc-mapserver",

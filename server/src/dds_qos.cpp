@@ -62,10 +62,15 @@ dds::DomainParticipantQos builtinParticipantQos(const std::string& name,
   qos.transport().user_transports.push_back(udp);
   qos.transport().send_socket_buffer_size = params.udp_buffer_bytes;
   qos.transport().listen_socket_buffer_size = params.udp_buffer_bytes;
-  // The discovery lease stays at Fast DDS's 20 s: clients do not wait for a dead server's lease
-  // (they retry and take the next server's manifest), and shorter leases fire 2.9's lease timer
-  // often enough to hit its assertion in check_remote_participant_liveliness when many
-  // participants come and go.
+  // A 1 h lease: in 2.9.1 a remote participant's lease check can run on its proxy after the
+  // proxy was released (the participant left meanwhile) and abort on an assertion in
+  // check_remote_participant_liveliness; with 32 clients coming and going this killed clients
+  // and the server with 5 s and 20 s leases. The check runs once per lease per peer, so an hour
+  // makes the race negligible while a crashed peer is still forgotten eventually. Nothing here
+  // waits for a lease: clients retry and take a restarted server's manifest, and the server's
+  // reply history is KEEP_LAST, so a crashed client's unacknowledged chunks are overwritten
+  // instead of blocking the writer.
+  qos.wire_protocol().builtin.discovery_config.leaseDuration = Duration_t(3600, 0);
   return qos;
 }
 
@@ -92,12 +97,13 @@ dds::DataWriterQos builtinWriterQos(Endpoint endpoint, const BuiltinTransportPar
       qos.lifespan().duration = Duration_t(5, 0);
       break;
     case Endpoint::kReplyWriter:
-      // Every reply must arrive (KEEP_ALL); the writer never blocks for long: a full history
-      // makes write() fail after max_blocking_time, counted by the server, and the client retries.
+      // A deep KEEP_LAST history rather than KEEP_ALL: 4096 chunks hold every reply in flight
+      // to 32 clients (2 tiles x 17 chunks each) many times over, so live readers lose nothing,
+      // while a crashed reader's unacknowledged chunks are overwritten instead of filling the
+      // history and blocking write().
       qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
-      qos.history().kind = dds::KEEP_ALL_HISTORY_QOS;
-      // Chunks of replies not yet acknowledged: 32 clients x 2 tiles x 17 chunks in flight,
-      // with room to spare so write() does not block waiting for acknowledgements.
+      qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+      qos.history().depth = 4096;
       qos.resource_limits().max_samples = 4096;
       qos.resource_limits().max_instances = 1;
       qos.resource_limits().max_samples_per_instance = 4096;

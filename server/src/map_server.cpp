@@ -74,6 +74,7 @@ struct MapServer::Impl {
   }
 
   void publishManifest();
+  void preloadCache();
   void watchStore();
   void senderLoop();
   void servePark(std::deque<QueuedRequest>& parked);
@@ -126,6 +127,34 @@ void MapServer::Impl::publishManifest() {
               snapshot_catalog.manifest_version, snapshot_catalog.tiles.size());
 }
 
+void MapServer::Impl::preloadCache() {
+  const auto t0 = Clock::now();
+  std::uint64_t bytes = 0;
+  std::size_t tiles = 0;
+  std::size_t bad = 0;
+  TileCatalog snapshot;
+  {
+    std::lock_guard<std::mutex> lock(catalog_mutex);
+    snapshot = catalog;
+  }
+  for (const auto& entry : snapshot.tiles) {
+    if (bytes + entry.size_bytes > config.cache_bytes) break;
+    bytes += entry.size_bytes;
+    if (cache.get(entry.name, entry.version)) continue;
+    try {
+      cache.put(entry.name, entry.version,
+                std::make_shared<const std::vector<std::uint8_t>>(source->readTile(entry.name, entry.version)));
+      tiles++;
+    } catch (const TileSourceError& e) {
+      bad++;
+      logger.error("{}", e.what());
+    }
+  }
+  logger.info("preloaded {} tiles ({:.1f} MB) in {:.0f} ms{}", tiles, static_cast<double>(bytes) / 1048576.0,
+              std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
+              bad > 0 ? fmt::format(", {} corrupt", bad) : std::string());
+}
+
 void MapServer::Impl::watchStore() {
   try {
     if (!source->refresh()) return;
@@ -140,6 +169,7 @@ void MapServer::Impl::watchStore() {
   }
   logger.info("tile store changed: hot reload");
   publishManifest();
+  if (config.preload) preloadCache();
 }
 
 TileBytes MapServer::Impl::loadBytes(const std::string& name, std::uint64_t version) {
@@ -301,6 +331,7 @@ MapServer::~MapServer() = default;
 
 void MapServer::run() {
   Impl& s = *impl_;
+  if (s.config.preload) s.preloadCache();
   s.logger.info("serving map '{}' on domain {} as {} ({})", s.catalog.map_id,
                 s.config.participant.domain_id, s.server_id, s.participant->qosSource());
   s.sender = std::thread([&s] { s.senderLoop(); });

@@ -84,6 +84,8 @@ TEST_F(DdsQos, ParticipantProfileUsesSharedMemoryAndBigUdpBuffers) {
   ASSERT_EQ(xml.transport().user_transports.size(), 2u);
   EXPECT_EQ(xml.transport().send_socket_buffer_size, BuiltinTransportParams{}.udp_buffer_bytes);
   EXPECT_EQ(xml.transport().listen_socket_buffer_size, BuiltinTransportParams{}.udp_buffer_bytes);
+  EXPECT_EQ(xml.wire_protocol().builtin.discovery_config.leaseDuration,
+            builtinParticipantQos("x").wire_protocol().builtin.discovery_config.leaseDuration);
 }
 
 TEST(MapParticipantQos, SaysWhichQosItRunsOn) {

@@ -157,8 +157,9 @@ TEST_F(MapServiceDds, ConcurrentClientsGetEveryTileIntact) {
     EXPECT_EQ(c->stats().manifest_version, manifest_.manifest_version);
     EXPECT_EQ(c->stats().server_id, server.server().serverId());
   }
+  // The last reply can reach its client before the sender thread has counted it.
+  EXPECT_TRUE(eventually([&] { return server.server().stats().replies_ok >= 3u * manifest_.tiles.size(); }));
   const auto stats = server.server().stats();
-  EXPECT_GE(stats.replies_ok, 3u * manifest_.tiles.size());
   EXPECT_EQ(stats.write_failures, 0u);
   EXPECT_EQ(stats.malformed, 0u);
 }

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   std::string keep_store;
   int max_in_flight = 2;
   bool no_decode = false;
+  bool no_preload = false;
   app.add_option("--clients", clients, "client processes started at once")->capture_default_str();
   app.add_option("--tiles", tiles, "tiles per client (a number, or all)")->capture_default_str();
   app.add_option("--tile-mb", tile_mb, "[MB] synthetic tile file size")->capture_default_str();
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", profiles, "Fast DDS XML profiles for every process");
   app.add_option("--max-in-flight", max_in_flight, "requests outstanding per client")->capture_default_str();
   app.add_flag("--no-decode", no_decode, "clients only hash-check tiles");
+  app.add_flag("--no-preload", no_preload, "the server reads tiles only when asked");
   CLI11_PARSE(app, argc, argv);
 
   mst::TempDir work("bench_map_service");
@@ -77,8 +79,14 @@ int main(int argc, char** argv) {
   if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
   std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir, "--stats-interval", "0"};
   server_argv.insert(server_argv.end(), common.begin(), common.end());
+  if (no_preload) server_argv.push_back("--no-preload");
   auto server = std::make_unique<mst::ChildProcess>(server_argv, work.path() / "server.out", work.path() / "server.err");
-  std::this_thread::sleep_for(Ms(500));
+  // Until the server is up (and has preloaded): the clients' cold start is what is measured.
+  const auto up_deadline = std::chrono::steady_clock::now() + Ms(60000);
+  while (server->errors().find("serving map") == std::string::npos &&
+         std::chrono::steady_clock::now() < up_deadline) {
+    std::this_thread::sleep_for(Ms(50));
+  }
   const auto rss_idle = mst::rssOf(server->pid());
 
   std::vector<std::unique_ptr<mst::ChildProcess>> fetchers;
@@ -131,7 +139,7 @@ int main(int argc, char** argv) {
   }
   mst::removeShmFiles(shm, domain);
   nlohmann::json out{{"clients", clients}, {"tiles_per_client", count}, {"tile_mb", tile_mb},
-                     {"profiles", profiles.empty() ? "default" : profiles},
+                     {"profiles", profiles.empty() ? "default" : profiles}, {"preload", !no_preload},
                      {"total_ms", total_ms}, {"slowest_client_ms", slowest_ms},
                      {"tiles_loaded", loaded}, {"clients_failed", failed}, {"retries", retries},
                      {"hash_mismatches", rejected},

@@ -19,6 +19,10 @@ struct MapServerConfig {
   std::string server_id;                ///< empty: "<participant name>-<pid>-<start ms>"
   double poll_interval_s = 1.0;         ///< [s] how often the store is checked for changes
   std::uint64_t cache_bytes = 256ull << 20;  ///< [bytes] verified tile files kept in memory
+  /// Read and verify tiles into the cache at start and after each reload (up to cache_bytes, in
+  /// manifest order): a cold read and hash check cost several ms per 1 MB tile in the request
+  /// path otherwise, and corrupt tiles are reported at once.
+  bool preload = true;
   /// [s] how long a request may wait for its client's reply reader to match the reply writer
   /// (discovery is not symmetric in time); older ones are dropped and the client retries.
   double match_wait_s = 10.0;
