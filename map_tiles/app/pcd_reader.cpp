@@ -20,29 +20,42 @@ namespace {
 // Reads one scalar field of any PCL numeric type as float.
 class FieldReader {
  public:
-  explicit FieldReader(const pcl::PCLPointField& field) : offset_(field.offset), type_(field.datatype) {}
+  explicit FieldReader(const pcl::PCLPointField& field)
+      : offset_(field.offset), type_(field.datatype) {}
 
   float read(const std::uint8_t* point) const {
     const std::uint8_t* at = point + offset_;
     switch (type_) {
-      case pcl::PCLPointField::INT8: return static_cast<float>(load<std::int8_t>(at));
-      case pcl::PCLPointField::UINT8: return static_cast<float>(load<std::uint8_t>(at));
-      case pcl::PCLPointField::INT16: return static_cast<float>(load<std::int16_t>(at));
-      case pcl::PCLPointField::UINT16: return static_cast<float>(load<std::uint16_t>(at));
-      case pcl::PCLPointField::INT32: return static_cast<float>(load<std::int32_t>(at));
-      case pcl::PCLPointField::UINT32: return static_cast<float>(load<std::uint32_t>(at));
-      case pcl::PCLPointField::FLOAT64: return static_cast<float>(load<double>(at));
-      default: return load<float>(at);
+      case pcl::PCLPointField::INT8:
+        return static_cast<float>(load<std::int8_t>(at));
+      case pcl::PCLPointField::UINT8:
+        return static_cast<float>(load<std::uint8_t>(at));
+      case pcl::PCLPointField::INT16:
+        return static_cast<float>(load<std::int16_t>(at));
+      case pcl::PCLPointField::UINT16:
+        return static_cast<float>(load<std::uint16_t>(at));
+      case pcl::PCLPointField::INT32:
+        return static_cast<float>(load<std::int32_t>(at));
+      case pcl::PCLPointField::UINT32:
+        return static_cast<float>(load<std::uint32_t>(at));
+      case pcl::PCLPointField::FLOAT64:
+        return static_cast<float>(load<double>(at));
+      default:
+        return load<float>(at);
     }
   }
   static std::size_t sizeOf(std::uint8_t type) {
     switch (type) {
       case pcl::PCLPointField::INT8:
-      case pcl::PCLPointField::UINT8: return 1;
+      case pcl::PCLPointField::UINT8:
+        return 1;
       case pcl::PCLPointField::INT16:
-      case pcl::PCLPointField::UINT16: return 2;
-      case pcl::PCLPointField::FLOAT64: return 8;
-      default: return 4;
+      case pcl::PCLPointField::UINT16:
+        return 2;
+      case pcl::PCLPointField::FLOAT64:
+        return 8;
+      default:
+        return 4;
     }
   }
 

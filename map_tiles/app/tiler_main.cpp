@@ -117,8 +117,7 @@ int runVerify(const std::string& dir) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{"duloc-tiler: split a PCD prior map into versioned, checksummed tiles"};
-  app.add_option("--map", options.map_path, "prior map (PCD, map frame)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--map", options.map_path, "prior map (PCD, map frame)")->check(CLI::ExistingFile);
   app.add_option("--out", options.out_dir, "tile store directory (created or updated)");
   app.add_option("--verify", options.verify_dir, "check every tile of this store and exit")
       ->check(CLI::ExistingDirectory);

@@ -9,7 +9,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace mt = duloc::map_tiles;
   try {
-    const mt::Manifest m = mt::manifestFromJson(std::string(reinterpret_cast<const char*>(data), size));
+    const mt::Manifest m =
+        mt::manifestFromJson(std::string(reinterpret_cast<const char*>(data), size));
     // What parses must write back and parse to the same table.
     if (mt::manifestFromJson(mt::manifestToJson(m)).tiles.size() != m.tiles.size()) {
       __builtin_trap();

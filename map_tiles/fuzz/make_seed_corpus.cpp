@@ -45,16 +45,20 @@ int main(int argc, char** argv) {
     double size;
     int n;
     const char* map_id;
-  } seeds[] = {{{0, 0}, 50.0, 0, "m"}, {{-3, 2}, 50.0, 3, "yard"}, {{7, -1}, 10.0, 40, "port-1.2"},
+  } seeds[] = {{{0, 0}, 50.0, 0, "m"},
+               {{-3, 2}, 50.0, 3, "yard"},
+               {{7, -1}, 10.0, 40, "port-1.2"},
                {{1, 1}, 5.0, 120, "yard"}};
   for (const auto& s : seeds) {
     mt::TilerParams params;
     params.map_id = s.map_id;
     params.tile_size_m = s.size;
-    mt::Tile tile = mt::buildTile(s.id, scene(s.id, s.size, s.n), params, 1'797'000'000'000'000'000);
+    mt::Tile tile =
+        mt::buildTile(s.id, scene(s.id, s.size, s.n), params, 1'797'000'000'000'000'000);
     const std::vector<std::uint8_t> bytes = mt::encodeTile(tile);
     std::ofstream(dir / "tile" / (mt::tileName(s.id) + ".tile"), std::ios::binary)
-        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
   }
   mt::TilerParams params;
   params.map_id = "yard";
@@ -62,9 +66,10 @@ int main(int argc, char** argv) {
   mt::tileMap(scene({0, 0}, 5.0, 30), (dir / "store").string(), params);
   fs::copy_file(dir / "store" / mt::kManifestFileName, dir / "manifest" / "store.json");
   fs::remove_all(dir / "store");
-  std::ofstream(dir / "manifest" / "empty.json") << "{\"format_version\":1,\"map_id\":\"m\","
-                                                 << "\"manifest_version\":0,\"tile_size_m\":50,"
-                                                 << "\"voxel_size_m\":1,\"updated_ns\":0,\"tiles\":[]}";
+  std::ofstream(dir / "manifest" / "empty.json")
+      << "{\"format_version\":1,\"map_id\":\"m\","
+      << "\"manifest_version\":0,\"tile_size_m\":50,"
+      << "\"voxel_size_m\":1,\"updated_ns\":0,\"tiles\":[]}";
   std::printf("seed corpus in %s\n", dir.c_str());
   return 0;
 }

@@ -86,8 +86,7 @@ void syncFilesystem(const fs::path& dir) {
   if (rc != 0) throw ioError(dir, "syncfs", error_number);
 }
 
-void writeFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes,
-                     FileSync sync) {
+void writeFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes, FileSync sync) {
   const fs::path target = path.parent_path().empty() ? fs::path(".") / path : path;
   TempFile temp(target);
   temp.writeAll(bytes, sync == FileSync::kNow);

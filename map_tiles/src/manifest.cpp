@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/map_tiles/tile_codec.hpp"
@@ -36,9 +36,11 @@ bool representable(const json& value) {
            value.get<std::uint64_t>() <= std::numeric_limits<T>::max();
   } else {
     if (value.is_number_unsigned()) {
-      return value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+      return value.get<std::uint64_t>() <=
+             static_cast<std::uint64_t>(std::numeric_limits<T>::max());
     }
-    return value.is_number_integer() && value.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+    return value.is_number_integer() &&
+           value.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
            value.get<std::int64_t>() <= std::numeric_limits<T>::max();
   }
 }
@@ -56,23 +58,23 @@ T field(const json& object, const char* key, const std::string& where) {
 // ordered_json keeps the keys in the written order, which reads better than sorted keys.
 nlohmann::ordered_json entryToJson(const ManifestEntry& e) {
   return nlohmann::ordered_json{{"name", e.name},
-              {"ix", e.id.ix},
-              {"iy", e.id.iy},
-              {"file", e.file},
-              {"bounds",
-               {{"min_x_m", e.bounds.min_x},
-                {"min_y_m", e.bounds.min_y},
-                {"max_x_m", e.bounds.max_x},
-                {"max_y_m", e.bounds.max_y}}},
-              {"min_z_m", e.min_z_m},
-              {"max_z_m", e.max_z_m},
-              {"version", e.version},
-              {"size_bytes", e.size_bytes},
-              {"sha256", e.sha256},
-              {"content_sha256", e.content_sha256},
-              {"point_count", e.point_count},
-              {"plane_count", e.plane_count},
-              {"created_ns", e.created_ns}};
+                                {"ix", e.id.ix},
+                                {"iy", e.id.iy},
+                                {"file", e.file},
+                                {"bounds",
+                                 {{"min_x_m", e.bounds.min_x},
+                                  {"min_y_m", e.bounds.min_y},
+                                  {"max_x_m", e.bounds.max_x},
+                                  {"max_y_m", e.bounds.max_y}}},
+                                {"min_z_m", e.min_z_m},
+                                {"max_z_m", e.max_z_m},
+                                {"version", e.version},
+                                {"size_bytes", e.size_bytes},
+                                {"sha256", e.sha256},
+                                {"content_sha256", e.content_sha256},
+                                {"point_count", e.point_count},
+                                {"plane_count", e.plane_count},
+                                {"created_ns", e.created_ns}};
 }
 
 ManifestEntry entryFromJson(const json& j, const Manifest& m, const std::string& where) {
@@ -113,8 +115,9 @@ std::string tileFileName(const TileId& id, std::uint64_t version) {
 }
 
 const ManifestEntry* Manifest::find(const TileId& id) const {
-  const auto it = std::lower_bound(tiles.begin(), tiles.end(), id,
-                                   [](const ManifestEntry& e, const TileId& k) { return e.id < k; });
+  const auto it =
+      std::lower_bound(tiles.begin(), tiles.end(), id,
+                       [](const ManifestEntry& e, const TileId& k) { return e.id < k; });
   return it != tiles.end() && it->id == id ? &*it : nullptr;
 }
 
@@ -140,13 +143,13 @@ std::string manifestToJson(const Manifest& m) {
   nlohmann::ordered_json tiles = nlohmann::ordered_json::array();
   for (const ManifestEntry& e : m.tiles) tiles.push_back(entryToJson(e));
   const nlohmann::ordered_json j{{"format_version", kManifestFormatVersion},
-               {"map_id", m.map_id},
-               {"manifest_version", m.manifest_version},
-               {"tile_size_m", m.tile_size_m},
-               {"voxel_size_m", m.voxel_size_m},
-               {"updated_ns", m.updated_ns},
-               {"tile_count", m.tiles.size()},
-               {"tiles", tiles}};
+                                 {"map_id", m.map_id},
+                                 {"manifest_version", m.manifest_version},
+                                 {"tile_size_m", m.tile_size_m},
+                                 {"voxel_size_m", m.voxel_size_m},
+                                 {"updated_ns", m.updated_ns},
+                                 {"tile_count", m.tiles.size()},
+                                 {"tiles", tiles}};
   return j.dump(1) + "\n";
 }
 

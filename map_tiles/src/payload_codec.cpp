@@ -75,8 +75,8 @@ VoxelPlane readPlane(ByteReader& r, std::uint64_t index) {
   const double norm = std::sqrt(double{plane.normal[0]} * plane.normal[0] +
                                 double{plane.normal[1]} * plane.normal[1] +
                                 double{plane.normal[2]} * plane.normal[2]);
-  if (!allFinite(plane.centroid, 3) || !allFinite(plane.normal, 3) ||
-      !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3 || !std::isfinite(plane.thickness_m) ||
+  if (!allFinite(plane.centroid, 3) || !allFinite(plane.normal, 3) || !std::isfinite(norm) ||
+      std::abs(norm - 1.0) > 1e-3 || !std::isfinite(plane.thickness_m) ||
       plane.thickness_m < 0.0f || !(plane.planarity >= 0.0f && plane.planarity <= 1.0f)) {
     throw payloadError(fmt::format("plane {} has non-finite or out-of-range values", index));
   }

@@ -53,9 +53,9 @@ void validate(const PlaneFitParams& params) {
                     fmt::format("plane fit: min_points = {} must be >= 3", params.min_points));
   }
   if (!(params.min_planarity >= 0.0 && params.min_planarity <= 1.0)) {
-    throw TileError(TileErrorKind::kInvalidArgument,
-                    fmt::format("plane fit: min_planarity = {} must be in [0, 1]",
-                                params.min_planarity));
+    throw TileError(
+        TileErrorKind::kInvalidArgument,
+        fmt::format("plane fit: min_planarity = {} must be in [0, 1]", params.min_planarity));
   }
 }
 

@@ -60,9 +60,9 @@ std::vector<std::uint8_t> decompress(const std::uint8_t* data, std::size_t size,
   std::vector<std::uint8_t> raw(static_cast<std::size_t>(h.raw_bytes));
   const std::size_t got = ZSTD_decompress(raw.data(), raw.size(), data, size);
   if (ZSTD_isError(got) || got != raw.size()) {
-    throw tileError(TileErrorKind::kCorruptPayload, h,
-                    std::string("zstd: ") +
-                        (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short payload"));
+    throw tileError(
+        TileErrorKind::kCorruptPayload, h,
+        std::string("zstd: ") + (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short payload"));
   }
   return raw;
 }
@@ -164,9 +164,9 @@ Tile decodeTile(const std::uint8_t* data, std::size_t size, const TileExpectatio
   const TileHeader& h = tile.header;
   checkExpectation(h, expect);  // cheap, and the most telling error when a tile is misplaced
   if (h.raw_bytes > limits.max_raw_bytes) {
-    throw tileError(TileErrorKind::kTooLarge, h,
-                    fmt::format("{} payload bytes exceed the limit of {}", h.raw_bytes,
-                                limits.max_raw_bytes));
+    throw tileError(
+        TileErrorKind::kTooLarge, h,
+        fmt::format("{} payload bytes exceed the limit of {}", h.raw_bytes, limits.max_raw_bytes));
   }
   const std::size_t stored = size - kTileHeaderBytes;
   if (h.payload_bytes > stored) {

@@ -28,8 +28,8 @@ TileError headerError(TileErrorKind kind, const std::string& message) {
 std::string readMapId(ByteReader& reader) {
   const std::uint8_t* field = reader.take(kMapIdBytes);
   const auto* end = std::find(field, field + kMapIdBytes, std::uint8_t{0});
-  if (end == field + kMapIdBytes || std::any_of(end, field + kMapIdBytes,
-                                                [](std::uint8_t b) { return b != 0; })) {
+  if (end == field + kMapIdBytes ||
+      std::any_of(end, field + kMapIdBytes, [](std::uint8_t b) { return b != 0; })) {
     throw headerError(TileErrorKind::kCorruptHeader, "map id field is not NUL padded");
   }
   std::string map_id(reinterpret_cast<const char*>(field), static_cast<std::size_t>(end - field));
@@ -116,8 +116,8 @@ TileHeader decodeTileHeader(const std::uint8_t* data, std::size_t size) {
   if (std::memcmp(expected.data(), data + detail::kHashedHeaderBytes, expected.size()) != 0) {
     throw headerError(TileErrorKind::kCorruptHeader, "header SHA-256 mismatch");
   }
-  if (r.get<std::uint16_t>() != kTileHeaderBytes || r.get<std::uint32_t>() !=
-                                                         detail::kCompressionZstd) {
+  if (r.get<std::uint16_t>() != kTileHeaderBytes ||
+      r.get<std::uint32_t>() != detail::kCompressionZstd) {
     throw headerError(TileErrorKind::kCorruptHeader, "unknown header size or compression");
   }
   h.map_id = detail::readMapId(r);

@@ -15,9 +15,8 @@ std::int32_t gridIndex(double coordinate, double tile_size_m, const char* axis) 
   const double cell = std::floor(coordinate / tile_size_m);
   if (!std::isfinite(cell) || cell < std::numeric_limits<std::int32_t>::min() ||
       cell > std::numeric_limits<std::int32_t>::max()) {
-    throw std::invalid_argument(
-        fmt::format("tile grid: {} = {} is outside the grid of {} m tiles", axis, coordinate,
-                    tile_size_m));
+    throw std::invalid_argument(fmt::format("tile grid: {} = {} is outside the grid of {} m tiles",
+                                            axis, coordinate, tile_size_m));
   }
   return static_cast<std::int32_t>(cell);
 }

@@ -64,7 +64,9 @@ void checkAgainstEntry(const Tile& tile, const ManifestEntry& e) {
 }  // namespace
 
 TileStore::TileStore(fs::path dir, Manifest manifest, Logger logger)
-    : dir_(std::move(dir)), manifest_(manifest), committed_(std::move(manifest)),
+    : dir_(std::move(dir)),
+      manifest_(manifest),
+      committed_(std::move(manifest)),
       logger_(std::move(logger)) {}
 
 TileStore TileStore::open(const fs::path& dir, Logger logger) {
@@ -83,16 +85,16 @@ TileStore TileStore::openOrCreate(const fs::path& dir, const std::string& map_id
     TileStore store = open(dir, std::move(logger));
     const Manifest& m = store.manifest();
     if (m.map_id != map_id) {
-      throw TileError(TileErrorKind::kWrongMap,
-                      fmt::format("{}: the store holds map '{}', not '{}'", dir.string(),
-                                  m.map_id, map_id));
+      throw TileError(
+          TileErrorKind::kWrongMap,
+          fmt::format("{}: the store holds map '{}', not '{}'", dir.string(), m.map_id, map_id));
     }
     if (m.tile_size_m != tile_size_m || m.voxel_size_m != voxel_size_m) {
-      throw TileError(TileErrorKind::kInvalidArgument,
-                      fmt::format("{}: the store has {} m tiles and {} m voxels, asked for {} "
-                                  "and {}",
-                                  dir.string(), m.tile_size_m, m.voxel_size_m, tile_size_m,
-                                  voxel_size_m));
+      throw TileError(
+          TileErrorKind::kInvalidArgument,
+          fmt::format("{}: the store has {} m tiles and {} m voxels, asked for {} "
+                      "and {}",
+                      dir.string(), m.tile_size_m, m.voxel_size_m, tile_size_m, voxel_size_m));
     }
     return store;
   }
@@ -114,10 +116,10 @@ std::vector<std::uint8_t> TileStore::readTileBytes(const TileId& id) const {
   const fs::path path = pathOf(*e);
   std::vector<std::uint8_t> bytes = readFileBytes(path);
   if (bytes.size() != e->size_bytes) {
-    throw TileError(bytes.size() < e->size_bytes ? TileErrorKind::kTruncated
-                                                 : TileErrorKind::kCorruptPayload,
-                    fmt::format("{}: {} bytes, the manifest lists {}", path.string(),
-                                bytes.size(), e->size_bytes));
+    throw TileError(
+        bytes.size() < e->size_bytes ? TileErrorKind::kTruncated : TileErrorKind::kCorruptPayload,
+        fmt::format("{}: {} bytes, the manifest lists {}", path.string(), bytes.size(),
+                    e->size_bytes));
   }
   if (toHex(sha256(bytes.data(), bytes.size())) != e->sha256) {
     throw TileError(TileErrorKind::kHashMismatch,

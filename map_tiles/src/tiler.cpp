@@ -22,9 +22,9 @@ void validate(const TilerParams& params) {
   validate(params.planes);
   validate(params.change);
   if (params.encode.zstd_level < 1 || params.encode.zstd_level > 19) {
-    throw TileError(TileErrorKind::kInvalidArgument,
-                    fmt::format("tiler: zstd_level = {} must be in 1..19",
-                                params.encode.zstd_level));
+    throw TileError(
+        TileErrorKind::kInvalidArgument,
+        fmt::format("tiler: zstd_level = {} must be in 1..19", params.encode.zstd_level));
   }
 }
 
@@ -127,8 +127,7 @@ TilingReport tileMap(std::vector<TilePoint> points, const std::string& store_dir
   }
   report.manifest_version = store.commit();
   for (const ManifestEntry& e : store.manifest().tiles) report.bytes_on_disk += e.size_bytes;
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   logger.info("{} tiles: {} written, {} unchanged, {} removed; manifest v{}", report.tiles_total,
               report.tiles_written, report.tiles_unchanged, report.tiles_removed,
               report.manifest_version);

@@ -51,7 +51,8 @@ void BM_TileMap(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(points.size()));
   state.counters["points"] = static_cast<double>(points.size());
   state.counters["disk_mb"] = static_cast<double>(bytes) / (1 << 20);
-  state.counters["bytes_per_point"] = static_cast<double>(bytes) / static_cast<double>(points.size());
+  state.counters["bytes_per_point"] =
+      static_cast<double>(bytes) / static_cast<double>(points.size());
 }
 // Wall time: the atomic writes' fsyncs are part of what a tiling run costs.
 BENCHMARK(BM_TileMap)->Arg(100)->Arg(300)->UseRealTime()->Unit(benchmark::kMillisecond);

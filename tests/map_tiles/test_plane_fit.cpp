@@ -39,18 +39,19 @@ TEST_P(PlaneFitOnSyntheticPlanes, RecoversNormalThicknessAndPlanarity) {
   EXPECT_NEAR(plane.centroid[1], centre.y(), 0.05);
   EXPECT_NEAR(plane.centroid[2], centre.z(), 0.05);
   EXPECT_EQ(plane.point_count, 400u);
-  const double norm = std::sqrt(plane.normal[0] * plane.normal[0] +
-                                plane.normal[1] * plane.normal[1] +
-                                plane.normal[2] * plane.normal[2]);
+  const double norm =
+      std::sqrt(plane.normal[0] * plane.normal[0] + plane.normal[1] * plane.normal[1] +
+                plane.normal[2] * plane.normal[2]);
   EXPECT_NEAR(norm, 1.0, 1e-5);
   EXPECT_GE(plane.normal[2], 0.0f);  // oriented upwards
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Orientations, PlaneFitOnSyntheticPlanes,
-    ::testing::Values(PlaneCase{{0, 0, 1}, 0.01}, PlaneCase{{0, 0, -1}, 0.02},
-                      PlaneCase{{1, 0, 0}, 0.01}, PlaneCase{{0.3, -0.2, 0.93}, 0.005},
-                      PlaneCase{{-0.7, 0.7, 0.1}, 0.03}, PlaneCase{{0.2, 0.9, -0.4}, 0.01}));
+INSTANTIATE_TEST_SUITE_P(Orientations, PlaneFitOnSyntheticPlanes,
+                         ::testing::Values(PlaneCase{{0, 0, 1}, 0.01}, PlaneCase{{0, 0, -1}, 0.02},
+                                           PlaneCase{{1, 0, 0}, 0.01},
+                                           PlaneCase{{0.3, -0.2, 0.93}, 0.005},
+                                           PlaneCase{{-0.7, 0.7, 0.1}, 0.03},
+                                           PlaneCase{{0.2, 0.9, -0.4}, 0.01}));
 
 TEST(PlaneFit, LinesAndBlobsAreNotPlanar) {
   std::mt19937 rng(3);
@@ -80,7 +81,8 @@ TEST(PlaneFit, DegenerateInputGivesNoPlane) {
 
 TEST(PlaneFit, OnePlanePerVoxelWithEnoughPoints) {
   // Ground over 4 x 4 voxels, plus a voxel holding a 3-point vertical line.
-  std::vector<TilePoint> points = test::planePoints({2.0, 2.0, 0.3}, {0, 0, 1}, 3.98, 0.01, 6000, 5);
+  std::vector<TilePoint> points =
+      test::planePoints({2.0, 2.0, 0.3}, {0, 0, 1}, 3.98, 0.01, 6000, 5);
   for (int i = 0; i < 3; ++i) points.push_back({10.5f, 10.5f, 0.1f * static_cast<float>(i), 0.0f});
   PlaneFitParams params;
   const std::vector<VoxelPlane> planes = fitVoxelPlanes(points, params);

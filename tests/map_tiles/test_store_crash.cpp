@@ -57,8 +57,7 @@ TEST(StoreCrash, AKilledWriterNeverLeavesATornStore) {
     last_version = store.manifest().manifest_version;
   }
   // The lock died with the writer; a new run sweeps temp and stale files.
-  const TilingReport r =
-      tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, 999), dir, params());
+  const TilingReport r = tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, 999), dir, params());
   EXPECT_EQ(r.tiles_written, 16u);
   const VerifyReport after = TileStore::open(dir).verify();
   EXPECT_TRUE(after.ok());

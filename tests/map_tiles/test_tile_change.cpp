@@ -38,7 +38,8 @@ Tile planeGrid(int nx, int ny) {
 }
 
 void eraseIf(Tile& tile, const std::function<bool(const VoxelPlane&)>& pred) {
-  tile.planes.erase(std::remove_if(tile.planes.begin(), tile.planes.end(), pred), tile.planes.end());
+  tile.planes.erase(std::remove_if(tile.planes.begin(), tile.planes.end(), pred),
+                    tile.planes.end());
 }
 
 TEST(TileChange, IdenticalAndNoisyPlanesAreUnchanged) {

@@ -62,9 +62,9 @@ TEST(TileCodec, RoundTripKeepsEveryPointPlaneAndHeaderField) {
   EXPECT_EQ(h.content_sha256, tile.header.content_sha256);
   EXPECT_EQ(bytes.size(), kTileHeaderBytes + h.payload_bytes);
   EXPECT_LT(h.payload_bytes, h.raw_bytes);  // zstd earns its place
-  const auto [lo, hi] = std::minmax_element(
-      tile.points.begin(), tile.points.end(),
-      [](const TilePoint& a, const TilePoint& b) { return a.z < b.z; });
+  const auto [lo, hi] =
+      std::minmax_element(tile.points.begin(), tile.points.end(),
+                          [](const TilePoint& a, const TilePoint& b) { return a.z < b.z; });
   EXPECT_EQ(h.min_z_m, lo->z);
   EXPECT_EQ(h.max_z_m, hi->z);
   EXPECT_EQ(decodeTileHeader(bytes.data(), kTileHeaderBytes).point_count, h.point_count);
@@ -291,7 +291,7 @@ TEST(TileCodec, MapIdRules) {
   EXPECT_NO_THROW(validateMapId("port-2026.12.13_a"));
   EXPECT_NO_THROW(validateMapId(std::string(63, 'a')));
   for (const std::string& bad : {std::string(), std::string(64, 'a'), std::string("a b"),
-                                std::string("a/b"), std::string("ü")}) {
+                                 std::string("a/b"), std::string("ü")}) {
     EXPECT_THROW(validateMapId(bad), TileError) << bad;
   }
 }

@@ -46,9 +46,9 @@ TEST(TileId, NamesAreSignedPaddedAndRoundTrip) {
 }
 
 TEST(TileId, RejectsTextThatIsNotATileName) {
-  for (const char* bad : {"", "t_", "t_+0003", "t_0003_+0002", "t_+003_+0002", "x_+0003_+0002",
-                          "t_+0003_+0002.tile", "t_+00a3_+0002", "t_+99999999999_+0000",
-                          "t_+00003_+0002", "../t_+0003_+0002"}) {
+  for (const char* bad :
+       {"", "t_", "t_+0003", "t_0003_+0002", "t_+003_+0002", "x_+0003_+0002", "t_+0003_+0002.tile",
+        "t_+00a3_+0002", "t_+99999999999_+0000", "t_+00003_+0002", "../t_+0003_+0002"}) {
     EXPECT_THROW(parseTileName(bad), std::invalid_argument) << bad;
   }
 }

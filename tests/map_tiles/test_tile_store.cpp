@@ -207,9 +207,9 @@ TEST(StoreWriteLock, OneWriterAtATime) {
     }
     TilerParams params;
     params.map_id = "yard";
-    EXPECT_THROW(tileMap(test::groundMap(0.0, 10.0, 0.0, 10.0, 1.0, 1), temp.path().string(),
-                         params),
-                 TileError);
+    EXPECT_THROW(
+        tileMap(test::groundMap(0.0, 10.0, 0.0, 10.0, 1.0, 1), temp.path().string(), params),
+        TileError);
   }
   const StoreWriteLock again(temp.path());  // released with its holder
   EXPECT_THROW(StoreWriteLock(temp.path() / "missing" / "dir"), TileError);

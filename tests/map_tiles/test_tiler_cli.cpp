@@ -25,7 +25,8 @@ struct ProcessResult {
 };
 
 ProcessResult runTiler(const std::string& arguments) {
-  const std::string command = std::string("'") + DULOC_TILER_EXE + "' " + arguments + " 2>/dev/null";
+  const std::string command =
+      std::string("'") + DULOC_TILER_EXE + "' " + arguments + " 2>/dev/null";
   ProcessResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -115,9 +116,12 @@ TEST(DulocTiler, RetilingAChangedMapBumpsOnlyItsTiles) {
   TempDir temp;
   std::vector<TilePoint> points = test::groundMap(0.0, 100.0, 0.0, 50.0, 1.0, 3);
   test::writePcd(temp.sub("day1.pcd"), points);
-  ASSERT_EQ(runTiler("--map " + temp.sub("day1.pcd") + " --out " + temp.sub("tiles") +
-                     " --map-id yard").exit_code, 0);
-  for (int i = 0; i < 50; ++i) points.push_back({70.0f, 20.0f + 0.1f * static_cast<float>(i), 3.0f, 0.0f});
+  ASSERT_EQ(
+      runTiler("--map " + temp.sub("day1.pcd") + " --out " + temp.sub("tiles") + " --map-id yard")
+          .exit_code,
+      0);
+  for (int i = 0; i < 50; ++i)
+    points.push_back({70.0f, 20.0f + 0.1f * static_cast<float>(i), 3.0f, 0.0f});
   test::writePcd(temp.sub("day2.pcd"), points);
   const ProcessResult r = runTiler("--map " + temp.sub("day2.pcd") + " --out " + temp.sub("tiles"));
   ASSERT_EQ(r.exit_code, 0) << r.out;  // map id taken from the existing store

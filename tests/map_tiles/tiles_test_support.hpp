@@ -62,8 +62,8 @@ inline std::vector<TilePoint> planePoints(const Eigen::Vector3d& centre, Eigen::
 }
 
 /// A ground-like map: z = small slope + noise over [x0, x1) x [y0, y1), `density` points/m^2.
-inline std::vector<TilePoint> groundMap(double x0, double x1, double y0, double y1,
-                                        double density, std::uint32_t seed) {
+inline std::vector<TilePoint> groundMap(double x0, double x1, double y0, double y1, double density,
+                                        std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
   std::normal_distribution<double> noise(0.0, 0.02);
@@ -96,8 +96,7 @@ inline Tile sampleTile(const TileId& id, int count, std::uint32_t seed,
   params.map_id = map_id;
   const double s = params.tile_size_m;
   std::vector<TilePoint> points =
-      groundMap(id.ix * s, (id.ix + 1) * s, id.iy * s, (id.iy + 1) * s,
-                count / (s * s), seed);
+      groundMap(id.ix * s, (id.ix + 1) * s, id.iy * s, (id.iy + 1) * s, count / (s * s), seed);
   Tile tile = buildTile(id, std::move(points), params, 1'797'000'000'000'000'000LL);
   tile.header.tile_version = 3;
   return tile;
@@ -110,7 +109,8 @@ inline std::vector<std::uint8_t> readAll(const std::filesystem::path& path) {
 
 inline void writeAll(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace duloc::map_tiles::test

@@ -18,18 +18,18 @@ constexpr int kManifestFormatVersion = 1;
 
 struct ManifestEntry {
   TileId id;
-  std::string name;             ///< tileName(id)
-  std::string file;             ///< file name inside the store directory
-  TileBounds bounds;            ///< [m] the grid cell
-  float min_z_m = 0.0f;         ///< [m] lowest point
-  float max_z_m = 0.0f;         ///< [m] highest point
-  std::uint64_t version = 1;    ///< tile version (as in the tile header)
-  std::uint64_t size_bytes = 0; ///< [bytes] whole file on disk
-  std::string sha256;           ///< hex SHA-256 of the whole file (what a DDS reply carries)
-  std::string content_sha256;   ///< hex SHA-256 of the uncompressed payload (content identity)
+  std::string name;              ///< tileName(id)
+  std::string file;              ///< file name inside the store directory
+  TileBounds bounds;             ///< [m] the grid cell
+  float min_z_m = 0.0f;          ///< [m] lowest point
+  float max_z_m = 0.0f;          ///< [m] highest point
+  std::uint64_t version = 1;     ///< tile version (as in the tile header)
+  std::uint64_t size_bytes = 0;  ///< [bytes] whole file on disk
+  std::string sha256;            ///< hex SHA-256 of the whole file (what a DDS reply carries)
+  std::string content_sha256;    ///< hex SHA-256 of the uncompressed payload (content identity)
   std::uint64_t point_count = 0;
   std::uint64_t plane_count = 0;
-  StampNs created_ns = 0;       ///< [ns] when this tile version was written
+  StampNs created_ns = 0;  ///< [ns] when this tile version was written
 };
 
 struct Manifest {

@@ -10,8 +10,8 @@
 namespace duloc::map_tiles {
 
 struct PlaneFitParams {
-  double voxel_size_m = 1.0;        ///< [m] voxel edge; planes are fitted per voxel
-  std::uint32_t min_points = 5;     ///< voxels with fewer points get no plane
+  double voxel_size_m = 1.0;     ///< [m] voxel edge; planes are fitted per voxel
+  std::uint32_t min_points = 5;  ///< voxels with fewer points get no plane
   /// Planes with a lower planarity are not stored (0 keeps every fitted voxel; the agent then
   /// filters by planarity itself).
   double min_planarity = 0.0;

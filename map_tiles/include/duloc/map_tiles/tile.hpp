@@ -63,7 +63,7 @@ struct VoxelPlane {
 /// Identity and bookkeeping of one tile, as stored in the file header.
 struct TileHeader {
   std::uint16_t format_version = kTileFormatVersion;
-  std::string map_id;              ///< 1-63 chars of [A-Za-z0-9_.-]
+  std::string map_id;  ///< 1-63 chars of [A-Za-z0-9_.-]
   TileId id;
   double tile_size_m = 50.0;       ///< [m] grid cell edge
   double voxel_size_m = 1.0;       ///< [m] edge of the voxels the planes were fitted in
@@ -71,18 +71,18 @@ struct TileHeader {
   StampNs created_ns = 0;          ///< [ns since epoch] when this version was written
   std::uint64_t point_count = 0;
   std::uint64_t plane_count = 0;
-  float min_z_m = 0.0f;            ///< [m] lowest point (0 for an empty tile)
-  float max_z_m = 0.0f;            ///< [m] highest point
-  std::uint64_t raw_bytes = 0;     ///< uncompressed payload size
-  std::uint64_t payload_bytes = 0; ///< zstd-compressed payload size as stored after the header
-  Sha256Digest content_sha256{};   ///< of the uncompressed payload: what the tile *is*
-  Sha256Digest payload_sha256{};   ///< of the stored (compressed) payload: catches corruption
+  float min_z_m = 0.0f;             ///< [m] lowest point (0 for an empty tile)
+  float max_z_m = 0.0f;             ///< [m] highest point
+  std::uint64_t raw_bytes = 0;      ///< uncompressed payload size
+  std::uint64_t payload_bytes = 0;  ///< zstd-compressed payload size as stored after the header
+  Sha256Digest content_sha256{};    ///< of the uncompressed payload: what the tile *is*
+  Sha256Digest payload_sha256{};    ///< of the stored (compressed) payload: catches corruption
 };
 
 struct Tile {
   TileHeader header;
-  std::vector<TilePoint> points;  ///< canonical order: by voxel key, then x, y, z, intensity
-  std::vector<VoxelPlane> planes; ///< sorted by voxel key, one per voxel with enough points
+  std::vector<TilePoint> points;   ///< canonical order: by voxel key, then x, y, z, intensity
+  std::vector<VoxelPlane> planes;  ///< sorted by voxel key, one per voxel with enough points
 };
 
 }  // namespace duloc::map_tiles

@@ -16,11 +16,11 @@ namespace duloc::map_tiles {
 /// pose noise) against the same map with one 2-high container stack removed: noise left
 /// clusters of up to ~30 voxels inside the covered area, the removed stack one of 71.
 struct ChangeParams {
-  double max_offset_m = 0.10;            ///< [m] centroid offset along the old normal still "same"
-  double max_angle_rad = 0.1745;         ///< [rad] (10 deg) normal change still "same"
-  double min_planarity = 0.5;            ///< only planes this planar take part...
-  std::uint32_t min_points = 10;         ///< ...with this many points: loose planes flicker
-  std::size_t min_cluster_voxels = 40;   ///< changed voxels 26-connected to call the tile changed
+  double max_offset_m = 0.10;           ///< [m] centroid offset along the old normal still "same"
+  double max_angle_rad = 0.1745;        ///< [rad] (10 deg) normal change still "same"
+  double min_planarity = 0.5;           ///< only planes this planar take part...
+  std::uint32_t min_points = 10;        ///< ...with this many points: loose planes flicker
+  std::size_t min_cluster_voxels = 40;  ///< changed voxels 26-connected to call the tile changed
 };
 
 /// Throws TileError(kInvalidArgument) naming the field when a value is out of range.

@@ -9,20 +9,20 @@
 namespace duloc::map_tiles {
 
 enum class TileErrorKind {
-  kIo,                ///< the file could not be opened, read, written or renamed
-  kTruncated,         ///< fewer bytes than the header or its counts require
-  kBadMagic,          ///< not a tile file at all
-  kUnsupportedFormat, ///< a format version this build does not read
-  kCorruptHeader,     ///< header checksum mismatch or an impossible field value
-  kHashMismatch,      ///< payload or file SHA-256 differs from the recorded one
-  kCorruptPayload,    ///< payload fails to decompress or its layout contradicts the header
-  kTooLarge,          ///< a declared size beyond the decoder's limits
-  kWrongMap,          ///< the tile belongs to another map id
-  kWrongTile,         ///< the tile's coordinates are not the ones asked for
-  kWrongVersion,      ///< the tile's version is not the one the manifest lists
-  kNotFound,          ///< no such tile in the store / manifest
-  kBadManifest,       ///< manifest JSON missing a field or inconsistent
-  kInvalidArgument,   ///< a caller-supplied value out of range (e.g. an empty map id)
+  kIo,                 ///< the file could not be opened, read, written or renamed
+  kTruncated,          ///< fewer bytes than the header or its counts require
+  kBadMagic,           ///< not a tile file at all
+  kUnsupportedFormat,  ///< a format version this build does not read
+  kCorruptHeader,      ///< header checksum mismatch or an impossible field value
+  kHashMismatch,       ///< payload or file SHA-256 differs from the recorded one
+  kCorruptPayload,     ///< payload fails to decompress or its layout contradicts the header
+  kTooLarge,           ///< a declared size beyond the decoder's limits
+  kWrongMap,           ///< the tile belongs to another map id
+  kWrongTile,          ///< the tile's coordinates are not the ones asked for
+  kWrongVersion,       ///< the tile's version is not the one the manifest lists
+  kNotFound,           ///< no such tile in the store / manifest
+  kBadManifest,        ///< manifest JSON missing a field or inconsistent
+  kInvalidArgument,    ///< a caller-supplied value out of range (e.g. an empty map id)
 };
 
 /// "truncated", "hash-mismatch", ...: stable short names for logs and DDS error replies.

@@ -26,7 +26,7 @@ constexpr const char* kManifestFileName = "manifest.json";
 
 /// One problem verify() found.
 struct TileProblem {
-  std::string tile;     ///< tile name (or the file name for stray/unlisted files)
+  std::string tile;  ///< tile name (or the file name for stray/unlisted files)
   TileErrorKind kind;
   std::string message;
 };

@@ -11,8 +11,8 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/map_tiles/plane_fit.hpp"
-#include "duloc/map_tiles/tile_change.hpp"
 #include "duloc/map_tiles/tile.hpp"
+#include "duloc/map_tiles/tile_change.hpp"
 #include "duloc/map_tiles/tile_codec.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
@@ -33,7 +33,7 @@ struct TilerParams {
   /// Re-tiling removes tiles of the store that the new map no longer covers.
   bool remove_missing = true;
   ChangeDetection change_detection = ChangeDetection::kContentHash;
-  ChangeParams change;         ///< limits of kGeometric
+  ChangeParams change;  ///< limits of kGeometric
 };
 
 /// Throws TileError(kInvalidArgument) naming the field when a value is out of range.
@@ -50,7 +50,7 @@ struct TilingReport {
   std::size_t planes_total = 0;
   std::uint64_t bytes_on_disk = 0;  ///< [bytes] sum of the listed tile files
   std::uint64_t manifest_version = 0;
-  double seconds = 0.0;             ///< [s] wall time of tileMap()
+  double seconds = 0.0;  ///< [s] wall time of tileMap()
 };
 
 /// Called after each tile: (tiles done, tiles total).
