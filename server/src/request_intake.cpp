@@ -34,6 +34,7 @@ void RequestIntake::on_data_available(dds::DataReader* reader) {
     // client accepts a reply to any of its attempts), so the retry is not queued again.
     const bool duplicate = std::any_of(queue_.begin(), queue_.end(), [&](const QueuedRequest& q) {
       return q.request.tile_id() == request.tile_id() && q.request.version() == request.version() &&
+             q.request.map_id() == request.map_id() &&
              q.request.client_id() == request.client_id() &&
              q.identity.writer_guid() == info.sample_identity.writer_guid();
     });

@@ -187,7 +187,14 @@ TEST_F(MapServiceDds, MalformedRequestsCountedDroppedAndWrongMapRejected) {
   ReplyCollector collector;
   MapParticipant raw(pc);
   auto* writer = raw.createWriter(Endpoint::kRequestWriter);
-  raw.createReader(Endpoint::kReplyReader, &collector);
+  auto* reader = raw.createReader(Endpoint::kReplyReader, &collector);
+  // Like the tile client: ask only once this side has matched the server's reply writer, or a
+  // reply written before that is lost to this volatile reader.
+  ASSERT_TRUE(eventually([&] {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader->get_subscription_matched_status(status);
+    return status.current_count > 0;
+  }));
   const auto send = [&](std::uint64_t id, const std::string& client_id, const std::string& map_id) {
     msg::TileRequest r;
     r.request_id(id);
@@ -203,7 +210,10 @@ TEST_F(MapServiceDds, MalformedRequestsCountedDroppedAndWrongMapRejected) {
   ASSERT_TRUE(eventually([&] {
     std::lock_guard<std::mutex> lock(collector.mutex);
     return collector.replies.size() >= 2;
-  }));
+  })) << "server: requests " << server.server().stats().requests << ", malformed "
+      << server.server().stats().malformed << ", ok " << server.server().stats().replies_ok
+      << ", bad " << server.server().stats().bad_request << ", unmatched "
+      << server.server().stats().unmatched << "; replies " << collector.replies.size();
   EXPECT_TRUE(eventually([&] { return server.server().stats().malformed == 2; }));
   std::lock_guard<std::mutex> lock(collector.mutex);
   ASSERT_EQ(collector.replies.size(), 2u);
