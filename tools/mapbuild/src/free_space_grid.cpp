@@ -196,57 +196,73 @@ void FreeSpaceGrid::carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3
   const float stop = length - static_cast<float>(params_.end_margin_m);
   if (stop <= 0.0F) return;
   ++stats_.rays_carved;
-  const Eigen::Vector3f dir = d / length;
+  traverse(origin, d / length, stop, sweep_index);
+}
+
+void FreeSpaceGrid::freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop,
+                             int sweep_index) {
+  if (cell.marked_hit == sweep_index || cell.last_free == sweep_index || !passesThrough(cell, origin, dir, stop)) return;
+  cell.last_free = sweep_index;
+  increment(cell.free_sweeps);
+  if (sweep_index < cell.first_hit) increment(cell.free_before);
+  if (sweep_index > cell.final_hit) increment(cell.free_after);
+  ++stats_.free_marks;
+}
+
+void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index) {
   const float size = static_cast<float>(params_.voxel_size_m);
-  const VoxelKey start = voxelKeyOf(origin, inverse_voxel_);
-  std::int32_t v[3] = {start.x, start.y, start.z};
+  const float block_size = size * static_cast<float>(kBlockEdge);
   std::int32_t step[3];
-  float t_max[3];
   float t_delta[3];
   for (int a = 0; a < 3; ++a) {
-    if (dir[a] > 0.0F) {
-      step[a] = 1;
-      t_max[a] = (static_cast<float>(v[a] + 1) * size - origin[a]) / dir[a];
-      t_delta[a] = size / dir[a];
-    } else if (dir[a] < 0.0F) {
-      step[a] = -1;
-      t_max[a] = (static_cast<float>(v[a]) * size - origin[a]) / dir[a];
-      t_delta[a] = -size / dir[a];
-    } else {
-      step[a] = 0;
-      t_max[a] = std::numeric_limits<float>::infinity();
-      t_delta[a] = std::numeric_limits<float>::infinity();
-    }
+    step[a] = dir[a] > 0.0F ? 1 : (dir[a] < 0.0F ? -1 : 0);
+    t_delta[a] = step[a] != 0 ? size / std::abs(dir[a]) : std::numeric_limits<float>::infinity();
   }
-  // Consecutive voxels mostly share a block: look the block up only when it changes.
-  VoxelKey cached_block{std::numeric_limits<std::int32_t>::min(), 0, 0};
-  const std::uint32_t* cached_cells = nullptr;
-  for (;;) {
-    const VoxelKey voxel{v[0], v[1], v[2]};
-    const VoxelKey block = blockOf(voxel);
-    if (block != cached_block) {
-      cached_block = block;
-      const auto it = block_index_.find(block);
-      cached_cells = it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
+  float t = 0.0F;
+  while (t < stop) {
+    // (Re)start the voxel walk at distance t along the ray.
+    const VoxelKey start = voxelKeyOf(origin + t * dir, inverse_voxel_);
+    std::int32_t v[3] = {start.x, start.y, start.z};
+    float t_max[3];
+    for (int a = 0; a < 3; ++a) {
+      t_max[a] = step[a] == 0 ? std::numeric_limits<float>::infinity()
+                              : (static_cast<float>(v[a] + (step[a] > 0 ? 1 : 0)) * size - origin[a]) / dir[a];
     }
-    ++stats_.voxel_steps;
-    if (cached_cells != nullptr) {
-      const std::uint32_t index = cached_cells[localIndex(voxel, block)];
-      if (index != kNoCell) {
-        Cell& cell = cells_[index];
-        if (cell.marked_hit != sweep_index && cell.last_free != sweep_index && passesThrough(cell, origin, dir, stop)) {
-          cell.last_free = sweep_index;
-          increment(cell.free_sweeps);
-          if (sweep_index < cell.first_hit) increment(cell.free_before);
-          if (sweep_index > cell.final_hit) increment(cell.free_after);
-          ++stats_.free_marks;
+    VoxelKey current_block = blockOf(start);
+    auto it = block_index_.find(current_block);
+    const std::uint32_t* cells = it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
+    bool restart = false;
+    while (!restart) {
+      if (cells == nullptr) {
+        // No hit anywhere in this block: jump to where the ray leaves it, not voxel by voxel.
+        float t_exit = std::numeric_limits<float>::infinity();
+        const std::int32_t b[3] = {current_block.x, current_block.y, current_block.z};
+        for (int a = 0; a < 3; ++a) {
+          if (step[a] == 0) continue;
+          const float bound = static_cast<float>(b[a] + (step[a] > 0 ? 1 : 0)) * block_size;
+          t_exit = std::min(t_exit, (bound - origin[a]) / dir[a]);
         }
+        t = std::max(t_exit, t + 1e-4F) + 1e-4F;
+        ++stats_.block_skips;
+        restart = true;
+        continue;
+      }
+      ++stats_.voxel_steps;
+      const VoxelKey voxel{v[0], v[1], v[2]};
+      const std::uint32_t index = cells[localIndex(voxel, current_block)];
+      if (index != kNoCell) freeCell(cells_[index], origin, dir, stop, sweep_index);
+      const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+      t = t_max[axis];
+      if (t >= stop) return;
+      v[axis] += step[axis];
+      t_max[axis] += t_delta[axis];
+      const VoxelKey next_block = blockOf(VoxelKey{v[0], v[1], v[2]});
+      if (next_block != current_block) {
+        current_block = next_block;
+        it = block_index_.find(current_block);
+        cells = it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
       }
     }
-    const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[axis] >= stop) break;
-    v[axis] += step[axis];
-    t_max[axis] += t_delta[axis];
   }
 }
 

@@ -246,8 +246,10 @@ nlohmann::json MapBuildApp::run() {
         {"ground_cell_m", p.ground.cell_size_m}}},
       {"free_space",
        {{"blocks", stats.free_space.blocks},
+        {"occupied_voxels", stats.free_space.occupied_voxels},
         {"rays_carved", stats.free_space.rays_carved},
         {"voxel_steps", stats.free_space.voxel_steps},
+        {"block_skips", stats.free_space.block_skips},
         {"free_marks", stats.free_space.free_marks}}},
       {"timing", timing},
   };

@@ -51,7 +51,8 @@ struct FreeSpaceStats {
   std::size_t blocks = 0;           ///< allocated blocks of 8^3 voxels
   std::size_t occupied_voxels = 0;  ///< voxels with at least one hit
   std::size_t rays_carved = 0;
-  std::size_t voxel_steps = 0;      ///< voxels the carved rays crossed
+  std::size_t voxel_steps = 0;      ///< voxels visited in allocated blocks
+  std::size_t block_skips = 0;      ///< blocks without hits crossed in one step
   std::size_t free_marks = 0;       ///< (voxel, sweep) free observations recorded
 };
 
@@ -105,6 +106,10 @@ class FreeSpaceGrid {
   void markHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index);
   bool passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop) const;
   void carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int sweep_index);
+  /// Amanatides & Woo voxel walk from `origin` along unit `dir` up to `stop` [m]; blocks
+  /// without hits are crossed in one step.
+  void traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index);
+  void freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index);
 
   FreeSpaceParams params_;
   float inverse_voxel_ = 2.0F;
