@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -36,6 +37,7 @@ struct Options {
   double timeout_s = 30.0;
   double pause_s = 0.0;              ///< after the first half: pause, then fetch the rest
   std::uint64_t wait_version = 0;    ///< then wait for this manifest version and reload
+  std::string go_file;               ///< after the manifest, wait for this file before fetching
   std::string level = "warn";
 };
 
@@ -117,6 +119,16 @@ int fetch(const Options& options, const duloc::Logger& logger) {
     std::cout << report.dump() << std::endl;
     return 2;
   }
+  report["manifest_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  logger.info("manifest received");
+  // A benchmark starts every client's fetch at once, after all of them have discovered the server.
+  while (!options.go_file.empty() && !std::filesystem::exists(options.go_file)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const auto epochMs = [] {
+    return std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+  };
+  report["fetch_start_epoch_ms"] = epochMs();
   const auto names = chooseTiles(options, *client.catalog());
   const std::size_t half = options.pause_s > 0.0 ? (names.size() + 1) / 2 : names.size();
   client.want({names.begin(), names.begin() + static_cast<long>(half)});
@@ -131,6 +143,7 @@ int fetch(const Options& options, const duloc::Logger& logger) {
     servers.push_back(client.stats().server_id);
   }
   report["first_load_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  report["loaded_epoch_ms"] = epochMs();
   if (options.wait_version > 0) {
     const bool seen = client.waitForManifestVersion(options.wait_version, timeout);
     report["saw_version"] = seen;
@@ -172,6 +185,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", options.timeout_s, "[s] per wait")->capture_default_str();
   app.add_option("--pause", options.pause_s, "[s] fetch half, pause, fetch the rest")->capture_default_str();
   app.add_option("--wait-version", options.wait_version, "then wait for this manifest version and reload");
+  app.add_option("--go-file", options.go_file, "after the manifest, wait for this file to exist before fetching");
   app.add_option("--max-in-flight", options.client.max_in_flight, "requests outstanding at once")->capture_default_str();
   app.add_option("--attempt-timeout", options.client.retry.attempt_timeout_s, "[s] per request attempt")->capture_default_str();
   app.add_option("--budget-mb", budget_mb, "[MB] memory for held tiles")->capture_default_str();

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -63,9 +64,12 @@ int main(int argc, char** argv) {
     params.tiles_x = 1;
     params.tiles_y = 1;
     params.points_per_tile = 10000;
-    const auto probe = mst::writeSyntheticStore(work.path() / "probe", params);
-    const double bytes_per_point = static_cast<double>(probe.tiles.front().size_bytes) / 10000.0;
-    params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / bytes_per_point);
+    for (int pass = 0; pass < 2; ++pass) {  // the second pass corrects for the fixed overhead
+      const auto probe = mst::writeSyntheticStore(work.path() / ("probe" + std::to_string(pass)), params);
+      const double bytes_per_point = static_cast<double>(probe.tiles.front().size_bytes) /
+                                     static_cast<double>(params.points_per_tile);
+      params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / bytes_per_point);
+    }
     params.tiles_x = std::max(1, count == 0 ? 20 : count);
     tiles_dir = keep_store.empty() ? (work.path() / "tiles").string() : keep_store;
     const auto manifest = mst::writeSyntheticStore(tiles_dir, params);
@@ -94,7 +98,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < clients; ++i) {
     char id[16];
     std::snprintf(id, sizeof id, "IGV%02d", i + 1);
-    std::vector<std::string> a{DULOC_TILEFETCH_BIN, "--client-id", id, "--tiles",
+    std::vector<std::string> a{DULOC_TILEFETCH_BIN, "--client-id", id, "--log-level", "info",
+                               "--go-file", (work.path() / "go").string(), "--tiles",
                                count == 0 ? "all" : "first:" + std::to_string(count), "--timeout", "60",
                                "--max-in-flight", std::to_string(max_in_flight)};
     if (no_decode) a.push_back("--no-decode");
@@ -103,8 +108,20 @@ int main(int argc, char** argv) {
                                                            work.path() / (std::string(id) + ".err")));
   }
   std::set<std::string> shm = server->mappedShmFiles();
+  // Every client has discovered the server and holds the manifest: start their fetches at once.
+  const auto ready_deadline = std::chrono::steady_clock::now() + Ms(120000);
+  for (auto& f : fetchers) {
+    while (f->running() && f->errors().find("manifest received") == std::string::npos &&
+           std::chrono::steady_clock::now() < ready_deadline) {
+      std::this_thread::sleep_for(Ms(20));
+    }
+  }
+  const double discovery_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  { std::ofstream go(work.path() / "go"); }
   std::vector<double> latencies;
   double ready_p99 = 0.0;
+  double fetch_start = 1e300;
+  double fetch_end = 0.0;
   double slowest_ms = 0.0;
   int failed = 0;
   std::uint64_t loaded = 0;
@@ -122,6 +139,8 @@ int main(int argc, char** argv) {
       for (double l : report.at("latencies_ms")) latencies.push_back(l);
       slowest_ms = std::max(slowest_ms, report.at("first_load_ms").get<double>());
       ready_p99 = std::max(ready_p99, report.at("ready_p99_ms").get<double>());
+      fetch_start = std::min(fetch_start, report.at("fetch_start_epoch_ms").get<double>());
+      fetch_end = std::max(fetch_end, report.at("loaded_epoch_ms").get<double>());
       loaded += report.at("stats").at("tiles_loaded").get<std::uint64_t>();
       retries += report.at("stats").at("retries").get<std::uint64_t>();
       rejected += report.at("stats").at("hash_mismatches").get<std::uint64_t>();
@@ -141,6 +160,8 @@ int main(int argc, char** argv) {
   nlohmann::json out{{"clients", clients}, {"tiles_per_client", count}, {"tile_mb", tile_mb},
                      {"profiles", profiles.empty() ? "default" : profiles}, {"preload", !no_preload},
                      {"total_ms", total_ms}, {"slowest_client_ms", slowest_ms},
+                     {"discovery_ms", discovery_ms},
+                     {"fetch_phase_ms", fetch_end > 0.0 ? fetch_end - fetch_start : 0.0},
                      {"tiles_loaded", loaded}, {"clients_failed", failed}, {"retries", retries},
                      {"hash_mismatches", rejected},
                      {"latency_p50_ms", percentile(latencies, 0.5)},
