@@ -243,19 +243,20 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
   }
 }
 
-std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, double max_distance,
-                              std::vector<Eigen::Vector3d>& neighbours,
-                              std::vector<double>* squared_distances) const {
-  if (k > kMaxNeighbours) {
+namespace {
+
+void requireK(std::size_t k) {
+  if (k > LocalMap::kMaxNeighbours) {
     throw std::invalid_argument("LocalMap::nearest: k = " + std::to_string(k) + " exceeds kMaxNeighbours");
   }
-  neighbours.clear();
-  if (squared_distances != nullptr) squared_distances->clear();
+}
+
+}  // namespace
+
+std::size_t LocalMap::search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance, Eigen::Vector3d* out,
+                             double* squared_distances) const {
   const double radius = std::min(max_distance, params_.max_search_radius);
-  if (k == 0 || !(radius > 0.0) || index_.size() == 0 || !p_map.allFinite() ||
-      !(p_map.cwiseAbs().maxCoeff() < (kVoxelCoordLimit - kMaxSearchRings - 1) * params_.voxel_size)) {
-    return 0;
-  }
+  if (k == 0 || !(radius > 0.0) || index_.size() == 0 || !inSearchGrid(p_map)) return 0;
   Candidate best[kMaxNeighbours];
   Search search(*this, p_map, k, static_cast<float>(radius * radius), best);
   const std::size_t found = search.run();
@@ -265,10 +266,23 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
     const float* xs = pointsOf(c.slot);
-    neighbours.push_back(originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) +
-                         Eigen::Vector3d(xs[c.index], xs[n + c.index], xs[2 * n + c.index]));
-    if (squared_distances != nullptr) squared_distances->push_back((neighbours.back() - p_map).squaredNorm());
+    out[i] = originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) +
+             Eigen::Vector3d(xs[c.index], xs[n + c.index], xs[2 * n + c.index]);
+    if (squared_distances != nullptr) squared_distances[i] = (out[i] - p_map).squaredNorm();
   }
+  return found;
+}
+
+std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, double max_distance,
+                              std::vector<Eigen::Vector3d>& neighbours,
+                              std::vector<double>* squared_distances) const {
+  requireK(k);
+  neighbours.resize(k);
+  if (squared_distances != nullptr) squared_distances->resize(k);
+  const std::size_t found = search(p_map, k, max_distance, neighbours.data(),
+                                   squared_distances != nullptr ? squared_distances->data() : nullptr);
+  neighbours.resize(found);
+  if (squared_distances != nullptr) squared_distances->resize(found);
   return found;
 }
 

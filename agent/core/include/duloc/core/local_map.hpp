@@ -104,6 +104,10 @@ class LocalMap {
                       static_cast<std::int32_t>(std::floor(p.y() * inv_voxel_size_)),
                       static_cast<std::int32_t>(std::floor(p.z() * inv_voxel_size_))};
   }
+  /// Far enough inside the key grid for a search around p (false for NaN too).
+  bool inSearchGrid(const Eigen::Vector3d& p) const {
+    return p.cwiseAbs().maxCoeff() < (kVoxelCoordLimit - kMaxSearchRings - 1) * params_.voxel_size;
+  }
   Eigen::Vector3d originOf(const VoxelCoord& c) const {
     return Eigen::Vector3d(c.x, c.y, c.z) * params_.voxel_size;
   }
@@ -115,6 +119,9 @@ class LocalMap {
   void pruneRangeAndAge(const Eigen::Vector3d& p_map_vehicle, std::uint64_t frame,
                         LocalMapInsertStats& stats);
   bool addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats);
+  /// The search behind nearest(): writes up to k points (and squared distances if asked).
+  std::size_t search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance, Eigen::Vector3d* out,
+                     double* squared_distances) const;
   void scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
                  Neighbourhood& hood) const;
 
