@@ -21,13 +21,13 @@ namespace duloc::core {
 constexpr int kMaxSearchRings = 8;
 
 /// Defaults chosen by measurement (tests/core/bench_local_map, a scanned street of ~2300-point sweeps):
-/// 1 m voxels answer a 5-NN query from ~3 voxels where 0.5 m ones need ~8, and 0.2 m spacing
-/// gives better normals than a denser map at half its memory.
+/// 1 m voxels answer a 5-NN query from ~6 voxels and ~3 index blocks where 0.5 m ones need ~8 and
+/// ~4, and 0.2 m spacing gives better normals than 0.1 m at half the memory.
 struct LocalMapParams {
   double voxel_size = 1.0;                ///< edge of a hashed voxel [m]
   std::size_t max_points_per_voxel = 30;  ///< a full voxel takes no more points
   double min_point_spacing = 0.2;         ///< a point closer than this to one of its voxel is dropped [m]
-  std::size_t max_voxels = 50000;         ///< capacity (~20 MB at the defaults); beyond it the least
+  std::size_t max_voxels = 50000;         ///< capacity (~26 MB at the defaults); beyond it the least
                                           ///< recently seen voxels go
   double max_range = 100.0;               ///< voxels with the centre farther than this from the vehicle go [m]
   double range_check_travel = 1.0;        ///< the range rule is applied again once the vehicle moved this far [m]
