@@ -72,6 +72,11 @@ TEST(RetryPolicy, ExponentialCappedJittered) {
   params.jitter = 0.0;
   EXPECT_DOUBLE_EQ(backoffDelay(params, 3, state), 0.4);
   EXPECT_DOUBLE_EQ(backoffDelay(params, 30, state), 1.0);
+  params.attempt_timeout_s = 2.0;
+  EXPECT_DOUBLE_EQ(attemptTimeout(params, 1), 2.0);
+  EXPECT_DOUBLE_EQ(attemptTimeout(params, 2), 4.0);
+  EXPECT_DOUBLE_EQ(attemptTimeout(params, 3), 8.0);
+  EXPECT_DOUBLE_EQ(attemptTimeout(params, 9), 8.0);
   params.max_attempts = 0;
   EXPECT_THROW(validate(params), std::invalid_argument);
 }

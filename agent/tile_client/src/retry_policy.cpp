@@ -24,6 +24,10 @@ void validate(const RetryParams& params) {
   if (params.max_attempts < 1) throw std::invalid_argument("retry: max_attempts must be >= 1");
 }
 
+double attemptTimeout(const RetryParams& params, int attempt) {
+  return params.attempt_timeout_s * std::ldexp(1.0, std::clamp(attempt - 1, 0, 2));
+}
+
 double backoffDelay(const RetryParams& params, int retry, std::uint64_t& random_state) {
   const int exponent = std::clamp(retry - 1, 0, 30);
   const double base =

@@ -1,6 +1,7 @@
 // Fetch state machine of the tile client: which tiles are wanted, when requests go out, time
 // out and are retried, and how manifests and replies change the held set (see tile_client.hpp).
 #include <algorithm>
+#include <deque>
 #include <utility>
 
 #include "tile_client_impl.hpp"
@@ -74,7 +75,15 @@ void TileClient::Impl::failLocked(const std::string& name, Clock::time_point now
 }
 
 void TileClient::Impl::onResponse(TileResponse response) {
-  const auto arrived = Clock::now();
+  // On the transport's thread (Fast DDS's receive thread): only queue it, so hashing and
+  // decoding never hold up the reception of the next chunks.
+  std::lock_guard<std::mutex> lock(mutex);
+  inbox.emplace_back(std::move(response), Clock::now());
+  kick = true;
+  cv.notify_all();
+}
+
+void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point arrived) {
   std::optional<map_service::TileCatalogEntry> listed;
   std::string map_id;
   const std::string name = response.name;
@@ -204,7 +213,7 @@ void TileClient::Impl::scheduleLocked(Clock::time_point now) {
     fetches.emplace(name, std::move(fetch));
   }
   for (auto& [name, fetch] : fetches) {
-    if (fetch.in_flight && now - fetch.sent > seconds(config.retry.attempt_timeout_s)) {
+    if (fetch.in_flight && now - fetch.sent > seconds(attemptTimeout(config.retry, fetch.attempt))) {
       stats.timeouts++;
       retryLaterLocked(name, fetch, now, false);
     }
@@ -279,6 +288,12 @@ void TileClient::Impl::runFallback(std::vector<std::string> names) {
 }
 
 void TileClient::Impl::tick() {
+  std::deque<std::pair<TileResponse, Clock::time_point>> arrived;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    arrived.swap(inbox);
+  }
+  for (auto& [response, at] : arrived) handleResponse(std::move(response), at);
   std::vector<std::string> fallback_names;
   {
     std::lock_guard<std::mutex> lock(mutex);

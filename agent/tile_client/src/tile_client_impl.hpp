@@ -3,6 +3,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -58,6 +59,7 @@ struct TileClient::Impl {
   std::unordered_map<std::uint64_t, std::string> request_tile;
   std::map<std::string, Clock::time_point> resting;  ///< failed tiles and when to try again
   std::vector<std::string> fallback_queue;
+  std::deque<std::pair<TileResponse, Clock::time_point>> inbox;  ///< replies not yet checked
   TileLru held;
   std::unordered_set<std::string> outdated;
   TileClientStats stats;
@@ -78,6 +80,7 @@ struct TileClient::Impl {
 
   void onCatalog(map_service::TileCatalog fresh);
   void onResponse(TileResponse response);
+  void handleResponse(TileResponse response, Clock::time_point arrived);
   void tick();
   void recomputeWantedLocked();
   void scheduleLocked(Clock::time_point now);

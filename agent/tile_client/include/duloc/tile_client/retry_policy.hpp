@@ -20,6 +20,11 @@ struct RetryParams {
 /// Throws std::invalid_argument naming the field at fault.
 void validate(const RetryParams& params);
 
+/// Time [s] attempt number `attempt` (1 = first) may take: attempt_timeout_s, doubling for each
+/// retry up to 4x. An overloaded server answers late rather than never, and constant timeouts
+/// would pile duplicate requests onto it.
+double attemptTimeout(const RetryParams& params, int attempt);
+
 /// Delay [s] before retry number `retry` (1 = first retry): initial * 2^(retry-1), capped, times
 /// (1 + jitter * u) with u in [-1, 1] drawn from `random_state` (advanced; any seed works).
 double backoffDelay(const RetryParams& params, int retry, std::uint64_t& random_state);

@@ -28,7 +28,7 @@ struct TileClientConfig {
   std::string client_id = "IGV01";  ///< goes into requests and logs
   std::string map_id;               ///< manifests of other maps are ignored; empty: the first seen
   SelectionParams selection;        ///< 150 m radius, 8 s look-ahead
-  RetryParams retry;                ///< 4 s per attempt, 6 attempts, backoff 0.1 .. 5 s
+  RetryParams retry;                ///< 4 s per attempt (doubling to 16 s), 6 attempts, backoff 0.1 .. 5 s
   std::uint64_t memory_budget_bytes = 512ull << 20;  ///< [bytes] held tiles (decoded + kept files)
   std::size_t max_in_flight = 2;    ///< requests outstanding at once (keeps the server queue short)
   bool decode = true;               ///< decode tiles on arrival; undecodable ones are refetched
