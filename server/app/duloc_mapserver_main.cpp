@@ -1,10 +1,10 @@
 // duloc-mapserver: serves a tile store over DDS (manifest, tile requests, hot reload).
 //   duloc-mapserver --tiles tiles/ [--domain N] [--profiles deploy/fastdds/duloc_profiles.xml]
 // SIGINT / SIGTERM stop it cleanly (statistics logged on the way out).
-#include <CLI/CLI.hpp>
 #include <pthread.h>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -41,11 +41,14 @@ int main(int argc, char** argv) {
   config.participant.name = "duloc-mapserver";
   config.participant.profiles_file = duloc::map_service::defaultProfilesFile();
   app.add_option("--tiles", tiles_dir, "tile store directory (manifest.json + tile files)")
-      ->required()->check(CLI::ExistingDirectory);
+      ->required()
+      ->check(CLI::ExistingDirectory);
   app.add_option("--domain", config.participant.domain_id, "DDS domain id")
-      ->capture_default_str()->check(CLI::Range(0, 232));
+      ->capture_default_str()
+      ->check(CLI::Range(0, 232));
   app.add_option("--profiles", config.participant.profiles_file,
-                 "Fast DDS XML profiles (missing: built-in QoS)")->capture_default_str();
+                 "Fast DDS XML profiles (missing: built-in QoS)")
+      ->capture_default_str();
   app.add_option("--name", config.participant.name, "participant name")->capture_default_str();
   app.add_option("--poll-interval", config.poll_interval_s, "[s] store change check period")
       ->capture_default_str();

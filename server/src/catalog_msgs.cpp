@@ -55,10 +55,14 @@ TileCatalog fromMsg(const msg::TileManifest& manifest) {
 
 const char* toString(msg::TileStatus status) {
   switch (status) {
-    case msg::TILE_OK: return "OK";
-    case msg::TILE_NOT_FOUND: return "NOT_FOUND";
-    case msg::TILE_BAD_REQUEST: return "BAD_REQUEST";
-    case msg::TILE_UNAVAILABLE: return "UNAVAILABLE";
+    case msg::TILE_OK:
+      return "OK";
+    case msg::TILE_NOT_FOUND:
+      return "NOT_FOUND";
+    case msg::TILE_BAD_REQUEST:
+      return "BAD_REQUEST";
+    case msg::TILE_UNAVAILABLE:
+      return "UNAVAILABLE";
   }
   return "UNKNOWN";
 }

@@ -1,11 +1,11 @@
 // Built-in QoS of the map-tile service, kept equal to deploy/fastdds/duloc_profiles.xml.
 #include "duloc/map_service/dds_qos.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -19,7 +19,9 @@ using eprosima::fastrtps::Duration_t;
 
 namespace {
 
-Duration_t milliseconds(int ms) { return Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1'000'000u); }
+Duration_t milliseconds(int ms) {
+  return Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1'000'000u);
+}
 
 void fastHeartbeats(dds::DataWriterQos& qos) {
   // Defaults are a 3 s heartbeat: a lost fragment of a tile would then cost seconds.
@@ -32,12 +34,18 @@ void fastHeartbeats(dds::DataWriterQos& qos) {
 
 const char* profileName(Endpoint endpoint) {
   switch (endpoint) {
-    case Endpoint::kManifestWriter: return profile::kManifestWriter;
-    case Endpoint::kManifestReader: return profile::kManifestReader;
-    case Endpoint::kRequestWriter: return profile::kRequestWriter;
-    case Endpoint::kRequestReader: return profile::kRequestReader;
-    case Endpoint::kReplyWriter: return profile::kReplyWriter;
-    case Endpoint::kReplyReader: return profile::kReplyReader;
+    case Endpoint::kManifestWriter:
+      return profile::kManifestWriter;
+    case Endpoint::kManifestReader:
+      return profile::kManifestReader;
+    case Endpoint::kRequestWriter:
+      return profile::kRequestWriter;
+    case Endpoint::kRequestReader:
+      return profile::kRequestReader;
+    case Endpoint::kReplyWriter:
+      return profile::kReplyWriter;
+    case Endpoint::kReplyReader:
+      return profile::kReplyReader;
   }
   return "";
 }
@@ -108,8 +116,7 @@ dds::DataWriterQos builtinWriterQos(Endpoint endpoint, const BuiltinTransportPar
       qos.resource_limits().max_instances = 1;
       qos.resource_limits().max_samples_per_instance = 4096;
       qos.reliability().max_blocking_time = Duration_t(1, 0);
-      qos.endpoint().history_memory_policy =
-          eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+      qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
       qos.writer_resource_limits().reader_filters_allocation =
           eprosima::fastrtps::ResourceLimitedContainerConfig(0, params.max_filtered_readers, 1);
       break;
@@ -144,8 +151,7 @@ dds::DataReaderQos builtinReaderQos(Endpoint endpoint) {
       qos.resource_limits().max_samples = 256;  // chunks: taken at once by the listener
       qos.resource_limits().max_instances = 1;
       qos.resource_limits().max_samples_per_instance = 256;
-      qos.endpoint().history_memory_policy =
-          eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
+      qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
       break;
     default:
       throw std::invalid_argument(std::string("builtinReaderQos: not a reader: ") +

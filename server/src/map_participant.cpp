@@ -1,10 +1,10 @@
 // Creation and teardown of the service's DDS entities (see map_participant.hpp).
 #include "duloc/map_service/map_participant.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map_servicePubSubTypes.h>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <stdexcept>
 
 #include "duloc/map_service/topics.hpp"
@@ -48,18 +48,19 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
   auto* factory = dds::DomainParticipantFactory::get_instance();
   from_xml_ = loadProfilesFile(config.profiles_file);
   dds::DomainParticipantQos qos = builtinParticipantQos(config.name, builtin_);
-  if (from_xml_ &&
-      factory->get_participant_qos_from_profile(profile::kParticipant, qos) == ReturnCode_t::RETCODE_OK) {
+  if (from_xml_ && factory->get_participant_qos_from_profile(profile::kParticipant, qos) ==
+                       ReturnCode_t::RETCODE_OK) {
     qos.name(config.name);
     qos_source_ = config.profiles_file;
   } else {
     from_xml_ = false;
     qos_source_ = "built-in QoS";
-    logger_.warn("no Fast DDS profiles file{} ({}): using built-in QoS (shm segment {:.1f} MB, "
-                 "UDP buffers {:.1f} MB)",
-                 config.profiles_file.empty() ? "" : " with profile " + std::string(profile::kParticipant),
-                 config.profiles_file.empty() ? "none given" : config.profiles_file,
-                 builtin_.shm_segment_bytes / 1048576.0, builtin_.udp_buffer_bytes / 1048576.0);
+    logger_.warn(
+        "no Fast DDS profiles file{} ({}): using built-in QoS (shm segment {:.1f} MB, "
+        "UDP buffers {:.1f} MB)",
+        config.profiles_file.empty() ? "" : " with profile " + std::string(profile::kParticipant),
+        config.profiles_file.empty() ? "none given" : config.profiles_file,
+        builtin_.shm_segment_bytes / 1048576.0, builtin_.udp_buffer_bytes / 1048576.0);
   }
   participant_ = required(factory->create_participant(config.domain_id, qos),
                           "participant on domain " + std::to_string(config.domain_id));
@@ -72,14 +73,15 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
     const auto request_type = registerType(participant_, new msg::TileRequestPubSubType());
     const auto reply_type = registerType(participant_, new msg::TileReplyPubSubType());
     const auto& topic_qos = dds::TOPIC_QOS_DEFAULT;
-    manifest_topic_ = required(
-        participant_->create_topic(kManifestTopic, manifest_type, topic_qos), kManifestTopic);
-    request_topic_ = required(
-        participant_->create_topic(kRequestTopic, request_type, topic_qos), kRequestTopic);
+    manifest_topic_ = required(participant_->create_topic(kManifestTopic, manifest_type, topic_qos),
+                               kManifestTopic);
+    request_topic_ =
+        required(participant_->create_topic(kRequestTopic, request_type, topic_qos), kRequestTopic);
     reply_topic_ =
         required(participant_->create_topic(kReplyTopic, reply_type, topic_qos), kReplyTopic);
     publisher_ = required(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
-    subscriber_ = required(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    subscriber_ =
+        required(participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
   } catch (...) {
     participant_->delete_contained_entities();
     factory->delete_participant(participant_);
@@ -97,16 +99,20 @@ MapParticipant::~MapParticipant() {
 dds::Topic* MapParticipant::topicOf(Endpoint endpoint) const {
   switch (endpoint) {
     case Endpoint::kManifestWriter:
-    case Endpoint::kManifestReader: return manifest_topic_;
+    case Endpoint::kManifestReader:
+      return manifest_topic_;
     case Endpoint::kRequestWriter:
-    case Endpoint::kRequestReader: return request_topic_;
+    case Endpoint::kRequestReader:
+      return request_topic_;
     case Endpoint::kReplyWriter:
-    case Endpoint::kReplyReader: return reply_topic_;
+    case Endpoint::kReplyReader:
+      return reply_topic_;
   }
   return nullptr;
 }
 
-dds::DataWriter* MapParticipant::createWriter(Endpoint endpoint, dds::DataWriterListener* listener) {
+dds::DataWriter* MapParticipant::createWriter(Endpoint endpoint,
+                                              dds::DataWriterListener* listener) {
   dds::DataWriterQos qos = builtinWriterQos(endpoint, builtin_);
   if (from_xml_ && publisher_->get_datawriter_qos_from_profile(profileName(endpoint), qos) !=
                        ReturnCode_t::RETCODE_OK) {
@@ -123,7 +129,8 @@ dds::DataWriter* MapParticipant::createWriter(Endpoint endpoint, dds::DataWriter
                   std::string("data writer ") + profileName(endpoint));
 }
 
-dds::DataReader* MapParticipant::createReader(Endpoint endpoint, dds::DataReaderListener* listener) {
+dds::DataReader* MapParticipant::createReader(Endpoint endpoint,
+                                              dds::DataReaderListener* listener) {
   dds::DataReaderQos qos = builtinReaderQos(endpoint);
   if (from_xml_ && subscriber_->get_datareader_qos_from_profile(profileName(endpoint), qos) !=
                        ReturnCode_t::RETCODE_OK) {
@@ -133,11 +140,11 @@ dds::DataReader* MapParticipant::createReader(Endpoint endpoint, dds::DataReader
   dds::TopicDescription* topic = topicOf(endpoint);
   if (endpoint == Endpoint::kReplyReader) {
     if (routed_reply_topic_ == nullptr) {
-      routed_reply_topic_ = required(
-          participant_->create_contentfilteredtopic(std::string(kReplyTopic) + "/routed", reply_topic_,
-                                                    kReplyFilterExpression, {toHex(guidPrefix())},
-                                                    kReplyFilterClass),
-          "content filtered reply topic");
+      routed_reply_topic_ =
+          required(participant_->create_contentfilteredtopic(
+                       std::string(kReplyTopic) + "/routed", reply_topic_, kReplyFilterExpression,
+                       {toHex(guidPrefix())}, kReplyFilterClass),
+                   "content filtered reply topic");
     }
     topic = routed_reply_topic_;
   }

@@ -2,7 +2,6 @@
 // with synchronous writes, while run() watches the store and republishes the manifest.
 #include "duloc/map_service/map_server.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/rtps/common/WriteParams.h>
 #include <map_service.h>
 #include <unistd.h>
@@ -12,6 +11,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -42,10 +42,14 @@ std::string defaultServerId(const std::string& name) {
 
 void validate(const MapServerConfig& config) {
   validate(config.participant);
-  if (!(config.poll_interval_s > 0.0)) throw std::invalid_argument("map server: poll_interval_s must be > 0");
-  if (!(config.match_wait_s > 0.0)) throw std::invalid_argument("map server: match_wait_s must be > 0");
-  if (config.max_queued_requests == 0) throw std::invalid_argument("map server: max_queued_requests must be > 0");
-  if (config.stats_interval_s < 0.0) throw std::invalid_argument("map server: stats_interval_s must be >= 0");
+  if (!(config.poll_interval_s > 0.0))
+    throw std::invalid_argument("map server: poll_interval_s must be > 0");
+  if (!(config.match_wait_s > 0.0))
+    throw std::invalid_argument("map server: match_wait_s must be > 0");
+  if (config.max_queued_requests == 0)
+    throw std::invalid_argument("map server: max_queued_requests must be > 0");
+  if (config.stats_interval_s < 0.0)
+    throw std::invalid_argument("map server: stats_interval_s must be >= 0");
   if (config.reply_chunk_bytes < 1024 || config.reply_chunk_bytes > 63000) {
     throw std::invalid_argument("map server: reply_chunk_bytes must be in 1024..63000");
   }
@@ -53,10 +57,14 @@ void validate(const MapServerConfig& config) {
 
 struct MapServer::Impl {
   Impl(const MapServerConfig& cfg, std::unique_ptr<TileSource> src, const Logger& log)
-      : config(cfg), source(std::move(src)), logger(log), cache(cfg.cache_bytes),
+      : config(cfg),
+        source(std::move(src)),
+        logger(log),
+        cache(cfg.cache_bytes),
         intake(cfg.max_queued_requests, log) {
     if (!source) throw std::invalid_argument("map server: no tile source");
-    server_id = config.server_id.empty() ? defaultServerId(config.participant.name) : config.server_id;
+    server_id =
+        config.server_id.empty() ? defaultServerId(config.participant.name) : config.server_id;
     participant = std::make_unique<MapParticipant>(config.participant, logger);
     manifest_writer = participant->createWriter(Endpoint::kManifestWriter);
     reply_writer = participant->createWriter(Endpoint::kReplyWriter, &intake);
@@ -143,14 +151,16 @@ void MapServer::Impl::preloadCache() {
     if (cache.get(entry.name, entry.version)) continue;
     try {
       cache.put(entry.name, entry.version,
-                std::make_shared<const std::vector<std::uint8_t>>(source->readTile(entry.name, entry.version)));
+                std::make_shared<const std::vector<std::uint8_t>>(
+                    source->readTile(entry.name, entry.version)));
       tiles++;
     } catch (const TileSourceError& e) {
       bad++;
       logger.error("{}", e.what());
     }
   }
-  logger.info("preloaded {} tiles ({:.1f} MB) in {:.0f} ms{}", tiles, static_cast<double>(bytes) / 1048576.0,
+  logger.info("preloaded {} tiles ({:.1f} MB) in {:.0f} ms{}", tiles,
+              static_cast<double>(bytes) / 1048576.0,
               std::chrono::duration<double, std::milli>(Clock::now() - t0).count(),
               bad > 0 ? fmt::format(", {} corrupt", bad) : std::string());
 }
@@ -227,9 +237,15 @@ void MapServer::Impl::serve(const QueuedRequest& queued) {
       stats.replies_ok++;
       stats.bytes_sent += bytes->size();
       break;
-    case msg::TILE_NOT_FOUND: stats.not_found++; break;
-    case msg::TILE_BAD_REQUEST: stats.bad_request++; break;
-    case msg::TILE_UNAVAILABLE: stats.unavailable++; break;
+    case msg::TILE_NOT_FOUND:
+      stats.not_found++;
+      break;
+    case msg::TILE_BAD_REQUEST:
+      stats.bad_request++;
+      break;
+    case msg::TILE_UNAVAILABLE:
+      stats.unavailable++;
+      break;
   }
 }
 
@@ -312,13 +328,13 @@ MapServerStats MapServer::Impl::snapshot() const {
 
 void MapServer::Impl::logStats() const {
   const MapServerStats s = snapshot();
-  logger.info("requests {} (malformed {}, queue full {}, duplicate {}, unmatched {}), ok {} "
-              "({:.1f} MB), not found {}, bad {}, unavailable {}, write failures {}, max write "
-              "{:.1f} ms, cache {:.1f} MB",
-              s.requests, s.malformed, s.queue_full, s.duplicates, s.unmatched, s.replies_ok,
-              static_cast<double>(s.bytes_sent) / 1048576.0, s.not_found, s.bad_request,
-              s.unavailable, s.write_failures, s.max_write_ms,
-              static_cast<double>(cache.bytes()) / 1048576.0);
+  logger.info(
+      "requests {} (malformed {}, queue full {}, duplicate {}, unmatched {}), ok {} "
+      "({:.1f} MB), not found {}, bad {}, unavailable {}, write failures {}, max write "
+      "{:.1f} ms, cache {:.1f} MB",
+      s.requests, s.malformed, s.queue_full, s.duplicates, s.unmatched, s.replies_ok,
+      static_cast<double>(s.bytes_sent) / 1048576.0, s.not_found, s.bad_request, s.unavailable,
+      s.write_failures, s.max_write_ms, static_cast<double>(cache.bytes()) / 1048576.0);
 }
 
 MapServer::MapServer(const MapServerConfig& config, std::unique_ptr<TileSource> source,

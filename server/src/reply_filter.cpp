@@ -28,7 +28,9 @@ bool prefixFromHex(const std::string& hex, GuidPrefix_t& prefix) {
     unsigned value = 0;
     for (std::size_t k = 0; k < 2; ++k) {
       const char c = hex[2 * i + k];
-      const int digit = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : -1;
+      const int digit = (c >= '0' && c <= '9')   ? c - '0'
+                        : (c >= 'a' && c <= 'f') ? c - 'a' + 10
+                                                 : -1;
       if (digit < 0) return false;
       value = value * 16u + static_cast<unsigned>(digit);
     }

@@ -1,11 +1,11 @@
 // Receiving side of the map server (see request_intake.hpp).
 #include "request_intake.hpp"
 
-#include <algorithm>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
+#include <algorithm>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include "duloc/map_service/request_check.hpp"
 
@@ -42,7 +42,8 @@ void RequestIntake::on_data_available(dds::DataReader* reader) {
       counters_.duplicates.fetch_add(1);
       continue;
     }
-    queue_.push_back(QueuedRequest{request, info.sample_identity, std::chrono::steady_clock::now()});
+    queue_.push_back(
+        QueuedRequest{request, info.sample_identity, std::chrono::steady_clock::now()});
     cv_.notify_one();
   }
 }

@@ -3,8 +3,6 @@
 // client participants the reply writer has matched, since a reply written before that is lost.
 #pragma once
 
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/rtps/common/SampleIdentity.h>
 #include <map_service.h>
 
@@ -13,6 +11,8 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <map>
 #include <mutex>
 #include <optional>

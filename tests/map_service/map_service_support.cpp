@@ -39,8 +39,10 @@ map_tiles::Tile randomTile(const map_tiles::TileId& id, const SyntheticStorePara
                            std::uint32_t seed) {
   std::mt19937 rng(seed * 7919u + static_cast<std::uint32_t>(id.ix * 131 + id.iy));
   const auto bounds = map_tiles::tileBounds(id, params.tile_size_m);
-  std::uniform_real_distribution<float> ux(static_cast<float>(bounds.min_x), static_cast<float>(bounds.max_x) - 0.01f);
-  std::uniform_real_distribution<float> uy(static_cast<float>(bounds.min_y), static_cast<float>(bounds.max_y) - 0.01f);
+  std::uniform_real_distribution<float> ux(static_cast<float>(bounds.min_x),
+                                           static_cast<float>(bounds.max_x) - 0.01f);
+  std::uniform_real_distribution<float> uy(static_cast<float>(bounds.min_y),
+                                           static_cast<float>(bounds.max_y) - 0.01f);
   std::uniform_real_distribution<float> uz(0.0f, 12.0f);
   map_tiles::Tile tile;
   tile.header.map_id = params.map_id;
@@ -68,7 +70,8 @@ map_tiles::Manifest writeSyntheticStore(const fs::path& dir, const SyntheticStor
 map_tiles::Manifest changeTiles(const fs::path& dir, const std::vector<std::string>& names,
                                 const SyntheticStoreParams& params, std::uint32_t seed) {
   auto store = map_tiles::TileStore::open(dir);
-  for (const auto& name : names) store.putTile(randomTile(map_tiles::parseTileName(name), params, seed));
+  for (const auto& name : names)
+    store.putTile(randomTile(map_tiles::parseTileName(name), params, seed));
   store.commit();
   return store.manifest();
 }
@@ -149,9 +152,11 @@ std::set<std::string> mappedShmFiles(const std::string& pid) {
     const auto at = line.find("/dev/shm/");
     if (at == std::string::npos) continue;
     std::string path = line.substr(at);
-    if (const auto deleted = path.find(" (deleted)"); deleted != std::string::npos) path.resize(deleted);
+    if (const auto deleted = path.find(" (deleted)"); deleted != std::string::npos)
+      path.resize(deleted);
     const std::string name = fs::path(path).filename().string();
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("fast_datasharing_", 0) == 0) files.insert(path);
+    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("fast_datasharing_", 0) == 0)
+      files.insert(path);
   }
   return files;
 }

@@ -31,10 +31,10 @@ class TempDir {
 
 struct SyntheticStoreParams {
   std::string map_id = "synthetic";
-  int tiles_x = 4;                  ///< grid columns 0..tiles_x-1
-  int tiles_y = 2;                  ///< grid rows 0..tiles_y-1
+  int tiles_x = 4;                     ///< grid columns 0..tiles_x-1
+  int tiles_y = 2;                     ///< grid rows 0..tiles_y-1
   std::size_t points_per_tile = 2000;  ///< ~15 bytes each on disk (random points barely compress)
-  double tile_size_m = 50.0;        ///< [m]
+  double tile_size_m = 50.0;           ///< [m]
   std::uint32_t seed = 1;
 };
 
@@ -44,7 +44,8 @@ map_tiles::Manifest writeSyntheticStore(const std::filesystem::path& dir,
 
 /// Changes the content of the named tiles (new random points) and commits: their versions and
 /// the manifest version rise, the other tiles keep theirs.
-map_tiles::Manifest changeTiles(const std::filesystem::path& dir, const std::vector<std::string>& names,
+map_tiles::Manifest changeTiles(const std::filesystem::path& dir,
+                                const std::vector<std::string>& names,
                                 const SyntheticStoreParams& params, std::uint32_t seed);
 
 /// A DDS domain id of this process's own (derived from the pid), 10..229.

@@ -87,12 +87,16 @@ TEST(CatalogMsgs, RoundTripKeepsEveryField) {
 TEST(RequestCheck, MalformedRequestsNamed) {
   EXPECT_EQ(malformedReason(request(1, "IGV01", "port", "t_0_0")), "");
   EXPECT_EQ(malformedReason(request(1, "IGV01", "", "t_0_0")), "");  // map id optional
-  EXPECT_NE(malformedReason(request(0, "IGV01", "port", "t_0_0")).find("request_id"), std::string::npos);
+  EXPECT_NE(malformedReason(request(0, "IGV01", "port", "t_0_0")).find("request_id"),
+            std::string::npos);
   EXPECT_NE(malformedReason(request(1, "", "port", "t_0_0")).find("client_id"), std::string::npos);
   EXPECT_NE(malformedReason(request(1, "IGV01", "port", "")).find("tile_id"), std::string::npos);
-  EXPECT_NE(malformedReason(request(1, "IGV 01", "port", "t_0_0")).find("client_id"), std::string::npos);
-  EXPECT_NE(malformedReason(request(1, "IGV01", "port", "../etc/passwd")).find("tile_id"), std::string::npos);
-  EXPECT_NE(malformedReason(request(1, "IGV01", std::string(65, 'm'), "t_0_0")).find("map_id"), std::string::npos);
+  EXPECT_NE(malformedReason(request(1, "IGV 01", "port", "t_0_0")).find("client_id"),
+            std::string::npos);
+  EXPECT_NE(malformedReason(request(1, "IGV01", "port", "../etc/passwd")).find("tile_id"),
+            std::string::npos);
+  EXPECT_NE(malformedReason(request(1, "IGV01", std::string(65, 'm'), "t_0_0")).find("map_id"),
+            std::string::npos);
 }
 
 TEST(RequestCheck, VerdictsAgainstCatalog) {
@@ -101,9 +105,12 @@ TEST(RequestCheck, VerdictsAgainstCatalog) {
   EXPECT_EQ(ok.status, msg::TILE_OK);
   ASSERT_NE(ok.entry, nullptr);
   EXPECT_EQ(ok.entry->version, 2u);
-  EXPECT_EQ(checkRequest(request(1, "IGV01", "", "t_1_0", 1), catalog).status, msg::TILE_OK);  // older: latest
-  EXPECT_EQ(checkRequest(request(1, "IGV01", "port", "t_1_0", 3), catalog).status, msg::TILE_NOT_FOUND);
-  EXPECT_EQ(checkRequest(request(1, "IGV01", "port", "t_9_0"), catalog).status, msg::TILE_NOT_FOUND);
+  EXPECT_EQ(checkRequest(request(1, "IGV01", "", "t_1_0", 1), catalog).status,
+            msg::TILE_OK);  // older: latest
+  EXPECT_EQ(checkRequest(request(1, "IGV01", "port", "t_1_0", 3), catalog).status,
+            msg::TILE_NOT_FOUND);
+  EXPECT_EQ(checkRequest(request(1, "IGV01", "port", "t_9_0"), catalog).status,
+            msg::TILE_NOT_FOUND);
   const auto other = checkRequest(request(1, "IGV01", "harbour", "t_1_0"), catalog);
   EXPECT_EQ(other.status, msg::TILE_BAD_REQUEST);
   EXPECT_NE(other.message.find("harbour"), std::string::npos);

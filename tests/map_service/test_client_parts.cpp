@@ -40,8 +40,9 @@ TEST(TileSelection, RadiusAndLookAheadAlongVelocity) {
   params.prefetch_radius_m = 30.0;
   // At x = 125 (tile 2): within 60 m are tiles 1..3 (cells 50..200 reach to 65 and 185).
   const Selection still = selectTiles(catalog, 125.0, 25.0, 0.0, 0.0, params);
-  EXPECT_EQ(still.near, (std::vector<std::string>{map_tiles::tileName({2, 0}), map_tiles::tileName({1, 0}),
-                                                  map_tiles::tileName({3, 0})}));
+  EXPECT_EQ(still.near,
+            (std::vector<std::string>{map_tiles::tileName({2, 0}), map_tiles::tileName({1, 0}),
+                                      map_tiles::tileName({3, 0})}));
   EXPECT_TRUE(still.prefetch.empty());  // standing: the look-ahead point is where it stands
   // Driving +x at 10 m/s: look-ahead at x = 225 (30 m radius) adds tiles 4 (200..250, under it)
   // and 5 (25 m off), not tile 3 (already near).

@@ -5,7 +5,6 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-
 #include <filesystem>
 
 #include "duloc/map_service/dds_qos.hpp"
@@ -41,9 +40,11 @@ class DdsQos : public ::testing::Test {
 };
 
 TEST_F(DdsQos, WriterProfilesMatchBuiltIn) {
-  for (const auto endpoint : {Endpoint::kManifestWriter, Endpoint::kRequestWriter, Endpoint::kReplyWriter}) {
+  for (const auto endpoint :
+       {Endpoint::kManifestWriter, Endpoint::kRequestWriter, Endpoint::kReplyWriter}) {
     dds::DataWriterQos xml;
-    ASSERT_EQ(publisher_->get_datawriter_qos_from_profile(profileName(endpoint), xml), ReturnCode_t::RETCODE_OK)
+    ASSERT_EQ(publisher_->get_datawriter_qos_from_profile(profileName(endpoint), xml),
+              ReturnCode_t::RETCODE_OK)
         << profileName(endpoint);
     const dds::DataWriterQos built = builtinWriterQos(endpoint);
     SCOPED_TRACE(profileName(endpoint));
@@ -56,15 +57,18 @@ TEST_F(DdsQos, WriterProfilesMatchBuiltIn) {
     EXPECT_EQ(xml.resource_limits().max_samples, built.resource_limits().max_samples);
     EXPECT_EQ(xml.publish_mode().kind, built.publish_mode().kind);
     EXPECT_EQ(xml.lifespan().duration, built.lifespan().duration);
-    EXPECT_EQ(xml.reliable_writer_qos().times.heartbeatPeriod, built.reliable_writer_qos().times.heartbeatPeriod);
+    EXPECT_EQ(xml.reliable_writer_qos().times.heartbeatPeriod,
+              built.reliable_writer_qos().times.heartbeatPeriod);
     EXPECT_EQ(xml.reliability().max_blocking_time, built.reliability().max_blocking_time);
   }
 }
 
 TEST_F(DdsQos, ReaderProfilesMatchBuiltIn) {
-  for (const auto endpoint : {Endpoint::kManifestReader, Endpoint::kRequestReader, Endpoint::kReplyReader}) {
+  for (const auto endpoint :
+       {Endpoint::kManifestReader, Endpoint::kRequestReader, Endpoint::kReplyReader}) {
     dds::DataReaderQos xml;
-    ASSERT_EQ(subscriber_->get_datareader_qos_from_profile(profileName(endpoint), xml), ReturnCode_t::RETCODE_OK)
+    ASSERT_EQ(subscriber_->get_datareader_qos_from_profile(profileName(endpoint), xml),
+              ReturnCode_t::RETCODE_OK)
         << profileName(endpoint);
     const dds::DataReaderQos built = builtinReaderQos(endpoint);
     SCOPED_TRACE(profileName(endpoint));
@@ -78,7 +82,8 @@ TEST_F(DdsQos, ReaderProfilesMatchBuiltIn) {
 
 TEST_F(DdsQos, ParticipantProfileUsesSharedMemoryAndBigUdpBuffers) {
   dds::DomainParticipantQos xml;
-  ASSERT_EQ(dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile("duloc_map_participant", xml),
+  ASSERT_EQ(dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                "duloc_map_participant", xml),
             ReturnCode_t::RETCODE_OK);
   EXPECT_FALSE(xml.transport().use_builtin_transports);
   ASSERT_EQ(xml.transport().user_transports.size(), 2u);
@@ -99,9 +104,11 @@ TEST(MapParticipantQos, SaysWhichQosItRunsOn) {
   }
   config.profiles_file = "/nonexistent/profiles.xml";
   std::vector<std::string> warnings;
-  Logger logger([&](LogLevel level, std::string_view, std::string_view message) {
-    if (level == LogLevel::kWarn) warnings.emplace_back(message);
-  }, "test", LogLevel::kDebug);
+  Logger logger(
+      [&](LogLevel level, std::string_view, std::string_view message) {
+        if (level == LogLevel::kWarn) warnings.emplace_back(message);
+      },
+      "test", LogLevel::kDebug);
   {
     MapParticipant builtin(config, logger);
     EXPECT_EQ(builtin.qosSource(), "built-in QoS");

@@ -52,7 +52,8 @@ TEST(StoreTileSource, ServesVerifiedBytesAndNoticesChanges) {
   EXPECT_TRUE(source.refresh());
   EXPECT_EQ(source.catalog().manifest_version, manifest.manifest_version + 1);
   EXPECT_GT(source.catalog().find(entry.name)->version, entry.version);
-  EXPECT_EQ(source.catalog().find(catalog.tiles.back().name)->version, catalog.tiles.back().version);
+  EXPECT_EQ(source.catalog().find(catalog.tiles.back().name)->version,
+            catalog.tiles.back().version);
 }
 
 TEST(StoreTileSource, CorruptFileOnDiskIsAnErrorNamingTheTile) {
@@ -121,7 +122,8 @@ TEST(DirTileClient, PrefetchesAheadAlongTheVelocity) {
   ASSERT_TRUE(client.waitUntilLoaded(milliseconds(5000)));
   std::vector<std::string> held;
   for (const auto& info : client.heldVersions()) held.push_back(info.name);
-  EXPECT_EQ(held, (std::vector<std::string>{map_tiles::tileName({0, 0}), map_tiles::tileName({2, 0})}));
+  EXPECT_EQ(held,
+            (std::vector<std::string>{map_tiles::tileName({0, 0}), map_tiles::tileName({2, 0})}));
   client.update({25.0, 25.0, 0.0}, {0.0, 10.0, 0.0});  // along +y: (25, 105) is 5 m off the map
   ASSERT_TRUE(client.waitUntilLoaded(milliseconds(5000)));
   EXPECT_EQ(client.stats().wanted_tiles, 1u);

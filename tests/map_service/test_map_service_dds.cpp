@@ -3,11 +3,12 @@
 // replies, malformed requests, corrupt replies rejected and fetched again, the fallback
 // directory, and timeouts without a server.
 #include <gtest/gtest.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <map_service.h>
+
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <map_service.h>
-
 #include <mutex>
 #include <thread>
 
@@ -45,7 +46,8 @@ class CorruptOnceSource final : public TileSource {
  public:
   explicit CorruptOnceSource(const std::filesystem::path& dir) : inner_(dir) {}
   TileCatalog catalog() const override { return inner_.catalog(); }
-  std::vector<std::uint8_t> readTile(const std::string& name, std::uint64_t version) const override {
+  std::vector<std::uint8_t> readTile(const std::string& name,
+                                     std::uint64_t version) const override {
     auto bytes = inner_.readTile(name, version);
     std::lock_guard<std::mutex> lock(mutex_);
     if (corrupted_.insert(name).second) bytes[bytes.size() / 3] ^= 0x10;
@@ -68,7 +70,8 @@ class ReplyCollector final : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     msg::TileReply reply;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&reply, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&reply, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       std::lock_guard<std::mutex> lock(mutex);
       if (info.valid_data) replies.push_back(reply);
     }
@@ -81,6 +84,12 @@ class ReplyCollector final : public eprosima::fastdds::dds::DataReaderListener {
 class MapServiceDds : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Server and clients share this process; deployed they never do. With Fast DDS 2.9's
+    // intra-process delivery a client now and then never saw its routed replies (about 1 run
+    // in 10), so these tests go through the shared-memory transport like separate processes.
+    eprosima::fastrtps::LibrarySettingsAttributes settings;
+    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
     domain_ = mst::testDomain();
     params_.tiles_x = 4;
     params_.tiles_y = 2;
@@ -122,7 +131,8 @@ class MapServiceDds : public ::testing::Test {
       const auto held = c.tile(e.name);
       ASSERT_TRUE(held) << e.name;
       ASSERT_TRUE(held->file);
-      EXPECT_EQ(map_tiles::toHex(map_tiles::sha256(held->file->data(), held->file->size())), e.sha256);
+      EXPECT_EQ(map_tiles::toHex(map_tiles::sha256(held->file->data(), held->file->size())),
+                e.sha256);
       EXPECT_EQ(held->version, e.version);
       ASSERT_TRUE(held->tile);
       EXPECT_EQ(held->tile->points.size(), params_.points_per_tile);
@@ -151,14 +161,20 @@ TEST_F(MapServiceDds, ConcurrentClientsGetEveryTileIntact) {
   for (int i = 1; i <= 3; ++i) clients.push_back(client("IGV0" + std::to_string(i)));
   for (auto& c : clients) c->want(allNames());
   for (auto& c : clients) {
-    ASSERT_TRUE(c->waitUntilLoaded(milliseconds(20000))) << c->missingTiles().size() << " missing";
+    ASSERT_TRUE(c->waitUntilLoaded(milliseconds(20000)))
+        << c->missingTiles().size() << " missing; manifests " << c->stats().manifests << ", sent "
+        << c->stats().requests_sent << ", timeouts " << c->stats().timeouts << ", stale "
+        << c->stats().stale_replies << ", loaded " << c->stats().tiles_loaded << "; server requests "
+        << server.server().stats().requests << ", unmatched " << server.server().stats().unmatched
+        << ", ok " << server.server().stats().replies_ok;
     expectAllIntact(*c);
     EXPECT_EQ(c->stats().hash_mismatches, 0u);
     EXPECT_EQ(c->stats().manifest_version, manifest_.manifest_version);
     EXPECT_EQ(c->stats().server_id, server.server().serverId());
   }
   // The last reply can reach its client before the sender thread has counted it.
-  EXPECT_TRUE(eventually([&] { return server.server().stats().replies_ok >= 3u * manifest_.tiles.size(); }));
+  EXPECT_TRUE(eventually(
+      [&] { return server.server().stats().replies_ok >= 3u * manifest_.tiles.size(); }));
   const auto stats = server.server().stats();
   EXPECT_EQ(stats.write_failures, 0u);
   EXPECT_EQ(stats.malformed, 0u);
@@ -203,17 +219,18 @@ TEST_F(MapServiceDds, MalformedRequestsCountedDroppedAndWrongMapRejected) {
     r.tile_id(manifest_.tiles.front().name);
     ASSERT_TRUE(writer->write(&r));
   };
-  send(0, "RAW", "synthetic");        // request id 0: malformed
-  send(5, "", "synthetic");           // no client id: malformed
-  send(6, "RAW", "harbour");          // well formed, another map: BAD_REQUEST
-  send(7, "RAW", "synthetic");        // fine
+  send(0, "RAW", "synthetic");  // request id 0: malformed
+  send(5, "", "synthetic");     // no client id: malformed
+  send(6, "RAW", "harbour");    // well formed, another map: BAD_REQUEST
+  send(7, "RAW", "synthetic");  // fine
   ASSERT_TRUE(eventually([&] {
     std::lock_guard<std::mutex> lock(collector.mutex);
     return collector.replies.size() >= 2;
-  })) << "server: requests " << server.server().stats().requests << ", malformed "
-      << server.server().stats().malformed << ", ok " << server.server().stats().replies_ok
-      << ", bad " << server.server().stats().bad_request << ", unmatched "
-      << server.server().stats().unmatched << "; replies " << collector.replies.size();
+  })) << "server: requests "
+      << server.server().stats().requests << ", malformed " << server.server().stats().malformed
+      << ", ok " << server.server().stats().replies_ok << ", bad "
+      << server.server().stats().bad_request << ", unmatched " << server.server().stats().unmatched
+      << "; replies " << collector.replies.size();
   EXPECT_TRUE(eventually([&] { return server.server().stats().malformed == 2; }));
   std::lock_guard<std::mutex> lock(collector.mutex);
   ASSERT_EQ(collector.replies.size(), 2u);
@@ -255,7 +272,8 @@ TEST_F(MapServiceDds, FallbackDirectoryWithoutServer) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, milliseconds(3000));
   expectAllIntact(*c);
   EXPECT_EQ(c->stats().fallback_loads, manifest_.tiles.size());
-  for (const auto& info : c->heldVersions()) EXPECT_EQ(info.source.rfind("dir:", 0), 0u) << info.source;
+  for (const auto& info : c->heldVersions())
+    EXPECT_EQ(info.source.rfind("dir:", 0), 0u) << info.source;
 }
 
 TEST_F(MapServiceDds, WithoutServerWaitsTimeOut) {

@@ -3,11 +3,11 @@
 // re-tiling under the running server raises the version at the clients, and a server killed and
 // restarted mid-run loses no client. Every process is ended and its shared-memory files removed.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "duloc/map_tiles/tile_id.hpp"
@@ -44,8 +44,8 @@ class MapServiceProcesses : public ::testing::Test {
 
   mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv) {
     argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
-    processes_.push_back(std::make_unique<mst::ChildProcess>(
-        argv, dir_.path() / (name + ".out"), dir_.path() / (name + ".err")));
+    processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
+                                                             dir_.path() / (name + ".err")));
     return *processes_.back();
   }
 
@@ -57,7 +57,7 @@ class MapServiceProcesses : public ::testing::Test {
   mst::ChildProcess& startClient(const std::string& id, std::vector<std::string> extra,
                                  const std::string& timeout_s = "30") {
     std::vector<std::string> argv{DULOC_TILEFETCH_BIN, "--client-id", id, "--log-level", "info",
-                                  "--timeout", timeout_s};
+                                  "--timeout",         timeout_s};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return spawn(id, argv);
   }
@@ -106,7 +106,8 @@ class MapServiceProcesses : public ::testing::Test {
 TEST_F(MapServiceProcesses, SeveralClientsFetchConcurrentlyAndEveryTileArrivesIntact) {
   auto& server = startServer("server");
   std::vector<mst::ChildProcess*> clients;
-  for (int i = 1; i <= 4; ++i) clients.push_back(&startClient("IGV0" + std::to_string(i), {"--tiles", "all"}));
+  for (int i = 1; i <= 4; ++i)
+    clients.push_back(&startClient("IGV0" + std::to_string(i), {"--tiles", "all"}));
   for (auto* c : clients) {
     EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
     const auto r = report(*c);
@@ -137,9 +138,11 @@ TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
   const std::uint64_t next = manifest_.manifest_version + 1;
   std::vector<mst::ChildProcess*> clients;
   for (int i = 1; i <= 2; ++i) {
-    clients.push_back(&startClient("IGV1" + std::to_string(i), {"--tiles", "all", "--wait-version", std::to_string(next)}));
+    clients.push_back(&startClient("IGV1" + std::to_string(i),
+                                   {"--tiles", "all", "--wait-version", std::to_string(next)}));
   }
-  for (auto* c : clients) ASSERT_TRUE(waitForLog(*c, "initial load: 8 of 8", milliseconds(30000))) << c->errors();
+  for (auto* c : clients)
+    ASSERT_TRUE(waitForLog(*c, "initial load: 8 of 8", milliseconds(30000))) << c->errors();
   const std::vector<std::string> changed{map_tiles::tileName({1, 0}), map_tiles::tileName({2, 1})};
   const auto after = mst::changeTiles(tiles(), changed, params_, 42);
   ASSERT_EQ(after.manifest_version, next);
@@ -162,9 +165,11 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
   auto* server = &startServer("server_a");
   std::vector<mst::ChildProcess*> clients;
   for (int i = 1; i <= 3; ++i) {
-    clients.push_back(&startClient("IGV2" + std::to_string(i), {"--tiles", "all", "--pause", "3", "--attempt-timeout", "0.5"}));
+    clients.push_back(&startClient("IGV2" + std::to_string(i),
+                                   {"--tiles", "all", "--pause", "3", "--attempt-timeout", "0.5"}));
   }
-  for (auto* c : clients) ASSERT_TRUE(waitForLog(*c, "initial load: 4 of 4", milliseconds(30000))) << c->errors();
+  for (auto* c : clients)
+    ASSERT_TRUE(waitForLog(*c, "initial load: 4 of 4", milliseconds(30000))) << c->errors();
   shm_.merge(server->mappedShmFiles());
   server->signal(SIGKILL);
   EXPECT_EQ(server->wait(milliseconds(5000)), -SIGKILL);
@@ -184,7 +189,8 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
 
 TEST_F(MapServiceProcesses, ClientsStartedBeforeTheServerGetTheirTiles) {
   std::vector<mst::ChildProcess*> clients;
-  for (int i = 1; i <= 2; ++i) clients.push_back(&startClient("IGV3" + std::to_string(i), {"--tiles", "all"}));
+  for (int i = 1; i <= 2; ++i)
+    clients.push_back(&startClient("IGV3" + std::to_string(i), {"--tiles", "all"}));
   std::this_thread::sleep_for(milliseconds(1000));
   startServer("server");
   for (auto* c : clients) {

@@ -1,15 +1,15 @@
 // DDS side of the tile client (see dds_tile_transport.hpp).
 #include "duloc/tile_client/dds_tile_transport.hpp"
 
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <map_service.h>
 
 #include <atomic>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 #include "duloc/map_service/catalog_msgs.hpp"
@@ -24,10 +24,14 @@ namespace {
 
 ReplyStatus fromMsg(msg::TileStatus status) {
   switch (status) {
-    case msg::TILE_OK: return ReplyStatus::kOk;
-    case msg::TILE_NOT_FOUND: return ReplyStatus::kNotFound;
-    case msg::TILE_BAD_REQUEST: return ReplyStatus::kBadRequest;
-    case msg::TILE_UNAVAILABLE: return ReplyStatus::kUnavailable;
+    case msg::TILE_OK:
+      return ReplyStatus::kOk;
+    case msg::TILE_NOT_FOUND:
+      return ReplyStatus::kNotFound;
+    case msg::TILE_BAD_REQUEST:
+      return ReplyStatus::kBadRequest;
+    case msg::TILE_UNAVAILABLE:
+      return ReplyStatus::kUnavailable;
   }
   return ReplyStatus::kUnavailable;
 }
@@ -120,7 +124,8 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
       return std::nullopt;
     }
     Partial& partial = it->second;
-    partial.response.data.insert(partial.response.data.end(), reply.data().begin(), reply.data().end());
+    partial.response.data.insert(partial.response.data.end(), reply.data().begin(),
+                                 reply.data().end());
     if (++partial.next_chunk < partial.chunk_count) return std::nullopt;
     std::optional<TileResponse> done;
     if (partial.response.data.size() == partial.total_bytes) done = std::move(partial.response);
@@ -149,11 +154,11 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
 
 struct DdsTileTransport::Impl {
   Impl(const map_service::MapParticipantConfig& config, std::string id, const Logger& log)
-      : client_id(std::move(id)), logger(log), listener(client_id, log),
-        participant(config, log) {
+      : client_id(std::move(id)), logger(log), listener(client_id, log), participant(config, log) {
     request_writer = participant.createWriter(map_service::Endpoint::kRequestWriter, &listener);
     reply_reader = participant.createReader(map_service::Endpoint::kReplyReader, &listener);
-    describe = "dds:domain " + std::to_string(config.domain_id) + " (" + participant.qosSource() + ")";
+    describe =
+        "dds:domain " + std::to_string(config.domain_id) + " (" + participant.qosSource() + ")";
   }
 
   std::string client_id;

@@ -8,10 +8,14 @@ namespace duloc::tile_client {
 
 const char* toString(ReplyStatus status) {
   switch (status) {
-    case ReplyStatus::kOk: return "OK";
-    case ReplyStatus::kNotFound: return "NOT_FOUND";
-    case ReplyStatus::kBadRequest: return "BAD_REQUEST";
-    case ReplyStatus::kUnavailable: return "UNAVAILABLE";
+    case ReplyStatus::kOk:
+      return "OK";
+    case ReplyStatus::kNotFound:
+      return "NOT_FOUND";
+    case ReplyStatus::kBadRequest:
+      return "BAD_REQUEST";
+    case ReplyStatus::kUnavailable:
+      return "UNAVAILABLE";
   }
   return "UNKNOWN";
 }

@@ -13,10 +13,13 @@ void validate(const TileClientConfig& config) {
   if (config.client_id.empty()) throw std::invalid_argument("tile client: client_id is empty");
   validate(config.selection);
   validate(config.retry);
-  if (config.max_in_flight == 0) throw std::invalid_argument("tile client: max_in_flight must be > 0");
-  if (config.memory_budget_bytes == 0) throw std::invalid_argument("tile client: memory_budget_bytes must be > 0");
+  if (config.max_in_flight == 0)
+    throw std::invalid_argument("tile client: max_in_flight must be > 0");
+  if (config.memory_budget_bytes == 0)
+    throw std::invalid_argument("tile client: memory_budget_bytes must be > 0");
   if (!(config.tick_s > 0.0)) throw std::invalid_argument("tile client: tick_s must be > 0");
-  if (!(config.manifest_timeout_s > 0.0)) throw std::invalid_argument("tile client: manifest_timeout_s must be > 0");
+  if (!(config.manifest_timeout_s > 0.0))
+    throw std::invalid_argument("tile client: manifest_timeout_s must be > 0");
 }
 
 TileClient::TileClient(const TileClientConfig& config, std::unique_ptr<TileTransport> transport,
@@ -133,7 +136,8 @@ bool TileClient::waitUntilLoaded(std::chrono::milliseconds timeout) const {
   return impl_->cv.wait_for(lock, timeout, [this] { return impl_->allLoadedLocked(); });
 }
 
-bool TileClient::waitForManifestVersion(std::uint64_t version, std::chrono::milliseconds timeout) const {
+bool TileClient::waitForManifestVersion(std::uint64_t version,
+                                        std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(impl_->mutex);
   return impl_->cv.wait_for(lock, timeout, [this, version] {
     return impl_->catalog && impl_->catalog->manifest_version >= version;

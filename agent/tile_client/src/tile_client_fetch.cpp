@@ -12,7 +12,8 @@ void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
   std::lock_guard<std::mutex> lock(mutex);
   const std::string expected = config.map_id.empty() && catalog ? catalog->map_id : config.map_id;
   if (!expected.empty() && fresh.map_id != expected) {
-    logger.error("manifest of map '{}' ignored: this client follows map '{}'", fresh.map_id, expected);
+    logger.error("manifest of map '{}' ignored: this client follows map '{}'", fresh.map_id,
+                 expected);
     return;
   }
   const bool new_server = catalog && catalog->server_id != fresh.server_id;
@@ -23,7 +24,8 @@ void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
   stats.server_id = catalog->server_id;
   for (const auto& tile : held.all()) {
     const auto* entry = catalog->find(tile->name);
-    const bool stale = entry == nullptr || entry->version != tile->version || entry->sha256 != tile->sha256;
+    const bool stale =
+        entry == nullptr || entry->version != tile->version || entry->sha256 != tile->sha256;
     if (stale && outdated.insert(tile->name).second) stats.outdated_seen++;
     if (!stale) outdated.erase(tile->name);
   }
@@ -44,8 +46,8 @@ void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
   cv.notify_all();
 }
 
-void TileClient::Impl::retryLaterLocked(const std::string& name, Fetch& fetch, Clock::time_point now,
-                                        bool at_once) {
+void TileClient::Impl::retryLaterLocked(const std::string& name, Fetch& fetch,
+                                        Clock::time_point now, bool at_once) {
   fetch.in_flight = false;
   if (fetch.attempt >= config.retry.max_attempts) {
     failLocked(name, now);
@@ -90,14 +92,16 @@ void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point a
   {
     std::lock_guard<std::mutex> lock(mutex);
     const auto rt = request_tile.find(response.request_id);
-    const auto ft = rt == request_tile.end() || rt->second != name ? fetches.end() : fetches.find(name);
+    const auto ft =
+        rt == request_tile.end() || rt->second != name ? fetches.end() : fetches.find(name);
     if (ft == fetches.end()) {
       stats.stale_replies++;
       return;
     }
     const auto now = Clock::now();
     switch (response.status) {
-      case ReplyStatus::kOk: break;
+      case ReplyStatus::kOk:
+        break;
       case ReplyStatus::kNotFound:
       case ReplyStatus::kBadRequest:
         (response.status == ReplyStatus::kNotFound ? stats.not_found : stats.bad_request)++;
@@ -120,8 +124,8 @@ void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point a
     map_id = mapIdLocked();
     if (response.source == "dds" && catalog) response.source = "dds:" + catalog->server_id;
   }
-  VerifyResult result = verifyResponse(std::move(response), listed ? &*listed : nullptr, map_id,
-                                       verifyOptions());
+  VerifyResult result =
+      verifyResponse(std::move(response), listed ? &*listed : nullptr, map_id, verifyOptions());
   std::lock_guard<std::mutex> lock(mutex);
   const auto ft = fetches.find(name);
   if (ft == fetches.end()) {
@@ -129,7 +133,8 @@ void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point a
     return;
   }
   if (result.failure != VerifyFailure::kNone) {
-    (result.failure == VerifyFailure::kHashMismatch ? stats.hash_mismatches : stats.decode_failures)++;
+    (result.failure == VerifyFailure::kHashMismatch ? stats.hash_mismatches
+                                                    : stats.decode_failures)++;
     logger.warn("rejected: {}; fetching again", result.message);
     retryLaterLocked(name, ft->second, Clock::now(), true);
     return;
@@ -140,8 +145,8 @@ void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point a
   insertLocked(std::move(result.tile), first_sent, arrived);
 }
 
-void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock::time_point first_sent,
-                                    Clock::time_point arrived) {
+void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile,
+                                    Clock::time_point first_sent, Clock::time_point arrived) {
   const std::string name = tile->name;
   const auto* entry = catalog ? catalog->find(name) : nullptr;
   if (entry != nullptr && entry->version == tile->version && entry->sha256 == tile->sha256) {
@@ -152,7 +157,9 @@ void TileClient::Impl::insertLocked(std::shared_ptr<const HeldTile> tile, Clock:
   held.put(std::move(tile));
   stats.tiles_loaded++;
   if (first_sent != Clock::time_point{}) {
-    const auto ms = [](Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    const auto ms = [](Clock::duration d) {
+      return std::chrono::duration<double, std::milli>(d).count();
+    };
     latencies_ms.push_back(ms(arrived - first_sent));
     ready_latencies_ms.push_back(ms(Clock::now() - first_sent));
     if (latencies_ms.size() > 100000) {
@@ -213,7 +220,8 @@ void TileClient::Impl::scheduleLocked(Clock::time_point now) {
     fetches.emplace(name, std::move(fetch));
   }
   for (auto& [name, fetch] : fetches) {
-    if (fetch.in_flight && now - fetch.sent > seconds(attemptTimeout(config.retry, fetch.attempt))) {
+    if (fetch.in_flight &&
+        now - fetch.sent > seconds(attemptTimeout(config.retry, fetch.attempt))) {
       stats.timeouts++;
       retryLaterLocked(name, fetch, now, false);
     }
@@ -274,7 +282,8 @@ void TileClient::Impl::runFallback(std::vector<std::string> names) {
     const auto status = response.status;
     VerifyResult result;
     if (status == ReplyStatus::kOk) {
-      result = verifyResponse(std::move(response), listed ? &*listed : nullptr, map_id, verifyOptions());
+      result =
+          verifyResponse(std::move(response), listed ? &*listed : nullptr, map_id, verifyOptions());
     }
     std::lock_guard<std::mutex> lock(mutex);
     if (status == ReplyStatus::kOk && result.failure == VerifyFailure::kNone) {

@@ -93,5 +93,4 @@ struct TileClient::Impl {
   bool allLoadedLocked() const;
 };
 
-
 }  // namespace duloc::tile_client

@@ -47,7 +47,8 @@ VerifyResult verifyResponse(TileResponse response, const map_service::TileCatalo
       if (!map_id.empty()) expect.map_id = map_id;
       expect.id = map_tiles::parseTileName(response.name);
       expect.tile_version = response.version;
-      held->tile = std::make_shared<const map_tiles::Tile>(map_tiles::decodeTile(response.data, expect));
+      held->tile =
+          std::make_shared<const map_tiles::Tile>(map_tiles::decodeTile(response.data, expect));
     } catch (const std::exception& e) {
       return rejected(VerifyFailure::kDecodeFailed,
                       "tile " + response.name + ": " + std::string(e.what()));

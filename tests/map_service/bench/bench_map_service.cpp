@@ -5,16 +5,16 @@
 //   bench_map_service --clients 1 --tiles 20 --tile-mb 1
 //   bench_map_service --clients 32 --tiles 20 --tile-mb 1
 //   bench_map_service --store DIR --clients 1 --tiles all   (an existing store, e.g. the port map)
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "map_service_support.hpp"
@@ -27,7 +27,8 @@ namespace {
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
+  return v[std::min(v.size() - 1,
+                    static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
 }
 
 }  // namespace
@@ -49,7 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--store", store, "use this tile store instead of a synthetic one");
   app.add_option("--write-store", keep_store, "only write the synthetic store here and exit");
   app.add_option("--profiles", profiles, "Fast DDS XML profiles for every process");
-  app.add_option("--max-in-flight", max_in_flight, "requests outstanding per client")->capture_default_str();
+  app.add_option("--max-in-flight", max_in_flight, "requests outstanding per client")
+      ->capture_default_str();
   app.add_flag("--no-decode", no_decode, "clients only hash-check tiles");
   app.add_flag("--no-preload", no_preload, "the server reads tiles only when asked");
   CLI11_PARSE(app, argc, argv);
@@ -65,7 +67,8 @@ int main(int argc, char** argv) {
     params.tiles_y = 1;
     params.points_per_tile = 10000;
     for (int pass = 0; pass < 2; ++pass) {  // the second pass corrects for the fixed overhead
-      const auto probe = mst::writeSyntheticStore(work.path() / ("probe" + std::to_string(pass)), params);
+      const auto probe =
+          mst::writeSyntheticStore(work.path() / ("probe" + std::to_string(pass)), params);
       const double bytes_per_point = static_cast<double>(probe.tiles.front().size_bytes) /
                                      static_cast<double>(params.points_per_tile);
       params.points_per_tile = static_cast<std::size_t>(tile_mb * 1048576.0 / bytes_per_point);
@@ -81,10 +84,12 @@ int main(int argc, char** argv) {
   const auto shm_before = mst::listShmFiles();
   std::vector<std::string> common{"--domain", std::to_string(domain)};
   if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
-  std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir, "--stats-interval", "0"};
+  std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir,
+                                       "--stats-interval", "0"};
   server_argv.insert(server_argv.end(), common.begin(), common.end());
   if (no_preload) server_argv.push_back("--no-preload");
-  auto server = std::make_unique<mst::ChildProcess>(server_argv, work.path() / "server.out", work.path() / "server.err");
+  auto server = std::make_unique<mst::ChildProcess>(server_argv, work.path() / "server.out",
+                                                    work.path() / "server.err");
   // Until the server is up (and has preloaded): the clients' cold start is what is measured.
   const auto up_deadline = std::chrono::steady_clock::now() + Ms(60000);
   while (server->errors().find("serving map") == std::string::npos &&
@@ -98,14 +103,23 @@ int main(int argc, char** argv) {
   for (int i = 0; i < clients; ++i) {
     char id[16];
     std::snprintf(id, sizeof id, "IGV%02d", i + 1);
-    std::vector<std::string> a{DULOC_TILEFETCH_BIN, "--client-id", id, "--log-level", "info",
-                               "--go-file", (work.path() / "go").string(), "--tiles",
-                               count == 0 ? "all" : "first:" + std::to_string(count), "--timeout", "60",
-                               "--max-in-flight", std::to_string(max_in_flight)};
+    std::vector<std::string> a{DULOC_TILEFETCH_BIN,
+                               "--client-id",
+                               id,
+                               "--log-level",
+                               "info",
+                               "--go-file",
+                               (work.path() / "go").string(),
+                               "--tiles",
+                               count == 0 ? "all" : "first:" + std::to_string(count),
+                               "--timeout",
+                               "60",
+                               "--max-in-flight",
+                               std::to_string(max_in_flight)};
     if (no_decode) a.push_back("--no-decode");
     a.insert(a.end(), common.begin(), common.end());
-    fetchers.push_back(std::make_unique<mst::ChildProcess>(a, work.path() / (std::string(id) + ".out"),
-                                                           work.path() / (std::string(id) + ".err")));
+    fetchers.push_back(std::make_unique<mst::ChildProcess>(
+        a, work.path() / (std::string(id) + ".out"), work.path() / (std::string(id) + ".err")));
   }
   std::set<std::string> shm = server->mappedShmFiles();
   // Every client has discovered the server and holds the manifest: start their fetches at once.
@@ -116,7 +130,8 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(Ms(20));
     }
   }
-  const double discovery_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double discovery_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   { std::ofstream go(work.path() / "go"); }
   std::vector<double> latencies;
   double ready_p99 = 0.0;
@@ -132,7 +147,8 @@ int main(int argc, char** argv) {
     failed += rc == 0 ? 0 : 1;
     if (rc != 0) {
       const std::string err = f->errors();
-      std::fprintf(stderr, "client exit %d: %s\n", rc, err.substr(err.size() > 1500 ? err.size() - 1500 : 0).c_str());
+      std::fprintf(stderr, "client exit %d: %s\n", rc,
+                   err.substr(err.size() > 1500 ? err.size() - 1500 : 0).c_str());
     }
     try {
       const auto report = nlohmann::json::parse(f->output());
@@ -148,7 +164,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "client report unreadable: %s\n%s\n", e.what(), f->errors().c_str());
     }
   }
-  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto rss = mst::rssOf(server->pid());
   server->signal(SIGINT);
   server->wait(Ms(10000));
@@ -157,12 +174,18 @@ int main(int argc, char** argv) {
     if (shm_before.count(file) == 0 && !mst::isShmFileMapped(file)) shm.insert(file);
   }
   mst::removeShmFiles(shm, domain);
-  nlohmann::json out{{"clients", clients}, {"tiles_per_client", count}, {"tile_mb", tile_mb},
-                     {"profiles", profiles.empty() ? "default" : profiles}, {"preload", !no_preload},
-                     {"total_ms", total_ms}, {"slowest_client_ms", slowest_ms},
+  nlohmann::json out{{"clients", clients},
+                     {"tiles_per_client", count},
+                     {"tile_mb", tile_mb},
+                     {"profiles", profiles.empty() ? "default" : profiles},
+                     {"preload", !no_preload},
+                     {"total_ms", total_ms},
+                     {"slowest_client_ms", slowest_ms},
                      {"discovery_ms", discovery_ms},
                      {"fetch_phase_ms", fetch_end > 0.0 ? fetch_end - fetch_start : 0.0},
-                     {"tiles_loaded", loaded}, {"clients_failed", failed}, {"retries", retries},
+                     {"tiles_loaded", loaded},
+                     {"clients_failed", failed},
+                     {"retries", retries},
                      {"hash_mismatches", rejected},
                      {"latency_p50_ms", percentile(latencies, 0.5)},
                      {"latency_p99_ms", percentile(latencies, 0.99)},
@@ -172,6 +195,7 @@ int main(int argc, char** argv) {
                      {"server_rss_mb", static_cast<double>(rss.current) / 1048576.0},
                      {"server_rss_peak_mb", static_cast<double>(rss.peak) / 1048576.0}};
   std::cout << out.dump(2) << std::endl;
-  std::cerr << server->errors().substr(server->errors().size() > 2000 ? server->errors().size() - 2000 : 0);
+  std::cerr << server->errors().substr(
+      server->errors().size() > 2000 ? server->errors().size() - 2000 : 0);
   return failed == 0 ? 0 : 2;
 }

@@ -5,11 +5,10 @@
 // socket buffers, reliable KEEP_ALL synchronous replies, durable manifest and requests).
 #pragma once
 
+#include <cstdint>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-
-#include <cstdint>
 #include <string>
 
 namespace duloc::map_service {
@@ -31,10 +30,11 @@ bool isWriter(Endpoint endpoint);
 
 /// Built-in transport settings, used when no XML profile file is loaded.
 struct BuiltinTransportParams {
-  std::uint32_t shm_segment_bytes = 16u << 20;  ///< [bytes] holds whole 1 MB replies to many readers
-  std::uint32_t shm_port_queue = 1024;          ///< [messages] per listening port (default 512)
-  std::uint32_t udp_buffer_bytes = 4u << 20;    ///< [bytes] SO_SNDBUF / SO_RCVBUF (default 208 KB)
-  std::uint32_t max_filtered_readers = 128;     ///< clients a reply writer filters for
+  std::uint32_t shm_segment_bytes = 16u
+                                    << 20;    ///< [bytes] holds whole 1 MB replies to many readers
+  std::uint32_t shm_port_queue = 1024;        ///< [messages] per listening port (default 512)
+  std::uint32_t udp_buffer_bytes = 4u << 20;  ///< [bytes] SO_SNDBUF / SO_RCVBUF (default 208 KB)
+  std::uint32_t max_filtered_readers = 128;   ///< clients a reply writer filters for
 };
 
 /// Participant QoS equivalent to the XML participant profile: shared memory plus UDPv4 with

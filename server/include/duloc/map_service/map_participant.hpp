@@ -13,7 +13,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-
 #include <string>
 
 #include "duloc/common/logger.hpp"
@@ -23,9 +22,9 @@
 namespace duloc::map_service {
 
 struct MapParticipantConfig {
-  int domain_id = 0;           ///< DDS domain, 0..232
-  std::string name;            ///< participant name (e.g. "duloc-mapserver", "IGV07")
-  std::string profiles_file;   ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
+  int domain_id = 0;               ///< DDS domain, 0..232
+  std::string name;                ///< participant name (e.g. "duloc-mapserver", "IGV07")
+  std::string profiles_file;       ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
   BuiltinTransportParams builtin;  ///< used only without a profiles file
 };
 

@@ -15,9 +15,9 @@
 namespace duloc::map_service {
 
 struct MapServerConfig {
-  MapParticipantConfig participant;     ///< domain, participant name, profiles file
-  std::string server_id;                ///< empty: "<participant name>-<pid>-<start ms>"
-  double poll_interval_s = 1.0;         ///< [s] how often the store is checked for changes
+  MapParticipantConfig participant;          ///< domain, participant name, profiles file
+  std::string server_id;                     ///< empty: "<participant name>-<pid>-<start ms>"
+  double poll_interval_s = 1.0;              ///< [s] how often the store is checked for changes
   std::uint64_t cache_bytes = 256ull << 20;  ///< [bytes] verified tile files kept in memory
   /// Read and verify tiles into the cache at start and after each reload (up to cache_bytes, in
   /// manifest order): a cold read and hash check cost several ms per 1 MB tile in the request
@@ -31,26 +31,27 @@ struct MapServerConfig {
   /// not reserve room for the content-filter inline QoS when fragmenting, so fragmented replies
   /// to several filtered readers overflow the message buffer and are never delivered.
   std::uint32_t reply_chunk_bytes = 60000;
-  double stats_interval_s = 10.0;       ///< [s] period of the statistics log line; 0: never
+  double stats_interval_s = 10.0;  ///< [s] period of the statistics log line; 0: never
 };
 
 /// Throws std::invalid_argument naming the field at fault.
 void validate(const MapServerConfig& config);
 
 struct MapServerStats {
-  std::uint64_t requests = 0;        ///< well-formed requests received
-  std::uint64_t malformed = 0;       ///< dropped as malformed
-  std::uint64_t queue_full = 0;      ///< dropped because the queue was full
-  std::uint64_t duplicates = 0;      ///< dropped: the same client already queued that tile
-  std::uint64_t unmatched = 0;       ///< dropped: the client's reader never matched in time
+  std::uint64_t requests = 0;    ///< well-formed requests received
+  std::uint64_t malformed = 0;   ///< dropped as malformed
+  std::uint64_t queue_full = 0;  ///< dropped because the queue was full
+  std::uint64_t duplicates = 0;  ///< dropped: the same client already queued that tile
+  std::uint64_t unmatched = 0;   ///< dropped: the client's reader never matched in time
   std::uint64_t replies_ok = 0;
   std::uint64_t not_found = 0;
   std::uint64_t bad_request = 0;
-  std::uint64_t unavailable = 0;     ///< listed tile unreadable or corrupt on disk
-  std::uint64_t write_failures = 0;  ///< write() returned false (history full past max_blocking_time)
-  std::uint64_t chunks_sent = 0;     ///< reply samples written
-  std::uint64_t bytes_sent = 0;      ///< [bytes] tile payload of OK replies
-  double max_write_ms = 0.0;         ///< [ms] longest single write() call
+  std::uint64_t unavailable = 0;  ///< listed tile unreadable or corrupt on disk
+  std::uint64_t write_failures =
+      0;                          ///< write() returned false (history full past max_blocking_time)
+  std::uint64_t chunks_sent = 0;  ///< reply samples written
+  std::uint64_t bytes_sent = 0;   ///< [bytes] tile payload of OK replies
+  double max_write_ms = 0.0;      ///< [ms] longest single write() call
   std::uint64_t manifests_published = 0;
   std::uint64_t manifest_version = 0;  ///< of the last manifest published
   std::uint64_t cache_hits = 0;

@@ -9,7 +9,6 @@
 
 #include <fastdds/dds/topic/IContentFilter.hpp>
 #include <fastdds/dds/topic/IContentFilterFactory.hpp>
-
 #include <string>
 
 namespace duloc::map_service {
@@ -22,7 +21,8 @@ namespace duloc::map_service {
 /// Accepts a sample exactly when it answers a request written by a participant with this prefix.
 class ReplyRoutingFilter final : public eprosima::fastdds::dds::IContentFilter {
  public:
-  explicit ReplyRoutingFilter(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) : prefix_(prefix) {}
+  explicit ReplyRoutingFilter(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix)
+      : prefix_(prefix) {}
   bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& sample_info,
                 const GUID_t& reader_guid) const override;
   void prefix(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix) { prefix_ = prefix; }
@@ -34,13 +34,14 @@ class ReplyRoutingFilter final : public eprosima::fastdds::dds::IContentFilter {
 /// Factory for ReplyRoutingFilter; stateless, one instance per participant.
 class ReplyRoutingFilterFactory final : public eprosima::fastdds::dds::IContentFilterFactory {
  public:
-  ReturnCode_t create_content_filter(const char* filter_class_name, const char* type_name,
-                                     const eprosima::fastdds::dds::TopicDataType* data_type,
-                                     const char* filter_expression,
-                                     const ParameterSeq& filter_parameters,
-                                     eprosima::fastdds::dds::IContentFilter*& filter_instance) override;
-  ReturnCode_t delete_content_filter(const char* filter_class_name,
-                                     eprosima::fastdds::dds::IContentFilter* filter_instance) override;
+  ReturnCode_t create_content_filter(
+      const char* filter_class_name, const char* type_name,
+      const eprosima::fastdds::dds::TopicDataType* data_type, const char* filter_expression,
+      const ParameterSeq& filter_parameters,
+      eprosima::fastdds::dds::IContentFilter*& filter_instance) override;
+  ReturnCode_t delete_content_filter(
+      const char* filter_class_name,
+      eprosima::fastdds::dds::IContentFilter* filter_instance) override;
 };
 
 #pragma GCC diagnostic pop

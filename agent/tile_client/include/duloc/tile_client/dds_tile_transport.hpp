@@ -1,5 +1,7 @@
 // TileTransport over DDS: reads the map server's durable manifest, writes tile requests and
-// receives the replies routed to this participant (map_service/reply_filter.hpp).
+// receives the replies routed to this participant (map_service/reply_filter.hpp). Run the map
+// server in another process, or turn Fast DDS's intra-process delivery off: with 2.9's
+// intra-process delivery a client in the server's process now and then missed its replies.
 #pragma once
 
 #include <memory>

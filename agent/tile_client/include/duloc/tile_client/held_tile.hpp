@@ -12,11 +12,11 @@
 namespace duloc::tile_client {
 
 struct HeldTile {
-  std::string name;                 ///< "t_+0003_-0002"
-  std::uint64_t version = 0;        ///< tile version
-  std::string sha256;               ///< hex SHA-256 of the tile file, verified on arrival
-  std::uint64_t file_bytes = 0;     ///< [bytes] tile file size
-  std::string source;               ///< "dds:<server id>" or "dir:<path>"
+  std::string name;              ///< "t_+0003_-0002"
+  std::uint64_t version = 0;     ///< tile version
+  std::string sha256;            ///< hex SHA-256 of the tile file, verified on arrival
+  std::uint64_t file_bytes = 0;  ///< [bytes] tile file size
+  std::string source;            ///< "dds:<server id>" or "dir:<path>"
   std::shared_ptr<const std::vector<std::uint8_t>> file;  ///< the file, when kept (config)
   std::shared_ptr<const map_tiles::Tile> tile;            ///< decoded points and planes
 

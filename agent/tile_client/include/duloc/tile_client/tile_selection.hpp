@@ -11,8 +11,8 @@
 namespace duloc::tile_client {
 
 struct SelectionParams {
-  double radius_m = 150.0;         ///< [m] tiles whose cell comes this close are kept loaded
-  double prefetch_horizon_s = 8.0; ///< [s] look-ahead along the velocity; 0 disables prefetch
+  double radius_m = 150.0;           ///< [m] tiles whose cell comes this close are kept loaded
+  double prefetch_horizon_s = 8.0;   ///< [s] look-ahead along the velocity; 0 disables prefetch
   double prefetch_radius_m = 150.0;  ///< [m] radius around the look-ahead point
 };
 

@@ -16,7 +16,7 @@ enum class VerifyFailure { kNone, kHashMismatch, kDecodeFailed };
 struct VerifyResult {
   std::shared_ptr<const HeldTile> tile;  ///< set exactly when failure == kNone
   VerifyFailure failure = VerifyFailure::kNone;
-  std::string message;                   ///< why it was rejected
+  std::string message;  ///< why it was rejected
 };
 
 struct VerifyOptions {
