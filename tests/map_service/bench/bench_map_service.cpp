@@ -42,8 +42,11 @@ int main(int argc, char** argv) {
   std::string profiles;
   std::string keep_store;
   int max_in_flight = 2;
+  int domain = -1;
   bool no_decode = false;
   bool no_preload = false;
+  app.add_option("--domain", domain, "DDS domain id (default: derived from the pid)")
+      ->check(CLI::Range(0, 232));
   app.add_option("--clients", clients, "client processes started at once")->capture_default_str();
   app.add_option("--tiles", tiles, "tiles per client (a number, or all)")->capture_default_str();
   app.add_option("--tile-mb", tile_mb, "[MB] synthetic tile file size")->capture_default_str();
@@ -80,7 +83,7 @@ int main(int argc, char** argv) {
                  static_cast<double>(manifest.tiles.front().size_bytes) / 1048576.0);
     if (!keep_store.empty()) return 0;
   }
-  const int domain = mst::testDomain();
+  if (domain < 0) domain = mst::testDomain();
   const auto shm_before = mst::listShmFiles();
   std::vector<std::string> common{"--domain", std::to_string(domain)};
   if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
