@@ -104,10 +104,14 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
 
   history_ = StateHistory();
   history_.push(t_, x_, modeAt(t_));
+  return finishSweep(std::move(report), std::move(input));
+}
+
+SweepReport Estimator::finishSweep(SweepReport report, PreprocessedSweep input) {
   report.used = true;
   report.points_used = input.points.size();
   report.local_map_points = local_map_.size();
-  input.points.clear();
+  input.points.clear();  // the report keeps the counts, not the points
   report.input = std::move(input);
   ++counters_.sweeps_used;
   return report;

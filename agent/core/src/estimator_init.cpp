@@ -119,13 +119,7 @@ SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep inp
   initialized_ = true;
   history_.push(t_, x_, modeAt(t_));
   if (params_.mode != MatchMode::kMap) insertIntoLocalMap(input.points, ++frame_);
-  report.used = true;
-  report.points_used = input.points.size();
-  report.local_map_points = local_map_.size();
-  input.points.clear();
-  report.input = std::move(input);
-  ++counters_.sweeps_used;
-  return report;
+  return finishSweep(std::move(report), std::move(input));
 }
 
 }  // namespace duloc::core

@@ -75,6 +75,7 @@ class Estimator {
   void propagateTo(StampNs stamp);
   SweepReport initialize(const LidarSweep& sweep, PreprocessedSweep input);
   void insertIntoLocalMap(const std::vector<TimedPoint>& points, std::uint64_t frame);
+  SweepReport finishSweep(SweepReport report, PreprocessedSweep input);
   PropagationMode modeAt(StampNs stamp) const;
 
   EstimatorParams params_;
