@@ -3,3 +3,5 @@
 duloc_fastddsgen(duloc_ros2_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/ros2/ros2_msgs.idl)
 #   duloc_map_msgs: the map-tile service (manifest, tile request and reply).
 duloc_fastddsgen(duloc_map_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/duloc/map_service.idl)
+#   duloc_fleet_msgs: vehicle pose and health, fleet alerts and status.
+duloc_fastddsgen(duloc_fleet_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/duloc/fleet.idl)
