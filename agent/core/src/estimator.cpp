@@ -111,7 +111,8 @@ SweepReport Estimator::finishSweep(SweepReport report, PreprocessedSweep input) 
   report.used = true;
   report.points_used = input.points.size();
   report.local_map_points = local_map_.size();
-  input.points.clear();  // the report keeps the counts, not the points
+  last_sweep_points_ = std::move(input.points);  // the report keeps the counts, not the points
+  input.points.clear();
   report.input = std::move(input);
   ++counters_.sweeps_used;
   return report;

@@ -70,6 +70,10 @@ class Estimator {
   StampNs time() const { return t_; }
   const InputCounters& counters() const { return counters_; }
   const LocalMap& localMap() const { return local_map_; }
+  /// The deskewed, thinned points (`lidar` frame at the sweep end) of the last used sweep, for
+  /// checks that need the sweep itself (the prior-map consistency check).
+  const std::vector<TimedPoint>& lastSweepPoints() const { return last_sweep_points_; }
+  const EstimatorParams& params() const { return params_; }
 
  private:
   void propagateTo(StampNs stamp);
@@ -92,6 +96,7 @@ class Estimator {
   StateHistory history_;
   InputCounters counters_;
   std::uint64_t frame_ = 0;
+  std::vector<TimedPoint> last_sweep_points_;
 };
 
 }  // namespace duloc::core
