@@ -106,7 +106,8 @@ int run(const Options& options) {
   {  // lio mode also starts from the prior map (the start-pose refinement), then runs as odometry
     const auto store = duloc::map_tiles::TileStore::open(options.tiles, logger);
     const std::size_t planes = duloc::agent::loadAllTiles(store, prior);
-    logger.info("prior map '{}': {} tiles, {} usable planes", store.manifest().map_id, store.manifest().tiles.size(), planes);
+    logger.info("prior map '{}': {} tiles, {} usable planes, {:.1f} MB", store.manifest().map_id,
+                store.manifest().tiles.size(), planes, static_cast<double>(prior.memoryBytes()) / 1e6);
   }
   duloc::bag::BagSensorSource source(options.bag, {}, logger);
   duloc::agent::LocalizationRun localization(run_options, &prior, logger);

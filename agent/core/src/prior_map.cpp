@@ -7,7 +7,7 @@ namespace duloc::core {
 
 PriorMap::PriorMap(const PriorMapParams& params) : params_(params) {}
 
-PriorMap::Key PriorMap::keyOf(const Eigen::Vector3f& p) const {
+VoxelCoord PriorMap::voxelOf(const Eigen::Vector3f& p) const {
   const auto v = static_cast<float>(params_.voxel_size);
   return {static_cast<std::int32_t>(std::floor(p.x() / v)), static_cast<std::int32_t>(std::floor(p.y() / v)),
           static_cast<std::int32_t>(std::floor(p.z() / v))};
@@ -18,31 +18,49 @@ bool PriorMap::usable(const PriorPlane& plane) const {
          plane.thickness <= params_.max_thickness;
 }
 
+std::int32_t PriorMap::allocate(const Entry& entry) {
+  if (!free_entries_.empty()) {
+    const std::int32_t slot = free_entries_.back();
+    free_entries_.pop_back();
+    entries_[static_cast<std::size_t>(slot)] = entry;
+    return slot;
+  }
+  entries_.push_back(entry);
+  return static_cast<std::int32_t>(entries_.size() - 1);
+}
+
 void PriorMap::setTile(std::int32_t tile_tag, const std::vector<PriorPlane>& planes) {
   removeTile(tile_tag);
-  std::vector<Key>& keys = tiles_[tile_tag];
-  keys.reserve(planes.size());
+  std::vector<VoxelCoord>& voxels = tiles_[tile_tag];
+  voxels.reserve(planes.size());
   for (const PriorPlane& plane : planes) {
     if (!usable(plane)) continue;
-    const Key key = keyOf(plane.centroid);
-    voxels_[key] = Entry{plane, tile_tag};
-    keys.push_back(key);
+    const VoxelCoord voxel = voxelOf(plane.centroid);
+    const std::int32_t held = index_.find(voxel);
+    if (held != VoxelIndex::kNotFound) {  // a voxel another tile (or this one) already holds
+      entries_[static_cast<std::size_t>(held)] = Entry{plane, tile_tag};
+    } else {
+      index_.insert(voxel, allocate(Entry{plane, tile_tag}));
+    }
+    voxels.push_back(voxel);
   }
 }
 
 void PriorMap::removeTile(std::int32_t tile_tag) {
   const auto it = tiles_.find(tile_tag);
   if (it == tiles_.end()) return;
-  for (const Key& key : it->second) {
-    const auto voxel = voxels_.find(key);
-    if (voxel != voxels_.end() && voxel->second.tile_tag == tile_tag) voxels_.erase(voxel);
+  for (const VoxelCoord& voxel : it->second) {
+    const std::int32_t slot = index_.find(voxel);
+    if (slot == VoxelIndex::kNotFound || entries_[static_cast<std::size_t>(slot)].tile_tag != tile_tag) continue;
+    index_.erase(voxel);
+    free_entries_.push_back(slot);
   }
   tiles_.erase(it);
 }
 
 std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) const {
   const Eigen::Vector3f p = p_map.cast<float>();
-  const Key home = keyOf(p);
+  const VoxelCoord home = voxelOf(p);
   const auto v = static_cast<float>(params_.voxel_size);
   // The octant of neighbours on the side of the voxel the point is nearest to.
   const int step[3] = {p.x() - static_cast<float>(home.x) * v < 0.5f * v ? -1 : 1,
@@ -54,15 +72,16 @@ std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) cons
   for (int dx = 0; dx <= 1; ++dx) {
     for (int dy = 0; dy <= 1; ++dy) {
       for (int dz = 0; dz <= 1; ++dz) {
-        const Key key{home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]};
-        const auto it = voxels_.find(key);
-        if (it == voxels_.end()) continue;
-        const PriorPlane& plane = it->second.plane;
+        const std::int32_t slot =
+            index_.find({home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]});
+        if (slot == VoxelIndex::kNotFound) continue;
+        const Entry& entry = entries_[static_cast<std::size_t>(slot)];
+        const PriorPlane& plane = entry.plane;
         const Eigen::Vector3f offset = p - plane.centroid;
         if (offset.squaredNorm() > max_centroid2) continue;
         const float distance = std::abs(plane.normal.dot(offset));
         if (best == nullptr || distance < best_distance) {
-          best = &it->second;
+          best = &entry;
           best_distance = distance;
         }
       }

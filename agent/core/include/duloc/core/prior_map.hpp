@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duloc/core/local_map_hash.hpp"
 #include "duloc/core/point_to_plane.hpp"
 
 namespace duloc::core {
@@ -45,34 +46,31 @@ class PriorMap {
   void setTile(std::int32_t tile_tag, const std::vector<PriorPlane>& planes);
   void removeTile(std::int32_t tile_tag);
   bool hasTile(std::int32_t tile_tag) const { return tiles_.count(tile_tag) > 0; }
-  std::size_t planeCount() const { return voxels_.size(); }
+  std::size_t planeCount() const { return index_.size(); }
+  /// [bytes] held by the planes and their index.
+  std::size_t memoryBytes() const { return index_.memoryBytes() + entries_.capacity() * sizeof(Entry); }
 
   /// The best plane near p_map: among the point's voxel and the seven voxels towards its nearest
   /// corner, the usable plane with the smallest |distance| to the point.
   std::optional<PriorMatch> findPlane(const Eigen::Vector3d& p_map) const;
 
  private:
-  struct Key {
-    std::int32_t x, y, z;
-    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      return static_cast<std::size_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.x)) * 73856093ULL) ^
-                                      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.y)) * 19349669ULL) ^
-                                      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.z)) * 83492791ULL));
-    }
-  };
   struct Entry {
     PriorPlane plane;
     std::int32_t tile_tag = -1;
   };
-  Key keyOf(const Eigen::Vector3f& p) const;
+
+  VoxelCoord voxelOf(const Eigen::Vector3f& p) const;
   bool usable(const PriorPlane& plane) const;
+  std::int32_t allocate(const Entry& entry);
 
   PriorMapParams params_;
-  std::unordered_map<Key, Entry, KeyHash> voxels_;
-  std::unordered_map<std::int32_t, std::vector<Key>> tiles_;
+  /// Voxel -> index into entries_, in the local map's blocked open-addressing table (the eight
+  /// voxels of a look-up mostly share one block: one probe, no node per plane).
+  VoxelIndex index_;
+  std::vector<Entry> entries_;
+  std::vector<std::int32_t> free_entries_;  ///< slots of entries_ freed by removed tiles
+  std::unordered_map<std::int32_t, std::vector<VoxelCoord>> tiles_;
 };
 
 }  // namespace duloc::core
