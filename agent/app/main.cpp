@@ -80,6 +80,8 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"frame_ms_median", percentile(summary.sweep_ms, 0.5)},
       {"frame_ms_p99", percentile(summary.sweep_ms, 0.99)},
       {"frame_ms_max", percentile(summary.sweep_ms, 1.0)},
+      {"frame_cpu_ms_median", percentile(summary.sweep_cpu_ms, 0.5)},
+      {"frame_cpu_ms_p99", percentile(summary.sweep_cpu_ms, 0.99)},
       {"rss_mb", peakRssMb()},
       {"poses", summary.poses.size()},
       {"cv_poses", summary.cv_poses},

@@ -3,8 +3,19 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 namespace duloc::agent {
+namespace {
+
+/// [ms] CPU time of the calling thread.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+}  // namespace
 
 LocalizationRun::LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger)
     : options_(options), estimator_(options.estimator, prior), logger_(std::move(logger)) {
@@ -40,7 +51,9 @@ void LocalizationRun::onSweep(const LidarSweep& sweep) {
   for (const LidarPoint& p : sweep.points) end = std::isfinite(p.time) ? std::max(end, p.time) : end;
   emitPosesUntil(sweep.stamp + fromSeconds(end));
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuMs();
   core::SweepReport report = estimator_.processSweep(sweep);
+  const double cpu_ms = threadCpuMs() - cpu_start;
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   summary_.non_finite_points += report.input.non_finite;
   if (report.input.input_points == 0) ++summary_.empty_sweeps;
@@ -61,6 +74,7 @@ void LocalizationRun::onSweep(const LidarSweep& sweep) {
                   x.b_a.z(), x.a_imu.z());
   }
   summary_.sweep_ms.push_back(ms);
+  summary_.sweep_cpu_ms.push_back(cpu_ms);
   summary_.reports.push_back(std::move(report));
 }
 

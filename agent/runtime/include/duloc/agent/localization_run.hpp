@@ -20,7 +20,8 @@ struct RunOptions {
 
 struct RunSummary {
   std::vector<StampedPose> poses;           ///< T_map_imu at output_rate_hz from the start of tracking
-  std::vector<double> sweep_ms;             ///< processing time per used sweep [ms]
+  std::vector<double> sweep_ms;             ///< processing time per used sweep, wall clock [ms]
+  std::vector<double> sweep_cpu_ms;         ///< the same in CPU time of the thread [ms] (load-independent)
   std::vector<core::SweepReport> reports;   ///< per used sweep (points cleared)
   std::size_t cv_poses = 0;                 ///< poses predicted by the constant-velocity model
   std::size_t non_finite_points = 0;
