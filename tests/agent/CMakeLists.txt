@@ -8,3 +8,8 @@ add_test(NAME localization_e2e_yard
 set_tests_properties(localization_e2e_yard PROPERTIES TIMEOUT 900 LABELS e2e)
 
 duloc_add_test(test_agent SOURCES test_estimator_input.cpp LIBS duloc_agent_runtime duloc_sim_app)
+
+# The agent on the fleet topics: map check, health classifier and accumulator, source specs.
+duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.cpp
+               test_health_accumulator.cpp
+               LIBS duloc_agent_fleet)

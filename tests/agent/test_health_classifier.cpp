@@ -1,0 +1,154 @@
+// Each transition of the health classifier, with its hysteresis.
+#include <gtest/gtest.h>
+
+#include "duloc/core/health_classifier.hpp"
+
+namespace duloc::core {
+namespace {
+
+HealthInput healthy(double t_s) {
+  HealthInput in;
+  in.stamp = fromSeconds(t_s);
+  in.tracking = true;
+  in.have_sweep = true;
+  in.matches = 800;
+  in.inliers = 700;
+  in.residual_rms_m = 0.04;
+  in.position_information = 5000.0;
+  in.position_sigma_m = 0.05;
+  in.map_check_valid = true;
+  in.map_offset_m = 0.02;
+  in.map_inlier_ratio = 0.8;
+  return in;
+}
+
+/// Feeds `make(t)` every 0.1 s over [t0, t1) and returns the last verdict.
+template <typename Make>
+HealthVerdict feed(HealthClassifier& classifier, double t0, double t1, Make make) {
+  for (double t = t0; t < t1 - 1e-9; t += 0.1) classifier.update(make(t));
+  return classifier.verdict();
+}
+
+TEST(HealthClassifier, StartsInitializingAndTracksAtOnceWhenThePoseIsSet) {
+  HealthClassifier classifier;
+  HealthInput waiting;
+  EXPECT_EQ(classifier.update(waiting).state, HealthState::kInitializing);
+  EXPECT_FALSE(classifier.verdict().reason.empty());
+  EXPECT_EQ(classifier.update(healthy(0.1)).state, HealthState::kTracking);
+  EXPECT_TRUE(classifier.verdict().reason.empty());
+}
+
+TEST(HealthClassifier, DegradesOnlyAfterTheConditionLasts) {
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, healthy);
+  auto few_inliers = [](double t) {
+    HealthInput in = healthy(t);
+    in.inliers = 200;
+    return in;
+  };
+  classifier.update(few_inliers(1.0));
+  EXPECT_EQ(classifier.verdict().state, HealthState::kTracking) << "one bad sweep switched it";
+  const HealthVerdict v = feed(classifier, 1.1, 1.5, few_inliers);
+  EXPECT_EQ(v.state, HealthState::kDegraded);
+  EXPECT_NE(v.reason.find("inlier ratio 0.25"), std::string::npos) << v.reason;
+}
+
+TEST(HealthClassifier, RecoversOnlyAfterExitTime) {
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, [](double t) {
+    HealthInput in = healthy(t);
+    in.position_information = 3.0;
+    return in;
+  });
+  ASSERT_EQ(classifier.verdict().state, HealthState::kDegraded);
+  EXPECT_NE(classifier.verdict().reason.find("degenerate"), std::string::npos);
+  EXPECT_EQ(feed(classifier, 1.0, 2.5, healthy).state, HealthState::kDegraded);
+  EXPECT_EQ(feed(classifier, 2.5, 3.2, healthy).state, HealthState::kTracking);
+}
+
+TEST(HealthClassifier, MapDisagreementIsLost) {
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, healthy);
+  auto offset = [](double t) {
+    HealthInput in = healthy(t);
+    in.map_offset_m = 0.7;
+    return in;
+  };
+  const HealthVerdict v = feed(classifier, 1.0, 1.5, offset);
+  EXPECT_EQ(v.state, HealthState::kLost);
+  EXPECT_NE(v.reason.find("0.70 m"), std::string::npos) << v.reason;
+  // A yaw disagreement alone, too.
+  HealthClassifier yaw_classifier;
+  feed(yaw_classifier, 0.0, 1.0, healthy);
+  EXPECT_EQ(feed(yaw_classifier, 1.0, 1.5,
+                 [](double t) {
+                   HealthInput in = healthy(t);
+                   in.map_yaw_rad = -0.05;
+                   return in;
+                 })
+                .state,
+            HealthState::kLost);
+}
+
+TEST(HealthClassifier, SmallMapOffsetIsDegraded) {
+  HealthClassifier classifier;
+  const HealthVerdict v = feed(classifier, 0.0, 1.0, [](double t) {
+    HealthInput in = healthy(t);
+    in.map_offset_m = 0.35;
+    return in;
+  });
+  EXPECT_EQ(v.state, HealthState::kDegraded);
+}
+
+TEST(HealthClassifier, ImuSilenceIsCvFallbackAtOnceAndEndsAtOnce) {
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, healthy);
+  HealthInput silent = healthy(1.0);
+  silent.imu_silent = true;
+  EXPECT_EQ(classifier.update(silent).state, HealthState::kCvFallback);
+  EXPECT_EQ(classifier.update(healthy(1.1)).state, HealthState::kTracking);
+}
+
+TEST(HealthClassifier, NoSweepForASecondIsLostAtOnce) {
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, healthy);
+  HealthInput blind = healthy(2.2);
+  blind.have_sweep = false;
+  blind.seconds_since_sweep = 1.2;
+  const HealthVerdict v = classifier.update(blind);
+  EXPECT_EQ(v.state, HealthState::kLost);
+  EXPECT_NE(v.reason.find("no usable sweep"), std::string::npos);
+  // Sweeps are back: LOST holds until the recovery lasted exit_better_s.
+  EXPECT_EQ(feed(classifier, 2.3, 4.0, healthy).state, HealthState::kLost);
+  EXPECT_EQ(feed(classifier, 4.0, 4.6, healthy).state, HealthState::kTracking);
+}
+
+TEST(HealthClassifier, SlowSensorsDegrade) {
+  HealthClassifier classifier;
+  const HealthVerdict v = feed(classifier, 0.0, 1.0, [](double t) {
+    HealthInput in = healthy(t);
+    in.lidar_rate_hz = 4.0;
+    return in;
+  });
+  EXPECT_EQ(v.state, HealthState::kDegraded);
+  EXPECT_NE(v.reason.find("LiDAR rate 4.0 Hz"), std::string::npos) << v.reason;
+}
+
+TEST(HealthClassifier, LargeCovarianceIsLost) {
+  HealthClassifier classifier;
+  const HealthVerdict v = feed(classifier, 0.0, 1.0, [](double t) {
+    HealthInput in = healthy(t);
+    in.position_sigma_m = 3.0;
+    return in;
+  });
+  EXPECT_EQ(v.state, HealthState::kLost);
+}
+
+TEST(HealthClassifier, RejectsInconsistentParameters) {
+  HealthParams params;
+  params.degraded_map_offset_m = 1.0;  // above lost_map_offset_m
+  EXPECT_THROW(HealthClassifier{params}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace duloc::core
