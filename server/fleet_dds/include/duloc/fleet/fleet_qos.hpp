@@ -41,8 +41,7 @@ bool isWriter(FleetEndpoint endpoint);
 eprosima::fastdds::dds::DataWriterQos vehiclePoseWriterQos();
 /// `best_effort`: a display that wants only the newest pose and never repairs
 /// lost samples.
-eprosima::fastdds::dds::DataReaderQos
-vehiclePoseReaderQos(bool best_effort = false);
+eprosima::fastdds::dds::DataReaderQos vehiclePoseReaderQos(bool best_effort = false);
 eprosima::fastdds::dds::DataWriterQos vehicleHealthWriterQos();
 eprosima::fastdds::dds::DataReaderQos vehicleHealthReaderQos();
 eprosima::fastdds::dds::DataWriterQos alertWriterQos();
@@ -60,13 +59,11 @@ eprosima::fastdds::dds::DataReaderQos builtinReaderQos(FleetEndpoint endpoint);
 /// The QoS of `endpoint`: its XML profile when `publisher` (subscriber) finds
 /// one in the loaded profiles, else the built-in value. `from_xml` tells which
 /// one was used (may be null).
-eprosima::fastdds::dds::DataWriterQos
-writerQos(FleetEndpoint endpoint,
-          const eprosima::fastdds::dds::Publisher &publisher,
-          bool *from_xml = nullptr);
-eprosima::fastdds::dds::DataReaderQos
-readerQos(FleetEndpoint endpoint,
-          const eprosima::fastdds::dds::Subscriber &subscriber,
-          bool *from_xml = nullptr);
+eprosima::fastdds::dds::DataWriterQos writerQos(FleetEndpoint endpoint,
+                                                const eprosima::fastdds::dds::Publisher &publisher,
+                                                bool *from_xml = nullptr);
+eprosima::fastdds::dds::DataReaderQos readerQos(
+    FleetEndpoint endpoint, const eprosima::fastdds::dds::Subscriber &subscriber,
+    bool *from_xml = nullptr);
 
-} // namespace duloc::fleet
+}  // namespace duloc::fleet

@@ -62,6 +62,6 @@ constexpr const char *kStatusWriter = "duloc_fleet_status_writer";
 constexpr const char *kStatusReader = "duloc_fleet_status_reader";
 constexpr const char *kOdomWriter = "duloc_fleet_odom_writer";
 constexpr const char *kOdomReader = "duloc_fleet_odom_reader";
-} // namespace profile
+}  // namespace profile
 
-} // namespace duloc::fleet
+}  // namespace duloc::fleet
