@@ -1,0 +1,64 @@
+// The fleet monitor's core: fed pose and health reports and manifests, each stamped with the
+// monitor's clock by the caller (so tests inject time), it keeps every vehicle's track and every
+// tile's evidence, runs the rules, and returns the alert transitions (raised and cleared) each
+// input caused. No DDS, no HTTP, no threads: the caller serialises calls.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/monitor/alert_book.hpp"
+#include "duloc/monitor/coverage_area.hpp"
+#include "duloc/monitor/drift_rule.hpp"
+#include "duloc/monitor/fleet_snapshot.hpp"
+#include "duloc/monitor/map_stale_rule.hpp"
+#include "duloc/monitor/offline_rule.hpp"
+#include "duloc/monitor/out_of_map_rule.hpp"
+#include "duloc/monitor/outdated_tile_rule.hpp"
+#include "duloc/monitor/sensor_fault_rule.hpp"
+
+namespace duloc::monitor {
+
+struct FleetModelParams {
+  DriftParams drift;
+  MapStaleParams map_stale;
+  OutdatedTileParams outdated_tile;
+  OfflineParams offline;
+  SensorFaultParams sensor_fault;
+  OutOfMapParams out_of_map;
+  std::size_t recent_cleared = 100;  ///< cleared alerts kept for the dashboard
+  double history_s = 300.0;          ///< [s] health plot length per vehicle
+  double forget_after_s = 3600.0;    ///< [s] a vehicle silent this long is dropped (alerts cleared)
+  double log_every_s = 10.0;         ///< [s] at most one log line per reason and vehicle this often
+};
+
+/// Throws std::invalid_argument naming the field at fault.
+void validate(const FleetModelParams& params);
+
+class FleetModel {
+ public:
+  explicit FleetModel(const FleetModelParams& params = {}, const Logger& logger = {});
+  ~FleetModel();
+  FleetModel(const FleetModel&) = delete;
+  FleetModel& operator=(const FleetModel&) = delete;
+
+  std::vector<Alert> onPose(const PoseReport& pose, StampNs now_ns);
+  std::vector<Alert> onHealth(const HealthReport& health, StampNs now_ns);
+  std::vector<Alert> onManifest(const MapTiles& tiles, StampNs now_ns);
+  /// Time-driven rules (OFFLINE) and forgetting; call at 10 Hz or more.
+  std::vector<Alert> tick(StampNs now_ns);
+
+  FleetSnapshot snapshot(StampNs now_ns) const;
+  const ModelCounters& counters() const;
+  const CoverageArea& coverage() const;
+  const AlertBook& alerts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace duloc::monitor

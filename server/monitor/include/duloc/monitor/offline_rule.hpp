@@ -1,0 +1,32 @@
+// OFFLINE: no pose or health report from a vehicle for `after_s` (monitor clock). Raised by the
+// periodic tick, cleared by the next report.
+#pragma once
+
+#include "duloc/monitor/alert_latch.hpp"
+
+namespace duloc::monitor {
+
+struct OfflineParams {
+  double after_s = 1.0;  ///< [s] silence that raises (20 Hz poses: 20 missed samples)
+};
+
+void validate(const OfflineParams& params);
+
+class OfflineRule {
+ public:
+  explicit OfflineRule(const OfflineParams& params) : params_(params) {}
+
+  RuleOutcome onReport(StampNs now_ns);
+  RuleOutcome tick(StampNs now_ns);
+
+  bool active() const { return latch_.active(); }
+  bool online(StampNs now_ns) const;
+  StampNs lastReportNs() const { return last_report_ns_; }
+
+ private:
+  OfflineParams params_;
+  AlertLatch latch_;
+  StampNs last_report_ns_ = 0;
+};
+
+}  // namespace duloc::monitor

@@ -1,0 +1,33 @@
+// OUT_OF_MAP: the vehicle's position is outside the mapped coverage by more than a margin, held;
+// cleared once it is back inside.
+#pragma once
+
+#include "duloc/monitor/alert_latch.hpp"
+#include "duloc/monitor/coverage_area.hpp"
+
+namespace duloc::monitor {
+
+struct OutOfMapParams {
+  double raise_margin_m = 1.0;  ///< [m] outside by more than this raises
+  double clear_margin_m = 0.0;  ///< [m] inside by at least this clears
+  LatchParams latch{0.5, 1.0, 2.0};
+};
+
+void validate(const OutOfMapParams& params);
+
+class OutOfMapRule {
+ public:
+  explicit OutOfMapRule(const OutOfMapParams& params) : params_(params) {}
+
+  /// No observation while the coverage is empty (no manifest yet).
+  RuleOutcome onPose(const PoseReport& pose, const CoverageArea& coverage, StampNs now_ns);
+
+  bool active() const { return latch_.active(); }
+  void clearNow() { latch_.clearNow(); }
+
+ private:
+  OutOfMapParams params_;
+  AlertLatch latch_;
+};
+
+}  // namespace duloc::monitor

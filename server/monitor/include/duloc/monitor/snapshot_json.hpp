@@ -1,0 +1,21 @@
+// The dashboard feed's JSON (GET /api/fleet, /api/alerts, /api/tiles and the stream), keys with
+// units (_m, _rad, _ms, _hz, _ns). Documented field by field in server/monitor/README.md.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "duloc/monitor/fleet_snapshot.hpp"
+
+namespace duloc::monitor {
+
+nlohmann::json alertJson(const Alert& alert);
+/// {"stamp_ns", "vehicles_online", "vehicle_count", "vehicles": [...], "counters": {...}}
+nlohmann::json fleetJson(const FleetSnapshot& snapshot);
+/// {"stamp_ns", "active": [...], "recent_cleared": [...]}
+nlohmann::json alertsJson(const FleetSnapshot& snapshot);
+/// {"stamp_ns", "map_id", "manifest_version", "tile_size_m", "tiles": [...]}
+nlohmann::json tilesJson(const FleetSnapshot& snapshot);
+/// {"fleet": ..., "alerts": ..., "tiles": ...}: one stream event.
+nlohmann::json streamJson(const FleetSnapshot& snapshot);
+
+}  // namespace duloc::monitor

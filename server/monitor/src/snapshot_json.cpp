@@ -1,0 +1,132 @@
+// JSON of the dashboard feed (see snapshot_json.hpp); every key carries its unit.
+#include "duloc/monitor/snapshot_json.hpp"
+
+namespace duloc::monitor {
+
+namespace {
+
+using nlohmann::json;
+
+json healthJson(const HealthReport& h) {
+  return {{"state", toString(static_cast<VehicleState>(h.state))},
+          {"reason", h.reason},
+          {"prior_inlier_ratio", h.prior_inlier_ratio},
+          {"prior_residual_rms_m", h.prior_residual_rms_m},
+          {"position_sigma_m", h.position_sigma_m},
+          {"map_check_offset_m", h.map_check_offset_m},
+          {"map_check_yaw_rad", h.map_check_yaw_rad},
+          {"map_check_inlier_ratio", h.map_check_inlier_ratio},
+          {"max_pose_jump_m", h.max_pose_jump_m},
+          {"imu_rate_hz", h.imu_rate_hz},
+          {"lidar_rate_hz", h.lidar_rate_hz},
+          {"frame_ms_median", h.frame_ms_median},
+          {"latency_ms", h.latency_ms},
+          {"manifest_version", h.manifest_version}};
+}
+
+json historyJson(const std::vector<HealthPoint>& history) {
+  json t = json::array(), offset = json::array(), inliers = json::array();
+  for (const auto& point : history) {
+    t.push_back(point.at_ns / 1'000'000);
+    offset.push_back(point.map_check_offset_m);
+    inliers.push_back(point.prior_inlier_ratio);
+  }
+  return {{"t_ms", t}, {"map_check_offset_m", offset}, {"prior_inlier_ratio", inliers}};
+}
+
+json vehicleJson(const VehicleView& v) {
+  json alerts = json::array();
+  for (auto kind : v.alerts) alerts.push_back(toString(kind));
+  json out = {{"vehicle_id", v.vehicle_id},
+              {"online", v.online},
+              {"state", toString(v.state)},
+              {"mode", modeName(v.mode)},
+              {"has_pose", v.has_pose},
+              {"x_m", v.x_m},
+              {"y_m", v.y_m},
+              {"z_m", v.z_m},
+              {"yaw_rad", v.yaw_rad},
+              {"speed_mps", v.speed_mps},
+              {"last_pose_ms", v.last_pose_ns / 1'000'000},
+              {"last_health_ms", v.last_health_ns / 1'000'000},
+              {"last_report_ms", v.last_report_ns / 1'000'000},
+              {"poses", v.poses},
+              {"healths", v.healths},
+              {"duplicate_samples", v.duplicate_samples},
+              {"alerts", alerts},
+              {"history", historyJson(v.history)}};
+  out["health"] = v.has_health ? healthJson(v.health) : json(nullptr);
+  return out;
+}
+
+json countersJson(const ModelCounters& c) {
+  return {{"poses", c.poses},
+          {"healths", c.healths},
+          {"manifests", c.manifests},
+          {"malformed", c.malformed},
+          {"duplicate_samples", c.duplicate_samples},
+          {"nonconforming_ids", c.nonconforming_ids},
+          {"malformed_by_reason", c.malformed_by_reason}};
+}
+
+}  // namespace
+
+json alertJson(const Alert& a) {
+  return {{"alert_id", a.alert_id},
+          {"kind", toString(a.kind)},
+          {"vehicle_id", a.vehicle_id},
+          {"tile_id", a.tile_id},
+          {"active", a.active},
+          {"raised_ms", a.raised_ns / 1'000'000},
+          {"cleared_ms", a.cleared_ns / 1'000'000},
+          {"value", a.value},
+          {"message", a.message}};
+}
+
+json fleetJson(const FleetSnapshot& s) {
+  json vehicles = json::array();
+  for (const auto& v : s.vehicles) vehicles.push_back(vehicleJson(v));
+  return {{"stamp_ms", s.stamp_ns / 1'000'000},
+          {"vehicle_count", s.vehicles.size()},
+          {"vehicles_online", s.vehiclesOnline()},
+          {"active_alerts", s.active_alerts.size()},
+          {"manifest_version", s.manifest_version},
+          {"vehicles", vehicles},
+          {"counters", countersJson(s.counters)}};
+}
+
+json alertsJson(const FleetSnapshot& s) {
+  json active = json::array(), cleared = json::array();
+  for (const auto& a : s.active_alerts) active.push_back(alertJson(a));
+  for (const auto& a : s.recent_cleared) cleared.push_back(alertJson(a));
+  return {{"stamp_ms", s.stamp_ns / 1'000'000}, {"active", active}, {"recent_cleared", cleared}};
+}
+
+json tilesJson(const FleetSnapshot& s) {
+  json tiles = json::array();
+  for (const auto& t : s.tiles) {
+    tiles.push_back({{"name", t.tile.name},
+                     {"ix", t.tile.ix},
+                     {"iy", t.tile.iy},
+                     {"min_x_m", t.tile.min_x_m},
+                     {"min_y_m", t.tile.min_y_m},
+                     {"max_x_m", t.tile.max_x_m},
+                     {"max_y_m", t.tile.max_y_m},
+                     {"version", t.tile.version},
+                     {"stale", t.stale},
+                     {"stale_share", t.stale_share},
+                     {"vehicles_reporting", t.vehicles_reporting},
+                     {"vehicles_outdated", t.vehicles_outdated}});
+  }
+  return {{"stamp_ms", s.stamp_ns / 1'000'000},
+          {"map_id", s.map_id},
+          {"manifest_version", s.manifest_version},
+          {"tile_size_m", s.tile_size_m},
+          {"tiles", tiles}};
+}
+
+json streamJson(const FleetSnapshot& s) {
+  return {{"fleet", fleetJson(s)}, {"alerts", alertsJson(s)}, {"tiles", tilesJson(s)}};
+}
+
+}  // namespace duloc::monitor
