@@ -5,5 +5,5 @@ add_library(duloc_core src/so3.cpp src/state.cpp src/process_model.cpp src/imu_m
   src/motion_compensation.cpp src/sweep_matcher.cpp src/estimator_params.cpp src/estimator.cpp
   src/estimator_init.cpp src/map_check.cpp src/health_classifier.cpp)
 target_include_directories(duloc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_core PUBLIC Eigen3::Eigen duloc_common PRIVATE absl::flat_hash_map)
+target_link_libraries(duloc_core PUBLIC Eigen3::Eigen duloc_common)
 duloc_target_defaults(duloc_core)
