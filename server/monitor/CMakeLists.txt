@@ -3,6 +3,8 @@
 #   duloc_fleet_monitor: the FleetMonitor role over DDS and the dashboard's HTTP server.
 #   duloc-monitor: the program.
 find_package(CGAL REQUIRED)
+# Debian builds cpp-httplib as a library (the header alone only declares much of it).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(duloc_fleet_monitor_core
   src/alert.cpp
@@ -24,3 +26,18 @@ target_link_libraries(duloc_fleet_monitor_core
   PUBLIC duloc_common nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL)
 duloc_target_defaults(duloc_fleet_monitor_core)
+
+add_library(duloc_fleet_monitor
+  src/dds/fleet_log_line.cpp
+  src/dds/fleet_monitor.cpp
+  src/dds/wire_conversions.cpp
+  src/http/dashboard_server.cpp)
+target_link_libraries(duloc_fleet_monitor PUBLIC duloc_fleet_monitor_core duloc_fleet_dds duloc_map_dds
+                                          PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+duloc_target_defaults(duloc_fleet_monitor)
+
+add_executable(duloc-monitor app/duloc_monitor_main.cpp)
+target_link_libraries(duloc-monitor PRIVATE duloc_fleet_monitor CLI11::CLI11)
+target_compile_definitions(duloc-monitor PRIVATE
+  DULOC_DASHBOARD_DIR="${PROJECT_SOURCE_DIR}/server/dashboard")
+duloc_target_defaults(duloc-monitor)

@@ -1,0 +1,59 @@
+// The fleet-monitor role (duloc-monitor): reads every vehicle's VehiclePose and VehicleHealth
+// and the map manifest over DDS, feeds the FleetModel (stamped with the wall clock), writes a
+// FleetAlert per alert id on every raise and clear and a FleetStatus at 1 Hz, and logs the
+// fleet's state every ~10 s. run() blocks until stop(); snapshot() may be called from any thread
+// (the dashboard's HTTP server does).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "duloc/common/logger.hpp"
+#include "duloc/map_service/map_participant.hpp"
+#include "duloc/monitor/fleet_model.hpp"
+
+namespace duloc::monitor {
+
+struct FleetMonitorConfig {
+  map_service::MapParticipantConfig participant;  ///< domain, name, profiles file
+  FleetModelParams model;
+  std::string monitor_id;        ///< empty: "<participant name>-<pid>"
+  double tick_hz = 20.0;         ///< [Hz] OFFLINE checks (1 s limit: raised within 50 ms of it)
+  double status_hz = 1.0;        ///< [Hz] FleetStatus rate
+  double log_interval_s = 10.0;  ///< [s] fleet state log line; 0: never
+};
+
+/// Throws std::invalid_argument naming the field at fault.
+void validate(const FleetMonitorConfig& config);
+
+struct FleetMonitorStats {
+  std::uint64_t alerts_written = 0;
+  std::uint64_t status_written = 0;
+  std::uint64_t write_failures = 0;
+  std::uint64_t take_failures = 0;
+};
+
+class FleetMonitor {
+ public:
+  /// Creates the participant and endpoints; throws naming the DDS entity at fault.
+  explicit FleetMonitor(const FleetMonitorConfig& config, const Logger& logger = {});
+  ~FleetMonitor();
+  FleetMonitor(const FleetMonitor&) = delete;
+  FleetMonitor& operator=(const FleetMonitor&) = delete;
+
+  /// Ticks the model, publishes status and logs until stop().
+  void run();
+  /// Thread-safe; run() returns soon after.
+  void stop();
+
+  FleetSnapshot snapshot() const;
+  FleetMonitorStats stats() const;
+  const std::string& monitorId() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace duloc::monitor

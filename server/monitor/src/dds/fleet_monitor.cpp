@@ -1,0 +1,253 @@
+// The FleetMonitor role: DDS readers feeding the FleetModel, alert and status writers, the
+// periodic tick and the fleet log line (see fleet_monitor.hpp).
+#include "duloc/monitor/fleet_monitor.hpp"
+
+#include <fleetPubSubTypes.h>
+#include <map_servicePubSubTypes.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <mutex>
+#include <stdexcept>
+
+#include "duloc/fleet/fleet_qos.hpp"
+#include "duloc/fleet/fleet_topic.hpp"
+#include "duloc/fleet/topics.hpp"
+#include "duloc/map_service/catalog_msgs.hpp"
+#include "duloc/monitor/wire_conversions.hpp"
+#include "fleet_log_line.hpp"
+
+namespace duloc::monitor {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+StampNs wallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+template <typename T>
+T* required(T* entity, const std::string& what) {
+  if (entity == nullptr) throw std::runtime_error("fleet monitor: cannot create " + what);
+  return entity;
+}
+
+/// Takes every available sample of `reader`; `handle(sample, writer_id)` for the valid ones.
+template <typename Sample, typename Handle>
+std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
+  Sample sample;
+  dds::SampleInfo info;
+  std::uint64_t taken = 0;
+  while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    handle(sample, writerId(info.sample_identity.writer_guid().guidPrefix.value));
+    ++taken;
+  }
+  return taken;
+}
+
+}  // namespace
+
+void validate(const FleetMonitorConfig& config) {
+  map_service::validate(config.participant);
+  validate(config.model);
+  if (!(config.tick_hz > 0.0)) throw std::invalid_argument("fleet monitor: tick_hz must be > 0");
+  if (!(config.status_hz > 0.0)) {
+    throw std::invalid_argument("fleet monitor: status_hz must be > 0");
+  }
+  if (!(config.log_interval_s >= 0.0)) {
+    throw std::invalid_argument("fleet monitor: log_interval_s must be >= 0");
+  }
+}
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
+struct FleetMonitor::Impl final : public dds::DataReaderListener {
+  FleetMonitorConfig config;
+  Logger logger;
+  std::string monitor_id;
+  mutable std::mutex model_mutex;
+  FleetModel model;
+  map_service::MapParticipant participant;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  dds::DataReader* pose_reader = nullptr;
+  dds::DataReader* health_reader = nullptr;
+  dds::DataReader* manifest_reader = nullptr;
+  dds::DataWriter* alert_writer = nullptr;
+  dds::DataWriter* status_writer = nullptr;
+  mutable std::mutex stats_mutex;
+  FleetMonitorStats stats;
+  std::mutex stop_mutex;
+  std::condition_variable stop_cv;
+  bool stopping = false;
+
+  Impl(const FleetMonitorConfig& c, const Logger& l)
+      : config(c),
+        logger(l),
+        monitor_id(c.monitor_id.empty() ? c.participant.name + "-" + std::to_string(::getpid())
+                                        : c.monitor_id),
+        model(c.model, l),
+        participant(c.participant, l) {
+    auto* p = participant.participant();
+    publisher = required(p->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
+    subscriber = required(p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    auto* pose_topic =
+        fleet::fleetTopic(p, fleet::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
+    auto* health_topic =
+        fleet::fleetTopic(p, fleet::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
+    auto* alert_topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new msg::FleetAlertPubSubType());
+    auto* status_topic =
+        fleet::fleetTopic(p, fleet::kStatusTopic, new msg::FleetStatusPubSubType());
+    alert_writer = required(publisher->create_datawriter(
+                                alert_topic, fleet::writerQos(fleet::FleetEndpoint::kAlertWriter,
+                                                              *publisher)),
+                            "alert writer");
+    status_writer = required(publisher->create_datawriter(
+                                 status_topic, fleet::writerQos(fleet::FleetEndpoint::kStatusWriter,
+                                                                *publisher)),
+                             "status writer");
+    const auto mask = dds::StatusMask::data_available();
+    pose_reader = required(
+        subscriber->create_datareader(
+            pose_topic, fleet::readerQos(fleet::FleetEndpoint::kPoseReader, *subscriber), this,
+            mask),
+        "pose reader");
+    health_reader = required(
+        subscriber->create_datareader(
+            health_topic, fleet::readerQos(fleet::FleetEndpoint::kHealthReader, *subscriber), this,
+            mask),
+        "health reader");
+    manifest_reader = participant.createReader(map_service::Endpoint::kManifestReader, this);
+    logger.info("monitor {} on domain {} ({})", monitor_id, c.participant.domain_id,
+                participant.qosSource());
+  }
+
+  ~Impl() override {
+    // Readers first: no callback may run into a half-destroyed object.
+    for (auto* reader : {pose_reader, health_reader}) {
+      if (reader != nullptr) subscriber->delete_datareader(reader);
+    }
+    if (manifest_reader != nullptr) {
+      // The map participant's subscriber owns it; get_subscriber() only hands it out as const.
+      auto* owner = const_cast<dds::Subscriber*>(manifest_reader->get_subscriber());
+      owner->delete_datareader(manifest_reader);
+    }
+  }
+
+  void on_data_available(dds::DataReader* reader) override {
+    std::uint64_t taken = 0;
+    if (reader == pose_reader) {
+      taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, std::uint64_t writer) {
+        feed([&](StampNs now) { return model.onPose(fromWire(sample, writer), now); });
+      });
+    } else if (reader == health_reader) {
+      taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, std::uint64_t writer) {
+        feed([&](StampNs now) { return model.onHealth(fromWire(sample, writer), now); });
+      });
+    } else if (reader == manifest_reader) {
+      taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, std::uint64_t) {
+        const auto catalog = map_service::fromMsg(sample);
+        feed([&](StampNs now) { return model.onManifest(fromCatalog(catalog), now); });
+      });
+    }
+    if (taken == 0) {
+      std::lock_guard<std::mutex> lock(stats_mutex);
+      ++stats.take_failures;
+    }
+  }
+
+  /// Runs one model update under the lock, then writes the alerts it returned.
+  template <typename Update>
+  void feed(Update&& update) {
+    std::vector<Alert> alerts;
+    {
+      std::lock_guard<std::mutex> lock(model_mutex);
+      alerts = update(wallNowNs());
+    }
+    publish(alerts);
+  }
+
+  void publish(const std::vector<Alert>& alerts) {
+    for (const auto& alert : alerts) {
+      auto sample = toWire(alert);
+      const bool ok = alert_writer->write(&sample);
+      std::lock_guard<std::mutex> lock(stats_mutex);
+      ++(ok ? stats.alerts_written : stats.write_failures);
+    }
+  }
+
+  void publishStatus(const FleetSnapshot& snapshot) {
+    auto sample = toWire(snapshot, monitor_id);
+    const bool ok = status_writer->write(&sample);
+    std::lock_guard<std::mutex> lock(stats_mutex);
+    ++(ok ? stats.status_written : stats.write_failures);
+  }
+
+  FleetSnapshot snapshot() const {
+    std::lock_guard<std::mutex> lock(model_mutex);
+    return model.snapshot(wallNowNs());
+  }
+};
+#pragma GCC diagnostic pop
+
+FleetMonitor::FleetMonitor(const FleetMonitorConfig& config, const Logger& logger) {
+  validate(config);
+  impl_ = std::make_unique<Impl>(config, logger);
+}
+
+FleetMonitor::~FleetMonitor() = default;
+
+void FleetMonitor::run() {
+  using Clock = std::chrono::steady_clock;
+  const auto tick_period = std::chrono::duration<double>(1.0 / impl_->config.tick_hz);
+  const auto status_period = std::chrono::duration<double>(1.0 / impl_->config.status_hz);
+  const auto log_period = std::chrono::duration<double>(impl_->config.log_interval_s);
+  auto next_tick = Clock::now();
+  auto next_status = next_tick;
+  auto next_log = next_tick + log_period;
+  std::unique_lock<std::mutex> lock(impl_->stop_mutex);
+  while (!impl_->stopping) {
+    impl_->feed([this](StampNs now) { return impl_->model.tick(now); });
+    const auto now = Clock::now();
+    if (now >= next_status) {
+      impl_->publishStatus(impl_->snapshot());
+      next_status += std::chrono::duration_cast<Clock::duration>(status_period);
+    }
+    if (impl_->config.log_interval_s > 0.0 && now >= next_log) {
+      impl_->logger.info("{}", fleetLogLine(impl_->snapshot()));
+      next_log += std::chrono::duration_cast<Clock::duration>(log_period);
+    }
+    next_tick += std::chrono::duration_cast<Clock::duration>(tick_period);
+    if (next_tick < now) next_tick = now;  // fell behind: do not burst
+    impl_->stop_cv.wait_until(lock, next_tick, [this] { return impl_->stopping; });
+  }
+  const auto s = stats();
+  impl_->logger.info("stopped: {} alert samples and {} status samples written, {} write failures",
+                     s.alerts_written, s.status_written, s.write_failures);
+}
+
+void FleetMonitor::stop() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->stop_mutex);
+    impl_->stopping = true;
+  }
+  impl_->stop_cv.notify_all();
+}
+
+FleetSnapshot FleetMonitor::snapshot() const { return impl_->snapshot(); }
+
+FleetMonitorStats FleetMonitor::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->stats_mutex);
+  return impl_->stats;
+}
+
+const std::string& FleetMonitor::monitorId() const { return impl_->monitor_id; }
+
+}  // namespace duloc::monitor
