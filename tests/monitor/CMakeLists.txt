@@ -5,3 +5,25 @@ duloc_add_test(test_monitor_core
           test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp
   LIBS duloc_fleet_monitor_core)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The scripted fleet (a test program) and the multi-process tests with real processes.
+add_executable(monitor_fleet_script monitor_fleet_script.cpp fleet_script_events.cpp)
+target_link_libraries(monitor_fleet_script PRIVATE duloc_fleet_dds duloc_map_dds CLI11::CLI11
+                                                   nlohmann_json::nlohmann_json)
+duloc_target_defaults(monitor_fleet_script)
+
+pkg_check_modules(MONITOR_TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_library(duloc_monitor_test_processes STATIC monitor_processes.cpp)
+target_include_directories(duloc_monitor_test_processes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(duloc_monitor_test_processes PUBLIC duloc_map_service_test_support
+                                                          GTest::gtest)
+target_compile_definitions(duloc_monitor_test_processes PUBLIC
+  DULOC_MAPSERVER_BIN="$<TARGET_FILE:duloc-mapserver>"
+  DULOC_MONITOR_BIN="$<TARGET_FILE:duloc-monitor>"
+  DULOC_FLEET_SCRIPT_BIN="$<TARGET_FILE:monitor_fleet_script>")
+duloc_target_defaults(duloc_monitor_test_processes)
+
+duloc_add_test(test_monitor_processes
+  SOURCES test_monitor_processes.cpp
+  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+add_dependencies(test_monitor_processes duloc-mapserver duloc-monitor monitor_fleet_script)

@@ -1,0 +1,77 @@
+// The multi-process fixture (see monitor_processes.hpp).
+#include "monitor_processes.hpp"
+
+#include <regex>
+#include <thread>
+
+namespace duloc::monitor::testing {
+
+using std::chrono::milliseconds;
+
+void MonitorProcessFixture::SetUp() {
+  domain_ = mst::testDomain();
+  mst::SyntheticStoreParams params;
+  params.tiles_x = 4;
+  params.tiles_y = 2;
+  params.points_per_tile = 500;
+  mst::writeSyntheticStore(dir_.path() / "tiles", params);
+}
+
+void MonitorProcessFixture::TearDown() {
+  for (auto& p : processes_) {
+    if (p->running()) {
+      shm_.merge(p->mappedShmFiles());
+      p->wait(milliseconds(0));  // kills what is left
+    }
+  }
+  processes_.clear();
+  mst::removeShmFiles(shm_, domain_);
+}
+
+mst::ChildProcess& MonitorProcessFixture::spawn(const std::string& name,
+                                                std::vector<std::string> argv) {
+  argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
+  processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
+                                                           dir_.path() / (name + ".err")));
+  return *processes_.back();
+}
+
+mst::ChildProcess& MonitorProcessFixture::startMapServer() {
+  return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", (dir_.path() / "tiles").string()});
+}
+
+mst::ChildProcess& MonitorProcessFixture::startMonitor(const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{DULOC_MONITOR_BIN, "--http", "0", "--log-interval", "2"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return spawn("monitor", argv);
+}
+
+mst::ChildProcess& MonitorProcessFixture::startScript(int vehicles, double duration_s,
+                                                      const std::vector<std::string>& events) {
+  std::vector<std::string> argv{DULOC_FLEET_SCRIPT_BIN, "--vehicles", std::to_string(vehicles),
+                                "--duration", std::to_string(duration_s)};
+  for (const auto& e : events) argv.insert(argv.end(), {"--event", e});
+  return spawn("script", argv);
+}
+
+bool MonitorProcessFixture::waitForLog(mst::ChildProcess& p, const std::string& text,
+                                       milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (p.errors().find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > deadline || !p.running()) {
+      return p.errors().find(text) != std::string::npos;
+    }
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  return true;
+}
+
+int MonitorProcessFixture::waitForHttpPort(mst::ChildProcess& monitor) {
+  if (!waitForLog(monitor, "http port ", milliseconds(30000))) return -1;
+  std::smatch match;
+  const std::string errors = monitor.errors();
+  if (!std::regex_search(errors, match, std::regex("http port ([0-9]+)"))) return -1;
+  return std::stoi(match[1]);
+}
+
+}  // namespace duloc::monitor::testing
