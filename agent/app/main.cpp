@@ -15,6 +15,8 @@
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/tum.hpp"
+#include "duloc/map_service/dds_qos.hpp"
+#include "live_agent.hpp"
 
 namespace {
 
@@ -69,9 +71,13 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
   const auto& counters = run.estimator().counters();
   double prior = 0.0;
   double local = 0.0;
+  double points = 0.0;
+  double voxel = 0.0;
   for (const auto& report : summary.reports) {
     prior += report.update.matches[0];
     local += report.update.matches[1];
+    points += static_cast<double>(report.points_used);
+    voxel += report.voxel_size;
   }
   const double n = std::max<double>(1.0, static_cast<double>(summary.reports.size()));
   const nlohmann::json json = {
@@ -85,6 +91,8 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"rss_mb", peakRssMb()},
       {"poses", summary.poses.size()},
       {"cv_poses", summary.cv_poses},
+      {"points_mean", points / n},
+      {"voxel_size_mean_m", voxel / n},
       {"prior_matches_mean", prior / n},
       {"local_matches_mean", local / n},
       {"non_finite_points", summary.non_finite_points},
@@ -126,18 +134,41 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"duloc-agent: DuLoc localization of one vehicle (offline on a bag)"};
+  CLI::App app{
+      "duloc-agent: DuLoc localization of one vehicle. Offline: --bag --tiles --out (no DDS, as fast "
+      "as possible). Live: --vehicle --source (the fleet topics over DDS)"};
   Options options;
-  app.add_option("--bag", options.bag, "rosbag2 directory with /lidar/points, /imu/data, /initialpose")->required();
-  app.add_option("--tiles", options.tiles, "prior-map tile store directory")->required();
+  duloc::agent_app::LiveOptions live;
+  app.add_option("--bag", options.bag, "offline: rosbag2 directory with /lidar/points, /imu/data, /initialpose");
+  app.add_option("--tiles", options.tiles, "offline: prior-map tile store directory");
   app.add_option("--mode", options.mode, "dual (prior + local map), lio (local map only), map (prior map only)")
       ->check(CLI::IsMember({"dual", "lio", "map"}))
       ->capture_default_str();
-  app.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)")->required();
+  app.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)");
   app.add_option("--stats", options.stats, "run statistics (JSON)");
-  app.add_option("--initial-pose", options.initial_pose, "start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");
+  app.add_option("--initial-pose", options.initial_pose, "offline: start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");
   app.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
+  app.add_option("--vehicle", live.vehicle, "live: vehicle id (DDS key, rt/duloc/<id>/odom)")->capture_default_str();
+  auto* source = app.add_option("--source", live.source, "live: bag:DIR (replayed at --rate) or sim:KEY=VALUE,...");
+  app.add_option("--map-server", live.map_server, "live: dds (the tile service) or dir:TILES")->capture_default_str();
+  app.add_option("--domain", live.domain, "live: DDS domain 0..232")->capture_default_str();
+  app.add_option("--rate", live.rate, "live: replay speed (2: twice real time, 0: as fast as possible)")->capture_default_str();
+  app.add_option("--profiles", live.profiles, "live: Fast DDS XML profiles (default: deploy/fastdds/duloc_profiles.xml)");
+  app.add_option("--fault", live.faults, "live: extrinsic-yaw:DEG or silent-after:S (repeatable)");
+  app.add_option("--start-timeout", live.start_timeout_s, "live: [s] for the manifest and the start tiles")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (*source) {
+    live.mode = options.mode;
+    live.out = options.out;
+    live.stats = options.stats;
+    live.log_level = options.log_level;
+    if (live.profiles.empty()) live.profiles = duloc::map_service::defaultProfilesFile();
+    return duloc::agent_app::runLive(live);
+  }
+  if (options.bag.empty() || options.tiles.empty() || options.out.empty()) {
+    std::cerr << "duloc-agent: give --bag, --tiles and --out (offline) or --source (live)\n";
+    return 2;
+  }
   try {
     return run(options);
   } catch (const std::exception& error) {

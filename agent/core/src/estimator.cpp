@@ -70,7 +70,10 @@ void Estimator::processImu(const ImuSample& sample) {
 }
 
 SweepReport Estimator::processSweep(const LidarSweep& sweep) {
-  PreprocessedSweep input = preprocessSweep(sweep, params_.preprocess);
+  PreprocessParams thinning = params_.preprocess;
+  thinning.voxel_size = voxel_size_ > 0.0 ? voxel_size_ : params_.preprocess.voxel_size;
+  PreprocessedSweep input = preprocessSweep(sweep, thinning);
+  voxel_size_ = nextVoxelSize(thinning.voxel_size, input.points.size(), params_.preprocess);
   StampNs end_stamp = sweep.stamp + fromSeconds(input.end_time);
   // IMU samples stamped after the sweep's last point may already be in (same arrival time): then
   // the sweep is deskewed to the filter's time instead. Older sweeps are out of order.
@@ -110,6 +113,7 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
 SweepReport Estimator::finishSweep(SweepReport report, PreprocessedSweep input) {
   report.used = true;
   report.points_used = input.points.size();
+  report.voxel_size = input.voxel_size;
   report.local_map_points = local_map_.size();
   last_sweep_points_ = std::move(input.points);  // the report keeps the counts, not the points
   input.points.clear();

@@ -22,6 +22,8 @@ void EstimatorParams::validate() const {
   require(prior_gate > 0.0 && local_gate > 0.0, "prior_gate/local_gate", "must be > 0 m");
   require(local_neighbours >= 3, "local_neighbours", "must be >= 3");
   require(preprocess.voxel_size > 0.0, "preprocess.voxel_size", "must be > 0 m");
+  require(preprocess.max_voxel_size >= preprocess.voxel_size, "preprocess.max_voxel_size",
+          "must be >= preprocess.voxel_size");
   require(preprocess.min_range >= 0.0 && preprocess.max_range > preprocess.min_range, "preprocess range",
           "must satisfy 0 <= min_range < max_range");
   require(evidence_cell > 0.0, "evidence_cell", "must be > 0 m");

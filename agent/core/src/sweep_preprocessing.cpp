@@ -16,6 +16,12 @@ struct VoxelHash {
   }
 };
 
+/// floor() of a value within int range, in two instructions.
+inline int floorToInt(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < static_cast<double>(i) ? 1 : 0);
+}
+
 constexpr double kMaxPointTime = 0.2;  // [s] a 10 Hz sweep spans 0.1 s; beyond twice that is corrupt
 
 }  // namespace
@@ -23,6 +29,7 @@ constexpr double kMaxPointTime = 0.2;  // [s] a 10 Hz sweep spans 0.1 s; beyond 
 PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParams& params) {
   PreprocessedSweep out;
   out.input_points = sweep.points.size();
+  out.voxel_size = params.voxel_size;
   struct Best {
     std::size_t index;
     double distance2;
@@ -50,8 +57,7 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
     }
     out.end_time = std::max(out.end_time, static_cast<double>(point.time));
     const Eigen::Vector3d scaled = p * inverse;
-    const Eigen::Vector3i key(static_cast<int>(std::floor(scaled.x())), static_cast<int>(std::floor(scaled.y())),
-                              static_cast<int>(std::floor(scaled.z())));
+    const Eigen::Vector3i key(floorToInt(scaled.x()), floorToInt(scaled.y()), floorToInt(scaled.z()));
     const double distance2 = (scaled - key.cast<double>() - Eigen::Vector3d::Constant(0.5)).squaredNorm();
     const auto [it, inserted] = voxels.try_emplace(key, Best{i, distance2});
     if (!inserted && distance2 < it->second.distance2) it->second = Best{i, distance2};
@@ -62,6 +68,14 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
     out.points.push_back({Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time)});
   }
   return out;
+}
+
+double nextVoxelSize(double used, std::size_t points, const PreprocessParams& params) {
+  if (params.max_points == 0 || points == 0) return params.voxel_size;
+  const double target = 0.9 * static_cast<double>(params.max_points);
+  const double wanted = used * std::sqrt(static_cast<double>(points) / target);
+  const double next = 0.5 * (used + wanted);
+  return std::clamp(next, params.voxel_size, std::max(params.voxel_size, params.max_voxel_size));
 }
 
 }  // namespace duloc::core

@@ -28,6 +28,7 @@ struct SweepReport {
   bool constant_velocity = false;    ///< propagated by the CV model (no IMU)
   PreprocessedSweep input;           ///< counts of dropped points (points themselves cleared)
   std::size_t points_used = 0;
+  double voxel_size = 0.0;           ///< [m] thinning edge this sweep used
   UpdateReport update;
   std::map<CellIndex, ChangeEvidence> change_evidence;  ///< per evidence cell (dual mode)
   std::size_t local_map_points = 0;
@@ -96,6 +97,7 @@ class Estimator {
   StateHistory history_;
   InputCounters counters_;
   std::uint64_t frame_ = 0;
+  double voxel_size_ = 0.0;  ///< [m] thinning edge for the next sweep (point budget, see PreprocessParams)
   std::vector<TimedPoint> last_sweep_points_;
 };
 
