@@ -31,6 +31,45 @@ TEST(SweepPreprocessing, DropsBadPointsAndThinsByVoxel) {
   EXPECT_NEAR(out.end_time, 0.099, 1e-6);
 }
 
+/// A wall of points every 5 cm, 40 m x 10 m at x = 20 m: thinned, ~ (40 / edge) x (10 / edge) points.
+LidarSweep denseWall() {
+  LidarSweep sweep;
+  for (int iy = -400; iy < 400; ++iy) {
+    for (int iz = -100; iz < 100; ++iz) {
+      sweep.points.push_back({20.0F, 0.05F * static_cast<float>(iy), 0.05F * static_cast<float>(iz), 1.0F, 0, 0.05F});
+    }
+  }
+  return sweep;
+}
+
+TEST(SweepPreprocessing, PointBudgetCoarsensTheVoxelsUntilTheSweepFits) {
+  PreprocessParams params;
+  params.max_points = 100;
+  const LidarSweep wall = denseWall();
+  double edge = params.voxel_size;
+  std::size_t points = 0;
+  for (int sweep = 0; sweep < 12; ++sweep) {
+    PreprocessParams used = params;
+    used.voxel_size = edge;
+    points = preprocessSweep(wall, used).points.size();
+    edge = nextVoxelSize(edge, points, params);
+  }
+  EXPECT_GT(edge, params.voxel_size);
+  EXPECT_LE(edge, params.max_voxel_size);
+  EXPECT_LE(points, params.max_points * 6 / 5);  // a soft budget: edges quantise the count
+  EXPECT_GE(points, params.max_points / 2);
+  // A sparse scene brings the edge back down to voxel_size, never below.
+  EXPECT_DOUBLE_EQ(nextVoxelSize(params.voxel_size, 10, params), params.voxel_size);
+  double shrinking = params.max_voxel_size;
+  for (int i = 0; i < 20; ++i) shrinking = nextVoxelSize(shrinking, 10, params);
+  EXPECT_DOUBLE_EQ(shrinking, params.voxel_size);
+  // No budget: always voxel_size; never beyond max_voxel_size.
+  params.max_points = 0;
+  EXPECT_DOUBLE_EQ(nextVoxelSize(2.0, 1000000, params), params.voxel_size);
+  params.max_points = 1;
+  EXPECT_DOUBLE_EQ(nextVoxelSize(params.max_voxel_size, 1000000, params), params.max_voxel_size);
+}
+
 TEST(MotionCompensation, RestoresAStraightWall) {
   State x0;
   x0.v_map = Eigen::Vector3d(6.0, 0.0, 0.0);

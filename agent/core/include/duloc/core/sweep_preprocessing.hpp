@@ -15,7 +15,7 @@ struct PreprocessParams {
   double min_range = 2.0;      ///< [m] nearer returns (the own vehicle's fittings, rain) are dropped
   double max_range = 100.0;    ///< [m]
   double voxel_size = 1.3;     ///< [m] one point per voxel of this edge (the smallest edge used)
-  /// Point budget of a thinned sweep: above it the voxel edge grows for the next sweeps (dense
+  /// Soft point budget of a thinned sweep: above it the voxel edge grows for the next sweeps (dense
   /// scenery costs no more than the budget), back down to voxel_size when the scene thins out.
   /// 0: no budget, always voxel_size.
   std::size_t max_points = 2500;
