@@ -1,8 +1,17 @@
-# duloc_agent_fleet: the agent as a member of the fleet: health accumulation into the 1 Hz
-# VehicleHealth, sensor sources paced to the clock, the Agent role (estimator + tiles + fleet
-# topics over one DDS participant).
+# duloc_agent_fleet: the agent as a member of the fleet: the prior-map consistency check and the
+# health state per sweep, the 1 Hz VehicleHealth, sensor sources replayed against the clock, the
+# tiles of the tile client in the estimator's prior map, and the Agent role (estimator + tiles +
+# fleet topics over one DDS participant).
 add_library(duloc_agent_fleet
-  src/health_accumulator.cpp)
+  src/agent.cpp
+  src/agent_outputs.cpp
+  src/health_accumulator.cpp
+  src/paced_source.cpp
+  src/prior_map_feed.cpp
+  src/source_spec.cpp
+  src/vehicle_reporter.cpp)
 target_include_directories(duloc_agent_fleet PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_agent_fleet PUBLIC duloc_agent_runtime duloc_fleet_dds duloc_map_tiles)
+target_link_libraries(duloc_agent_fleet
+  PUBLIC duloc_agent_runtime duloc_fleet_dds duloc_map_tiles duloc_tile_client duloc_sim_app
+  PRIVATE duloc_bag duloc_trajectory_io nlohmann_json::nlohmann_json)
 duloc_target_defaults(duloc_agent_fleet)

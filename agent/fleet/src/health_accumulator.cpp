@@ -11,15 +11,17 @@ namespace duloc::agent_fleet {
 
 namespace {
 
-double median(std::vector<double> values) {
+double ratio(int part, int whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+}  // namespace
+
+double medianOf(std::vector<double> values) {
   if (values.empty()) return 0.0;
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
   return *mid;
-}
-
-double ratio(int part, int whole) {
-  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
 }
 
 msg::HealthState toMsg(core::HealthState state) {
@@ -37,8 +39,6 @@ msg::HealthState toMsg(core::HealthState state) {
   }
   return msg::HEALTH_LOST;
 }
-
-}  // namespace
 
 HealthAccumulator::HealthAccumulator(std::string vehicle_id, msg::LocalizationMode mode,
                                      const HealthAccumulatorParams& params)
@@ -140,10 +140,10 @@ msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerd
   h.max_pose_jump_m(in.max_jump);
   h.imu_rate_hz(imuRateHz(now));
   h.lidar_rate_hz(lidarRateHz(now));
-  h.frame_ms_median(median(in.frame_ms));
+  h.frame_ms_median(medianOf(in.frame_ms));
   h.frame_ms_max(in.frame_ms.empty() ? 0.0
                                      : *std::max_element(in.frame_ms.begin(), in.frame_ms.end()));
-  h.latency_ms(median(in.latency_ms));
+  h.latency_ms(medianOf(in.latency_ms));
   h.cv_poses(cv_poses_);
   h.bad_input(bad_input_);
   h.manifest_version(tiles_.manifest_version);

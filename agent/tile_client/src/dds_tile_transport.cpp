@@ -150,21 +150,39 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
 
 #pragma GCC diagnostic pop
 
+/// Fast DDS 2.9 hands out an endpoint's publisher / subscriber as const only, though deleting the
+/// endpoint needs it.
+template <typename Entity>
+Entity* mutable_of(const Entity* entity) {
+  return const_cast<Entity*>(entity);
+}
+
 }  // namespace
 
 struct DdsTileTransport::Impl {
-  Impl(const map_service::MapParticipantConfig& config, std::string id, const Logger& log)
-      : client_id(std::move(id)), logger(log), listener(client_id, log), participant(config, log) {
-    request_writer = participant.createWriter(map_service::Endpoint::kRequestWriter, &listener);
-    reply_reader = participant.createReader(map_service::Endpoint::kReplyReader, &listener);
-    describe =
-        "dds:domain " + std::to_string(config.domain_id) + " (" + participant.qosSource() + ")";
+  Impl(std::shared_ptr<map_service::MapParticipant> shared, std::string id, const Logger& log)
+      : client_id(std::move(id)),
+        logger(log),
+        listener(client_id, log),
+        participant(std::move(shared)) {
+    request_writer = participant->createWriter(map_service::Endpoint::kRequestWriter, &listener);
+    reply_reader = participant->createReader(map_service::Endpoint::kReplyReader, &listener);
+    describe = "dds:domain " + std::to_string(participant->participant()->get_domain_id()) + " (" +
+               participant->qosSource() + ")";
+  }
+
+  ~Impl() {
+    // The participant may outlive this transport: its entities must not outlive the listener.
+    for (dds::DataReader* reader : {reply_reader, manifest_reader}) {
+      if (reader != nullptr) mutable_of(reader->get_subscriber())->delete_datareader(reader);
+    }
+    mutable_of(request_writer->get_publisher())->delete_datawriter(request_writer);
   }
 
   std::string client_id;
   Logger logger;
   Listener listener;  // declared before participant: outlives the entities using it
-  map_service::MapParticipant participant;
+  std::shared_ptr<map_service::MapParticipant> participant;
   dds::DataWriter* request_writer = nullptr;
   dds::DataReader* reply_reader = nullptr;
   dds::DataReader* manifest_reader = nullptr;
@@ -174,7 +192,13 @@ struct DdsTileTransport::Impl {
 
 DdsTileTransport::DdsTileTransport(const map_service::MapParticipantConfig& participant,
                                    std::string client_id, const Logger& logger)
-    : impl_(std::make_unique<Impl>(participant, std::move(client_id), logger)) {}
+    : impl_(
+          std::make_unique<Impl>(std::make_shared<map_service::MapParticipant>(participant, logger),
+                                 std::move(client_id), logger)) {}
+
+DdsTileTransport::DdsTileTransport(std::shared_ptr<map_service::MapParticipant> participant,
+                                   std::string client_id, const Logger& logger)
+    : impl_(std::make_unique<Impl>(std::move(participant), std::move(client_id), logger)) {}
 
 DdsTileTransport::~DdsTileTransport() { stop(); }
 
@@ -183,7 +207,7 @@ void DdsTileTransport::start(CatalogHandler on_catalog, ResponseHandler on_respo
   if (impl_->manifest_reader == nullptr) {
     // Created after the handlers are set: the durable manifest arrives right at creation.
     impl_->manifest_reader =
-        impl_->participant.createReader(map_service::Endpoint::kManifestReader, &impl_->listener);
+        impl_->participant->createReader(map_service::Endpoint::kManifestReader, &impl_->listener);
   }
 }
 

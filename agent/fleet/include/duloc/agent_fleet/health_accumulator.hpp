@@ -20,6 +20,10 @@
 
 namespace duloc::agent_fleet {
 
+msg::HealthState toMsg(core::HealthState state);
+/// The median (upper for an even count); 0 for none.
+double medianOf(std::vector<double> values);
+
 struct HealthAccumulatorParams {
   double rate_window_s = 1.0;     ///< [s] of sensor time over which rates are counted
   double evidence_cell_m = 50.0;  ///< [m] grid of core::SweepReport::change_evidence

@@ -18,6 +18,11 @@ class DdsTileTransport final : public TileTransport {
   /// `client_id` goes into every request (e.g. "IGV07"); throws naming the DDS entity at fault.
   DdsTileTransport(const map_service::MapParticipantConfig& participant, std::string client_id,
                    const Logger& logger = {});
+  /// On a participant shared with other topics (the agent's fleet topics): one participant per
+  /// vehicle, one discovery. The transport deletes its own entities, the last owner the
+  /// participant.
+  DdsTileTransport(std::shared_ptr<map_service::MapParticipant> participant, std::string client_id,
+                   const Logger& logger = {});
   ~DdsTileTransport() override;
 
   void start(CatalogHandler on_catalog, ResponseHandler on_response) override;

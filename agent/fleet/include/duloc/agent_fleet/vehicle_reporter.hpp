@@ -1,0 +1,89 @@
+// What the vehicle tells the fleet, decided on the estimator's thread: every 5th 100 Hz pose as
+// VehiclePose and ROS 2 odometry (20 Hz), and once per second of sensor time the VehicleHealth
+// with the classifier's state. Per sweep it runs the prior-map consistency check and feeds the
+// classifier. Publishing goes through a sink, so the reporter is tested without DDS.
+#pragma once
+
+#include <fleet.h>
+#include <ros2_msgs.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "duloc/agent_fleet/health_accumulator.hpp"
+#include "duloc/core/estimator.hpp"
+#include "duloc/core/health_classifier.hpp"
+#include "duloc/core/map_check.hpp"
+
+namespace duloc::agent_fleet {
+
+struct ReporterParams {
+  std::string vehicle_id = "IGV01";
+  core::MatchMode mode = core::MatchMode::kDual;
+  int pose_decimation = 5;       ///< every n-th 100 Hz pose goes out (20 Hz)
+  double health_period_s = 1.0;  ///< [s] of sensor time between health reports
+  double silent_after_s =
+      -1.0;  ///< [s] of sensor time after the first frame: stop publishing (fault); < 0 never
+  core::HealthParams health;
+  core::MapCheckParams map_check;
+  HealthAccumulatorParams accumulator;
+};
+
+/// Where the samples go (the DDS writers in the agent, vectors in tests).
+struct ReporterSink {
+  std::function<void(msg::VehiclePose&)> pose;
+  std::function<void(nav_msgs::msg::Odometry&)> odometry;
+  std::function<void(msg::VehicleHealth&)> health;
+};
+
+struct ReporterCounters {
+  std::uint64_t poses_published = 0;
+  std::uint64_t health_published = 0;
+  std::uint64_t map_checks = 0;
+  std::uint64_t suppressed = 0;  ///< samples held back by the silent-after fault
+};
+
+class VehicleReporter {
+ public:
+  /// `estimator` and `prior` (may be null) must outlive the reporter.
+  VehicleReporter(const ReporterParams& params, const core::Estimator& estimator,
+                  const core::PriorMap* prior, ReporterSink sink);
+
+  /// Every frame, with its arrival stamp (sensor clock): rates and the 1 Hz health tick.
+  void onImu(StampNs arrival);
+  void onLidar(StampNs arrival);
+  /// After a sweep went through the estimator.
+  void onSweep(const core::SweepReport& report, double frame_ms, double latency_ms);
+  /// Every 100 Hz pose of the on-board stream.
+  void onPose(const StampedPose& pose, bool constant_velocity);
+  /// Sensor time advanced to `now`: publishes health when due.
+  void tick(StampNs now);
+  void setTiles(TileUsage usage) { accumulator_.setTiles(std::move(usage)); }
+  void setBadInput(std::uint64_t total) { accumulator_.setBadInput(total); }
+
+  const core::HealthVerdict& verdict() const { return classifier_.verdict(); }
+  const ReporterCounters& counters() const { return counters_; }
+
+ private:
+  core::HealthInput healthInput(StampNs now) const;
+  bool silenced(StampNs now);
+  msg::LocalizationMode modeMsg() const;
+
+  ReporterParams params_;
+  const core::Estimator& estimator_;
+  const core::PriorMap* prior_;
+  ReporterSink sink_;
+  HealthAccumulator accumulator_;
+  core::HealthClassifier classifier_;
+  ReporterCounters counters_;
+  std::uint64_t poses_seen_ = 0;
+  std::uint64_t pose_seq_ = 0;
+  StampNs first_stamp_ = -1;
+  StampNs next_health_ = 0;
+  StampNs last_sweep_end_ = 0;
+  bool have_sweep_ = false;
+  core::SweepReport last_report_;
+};
+
+}  // namespace duloc::agent_fleet

@@ -1,0 +1,225 @@
+// The Agent role (see agent.hpp): one session wires the participant, tile client, sensor source,
+// estimator and reporter; run() feeds it frames until the source ends or stop().
+#include "duloc/agent_fleet/agent.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "duloc/agent/localization_run.hpp"
+#include "duloc/agent_fleet/agent_outputs.hpp"
+#include "duloc/agent_fleet/prior_map_feed.hpp"
+#include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/fleet/vehicle_publisher.hpp"
+#include "duloc/map_service/map_participant.hpp"
+#include "duloc/map_service/topics.hpp"
+#include "duloc/sim/sim_sensor_source.hpp"
+#include "duloc/tile_client/dds_tile_transport.hpp"
+#include "duloc/tile_client/dir_tile_transport.hpp"
+#include "duloc/tile_client/tile_client.hpp"
+
+namespace duloc::agent_fleet {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Frames read ahead (up to the start pose) first, then the source's.
+class PrefixedSource final : public SensorSource {
+ public:
+  explicit PrefixedSource(SensorSource& source) : source_(source) {}
+// GCC 12 at -O3 reports moving the SensorFrame variant into std::optional as "maybe
+// uninitialized" (the false positive sim_sensor_source.cpp notes too).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  std::optional<SensorFrame> next() override {
+    if (prefix_.empty()) return source_.next();
+    std::optional<SensorFrame> frame(std::in_place, std::move(prefix_.front()));
+    prefix_.pop_front();
+    return frame;
+  }
+#pragma GCC diagnostic pop
+  /// Reads until the first InitialPose, at most `max_frames`; returns it.
+  std::optional<InitialPose> readStartPose(std::size_t max_frames) {
+    while (prefix_.size() < max_frames) {
+      std::optional<SensorFrame> frame = source_.next();
+      if (!frame) return std::nullopt;
+      prefix_.push_back(std::move(*frame));
+      if (const auto* pose = std::get_if<InitialPose>(&prefix_.back())) return *pose;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  SensorSource& source_;
+  std::deque<SensorFrame> prefix_;
+};
+
+std::unique_ptr<tile_client::TileTransport> makeTransport(
+    const AgentConfig& config, const std::shared_ptr<map_service::MapParticipant>& participant,
+    const Logger& logger) {
+  if (config.map_server.kind == MapServerSpec::Kind::kDir) {
+    return std::make_unique<tile_client::DirTileTransport>(config.map_server.dir, 1.0, logger);
+  }
+  return std::make_unique<tile_client::DdsTileTransport>(participant, config.vehicle_id, logger);
+}
+
+core::EstimatorParams estimatorParams(const AgentConfig& config) {
+  core::EstimatorParams params;
+  params.mode = config.mode;
+  if (config.extrinsic_yaw_fault_deg != 0.0) {
+    params.T_imu_lidar.rotate(
+        Eigen::AngleAxisd(config.extrinsic_yaw_fault_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  }
+  return params;
+}
+
+std::uint64_t badInput(const core::InputCounters& c, const agent::RunSummary& summary) {
+  return c.imu_non_finite + c.imu_duplicate + c.imu_out_of_order + summary.empty_sweeps;
+}
+
+}  // namespace
+
+void validate(const AgentConfig& config) {
+  fleet::validate(fleet::VehiclePublisherConfig{config.vehicle_id, true});
+  if (config.domain_id < 0 || config.domain_id > map_service::kMaxDomainId) {
+    throw std::invalid_argument("--domain " + std::to_string(config.domain_id) + " outside 0.." +
+                                std::to_string(map_service::kMaxDomainId));
+  }
+  if (!(config.rate >= 0.0)) throw std::invalid_argument("--rate must be >= 0");
+  if (!(config.start_timeout_s > 0.0)) throw std::invalid_argument("start timeout must be > 0");
+  if (!std::isfinite(config.extrinsic_yaw_fault_deg) ||
+      std::abs(config.extrinsic_yaw_fault_deg) > 45.0) {
+    throw std::invalid_argument("--fault extrinsic-yaw must be within +-45 deg");
+  }
+}
+
+/// Everything one run owns, in construction order (destroyed in reverse: the reporter and the
+/// writers before the participant).
+struct Agent::Session {
+  Session(const AgentConfig& config, const Logger& logger)
+      : participant(std::make_shared<map_service::MapParticipant>(
+            map_service::MapParticipantConfig{
+                config.domain_id, config.vehicle_id, config.profiles_file, {}},
+            logger)),
+        tiles(clientConfig(config), makeTransport(config, participant, logger), logger),
+        publisher(participant->participant(), {config.vehicle_id, true}, logger) {}
+
+  static tile_client::TileClientConfig clientConfig(const AgentConfig& config) {
+    tile_client::TileClientConfig c;
+    c.client_id = config.vehicle_id;
+    c.selection = config.selection;
+    return c;
+  }
+
+  std::shared_ptr<map_service::MapParticipant> participant;
+  tile_client::TileClient tiles;
+  fleet::VehiclePublisher publisher;
+  core::PriorMap prior;
+  std::shared_ptr<sim::FleetSimulation> simulation;
+  std::unique_ptr<SensorSource> source;
+};
+
+Agent::Agent(const AgentConfig& config, const Logger& logger) : config_(config), logger_(logger) {
+  validate(config_);
+  config_.reporter.vehicle_id = config_.vehicle_id;
+  config_.reporter.mode = config_.mode;
+  config_.reporter.silent_after_s = config_.silent_after_s;
+}
+
+Agent::~Agent() = default;
+
+void Agent::stop() {
+  stop_requested_ = true;
+  std::lock_guard<std::mutex> lock(session_mutex_);
+  if (paced_ != nullptr) paced_->stop();
+}
+
+void Agent::run() {
+  Session s(config_, logger_);
+  if (config_.source.kind == SourceSpec::Kind::kSim) {
+    s.simulation =
+        std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
+    s.source = std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
+  } else {
+    s.source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir,
+                                                      bag::BagSensorSourceOptions{}, logger_);
+  }
+  PrefixedSource prefixed(*s.source);
+  const auto start = prefixed.readStartPose(4000);  // ~40 s of frames
+  if (!start) throw std::runtime_error("no start pose (/initialpose) in the first 40 s of frames");
+  const auto timeout = std::chrono::milliseconds(static_cast<long>(config_.start_timeout_s * 1e3));
+  if (!s.tiles.waitForManifest(timeout)) {
+    throw std::runtime_error("no tile manifest within " + std::to_string(config_.start_timeout_s) +
+                             " s (is duloc-mapserver running on domain " +
+                             std::to_string(config_.domain_id) + "?)");
+  }
+  s.tiles.update(start->pose.position, Eigen::Vector3d::Zero());
+  if (!s.tiles.waitUntilLoaded(timeout)) {
+    throw std::runtime_error("the tiles around the start pose did not load within " +
+                             std::to_string(config_.start_timeout_s) + " s (" +
+                             std::to_string(s.tiles.missingTiles().size()) + " missing)");
+  }
+  PriorMapFeed feed(s.tiles, s.prior, logger_);
+  feed.sync();
+  logger_.info("{}: {} tiles around the start ({:.1f}, {:.1f}) m, manifest v{}, {} planes",
+               config_.vehicle_id, feed.tiles(), start->pose.position.x(), start->pose.position.y(),
+               feed.usage().manifest_version, s.prior.planeCount());
+
+  agent::RunOptions run_options;
+  run_options.estimator = estimatorParams(config_);
+  agent::LocalizationRun localization(run_options, &s.prior, logger_);
+  ReporterSink sink;
+  sink.pose = [&s](msg::VehiclePose& p) { s.publisher.publish(p); };
+  sink.odometry = [&s](nav_msgs::msg::Odometry& o) { s.publisher.publish(o); };
+  sink.health = [&s](msg::VehicleHealth& h) { s.publisher.publish(h); };
+  VehicleReporter reporter(config_.reporter, localization.estimator(), &s.prior, sink);
+  reporter.setTiles(feed.usage());
+
+  PacedSource paced(prefixed, config_.rate);
+  {
+    std::lock_guard<std::mutex> lock(session_mutex_);
+    paced_ = &paced;
+    if (stop_requested_) paced.stop();
+  }
+  std::size_t poses_done = 0;
+  std::size_t reports_done = 0;
+  while (auto frame = paced.next()) {
+    const StampNs arrival = arrivalStamp(*frame);
+    localization.process(*frame);
+    const auto& summary = localization.summary();
+    const auto& estimator = localization.estimator();
+    for (; reports_done < summary.reports.size(); ++reports_done) {
+      const double frame_ms = summary.sweep_ms[reports_done];
+      const double latency_ms =
+          config_.rate > 0.0
+              ? std::chrono::duration<double, std::milli>(Clock::now() - paced.dueTime(arrival))
+                    .count()
+              : frame_ms;
+      reporter.onSweep(summary.reports[reports_done], frame_ms, latency_ms);
+      const core::State& x = estimator.state();
+      s.tiles.update(x.p_map_imu, x.v_map);
+      if (feed.sync() > 0) reporter.setTiles(feed.usage());
+    }
+    for (; poses_done < summary.poses.size(); ++poses_done) {
+      const StampedPose& pose = summary.poses[poses_done];
+      reporter.onPose(pose, estimator.imuSilentAt(pose.stamp));
+    }
+    reporter.setBadInput(badInput(estimator.counters(), summary));
+    if (std::holds_alternative<ImuSample>(*frame)) reporter.onImu(arrival);
+    if (std::holds_alternative<LidarSweep>(*frame)) reporter.onLidar(arrival);
+  }
+  {
+    std::lock_guard<std::mutex> lock(session_mutex_);
+    paced_ = nullptr;
+  }
+  logger_.info("{}: {} after {} sweeps; {} poses, {} published at 20 Hz, {} health reports{}",
+               config_.vehicle_id, paced.stopped() ? "stopped" : "source ended",
+               localization.summary().reports.size(), localization.summary().poses.size(),
+               reporter.counters().poses_published, reporter.counters().health_published,
+               reporter.counters().suppressed > 0 ? " (silent-after fault active)" : "");
+  writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+}
+
+}  // namespace duloc::agent_fleet

@@ -1,0 +1,14 @@
+# The fleet topics: conversions and QoS (unit), and duloc-agent on DDS across processes with a
+# real duloc-mapserver (the yard fixture is built once, as tests/agent/e2e_yard.sh builds it).
+duloc_add_test(test_agent_dds_fleet SOURCES test_fleet_conversions.cpp LIBS duloc_fleet_dds)
+
+duloc_add_test(test_agent_dds_processes
+  SOURCES test_agent_dds_processes.cpp fleet_test_reader.cpp
+  LIBS duloc_fleet_dds duloc_map_dds duloc_map_tiles duloc_trajectory_io
+       duloc_map_service_test_support)
+target_compile_definitions(test_agent_dds_processes PRIVATE
+  DULOC_AGENT_DDS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  DULOC_AGENT_DDS_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"
+  DULOC_AGENT_DDS_FIXTURE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/make_yard_fixture.sh")
+add_dependencies(test_agent_dds_processes duloc-agent duloc-mapserver duloc-sim duloc-mapbuild
+                 duloc-tiler)

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The small yard of the agent's DDS tests, made as tests/agent/e2e_yard.sh makes it (survey ->
+# prior map -> 50 m tiles -> a 20 s drive of two vehicles), once: kept in OUT for later runs.
+# Usage: make_yard_fixture.sh BIN_DIR OUT
+set -euo pipefail
+bin=$1
+out=$2
+[[ -f "$out/ready" ]] && exit 0
+rm -rf "$out.tmp" && mkdir -p "$out.tmp" && cd "$out.tmp"
+"$bin/duloc-sim" survey --world yard --seed 21 --sweep-rate 1 --dynamic 3 --out s --log-level warn
+"$bin/duloc-mapbuild" --survey s/survey --out map.pcd --report map_report.json --log-level warn
+"$bin/duloc-tiler" --map map.pcd --tile-size 50 --out tiles --log-level warn > /dev/null
+"$bin/duloc-sim" drive --world yard --seed 21 --vehicles 2 --duration 20 --dynamic 3 --out d \
+  --log-level warn
+rm -rf s map.pcd
+touch ready
+cd / && rm -rf "$out" && mv "$out.tmp" "$out"
