@@ -12,7 +12,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
   clang libclang-rt-dev
   python3 python3-matplotlib python3-numpy python3-yaml
+  chromium nodejs
 )
+# The dashboard's browser test: npm from Debian unless a node install already brings its own (a
+# nodejs build that bundles npm conflicts with the Debian npm package).
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -103,10 +103,10 @@ std::string tileNameAt(double x, double y, double size) {
   return name;
 }
 
-duloc::msg::VehicleHealth healthOf(Vehicle& v, double t, const Options& o) {
+duloc::msg::VehicleHealth healthOf(Vehicle& v, double t, StampNs stamp, const Options& o) {
   duloc::msg::VehicleHealth h;
   h.vehicle_id(v.id);
-  h.stamp_ns(wallNowNs());
+  h.stamp_ns(stamp);
   h.seq(++v.health_seq);
   h.state(duloc::msg::HEALTH_TRACKING);
   h.mode(duloc::msg::MODE_DUAL);
@@ -148,10 +148,10 @@ duloc::msg::VehicleHealth healthOf(Vehicle& v, double t, const Options& o) {
   return h;
 }
 
-duloc::msg::VehiclePose poseOf(Vehicle& v, double x_offset) {
+duloc::msg::VehiclePose poseOf(Vehicle& v, StampNs stamp, double x_offset) {
   fleet::PoseEstimate p;
   p.vehicle_id = v.id;
-  p.stamp = wallNowNs();
+  p.stamp = stamp;
   p.seq = ++v.pose_seq;
   p.T_map_imu.translation() = Eigen::Vector3d(v.x + x_offset, v.y, 0.0);
   p.v_map = Eigen::Vector3d(v.vx, 0.0, 0.0);
@@ -220,6 +220,7 @@ class FleetScript {
 
   void run() {
     const auto start = std::chrono::steady_clock::now();
+    sensor_start_ns_ = wallNowNs();
     const double dt = 1.0 / fleet::kPoseRateHz;
     for (long step = 0;; ++step) {
       const double t = static_cast<double>(step) * dt;
@@ -342,16 +343,18 @@ class FleetScript {
     if (v.stopped) return;
     v.x += v.vx * dt + 0.5 * v.ax * dt * dt;
     v.vx = std::min(v.vx + v.ax * dt, 12.0);
-    auto pose = poseOf(v, 0.0);
+    // The sensor clock: steps of exactly dt, whatever the scheduling delay of this loop.
+    const StampNs stamp = sensor_start_ns_ + duloc::fromSeconds(t);
+    auto pose = poseOf(v, stamp, 0.0);
     count(v.publisher->publish(pose), poses_written_);
     v.last_write_ns = wallNowNs();
     if (v.duplicate) {
-      auto other = poseOf(v, 7.0);
+      auto other = poseOf(v, stamp, 7.0);
       count(v.duplicate->publish(other), poses_written_);
     }
     if (t + 1e-9 < v.next_health_s) return;
     v.next_health_s += 1.0 / fleet::kHealthRateHz;
-    auto health = healthOf(v, t, options_);
+    auto health = healthOf(v, t, stamp, options_);
     count(v.publisher->publish(health), healths_written_);
     v.last_write_ns = wallNowNs();
     markReferences(v, health.map_check_offset_m());
@@ -375,6 +378,7 @@ class FleetScript {
   AlertRecorder alerts_;
   dds::Subscriber* subscriber_ = nullptr;
   dds::DataReader* reader_ = nullptr;
+  StampNs sensor_start_ns_ = 0;
   std::uint64_t poses_written_ = 0, healths_written_ = 0, write_failures_ = 0;
 };
 

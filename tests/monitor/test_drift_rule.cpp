@@ -106,6 +106,16 @@ TEST_F(DriftRuleTest, SmoothMotionPassesTheKinematicCheckAJumpRaisesAtOnce) {
   EXPECT_NE(out.message.find("pose jump"), std::string::npos);
 }
 
+TEST_F(DriftRuleTest, ABurstOfSamplesAfterAStallIsNotAJump) {
+  StampNs stamp = 0;
+  double x = 0.0;
+  for (int i = 0; i < 20; ++i) {  // 1 m/s, but stamped 1 ms apart: implied speed 50 m/s
+    x += 0.05;
+    const auto pose = healthyPose("IGV07", stamp += kNsPerSecond / 1000, x, 0.0, 1.0);
+    EXPECT_EQ(rule_.onPose(pose, clock_.advance(0.001)).event, LatchEvent::kNone) << i;
+  }
+}
+
 TEST_F(DriftRuleTest, AGapInThePoseStreamIsNotAJump) {
   rule_.onPose(healthyPose("IGV07", 0, 0.0, 0.0, 5.0), clock_.now_ns);
   const auto after_gap = healthyPose("IGV07", 5 * kNsPerSecond, 25.0, 3.0, 5.0);

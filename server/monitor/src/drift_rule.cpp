@@ -98,10 +98,14 @@ RuleOutcome DriftRule::onPose(const PoseReport& pose, StampNs now_ns) {
     if (dt <= params_.max_pose_gap_s) {
       const double dx = pose.p_map_imu[0] - last_pose_->p_map_imu[0];
       const double dy = pose.p_map_imu[1] - last_pose_->p_map_imu[1];
-      const double speed = std::hypot(dx, dy) / dt;
+      const double distance = std::hypot(dx, dy);
+      const double speed = distance / dt;
       const double departure = departureFromPrediction(*last_pose_, pose, dt);
+      // Both limits get the noise margin: with stamps close together (a burst after a stall)
+      // centimetres of noise would otherwise imply any speed.
+      const bool too_far = distance > params_.max_speed_mps * dt + params_.jump_margin_m;
       const double allowed = 0.5 * params_.max_accel_mps2 * dt * dt + params_.jump_margin_m;
-      if (speed > params_.max_speed_mps || departure > allowed) {
+      if (too_far || departure > allowed) {
         jumped_ = true;
         last_jump_ns_ = now_ns;
         out.value = departure;

@@ -31,7 +31,7 @@ struct DriftParams {
   double health_jump_m = 0.50;         ///< [m] the agent's max_pose_jump_m that raises
   double max_speed_mps = 15.0;         ///< [m/s] implied speed between pose samples
   double max_accel_mps2 = 6.0;         ///< [m/s^2] allowed departure from constant velocity
-  double jump_margin_m = 0.30;         ///< [m] tolerance on that departure (noise)
+  double jump_margin_m = 0.30;         ///< [m] tolerance on both limits (noise, stamp jitter)
   double max_pose_gap_s = 1.0;         ///< [s] longer gaps between poses are not checked
   double jump_hold_s = 3.0;            ///< [s] a jump keeps the rule from clearing this long
   LatchParams latch{0.5, 3.0, 5.0};

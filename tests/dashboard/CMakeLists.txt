@@ -1,0 +1,32 @@
+# The dashboard in headless Chromium: `npm ci` (the committed lock file) installs playwright-core
+# into this build directory as a test fixture, then test_dashboard_browser runs the fleet and
+# dashboard_check.mjs. Nothing is downloaded at build time.
+find_program(DULOC_NODE node)
+find_program(DULOC_NPM npm)
+foreach(file package.json package-lock.json dashboard_check.mjs)
+  configure_file(${file} ${CMAKE_CURRENT_BINARY_DIR}/${file} COPYONLY)
+endforeach()
+
+add_executable(test_dashboard_browser test_dashboard_browser.cpp)
+target_link_libraries(test_dashboard_browser PRIVATE duloc_monitor_test_processes GTest::gtest
+                                                     GTest::gtest_main)
+target_compile_definitions(test_dashboard_browser PRIVATE
+  DULOC_DASHBOARD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  DULOC_NODE_BIN="${DULOC_NODE}")
+add_dependencies(test_dashboard_browser duloc-mapserver duloc-monitor monitor_fleet_script)
+duloc_target_defaults(test_dashboard_browser)
+
+if(DULOC_NODE AND DULOC_NPM)
+  add_test(NAME dashboard_npm_ci
+           COMMAND ${DULOC_NPM} ci --no-audit --no-fund --loglevel=error
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(dashboard_npm_ci PROPERTIES FIXTURES_SETUP dashboard_node TIMEOUT 300)
+  add_test(NAME test_dashboard_browser COMMAND test_dashboard_browser
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_dashboard_browser PROPERTIES
+    FIXTURES_REQUIRED dashboard_node
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    TIMEOUT 240)
+else()
+  message(WARNING "node or npm not found: test_dashboard_browser is not registered")
+endif()
