@@ -81,6 +81,33 @@ TEST(FleetSimulation, FaultsRemoveSamplesAndSweeps) {
   for (std::size_t points : c.points) EXPECT_LT(points, 30000u);  // one head only
 }
 
+TEST(FleetSimulation, VehicleFaultsHitOnlyTheirVehicle) {
+  SimConfig config = yardDrive();
+  config.vehicle_faults.push_back(parseVehicleFault("IGV02:imu-dropout:1:2"));
+  config.vehicle_faults.push_back(parseVehicleFault("IGV01:lidar-dropout:3:1"));
+  FleetSimulation sim(config, VehicleRig{});
+  const Collected c = runAll(sim);
+  EXPECT_NEAR(static_cast<double>(c.imu[0]), 600.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(c.imu[1]), 400.0, 1.0);  // 200 samples lost in [1, 3) s
+  EXPECT_EQ(c.sweeps[0], 50u);                            // 10 sweeps lost in [3, 4) s
+  EXPECT_EQ(c.sweeps[1], 60u);
+}
+
+TEST(VehicleFault, ParsesAndRejectsClearly) {
+  const VehicleFault fault = parseVehicleFault("IGV07:lidar-dropout:12.5:3");
+  EXPECT_EQ(fault.vehicle, 6);
+  EXPECT_FALSE(fault.imu);
+  EXPECT_DOUBLE_EQ(fault.window.start_s, 12.5);
+  EXPECT_DOUBLE_EQ(fault.window.duration_s, 3.0);
+  for (const char* bad : {"IGV7:imu-dropout:1:2", "IGV00:imu-dropout:1:2", "IGV01:gps-dropout:1:2", "IGV01:imu-dropout:1",
+                          "IGV01:imu-dropout:-1:2", "imu-dropout:1:2"}) {
+    EXPECT_THROW(parseVehicleFault(bad), std::invalid_argument) << bad;
+  }
+  SimConfig config = yardDrive();
+  config.vehicle_faults.push_back(parseVehicleFault("IGV03:imu-dropout:1:2"));  // the fleet has 2
+  EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
 TEST(FleetSimulation, VehiclesSeeMovingThingsButNotThemselves) {
   FleetSimulation sim(yardDrive(), VehicleRig{});
   const ScenarioSetup& setup = sim.setup();

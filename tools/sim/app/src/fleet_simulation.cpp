@@ -26,6 +26,7 @@ constexpr double kGroundTruthPeriodS = 0.02; // 50 Hz [s]
 
 struct FleetVehicle {
   VehicleTrajectory trajectory;
+  std::vector<TimeWindow> lidar_dropouts;  ///< this vehicle's own, besides the fleet-wide ones
   std::unique_ptr<ImuSimulator> imu;
   std::unique_ptr<LidarSimulator> lidar;
   InstanceId instance = 0;
@@ -99,6 +100,14 @@ class FleetSimulation::Impl {
       for (const TimeWindow& window : config_.faults.imu_dropouts) {
         imu_params.faults.dropouts.push_back({window.start_s, window.duration_s});
       }
+      for (const VehicleFault& fault : config_.vehicle_faults) {
+        if (fault.vehicle != static_cast<int>(i)) continue;
+        if (fault.imu) {
+          imu_params.faults.dropouts.push_back({fault.window.start_s, fault.window.duration_s});
+        } else {
+          vehicle.lidar_dropouts.push_back(fault.window);
+        }
+      }
       imu_params.faults.stamp_jitter_sigma_s = config_.faults.imu_jitter_sigma_s;
       vehicle.imu = std::make_unique<ImuSimulator>(vehicle.trajectory, rig_, imu_params,
                                                    day_seed + 1000 * (i + 1), config_.start_stamp);
@@ -125,9 +134,12 @@ class FleetSimulation::Impl {
     }
   }
 
-  bool sweepRecorded() const {
+  bool sweepRecorded(const FleetVehicle& vehicle) const {
     const double t = periodStart();
     for (const TimeWindow& window : config_.faults.lidar_dropouts) {
+      if (window.contains(t)) return false;
+    }
+    for (const TimeWindow& window : vehicle.lidar_dropouts) {
       if (window.contains(t)) return false;
     }
     if (config_.day == SimDay::kSurvey) {
@@ -155,7 +167,7 @@ class FleetSimulation::Impl {
     }
     out.sweep_arrival = stampAt(t1);
     stats_.imu_samples += out.imu.size();
-    if (!sweepRecorded()) return out;
+    if (!sweepRecorded(vehicle)) return out;
     if (!scene_->committed()) scene_->commit();
     const auto start = std::chrono::steady_clock::now();
     const VehicleTrajectory& trajectory = vehicle.trajectory;

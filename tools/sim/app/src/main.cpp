@@ -25,6 +25,7 @@ struct CliOptions {
   SimConfig config;
   std::vector<std::string> imu_dropouts;
   std::vector<std::string> lidar_dropouts;
+  std::vector<std::string> vehicle_faults;
   std::string stats_path;
   std::string log_level = "info";
   bool no_compress = false;
@@ -52,6 +53,11 @@ void addCommonOptions(CLI::App& command, CliOptions& options, bool drive) {
   command.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
   command.add_option("--imu-dropout", options.imu_dropouts, "START:DURATION [s] without IMU samples (repeatable)");
   command.add_option("--lidar-dropout", options.lidar_dropouts, "START:DURATION [s] without sweeps (repeatable)");
+  if (drive) {
+    command.add_option("--vehicle-fault", options.vehicle_faults,
+                       "one vehicle's dropout: IGVnn:imu-dropout:START:DURATION or IGVnn:lidar-dropout:START:DURATION "
+                       "(repeatable)");
+  }
   if (drive) {
     command.add_option("--vehicles", c.vehicles, "fleet vehicles IGV01..IGVnn")->capture_default_str();
     command.add_option("--changed", c.changed_fraction, "share of container slots changed since the survey, 0..1")
@@ -83,6 +89,7 @@ int run(CliOptions& options) {
   SimConfig& config = options.config;
   for (const auto& text : options.imu_dropouts) config.faults.imu_dropouts.push_back(duloc::sim::parseTimeWindow(text));
   for (const auto& text : options.lidar_dropouts) config.faults.lidar_dropouts.push_back(duloc::sim::parseTimeWindow(text));
+  for (const auto& text : options.vehicle_faults) config.vehicle_faults.push_back(duloc::sim::parseVehicleFault(text));
   config.compress = !options.no_compress;
   config.point_labels = !options.no_labels;
   if (config.day == duloc::sim::SimDay::kSurvey) config.vehicles = 1;

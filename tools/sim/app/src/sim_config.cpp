@@ -1,6 +1,7 @@
 // Validation and parsing of the simulator's run configuration.
 #include "duloc/sim/sim_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -32,12 +33,43 @@ TimeWindow parseTimeWindow(const std::string& text) {
   return window;
 }
 
+VehicleFault parseVehicleFault(const std::string& text) {
+  const std::string usage = "vehicle fault '" + text +
+                            "' must be IGVnn:imu-dropout:START:DURATION or IGVnn:lidar-dropout:START:DURATION";
+  const auto first = text.find(':');
+  const auto second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos) throw std::invalid_argument(usage);
+  const std::string id = text.substr(0, first);
+  const std::string kind = text.substr(first + 1, second - first - 1);
+  VehicleFault fault;
+  if (id.size() != 5 || id.rfind("IGV", 0) != 0 || !std::isdigit(static_cast<unsigned char>(id[3])) ||
+      !std::isdigit(static_cast<unsigned char>(id[4])) || std::stoi(id.substr(3)) < 1) {
+    throw std::invalid_argument(usage);
+  }
+  fault.vehicle = std::stoi(id.substr(3)) - 1;
+  if (kind == "imu-dropout") {
+    fault.imu = true;
+  } else if (kind == "lidar-dropout") {
+    fault.imu = false;
+  } else {
+    throw std::invalid_argument(usage);
+  }
+  fault.window = parseTimeWindow(text.substr(second + 1));
+  return fault;
+}
+
 void SimConfig::validate() const {
   if (world != "yard" && world != "port") {
     throw std::invalid_argument("world '" + world + "' is unknown (expected yard or port)");
   }
   if (vehicles < 1 || vehicles > 99) {
     throw std::invalid_argument(fmt::format("vehicles = {} must be within 1..99", vehicles));
+  }
+  for (const VehicleFault& fault : vehicle_faults) {
+    if (fault.vehicle < 0 || fault.vehicle >= vehicles) {
+      throw std::invalid_argument(fmt::format("a fault names {}, but the fleet is IGV01..{}", vehicleId(fault.vehicle + 1),
+                                              vehicleId(vehicles)));
+    }
   }
   if (!(duration_s > 0.0) || duration_s > 24.0 * 3600.0) {
     throw std::invalid_argument(fmt::format("duration = {} s must be within (0, 86400]", duration_s));

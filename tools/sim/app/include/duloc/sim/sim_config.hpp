@@ -29,6 +29,17 @@ struct FaultSchedule {
   double imu_jitter_sigma_s = 0.0;         ///< Gaussian stamp jitter of the IMU driver [s]
 };
 
+/// Faults of one fleet vehicle only, on top of the fleet-wide FaultSchedule.
+struct VehicleFault {
+  int vehicle = 0;                      ///< fleet index from 0 (IGV01 is 0)
+  bool imu = true;                      ///< true: IMU dropout; false: LiDAR dropout (both heads)
+  TimeWindow window;
+};
+
+/// Parses "IGVnn:imu-dropout:START:DURATION" or "IGVnn:lidar-dropout:START:DURATION"; throws
+/// std::invalid_argument naming the text.
+VehicleFault parseVehicleFault(const std::string& text);
+
 struct SimConfig {
   SimDay day = SimDay::kDrive;
   std::string world = "yard";        ///< preset: "yard" (~300 m x 200 m) or "port" (~1540 m x 600 m)
@@ -40,6 +51,7 @@ struct SimConfig {
   int dynamic_objects = 0;           ///< other IGVs and trucks driving during the run
   double survey_sweep_rate_hz = 2.0; ///< survey bags keep this many sweeps per second (map building)
   FaultSchedule faults;
+  std::vector<VehicleFault> vehicle_faults;  ///< per-vehicle dropouts (drive)
   StampNs start_stamp = 1'767'225'600LL * kNsPerSecond;  ///< 2026-01-01T00:00:00Z
   bool compress = true;              ///< zstd per message, as rosbag2's MESSAGE mode
   bool point_labels = true;          ///< record /ground_truth/point_labels (object id per point)
