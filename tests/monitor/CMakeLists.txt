@@ -27,3 +27,12 @@ duloc_add_test(test_monitor_processes
   SOURCES test_monitor_processes.cpp
   LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
 add_dependencies(test_monitor_processes duloc-mapserver duloc-monitor monitor_fleet_script)
+
+if(DULOC_BUILD_BENCHMARKS)
+  add_executable(bench_monitor bench/bench_monitor.cpp)
+  target_link_libraries(bench_monitor PRIVATE duloc_monitor_test_processes
+                                              PkgConfig::MONITOR_TEST_HTTPLIB CLI11::CLI11
+                                              nlohmann_json::nlohmann_json)
+  add_dependencies(bench_monitor duloc-mapserver duloc-monitor monitor_fleet_script)
+  duloc_target_defaults(bench_monitor)
+endif()

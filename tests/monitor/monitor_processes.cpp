@@ -1,4 +1,4 @@
-// The multi-process fixture (see monitor_processes.hpp).
+// The monitor test processes (see monitor_processes.hpp).
 #include "monitor_processes.hpp"
 
 #include <regex>
@@ -8,8 +8,8 @@ namespace duloc::monitor::testing {
 
 using std::chrono::milliseconds;
 
-void MonitorProcessFixture::SetUp() {
-  domain_ = mst::testDomain();
+MonitorProcessSet::MonitorProcessSet(int domain)
+    : domain_(domain < 0 ? mst::testDomain() : domain) {
   mst::SyntheticStoreParams params;
   params.tiles_x = 4;
   params.tiles_y = 2;
@@ -17,18 +17,19 @@ void MonitorProcessFixture::SetUp() {
   mst::writeSyntheticStore(dir_.path() / "tiles", params);
 }
 
-void MonitorProcessFixture::TearDown() {
+MonitorProcessSet::~MonitorProcessSet() {
+  std::set<std::string> shm;
   for (auto& p : processes_) {
     if (p->running()) {
-      shm_.merge(p->mappedShmFiles());
+      shm.merge(p->mappedShmFiles());
       p->wait(milliseconds(0));  // kills what is left
     }
   }
   processes_.clear();
-  mst::removeShmFiles(shm_, domain_);
+  mst::removeShmFiles(shm, domain_);
 }
 
-mst::ChildProcess& MonitorProcessFixture::spawn(const std::string& name,
+mst::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
                                                 std::vector<std::string> argv) {
   argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
   processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
@@ -36,17 +37,17 @@ mst::ChildProcess& MonitorProcessFixture::spawn(const std::string& name,
   return *processes_.back();
 }
 
-mst::ChildProcess& MonitorProcessFixture::startMapServer() {
+mst::ChildProcess& MonitorProcessSet::startMapServer() {
   return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", (dir_.path() / "tiles").string()});
 }
 
-mst::ChildProcess& MonitorProcessFixture::startMonitor(const std::vector<std::string>& extra) {
+mst::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra) {
   std::vector<std::string> argv{DULOC_MONITOR_BIN, "--http", "0", "--log-interval", "2"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return spawn("monitor", argv);
 }
 
-mst::ChildProcess& MonitorProcessFixture::startScript(int vehicles, double duration_s,
+mst::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
                                                       const std::vector<std::string>& events) {
   std::vector<std::string> argv{DULOC_FLEET_SCRIPT_BIN, "--vehicles", std::to_string(vehicles),
                                 "--duration", std::to_string(duration_s)};
@@ -54,7 +55,7 @@ mst::ChildProcess& MonitorProcessFixture::startScript(int vehicles, double durat
   return spawn("script", argv);
 }
 
-bool MonitorProcessFixture::waitForLog(mst::ChildProcess& p, const std::string& text,
+bool MonitorProcessSet::waitForLog(mst::ChildProcess& p, const std::string& text,
                                        milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (p.errors().find(text) == std::string::npos) {
@@ -66,7 +67,7 @@ bool MonitorProcessFixture::waitForLog(mst::ChildProcess& p, const std::string& 
   return true;
 }
 
-int MonitorProcessFixture::waitForHttpPort(mst::ChildProcess& monitor) {
+int MonitorProcessSet::waitForHttpPort(mst::ChildProcess& monitor) {
   if (!waitForLog(monitor, "http port ", milliseconds(30000))) return -1;
   std::smatch match;
   const std::string errors = monitor.errors();

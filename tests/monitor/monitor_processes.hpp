@@ -1,6 +1,7 @@
-// The fixture of the monitor's multi-process tests and the browser test driver: a map server
-// over a synthetic tile store, duloc-monitor with --http 0, and the scripted fleet, all on a DDS
-// domain of the test's own; every child is killed on teardown and its /dev/shm files removed.
+// The processes of the monitor's multi-process tests, browser test and benchmark: a map server
+// over a synthetic tile store (4 x 2 tiles of 50 m), duloc-monitor with --http 0, and the
+// scripted fleet, all on one DDS domain; the destructor kills what is left and removes the
+// /dev/shm files they leave.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -17,11 +18,15 @@ namespace duloc::monitor::testing {
 
 namespace mst = map_service::testing;
 
-class MonitorProcessFixture : public ::testing::Test {
- protected:
-  void SetUp() override;
-  void TearDown() override;
+class MonitorProcessSet {
+ public:
+  /// `domain` < 0: one derived from the pid.
+  explicit MonitorProcessSet(int domain = -1);
+  ~MonitorProcessSet();
+  MonitorProcessSet(const MonitorProcessSet&) = delete;
+  MonitorProcessSet& operator=(const MonitorProcessSet&) = delete;
 
+  /// Appends "--domain N" to argv; output goes to <dir>/<name>.out and .err.
   mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
   mst::ChildProcess& startMapServer();
   mst::ChildProcess& startMonitor(const std::vector<std::string>& extra);
@@ -33,10 +38,16 @@ class MonitorProcessFixture : public ::testing::Test {
   static bool waitForLog(mst::ChildProcess& p, const std::string& text,
                          std::chrono::milliseconds timeout);
 
+  int domain() const { return domain_; }
+  const std::filesystem::path& dir() const { return dir_.path(); }
+
+ private:
   mst::TempDir dir_{"monitor_processes"};
   int domain_ = 0;
   std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
-  std::set<std::string> shm_;
 };
+
+/// The gtest fixture over one process set.
+class MonitorProcessFixture : public ::testing::Test, public MonitorProcessSet {};
 
 }  // namespace duloc::monitor::testing
