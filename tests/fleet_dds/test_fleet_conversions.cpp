@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "duloc/fleet/fleet_qos.hpp"
+#include "duloc/fleet/fleet_topic.hpp"
 #include "duloc/fleet/pose_conversions.hpp"
 #include "duloc/fleet/topics.hpp"
 
@@ -102,6 +103,13 @@ TEST(FleetTopics, NamesAndQos) {
   EXPECT_THROW(builtinReaderQos(FleetEndpoint::kStatusWriter), std::invalid_argument);
   EXPECT_TRUE(isWriter(FleetEndpoint::kAlertWriter));
   EXPECT_STREQ(profileName(FleetEndpoint::kHealthReader), profile::kHealthReader);
+}
+
+TEST(FleetTopics, OwnTypesCarryTheirIdlNameRos2TypesTheirRos2Name) {
+  EXPECT_EQ(wireTypeName("duloc::msg::dds_::VehiclePose_"), "duloc::msg::VehiclePose");
+  EXPECT_EQ(wireTypeName("duloc::msg::dds_::FleetStatus_"), "duloc::msg::FleetStatus");
+  EXPECT_EQ(wireTypeName("duloc::msg::VehicleHealth"), "duloc::msg::VehicleHealth");
+  EXPECT_EQ(wireTypeName(kOdomTypeName), kOdomTypeName);
 }
 
 }  // namespace
