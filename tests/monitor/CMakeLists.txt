@@ -36,3 +36,9 @@ if(DULOC_BUILD_BENCHMARKS)
   add_dependencies(bench_monitor duloc-mapserver duloc-monitor monitor_fleet_script)
   duloc_target_defaults(bench_monitor)
 endif()
+
+# The dashboard's HTTP server in-process.
+duloc_add_test(test_dashboard_server
+  SOURCES test_dashboard_server.cpp
+  LIBS duloc_fleet_monitor PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+target_include_directories(test_dashboard_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,128 @@
+// The dashboard's HTTP server in-process, on a free port, over a real FleetModel: the JSON
+// endpoints, the SSE stream's first event, the static page, and bad configuration.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "duloc/monitor/dashboard_server.hpp"
+#include "duloc/monitor/fleet_model.hpp"
+#include "monitor_test_support.hpp"
+
+namespace duloc::monitor {
+namespace {
+
+using testing::healthyPose;
+using testing::ManualClock;
+using testing::tileAt;
+
+class DashboardServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::filesystem::create_directories(static_dir_);
+    std::ofstream(static_dir_ / "index.html") << "<html><body id=\"dashboard\"></body></html>";
+    MapTiles manifest;
+    manifest.map_id = "yard";
+    manifest.tiles = {tileAt(0, 0), tileAt(1, 0)};
+    model_.onManifest(manifest, clock_.now_ns);
+    model_.onPose(healthyPose("IGV01", 1, 10.0, 10.0), clock_.advance(0.05));
+    model_.onPose(healthyPose("IGV02", 1, 60.0, 10.0), clock_.now_ns);
+    model_.tick(clock_.advance(2.0));  // both OFFLINE
+    DashboardConfig config;
+    config.port = 0;
+    config.static_dir = static_dir_.string();
+    config.stream_hz = 10.0;
+    server_ = std::make_unique<DashboardServer>(config, [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return model_.snapshot(clock_.now_ns);
+    });
+    port_ = server_->bind();
+    thread_ = std::thread([this] { server_->run(); });
+  }
+
+  void TearDown() override {
+    server_->stop();
+    thread_.join();
+    std::filesystem::remove_all(static_dir_);
+  }
+
+  nlohmann::json get(const std::string& path) {
+    httplib::Client client("127.0.0.1", port_);
+    const auto reply = client.Get(path);
+    EXPECT_TRUE(reply) << path;
+    if (!reply) return {};
+    EXPECT_EQ(reply->status, 200) << path;
+    EXPECT_EQ(reply->get_header_value("Content-Type"), "application/json");
+    return nlohmann::json::parse(reply->body);
+  }
+
+  std::filesystem::path static_dir_ =
+      std::filesystem::temp_directory_path() / ("dashboard_test_" + std::to_string(::getpid()));
+  ManualClock clock_;
+  FleetModel model_;
+  std::mutex mutex_;
+  std::unique_ptr<DashboardServer> server_;
+  int port_ = 0;
+  std::thread thread_;
+};
+
+TEST_F(DashboardServerTest, ServesTheFleetAlertsAndTilesAsJson) {
+  EXPECT_GT(port_, 0);
+  const auto fleet = get("/api/fleet");
+  EXPECT_EQ(fleet["vehicle_count"], 2);
+  EXPECT_EQ(fleet["vehicles"][1]["vehicle_id"], "IGV02");
+  const auto alerts = get("/api/alerts");
+  ASSERT_EQ(alerts["active"].size(), 2u);
+  EXPECT_EQ(alerts["active"][0]["kind"], "OFFLINE");
+  const auto tiles = get("/api/tiles");
+  EXPECT_EQ(tiles["map_id"], "yard");
+  EXPECT_EQ(tiles["tiles"].size(), 2u);
+}
+
+TEST_F(DashboardServerTest, StreamsSnapshotsAsServerSentEvents) {
+  httplib::Client client("127.0.0.1", port_);
+  std::string received;
+  int events = 0;
+  const auto reply = client.Get("/api/stream", [&](const char* data, std::size_t length) {
+    received.append(data, length);
+    events = 0;
+    for (std::size_t at = 0; (at = received.find("\n\n", at)) != std::string::npos; at += 2) {
+      ++events;
+    }
+    return events < 2;  // two events, then hang up
+  });
+  ASSERT_GE(events, 2) << received;
+  EXPECT_EQ(received.rfind("event: snapshot\ndata: ", 0), 0u) << received.substr(0, 80);
+  const auto first = received.substr(received.find("data: ") + 6);
+  const auto json = nlohmann::json::parse(first.substr(0, first.find("\n\n")));
+  EXPECT_EQ(json["fleet"]["vehicle_count"], 2);
+  EXPECT_EQ(json["alerts"]["active"].size(), 2u);
+  EXPECT_EQ(json["tiles"]["tiles"].size(), 2u);
+}
+
+TEST_F(DashboardServerTest, ServesTheStaticPageAndNotFoundElsewhere) {
+  httplib::Client client("127.0.0.1", port_);
+  const auto page = client.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("dashboard"), std::string::npos);
+  const auto missing = client.Get("/nothing.js");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
+}
+
+TEST(DashboardConfigTest, BadConfigurationIsRejectedByName) {
+  DashboardConfig config;
+  config.port = 70000;
+  EXPECT_THROW(validate(config), std::invalid_argument);
+  config.port = 0;
+  config.static_dir = "/nonexistent/dashboard";
+  EXPECT_THROW(DashboardServer(config, [] { return FleetSnapshot{}; }), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace duloc::monitor
