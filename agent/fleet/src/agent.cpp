@@ -185,8 +185,11 @@ void Agent::run() {
   }
   std::size_t poses_done = 0;
   std::size_t reports_done = 0;
+  core::HealthState last_state = reporter.verdict().state;
   while (auto frame = paced.next()) {
     const StampNs arrival = arrivalStamp(*frame);
+    if (std::holds_alternative<ImuSample>(*frame)) reporter.onImu(arrival);
+    if (std::holds_alternative<LidarSweep>(*frame)) reporter.onLidar(arrival);
     localization.process(*frame);
     const auto& summary = localization.summary();
     const auto& estimator = localization.estimator();
@@ -207,8 +210,13 @@ void Agent::run() {
       reporter.onPose(pose, estimator.imuSilentAt(pose.stamp));
     }
     reporter.setBadInput(badInput(estimator.counters(), summary));
-    if (std::holds_alternative<ImuSample>(*frame)) reporter.onImu(arrival);
-    if (std::holds_alternative<LidarSweep>(*frame)) reporter.onLidar(arrival);
+    if (reporter.verdict().state != last_state) {
+      logger_.info("{}: health {} -> {} at {} s{}{}", config_.vehicle_id,
+                   core::toString(last_state), core::toString(reporter.verdict().state),
+                   formatSeconds(arrival), reporter.verdict().reason.empty() ? "" : ": ",
+                   reporter.verdict().reason);
+      last_state = reporter.verdict().state;
+    }
   }
   {
     std::lock_guard<std::mutex> lock(session_mutex_);

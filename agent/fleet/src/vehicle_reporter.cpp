@@ -69,11 +69,13 @@ bool VehicleReporter::silenced(StampNs now) {
 }
 
 void VehicleReporter::onImu(StampNs arrival) {
+  if (first_arrival_ < 0) first_arrival_ = arrival;
   accumulator_.onImu(arrival);
   tick(arrival);
 }
 
 void VehicleReporter::onLidar(StampNs arrival) {
+  if (first_arrival_ < 0) first_arrival_ = arrival;
   accumulator_.onLidar(arrival);
   tick(arrival);
 }
@@ -118,8 +120,14 @@ core::HealthInput VehicleReporter::healthInput(StampNs now) const {
   in.residual_rms_m = last_report_.update.residual_rms[source];
   in.position_information = last_report_.update.min_position_information;
   in.position_sigma_m = positionSigma(estimator_.covariance());
-  in.lidar_rate_hz = accumulator_.lidarRateHz(now);
-  in.imu_rate_hz = in.imu_silent ? 100.0 : accumulator_.imuRateHz(now);  // silence is CV_FALLBACK
+  // Rates count over a window: judged once a whole window of sensor time has passed.
+  const bool warm =
+      first_arrival_ >= 0 && toSeconds(now - first_arrival_) >= params_.accumulator.rate_window_s;
+  if (warm) {
+    in.lidar_rate_hz = accumulator_.lidarRateHz(now);
+    in.imu_rate_hz =
+        in.imu_silent ? in.imu_rate_hz : accumulator_.imuRateHz(now);  // silence is CV_FALLBACK
+  }
   const core::MapCheckResult& check = accumulator_.lastMapCheck();
   in.map_check_valid = check.valid;
   in.map_offset_m = check.offset_m;

@@ -79,7 +79,8 @@ class VehicleReporter {
   ReporterCounters counters_;
   std::uint64_t poses_seen_ = 0;
   std::uint64_t pose_seq_ = 0;
-  StampNs first_stamp_ = -1;
+  StampNs first_stamp_ = -1;    ///< of the first pose (silent-after fault)
+  StampNs first_arrival_ = -1;  ///< of the first sensor sample (rate warm-up)
   StampNs next_health_ = 0;
   StampNs last_sweep_end_ = 0;
   bool have_sweep_ = false;
