@@ -1,6 +1,8 @@
 # The fleet topics: conversions and QoS (unit), and duloc-agent on DDS across processes with a
 # real duloc-mapserver (the yard fixture is built once, as tests/agent/e2e_yard.sh builds it).
-duloc_add_test(test_agent_dds_fleet SOURCES test_fleet_conversions.cpp LIBS duloc_fleet_dds)
+duloc_add_test(test_agent_dds_fleet SOURCES test_fleet_conversions.cpp test_fleet_profiles.cpp
+               LIBS duloc_fleet_dds)
+target_compile_definitions(test_agent_dds_fleet PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 duloc_add_test(test_agent_dds_processes
   SOURCES test_agent_dds_processes.cpp fleet_test_reader.cpp
