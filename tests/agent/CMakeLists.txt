@@ -12,4 +12,5 @@ duloc_add_test(test_agent SOURCES test_estimator_input.cpp LIBS duloc_agent_runt
 # The agent on the fleet topics: map check, health classifier and accumulator, source specs.
 duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.cpp
                test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
+               test_paced_source.cpp
                LIBS duloc_agent_fleet)

@@ -198,6 +198,27 @@ TEST_F(AgentDdsProcesses, SilentAfterFaultStopsPublishingButKeepsRunning) {
   EXPECT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
 }
 
+TEST_F(AgentDdsProcesses, SimulatorSourceInProcessTracksOnTheServersTiles) {
+  reader_ = std::make_unique<testing::FleetTestReader>(domain_, "IGV02");
+  startServer();
+  // The fixture's world (seed 21), vehicle 2 of a new day, with an IMU dropout.
+  auto& agent = startAgent(
+      "IGV02", {"--source", "sim:seed=21,day_seed=7,vehicle=2,duration=8,imu_dropout=4:1",
+                "--map-server", "dds", "--rate", "0"});
+  ASSERT_EQ(agent.wait(milliseconds(60000)), 0) << agent.errors();
+  std::this_thread::sleep_for(milliseconds(300));
+  const auto poses = reader_->poses();
+  ASSERT_GT(poses.size(), 120u) << agent.errors();
+  expectOrderedValidPoses(poses, "IGV02");
+  const auto health = reader_->health();
+  ASSERT_GE(health.size(), 5u);
+  bool cv_fallback = false;
+  for (const auto& h : health) cv_fallback = cv_fallback || h.state() == msg::HEALTH_CV_FALLBACK;
+  EXPECT_TRUE(cv_fallback) << "the IMU dropout at 4 s";
+  EXPECT_GT(health.back().cv_poses(), 50u);
+  EXPECT_NE(agent.errors().find("health TRACKING -> CV_FALLBACK"), std::string::npos);
+}
+
 TEST_F(AgentDdsProcesses, NoMapServerIsAClearError) {
   auto& agent = startAgent(
       "IGV01", {"--source", bag("IGV01"), "--map-server", "dds", "--start-timeout", "2"});
