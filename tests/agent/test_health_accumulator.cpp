@@ -55,7 +55,14 @@ TEST(HealthAccumulator, MeasuresSensorRatesFromArrivals) {
   for (int i = 0; i < 30; i += 2) acc.onLidar(i * 100'000'000LL);  // 5 Hz
   EXPECT_NEAR(acc.imuRateHz(2'990'000'000LL), 100.0, 1.0);
   EXPECT_NEAR(acc.lidarRateHz(2'900'000'000LL), 5.0, 1.0);
-  EXPECT_NEAR(acc.imuRateHz(4'500'000'000LL), 0.0, 1e-9) << "silent for 1.5 s";
+  EXPECT_NEAR(acc.imuRateHz(5'500'000'000LL), 0.0, 1e-9) << "silent for 2.5 s";
+}
+
+TEST(HealthAccumulator, RatesAreRightBeforeAWholeWindowPassed) {
+  HealthAccumulator acc("IGV01", msg::MODE_DUAL);
+  for (int i = 0; i <= 50; ++i) acc.onImu(1'000'000'000LL + i * 10'000'000LL);  // 0.5 s at 100 Hz
+  EXPECT_NEAR(acc.imuRateHz(1'500'000'000LL), 100.0, 1e-6);
+  EXPECT_EQ(acc.lidarRateHz(1'500'000'000LL), 0.0) << "no sweep yet";
 }
 
 TEST(HealthAccumulator, PoseJumpsAreStepsBeyondConstantVelocity) {

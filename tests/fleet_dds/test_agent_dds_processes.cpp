@@ -134,6 +134,10 @@ TEST_F(AgentDdsProcesses, PublishesPoseHealthAndOdometryWithTilesFromTheServer) 
         return text.str();
       }(),
       "manifest.json");
+  for (const auto& h : health) {  // from the first report on: no half-empty rate window
+    EXPECT_NEAR(h.imu_rate_hz(), 100.0, 5.0);
+    EXPECT_NEAR(h.lidar_rate_hz(), 10.0, 1.0);
+  }
   int tracking = 0;
   for (std::size_t i = 1; i < health.size(); ++i) {
     const auto& h = health[i];
@@ -146,8 +150,7 @@ TEST_F(AgentDdsProcesses, PublishesPoseHealthAndOdometryWithTilesFromTheServer) 
       ASSERT_NE(entry, nullptr) << tile.tile_id();
       EXPECT_EQ(tile.version(), entry->version) << tile.tile_id();
     }
-    EXPECT_NEAR(h.imu_rate_hz(), 100.0, 5.0);
-    EXPECT_NEAR(h.lidar_rate_hz(), 10.0, 1.5);
+
     EXPECT_GT(h.sweeps(), 5u);
     EXPECT_LT(h.map_check_offset_m(), 0.2);
   }

@@ -11,6 +11,7 @@
 #include "duloc/agent_fleet/agent_outputs.hpp"
 #include "duloc/agent_fleet/prior_map_feed.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/fleet/pose_conversions.hpp"
 #include "duloc/fleet/vehicle_publisher.hpp"
 #include "duloc/map_service/map_participant.hpp"
 #include "duloc/map_service/topics.hpp"
@@ -173,7 +174,17 @@ void Agent::run() {
   ReporterSink sink;
   sink.pose = [&s](msg::VehiclePose& p) { s.publisher.publish(p); };
   sink.odometry = [&s](nav_msgs::msg::Odometry& o) { s.publisher.publish(o); };
-  sink.health = [&s](msg::VehicleHealth& h) { s.publisher.publish(h); };
+  sink.health = [&s, this](msg::VehicleHealth& h) {
+    logger_.debug(
+        "health {}: {} sweeps, prior {:.0f} matches ({:.2f} inliers), local {:.0f}, map check "
+        "{:.3f} m {:.2f} deg ({:.2f} inliers), sigma {:.3f} m, IMU {:.0f} Hz, LiDAR {:.1f} Hz, "
+        "{:.1f} ms/sweep, latency {:.1f} ms, {} tiles",
+        fleet::stateName(h.state()), h.sweeps(), h.prior_matches(), h.prior_inlier_ratio(),
+        h.local_matches(), h.map_check_offset_m(), h.map_check_yaw_rad() * 180.0 / M_PI,
+        h.map_check_inlier_ratio(), h.position_sigma_m(), h.imu_rate_hz(), h.lidar_rate_hz(),
+        h.frame_ms_median(), h.latency_ms(), h.tiles_in_use().size());
+    s.publisher.publish(h);
+  };
   VehicleReporter reporter(config_.reporter, localization.estimator(), &s.prior, sink);
   reporter.setTiles(feed.usage());
 

@@ -50,27 +50,35 @@ void HealthAccumulator::trim(std::deque<StampNs>& stamps, StampNs now) const {
 }
 
 void HealthAccumulator::onImu(StampNs arrival) {
+  if (first_imu_ < 0) first_imu_ = arrival;
   imu_arrivals_.push_back(arrival);
   trim(imu_arrivals_, arrival);
 }
 
 void HealthAccumulator::onLidar(StampNs arrival) {
+  if (first_lidar_ < 0) first_lidar_ = arrival;
   lidar_arrivals_.push_back(arrival);
   trim(lidar_arrivals_, arrival);
 }
 
-double HealthAccumulator::imuRateHz(StampNs now) const {
+double HealthAccumulator::rateHz(const std::deque<StampNs>& stamps, StampNs first,
+                                 StampNs now) const {
   const StampNs start = now - fromSeconds(params_.rate_window_s);
-  const auto n = std::count_if(imu_arrivals_.begin(), imu_arrivals_.end(),
-                               [&](StampNs s) { return s > start && s <= now; });
+  const auto n =
+      std::count_if(stamps.begin(), stamps.end(), [&](StampNs s) { return s > start && s <= now; });
+  const double since_first = toSeconds(now - first);
+  if (first < 0 || since_first <= 0.0) return 0.0;
+  // Within the first window: the intervals seen so far, not a window still half empty.
+  if (since_first < params_.rate_window_s) return static_cast<double>(n - 1) / since_first;
   return static_cast<double>(n) / params_.rate_window_s;
 }
 
+double HealthAccumulator::imuRateHz(StampNs now) const {
+  return rateHz(imu_arrivals_, first_imu_, now);
+}
+
 double HealthAccumulator::lidarRateHz(StampNs now) const {
-  const StampNs start = now - fromSeconds(params_.rate_window_s);
-  const auto n = std::count_if(lidar_arrivals_.begin(), lidar_arrivals_.end(),
-                               [&](StampNs s) { return s > start && s <= now; });
-  return static_cast<double>(n) / params_.rate_window_s;
+  return rateHz(lidar_arrivals_, first_lidar_, now);
 }
 
 void HealthAccumulator::onSweep(const core::SweepReport& report, const SweepHealth& health) {

@@ -25,7 +25,8 @@ msg::HealthState toMsg(core::HealthState state);
 double medianOf(std::vector<double> values);
 
 struct HealthAccumulatorParams {
-  double rate_window_s = 1.0;     ///< [s] of sensor time over which rates are counted
+  /// [s] of sensor time over which rates are counted: over 2 s a 10 Hz rate reads within +-0.5 Hz
+  double rate_window_s = 2.0;
   double evidence_cell_m = 50.0;  ///< [m] grid of core::SweepReport::change_evidence
 };
 
@@ -58,7 +59,8 @@ class HealthAccumulator {
   void setBadInput(std::uint64_t total) { bad_input_ = total; }
   void setTiles(TileUsage usage) { tiles_ = std::move(usage); }
 
-  /// [Hz] samples that arrived in the rate window ending at `now`.
+  /// [Hz] samples that arrived in the rate window ending at `now` (before a whole window has
+  /// passed since the first sample: intervals over the time since it).
   double imuRateHz(StampNs now) const;
   double lidarRateHz(StampNs now) const;
   /// The last used sweep's map check and filter signals, for the classifier.
@@ -69,12 +71,15 @@ class HealthAccumulator {
 
  private:
   void trim(std::deque<StampNs>& stamps, StampNs now) const;
+  double rateHz(const std::deque<StampNs>& stamps, StampNs first, StampNs now) const;
 
   std::string vehicle_id_;
   msg::LocalizationMode mode_;
   HealthAccumulatorParams params_;
   std::deque<StampNs> imu_arrivals_;
   std::deque<StampNs> lidar_arrivals_;
+  StampNs first_imu_ = -1;
+  StampNs first_lidar_ = -1;
   std::uint64_t seq_ = 0;
   std::uint64_t bad_input_ = 0;
   std::uint64_t cv_poses_ = 0;
