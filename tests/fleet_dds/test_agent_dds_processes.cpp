@@ -18,6 +18,8 @@
 #include "duloc/fleet/pose_conversions.hpp"
 #include "duloc/fleet/topics.hpp"
 #include "duloc/map_tiles/manifest.hpp"
+#include "duloc/map_tiles/tile_id.hpp"
+#include "duloc/map_tiles/tile_store.hpp"
 #include "fleet_test_reader.hpp"
 #include "map_service_support.hpp"
 
@@ -220,6 +222,43 @@ TEST_F(AgentDdsProcesses, SimulatorSourceInProcessTracksOnTheServersTiles) {
   EXPECT_TRUE(cv_fallback) << "the IMU dropout at 4 s";
   EXPECT_GT(health.back().cv_poses(), 50u);
   EXPECT_NE(agent.errors().find("health TRACKING -> CV_FALLBACK"), std::string::npos);
+}
+
+TEST_F(AgentDdsProcesses, ATileChangedOnTheServerReachesThePriorMapAndTheHealthReport) {
+  const fs::path tiles = dir_.path() / "tiles";
+  fs::copy(kFixture / "tiles", tiles, fs::copy_options::recursive);
+  reader_ = std::make_unique<testing::FleetTestReader>(domain_, "IGV01");
+  spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver", "--tiles",
+                   tiles.string(), "--poll-interval", "0.2", "--log-level", "info"});
+  auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--rate", "1"});
+  ASSERT_TRUE(reader_->waitForPoses(20, milliseconds(30000))) << agent.errors();
+  // The tile under the vehicle gets a new version (same planes, one point fewer).
+  const auto& p = reader_->poses().back().position();
+  auto store = map_tiles::TileStore::open(tiles);
+  const map_tiles::TileId id = map_tiles::tileIdAt(p[0], p[1], store.manifest().tile_size_m);
+  map_tiles::Tile tile = store.readTile(id);
+  tile.points.pop_back();
+  ASSERT_TRUE(store.putTile(tile));
+  store.commit();
+  const std::string name = map_tiles::tileName(id);
+  const std::uint64_t version = store.manifest().find(id)->version;
+  const auto deadline = std::chrono::steady_clock::now() + milliseconds(8000);
+  bool seen = false;
+  while (!seen && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(milliseconds(200));
+    const auto health = reader_->health();
+    const auto& last = health.back();
+    for (const auto& t : last.tiles_in_use()) {
+      seen = seen || (t.tile_id() == name && t.version() == version &&
+                      last.manifest_version() == store.manifest().manifest_version);
+    }
+  }
+  EXPECT_TRUE(seen) << name << " v" << version << " not in use; " << agent.errors();
+  EXPECT_NE(agent.errors().find("replaces v1"), std::string::npos) << agent.errors();
+  EXPECT_EQ(reader_->health().back().state(), msg::HEALTH_TRACKING)
+      << reader_->health().back().reason();
+  agent.signal(SIGINT);
+  EXPECT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
 }
 
 TEST_F(AgentDdsProcesses, NoMapServerIsAClearError) {

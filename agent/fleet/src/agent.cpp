@@ -214,7 +214,8 @@ void Agent::run() {
       reporter.onSweep(summary.reports[reports_done], frame_ms, latency_ms);
       const core::State& x = estimator.state();
       s.tiles.update(x.p_map_imu, x.v_map);
-      if (feed.sync() > 0) reporter.setTiles(feed.usage());
+      feed.sync();
+      reporter.setTiles(feed.usage());  // also a new manifest that changed none of ours
     }
     for (; poses_done < summary.poses.size(); ++poses_done) {
       const StampedPose& pose = summary.poses[poses_done];
