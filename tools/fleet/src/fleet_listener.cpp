@@ -1,0 +1,160 @@
+// The replay's DDS readers of alerts and poses.
+#include "duloc/fleet_replay/fleet_listener.hpp"
+
+#include <fleetPubSubTypes.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <mutex>
+#include <stdexcept>
+
+#include "duloc/fleet/fleet_qos.hpp"
+#include "duloc/fleet/fleet_topic.hpp"
+#include "duloc/fleet/topics.hpp"
+#include "duloc/map_service/map_participant.hpp"
+
+namespace duloc::fleet_replay {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::int64_t wallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+namespace {
+
+const char* alertKindName(msg::AlertKind kind) {
+  switch (kind) {
+    case msg::ALERT_DRIFT: return "DRIFT";
+    case msg::ALERT_MAP_STALE: return "MAP_STALE";
+    case msg::ALERT_OFFLINE: return "OFFLINE";
+    case msg::ALERT_SENSOR_FAULT: return "SENSOR_FAULT";
+    case msg::ALERT_OUT_OF_MAP: return "OUT_OF_MAP";
+  }
+  return "UNKNOWN";
+}
+
+}  // namespace
+
+struct FleetListener::Impl : public dds::DataReaderListener {
+  Impl(int domain, const std::string& profiles, double r, const Logger& l)
+      : rate(r), logger(l), participant({domain, "duloc-fleet", profiles, {}}, l) {
+    auto* p = participant.participant();
+    subscriber = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (subscriber == nullptr) throw std::runtime_error("fleet listener: cannot create the subscriber");
+    auto* pose_topic = fleet::fleetTopic(p, fleet::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
+    auto* alert_topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new msg::FleetAlertPubSubType());
+    const auto mask = dds::StatusMask::data_available();
+    pose_reader = subscriber->create_datareader(pose_topic, fleet::vehiclePoseReaderQos(true), this, mask);
+    alert_reader = subscriber->create_datareader(alert_topic, fleet::alertReaderQos(), this, mask);
+    if (pose_reader == nullptr || alert_reader == nullptr) {
+      throw std::runtime_error("fleet listener: cannot create the pose or alert reader");
+    }
+  }
+
+  ~Impl() override {
+    for (auto* reader : {pose_reader, alert_reader}) {
+      if (reader != nullptr) subscriber->delete_datareader(reader);
+    }
+    participant.participant()->delete_subscriber(subscriber);
+  }
+
+  void on_data_available(dds::DataReader* reader) override {
+    if (reader == pose_reader) {
+      takePoses();
+    } else {
+      takeAlerts();
+    }
+  }
+
+  void takePoses() {
+    msg::VehiclePose pose;
+    dds::SampleInfo info;
+    while (pose_reader->take_next_sample(&pose, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::int64_t now = wallNowNs();
+      const std::uint32_t bytes = pose_type.getSerializedSizeProvider(&pose)();
+      const std::lock_guard<std::mutex> lock(mutex);
+      VehicleTraffic& t = traffic[pose.vehicle_id()];
+      const double zero = static_cast<double>(now) - static_cast<double>(pose.stamp_ns()) / rate;
+      if (t.poses == 0 || zero < t.wall_of_sensor_zero_ns) t.wall_of_sensor_zero_ns = zero;
+      if (t.poses == 0) t.first_arrival_ns = now;
+      ++t.poses;
+      t.pose_bytes += bytes;
+      t.last_arrival_ns = now;
+      t.last_stamp_ns = std::max(t.last_stamp_ns, static_cast<std::int64_t>(pose.stamp_ns()));
+    }
+  }
+
+  void takeAlerts() {
+    msg::FleetAlert alert;
+    dds::SampleInfo info;
+    while (alert_reader->take_next_sample(&alert, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      AlertSample a{alert.alert_id(), alertKindName(alert.kind()), alert.vehicle_id(), alert.tile_id(),
+                    alert.active(), alert.raised_ns(), alert.cleared_ns(), alert.value(), alert.message()};
+      logger.info("alert {} {}{}", a.active ? "raised" : "cleared", a.alert_id, a.message.empty() ? "" : ": " + a.message);
+      const std::lock_guard<std::mutex> lock(mutex);
+      alerts.push_back(std::move(a));
+    }
+  }
+
+  double rate;
+  Logger logger;
+  map_service::MapParticipant participant;
+  dds::Subscriber* subscriber = nullptr;
+  dds::DataReader* pose_reader = nullptr;
+  dds::DataReader* alert_reader = nullptr;
+  msg::VehiclePosePubSubType pose_type;
+  mutable std::mutex mutex;
+  std::vector<AlertSample> alerts;
+  std::map<std::string, VehicleTraffic> traffic;
+};
+
+FleetListener::FleetListener(int domain, const std::string& profiles, double rate, const Logger& logger)
+    : impl_(std::make_unique<Impl>(domain, profiles, rate, logger)) {}
+FleetListener::~FleetListener() = default;
+
+std::vector<AlertSample> FleetListener::alerts() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->alerts;
+}
+
+std::map<std::string, VehicleTraffic> FleetListener::traffic() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->traffic;
+}
+
+int FleetListener::vehiclesUp(double window_s) const {
+  const std::int64_t now = wallNowNs();
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  int up = 0;
+  for (const auto& [id, t] : impl_->traffic) {
+    up += static_cast<double>(now - t.last_arrival_ns) < window_s * 1e9 ? 1 : 0;
+  }
+  return up;
+}
+
+std::int64_t FleetListener::sensorTimeAt(const std::string& vehicle, std::int64_t wall_ns) const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  const auto it = impl_->traffic.find(vehicle);
+  double zero = 0.0;
+  if (it != impl_->traffic.end()) {
+    zero = it->second.wall_of_sensor_zero_ns;
+  } else {
+    std::vector<double> zeros;
+    for (const auto& [id, t] : impl_->traffic) zeros.push_back(t.wall_of_sensor_zero_ns);
+    if (zeros.empty()) return 0;
+    std::nth_element(zeros.begin(), zeros.begin() + static_cast<std::ptrdiff_t>(zeros.size() / 2), zeros.end());
+    zero = zeros[zeros.size() / 2];
+  }
+  return static_cast<std::int64_t>((static_cast<double>(wall_ns) - zero) * impl_->rate);
+}
+
+}  // namespace duloc::fleet_replay

@@ -1,0 +1,96 @@
+// Stages 1 and 2 of the fleet replay: the cached prior map of the world seed, the drive day.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <thread>
+
+#include "replay_steps.hpp"
+
+namespace duloc::fleet_replay {
+
+namespace fs = std::filesystem;
+
+ChildUsage runStep(const std::string& name, const std::vector<std::string>& argv, const std::string& log,
+                   const std::atomic<bool>& stop) {
+  ChildProcess child(name, argv, log);
+  while (true) {
+    if (const auto usage = child.waitFor(0.25)) {
+      if (usage->exit_code != 0) {
+        throw std::runtime_error(fmt::format("{} failed (exit {}); see {}", name, usage->exit_code, log));
+      }
+      return *usage;
+    }
+    if (stop) {
+      child.stop(2.0);
+      throw Interrupted();
+    }
+  }
+}
+
+namespace {
+
+fs::path cacheRoot(const FleetOptions& options) {
+  if (!options.cache_dir.empty()) return options.cache_dir;
+  const char* home = std::getenv("HOME");
+  return fs::path(home != nullptr ? home : "/tmp") / ".cache" / "duloc-fleet";
+}
+
+}  // namespace
+
+fs::path prepareTiles(const FleetOptions& options, const Toolbox& tools, const Logger& logger,
+                      const std::atomic<bool>& stop) {
+  const fs::path done = cacheRoot(options) / fmt::format("{}_seed{}", options.world, options.seed);
+  if (fs::exists(done / "tiles" / "manifest.json")) {
+    logger.info("prior map of {} seed {}: cached in {}", options.world, options.seed, done.string());
+    return done / "tiles";
+  }
+  const fs::path work = done.string() + fmt::format(".partial-{}", ::getpid());
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const std::string log = (work / "build.log").string();
+  const std::string seed = std::to_string(options.seed);
+  logger.info("surveying {} seed {} ({} sweeps/s, at most {} s; log {})", options.world, seed,
+              options.surveySweepRate(), options.surveyDuration(), log);
+  runStep("duloc-sim survey",
+          {tools.program("duloc-sim"), "survey", "--world", options.world, "--seed", seed, "--sweep-rate",
+           fmt::format("{}", options.surveySweepRate()), "--duration", fmt::format("{}", options.surveyDuration()),
+           "--no-labels", "--out", (work / "survey").string(), "--log-level", "warn"},
+          log, stop);
+  logger.info("building the prior map");
+  runStep("duloc-mapbuild",
+          {tools.program("duloc-mapbuild"), "--survey", (work / "survey" / "survey").string(), "--out",
+           (work / "map.pcd").string(), "--log-level", "warn"},
+          log, stop);
+  logger.info("tiling the prior map");
+  runStep("duloc-tiler",
+          {tools.program("duloc-tiler"), "--map", (work / "map.pcd").string(), "--tile-size", "50", "--out",
+           (work / "tiles").string(), "--map-id", fmt::format("{}-{}", options.world, seed), "--log-level", "warn"},
+          log, stop);
+  fs::remove_all(work / "survey");
+  fs::remove(work / "map.pcd");
+  fs::create_directories(done.parent_path());
+  fs::remove_all(done);
+  fs::rename(work, done);  // atomic: a cache entry is whole or absent
+  logger.info("prior map cached in {}", done.string());
+  return done / "tiles";
+}
+
+void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolbox& tools, const Logger& logger,
+                 const std::atomic<bool>& stop) {
+  const fs::path sim = fs::path(options.out_dir) / "sim";
+  fs::remove_all(sim);
+  std::vector<std::string> argv = {tools.program("duloc-sim"), "drive", "--world", options.world, "--seed",
+                                   std::to_string(options.seed), "--day-seed", std::to_string(options.day_seed),
+                                   "--vehicles", std::to_string(options.vehicles), "--duration",
+                                   fmt::format("{}", options.duration_s), "--changed", fmt::format("{}", options.changed),
+                                   "--dynamic", std::to_string(options.dynamic), "--no-labels", "--out", sim.string(),
+                                   "--log-level", "warn"};
+  for (const std::string& a : plan.simulatorArguments()) argv.push_back(a);
+  const std::string log = (fs::path(options.out_dir) / "logs" / "duloc-sim.log").string();
+  logger.info("simulating the drive day: {} vehicles x {} s (log {})", options.vehicles, options.duration_s, log);
+  const ChildUsage usage = runStep("duloc-sim drive", argv, log, stop);
+  logger.info("drive day simulated in {:.0f} s of CPU", usage.cpu_s);
+}
+
+}  // namespace duloc::fleet_replay
