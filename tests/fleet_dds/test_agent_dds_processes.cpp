@@ -261,11 +261,19 @@ TEST_F(AgentDdsProcesses, ATileChangedOnTheServerReachesThePriorMapAndTheHealthR
   EXPECT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
 }
 
-TEST_F(AgentDdsProcesses, NoMapServerIsAClearError) {
+TEST_F(AgentDdsProcesses, NoMapServerIsAClearErrorAndSigintEndsTheWait) {
   auto& agent = startAgent(
       "IGV01", {"--source", bag("IGV01"), "--map-server", "dds", "--start-timeout", "2"});
   EXPECT_EQ(agent.wait(milliseconds(20000)), 1);
-  EXPECT_NE(agent.errors().find("no tile manifest within"), std::string::npos) << agent.errors();
+  EXPECT_NE(agent.errors().find("no tile manifest within 2.0 s"), std::string::npos)
+      << agent.errors();
+  auto& waiting = startAgent(
+      "IGV02", {"--source", bag("IGV02"), "--map-server", "dds", "--start-timeout", "60"});
+  std::this_thread::sleep_for(milliseconds(1000));
+  waiting.signal(SIGINT);
+  EXPECT_EQ(waiting.wait(milliseconds(3000)), 0) << waiting.errors();
+  EXPECT_NE(waiting.errors().find("stopped before tracking"), std::string::npos)
+      << waiting.errors();
 }
 
 }  // namespace

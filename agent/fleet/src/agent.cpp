@@ -2,6 +2,8 @@
 // estimator and reporter; run() feeds it frames until the source ends or stop().
 #include "duloc/agent_fleet/agent.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -137,30 +139,50 @@ void Agent::stop() {
   if (paced_ != nullptr) paced_->stop();
 }
 
+bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map) {
+  // In slices, so that stop() ends the wait too.
+  const auto deadline =
+      Clock::now() + std::chrono::milliseconds(static_cast<long>(config_.start_timeout_s * 1e3));
+  const auto slice = std::chrono::milliseconds(100);
+  bool updated = false;
+  while (!stop_requested_) {
+    if (!updated && tiles.waitForManifest(slice)) {
+      tiles.update(p_map, Eigen::Vector3d::Zero());
+      updated = true;
+    }
+    if (updated && tiles.waitUntilLoaded(slice)) return true;
+    if (Clock::now() < deadline) continue;
+    if (!updated) {
+      throw std::runtime_error(
+          fmt::format("no tile manifest within {:.1f} s (is duloc-mapserver running on domain {}?)",
+                      config_.start_timeout_s, config_.domain_id));
+    }
+    throw std::runtime_error(
+        fmt::format("the tiles around the start pose did not load within {:.1f} s ({} missing)",
+                    config_.start_timeout_s, tiles.missingTiles().size()));
+  }
+  return false;
+}
+
 void Agent::run() {
   Session s(config_, logger_);
+  bag::BagSensorSource* bag = nullptr;
   if (config_.source.kind == SourceSpec::Kind::kSim) {
     s.simulation =
         std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
     s.source = std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
   } else {
-    s.source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir,
-                                                      bag::BagSensorSourceOptions{}, logger_);
+    auto source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir,
+                                                         bag::BagSensorSourceOptions{}, logger_);
+    bag = source.get();
+    s.source = std::move(source);
   }
   PrefixedSource prefixed(*s.source);
   const auto start = prefixed.readStartPose(4000);  // ~40 s of frames
   if (!start) throw std::runtime_error("no start pose (/initialpose) in the first 40 s of frames");
-  const auto timeout = std::chrono::milliseconds(static_cast<long>(config_.start_timeout_s * 1e3));
-  if (!s.tiles.waitForManifest(timeout)) {
-    throw std::runtime_error("no tile manifest within " + std::to_string(config_.start_timeout_s) +
-                             " s (is duloc-mapserver running on domain " +
-                             std::to_string(config_.domain_id) + "?)");
-  }
-  s.tiles.update(start->pose.position, Eigen::Vector3d::Zero());
-  if (!s.tiles.waitUntilLoaded(timeout)) {
-    throw std::runtime_error("the tiles around the start pose did not load within " +
-                             std::to_string(config_.start_timeout_s) + " s (" +
-                             std::to_string(s.tiles.missingTiles().size()) + " missing)");
+  if (!waitForStartTiles(s.tiles, start->pose.position)) {
+    logger_.info("{}: stopped before tracking", config_.vehicle_id);
+    return;
   }
   PriorMapFeed feed(s.tiles, s.prior, logger_);
   feed.sync();
@@ -221,7 +243,8 @@ void Agent::run() {
       const StampedPose& pose = summary.poses[poses_done];
       reporter.onPose(pose, estimator.imuSilentAt(pose.stamp));
     }
-    reporter.setBadInput(badInput(estimator.counters(), summary));
+    reporter.setBadInput(badInput(estimator.counters(), summary) +
+                         (bag != nullptr ? bag->stats().skipped_messages : 0));
     if (reporter.verdict().state != last_state) {
       logger_.info("{}: health {} -> {} at {} s{}{}", config_.vehicle_id,
                    core::toString(last_state), core::toString(reporter.verdict().state),

@@ -13,6 +13,7 @@
 #include "duloc/agent_fleet/source_spec.hpp"
 #include "duloc/agent_fleet/vehicle_reporter.hpp"
 #include "duloc/common/logger.hpp"
+#include "duloc/tile_client/tile_client.hpp"
 #include "duloc/tile_client/tile_selection.hpp"
 
 namespace duloc::agent_fleet {
@@ -52,6 +53,8 @@ class Agent {
 
  private:
   struct Session;
+  /// Waits for the manifest and the tiles around p_map; false when stopped meanwhile.
+  bool waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map);
   AgentConfig config_;
   Logger logger_;
   std::atomic<bool> stop_requested_{false};
