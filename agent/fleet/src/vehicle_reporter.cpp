@@ -2,6 +2,7 @@
 #include "duloc/agent_fleet/vehicle_reporter.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <chrono>
 #include <cmath>
 
 #include "duloc/fleet/pose_conversions.hpp"
@@ -94,8 +95,12 @@ void VehicleReporter::onSweep(const core::SweepReport& report, double frame_ms, 
     Eigen::Isometry3d T_map_imu = Eigen::Isometry3d::Identity();
     T_map_imu.linear() = x.R_map_imu;
     T_map_imu.translation() = x.p_map_imu;
+    const auto start = std::chrono::steady_clock::now();
     health.map_check = core::checkAgainstPriorMap(estimator_.lastSweepPoints(), T_map_imu,
                                                   imuLidar(x), *prior_, params_.map_check);
+    map_check_ms_.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count());
     ++counters_.map_checks;
   }
   accumulator_.onSweep(report, health);

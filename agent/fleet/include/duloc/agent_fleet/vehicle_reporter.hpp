@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "duloc/agent_fleet/health_accumulator.hpp"
 #include "duloc/core/estimator.hpp"
@@ -64,6 +65,8 @@ class VehicleReporter {
 
   const core::HealthVerdict& verdict() const { return classifier_.verdict(); }
   const ReporterCounters& counters() const { return counters_; }
+  /// [ms] wall time of each map check so far.
+  const std::vector<double>& mapCheckMs() const { return map_check_ms_; }
 
  private:
   core::HealthInput healthInput(StampNs now) const;
@@ -77,6 +80,7 @@ class VehicleReporter {
   HealthAccumulator accumulator_;
   core::HealthClassifier classifier_;
   ReporterCounters counters_;
+  std::vector<double> map_check_ms_;
   std::uint64_t poses_seen_ = 0;
   std::uint64_t pose_seq_ = 0;
   StampNs first_stamp_ = -1;    ///< of the first pose (silent-after fault)
