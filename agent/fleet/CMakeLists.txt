@@ -5,6 +5,7 @@
 add_library(duloc_agent_fleet
   src/agent.cpp
   src/agent_outputs.cpp
+  src/agent_step.cpp
   src/health_accumulator.cpp
   src/paced_source.cpp
   src/prior_map_feed.cpp

@@ -9,6 +9,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "agent_step.hpp"
 #include "duloc/agent/localization_run.hpp"
 #include "duloc/agent_fleet/agent_outputs.hpp"
 #include "duloc/agent_fleet/prior_map_feed.hpp"
@@ -78,8 +79,15 @@ core::EstimatorParams estimatorParams(const AgentConfig& config) {
   return params;
 }
 
-std::uint64_t badInput(const core::InputCounters& c, const agent::RunSummary& summary) {
-  return c.imu_non_finite + c.imu_duplicate + c.imu_out_of_order + summary.empty_sweeps;
+void logHealth(const Logger& logger, const msg::VehicleHealth& h) {
+  logger.debug(
+      "health {}: {} sweeps, prior {:.0f} matches ({:.2f} inliers), local {:.0f}, map check "
+      "{:.3f} m {:.2f} deg ({:.2f} inliers), sigma {:.3f} m, IMU {:.0f} Hz, LiDAR {:.1f} Hz, "
+      "{:.1f} ms/sweep, latency {:.1f} ms, {} tiles",
+      fleet::stateName(h.state()), h.sweeps(), h.prior_matches(), h.prior_inlier_ratio(),
+      h.local_matches(), h.map_check_offset_m(), h.map_check_yaw_rad() * 180.0 / M_PI,
+      h.map_check_inlier_ratio(), h.position_sigma_m(), h.imu_rate_hz(), h.lidar_rate_hz(),
+      h.frame_ms_median(), h.latency_ms(), h.tiles_in_use().size());
 }
 
 }  // namespace
@@ -133,6 +141,12 @@ Agent::Agent(const AgentConfig& config, const Logger& logger) : config_(config),
 
 Agent::~Agent() = default;
 
+void Agent::attachPaced(PacedSource* paced) {
+  std::lock_guard<std::mutex> lock(session_mutex_);
+  paced_ = paced;
+  if (paced_ != nullptr && stop_requested_) paced_->stop();
+}
+
 void Agent::stop() {
   stop_requested_ = true;
   std::lock_guard<std::mutex> lock(session_mutex_);
@@ -164,19 +178,23 @@ bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vecto
   return false;
 }
 
-void Agent::run() {
-  Session s(config_, logger_);
-  bag::BagSensorSource* bag = nullptr;
+const bag::BagSensorSource* Agent::openSource(Session& s) const {
   if (config_.source.kind == SourceSpec::Kind::kSim) {
     s.simulation =
         std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
     s.source = std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
-  } else {
-    auto source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir,
-                                                         bag::BagSensorSourceOptions{}, logger_);
-    bag = source.get();
-    s.source = std::move(source);
+    return nullptr;
   }
+  auto source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir,
+                                                       bag::BagSensorSourceOptions{}, logger_);
+  const bag::BagSensorSource* bag = source.get();
+  s.source = std::move(source);
+  return bag;
+}
+
+void Agent::run() {
+  Session s(config_, logger_);
+  const bag::BagSensorSource* bag = openSource(s);
   PrefixedSource prefixed(*s.source);
   const auto start = prefixed.readStartPose(4000);  // ~40 s of frames
   if (!start) throw std::runtime_error("no start pose (/initialpose) in the first 40 s of frames");
@@ -197,66 +215,26 @@ void Agent::run() {
   sink.pose = [&s](msg::VehiclePose& p) { s.publisher.publish(p); };
   sink.odometry = [&s](nav_msgs::msg::Odometry& o) { s.publisher.publish(o); };
   sink.health = [&s, this](msg::VehicleHealth& h) {
-    logger_.debug(
-        "health {}: {} sweeps, prior {:.0f} matches ({:.2f} inliers), local {:.0f}, map check "
-        "{:.3f} m {:.2f} deg ({:.2f} inliers), sigma {:.3f} m, IMU {:.0f} Hz, LiDAR {:.1f} Hz, "
-        "{:.1f} ms/sweep, latency {:.1f} ms, {} tiles",
-        fleet::stateName(h.state()), h.sweeps(), h.prior_matches(), h.prior_inlier_ratio(),
-        h.local_matches(), h.map_check_offset_m(), h.map_check_yaw_rad() * 180.0 / M_PI,
-        h.map_check_inlier_ratio(), h.position_sigma_m(), h.imu_rate_hz(), h.lidar_rate_hz(),
-        h.frame_ms_median(), h.latency_ms(), h.tiles_in_use().size());
+    logHealth(logger_, h);
     s.publisher.publish(h);
   };
+
   VehicleReporter reporter(config_.reporter, localization.estimator(), &s.prior, sink);
   reporter.setTiles(feed.usage());
 
   PacedSource paced(prefixed, config_.rate);
-  {
-    std::lock_guard<std::mutex> lock(session_mutex_);
-    paced_ = &paced;
-    if (stop_requested_) paced.stop();
+  attachPaced(&paced);
+  AgentStep step({s.tiles, feed, localization, reporter, paced, bag}, config_.vehicle_id, logger_);
+  try {
+    while (auto frame = paced.next()) step(*frame);
+  } catch (const std::exception& error) {
+    // A damaged bag mid-run: keep what was estimated up to there.
+    logger_.error("{}: {}; writing the outputs so far", config_.vehicle_id, error.what());
+    attachPaced(nullptr);
+    writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+    throw;
   }
-  std::size_t poses_done = 0;
-  std::size_t reports_done = 0;
-  core::HealthState last_state = reporter.verdict().state;
-  while (auto frame = paced.next()) {
-    const StampNs arrival = arrivalStamp(*frame);
-    if (std::holds_alternative<ImuSample>(*frame)) reporter.onImu(arrival);
-    if (std::holds_alternative<LidarSweep>(*frame)) reporter.onLidar(arrival);
-    localization.process(*frame);
-    const auto& summary = localization.summary();
-    const auto& estimator = localization.estimator();
-    for (; reports_done < summary.reports.size(); ++reports_done) {
-      const double frame_ms = summary.sweep_ms[reports_done];
-      const double latency_ms =
-          config_.rate > 0.0
-              ? std::chrono::duration<double, std::milli>(Clock::now() - paced.dueTime(arrival))
-                    .count()
-              : frame_ms;
-      reporter.onSweep(summary.reports[reports_done], frame_ms, latency_ms);
-      const core::State& x = estimator.state();
-      s.tiles.update(x.p_map_imu, x.v_map);
-      feed.sync();
-      reporter.setTiles(feed.usage());  // also a new manifest that changed none of ours
-    }
-    for (; poses_done < summary.poses.size(); ++poses_done) {
-      const StampedPose& pose = summary.poses[poses_done];
-      reporter.onPose(pose, estimator.imuSilentAt(pose.stamp));
-    }
-    reporter.setBadInput(badInput(estimator.counters(), summary) +
-                         (bag != nullptr ? bag->stats().skipped_messages : 0));
-    if (reporter.verdict().state != last_state) {
-      logger_.info("{}: health {} -> {} at {} s{}{}", config_.vehicle_id,
-                   core::toString(last_state), core::toString(reporter.verdict().state),
-                   formatSeconds(arrival), reporter.verdict().reason.empty() ? "" : ": ",
-                   reporter.verdict().reason);
-      last_state = reporter.verdict().state;
-    }
-  }
-  {
-    std::lock_guard<std::mutex> lock(session_mutex_);
-    paced_ = nullptr;
-  }
+  attachPaced(nullptr);
   logger_.info("{}: {} after {} sweeps; {} poses, {} published at 20 Hz, {} health reports{}",
                config_.vehicle_id, paced.stopped() ? "stopped" : "source ended",
                localization.summary().reports.size(), localization.summary().poses.size(),

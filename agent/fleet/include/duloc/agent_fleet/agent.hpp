@@ -16,6 +16,10 @@
 #include "duloc/tile_client/tile_client.hpp"
 #include "duloc/tile_client/tile_selection.hpp"
 
+namespace duloc::bag {
+class BagSensorSource;
+}
+
 namespace duloc::agent_fleet {
 
 struct AgentConfig {
@@ -53,6 +57,10 @@ class Agent {
 
  private:
   struct Session;
+  /// The bag or simulator of config.source into `s`; the bag (for its counters) or null.
+  const bag::BagSensorSource* openSource(Session& s) const;
+  /// Makes `paced` the source stop() ends (null: none); stops it at once if stop() came first.
+  void attachPaced(PacedSource* paced);
   /// Waits for the manifest and the tiles around p_map; false when stopped meanwhile.
   bool waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map);
   AgentConfig config_;
