@@ -167,6 +167,29 @@ TEST_F(AgentDdsProcesses, PublishesPoseHealthAndOdometryWithTilesFromTheServer) 
   EXPECT_NEAR(odometry.back().pose().pose().position().x(), poses.back().position()[0], 1e-9);
 }
 
+TEST_F(AgentDdsProcesses, TwoVehiclesOnOneDomainAreTwoInstances) {
+  reader_ = std::make_unique<testing::FleetTestReader>(domain_, "IGV02");
+  startServer();
+  auto& one = startAgent("IGV01", {"--source", bag("IGV01"), "--rate", "4"});
+  auto& two = startAgent("IGV02", {"--source", bag("IGV02"), "--rate", "4"});
+  ASSERT_EQ(one.wait(milliseconds(60000)), 0) << one.errors();
+  ASSERT_EQ(two.wait(milliseconds(60000)), 0) << two.errors();
+  std::this_thread::sleep_for(milliseconds(300));
+  std::map<std::string, std::vector<msg::VehiclePose>> by_vehicle;
+  for (const auto& p : reader_->poses()) by_vehicle[p.vehicle_id()].push_back(p);
+  ASSERT_EQ(by_vehicle.size(), 2u);
+  for (const auto& [id, poses] : by_vehicle) {
+    EXPECT_GT(poses.size(), 200u) << id;
+    expectOrderedValidPoses(poses, id);
+  }
+  std::set<std::string> reporting;
+  for (const auto& h : reader_->health()) reporting.insert(h.vehicle_id());
+  EXPECT_EQ(reporting, (std::set<std::string>{"IGV01", "IGV02"}));
+  // The odometry topic is per vehicle: this reader subscribed to IGV02's only.
+  for (const auto& o : reader_->odometry()) ASSERT_EQ(o.child_frame_id(), "IGV02/imu");
+  EXPECT_FALSE(reader_->odometry().empty());
+}
+
 TEST_F(AgentDdsProcesses, SigintStopsCleanlyAndWritesTheTrajectory) {
   reader_ = std::make_unique<testing::FleetTestReader>(domain_, "IGV02");
   const fs::path out = dir_.path() / "est.tum";
