@@ -4,6 +4,7 @@ add_library(duloc_fleet_replay
   src/alert_scoring.cpp
   src/changed_tiles.cpp
   src/child_process.cpp
+  src/dds_shm_cleanup.cpp
   src/fault_plan.cpp
   src/fleet_listener.cpp
   src/fleet_options.cpp

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "duloc/fleet_replay/dds_shm_cleanup.hpp"
 #include "replay_steps.hpp"
 
 namespace duloc::fleet_replay {
@@ -38,7 +39,10 @@ int FleetReplay::run() {
     fs::copy_file(tiles / "manifest.json", fs::path(o.out_dir) / "tiles_manifest.json",
                   fs::copy_options::overwrite_existing);
     recordDrive(o, plan, tools, logger, impl_->stop);
-    const FleetRunRecord record = runFleet(o, plan, tools, tiles, logger, impl_->stop);
+    FleetRunRecord record = runFleet(o, plan, tools, tiles, logger, impl_->stop);
+    // The listener's participant is gone with runFleet's scope: nothing of the run maps a segment now.
+    const std::size_t stale = removeStaleDdsFiles(record.domain, record.run_start);
+    if (stale > 0) logger.info("removed {} shared-memory files the run's processes left", stale);
     const bool passed = writeReport(o, plan, tools, record, logger);
     logger.info("report: {}", (fs::path(o.out_dir) / "report" / "index.html").string());
     if (record.interrupted) return 130;

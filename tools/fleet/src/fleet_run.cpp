@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "duloc/common/tum.hpp"
+#include "duloc/fleet_replay/dds_shm_cleanup.hpp"
 #include "replay_steps.hpp"
 
 namespace duloc::fleet_replay {
@@ -116,6 +117,7 @@ void stopAll(Fleet& fleet) {
 FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools, const fs::path& tiles,
                         const Logger& logger, const std::atomic<bool>& stop) {
   FleetRunRecord record;
+  const auto run_start = std::chrono::system_clock::now();
   record.sim_start_ns = readTum((fs::path(o.out_dir) / "sim" / "IGV01" / "ground_truth.tum").string()).poses().front().stamp;
   const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(::getpid() % 200);
   const int port = o.http_port == 0 ? freePort() : o.http_port;
@@ -198,6 +200,8 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
   if (fleet.monitor) fleet.ended.push_back({"duloc-monitor", fleet.monitor->stop(5.0)});
   if (fleet.mapserver) fleet.ended.push_back({"duloc-mapserver", fleet.mapserver->stop(5.0)});
   record.processes = std::move(fleet.ended);
+  record.domain = domain;
+  record.run_start = run_start;
   return record;
 }
 

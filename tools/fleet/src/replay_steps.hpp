@@ -2,6 +2,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -59,6 +60,8 @@ struct FleetRunRecord {
   bool interrupted = false;
   std::string dashboard;    ///< http://127.0.0.1:PORT/
   std::int64_t sim_start_ns = 0;  ///< sensor stamp of sim time 0
+  int domain = 0;
+  std::chrono::system_clock::time_point run_start;
 };
 
 /// Stage 3 and 4: servers, agents, faults, progress; returns when the agents are done or stop.
