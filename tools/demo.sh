@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# The main job: installs dependencies, builds, simulates a short drive in the port world and
-# summarises what it made (bags, ground truth, world description, simulator speed).
-# Works from any current directory. Output goes to DULOC_DEMO_OUT (default: out/demo in the repo).
+# The main job: installs dependencies, builds, and runs the fleet end to end with duloc-fleet on
+# embedded defaults: a simulated port (seed 7; the survey, prior map and tiles are made once and
+# cached), 8 IGVs for 120 s with changed containers, traffic and the default faults, a local tile
+# store served by duloc-mapserver, duloc-monitor with its live dashboard, one duloc-agent per
+# vehicle, DDS on loopback. Prints the dashboard's address while it runs and the report's at the
+# end; exits 0 only if the run met its accuracy and alert checks.
+# Environment: DULOC_DEMO_OUT (run directory, default out/demo in the repo), DULOC_BUILD_DIR,
+# DULOC_JOBS, DULOC_DEMO_VEHICLES (8), DULOC_DEMO_DURATION (120 s), DULOC_DEMO_HTTP (8080).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -14,31 +19,31 @@ launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 echo "demo: building (Release) in $build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
-cmake --build "$build" -j "$jobs" --target duloc-sim duloc-bag duloc-eval >/dev/null
+cmake --build "$build" -j "$jobs" --target duloc-fleet duloc-sim duloc-mapbuild duloc-tiler duloc-mapserver \
+  duloc-monitor duloc-agent duloc-eval >/dev/null
 
 rm -rf "$out"
 mkdir -p "$out"
-echo "demo: simulating a 30 s drive of 2 IGVs in the port world (changed 0.3, 10 other vehicles)"
-"$build/bin/duloc-sim" drive --world port --seed 7 --vehicles 2 --duration 30 --changed 0.3 \
-  --dynamic 10 --imu-dropout 12:3 --out "$out" --stats "$out/sim_stats.json"
-
-for bag in "$out"/IGV*/; do
-  echo
-  echo "demo: $(basename "$bag")"
-  "$build/bin/duloc-bag" info "$bag"
-done
+code=0
+echo "demo: a port day for ${DULOC_DEMO_VEHICLES:-8} IGVs, ${DULOC_DEMO_DURATION:-120} s (first run: the port survey"
+echo "demo: and its prior map take a few minutes more and are cached in ~/.cache/duloc-fleet)"
+"$build/bin/duloc-fleet" --world port --seed 7 --vehicles "${DULOC_DEMO_VEHICLES:-8}" \
+  --duration "${DULOC_DEMO_DURATION:-120}" --changed 0.3 --dynamic 20 --faults default \
+  --http "${DULOC_DEMO_HTTP:-8080}" --out "$out" --check || code=$?
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
-"$python" "$root/tools/plot/plot_world.py" --world "$out/world.json" \
-  --tum "$out/IGV01/ground_truth.tum" --tum "$out/IGV02/ground_truth.tum" --out "$out/port_map.png"
-"$python" - "$out/sim_stats.json" <<'PY'
+"$python" - "$out/report/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-print()
-print(f"demo: simulated {s['duration_s']:.0f} s for {s['vehicles']} vehicles in {s['simulate_s']:.1f} s "
-      f"(real-time factor {s['real_time_factor']:.1f}, setup {s['setup_s']:.1f} s)")
-print(f"demo: {s['sweeps']} sweeps, {s['points_per_sweep_mean']:.0f} points per sweep, "
-      f"{s['rays_per_s'] / 1e6:.1f} M rays/s, {sum(s['bag_bytes']) / 2**20:.0f} MiB of bags")
+f = s["fleet"]
+print(f"demo: fleet ATE mean {f['ate_mean_m']:.3f} m, max {f['ate_max_m']:.3f} m, availability "
+      f"{100 * f['availability']:.2f} %, real-time factor {s['rtf']:.2f}")
+for fault in s["faults"]:
+    result = ("flagged " + fault["expected_alert"] + f" after {fault['delay_s']:.1f} s") if fault["detected"] else \
+        ("not flagged" if fault["expected_alert"] else "no alert expected")
+    print(f"demo: fault {fault['fault']}: {result}")
+failed = [c["name"] for c in s["checks"] if not c["passed"]]
+print("demo: every check passed" if not failed else "demo: FAILED checks: " + "; ".join(failed))
 PY
-echo "demo: world $out/world.json, map with trajectories $out/port_map.png,"
-echo "demo: ground truth $out/IGV01/ground_truth.tum, figures $out/sim_stats.json"
+echo "demo: report $out/report/index.html"
+exit $code
