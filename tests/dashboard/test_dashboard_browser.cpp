@@ -26,9 +26,8 @@ TEST_F(DashboardBrowser, ShowsTheFleetItsStatesAndItsAlertsLive) {
   ASSERT_TRUE(std::filesystem::exists(here / "node_modules/playwright-core"))
       << "playwright-core missing in " << here << ": the dashboard_npm_ci test installs it";
 
-  startMapServer();
-  auto& monitor = startMonitor({});
-  const int port = waitForHttpPort(monitor);
+  const int port = startMapAndMonitor({});
+  auto& monitor = *this->monitor();
   ASSERT_GT(port, 0) << monitor.errors();
   auto& script = startScript(6, 40.0, {"stop:IGV02@3", "step:IGV03:0.9@3"});
   const std::string screenshot = (here / "dashboard.png").string();

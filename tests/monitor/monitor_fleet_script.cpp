@@ -8,11 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -23,6 +21,7 @@
 #include "duloc/fleet/vehicle_publisher.hpp"
 #include "duloc/map_service/map_participant.hpp"
 #include "fleet_script_events.hpp"
+#include "fleet_script_readers.hpp"
 
 namespace {
 
@@ -30,47 +29,7 @@ namespace dds = eprosima::fastdds::dds;
 namespace fleet = duloc::fleet;
 namespace mt = duloc::monitor::testing;
 using duloc::StampNs;
-
-StampNs wallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-struct Received {
-  std::string alert_id;
-  bool active = false;
-  StampNs raised_ns = 0;
-  StampNs arrival_ns = 0;
-  double value = 0.0;
-  std::string message;
-};
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnon-virtual-dtor"
-/// Records every FleetAlert sample with its arrival time.
-class AlertRecorder final : public dds::DataReaderListener {
- public:
-  void on_data_available(dds::DataReader* reader) override {
-    duloc::msg::FleetAlert sample;
-    dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      std::lock_guard<std::mutex> lock(mutex_);
-      received_.push_back({sample.alert_id(), sample.active(), sample.raised_ns(), wallNowNs(),
-                           sample.value(), sample.message()});
-    }
-  }
-  std::vector<Received> received() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return received_;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::vector<Received> received_;
-};
-#pragma GCC diagnostic pop
+using mt::wallNowNs;
 
 struct Vehicle {
   std::string id;
@@ -195,10 +154,17 @@ class FleetScript {
     reader_ = subscriber_->create_datareader(
         topic, fleet::readerQos(fleet::FleetEndpoint::kAlertReader, *subscriber_), &alerts_);
     if (reader_ == nullptr) throw std::runtime_error("cannot create the alert reader");
+    auto* status_topic =
+        fleet::fleetTopic(p, fleet::kStatusTopic, new duloc::msg::FleetStatusPubSubType());
+    status_reader_ = subscriber_->create_datareader(
+        status_topic, fleet::readerQos(fleet::FleetEndpoint::kStatusReader, *subscriber_),
+        &status_);
+    if (status_reader_ == nullptr) throw std::runtime_error("cannot create the status reader");
   }
 
   ~FleetScript() {
     subscriber_->delete_datareader(reader_);
+    subscriber_->delete_datareader(status_reader_);
     for (auto& v : vehicles_) v.publisher.reset(), v.duplicate.reset();
   }
 
@@ -269,6 +235,7 @@ class FleetScript {
             {"healths_written", healths_written_},
             {"write_failures", write_failures_},
             {"events", events},
+            {"status", status_.summary()},
             {"alerts", all}};
   }
 
@@ -375,9 +342,11 @@ class FleetScript {
   std::vector<mt::ScriptEvent> events_;
   std::vector<Triggered> triggered_;
   std::vector<Vehicle> vehicles_;
-  AlertRecorder alerts_;
+  mt::AlertRecorder alerts_;
   dds::Subscriber* subscriber_ = nullptr;
   dds::DataReader* reader_ = nullptr;
+  mt::StatusRecorder status_;
+  dds::DataReader* status_reader_ = nullptr;
   StampNs sensor_start_ns_ = 0;
   std::uint64_t poses_written_ = 0, healths_written_ = 0, write_failures_ = 0;
 };

@@ -37,8 +37,9 @@ mst::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
   return *processes_.back();
 }
 
-mst::ChildProcess& MonitorProcessSet::startMapServer() {
-  return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", (dir_.path() / "tiles").string()});
+mst::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::path& tiles) {
+  const auto store = tiles.empty() ? dir_.path() / "tiles" : tiles;
+  return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", store.string()});
 }
 
 mst::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra) {
@@ -53,6 +54,15 @@ mst::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_
                                 "--duration", std::to_string(duration_s)};
   for (const auto& e : events) argv.insert(argv.end(), {"--event", e});
   return spawn("script", argv);
+}
+
+int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monitor_args,
+                                          const std::filesystem::path& tiles) {
+  startMapServer(tiles);
+  monitor_ = &startMonitor(monitor_args);
+  const int port = waitForHttpPort(*monitor_);
+  if (port <= 0 || !waitForLog(*monitor_, "coverage", milliseconds(30000))) return -1;
+  return port;
 }
 
 bool MonitorProcessSet::waitForLog(mst::ChildProcess& p, const std::string& text,

@@ -28,10 +28,18 @@ class MonitorProcessSet {
 
   /// Appends "--domain N" to argv; output goes to <dir>/<name>.out and .err.
   mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
-  mst::ChildProcess& startMapServer();
+  /// Serves `tiles` (default: the synthetic store).
+  mst::ChildProcess& startMapServer(const std::filesystem::path& tiles = {});
   mst::ChildProcess& startMonitor(const std::vector<std::string>& extra);
   mst::ChildProcess& startScript(int vehicles, double duration_s,
                                  const std::vector<std::string>& events);
+
+  /// Starts the map server (on `tiles`, default the synthetic store) and the monitor, and waits
+  /// until the monitor serves HTTP and holds the manifest; returns the port, -1 on timeout
+  /// (the monitor's log then says why: monitor()->errors()).
+  int startMapAndMonitor(const std::vector<std::string>& monitor_args,
+                         const std::filesystem::path& tiles = {});
+  mst::ChildProcess* monitor() const { return monitor_; }
 
   /// The port the monitor logged ("http port N"), -1 when it did not within 30 s.
   static int waitForHttpPort(mst::ChildProcess& monitor);
@@ -45,6 +53,7 @@ class MonitorProcessSet {
   mst::TempDir dir_{"monitor_processes"};
   int domain_ = 0;
   std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
+  mst::ChildProcess* monitor_ = nullptr;
 };
 
 /// The gtest fixture over one process set.

@@ -116,6 +116,20 @@ TEST_F(DriftRuleTest, ABurstOfSamplesAfterAStallIsNotAJump) {
   }
 }
 
+TEST_F(DriftRuleTest, TheStartPoseRefinementIsNotAJump) {
+  auto initializing = healthyPose("IGV07", kNsPerSecond, 0.0, 0.0);
+  initializing.state = static_cast<int>(VehicleState::kInitializing);
+  rule_.onPose(initializing, clock_.advance(0.05));
+  initializing.stamp_ns += kNsPerSecond / 20;
+  initializing.p_map_imu = {3.0, 1.0, 0.0};  // snapped onto the map
+  EXPECT_EQ(rule_.onPose(initializing, clock_.advance(0.05)).event, LatchEvent::kNone);
+  auto tracking = healthyPose("IGV07", initializing.stamp_ns + kNsPerSecond / 20, 3.0, 1.0);
+  EXPECT_EQ(rule_.onPose(tracking, clock_.advance(0.05)).event, LatchEvent::kNone);
+  tracking.stamp_ns += kNsPerSecond / 20;
+  tracking.p_map_imu = {5.0, 1.0, 0.0};  // and once tracking, a jump is a jump
+  EXPECT_EQ(rule_.onPose(tracking, clock_.advance(0.05)).event, LatchEvent::kRaised);
+}
+
 TEST_F(DriftRuleTest, AGapInThePoseStreamIsNotAJump) {
   rule_.onPose(healthyPose("IGV07", 0, 0.0, 0.0, 5.0), clock_.now_ns);
   const auto after_gap = healthyPose("IGV07", 5 * kNsPerSecond, 25.0, 3.0, 5.0);

@@ -28,11 +28,9 @@ std::set<std::string> activeIds(const nlohmann::json& alerts) {
 }
 
 TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed) {
-  startMapServer();
-  auto& monitor = startMonitor({"--outdated-grace", "2"});
-  const int port = waitForHttpPort(monitor);
+  const int port = startMapAndMonitor({"--outdated-grace", "2"});
+  auto& monitor = *this->monitor();
   ASSERT_GT(port, 0) << monitor.errors();
-  ASSERT_TRUE(waitForLog(monitor, "coverage", milliseconds(30000))) << monitor.errors();
 
   auto& script = startScript(8, 14.0,
                              {"stop:IGV02@3", "drift:IGV03:0.15@2",
@@ -42,6 +40,13 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
   ASSERT_EQ(script.wait(milliseconds(90000)), 0) << script.errors();
   const auto report = nlohmann::json::parse(script.output());
   EXPECT_EQ(report["write_failures"], 0);
+  // FleetStatus at 1 Hz, the last one with the whole fleet and its alerts.
+  const auto& status = report["status"];
+  EXPECT_GE(status["received"].get<int>(), 10) << status.dump();
+  EXPECT_EQ(status["vehicles"], 8);
+  EXPECT_EQ(status["vehicles_online"], 7);  // IGV02 stopped
+  EXPECT_GE(status["active_alerts"].get<int>(), 6);
+  EXPECT_EQ(status["stale_tiles"], nlohmann::json::array({"t_+0001_+0000"}));
   for (const auto& e : report["events"]) {
     if (e["kind"] == "duplicate") continue;
     EXPECT_TRUE(e["raised"].get<bool>()) << e.dump() << "\n" << monitor.errors();
@@ -84,10 +89,8 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
 }
 
 TEST_F(MonitorProcesses, AHealthyFleetRaisesNothingButOfflineWhenItLeaves) {
-  startMapServer();
-  auto& monitor = startMonitor({});
-  ASSERT_GT(waitForHttpPort(monitor), 0) << monitor.errors();
-  ASSERT_TRUE(waitForLog(monitor, "coverage", milliseconds(30000))) << monitor.errors();
+  ASSERT_GT(startMapAndMonitor({}), 0) << monitor()->errors();
+  auto& monitor = *this->monitor();
   auto& script = startScript(6, 8.0, {});
   ASSERT_EQ(script.wait(milliseconds(60000)), 0) << script.errors();
   const auto report = nlohmann::json::parse(script.output());

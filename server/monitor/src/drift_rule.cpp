@@ -93,6 +93,10 @@ RuleOutcome DriftRule::onHealth(const HealthReport& h, StampNs now_ns) {
 
 RuleOutcome DriftRule::onPose(const PoseReport& pose, StampNs now_ns) {
   RuleOutcome out;
+  if (pose.state == static_cast<int>(VehicleState::kInitializing)) {
+    last_pose_.reset();  // refining the start pose on the map moves it by design
+    return out;
+  }
   if (last_pose_ && pose.stamp_ns > last_pose_->stamp_ns) {
     const double dt = toSeconds(pose.stamp_ns - last_pose_->stamp_ns);
     if (dt <= params_.max_pose_gap_s) {

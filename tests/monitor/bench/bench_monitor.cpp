@@ -62,10 +62,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     mt::MonitorProcessSet set(domain);
-    set.startMapServer();
-    auto& monitor = set.startMonitor({});
-    const int port = mt::MonitorProcessSet::waitForHttpPort(monitor);
-    if (port <= 0 || !mt::MonitorProcessSet::waitForLog(monitor, "coverage", milliseconds(30000))) {
+    const int port = set.startMapAndMonitor({});
+    auto& monitor = *set.monitor();
+    if (port <= 0) {
       std::cerr << "bench_monitor: monitor not ready\n" << monitor.errors();
       return 1;
     }

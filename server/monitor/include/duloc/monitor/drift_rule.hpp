@@ -4,7 +4,8 @@
 //   - state LOST;
 //   - pose jumps: between consecutive 20 Hz pose samples, an implied speed beyond a vehicle's, or
 //     a step away from the constant-velocity prediction beyond what its acceleration allows (raises
-//     at once); the agent's own max_pose_jump_m;
+//     at once; not while INITIALIZING, when the start pose is refined on the map); the agent's
+//     own max_pose_jump_m;
 //   - weak, only together: prior-map inlier ratio low AND (residual RMS or position sigma high).
 // Health arrives at 1 Hz, so the default hold (0.5 s) means two bad reports in a row; an offset
 // beyond offset_immediate_m raises on one report. Why these values: server/monitor/README.md.

@@ -1,0 +1,127 @@
+// The monitor with real agents: duloc-mapserver on the yard fixture's tiles (survey -> map ->
+// 50 m tiles, as tests/fleet_dds makes it), two duloc-agent processes replaying the fixture's
+// drive with their tiles from the server, and duloc-monitor. The monitor sees both vehicles
+// inside the coverage with their health; a healthy vehicle raises nothing; a vehicle that falls
+// silent mid-run (--fault silent-after) is OFFLINE within 2 s of its last report; a vehicle with
+// a LiDAR-IMU extrinsic error (--fault extrinsic-yaw) is flagged DRIFT.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "monitor_processes.hpp"
+
+namespace duloc::monitor {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+
+const fs::path kFixture = DULOC_MONITOR_YARD_FIXTURE;
+
+class MonitorWithAgents : public testing::MonitorProcessFixture {
+ protected:
+  static void SetUpTestSuite() {
+    // Under flock: ctest may start this suite's tests in parallel, and the first makes it.
+    const std::string command = "flock " + kFixture.string() + ".lock " +
+                                DULOC_MONITOR_YARD_FIXTURE_SCRIPT + " " + DULOC_MONITOR_BIN_DIR +
+                                " " + kFixture.string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
+  }
+
+  testing::mst::ChildProcess& startAgent(const std::string& vehicle,
+                                         std::vector<std::string> extra) {
+    std::vector<std::string> argv{std::string(DULOC_MONITOR_BIN_DIR) + "/duloc-agent",
+                                  "--vehicle", vehicle, "--source",
+                                  "bag:" + (kFixture / "d" / vehicle).string(), "--map-server",
+                                  "dds", "--rate", "1"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return spawn(vehicle, argv);
+  }
+
+  static nlohmann::json get(int port, const std::string& path) {
+    httplib::Client http("127.0.0.1", port);
+    const auto reply = http.Get(path);
+    if (!reply || reply->status != 200) return nlohmann::json::object();
+    return nlohmann::json::parse(reply->body);
+  }
+
+  static const nlohmann::json* vehicle(const nlohmann::json& fleet, const std::string& id) {
+    if (!fleet.contains("vehicles")) return nullptr;
+    for (const auto& v : fleet["vehicles"]) {
+      if (v["vehicle_id"] == id) return &v;
+    }
+    return nullptr;
+  }
+};
+
+TEST_F(MonitorWithAgents, SeesEveryVehicleAndFlagsTheOneThatFallsSilent) {
+  const int port = startMapAndMonitor({}, kFixture / "tiles");
+  auto& monitor = *this->monitor();
+  ASSERT_GT(port, 0) << monitor.errors();
+  auto& healthy = startAgent("IGV01", {});
+  auto& silent = startAgent("IGV02", {"--fault", "silent-after:10"});
+
+  // Both vehicles online with their health.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool both = false;
+  while (!both && std::chrono::steady_clock::now() < deadline) {
+    const auto fleet = get(port, "/api/fleet");
+    both = true;
+    for (const char* id : {"IGV01", "IGV02"}) {
+      const auto* v = vehicle(fleet, id);
+      both = both && v && (*v)["online"].get<bool>() && !(*v)["health"].is_null();
+    }
+    if (!both) std::this_thread::sleep_for(milliseconds(200));
+  }
+  ASSERT_TRUE(both) << get(port, "/api/fleet").dump(1) << get(port, "/api/alerts").dump(1)
+                    << monitor.errors() << healthy.errors() << silent.errors();
+
+  ASSERT_TRUE(waitForLog(monitor, "raised OFFLINE/IGV02", milliseconds(40000)))
+      << monitor.errors() << silent.errors();
+  const auto fleet = get(port, "/api/fleet");
+  const auto alerts = get(port, "/api/alerts");
+  const auto* v2 = vehicle(fleet, "IGV02");
+  ASSERT_NE(v2, nullptr);
+  const nlohmann::json* offline = nullptr;
+  for (const auto& a : alerts["active"]) {
+    if (a["alert_id"] == "OFFLINE/IGV02") offline = &a;
+  }
+  ASSERT_NE(offline, nullptr) << alerts.dump(1);
+  const auto silence_ms =
+      (*offline)["raised_ms"].get<std::int64_t>() - (*v2)["last_report_ms"].get<std::int64_t>();
+  EXPECT_GE(silence_ms, 1000);
+  EXPECT_LE(silence_ms, 2000);
+  EXPECT_TRUE(silent.running()) << "the silent agent keeps running";
+
+  // The healthy vehicle drove its whole run without an alert.
+  ASSERT_EQ(healthy.wait(milliseconds(60000)), 0) << healthy.errors();
+  for (const auto* list : {&alerts["active"], &alerts["recent_cleared"]}) {
+    for (const auto& a : *list) {
+      EXPECT_NE(a["vehicle_id"], "IGV01") << a.dump();
+    }
+  }
+  EXPECT_EQ(fleet["counters"]["malformed"], 0);
+  EXPECT_EQ(fleet["counters"]["duplicate_samples"], 0);
+}
+
+TEST_F(MonitorWithAgents, AnInjectedExtrinsicErrorIsFlaggedAsDrift) {
+  const int port = startMapAndMonitor({}, kFixture / "tiles");
+  auto& monitor = *this->monitor();
+  ASSERT_GT(port, 0) << monitor.errors();
+  // A 3 deg LiDAR-IMU yaw error: the start pose is off and the estimator pulls it back in a step.
+  auto& agent = startAgent("IGV01", {"--fault", "extrinsic-yaw:3"});
+  EXPECT_TRUE(waitForLog(monitor, "raised DRIFT/IGV01", milliseconds(40000)))
+      << monitor.errors() << agent.errors();
+  const auto alerts = get(port, "/api/alerts");
+  int drift = 0;
+  for (const auto* list : {&alerts["active"], &alerts["recent_cleared"]}) {
+    for (const auto& a : *list) drift += a["alert_id"] == "DRIFT/IGV01" ? 1 : 0;
+  }
+  EXPECT_EQ(drift, 1) << alerts.dump(1);
+}
+
+}  // namespace
+}  // namespace duloc::monitor
