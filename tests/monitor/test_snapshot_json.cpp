@@ -64,5 +64,20 @@ TEST(SnapshotJson, CarriesVehiclesAlertsAndTilesWithUnits) {
   EXPECT_EQ(stream["fleet"], fleet);
 }
 
+TEST(SnapshotJson, LongHealthHistoriesAreThinnedKeepingTheNewestPoint) {
+  FleetSnapshot s;
+  VehicleView v;
+  v.vehicle_id = "IGV01";
+  for (int i = 0; i < 300; ++i) {
+    v.history.push_back({static_cast<StampNs>(i) * kNsPerSecond, 0.01 * i, 0.5});
+  }
+  s.vehicles.push_back(v);
+  const auto history = fleetJson(s)["vehicles"][0]["history"];
+  EXPECT_LE(history["t_ms"].size(), 120u);
+  EXPECT_GE(history["t_ms"].size(), 100u);
+  EXPECT_EQ(history["t_ms"].back(), 299000);
+  EXPECT_DOUBLE_EQ(history["map_check_offset_m"].back().get<double>(), 2.99);
+}
+
 }  // namespace
 }  // namespace duloc::monitor

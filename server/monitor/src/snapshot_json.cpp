@@ -1,6 +1,8 @@
 // JSON of the dashboard feed (see snapshot_json.hpp); every key carries its unit.
 #include "duloc/monitor/snapshot_json.hpp"
 
+#include <algorithm>
+
 namespace duloc::monitor {
 
 namespace {
@@ -24,9 +26,17 @@ json healthJson(const HealthReport& h) {
           {"manifest_version", h.manifest_version}};
 }
 
+/// At most kMaxHistoryPoints points, evenly picked, the newest always among them: a 5 min plot
+/// needs no more, and the stream sends every vehicle's twice a second.
+constexpr std::size_t kMaxHistoryPoints = 120;
+
 json historyJson(const std::vector<HealthPoint>& history) {
   json t = json::array(), offset = json::array(), inliers = json::array();
-  for (const auto& point : history) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, (history.size() + kMaxHistoryPoints - 1) / kMaxHistoryPoints);
+  const std::size_t first = history.empty() ? 0 : (history.size() - 1) % stride;
+  for (std::size_t i = first; i < history.size(); i += stride) {
+    const auto& point = history[i];
     t.push_back(point.at_ns / 1'000'000);
     offset.push_back(point.map_check_offset_m);
     inliers.push_back(point.prior_inlier_ratio);
