@@ -159,7 +159,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     }
     if (taken == 0) {
       std::lock_guard<std::mutex> lock(stats_mutex);
-      ++stats.take_failures;
+      ++stats.empty_callbacks;
     }
   }
 

@@ -31,7 +31,7 @@ struct FleetMonitorStats {
   std::uint64_t alerts_written = 0;
   std::uint64_t status_written = 0;
   std::uint64_t write_failures = 0;
-  std::uint64_t take_failures = 0;
+  std::uint64_t empty_callbacks = 0;  ///< data-available callbacks with nothing to take
 };
 
 class FleetMonitor {
