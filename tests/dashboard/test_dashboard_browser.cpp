@@ -32,14 +32,14 @@ TEST_F(DashboardBrowser, ShowsTheFleetItsStatesAndItsAlertsLive) {
   auto& script = startScript(6, 40.0, {"stop:IGV02@3", "step:IGV03:0.9@3"});
   const std::string screenshot = (here / "dashboard.png").string();
   std::filesystem::remove(screenshot);
-  auto& page = spawn("browser", {DULOC_NODE_BIN, (here / "dashboard_check.mjs").string(), "--url",
-                                 "http://127.0.0.1:" + std::to_string(port) + "/", "--screenshot",
-                                 screenshot, "--vehicles", "6", "--state", "IGV01=TRACKING",
-                                 "--state", "IGV02=OFFLINE", "--alert", "OFFLINE/IGV02",
-                                 "--alert", "DRIFT/IGV03", "--timeout", "40"});
-  EXPECT_EQ(page.wait(milliseconds(90000)), 0)
-      << page.output() << page.errors() << "\nmonitor:\n" << monitor.errors()
-      << "\nscript:\n" << script.errors();
+  auto& page = spawn("browser",
+                     {DULOC_NODE_BIN, (here / "dashboard_check.mjs").string(), "--url",
+                      "http://127.0.0.1:" + std::to_string(port) + "/", "--screenshot", screenshot,
+                      "--vehicles", "6", "--state", "IGV01=TRACKING", "--state", "IGV02=OFFLINE",
+                      "--alert", "OFFLINE/IGV02", "--alert", "DRIFT/IGV03", "--timeout", "40"});
+  EXPECT_EQ(page.wait(milliseconds(90000)), 0) << page.output() << page.errors() << "\nmonitor:\n"
+                                               << monitor.errors() << "\nscript:\n"
+                                               << script.errors();
   EXPECT_NE(page.output().find("\"ok\":true"), std::string::npos) << page.output();
   ASSERT_TRUE(std::filesystem::exists(screenshot));
   EXPECT_GT(std::filesystem::file_size(screenshot), 10000u);

@@ -149,8 +149,7 @@ class FleetScript {
     }
     auto* p = participant_.participant();
     subscriber_ = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    auto* topic =
-        fleet::fleetTopic(p, fleet::kAlertsTopic, new duloc::msg::FleetAlertPubSubType());
+    auto* topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new duloc::msg::FleetAlertPubSubType());
     reader_ = subscriber_->create_datareader(
         topic, fleet::readerQos(fleet::FleetEndpoint::kAlertReader, *subscriber_), &alerts_);
     if (reader_ == nullptr) throw std::runtime_error("cannot create the alert reader");
@@ -332,7 +331,8 @@ class FleetScript {
     for (auto& tr : triggered_) {
       if (tr.vehicle != v.id) continue;
       const bool drift = tr.event.kind == mt::EventKind::kDrift;
-      if (drift && offset_m >= 0.5 && tr.reference_ns == tr.applied_ns) tr.reference_ns = wallNowNs();
+      if (drift && offset_m >= 0.5 && tr.reference_ns == tr.applied_ns)
+        tr.reference_ns = wallNowNs();
     }
   }
 

@@ -30,7 +30,7 @@ MonitorProcessSet::~MonitorProcessSet() {
 }
 
 mst::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
-                                                std::vector<std::string> argv) {
+                                            std::vector<std::string> argv) {
   argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
   processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
                                                            dir_.path() / (name + ".err")));
@@ -49,7 +49,7 @@ mst::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string
 }
 
 mst::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
-                                                      const std::vector<std::string>& events) {
+                                                  const std::vector<std::string>& events) {
   std::vector<std::string> argv{DULOC_FLEET_SCRIPT_BIN, "--vehicles", std::to_string(vehicles),
                                 "--duration", std::to_string(duration_s)};
   for (const auto& e : events) argv.insert(argv.end(), {"--event", e});
@@ -66,7 +66,7 @@ int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monito
 }
 
 bool MonitorProcessSet::waitForLog(mst::ChildProcess& p, const std::string& text,
-                                       milliseconds timeout) {
+                                   milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (p.errors().find(text) == std::string::npos) {
     if (std::chrono::steady_clock::now() > deadline || !p.running()) {

@@ -44,8 +44,9 @@ class FleetModelTest : public ::testing::Test {
       clock_.advance(0.05);
       stamp_ += kNsPerSecond / 20;
       for (std::size_t v = 0; v < ids.size(); ++v) {
-        auto got = model_.onPose(healthyPose(ids[v], stamp_, 10.0 + 0.1 * i, 10.0 + 5.0 * static_cast<double>(v), 2.0),
-                                 clock_.now_ns);
+        auto got = model_.onPose(
+            healthyPose(ids[v], stamp_, 10.0 + 0.1 * i, 10.0 + 5.0 * static_cast<double>(v), 2.0),
+            clock_.now_ns);
         all.insert(all.end(), got.begin(), got.end());
         if (i % 20 == 0) {
           auto h = healthyHealth(ids[v], stamp_);

@@ -45,9 +45,9 @@ TEST_F(TileStaleRuleTest, OneVehicleOnSeveralPassesRaises) {
 }
 
 TEST_F(TileStaleRuleTest, ThinOrExplainedReportsAreNoEvidence) {
-  rule_.onEvidence("IGV01", evidence(50, 50), clock_.advance(1.0));    // too few points
+  rule_.onEvidence("IGV01", evidence(50, 50), clock_.advance(1.0));     // too few points
   rule_.onEvidence("IGV02", evidence(1000, 100), clock_.advance(1.0));  // 10 %: explained
-  rule_.onEvidence("IGV03", evidence(100, 500), clock_.advance(1.0));  // inconsistent counts
+  rule_.onEvidence("IGV03", evidence(100, 500), clock_.advance(1.0));   // inconsistent counts
   EXPECT_FALSE(rule_.active());
   EXPECT_EQ(rule_.vehiclesReporting(), 0);
 }
@@ -70,7 +70,13 @@ TEST_F(TileStaleRuleTest, ClearsAfterExplainedReportsInARowOrANewVersion) {
   EXPECT_EQ(rule_.onEvidence("IGV03", evidence(1000, 20), clock_.advance(1.0)).event,
             LatchEvent::kNone);
   EXPECT_EQ(rule_.onEvidence("IGV03", evidence(1000, 20), clock_.advance(1.0)).event,
+            LatchEvent::kNone);  // three in a row, but all from one vehicle
+  EXPECT_EQ(rule_.onEvidence("IGV04", evidence(1000, 20), clock_.advance(1.0)).event,
             LatchEvent::kCleared);
+  EXPECT_EQ(rule_.tally().reports, 7u);
+  EXPECT_EQ(rule_.tally().stale_reports, 2u);
+  EXPECT_EQ(rule_.tally().vehicles.size(), 4u);
+  EXPECT_DOUBLE_EQ(rule_.tally().max_share, 0.6);
 
   rule_.onEvidence("IGV01", evidence(1000, 600), clock_.advance(1.0));
   ASSERT_EQ(rule_.onEvidence("IGV02", evidence(1000, 600), clock_.advance(1.0)).event,

@@ -34,9 +34,14 @@ class MonitorWithAgents : public testing::MonitorProcessFixture {
   testing::mst::ChildProcess& startAgent(const std::string& vehicle,
                                          std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_MONITOR_BIN_DIR) + "/duloc-agent",
-                                  "--vehicle", vehicle, "--source",
-                                  "bag:" + (kFixture / "d" / vehicle).string(), "--map-server",
-                                  "dds", "--rate", "1"};
+                                  "--vehicle",
+                                  vehicle,
+                                  "--source",
+                                  "bag:" + (kFixture / "d" / vehicle).string(),
+                                  "--map-server",
+                                  "dds",
+                                  "--rate",
+                                  "1"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return spawn(vehicle, argv);
   }

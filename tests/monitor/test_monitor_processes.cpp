@@ -32,11 +32,10 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
   auto& monitor = *this->monitor();
   ASSERT_GT(port, 0) << monitor.errors();
 
-  auto& script = startScript(8, 14.0,
-                             {"stop:IGV02@3", "drift:IGV03:0.15@2",
-                              "evidence:IGV04,IGV05:t_+0001_+0000@2", "imu:IGV06:40@2",
-                              "outdated:IGV07:t_+0000_+0000@2", "leave:IGV08@2",
-                              "duplicate:IGV01@2"});
+  auto& script = startScript(
+      8, 14.0,
+      {"stop:IGV02@3", "drift:IGV03:0.15@2", "evidence:IGV04,IGV05:t_+0001_+0000@2",
+       "imu:IGV06:40@2", "outdated:IGV07:t_+0000_+0000@2", "leave:IGV08@2", "duplicate:IGV01@2"});
   ASSERT_EQ(script.wait(milliseconds(90000)), 0) << script.errors();
   const auto report = nlohmann::json::parse(script.output());
   EXPECT_EQ(report["write_failures"], 0);

@@ -27,7 +27,7 @@ TEST(SnapshotJson, CarriesVehiclesAlertsAndTilesWithUnits) {
   model.onPose(pose, clock.advance(0.05));
   model.onPose(healthyPose("IGV08", 1, 60.0, 10.0), clock.now_ns);
   model.onHealth(healthyHealth("IGV07", 1), clock.now_ns);
-  model.tick(clock.advance(1.5));  // both offline
+  model.tick(clock.advance(1.5));                                         // both offline
   model.onPose(healthyPose("IGV08", 2, 60.0, 10.0), clock.advance(0.1));  // IGV08 back
 
   const auto s = model.snapshot(clock.now_ns);

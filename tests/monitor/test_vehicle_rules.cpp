@@ -60,8 +60,8 @@ TEST_F(SensorFaultRuleTest, ADeadLidarRaises) {
 }
 
 TEST_F(SensorFaultRuleTest, SmallJitterNeverRaises) {
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(report(100.0 + (i % 5) - 2, 9.5 + 0.1 * (i % 10)),
-                                          LatchEvent::kNone);
+  for (int i = 0; i < 100; ++i)
+    EXPECT_EQ(report(100.0 + (i % 5) - 2, 9.5 + 0.1 * (i % 10)), LatchEvent::kNone);
 }
 
 TEST(OutOfMapRule, OutsideByMoreThanTheMarginHeldRaisesAndBackInsideClears) {
@@ -76,7 +76,7 @@ TEST(OutOfMapRule, OutsideByMoreThanTheMarginHeldRaisesAndBackInsideClears) {
   int samples = 0;
   while (raised == LatchEvent::kNone && samples < 40) raised = at(110.0, 25.0), ++samples;
   EXPECT_EQ(raised, LatchEvent::kRaised);
-  EXPECT_EQ(samples, 11);  // 0.5 s at 20 Hz
+  EXPECT_EQ(samples, 11);                       // 0.5 s at 20 Hz
   for (int i = 0; i < 50; ++i) at(90.0, 25.0);  // 2.5 s: past the 2 s minimum
   EXPECT_FALSE(rule.active());
 }
@@ -85,9 +85,9 @@ TEST(OutOfMapRule, NoCoverageNoAlert) {
   ManualClock clock;
   OutOfMapRule rule{OutOfMapParams{}};
   for (int i = 0; i < 40; ++i) {
-    EXPECT_EQ(rule.onPose(healthyPose("IGV07", 0, 1e4, 0.0), CoverageArea(), clock.advance(0.05))
-                  .event,
-              LatchEvent::kNone);
+    EXPECT_EQ(
+        rule.onPose(healthyPose("IGV07", 0, 1e4, 0.0), CoverageArea(), clock.advance(0.05)).event,
+        LatchEvent::kNone);
   }
 }
 

@@ -131,7 +131,8 @@ double CoverageArea::signedDistance(double x_m, double y_m) const {
   double nearest = std::numeric_limits<double>::infinity();
   for (const auto& polygon : impl_->polygons) {
     nearest = std::min(nearest, ringDistance(polygon.outer, x_m, y_m));
-    for (const auto& hole : polygon.holes) nearest = std::min(nearest, ringDistance(hole, x_m, y_m));
+    for (const auto& hole : polygon.holes)
+      nearest = std::min(nearest, ringDistance(hole, x_m, y_m));
   }
   return contains(x_m, y_m) ? -nearest : nearest;
 }

@@ -72,9 +72,10 @@ struct FleetModel::Impl {
     ++track.duplicate_samples;
     ++counters.duplicate_samples;
     if (shouldLog("duplicate/" + track.id, now_ns)) {
-      logger.warn("vehicle id {} published by two writers ({:016x} and {:016x}): keeping the first, "
-                  "{} samples of the other dropped",
-                  track.id, track.writer, writer, track.duplicate_samples);
+      logger.warn(
+          "vehicle id {} published by two writers ({:016x} and {:016x}): keeping the first, "
+          "{} samples of the other dropped",
+          track.id, track.writer, writer, track.duplicate_samples);
     }
     return false;
   }
@@ -191,11 +192,11 @@ std::vector<Alert> FleetModel::onManifest(const MapTiles& manifest, StampNs now_
   std::sort(next.tiles.begin(), next.tiles.end(),
             [](const MapTile& a, const MapTile& b) { return a.name < b.name; });
   for (const auto& tile : next.tiles) {
-    const auto old = std::lower_bound(
-        impl_->tiles.tiles.begin(), impl_->tiles.tiles.end(), tile.name,
-        [](const MapTile& t, const std::string& name) { return t.name < name; });
-    const bool rose = old != impl_->tiles.tiles.end() && old->name == tile.name &&
-                      tile.version > old->version;
+    const auto old =
+        std::lower_bound(impl_->tiles.tiles.begin(), impl_->tiles.tiles.end(), tile.name,
+                         [](const MapTile& t, const std::string& name) { return t.name < name; });
+    const bool rose =
+        old != impl_->tiles.tiles.end() && old->name == tile.name && tile.version > old->version;
     auto rule = impl_->tile_rules.find(tile.name);
     if (rose && rule != impl_->tile_rules.end()) {
       impl_->emit(out, AlertKind::kMapStale, "", tile.name, rule->second.onNewVersion(now_ns),
@@ -204,8 +205,8 @@ std::vector<Alert> FleetModel::onManifest(const MapTiles& manifest, StampNs now_
   }
   impl_->coverage = CoverageArea(next.tiles);
   impl_->logger.info("manifest {} version {}: {} tiles, coverage {:.0f} m^2 in {} polygon(s)",
-                     next.map_id, next.manifest_version, next.tiles.size(),
-                     impl_->coverage.area(), impl_->coverage.polygons().size());
+                     next.map_id, next.manifest_version, next.tiles.size(), impl_->coverage.area(),
+                     impl_->coverage.polygons().size());
   impl_->tiles = std::move(next);
   return out;
 }
@@ -286,6 +287,11 @@ FleetSnapshot FleetModel::snapshot(StampNs now_ns) const {
       view.stale = rule->second.active();
       view.stale_share = rule->second.staleShare();
       view.vehicles_reporting = rule->second.vehiclesReporting();
+      const auto& tally = rule->second.tally();
+      view.evidence_reports = tally.reports;
+      view.stale_reports = tally.stale_reports;
+      view.max_share = tally.max_share;
+      view.vehicles_seen = static_cast<int>(tally.vehicles.size());
     }
     view.vehicles_outdated = outdated_users[tile.name];
     s.tiles.push_back(std::move(view));

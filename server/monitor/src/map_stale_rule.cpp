@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 #include "param_check.hpp"
@@ -62,12 +63,22 @@ RuleOutcome TileStaleRule::onEvidence(const std::string& vehicle_id, const TileE
   RuleOutcome out;
   out.tile_id = e.tile_id;
   forget(now_ns);
-  if (e.points < params_.min_points || e.unexplained > e.points) return out;
+  if (e.unexplained > e.points) return out;
+  if (e.points < params_.min_points) {
+    ++tally_.thin_reports;
+    return out;
+  }
   const double share = static_cast<double>(e.unexplained) / static_cast<double>(e.points);
   out.value = share;
+  ++tally_.reports;
+  tally_.max_share = std::max(tally_.max_share, share);
+  tally_.last_share = share;
+  tally_.vehicles.insert(vehicle_id);
   if (share >= params_.share_raise) {
+    ++tally_.stale_reports;
     stale_.push_back({vehicle_id, now_ns, share});
     explained_in_row_ = 0;
+    explained_by_.clear();
     if (!active_ && enough()) {
       active_ = true;
       raised_ns_ = now_ns;
@@ -80,14 +91,20 @@ RuleOutcome TileStaleRule::onEvidence(const std::string& vehicle_id, const TileE
     }
     return out;
   }
-  if (share < params_.share_clear) ++explained_in_row_;
-  if (active_ && explained_in_row_ >= params_.clear_reports &&
-      now_ns - raised_ns_ >= fromSeconds(params_.min_active_s)) {
+  if (share < params_.share_clear) {
+    ++explained_in_row_;
+    explained_by_.insert(vehicle_id);
+  }
+  const bool explained = explained_in_row_ >= params_.clear_reports &&
+                         static_cast<int>(explained_by_.size()) >= params_.min_vehicles;
+  if (active_ && explained && now_ns - raised_ns_ >= fromSeconds(params_.min_active_s)) {
     active_ = false;
     stale_.clear();
+    explained_by_.clear();
     out.event = LatchEvent::kCleared;
-    out.message = fmt::format("cleared: {} reports in a row explained by the prior map",
-                              explained_in_row_);
+    out.message =
+        fmt::format("cleared: {} reports in a row from {} vehicles explained by the prior map",
+                    explained_in_row_, params_.min_vehicles);
   }
   return out;
 }
@@ -96,6 +113,7 @@ RuleOutcome TileStaleRule::onNewVersion(StampNs /*now_ns*/) {
   RuleOutcome out;
   stale_.clear();
   explained_in_row_ = 0;
+  explained_by_.clear();
   if (active_) {
     active_ = false;
     out.event = LatchEvent::kCleared;

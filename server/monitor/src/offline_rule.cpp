@@ -35,8 +35,8 @@ RuleOutcome OfflineRule::tick(StampNs now_ns) {
   if (silent_s > params_.after_s) {
     out.event = latch_.raiseNow(now_ns);
     if (out.event == LatchEvent::kRaised) {
-      out.message = fmt::format("no pose or health for {:.2f} s (limit {:.2f} s)", silent_s,
-                                params_.after_s);
+      out.message =
+          fmt::format("no pose or health for {:.2f} s (limit {:.2f} s)", silent_s, params_.after_s);
     }
   }
   return out;

@@ -32,8 +32,9 @@ RuleOutcome OutdatedTileRule::onHealth(const HealthReport& health, const MapTile
   const LatchParams latch{params_.grace_s, 0.0, 0.0};
   out.event = latch_.observe(outdated > 0, outdated == 0, now_ns, latch);
   if (out.event == LatchEvent::kRaised) {
-    out.message = fmt::format("{} tile(s) in use older than the manifest's for {:.0f} s (first: {})",
-                              outdated, params_.grace_s, out.tile_id);
+    out.message =
+        fmt::format("{} tile(s) in use older than the manifest's for {:.0f} s (first: {})",
+                    outdated, params_.grace_s, out.tile_id);
   } else if (out.event == LatchEvent::kCleared) {
     out.message = "cleared: every tile in use is at the manifest's version";
   }

@@ -56,11 +56,10 @@ std::string checkPose(const PoseReport& pose) {
 
 std::string checkHealth(const HealthReport& h) {
   if (auto bad = checkVehicleId(h.vehicle_id); !bad.empty()) return bad;
-  const std::array<double, 9> values{h.prior_inlier_ratio, h.prior_residual_rms_m,
-                                     h.position_sigma_m,   h.map_check_offset_m,
-                                     h.map_check_yaw_rad,  h.map_check_inlier_ratio,
-                                     h.max_pose_jump_m,    h.imu_rate_hz,
-                                     h.lidar_rate_hz};
+  const std::array<double, 9> values{
+      h.prior_inlier_ratio, h.prior_residual_rms_m, h.position_sigma_m,
+      h.map_check_offset_m, h.map_check_yaw_rad,    h.map_check_inlier_ratio,
+      h.max_pose_jump_m,    h.imu_rate_hz,          h.lidar_rate_hz};
   if (!allFinite(values)) return "health metric not finite";
   if (h.imu_rate_hz < 0.0 || h.lidar_rate_hz < 0.0) return "negative sensor rate";
   if (h.map_check_offset_m < 0.0) return "negative map check offset";

@@ -38,13 +38,14 @@ RuleOutcome SensorFaultRule::onHealth(const HealthReport& h, StampNs now_ns) {
   out.value = imu_worse ? h.imu_rate_hz : h.lidar_rate_hz;
   out.event = latch_.observe(bad, good, now_ns, params_.latch);
   if (out.event == LatchEvent::kRaised) {
-    out.message = fmt::format("{} rate {:.1f} Hz, nominal {:.1f} Hz (IMU {:.1f} Hz, LiDAR {:.1f} Hz)",
-                              imu_worse ? "IMU" : "LiDAR", out.value,
-                              imu_worse ? params_.imu_nominal_hz : params_.lidar_nominal_hz,
-                              h.imu_rate_hz, h.lidar_rate_hz);
+    out.message =
+        fmt::format("{} rate {:.1f} Hz, nominal {:.1f} Hz (IMU {:.1f} Hz, LiDAR {:.1f} Hz)",
+                    imu_worse ? "IMU" : "LiDAR", out.value,
+                    imu_worse ? params_.imu_nominal_hz : params_.lidar_nominal_hz, h.imu_rate_hz,
+                    h.lidar_rate_hz);
   } else if (out.event == LatchEvent::kCleared) {
-    out.message = fmt::format("cleared: IMU {:.1f} Hz, LiDAR {:.1f} Hz", h.imu_rate_hz,
-                              h.lidar_rate_hz);
+    out.message =
+        fmt::format("cleared: IMU {:.1f} Hz, LiDAR {:.1f} Hz", h.imu_rate_hz, h.lidar_rate_hz);
   }
   return out;
 }

@@ -96,12 +96,9 @@ json alertJson(const Alert& a) {
 json fleetJson(const FleetSnapshot& s) {
   json vehicles = json::array();
   for (const auto& v : s.vehicles) vehicles.push_back(vehicleJson(v));
-  return {{"stamp_ms", s.stamp_ns / 1'000'000},
-          {"vehicle_count", s.vehicles.size()},
-          {"vehicles_online", s.vehiclesOnline()},
-          {"active_alerts", s.active_alerts.size()},
-          {"manifest_version", s.manifest_version},
-          {"vehicles", vehicles},
+  return {{"stamp_ms", s.stamp_ns / 1'000'000},     {"vehicle_count", s.vehicles.size()},
+          {"vehicles_online", s.vehiclesOnline()},  {"active_alerts", s.active_alerts.size()},
+          {"manifest_version", s.manifest_version}, {"vehicles", vehicles},
           {"counters", countersJson(s.counters)}};
 }
 
@@ -126,7 +123,11 @@ json tilesJson(const FleetSnapshot& s) {
                      {"stale", t.stale},
                      {"stale_share", t.stale_share},
                      {"vehicles_reporting", t.vehicles_reporting},
-                     {"vehicles_outdated", t.vehicles_outdated}});
+                     {"vehicles_outdated", t.vehicles_outdated},
+                     {"evidence_reports", t.evidence_reports},
+                     {"stale_reports", t.stale_reports},
+                     {"max_share", t.max_share},
+                     {"vehicles_seen", t.vehicles_seen}});
   }
   return {{"stamp_ms", s.stamp_ns / 1'000'000},
           {"map_id", s.map_id},

@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     const double cpu0 = cpuSeconds(monitor.pid());
     std::this_thread::sleep_for(std::chrono::duration<double>(duration_s * 0.9));
     const double cpu1 = cpuSeconds(monitor.pid());
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<double> http_ms;
     httplib::Client http("127.0.0.1", port);
     for (int i = 0; i < 20; ++i) {
@@ -114,17 +115,16 @@ int main(int argc, char** argv) {
     }
     monitor.signal(SIGTERM);
     monitor.wait(milliseconds(10000));
-    const nlohmann::json out = {
-        {"vehicles", vehicles},
-        {"duration_s", duration_s},
-        {"poses_written", report["poses_written"]},
-        {"healths_written", report["healths_written"]},
-        {"monitor_cpu_percent", 100.0 * (cpu1 - cpu0) / wall},
-        {"monitor_peak_rss_mb", static_cast<double>(rss.peak) / 1048576.0},
-        {"drift_latency", summary(drift_ms)},
-        {"offline_latency", summary(offline_ms)},
-        {"alerts_missed", missed},
-        {"http_fleet_get", summary(http_ms)}};
+    const nlohmann::json out = {{"vehicles", vehicles},
+                                {"duration_s", duration_s},
+                                {"poses_written", report["poses_written"]},
+                                {"healths_written", report["healths_written"]},
+                                {"monitor_cpu_percent", 100.0 * (cpu1 - cpu0) / wall},
+                                {"monitor_peak_rss_mb", static_cast<double>(rss.peak) / 1048576.0},
+                                {"drift_latency", summary(drift_ms)},
+                                {"offline_latency", summary(offline_ms)},
+                                {"alerts_missed", missed},
+                                {"http_fleet_get", summary(http_ms)}};
     std::cout << out.dump(1) << "\n";
     return missed == 0 ? 0 : 2;
   } catch (const std::exception& e) {

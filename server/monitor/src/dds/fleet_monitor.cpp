@@ -105,20 +105,20 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     auto* alert_topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new msg::FleetAlertPubSubType());
     auto* status_topic =
         fleet::fleetTopic(p, fleet::kStatusTopic, new msg::FleetStatusPubSubType());
-    alert_writer = required(publisher->create_datawriter(
-                                alert_topic, fleet::writerQos(fleet::FleetEndpoint::kAlertWriter,
-                                                              *publisher)),
-                            "alert writer");
-    status_writer = required(publisher->create_datawriter(
-                                 status_topic, fleet::writerQos(fleet::FleetEndpoint::kStatusWriter,
-                                                                *publisher)),
-                             "status writer");
+    alert_writer =
+        required(publisher->create_datawriter(
+                     alert_topic, fleet::writerQos(fleet::FleetEndpoint::kAlertWriter, *publisher)),
+                 "alert writer");
+    status_writer = required(
+        publisher->create_datawriter(
+            status_topic, fleet::writerQos(fleet::FleetEndpoint::kStatusWriter, *publisher)),
+        "status writer");
     const auto mask = dds::StatusMask::data_available();
-    pose_reader = required(
-        subscriber->create_datareader(
-            pose_topic, fleet::readerQos(fleet::FleetEndpoint::kPoseReader, *subscriber), this,
-            mask),
-        "pose reader");
+    pose_reader =
+        required(subscriber->create_datareader(
+                     pose_topic, fleet::readerQos(fleet::FleetEndpoint::kPoseReader, *subscriber),
+                     this, mask),
+                 "pose reader");
     health_reader = required(
         subscriber->create_datareader(
             health_topic, fleet::readerQos(fleet::FleetEndpoint::kHealthReader, *subscriber), this,
@@ -227,6 +227,13 @@ void FleetMonitor::run() {
     next_tick += std::chrono::duration_cast<Clock::duration>(tick_period);
     if (next_tick < now) next_tick = now;  // fell behind: do not burst
     impl_->stop_cv.wait_until(lock, next_tick, [this] { return impl_->stopping; });
+  }
+  for (const auto& tile : impl_->snapshot().tiles) {
+    if (tile.evidence_reports == 0) continue;
+    impl_->logger.info(
+        "tile {}: {} evidence reports from {} vehicles, {} stale, unexplained share max {:.0f} %{}",
+        tile.tile.name, tile.evidence_reports, tile.vehicles_seen, tile.stale_reports,
+        100.0 * tile.max_share, tile.stale ? ", MAP_STALE" : "");
   }
   const auto s = stats();
   impl_->logger.info("stopped: {} alert samples and {} status samples written, {} write failures",

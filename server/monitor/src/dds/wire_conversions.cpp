@@ -51,8 +51,8 @@ MapTiles fromCatalog(const map_service::TileCatalog& catalog) {
   tiles.manifest_version = catalog.manifest_version;
   tiles.tile_size_m = catalog.tile_size_m;
   for (const auto& e : catalog.tiles) {
-    tiles.tiles.push_back({e.name, e.ix, e.iy, e.min_x_m, e.min_y_m, e.max_x_m, e.max_y_m,
-                           e.version});
+    tiles.tiles.push_back(
+        {e.name, e.ix, e.iy, e.min_x_m, e.min_y_m, e.max_x_m, e.max_y_m, e.version});
   }
   return tiles;
 }

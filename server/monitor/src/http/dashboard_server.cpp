@@ -44,15 +44,15 @@ struct DashboardServer::Impl {
   void stream(httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
     const auto period = std::chrono::duration<double>(1.0 / config.stream_hz);
-    res.set_chunked_content_provider(
-        "text/event-stream", [this, period](std::size_t, httplib::DataSink& sink) {
-          if (stopping) return false;
-          const std::string event = "event: snapshot\ndata: " + streamJson(source()).dump() + "\n\n";
-          if (!sink.is_writable() || !sink.write(event.data(), event.size())) return false;
-          std::unique_lock<std::mutex> lock(wake_mutex);
-          wake.wait_for(lock, period, [this] { return stopping.load(); });
-          return !stopping;
-        });
+    res.set_chunked_content_provider("text/event-stream", [this, period](std::size_t,
+                                                                         httplib::DataSink& sink) {
+      if (stopping) return false;
+      const std::string event = "event: snapshot\ndata: " + streamJson(source()).dump() + "\n\n";
+      if (!sink.is_writable() || !sink.write(event.data(), event.size())) return false;
+      std::unique_lock<std::mutex> lock(wake_mutex);
+      wake.wait_for(lock, period, [this] { return stopping.load(); });
+      return !stopping;
+    });
   }
 
   void routes() {

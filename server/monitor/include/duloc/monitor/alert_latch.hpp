@@ -13,9 +13,9 @@
 namespace duloc::monitor {
 
 struct LatchParams {
-  double raise_hold_s = 0.5;   ///< [s] the raise condition must hold this long (0: at once)
-  double clear_hold_s = 3.0;   ///< [s] the clear condition must hold this long (0: at once)
-  double min_active_s = 5.0;   ///< [s] an alert stays up at least this long
+  double raise_hold_s = 0.5;  ///< [s] the raise condition must hold this long (0: at once)
+  double clear_hold_s = 3.0;  ///< [s] the clear condition must hold this long (0: at once)
+  double min_active_s = 5.0;  ///< [s] an alert stays up at least this long
 };
 
 /// Throws std::invalid_argument naming `what` for a negative or non-finite field.

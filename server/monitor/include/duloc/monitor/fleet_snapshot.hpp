@@ -14,9 +14,9 @@ namespace duloc::monitor {
 
 /// One point of a vehicle's health plot.
 struct HealthPoint {
-  StampNs at_ns = 0;                    ///< monitor clock
-  double map_check_offset_m = 0.0;      ///< [m]
-  double prior_inlier_ratio = 0.0;      ///< [0, 1]
+  StampNs at_ns = 0;                ///< monitor clock
+  double map_check_offset_m = 0.0;  ///< [m]
+  double prior_inlier_ratio = 0.0;  ///< [0, 1]
 };
 
 struct VehicleView {
@@ -31,7 +31,7 @@ struct VehicleView {
   StampNs last_pose_ns = 0;    ///< monitor clock of the last pose sample (0: none)
   StampNs last_health_ns = 0;  ///< monitor clock of the last health sample (0: none)
   StampNs last_report_ns = 0;
-  HealthReport health;         ///< the last accepted report (tiles and evidence cleared)
+  HealthReport health;            ///< the last accepted report (tiles and evidence cleared)
   std::vector<AlertKind> alerts;  ///< active alerts of this vehicle
   std::uint64_t poses = 0;
   std::uint64_t healths = 0;
@@ -45,6 +45,10 @@ struct TileView {
   double stale_share = 0.0;    ///< [0, 1] mean unexplained share of the evidence in the window
   int vehicles_reporting = 0;  ///< vehicles with stale evidence in the window
   int vehicles_outdated = 0;   ///< vehicles using an older version than the manifest's
+  std::uint64_t evidence_reports = 0;  ///< well-sampled change-evidence reports since the start
+  std::uint64_t stale_reports = 0;     ///< of those, counted as stale evidence
+  double max_share = 0.0;              ///< [0, 1] largest unexplained share reported
+  int vehicles_seen = 0;               ///< vehicles that reported on the tile
 };
 
 struct ModelCounters {

@@ -4,12 +4,14 @@
 // map. The tile is raised once, within window_s, stale evidence came from min_vehicles vehicles,
 // or from one vehicle on min_passes passes (reports at least pass_gap_s apart): one vehicle's
 // single pass past a parked truck is not enough. It clears after clear_reports well-sampled
-// reports in a row explain the tile (share below share_clear), or when the manifest raises the
-// tile's version (the map was updated).
+// reports in a row, from min_vehicles vehicles, explain the tile (share below share_clear): one
+// vehicle skirting the unchanged half of a 50 m tile does not clear it; or when the manifest
+// raises the tile's version (the map was updated).
 #pragma once
 
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 
 #include "duloc/monitor/alert_latch.hpp"
@@ -25,11 +27,21 @@ struct MapStaleParams {
   int min_passes = 3;              ///< or passes of one vehicle
   double pass_gap_s = 30.0;        ///< [s] reports of one vehicle this far apart are two passes
   double window_s = 600.0;         ///< [s] evidence older than this is forgotten
-  int clear_reports = 3;           ///< explaining reports in a row that clear
+  int clear_reports = 3;           ///< explaining reports in a row (from min_vehicles) that clear
   double min_active_s = 10.0;      ///< [s]
 };
 
 void validate(const MapStaleParams& params);
+
+/// Every report on a tile since the start (not windowed): what tuning the thresholds needs.
+struct EvidenceTally {
+  std::uint64_t reports = 0;        ///< with at least min_points points
+  std::uint64_t stale_reports = 0;  ///< of those, at or above share_raise
+  std::uint64_t thin_reports = 0;   ///< below min_points
+  double max_share = 0.0;           ///< [0, 1] of the well-sampled reports
+  double last_share = 0.0;          ///< [0, 1]
+  std::set<std::string> vehicles;   ///< that sent well-sampled reports
+};
 
 class TileStaleRule {
  public:
@@ -45,6 +57,7 @@ class TileStaleRule {
   double staleShare() const;
   /// Distinct vehicles with stale evidence in the window.
   int vehiclesReporting() const;
+  const EvidenceTally& tally() const { return tally_; }
 
  private:
   struct Stale {
@@ -58,6 +71,8 @@ class TileStaleRule {
   MapStaleParams params_;
   std::deque<Stale> stale_;
   int explained_in_row_ = 0;
+  std::set<std::string> explained_by_;  ///< vehicles of the explaining streak
+  EvidenceTally tally_;
   bool active_ = false;
   StampNs raised_ns_ = 0;
 };

@@ -33,11 +33,11 @@ struct PoseReport {
   std::uint64_t writer = 0;  ///< identifies the publishing DDS writer (hash of its GUID)
   StampNs stamp_ns = 0;      ///< sensor clock of the pose
   std::uint64_t seq = 0;
-  std::array<double, 3> p_map_imu{};                ///< [m]
+  std::array<double, 3> p_map_imu{};                    ///< [m]
   std::array<double, 4> q_map_imu{0.0, 0.0, 0.0, 1.0};  ///< (x, y, z, w)
-  std::array<double, 3> v_map{};                    ///< [m/s]
-  int mode = 0;   ///< LocalizationMode as received
-  int state = 0;  ///< HealthState as received
+  std::array<double, 3> v_map{};                        ///< [m/s]
+  int mode = 0;                                         ///< LocalizationMode as received
+  int state = 0;                                        ///< HealthState as received
 };
 
 struct TileVersionInUse {
@@ -47,7 +47,7 @@ struct TileVersionInUse {
 
 struct TileEvidence {
   std::string tile_id;
-  std::uint64_t points = 0;       ///< points of the vehicle's sweeps in the tile since its last report
+  std::uint64_t points = 0;  ///< points of the vehicle's sweeps in the tile since its last report
   std::uint64_t unexplained = 0;  ///< of those, not explained by the prior map
 };
 
