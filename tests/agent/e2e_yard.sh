@@ -20,9 +20,23 @@ for mode in dual lio map; do
   "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est "est_$mode.tum" --json "eval_$mode.json" > /dev/null
 done
 
+# A rough start pose 1.45 m and 2.5 deg off the truth (a coarse GNSS fix): the start-pose search on
+# the prior map must still find the vehicle.
+rough=$("$python" - <<'PY'
+import math
+t = [float(v) for v in next(l for l in open("d/IGV01/ground_truth.tum") if not l.startswith("#")).split()]
+qx, qy, qz, qw = t[4:8]
+yaw = math.degrees(math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz)))
+print(f"{t[1] + 1.1:.3f},{t[2] - 0.95:.3f},{t[3]:.3f},{yaw + 2.5:.3f}")
+PY
+)
+"$bin/duloc-agent" --bag d/IGV01 --tiles tiles --initial-pose "$rough" --out est_rough.tum --log-level warn
+"$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est est_rough.tum --json eval_rough.json > /dev/null
+
 "$python" - <<'PY'
 import json, sys
 ev = {m: json.load(open(f"eval_{m}.json")) for m in ("dual", "lio", "map")}
+rough = json.load(open("eval_rough.json"))
 st = {m: json.load(open(f"stats_{m}.json")) for m in ("dual", "lio", "map")}
 for m in ev:
     print(f"{m:5s} ATE mean {ev[m]['ate_mean_m']:.3f} max {ev[m]['ate_max_m']:.3f} lateral max "
@@ -42,6 +56,8 @@ check(d["poses"] >= 3900, "100 Hz pose output through the IMU dropout")
 check(st["dual"]["cv_poses"] >= 250, "the constant-velocity model carried the dropout")
 check(ev["map"]["ate_mean_m"] <= 0.10, "map mode ATE mean <= 0.10 m")
 check(ev["lio"]["poses"] >= 3900, "lio mode runs the whole drive")
+print(f"rough start (1.45 m, 2.5 deg off): ATE mean {rough['ate_mean_m']:.3f} max {rough['ate_max_m']:.3f} m")
+check(rough["ate_mean_m"] <= 0.05 and rough["ate_max_m"] <= 0.25, "a start pose 1.45 m / 2.5 deg off is found (without the grid search it diverges)")
 if failures:
     sys.exit("FAILED: " + "; ".join(failures))
 print("e2e: all checks passed")

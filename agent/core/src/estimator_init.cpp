@@ -1,6 +1,7 @@
 // Start of tracking: the rough start pose, gravity and gyro bias aligned from the IMU while the
 // vehicle stands, the pose refined on the prior map (a coarse yaw search, then the iterated update),
 // the first sweep into the local map.
+#include <algorithm>
 #include <cmath>
 
 #include "duloc/core/estimator.hpp"
@@ -57,12 +58,15 @@ StaticImu staticImu(const std::vector<ImuSample>& samples, StampNs stamp, double
 }
 
 /// Prior-map inliers (|distance| < 0.2 m) of the sweep at x: the score of the coarse yaw search.
+/// Points (a subsample of ~300) within 0.3 m of a prior-map plane: half the search grid's step
+/// and more, so the candidate nearest the truth scores on walls too.
 int priorInliers(const PriorMap& prior, const State& x, const std::vector<TimedPoint>& points) {
   int inliers = 0;
-  for (std::size_t i = 0; i < points.size(); i += 4) {
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / 300);
+  for (std::size_t i = 0; i < points.size(); i += stride) {
     const Eigen::Vector3d p_map = pointInMap(x, points[i].p_lidar);
     if (const auto match = prior.findPlane(p_map)) {
-      inliers += std::abs(match->plane.normal.dot(p_map - match->plane.point)) < 0.2 ? 1 : 0;
+      inliers += std::abs(match->plane.normal.dot(p_map - match->plane.point)) < 0.3 ? 1 : 0;
     }
   }
   return inliers;
@@ -93,17 +97,26 @@ SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep inp
     x_.a_imu = -x_.R_map_imu.transpose() * x_.g_map;
   }
   if (prior_ != nullptr && prior_->planeCount() > 0) {
-    // Coarse yaw search: 2 deg of start-pose error moves a point 50 m away by 1.7 m, beyond
-    // the planes' reach; try yaw offsets and keep the one the prior map explains best.
+    // Coarse search: 2 deg of start-pose error moves a point 50 m away by 1.7 m and a rough pose
+    // may be off by a metre, both beyond the planes' reach; try yaw offsets and positions on a grid
+    // and keep the pose the prior map explains best, then refine from it.
     State best = x_;
     int best_score = priorInliers(*prior_, x_, input.points);
+    const double step = params_.initial_search_step;
+    const int reach = static_cast<int>(std::floor(params_.initial_search_radius / step));
     for (int k = -6; k <= 6; ++k) {
-      State candidate = x_;
-      candidate.R_map_imu = expSO3(Eigen::Vector3d(0.0, 0.0, 0.01 * k)) * x_.R_map_imu;
-      const int score = priorInliers(*prior_, candidate, input.points);
-      if (score > best_score) {
-        best = candidate;
-        best_score = score;
+      for (int ix = -reach; ix <= reach; ++ix) {
+        for (int iy = -reach; iy <= reach; ++iy) {
+          if (step * std::hypot(ix, iy) > params_.initial_search_radius) continue;
+          State candidate = x_;
+          candidate.R_map_imu = expSO3(Eigen::Vector3d(0.0, 0.0, 0.01 * k)) * x_.R_map_imu;
+          candidate.p_map_imu += Eigen::Vector3d(step * ix, step * iy, 0.0);
+          const int score = priorInliers(*prior_, candidate, input.points);
+          if (score > best_score) {
+            best = candidate;
+            best_score = score;
+          }
+        }
       }
     }
     x_ = best;

@@ -22,6 +22,9 @@ void EstimatorParams::validate() const {
   require(prior_gate > 0.0 && local_gate > 0.0, "prior_gate/local_gate", "must be > 0 m");
   require(local_neighbours >= 3, "local_neighbours", "must be >= 3");
   require(preprocess.voxel_size > 0.0, "preprocess.voxel_size", "must be > 0 m");
+  require(initial_search_radius >= 0.0 && initial_search_radius <= 10.0, "initial_search_radius",
+          "must be within 0..10 m");
+  require(initial_search_step > 0.05, "initial_search_step", "must be > 0.05 m");
   require(preprocess.max_voxel_size >= preprocess.voxel_size, "preprocess.max_voxel_size",
           "must be >= preprocess.voxel_size");
   require(preprocess.min_range >= 0.0 && preprocess.max_range > preprocess.min_range, "preprocess range",

@@ -51,6 +51,11 @@ struct EstimatorParams {
   PreprocessParams preprocess;
   InitialUncertainty initial;
   int initial_refine_iterations = 15;  ///< iterations of the first, prior-map refinement of the start pose
+  /// The start pose is searched on the prior map within this horizontal radius of the rough pose
+  /// (a coarse GNSS or an operator is off by up to ~1 m) on a grid of this step, with yaw offsets
+  /// of up to +-0.06 rad, before the refinement.
+  double initial_search_radius = 1.6;  ///< [m]
+  double initial_search_step = 0.4;    ///< [m]
 
   double prior_sigma = 0.04;           ///< [m] point-to-plane std against the prior map (plus plane thickness)
   /// [m] ... against the local map: looser than the prior map's, so that the static prior map pins
