@@ -58,11 +58,20 @@ TEST_F(TileStaleRuleTest, EvidenceOlderThanTheWindowIsForgotten) {
   EXPECT_EQ(late.event, LatchEvent::kNone);
 }
 
-TEST_F(TileStaleRuleTest, ClearsAfterExplainedReportsInARowOrANewVersion) {
+TEST_F(TileStaleRuleTest, ClearsAfterAQuietSpellOfExplainedReportsOrANewVersion) {
   rule_.onEvidence("IGV01", evidence(1000, 600), clock_.now_ns);
   ASSERT_EQ(rule_.onEvidence("IGV02", evidence(1000, 600), clock_.advance(1.0)).event,
             LatchEvent::kRaised);
-  clock_.advance(20.0);
+  // Vehicles that see the unchanged part explain the tile, but stale evidence keeps coming.
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(rule_.onEvidence("IGV03", evidence(1000, 20), clock_.advance(10.0)).event,
+              LatchEvent::kNone);
+    EXPECT_EQ(rule_.onEvidence("IGV04", evidence(1000, 20), clock_.advance(10.0)).event,
+              LatchEvent::kNone);
+    rule_.onEvidence("IGV01", evidence(1000, 600), clock_.advance(10.0));
+  }
+  EXPECT_TRUE(rule_.active());
+  clock_.advance(300.0);  // then no stale evidence for 5 min
   EXPECT_EQ(rule_.onEvidence("IGV03", evidence(1000, 20), clock_.advance(1.0)).event,
             LatchEvent::kNone);
   EXPECT_EQ(rule_.onEvidence("IGV03", evidence(1000, 200), clock_.advance(1.0)).event,
@@ -73,8 +82,8 @@ TEST_F(TileStaleRuleTest, ClearsAfterExplainedReportsInARowOrANewVersion) {
             LatchEvent::kNone);  // three in a row, but all from one vehicle
   EXPECT_EQ(rule_.onEvidence("IGV04", evidence(1000, 20), clock_.advance(1.0)).event,
             LatchEvent::kCleared);
-  EXPECT_EQ(rule_.tally().reports, 7u);
-  EXPECT_EQ(rule_.tally().stale_reports, 2u);
+  EXPECT_EQ(rule_.tally().reports, 67u);
+  EXPECT_EQ(rule_.tally().stale_reports, 22u);
   EXPECT_EQ(rule_.tally().vehicles.size(), 4u);
   EXPECT_DOUBLE_EQ(rule_.tally().max_share, 0.6);
 

@@ -20,6 +20,7 @@ void validate(const MapStaleParams& p) {
   detail::requireNonNegative(p.pass_gap_s, "map_stale.pass_gap_s");
   detail::requireNonNegative(p.window_s, "map_stale.window_s");
   detail::requireNonNegative(p.min_active_s, "map_stale.min_active_s");
+  detail::requireNonNegative(p.clear_quiet_s, "map_stale.clear_quiet_s");
 }
 
 void TileStaleRule::forget(StampNs now_ns) {
@@ -79,6 +80,7 @@ RuleOutcome TileStaleRule::onEvidence(const std::string& vehicle_id, const TileE
     stale_.push_back({vehicle_id, now_ns, share});
     explained_in_row_ = 0;
     explained_by_.clear();
+    last_stale_ns_ = now_ns;
     if (!active_ && enough()) {
       active_ = true;
       raised_ns_ = now_ns;
@@ -96,15 +98,17 @@ RuleOutcome TileStaleRule::onEvidence(const std::string& vehicle_id, const TileE
     explained_by_.insert(vehicle_id);
   }
   const bool explained = explained_in_row_ >= params_.clear_reports &&
-                         static_cast<int>(explained_by_.size()) >= params_.min_vehicles;
+                         static_cast<int>(explained_by_.size()) >= params_.min_vehicles &&
+                         now_ns - last_stale_ns_ >= fromSeconds(params_.clear_quiet_s);
   if (active_ && explained && now_ns - raised_ns_ >= fromSeconds(params_.min_active_s)) {
     active_ = false;
     stale_.clear();
     explained_by_.clear();
     out.event = LatchEvent::kCleared;
-    out.message =
-        fmt::format("cleared: {} reports in a row from {} vehicles explained by the prior map",
-                    explained_in_row_, params_.min_vehicles);
+    out.message = fmt::format(
+        "cleared: no stale evidence for {:.0f} s, {} reports from {} vehicles explained by the "
+        "prior map",
+        toSeconds(now_ns - last_stale_ns_), explained_in_row_, params_.min_vehicles);
   }
   return out;
 }

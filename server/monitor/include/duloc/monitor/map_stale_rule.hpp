@@ -3,10 +3,12 @@
 // at least min_points points of which a share of at least share_raise is unexplained by the prior
 // map. The tile is raised once, within window_s, stale evidence came from min_vehicles vehicles,
 // or from one vehicle on min_passes passes (reports at least pass_gap_s apart): one vehicle's
-// single pass past a parked truck is not enough. It clears after clear_reports well-sampled
-// reports in a row, from min_vehicles vehicles, explain the tile (share below share_clear): one
-// vehicle skirting the unchanged half of a 50 m tile does not clear it; or when the manifest
-// raises the tile's version (the map was updated).
+// single pass past a parked truck is not enough. It clears once no stale evidence came for
+// clear_quiet_s while clear_reports well-sampled reports from min_vehicles vehicles explained the
+// tile (share below share_clear): vehicles that see only the unchanged part of a 50 m tile
+// explain it too, so explaining reports alone must not clear it (in a yard fleet run they
+// cleared changed tiles within seconds); or when the manifest raises the tile's version (the map
+// was updated).
 #pragma once
 
 #include <deque>
@@ -27,7 +29,8 @@ struct MapStaleParams {
   int min_passes = 3;              ///< or passes of one vehicle
   double pass_gap_s = 30.0;        ///< [s] reports of one vehicle this far apart are two passes
   double window_s = 600.0;         ///< [s] evidence older than this is forgotten
-  int clear_reports = 3;           ///< explaining reports in a row (from min_vehicles) that clear
+  int clear_reports = 3;           ///< explaining reports (from min_vehicles) that clear
+  double clear_quiet_s = 300.0;    ///< [s] without stale evidence before it may clear
   double min_active_s = 10.0;      ///< [s]
 };
 
@@ -70,7 +73,8 @@ class TileStaleRule {
 
   MapStaleParams params_;
   std::deque<Stale> stale_;
-  int explained_in_row_ = 0;
+  int explained_in_row_ = 0;  ///< since the last stale evidence
+  StampNs last_stale_ns_ = 0;
   std::set<std::string> explained_by_;  ///< vehicles of the explaining streak
   EvidenceTally tally_;
   bool active_ = false;
