@@ -157,7 +157,8 @@ def index_html(summary, out):
     false_alerts = [[fmt(a["kind"]), fmt(a["vehicle"]), fmt(a["raised_s"], 1), fmt(a["message"])]
                     for a in summary["false_alerts"]]
     t = summary["tile_staleness"]
-    tiles = [[fmt(t["changed_observed_tiles"]), fmt(t["flagged_tiles"]), fmt(t["precision"]), fmt(t["recall"])]]
+    tiles = [[fmt(t["changed_observed_tiles"]), fmt(t["changed_judged_tiles"]), fmt(t["flagged_tiles"]),
+              fmt(t["precision"]), fmt(t["recall"]), fmt(t["recall_judged"])]]
     procs = [[fmt(p["name"]), fmt(p["cpu_s"], 1), fmt(p["max_rss_mb"], 0), fmt(p["exit_code"])]
              for p in summary["processes"]]
     checks = [[fmt(c["name"]), "PASS" if c["passed"] else "FAIL", fmt(c["value"]), fmt(c["bound"])]
@@ -182,7 +183,9 @@ replay rate {fmt(summary['rate'], 2)}; interrupted: {fmt(summary['interrupted'])
 <h3>True error past 0.5 m</h3>{table(["vehicle", "at [s]", "DRIFT within 2 s", "delay [s]"], drift)}
 <h3>False alerts</h3>{table(["kind", "vehicle", "raised [s]", "message"], false_alerts)}
 <h2>Tile staleness against the simulator's record</h2>
-{table(["changed tiles seen", "flagged", "precision", "recall"], tiles)}
+<p>seen: within 60 m of a trajectory; judged: two vehicles each reported at least 200 matched points in it.</p>
+{table(["changed tiles seen", "changed tiles judged", "flagged", "precision", "recall (seen)", "recall (judged)"],
+       tiles)}
 <h2>Processes</h2>{table(["process", "CPU [s]", "peak RSS [MB]", "exit"], procs)}
 </body></html>"""
     with open(os.path.join(out, "index.html"), "w") as f_out:

@@ -50,16 +50,18 @@ struct FleetListener::Impl : public dds::DataReaderListener {
     if (subscriber == nullptr) throw std::runtime_error("fleet listener: cannot create the subscriber");
     auto* pose_topic = fleet::fleetTopic(p, fleet::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
     auto* alert_topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new msg::FleetAlertPubSubType());
+    auto* health_topic = fleet::fleetTopic(p, fleet::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
     const auto mask = dds::StatusMask::data_available();
     pose_reader = subscriber->create_datareader(pose_topic, fleet::vehiclePoseReaderQos(true), this, mask);
     alert_reader = subscriber->create_datareader(alert_topic, fleet::alertReaderQos(), this, mask);
-    if (pose_reader == nullptr || alert_reader == nullptr) {
-      throw std::runtime_error("fleet listener: cannot create the pose or alert reader");
+    health_reader = subscriber->create_datareader(health_topic, fleet::vehicleHealthReaderQos(), this, mask);
+    if (pose_reader == nullptr || alert_reader == nullptr || health_reader == nullptr) {
+      throw std::runtime_error("fleet listener: cannot create the pose, alert or health reader");
     }
   }
 
   ~Impl() override {
-    for (auto* reader : {pose_reader, alert_reader}) {
+    for (auto* reader : {pose_reader, alert_reader, health_reader}) {
       if (reader != nullptr) subscriber->delete_datareader(reader);
     }
     participant.participant()->delete_subscriber(subscriber);
@@ -68,6 +70,8 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   void on_data_available(dds::DataReader* reader) override {
     if (reader == pose_reader) {
       takePoses();
+    } else if (reader == health_reader) {
+      takeHealth();
     } else {
       takeAlerts();
     }
@@ -92,6 +96,21 @@ struct FleetListener::Impl : public dds::DataReaderListener {
     }
   }
 
+  void takeHealth() {
+    msg::VehicleHealth health;
+    dds::SampleInfo info;
+    while (health_reader->take_next_sample(&health, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const std::lock_guard<std::mutex> lock(mutex);
+      for (const msg::TileChangeEvidence& e : health.change_evidence()) {
+        TileEvidence& tile = evidence[e.tile_id()];
+        tile.points_by_vehicle[health.vehicle_id()] += e.points();
+        tile.points += e.points();
+        tile.unexplained += e.unexplained();
+      }
+    }
+  }
+
   void takeAlerts() {
     msg::FleetAlert alert;
     dds::SampleInfo info;
@@ -111,10 +130,12 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   dds::Subscriber* subscriber = nullptr;
   dds::DataReader* pose_reader = nullptr;
   dds::DataReader* alert_reader = nullptr;
+  dds::DataReader* health_reader = nullptr;
   msg::VehiclePosePubSubType pose_type;
   mutable std::mutex mutex;
   std::vector<AlertSample> alerts;
   std::map<std::string, VehicleTraffic> traffic;
+  std::map<std::string, TileEvidence> evidence;
 };
 
 FleetListener::FleetListener(int domain, const std::string& profiles, double rate, const Logger& logger)
@@ -129,6 +150,11 @@ std::vector<AlertSample> FleetListener::alerts() const {
 std::map<std::string, VehicleTraffic> FleetListener::traffic() const {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->traffic;
+}
+
+std::map<std::string, TileEvidence> FleetListener::tileEvidence() const {
+  const std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->evidence;
 }
 
 int FleetListener::vehiclesUp(double window_s) const {

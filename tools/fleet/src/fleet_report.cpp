@@ -114,31 +114,52 @@ json alertSection(const AlertScore& score, const std::vector<TimedAlert>& alerts
   return {{"alerts", all}, {"faults", faults}, {"drift_events", drift}, {"false_alerts", false_alerts}};
 }
 
-json tileSection(const FleetOptions& o, const std::vector<TimedAlert>& alerts, const std::set<std::string>& observed,
+/// A tile the fleet saw well enough to judge: at least two vehicles each reported this many
+/// matched points in it over the run (the monitor's own minimum: two vehicles, 200 points a report).
+constexpr std::uint64_t kJudgedPointsPerVehicle = 200;
+
+bool judged(const std::map<std::string, TileEvidence>& evidence, const std::string& tile) {
+  const auto it = evidence.find(tile);
+  if (it == evidence.end()) return false;
+  int vehicles = 0;
+  for (const auto& [vehicle, points] : it->second.points_by_vehicle) vehicles += points >= kJudgedPointsPerVehicle ? 1 : 0;
+  return vehicles >= 2;
+}
+
+json tileSection(const FleetOptions& o, const FleetRunRecord& record, const std::set<std::string>& observed,
                  double tile_size_m) {
   const auto changed = changedTiles(readJson(fs::path(o.out_dir) / "sim" / "world.json"), tile_size_m);
   std::set<std::string> flagged;
-  for (const auto& a : alerts) {
+  for (const auto& a : record.alerts) {
     if (a.kind == "MAP_STALE" && !a.tile.empty()) flagged.insert(a.tile);
   }
-  std::size_t true_positive = 0, changed_observed = 0, found = 0;
+  std::size_t changed_observed = 0, found = 0, changed_judged = 0, found_judged = 0, judged_tiles = 0;
   json tiles = json::array();
   for (const auto& name : observed) {
     const bool is_changed = changed.count(name) > 0;
     const bool is_flagged = flagged.count(name) > 0;
+    const bool is_judged = judged(record.tile_evidence, name);
     changed_observed += is_changed ? 1 : 0;
     found += is_changed && is_flagged ? 1 : 0;
+    judged_tiles += is_judged ? 1 : 0;
+    changed_judged += is_changed && is_judged ? 1 : 0;
+    found_judged += is_changed && is_judged && is_flagged ? 1 : 0;
     if (is_changed || is_flagged) {
+      const auto e = record.tile_evidence.find(name);
       tiles.push_back({{"tile", name}, {"changed", is_changed}, {"changed_things", is_changed ? changed.at(name) : 0},
-                       {"flagged", is_flagged}});
+                       {"flagged", is_flagged}, {"judged", is_judged},
+                       {"evidence_points", e == record.tile_evidence.end() ? 0 : e->second.points},
+                       {"evidence_unexplained", e == record.tile_evidence.end() ? 0 : e->second.unexplained}});
     }
   }
+  std::size_t true_positive = 0;
   for (const auto& name : flagged) true_positive += changed.count(name) > 0 ? 1 : 0;
   const auto share = [](std::size_t a, std::size_t b) { return b == 0 ? json(nullptr) : json(double(a) / double(b)); };
   return {{"changed_tiles", changed.size()}, {"observed_tiles", observed.size()},
-          {"changed_observed_tiles", changed_observed}, {"flagged_tiles", flagged.size()},
+          {"changed_observed_tiles", changed_observed}, {"judged_tiles", judged_tiles},
+          {"changed_judged_tiles", changed_judged}, {"flagged_tiles", flagged.size()},
           {"precision", share(true_positive, flagged.size())}, {"recall", share(found, changed_observed)},
-          {"tiles", tiles}};
+          {"recall_judged", share(found_judged, changed_judged)}, {"tiles", tiles}};
 }
 
 json processSection(const FleetRunRecord& record) {
@@ -190,7 +211,7 @@ bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& to
                   {"faults_spec", o.faults}, {"interrupted", record.interrupted}, {"dashboard", record.dashboard},
                   {"vehicles", vehicles}, {"fleet", fleetTotals(vehicles)}};
   summary.update(alertSection(score, record.alerts));
-  summary["tile_staleness"] = tileSection(o, record.alerts, observed, tile_size);
+  summary["tile_staleness"] = tileSection(o, record, observed, tile_size);
   summary.update(processSection(record));
   summary["healthy_vehicles"] = plan.healthyVehicles(o.vehicles);
   summary["checks"] = runChecks(summary, plan, o);

@@ -192,6 +192,7 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the monitor's last OFFLINE alerts
   record.alert_samples = listener.alerts();
   record.traffic = listener.traffic();
+  record.tile_evidence = listener.tileEvidence();
   record.sim_s = 0.0;
   for (const auto& [id, t] : record.traffic) {
     record.sim_s = std::max(record.sim_s, 1e-9 * static_cast<double>(t.last_stamp_ns - record.sim_start_ns));

@@ -55,6 +55,7 @@ struct FleetRunRecord {
   std::vector<AlertSample> alert_samples;     ///< every transition, in arrival order
   std::vector<TimedAlert> alerts;            ///< raised..cleared, on the vehicle's sim time
   std::map<std::string, VehicleTraffic> traffic;
+  std::map<std::string, TileEvidence> tile_evidence;  ///< what the vehicles reported per tile
   double wall_s = 0.0;      ///< [s] from the first agent's start to the last one's end
   double sim_s = 0.0;       ///< [s] of sensor time replayed (longest vehicle)
   bool interrupted = false;

@@ -1,6 +1,8 @@
-// The fleet replay's own DDS reader: every FleetAlert transition the monitor publishes, and the
+// The fleet replay's own DDS reader: every FleetAlert transition the monitor publishes, the
 // arrival of every vehicle's VehiclePose (to map the monitor's wall clock onto each vehicle's
-// sensor time, to show which vehicles are up, and to count the pose traffic). Thread-safe.
+// sensor time, to show which vehicles are up, and to count the pose traffic), and the per-tile
+// change evidence of every VehicleHealth (which tiles the fleet saw well enough to judge).
+// Thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,13 @@ struct VehicleTraffic {
   double wall_of_sensor_zero_ns = 0.0;
 };
 
+/// What the vehicles reported about one tile (VehicleHealth change evidence), summed over the run.
+struct TileEvidence {
+  std::map<std::string, std::uint64_t> points_by_vehicle;  ///< matched points per vehicle
+  std::uint64_t points = 0;
+  std::uint64_t unexplained = 0;  ///< of those, not explained by the prior map
+};
+
 class FleetListener {
  public:
   /// `rate`: the replay speed (sensor seconds per wall second). Throws std::runtime_error naming
@@ -46,6 +55,7 @@ class FleetListener {
 
   std::vector<AlertSample> alerts() const;
   std::map<std::string, VehicleTraffic> traffic() const;
+  std::map<std::string, TileEvidence> tileEvidence() const;
   /// Vehicles with a pose within the last `window_s` of wall time.
   int vehiclesUp(double window_s = 2.0) const;
   /// Sensor time [ns] of `vehicle` at monitor wall time `wall_ns` (the fleet's median mapping
