@@ -60,6 +60,13 @@ for kind in ("imu-dropout", "lidar-blackout", "drift", "silent", "server-restart
 for f in s["faults"]:
     if f["expected_alert"] and not f["detected"]:
         failures.append(f"fault {f['fault']} not flagged {f['expected_alert']}")
+    if f["expected_alert"] == "OFFLINE" and f["detected"] and f["delay_s"] > 2.0:
+        failures.append(f"OFFLINE {f['delay_s']:.2f} s after the vehicle went silent (limit 2 s)")
+if not s["drift_events"]:
+    failures.append("no vehicle's true error passed 0.5 m: the blackout should have made one")
+t = s["tile_staleness"]
+if not t["flagged_tiles"] or t["precision"] is None or t["precision"] < 0.8:
+    failures.append(f"MAP_STALE: {t['flagged_tiles']} tiles flagged, precision {t['precision']} (want >= 1 and >= 0.8)")
 healthy = set(s["healthy_vehicles"])
 if not healthy:
     failures.append("no healthy vehicle to check for false alarms")
@@ -69,6 +76,7 @@ for a in s["false_alerts"]:
 for key in ("rtf", "agent_cpu_s_mean", "dds_pose_samples"):
     if not s.get(key):
         failures.append(f"summary lacks {key}")
+print("tiles:", {k: v for k, v in t.items() if k != "tiles"})
 print("fleet:", {k: round(v, 4) if isinstance(v, float) else v for k, v in s["fleet"].items()}, "rtf", round(s["rtf"], 3))
 for f in s["faults"]:
     print(" ", f["fault"], f["expected_alert"] or "-", "detected" if f["detected"] else "", f["delay_s"])
