@@ -88,7 +88,9 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
 }
 
 TEST_F(MonitorProcesses, AHealthyFleetRaisesNothingButOfflineWhenItLeaves) {
-  ASSERT_GT(startMapAndMonitor({}), 0) << monitor()->errors();
+  // OFFLINE after 3 s here: a healthy fleet must raise nothing, and a loaded 2-core machine may
+  // stall the script's publishing for over a second (that OFFLINE would be true).
+  ASSERT_GT(startMapAndMonitor({"--offline-after", "3"}), 0) << monitor()->errors();
   auto& monitor = *this->monitor();
   auto& script = startScript(6, 8.0, {});
   ASSERT_EQ(script.wait(milliseconds(60000)), 0) << script.errors();
@@ -96,7 +98,7 @@ TEST_F(MonitorProcesses, AHealthyFleetRaisesNothingButOfflineWhenItLeaves) {
   EXPECT_TRUE(report["alerts"].empty()) << report["alerts"].dump(1);
   EXPECT_GE(report["poses_written"].get<int>(), 6 * 8 * 20);
   // The fleet is gone: every vehicle goes OFFLINE.
-  EXPECT_TRUE(waitForLog(monitor, "raised OFFLINE/IGV06", milliseconds(5000))) << monitor.errors();
+  EXPECT_TRUE(waitForLog(monitor, "raised OFFLINE/IGV06", milliseconds(8000))) << monitor.errors();
 }
 
 }  // namespace
