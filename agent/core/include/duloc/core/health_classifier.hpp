@@ -32,7 +32,7 @@ struct HealthParams {
   double degraded_position_sigma_m = 0.3;  ///< [m] larger: DEGRADED
   double lost_position_sigma_m = 2.0;      ///< [m] larger: LOST
   // The prior-map consistency check (every mode).
-  double degraded_map_offset_m = 0.25;  ///< [m] horizontal offset the map would apply: DEGRADED
+  double degraded_map_offset_m = 0.25;  ///< [m] offset (3D) the map would apply: DEGRADED
   double lost_map_offset_m = 0.5;       ///< [m] ... LOST (the fleet's 0.5 m trust limit)
   double degraded_map_yaw_rad = 0.015;  ///< [rad] (0.9 deg; 1 deg is 0.5 m at 30 m)
   double lost_map_yaw_rad = 0.03;       ///< [rad] (1.7 deg)

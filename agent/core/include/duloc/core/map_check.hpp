@@ -41,7 +41,7 @@ struct MapCheckResult {
   /// about the vehicle's position, so `offset_map` is the position change of the vehicle).
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
   Eigen::Vector3d offset_map = Eigen::Vector3d::Zero();  ///< [m] p_aligned - p_estimated
-  double offset_m = 0.0;                                 ///< [m] horizontal norm of offset_map
+  double offset_m = 0.0;                                 ///< [m] norm of offset_map (3D)
   double yaw_rad = 0.0;                                  ///< [rad] yaw of the correction, -pi..pi
 };
 
