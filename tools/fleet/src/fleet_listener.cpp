@@ -86,8 +86,9 @@ struct FleetListener::Impl : public dds::DataReaderListener {
       const std::uint32_t bytes = pose_type.getSerializedSizeProvider(&pose)();
       const std::lock_guard<std::mutex> lock(mutex);
       VehicleTraffic& t = traffic[pose.vehicle_id()];
-      const double zero = static_cast<double>(now) - static_cast<double>(pose.stamp_ns()) / rate;
-      if (t.poses == 0 || zero < t.wall_of_sensor_zero_ns) t.wall_of_sensor_zero_ns = zero;
+      if (t.poses % 5 == 0 && (t.clock.empty() || pose.stamp_ns() > t.clock.back().second)) {
+        t.clock.emplace_back(now, pose.stamp_ns());
+      }
       if (t.poses == 0) t.first_arrival_ns = now;
       ++t.poses;
       t.pose_bytes += bytes;
@@ -167,20 +168,39 @@ int FleetListener::vehiclesUp(double window_s) const {
   return up;
 }
 
+namespace {
+
+/// Sensor time at `wall_ns` on one vehicle's clock samples (non-empty, increasing).
+double onClock(const std::vector<std::pair<std::int64_t, std::int64_t>>& clock, std::int64_t wall_ns, double rate) {
+  const auto after = std::lower_bound(clock.begin(), clock.end(), wall_ns,
+                                      [](const auto& sample, std::int64_t w) { return sample.first < w; });
+  if (after == clock.begin()) {
+    return static_cast<double>(clock.front().second) - static_cast<double>(clock.front().first - wall_ns) * rate;
+  }
+  if (after == clock.end()) {
+    return static_cast<double>(clock.back().second) + static_cast<double>(wall_ns - clock.back().first) * rate;
+  }
+  const auto before = after - 1;
+  const double share =
+      static_cast<double>(wall_ns - before->first) / static_cast<double>(std::max<std::int64_t>(1, after->first - before->first));
+  return static_cast<double>(before->second) + share * static_cast<double>(after->second - before->second);
+}
+
+}  // namespace
+
 std::int64_t FleetListener::sensorTimeAt(const std::string& vehicle, std::int64_t wall_ns) const {
   const std::lock_guard<std::mutex> lock(impl_->mutex);
   const auto it = impl_->traffic.find(vehicle);
-  double zero = 0.0;
-  if (it != impl_->traffic.end()) {
-    zero = it->second.wall_of_sensor_zero_ns;
-  } else {
-    std::vector<double> zeros;
-    for (const auto& [id, t] : impl_->traffic) zeros.push_back(t.wall_of_sensor_zero_ns);
-    if (zeros.empty()) return 0;
-    std::nth_element(zeros.begin(), zeros.begin() + static_cast<std::ptrdiff_t>(zeros.size() / 2), zeros.end());
-    zero = zeros[zeros.size() / 2];
+  if (it != impl_->traffic.end() && !it->second.clock.empty()) {
+    return static_cast<std::int64_t>(onClock(it->second.clock, wall_ns, impl_->rate));
   }
-  return static_cast<std::int64_t>((static_cast<double>(wall_ns) - zero) * impl_->rate);
+  std::vector<double> times;
+  for (const auto& [id, t] : impl_->traffic) {
+    if (!t.clock.empty()) times.push_back(onClock(t.clock, wall_ns, impl_->rate));
+  }
+  if (times.empty()) return 0;
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  return static_cast<std::int64_t>(times[times.size() / 2]);
 }
 
 }  // namespace duloc::fleet_replay

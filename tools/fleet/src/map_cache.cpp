@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "replay_steps.hpp"
@@ -76,10 +78,31 @@ fs::path prepareTiles(const FleetOptions& options, const Toolbox& tools, const L
   return done / "tiles";
 }
 
+namespace {
+
+std::string joined(const std::vector<std::string>& argv) {
+  std::string text;
+  for (std::size_t i = 1; i < argv.size(); ++i) text += argv[i] + "\n";  // not the program's path
+  return text;
+}
+
+/// A drive day recorded by the same simulator arguments, whole (every vehicle's ground truth).
+bool sameDriveRecorded(const fs::path& sim, const std::string& arguments, int vehicles) {
+  std::ifstream in(sim / "drive_arguments.txt");
+  const std::string recorded((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && recorded.empty()) return false;
+  if (recorded != arguments || !fs::exists(sim / "world.json")) return false;
+  for (int v = 1; v <= vehicles; ++v) {
+    if (!fs::exists(sim / vehicleName(v) / "ground_truth.tum")) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolbox& tools, const Logger& logger,
                  const std::atomic<bool>& stop) {
   const fs::path sim = fs::path(options.out_dir) / "sim";
-  fs::remove_all(sim);
   std::vector<std::string> argv = {tools.program("duloc-sim"), "drive", "--world", options.world, "--seed",
                                    std::to_string(options.seed), "--day-seed", std::to_string(options.day_seed),
                                    "--vehicles", std::to_string(options.vehicles), "--duration",
@@ -87,9 +110,15 @@ void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolb
                                    "--dynamic", std::to_string(options.dynamic), "--no-labels", "--out", sim.string(),
                                    "--log-level", "warn"};
   for (const std::string& a : plan.simulatorArguments()) argv.push_back(a);
+  if (sameDriveRecorded(sim, joined(argv), options.vehicles)) {
+    logger.info("drive day: reusing the recording in {} (same simulator arguments)", sim.string());
+    return;
+  }
+  fs::remove_all(sim);
   const std::string log = (fs::path(options.out_dir) / "logs" / "duloc-sim.log").string();
   logger.info("simulating the drive day: {} vehicles x {} s (log {})", options.vehicles, options.duration_s, log);
   const ChildUsage usage = runStep("duloc-sim drive", argv, log, stop);
+  std::ofstream(sim / "drive_arguments.txt") << joined(argv);
   logger.info("drive day simulated in {:.0f} s of CPU", usage.cpu_s);
 }
 

@@ -33,8 +33,9 @@ struct VehicleTraffic {
   std::int64_t first_arrival_ns = 0;    ///< wall clock
   std::int64_t last_arrival_ns = 0;
   std::int64_t last_stamp_ns = 0;       ///< sensor clock of the newest pose
-  /// min over samples of (arrival - stamp / rate): wall time of sensor time 0, least latency.
-  double wall_of_sensor_zero_ns = 0.0;
+  /// (arrival wall ns, sensor stamp ns) of every 5th pose: the vehicle's clock mapping, which
+  /// follows the replay as it is (an agent that falls behind included).
+  std::vector<std::pair<std::int64_t, std::int64_t>> clock;
 };
 
 /// What the vehicles reported about one tile (VehicleHealth change evidence), summed over the run.
@@ -58,8 +59,9 @@ class FleetListener {
   std::map<std::string, TileEvidence> tileEvidence() const;
   /// Vehicles with a pose within the last `window_s` of wall time.
   int vehiclesUp(double window_s = 2.0) const;
-  /// Sensor time [ns] of `vehicle` at monitor wall time `wall_ns` (the fleet's median mapping
-  /// for a vehicle never heard of).
+  /// Sensor time [ns] of `vehicle` at monitor wall time `wall_ns`: interpolated between its pose
+  /// arrivals, extrapolated at the replay rate before the first and after the last (a silent
+  /// vehicle's clock runs on); the fleet's median mapping for a vehicle never heard of.
   std::int64_t sensorTimeAt(const std::string& vehicle, std::int64_t wall_ns) const;
 
  private:
