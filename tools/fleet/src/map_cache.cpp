@@ -115,6 +115,14 @@ void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolb
     return;
   }
   fs::remove_all(sim);
+  // A vehicle-second of bag (two heads at 10 Hz with labels off, zstd) is ~6 MB on the port.
+  const double need_bytes = 6e6 * options.duration_s * options.vehicles;
+  const auto space = fs::space(options.out_dir);
+  if (static_cast<double>(space.available) < 1.2 * need_bytes) {
+    throw std::runtime_error(fmt::format("the drive day needs ~{:.1f} GB of bags in {} but only {:.1f} GB are free; "
+                                         "choose a shorter --duration, fewer --vehicles or another --out",
+                                         need_bytes / 1e9, options.out_dir, static_cast<double>(space.available) / 1e9));
+  }
   const std::string log = (fs::path(options.out_dir) / "logs" / "duloc-sim.log").string();
   logger.info("simulating the drive day: {} vehicles x {} s (log {})", options.vehicles, options.duration_s, log);
   const ChildUsage usage = runStep("duloc-sim drive", argv, log, stop);
