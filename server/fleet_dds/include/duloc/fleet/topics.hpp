@@ -3,22 +3,15 @@
 // XML profile names of deploy/fastdds/duloc_profiles.xml. The QoS of each topic
 // is in fleet_qos.hpp.
 //
-// | topic                     | type                            | QoS |
-// |---------------------------|---------------------------------|----------------------------------------------|
-// | duloc/fleet/vehicle_pose  | duloc::msg::VehiclePose         | RELIABLE,
-// VOLATILE, KEEP_LAST 4 (readers may | |                           | | be
-// BEST_EFFORT); 20 Hz per vehicle           | | duloc/fleet/vehicle_health|
-// duloc::msg::VehicleHealth       | RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per
-// | |                           |                                 | vehicle; 1
-// Hz per vehicle                    | | duloc/fleet/alerts        |
-// duloc::msg::FleetAlert          | RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per
-// | |                           |                                 | alert_id
-// (the monitor writes)                | | duloc/fleet/status        |
-// duloc::msg::FleetStatus         | RELIABLE, VOLATILE, KEEP_LAST 1 (the
-// monitor | |                           |                                 |
-// writes, 1 Hz)                                | | rt/duloc/<vehicle>/odom   |
-// nav_msgs::msg::dds_::Odometry_  | ROS 2 default: RELIABLE, VOLATILE, | | | |
-// KEEP_LAST 10; 20 Hz                          |
+// Topics (QoS in fleet_qos.hpp; the table in docs/ARCHITECTURE.md):
+//   duloc/fleet/vehicle_pose    VehiclePose     RELIABLE, VOLATILE, KEEP_LAST 4 (readers may be
+//                                               BEST_EFFORT); 20 Hz per vehicle
+//   duloc/fleet/vehicle_health  VehicleHealth   RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle; 1 Hz
+//   duloc/fleet/alerts          FleetAlert      RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per alert_id
+//                                               (the monitor writes)
+//   duloc/fleet/status          FleetStatus     RELIABLE, VOLATILE, KEEP_LAST 1 (the monitor, 1 Hz)
+//   rt/duloc/<vehicle>/odom     nav_msgs::msg::dds_::Odometry_  ROS 2 default: RELIABLE, VOLATILE,
+//                                               KEEP_LAST 10; 20 Hz
 #pragma once
 
 #include <string>
