@@ -4,6 +4,12 @@ target_include_directories(duloc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(duloc_common PUBLIC Eigen3::Eigen fmt::fmt)
 duloc_target_defaults(duloc_common)
 
+# duloc_process: process plumbing of the programs (stop signals for a watcher thread).
+add_library(duloc_process src/stop_signals.cpp)
+target_include_directories(duloc_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(duloc_process PUBLIC Threads::Threads)
+duloc_target_defaults(duloc_process)
+
 # duloc_trajectory_io: TUM trajectory files (an adapter: file I/O stays out of duloc_common).
 add_library(duloc_trajectory_io src/tum.cpp)
 target_link_libraries(duloc_trajectory_io PUBLIC duloc_common)

@@ -24,7 +24,7 @@ target_link_libraries(duloc_map_service PUBLIC duloc_map_dds duloc_map_tiles)
 duloc_target_defaults(duloc_map_service)
 
 add_executable(duloc-mapserver app/duloc_mapserver_main.cpp)
-target_link_libraries(duloc-mapserver PRIVATE duloc_map_service CLI11::CLI11)
+target_link_libraries(duloc-mapserver PRIVATE duloc_map_service duloc_process CLI11::CLI11)
 duloc_target_defaults(duloc-mapserver)
 add_subdirectory(fleet_dds)
 add_subdirectory(monitor)

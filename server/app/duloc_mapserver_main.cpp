@@ -12,27 +12,13 @@
 #include <thread>
 
 #include "duloc/common/logger.hpp"
+#include "duloc/common/stop_signals.hpp"
 #include "duloc/map_service/dds_qos.hpp"
 #include "duloc/map_service/map_server.hpp"
 #include "duloc/map_service/store_tile_source.hpp"
 
-namespace {
-
-/// Blocks SIGINT/SIGTERM/SIGUSR1 in every thread started after it; a watcher thread takes them.
-sigset_t blockStopSignals() {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGUSR1);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  return set;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  const sigset_t stop_signals = blockStopSignals();
+  const sigset_t stop_signals = duloc::blockStopSignals();
   CLI::App app{"duloc-mapserver: the DuLoc Fleet map-tile service over DDS"};
   std::string tiles_dir;
   std::string level = "info";

@@ -21,6 +21,6 @@ target_link_libraries(duloc_fleet_replay
 duloc_target_defaults(duloc_fleet_replay)
 
 add_executable(duloc-fleet app/main.cpp)
-target_link_libraries(duloc-fleet PRIVATE duloc_fleet_replay CLI11::CLI11 Threads::Threads)
+target_link_libraries(duloc-fleet PRIVATE duloc_fleet_replay duloc_process CLI11::CLI11 Threads::Threads)
 target_compile_definitions(duloc-fleet PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 duloc_target_defaults(duloc-fleet)

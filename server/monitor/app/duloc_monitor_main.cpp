@@ -10,22 +10,12 @@
 #include <thread>
 
 #include "duloc/common/logger.hpp"
+#include "duloc/common/stop_signals.hpp"
 #include "duloc/map_service/dds_qos.hpp"
 #include "duloc/monitor/dashboard_server.hpp"
 #include "duloc/monitor/fleet_monitor.hpp"
 
 namespace {
-
-/// Blocks SIGINT/SIGTERM/SIGUSR1 in every thread started after it; a watcher thread takes them.
-sigset_t blockStopSignals() {
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGUSR1);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  return set;
-}
 
 void addRuleOptions(CLI::App& app, duloc::monitor::FleetModelParams& p) {
   app.add_option("--offline-after", p.offline.after_s, "[s] silence that raises OFFLINE")
@@ -47,7 +37,7 @@ void addRuleOptions(CLI::App& app, duloc::monitor::FleetModelParams& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const sigset_t stop_signals = blockStopSignals();
+  const sigset_t stop_signals = duloc::blockStopSignals();
   CLI::App app{"duloc-monitor: the DuLoc Fleet monitor (alerts over DDS) and its dashboard"};
   std::string level = "info";
   duloc::monitor::FleetMonitorConfig config;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "duloc/common/logger.hpp"
+#include "duloc/common/stop_signals.hpp"
 #include "duloc/fleet_replay/fleet_replay.hpp"
 
 namespace {
@@ -51,20 +52,16 @@ int main(int argc, char** argv) {
   if (o.bin_dir.empty()) o.bin_dir = ownDirectory(argv[0]).string();
 
   // Ctrl-C / SIGTERM: a waiting thread turns the signal into stop(), the run still reports.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  const sigset_t signals = duloc::blockStopSignals();
   const duloc::Logger logger(duloc::makeStderrSink(), "duloc-fleet", duloc::parseLogLevel(o.log_level));
   duloc::fleet_replay::FleetReplay replay(o, logger);
   std::thread waiter([&] {
     int received = 0;
     sigwait(&signals, &received);
-    if (received == SIGINT || received == SIGTERM) replay.stop();
+    if (received != SIGUSR1) replay.stop();
   });
   const int code = replay.run();
-  ::kill(::getpid(), SIGTERM);  // releases the waiter if no signal came (stop() again is harmless)
+  pthread_kill(waiter.native_handle(), SIGUSR1);  // wakes the waiter if no signal came
   waiter.join();
   return code;
 }
