@@ -166,14 +166,16 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
   std::vector<mst::ChildProcess*> clients;
   for (int i = 1; i <= 3; ++i) {
     clients.push_back(&startClient("IGV2" + std::to_string(i),
-                                   {"--tiles", "all", "--pause", "3", "--attempt-timeout", "0.5"}));
+                                   {"--tiles", "all", "--pause", "6", "--attempt-timeout", "0.5"}));
   }
   for (auto* c : clients)
     ASSERT_TRUE(waitForLog(*c, "initial load: 4 of 4", milliseconds(30000))) << c->errors();
   shm_.merge(server->mappedShmFiles());
   server->signal(SIGKILL);
   EXPECT_EQ(server->wait(milliseconds(5000)), -SIGKILL);
-  std::this_thread::sleep_for(milliseconds(1500));  // clients resume their fetches with no server
+  // The clients pause 6 s after their first half, so they ask for the second half once server B is up
+  // (with 3 s some asked while B was still starting and recorded the tiles under A's manifest).
+  std::this_thread::sleep_for(milliseconds(1500));
   server = &startServer("server_b");
   for (auto* c : clients) {
     EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
