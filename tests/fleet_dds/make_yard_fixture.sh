@@ -5,6 +5,10 @@
 set -euo pipefail
 bin=$1
 out=$2
+mkdir -p "$(dirname "$out")"
+# ctest runs each test of a suite as its own process, two at a time: one builds, the others wait.
+exec 9> "$out.lock"
+flock 9
 [[ -f "$out/ready" ]] && exit 0
 rm -rf "$out.tmp" && mkdir -p "$out.tmp" && cd "$out.tmp"
 "$bin/duloc-sim" survey --world yard --seed 21 --sweep-rate 1 --dynamic 3 --out s --log-level warn
