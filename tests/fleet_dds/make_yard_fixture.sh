@@ -7,7 +7,7 @@ bin=$1
 out=$2
 mkdir -p "$(dirname "$out")"
 # ctest runs each test of a suite as its own process, two at a time: one builds, the others wait.
-exec 9> "$out.lock"
+exec 9> "$out.build-lock"
 flock 9
 [[ -f "$out/ready" ]] && exit 0
 rm -rf "$out.tmp" && mkdir -p "$out.tmp" && cd "$out.tmp"
