@@ -63,7 +63,7 @@ std::optional<FieldReader> FieldReader::find(const sensor_msgs::msg::PointCloud2
   return std::nullopt;
 }
 
-double FieldReader::read(const std::uint8_t* point) const {
+double FieldReader::readAny(const std::uint8_t* point) const {
   const std::uint8_t* bytes = point + offset_;
   switch (datatype_) {
     case kInt8: return load<std::int8_t>(bytes, false);

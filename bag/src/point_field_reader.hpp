@@ -4,6 +4,7 @@
 #include <ros2_msgs.h>
 
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,10 +31,19 @@ class FieldReader {
                                          const std::string& name, const char* what);
 
   /// The first value of the field in the point starting at `point`, converted to double.
-  double read(const std::uint8_t* point) const;
+  double read(const std::uint8_t* point) const {
+    if (datatype_ == kFloat32 && !swap_) {  // the usual layout: no switch, no byte reversal
+      float value;
+      std::memcpy(&value, point + offset_, sizeof(value));
+      return static_cast<double>(value);
+    }
+    return readAny(point);
+  }
   bool isIntegral() const { return datatype_ != kFloat32 && datatype_ != kFloat64; }
 
  private:
+  double readAny(const std::uint8_t* point) const;
+
   std::uint32_t offset_ = 0;
   std::uint8_t datatype_ = kFloat32;
   bool swap_ = false;
