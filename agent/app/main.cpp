@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "duloc/common/logger.hpp"
 #include "duloc/common/tum.hpp"
 #include "duloc/map_service/dds_qos.hpp"
+#include "evidence_csv.hpp"
 #include "live_agent.hpp"
 
 namespace {
@@ -28,6 +30,8 @@ struct Options {
   std::string stats;
   std::string initial_pose;
   std::string log_level = "info";
+  std::string evidence_out;
+  double evidence_cell_m = 50.0;  ///< [m] grid of the map-change evidence
 };
 
 /// "x,y,z,yaw" (m, m, m, deg) -> a start pose with the default 0.5 m / 2 deg uncertainty.
@@ -111,16 +115,24 @@ int run(const Options& options) {
   const duloc::Logger logger(duloc::makeStderrSink(), "duloc-agent", duloc::parseLogLevel(options.log_level));
   duloc::agent::RunOptions run_options;
   run_options.estimator.mode = parseMode(options.mode);
+  run_options.estimator.evidence_cell = options.evidence_cell_m;
   if (!options.initial_pose.empty()) run_options.initial_pose = parseInitialPose(options.initial_pose);
   duloc::core::PriorMap prior;
+  std::optional<duloc::core::MapOccupancy> occupancy;
   {  // lio mode also starts from the prior map (the start-pose refinement), then runs as odometry
     const auto store = duloc::map_tiles::TileStore::open(options.tiles, logger);
-    const std::size_t planes = duloc::agent::loadAllTiles(store, prior);
+    if (!options.evidence_out.empty()) {
+      duloc::core::MapOccupancyParams occupancy_params;
+      occupancy_params.tile_size = store.manifest().tile_size_m;
+      occupancy.emplace(occupancy_params);
+    }
+    const std::size_t planes = duloc::agent::loadAllTiles(store, prior, occupancy ? &*occupancy : nullptr);
     logger.info("prior map '{}': {} tiles, {} usable planes, {:.1f} MB", store.manifest().map_id,
                 store.manifest().tiles.size(), planes, static_cast<double>(prior.memoryBytes()) / 1e6);
   }
   duloc::bag::BagSensorSource source(options.bag, {}, logger);
   duloc::agent::LocalizationRun localization(run_options, &prior, logger);
+  if (occupancy) localization.setMapOccupancy(&*occupancy);
   localization.run(source);
   const auto& poses = localization.summary().poses;
   if (poses.empty()) throw std::runtime_error("no pose was estimated (no start pose, or no usable sweep in the bag)");
@@ -128,6 +140,9 @@ int run(const Options& options) {
   logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", poses.size(), options.out,
               localization.summary().reports.size(), percentile(localization.summary().sweep_ms, 0.5));
   if (!options.stats.empty()) writeStats(options.stats, localization, options.mode);
+  if (!options.evidence_out.empty()) {
+    duloc::agent_app::writeEvidenceCsv(options.evidence_out, localization.summary().reports, options.evidence_cell_m);
+  }
   return 0;
 }
 
@@ -147,6 +162,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)");
   app.add_option("--stats", options.stats, "run statistics (JSON)");
   app.add_option("--initial-pose", options.initial_pose, "offline: start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");
+  app.add_option("--evidence-out", options.evidence_out,
+                 "offline: per-sweep map-change evidence (CSV: stamp_ns, cell_m, ix, iy, points, unexplained)");
+  app.add_option("--evidence-cell", options.evidence_cell_m, "offline: [m] edge of the evidence cells (dual mode)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
   app.add_option("--vehicle", live.vehicle, "live: vehicle id (DDS key, rt/duloc/<id>/odom)")->capture_default_str();
   auto* source = app.add_option("--source", live.source, "live: bag:DIR (replayed at --rate) or sim:KEY=VALUE,...");

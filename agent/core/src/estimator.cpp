@@ -100,6 +100,7 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   const LocalMap* local = params_.mode == MatchMode::kMap ? nullptr : &local_map_;
   const PriorMap* prior = params_.mode == MatchMode::kLio ? nullptr : prior_;
   SweepMatcher matcher(params_, prior, local, input.points, params_.prior_gate);
+  matcher.setOccupancy(occupancy_);
   report.update = iteratedUpdate(
       x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); }, params_.update);
   if (params_.mode == MatchMode::kDual) report.change_evidence = matcher.changeEvidence(x_);

@@ -77,7 +77,9 @@ std::map<CellIndex, ChangeEvidence> SweepMatcher::changeEvidence(const State& x)
     const bool explained = cached.prior &&
         std::abs(cached.prior->plane.normal.dot(p_map - cached.prior->plane.point)) <
             3.0 * std::sqrt(params_.prior_sigma * params_.prior_sigma + cached.prior->thickness * cached.prior->thickness);
-    if (!explained) ++e.prior_unexplained;
+    if (explained) continue;
+    ++e.prior_unexplained;
+    if (occupancy_ == nullptr || !occupancy_->occupied(p_map)) ++e.prior_unoccupied;
   }
   return evidence;
 }

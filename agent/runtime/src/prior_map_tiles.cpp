@@ -32,9 +32,18 @@ std::vector<core::PriorPlane> priorPlanes(const map_tiles::Tile& tile) {
   return planes;
 }
 
-std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior) {
+std::vector<Eigen::Vector3f> tilePoints(const map_tiles::Tile& tile) {
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(tile.points.size());
+  for (const map_tiles::TilePoint& p : tile.points) points.emplace_back(p.x, p.y, p.z);
+  return points;
+}
+
+std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior, core::MapOccupancy* occupancy) {
   for (const map_tiles::ManifestEntry& entry : store.manifest().tiles) {
-    prior.setTile(tileTag(entry.id), priorPlanes(store.readTile(entry.id)));
+    const map_tiles::Tile tile = store.readTile(entry.id);
+    prior.setTile(tileTag(entry.id), priorPlanes(tile));
+    if (occupancy != nullptr) occupancy->setTile(entry.id.ix, entry.id.iy, tilePoints(tile));
   }
   return prior.planeCount();
 }

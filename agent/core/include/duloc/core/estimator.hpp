@@ -57,6 +57,10 @@ class Estimator {
   /// after aligning gravity and the gyro bias from the IMU and refining the pose on the prior map.
   void setInitialPose(const InitialPose& pose);
 
+  /// Where the prior map holds points, for the map-change evidence; may be null (then every point
+  /// the prior map's planes leave unexplained counts). Must outlive the estimator.
+  void setMapOccupancy(const MapOccupancy* occupancy) { occupancy_ = occupancy; }
+
   void processImu(const ImuSample& sample);
   SweepReport processSweep(const LidarSweep& sweep);
 
@@ -85,6 +89,7 @@ class Estimator {
 
   EstimatorParams params_;
   const PriorMap* prior_;
+  const MapOccupancy* occupancy_ = nullptr;
   LocalMap local_map_;
   State x_;
   ErrorMatrix P_ = ErrorMatrix::Identity();

@@ -32,6 +32,9 @@ class LocalizationRun {
  public:
   LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger = {});
 
+  /// Where the prior map holds points, for the map-change evidence (see core::Estimator).
+  void setMapOccupancy(const core::MapOccupancy* occupancy) { estimator_.setMapOccupancy(occupancy); }
+
   /// Consumes the source to its end.
   void run(SensorSource& source);
   /// One frame (for live sources driven from outside).

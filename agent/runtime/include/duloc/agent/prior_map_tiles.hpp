@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "duloc/core/map_occupancy.hpp"
 #include "duloc/core/prior_map.hpp"
 #include "duloc/map_tiles/tile.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
@@ -17,7 +18,12 @@ map_tiles::TileId tileOfTag(std::int32_t tag);
 
 std::vector<core::PriorPlane> priorPlanes(const map_tiles::Tile& tile);
 
-/// Loads every tile of the store into the prior map; returns the number of planes.
-std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior);
+/// The tile's points in `map`, for the prior-map occupancy.
+std::vector<Eigen::Vector3f> tilePoints(const map_tiles::Tile& tile);
+
+/// Loads every tile of the store into the prior map (and, if given, the occupancy grid); returns
+/// the number of planes.
+std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior,
+                         core::MapOccupancy* occupancy = nullptr);
 
 }  // namespace duloc::agent
