@@ -69,11 +69,25 @@ std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) cons
   const float max_centroid2 = static_cast<float>(params_.max_centroid_distance * params_.max_centroid_distance);
   const Entry* best = nullptr;
   float best_distance = 0.0f;
+  // The eight voxels mostly share one or two index blocks: each block is probed once.
+  std::uint64_t keys[8];
+  const VoxelIndex::Block* blocks[8];
+  int probed = 0;
   for (int dx = 0; dx <= 1; ++dx) {
     for (int dy = 0; dy <= 1; ++dy) {
       for (int dz = 0; dz <= 1; ++dz) {
-        const std::int32_t slot =
-            index_.find({home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]});
+        const VoxelCoord voxel{home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]};
+        const std::uint64_t key = VoxelIndex::blockKey(voxel);
+        int b = 0;
+        while (b < probed && keys[b] != key) ++b;
+        if (b == probed) {
+          keys[b] = key;
+          blocks[b] = index_.block(key);
+          ++probed;
+        }
+        const VoxelIndex::Block* block = blocks[b];
+        if (block == nullptr) continue;
+        const std::int32_t slot = block->slots[VoxelIndex::cellOf(voxel)];
         if (slot == VoxelIndex::kNotFound) continue;
         const Entry& entry = entries_[static_cast<std::size_t>(slot)];
         const PriorPlane& plane = entry.plane;

@@ -18,7 +18,7 @@ struct PreprocessParams {
   /// Soft point budget of a thinned sweep: above it the voxel edge grows for the next sweeps (dense
   /// scenery costs no more than the budget), back down to voxel_size when the scene thins out.
   /// 0: no budget, always voxel_size.
-  std::size_t max_points = 2500;
+  std::size_t max_points = 1600;
   double max_voxel_size = 2.6;  ///< [m] the budget never coarsens the voxels beyond this
 };
 
