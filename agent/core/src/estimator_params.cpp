@@ -29,6 +29,8 @@ void EstimatorParams::validate() const {
           "must be >= preprocess.voxel_size");
   require(preprocess.min_range >= 0.0 && preprocess.max_range > preprocess.min_range, "preprocess range",
           "must satisfy 0 <= min_range < max_range");
+  require(preprocess.max_range / preprocess.voxel_size < 1.0e5, "preprocess.max_range / voxel_size",
+          "must be below 1e5 voxels");
   require(evidence_cell > 0.0, "evidence_cell", "must be > 0 m");
   local_map.validate();
   local_plane.validate();

@@ -11,67 +11,79 @@ namespace duloc::core {
 namespace {
 
 /// floor() of a value within int range, in two instructions.
-inline int floorToInt(double v) {
+inline int floorToInt(float v) {
   const int i = static_cast<int>(v);
-  return i - (v < static_cast<double>(i) ? 1 : 0);
+  return i - (v < static_cast<float>(i) ? 1 : 0);
 }
 
-constexpr double kMaxPointTime = 0.2;  // [s] a 10 Hz sweep spans 0.1 s; beyond twice that is corrupt
+constexpr float kMaxPointTime = 0.2F;  // [s] a 10 Hz sweep spans 0.1 s; beyond twice that is corrupt
 
-/// The voxels of one sweep: key -> the point nearest the voxel's centre so far, in an
-/// open-addressing table (linear probing, at most half full) whose entries stay in first-seen
-/// order. A sweep of ~30 k raw points fills only a few thousand voxels, so the table stays in
-/// the cache, where a node-based map chases a pointer per point.
+/// The voxels of one sweep: key -> the point nearest the voxel's centre so far, kept inline in an
+/// open-addressing table (linear probing, at most half full), with the voxels' first-seen order
+/// beside it. A sweep of ~30 k raw points fills a few thousand voxels: the table stays in the
+/// cache and a probe is one cache line, where a node-based map chases pointers per point.
 class SweepVoxels {
  public:
-  explicit SweepVoxels(std::size_t expected) {
-    std::size_t capacity = 64;
-    while (capacity < 2 * expected) capacity *= 2;
-    table_.assign(capacity, kFree);
+  explicit SweepVoxels(std::size_t expected_voxels) {
+    std::size_t capacity = 1024;
+    while (capacity < 2 * expected_voxels) capacity *= 2;
+    table_.assign(capacity, Slot{});
     mask_ = capacity - 1;
-    best_.reserve(expected);
+    order_.reserve(expected_voxels);
   }
 
   /// Keeps point `index` for voxel `key` if it is the first or nearer the centre than the kept one.
-  void offer(std::uint64_t key, std::size_t index, double distance2) {
+  void offer(std::uint64_t key, std::uint32_t index, float distance2) {
     std::size_t bucket = bucketOf(key);
-    while (table_[bucket] != kFree) {
-      Best& kept = best_[table_[bucket]];
-      if (kept.key == key) {
-        if (distance2 < kept.distance2) kept = Best{key, index, distance2};
+    while (true) {
+      Slot& slot = table_[bucket];
+      if (slot.key == key) {
+        if (distance2 < slot.distance2) slot = Slot{key, index, distance2};
+        return;
+      }
+      if (slot.key == kEmptyKey) {
+        slot = Slot{key, index, distance2};
+        order_.push_back(static_cast<std::uint32_t>(bucket));
+        if (2 * order_.size() > table_.size()) grow();
         return;
       }
       bucket = (bucket + 1) & mask_;
     }
-    table_[bucket] = static_cast<std::uint32_t>(best_.size());
-    best_.push_back(Best{key, index, distance2});
-    if (2 * best_.size() > table_.size()) grow();
   }
 
-  struct Best {
-    std::uint64_t key;
-    std::size_t index;
-    double distance2;
-  };
-  const std::vector<Best>& kept() const { return best_; }
+  /// The kept point indices, in the order their voxels were first seen.
+  std::vector<std::uint32_t> kept() const {
+    std::vector<std::uint32_t> indices;
+    indices.reserve(order_.size());
+    for (const std::uint32_t bucket : order_) indices.push_back(table_[bucket].index);
+    return indices;
+  }
 
  private:
-  static constexpr std::uint32_t kFree = ~std::uint32_t{0};
+  struct Slot {
+    std::uint64_t key = kEmptyKey;
+    std::uint32_t index = 0;
+    float distance2 = 0.0F;
+  };
   std::size_t bucketOf(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 32) & mask_;
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
   }
   void grow() {
-    table_.assign(2 * table_.size(), kFree);
+    std::vector<Slot> old;
+    old.swap(table_);
+    table_.assign(2 * old.size(), Slot{});
     mask_ = table_.size() - 1;
-    for (std::size_t i = 0; i < best_.size(); ++i) {
-      std::size_t bucket = bucketOf(best_[i].key);
-      while (table_[bucket] != kFree) bucket = (bucket + 1) & mask_;
-      table_[bucket] = static_cast<std::uint32_t>(i);
+    for (std::uint32_t& bucket : order_) {
+      const Slot& slot = old[bucket];
+      std::size_t to = bucketOf(slot.key);
+      while (table_[to].key != kEmptyKey) to = (to + 1) & mask_;
+      table_[to] = slot;
+      bucket = static_cast<std::uint32_t>(to);
     }
   }
 
-  std::vector<std::uint32_t> table_;  ///< index into best_, or kFree
-  std::vector<Best> best_;
+  std::vector<Slot> table_;
+  std::vector<std::uint32_t> order_;  ///< buckets of the voxels, first seen first
   std::size_t mask_ = 0;
 };
 
@@ -82,9 +94,10 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
   out.input_points = sweep.points.size();
   out.voxel_size = params.voxel_size;
   SweepVoxels voxels(sweep.points.size() / 8 + 16);
-  const double inverse = 1.0 / params.voxel_size;
-  const double min2 = params.min_range * params.min_range;
-  const double max2 = params.max_range * params.max_range;
+  const auto inverse = static_cast<float>(1.0 / params.voxel_size);
+  const auto min2 = static_cast<float>(params.min_range * params.min_range);
+  const auto max2 = static_cast<float>(params.max_range * params.max_range);
+  float end_time = 0.0F;
   for (std::size_t i = 0; i < sweep.points.size(); ++i) {
     const LidarPoint& point = sweep.points[i];
     if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z) || !std::isfinite(point.time)) {
@@ -95,21 +108,24 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
       ++out.bad_time;
       continue;
     }
-    const Eigen::Vector3d p(point.x, point.y, point.z);
-    const double range2 = p.squaredNorm();
+    const float range2 = point.x * point.x + point.y * point.y + point.z * point.z;
     if (range2 < min2 || range2 > max2) {
       ++out.out_of_range;
       continue;
     }
-    out.end_time = std::max(out.end_time, static_cast<double>(point.time));
-    const Eigen::Vector3d scaled = p * inverse;
-    const VoxelCoord key{floorToInt(scaled.x()), floorToInt(scaled.y()), floorToInt(scaled.z())};
-    const Eigen::Vector3d centre(key.x + 0.5, key.y + 0.5, key.z + 0.5);
-    voxels.offer(packVoxelKey(key), i, (scaled - centre).squaredNorm());
+    end_time = std::max(end_time, point.time);
+    const float sx = point.x * inverse, sy = point.y * inverse, sz = point.z * inverse;
+    const VoxelCoord key{floorToInt(sx), floorToInt(sy), floorToInt(sz)};
+    const float dx = sx - static_cast<float>(key.x) - 0.5F;
+    const float dy = sy - static_cast<float>(key.y) - 0.5F;
+    const float dz = sz - static_cast<float>(key.z) - 0.5F;
+    voxels.offer(packVoxelKey(key), static_cast<std::uint32_t>(i), dx * dx + dy * dy + dz * dz);
   }
-  out.points.reserve(voxels.kept().size());
-  for (const auto& best : voxels.kept()) {
-    const LidarPoint& point = sweep.points[best.index];
+  out.end_time = static_cast<double>(end_time);
+  const std::vector<std::uint32_t> kept = voxels.kept();
+  out.points.reserve(kept.size());
+  for (const std::uint32_t index : kept) {
+    const LidarPoint& point = sweep.points[index];
     out.points.push_back({Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time)});
   }
   return out;
