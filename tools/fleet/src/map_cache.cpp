@@ -107,7 +107,7 @@ void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolb
                                    std::to_string(options.seed), "--day-seed", std::to_string(options.day_seed),
                                    "--vehicles", std::to_string(options.vehicles), "--duration",
                                    fmt::format("{}", options.duration_s), "--changed", fmt::format("{}", options.changed),
-                                   "--dynamic", std::to_string(options.dynamic), "--no-labels", "--out", sim.string(),
+                                   "--dynamic", std::to_string(options.dynamic), "--no-labels", "--no-compress", "--out", sim.string(),
                                    "--log-level", "warn"};
   for (const std::string& a : plan.simulatorArguments()) argv.push_back(a);
   if (sameDriveRecorded(sim, joined(argv), options.vehicles)) {
@@ -115,8 +115,10 @@ void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolb
     return;
   }
   fs::remove_all(sim);
-  // A vehicle-second of bag (two heads at 10 Hz with labels off, zstd) is ~6 MB on the port.
-  const double need_bytes = 6e6 * options.duration_s * options.vehicles;
+  // Drive bags are stored uncompressed: zstd saved only ~20 % of the float point data, and
+  // decompressing it cost each replaying agent ~12 % of its CPU, which a vehicle reading its
+  // LiDAR driver does not spend. A vehicle-second (two heads at 10 Hz, labels off) is ~8 MB.
+  const double need_bytes = 8e6 * options.duration_s * options.vehicles;
   const auto space = fs::space(options.out_dir);
   if (static_cast<double>(space.available) < 1.2 * need_bytes) {
     throw std::runtime_error(fmt::format("the drive day needs ~{:.1f} GB of bags in {} but only {:.1f} GB are free; "
