@@ -32,16 +32,21 @@ class FieldReader {
 
   /// The first value of the field in the point starting at `point`, converted to double.
   double read(const std::uint8_t* point) const {
-    if (datatype_ == kFloat32 && !swap_) {  // the usual layout: no switch, no byte reversal
-      float value;
-      std::memcpy(&value, point + offset_, sizeof(value));
-      return static_cast<double>(value);
+    if (!swap_) {  // the usual layouts: no switch, no byte reversal
+      if (datatype_ == kFloat32) return static_cast<double>(plain<float>(point));
+      if (datatype_ == kUint16) return static_cast<double>(plain<std::uint16_t>(point));
     }
     return readAny(point);
   }
   bool isIntegral() const { return datatype_ != kFloat32 && datatype_ != kFloat64; }
 
  private:
+  template <typename T>
+  T plain(const std::uint8_t* point) const {
+    T value;
+    std::memcpy(&value, point + offset_, sizeof(value));
+    return value;
+  }
   double readAny(const std::uint8_t* point) const;
 
   std::uint32_t offset_ = 0;
