@@ -31,7 +31,7 @@ struct Options {
   std::string initial_pose;
   std::string log_level = "info";
   std::string evidence_out;
-  double evidence_cell_m = 50.0;  ///< [m] grid of the map-change evidence
+  double evidence_cell_m = 10.0;  ///< [m] grid of the map-change evidence
 };
 
 /// "x,y,z,yaw" (m, m, m, deg) -> a start pose with the default 0.5 m / 2 deg uncertainty.

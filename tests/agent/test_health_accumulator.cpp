@@ -74,8 +74,8 @@ TEST(HealthAccumulator, PoseJumpsAreStepsBeyondConstantVelocity) {
   EXPECT_EQ(h.cv_poses(), 1u);
 }
 
-TEST(HealthAccumulator, ChangeEvidenceGoesToTheTilesOfTheManifestGrid) {
-  HealthAccumulator acc("IGV01", msg::MODE_DUAL);
+TEST(HealthAccumulator, ChangeEvidenceGoesToTheSubCellsOfTheManifestTiles) {
+  HealthAccumulator acc("IGV01", msg::MODE_DUAL);  // 10 m evidence cells
   TileUsage usage;
   usage.manifest_version = 4;
   usage.tile_size_m = 50.0;
@@ -85,10 +85,11 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheTilesOfTheManifestGrid) {
   usage.tiles.push_back(tile);
   acc.setTiles(usage);
   core::SweepReport a = sweepReport(500, 400, 100.0);
-  a.change_evidence[{0, -1}] = {120, 30};
-  a.change_evidence[{-2, 3}] = {10, 0};
+  a.change_evidence[{0, -1}] = {120, 30, 25};   // x 0..10 m, y -10..0 m: sub-cell (0, 4) of t_+0000_-0001
+  a.change_evidence[{4, -5}] = {10, 2, 0};      // x 40..50 m, y -50..-40 m: sub-cell (4, 0)
+  a.change_evidence[{-2, 3}] = {10, 0, 0};      // x -20..-10 m, y 30..40 m: t_-0001_+0000
   core::SweepReport b = a;
-  b.change_evidence[{0, -1}] = {80, 10};
+  b.change_evidence[{0, -1}] = {80, 10, 5};
   acc.onSweep(a, {});
   acc.onSweep(b, {});
   const msg::VehicleHealth h = acc.report(1, {});
@@ -97,16 +98,29 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheTilesOfTheManifestGrid) {
   EXPECT_EQ(h.tiles_in_use()[0].version(), 2u);
   ASSERT_EQ(h.change_evidence().size(), 2u);
   EXPECT_EQ(h.change_evidence()[0].tile_id(), "t_+0000_-0001");
-  EXPECT_EQ(h.change_evidence()[0].points(), 200u);
-  EXPECT_EQ(h.change_evidence()[0].unexplained(), 40u);
-  EXPECT_EQ(h.change_evidence()[1].tile_id(), "t_-0002_+0003");
-  // A 25 m evidence grid on 50 m tiles: four cells per tile.
+  EXPECT_EQ(h.change_evidence()[0].points(), 220u);
+  EXPECT_EQ(h.change_evidence()[0].unexplained(), 30u);  // the unoccupied count, not the plane count
+  EXPECT_DOUBLE_EQ(h.change_evidence()[0].cell_m(), 10.0);
+  const auto& cells = h.change_evidence()[0].cells();
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_EQ(cells[0].ix(), 0);
+  EXPECT_EQ(cells[0].iy(), 4);
+  EXPECT_EQ(cells[0].points(), 200u);
+  EXPECT_EQ(cells[0].unexplained(), 30u);
+  EXPECT_EQ(cells[1].ix(), 4);
+  EXPECT_EQ(cells[1].iy(), 0);
+  EXPECT_EQ(h.change_evidence()[1].tile_id(), "t_-0001_+0000");
+  // A 25 m evidence grid on 50 m tiles: four sub-cells per tile.
   const auto merged =
-      tileEvidence({{{0, 0}, {5, 1}}, {{1, 1}, {7, 2}}, {{2, 0}, {1, 1}}}, 25.0, 50.0);
+      tileEvidence({{{0, 0}, {5, 1, 1}}, {{1, 1}, {7, 2, 2}}, {{2, 0}, {1, 1, 1}}}, 25.0, 50.0);
   ASSERT_EQ(merged.size(), 2u);
   EXPECT_EQ(merged[0].tile_id(), "t_+0000_+0000");
   EXPECT_EQ(merged[0].points(), 12u);
+  ASSERT_EQ(merged[0].cells().size(), 2u);
+  EXPECT_EQ(merged[0].cells()[1].ix(), 1);
+  EXPECT_EQ(merged[0].cells()[1].iy(), 1);
   EXPECT_EQ(merged[1].tile_id(), "t_+0001_+0000");
+  EXPECT_EQ(merged[1].cells()[0].ix(), 0);
 }
 
 }  // namespace

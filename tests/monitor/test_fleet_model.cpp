@@ -185,7 +185,7 @@ TEST_F(FleetModelTest, StaleTileFromTwoVehiclesAndANewVersionClearsIt) {
   std::vector<Alert> alerts;
   for (const char* id : {"IGV01", "IGV02"}) {
     auto h = healthyHealth(id, 1);
-    h.change_evidence = {{"t_+0002_+0000", 2000, 900}};
+    h.change_evidence = {{"t_+0002_+0000", 2000, 150, 10.0, {{2, 3, 200, 150}}}};
     auto got = model_.onHealth(h, clock_.advance(1.0));
     alerts.insert(alerts.end(), got.begin(), got.end());
   }

@@ -1,6 +1,11 @@
-// MAP_STALE: per-tile evidence of several vehicles (or passes) raises, explained reports and a
-// new tile version clear; per vehicle, an outdated tile version beyond the grace period raises.
+// MAP_STALE: per-sub-cell evidence of several vehicles (or one vehicle that keeps seeing it)
+// raises, a transient object does not, explained reports and a new tile version clear; per
+// vehicle, an outdated tile version beyond the grace period raises.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
 
 #include "duloc/monitor/map_stale_rule.hpp"
 #include "duloc/monitor/outdated_tile_rule.hpp"
@@ -13,8 +18,25 @@ using testing::healthyHealth;
 using testing::ManualClock;
 using testing::tileAt;
 
+/// A report without sub-cells: one sub-cell covering the tile.
 TileEvidence evidence(std::uint64_t points, std::uint64_t unexplained) {
-  return {"t_+0001_+0000", points, unexplained};
+  return {"t_+0001_+0000", points, unexplained, 0.0, {}};
+}
+
+/// A report over the 25 sub-cells (10 m) of a 50 m tile: `points` in each, none unexplained but
+/// in the sub-cells of `changed` (each with `changed_points`, `unexplained` of them unexplained).
+TileEvidence subCells(std::uint64_t points, const std::vector<std::pair<int, int>>& changed,
+                      std::uint64_t changed_points, std::uint64_t unexplained) {
+  TileEvidence e{"t_+0001_+0000", 0, 0, 10.0, {}};
+  for (int ix = 0; ix < 5; ++ix) {
+    for (int iy = 0; iy < 5; ++iy) {
+      const bool is_changed = std::find(changed.begin(), changed.end(), std::make_pair(ix, iy)) != changed.end();
+      e.cells.push_back({ix, iy, is_changed ? changed_points : points, is_changed ? unexplained : 0});
+      e.points += e.cells.back().points;
+      e.unexplained += e.cells.back().unexplained;
+    }
+  }
+  return e;
 }
 
 class TileStaleRuleTest : public ::testing::Test {
@@ -24,30 +46,62 @@ class TileStaleRuleTest : public ::testing::Test {
   TileStaleRule rule_{params_};
 };
 
-TEST_F(TileStaleRuleTest, OneVehicleOnePassDoesNotRaiseASecondVehicleDoes) {
-  for (int i = 0; i < 5; ++i) {  // five reports of one pass, 1 s apart
-    EXPECT_EQ(rule_.onEvidence("IGV01", evidence(1000, 600), clock_.advance(1.0)).event,
-              LatchEvent::kNone);
-  }
-  const auto out = rule_.onEvidence("IGV02", evidence(800, 400), clock_.advance(1.0));
+TEST_F(TileStaleRuleTest, AChangedSubCellRaisesWhereTheTileShareIsSmall) {
+  // One changed container: 70 of 100 points of sub-cell (2, 3) unexplained, 0.7 % of the tile.
+  const TileEvidence e = subCells(400, {{2, 3}}, 100, 70);
+  ASSERT_LT(static_cast<double>(e.unexplained) / static_cast<double>(e.points), 0.01);
+  EXPECT_EQ(rule_.onEvidence("IGV01", e, clock_.advance(1.0)).event, LatchEvent::kNone);
+  const auto out = rule_.onEvidence("IGV02", e, clock_.advance(1.0));
   EXPECT_EQ(out.event, LatchEvent::kRaised);
   EXPECT_EQ(out.tile_id, "t_+0001_+0000");
-  EXPECT_NEAR(out.value, (5 * 0.6 + 0.5) / 6, 1e-9);
+  EXPECT_NEAR(out.value, 0.7, 1e-9);
   EXPECT_EQ(rule_.vehiclesReporting(), 2);
+  EXPECT_EQ(rule_.tally().stale_reports, 2u);
 }
 
-TEST_F(TileStaleRuleTest, OneVehicleOnSeveralPassesRaises) {
-  EXPECT_EQ(rule_.onEvidence("IGV01", evidence(1000, 500), clock_.now_ns).event, LatchEvent::kNone);
-  EXPECT_EQ(rule_.onEvidence("IGV01", evidence(1000, 500), clock_.advance(40.0)).event,
-            LatchEvent::kNone);
-  EXPECT_EQ(rule_.onEvidence("IGV01", evidence(1000, 500), clock_.advance(40.0)).event,
+TEST_F(TileStaleRuleTest, OneVehicleRaisesOnceTheSubCellStaysStaleForSeconds) {
+  const TileEvidence e = subCells(400, {{0, 4}}, 200, 150);
+  for (int i = 0; i < 4; ++i) {  // four reports over 3 s: a glimpse
+    EXPECT_EQ(rule_.onEvidence("IGV01", e, clock_.advance(1.0)).event, LatchEvent::kNone) << i;
+  }
+  EXPECT_EQ(rule_.onEvidence("IGV01", e, clock_.advance(1.0)).event, LatchEvent::kRaised);
+}
+
+TEST_F(TileStaleRuleTest, ATransientObjectDoesNotRaise) {
+  // The sub-cells along the lane were seen explained many times before.
+  for (int i = 0; i < 4; ++i) {
+    for (const char* vehicle : {"IGV03", "IGV04"}) {
+      EXPECT_EQ(rule_.onEvidence(vehicle, subCells(400, {}, 0, 0), clock_.advance(1.0)).event, LatchEvent::kNone);
+    }
+  }
+  // A truck drives along row 2, two reports per sub-cell, and a second vehicle glimpses it at the end.
+  for (int ix = 0; ix < 5; ++ix) {
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(rule_.onEvidence("IGV01", subCells(400, {{ix, 2}}, 200, 150), clock_.advance(1.0)).event,
+                LatchEvent::kNone)
+          << ix;
+    }
+  }
+  EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
+            LatchEvent::kNone);  // 3 stale of 19 reports of sub-cell (4, 2): below 30 %
+  EXPECT_FALSE(rule_.active());
+  EXPECT_EQ(rule_.vehiclesReporting(), 2);
+  // A thing that stays there is seen stale again and again: at 7 of 23 reports it raises.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
+              LatchEvent::kNone)
+        << i;
+  }
+  EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
             LatchEvent::kRaised);
 }
 
 TEST_F(TileStaleRuleTest, ThinOrExplainedReportsAreNoEvidence) {
-  rule_.onEvidence("IGV01", evidence(50, 50), clock_.advance(1.0));     // too few points
+  rule_.onEvidence("IGV01", evidence(30, 30), clock_.advance(1.0));     // too few points
   rule_.onEvidence("IGV02", evidence(1000, 100), clock_.advance(1.0));  // 10 %: explained
   rule_.onEvidence("IGV03", evidence(100, 500), clock_.advance(1.0));   // inconsistent counts
+  rule_.onEvidence("IGV04", evidence(60, 15), clock_.advance(1.0));     // too few unexplained
+  rule_.onEvidence("IGV05", subCells(400, {{1, 1}}, 30, 30), clock_.advance(1.0));  // thin sub-cell
   EXPECT_FALSE(rule_.active());
   EXPECT_EQ(rule_.vehiclesReporting(), 0);
 }

@@ -211,6 +211,7 @@ void Agent::run() {
   agent::RunOptions run_options;
   run_options.estimator = estimatorParams(config_);
   agent::LocalizationRun localization(run_options, &s.prior, logger_);
+  localization.setMapOccupancy(feed.occupancy());
   ReporterSink sink;
   sink.pose = [&s](msg::VehiclePose& p) { s.publisher.publish(p); };
   sink.odometry = [&s](nav_msgs::msg::Odometry& o) { s.publisher.publish(o); };

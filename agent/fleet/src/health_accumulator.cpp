@@ -104,6 +104,7 @@ void HealthAccumulator::onSweep(const core::SweepReport& report, const SweepHeal
     core::ChangeEvidence& sum = in.evidence[cell];
     sum.local_matched += evidence.local_matched;
     sum.prior_unexplained += evidence.prior_unexplained;
+    sum.prior_unoccupied += evidence.prior_unoccupied;
   }
 }
 
@@ -165,15 +166,29 @@ std::vector<msg::TileChangeEvidence> tileEvidence(
     const std::map<std::pair<std::int32_t, std::int32_t>, core::ChangeEvidence>& cells,
     double cell_m, double tile_size_m) {
   std::map<std::string, msg::TileChangeEvidence> by_tile;
+  const auto per_edge = static_cast<long>(std::lround(tile_size_m / cell_m));
   for (const auto& [cell, evidence] : cells) {
+    if (evidence.local_matched <= 0) continue;
     const double x = (cell.first + 0.5) * cell_m;
     const double y = (cell.second + 0.5) * cell_m;
-    const std::string name = map_tiles::tileName(map_tiles::tileIdAt(x, y, tile_size_m));
+    const map_tiles::TileId id = map_tiles::tileIdAt(x, y, tile_size_m);
+    const std::string name = map_tiles::tileName(id);
+    const auto points = static_cast<std::uint32_t>(evidence.local_matched);
+    const auto unexplained = static_cast<std::uint32_t>(std::max(0, evidence.prior_unoccupied));
     msg::TileChangeEvidence& tile = by_tile[name];
     tile.tile_id(name);
-    tile.points(tile.points() + static_cast<std::uint32_t>(std::max(0, evidence.local_matched)));
-    tile.unexplained(tile.unexplained() +
-                     static_cast<std::uint32_t>(std::max(0, evidence.prior_unexplained)));
+    tile.cell_m(cell_m);
+    tile.points(tile.points() + points);
+    tile.unexplained(tile.unexplained() + unexplained);
+    msg::CellChangeEvidence sub;
+    const auto local = [per_edge](double v, double origin, double edge) {
+      return static_cast<std::uint16_t>(std::clamp<long>(static_cast<long>(std::floor((v - origin) / edge)), 0, per_edge - 1));
+    };
+    sub.ix(local(x, id.ix * tile_size_m, cell_m));
+    sub.iy(local(y, id.iy * tile_size_m, cell_m));
+    sub.points(points);
+    sub.unexplained(unexplained);
+    tile.cells().push_back(sub);  // cells come in (x, y) order: sorted within the tile too
   }
   std::vector<msg::TileChangeEvidence> out;
   out.reserve(by_tile.size());

@@ -8,9 +8,19 @@
 
 namespace duloc::agent_fleet {
 
+namespace {
+
+core::MapOccupancyParams occupancyParams(const tile_client::TileClient& client) {
+  core::MapOccupancyParams params;
+  if (const auto catalog = client.catalog()) params.tile_size = catalog->tile_size_m;
+  return params;
+}
+
+}  // namespace
+
 PriorMapFeed::PriorMapFeed(tile_client::TileClient& client, core::PriorMap& prior,
                            const Logger& logger)
-    : client_(client), prior_(prior), logger_(logger) {}
+    : client_(client), prior_(prior), occupancy_(occupancyParams(client)), logger_(logger) {}
 
 int PriorMapFeed::sync() {
   int changed = 0;
@@ -23,6 +33,7 @@ int PriorMapFeed::sync() {
     if (!tile || !tile->tile) continue;  // evicted meanwhile, or kept undecoded
     const std::int32_t tag = agent::tileTag(map_tiles::parseTileName(info.name));
     prior_.setTile(tag, agent::priorPlanes(*tile->tile));
+    occupancy_.setTile(tile->tile->header.id.ix, tile->tile->header.id.iy, agent::tilePoints(*tile->tile));
     logger_.info("prior map: tile {} v{} ({} planes, from {}){}", info.name, tile->version,
                  tile->tile->planes.size(), tile->source,
                  it == loaded_.end() ? "" : " replaces v" + std::to_string(it->second));
@@ -34,7 +45,9 @@ int PriorMapFeed::sync() {
       ++it;
       continue;
     }
-    prior_.removeTile(agent::tileTag(map_tiles::parseTileName(it->first)));
+    const map_tiles::TileId id = map_tiles::parseTileName(it->first);
+    prior_.removeTile(agent::tileTag(id));
+    occupancy_.removeTile(id.ix, id.iy);
     logger_.info("prior map: tile {} v{} dropped (out of range)", it->first, it->second);
     it = loaded_.erase(it);
     ++changed;

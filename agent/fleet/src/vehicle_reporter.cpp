@@ -39,6 +39,13 @@ Eigen::Isometry3d imuLidar(const core::State& x) {
   return T;
 }
 
+/// The evidence grid is the estimator's, whatever the reporter's params say.
+HealthAccumulatorParams accumulatorParams(const ReporterParams& params, const core::Estimator& estimator) {
+  HealthAccumulatorParams p = params.accumulator;
+  p.evidence_cell_m = estimator.params().evidence_cell;
+  return p;
+}
+
 }  // namespace
 
 VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estimator& estimator,
@@ -47,7 +54,7 @@ VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estim
       estimator_(estimator),
       prior_(prior),
       sink_(std::move(sink)),
-      accumulator_(params.vehicle_id, modeMsg(), params.accumulator),
+      accumulator_(params.vehicle_id, modeMsg(), accumulatorParams(params, estimator)),
       classifier_(params.health) {
   core::validate(params_.map_check);
 }

@@ -26,7 +26,7 @@ void addRuleOptions(CLI::App& app, duloc::monitor::FleetModelParams& p) {
                  "[s] an outdated tile version in use this long raises MAP_STALE")
       ->capture_default_str();
   app.add_option("--stale-share", p.map_stale.share_raise,
-                 "unexplained share of a tile's points that counts as stale evidence")
+                 "unexplained share of a 10 m sub-cell's points that counts as stale evidence")
       ->capture_default_str();
   app.add_option("--imu-rate", p.sensor_fault.imu_nominal_hz, "[Hz] nominal IMU rate")
       ->capture_default_str();

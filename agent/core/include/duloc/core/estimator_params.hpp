@@ -69,7 +69,7 @@ struct EstimatorParams {
   PlaneFitParams local_plane;          ///< a neighbour 0.1 m off the fitted plane rejects it
   double reassociate_translation = 0.10;  ///< [m] iterate moved more: associate again
   double reassociate_rotation = 0.010;    ///< [rad]
-  double evidence_cell = 50.0;         ///< [m] grid of the per-tile map-change evidence (the tile size)
+  double evidence_cell = 10.0;         ///< [m] grid of the map-change evidence (sub-cells of the tiles)
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -27,7 +27,7 @@ double medianOf(std::vector<double> values);
 struct HealthAccumulatorParams {
   /// [s] of sensor time over which rates are counted: over 2 s a 10 Hz rate reads within +-0.5 Hz
   double rate_window_s = 2.0;
-  double evidence_cell_m = 50.0;  ///< [m] grid of core::SweepReport::change_evidence
+  double evidence_cell_m = 10.0;  ///< [m] grid of core::SweepReport::change_evidence (EstimatorParams::evidence_cell)
 };
 
 /// What one used sweep contributes (besides the core report).
@@ -104,7 +104,9 @@ class HealthAccumulator {
 };
 
 /// Per-tile evidence from evidence cells of `cell_m` on the tile grid of `tile_size_m`, sorted by
-/// tile name (a cell goes to the tile holding its centre).
+/// tile name (a cell goes to the tile holding its centre), each cell with points one sub-cell of
+/// its tile. "Unexplained" is core::ChangeEvidence::prior_unoccupied: neither a prior-map plane nor
+/// a prior-map point accounts for the point.
 std::vector<msg::TileChangeEvidence> tileEvidence(
     const std::map<std::pair<std::int32_t, std::int32_t>, core::ChangeEvidence>& cells,
     double cell_m, double tile_size_m);

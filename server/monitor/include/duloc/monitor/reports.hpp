@@ -45,10 +45,20 @@ struct TileVersionInUse {
   std::uint64_t version = 0;
 };
 
+/// One square sub-cell of a tile's evidence (indices from the tile's min corner).
+struct CellEvidence {
+  int ix = 0;
+  int iy = 0;
+  std::uint64_t points = 0;
+  std::uint64_t unexplained = 0;
+};
+
 struct TileEvidence {
   std::string tile_id;
   std::uint64_t points = 0;  ///< points of the vehicle's sweeps in the tile since its last report
   std::uint64_t unexplained = 0;  ///< of those, not explained by the prior map
+  double cell_m = 0.0;             ///< [m] edge of the sub-cells (0: none)
+  std::vector<CellEvidence> cells;  ///< the sub-cells with points
 };
 
 /// The subset of VehicleHealth the rules and the dashboard use.
