@@ -4,8 +4,9 @@
 #include <chrono>
 
 namespace duloc::agent_fleet {
-
 namespace {
+
+constexpr double kTileUpdateTravel = 2.0;  ///< [m] travel before the tile client hears the new position
 
 std::uint64_t badInput(const core::InputCounters& c, const agent::RunSummary& summary) {
   return c.imu_non_finite + c.imu_duplicate + c.imu_out_of_order + summary.empty_sweeps;
@@ -48,8 +49,14 @@ void AgentStep::onNewReports(StampNs arrival) {
                                         .count()
                                   : frame_ms;
     parts_.reporter.onSweep(summary.reports[reports_done_], frame_ms, latency_ms);
+    // The tile selection (50 m tiles within ~150 m) changes with the position on the scale of
+    // metres: telling the client after every sweep only made it recompute the same selection.
     const core::State& x = parts_.localization.estimator().state();
-    parts_.tiles.update(x.p_map_imu, x.v_map);
+    if (!tiles_told_ || (x.p_map_imu - tiles_told_at_).norm() >= kTileUpdateTravel) {
+      parts_.tiles.update(x.p_map_imu, x.v_map);
+      tiles_told_ = true;
+      tiles_told_at_ = x.p_map_imu;
+    }
     parts_.feed.sync();
     parts_.reporter.setTiles(parts_.feed.usage());  // also a new manifest that changed none of ours
   }

@@ -3,6 +3,8 @@
 // the prior map) and every new 100 Hz pose (20 Hz publication). Internal to the Agent role.
 #pragma once
 
+#include <Eigen/Core>
+
 #include <cstddef>
 
 #include "duloc/agent/localization_run.hpp"
@@ -40,6 +42,9 @@ class AgentStep {
   std::size_t poses_done_ = 0;
   std::size_t reports_done_ = 0;
   core::HealthState last_state_;
+  bool tiles_told_ = false;
+  Eigen::Vector3d tiles_told_at_ = Eigen::Vector3d::Zero();  ///< [m] position last given to the tile client
+
 };
 
 }  // namespace duloc::agent_fleet
