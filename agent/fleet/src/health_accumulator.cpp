@@ -24,6 +24,13 @@ double medianOf(std::vector<double> values) {
   return *mid;
 }
 
+double meanOf(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
 msg::HealthState toMsg(core::HealthState state) {
   switch (state) {
     case core::HealthState::kInitializing:

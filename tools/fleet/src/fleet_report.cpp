@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <thread>
 
 #include "duloc/common/tum.hpp"
 #include "duloc/eval/evaluation.hpp"
@@ -162,6 +163,23 @@ json tileSection(const FleetOptions& o, const FleetRunRecord& record, const std:
           {"recall_judged", share(found_judged, changed_judged)}, {"tiles", tiles}};
 }
 
+/// The real-time figure: every agent processes one sweep per sensor period, so the sum of
+/// the agents' mean estimator CPU per sweep is the estimators' CPU per period [ms]; it keeps up
+/// when below the period times the machine's cores.
+json estimatorLoad(const json& vehicles) {
+  constexpr double kSensorPeriodMs = 100.0;  // 10 Hz sweeps
+  double sum_ms = 0.0;
+  int agents = 0;
+  for (const json& v : vehicles) {
+    if (!v.contains("agent_stats") || !v["agent_stats"].contains("frame_cpu_ms_mean")) continue;
+    sum_ms += v["agent_stats"]["frame_cpu_ms_mean"].get<double>();
+    ++agents;
+  }
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return {{"agents", agents}, {"sum_frame_cpu_ms_mean", sum_ms}, {"sensor_period_ms", kSensorPeriodMs},
+          {"cores", cores}, {"share_of_machine", sum_ms / (kSensorPeriodMs * cores)}};
+}
+
 json processSection(const FleetRunRecord& record) {
   json processes = json::array();
   double agent_cpu = 0.0, agents = 0.0;
@@ -213,6 +231,7 @@ bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& to
   summary.update(alertSection(score, record.alerts));
   summary["tile_staleness"] = tileSection(o, record, observed, tile_size);
   summary.update(processSection(record));
+  summary["estimator_load"] = estimatorLoad(vehicles);
   summary["healthy_vehicles"] = plan.healthyVehicles(o.vehicles);
   summary["checks"] = runChecks(summary, plan, o);
   writeJson(report_dir / "summary.json", summary);
