@@ -83,15 +83,10 @@ TEST_F(TileStaleRuleTest, ATransientObjectDoesNotRaise) {
     }
   }
   EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
-            LatchEvent::kNone);  // 3 stale of 19 reports of sub-cell (4, 2): below 30 %
+            LatchEvent::kNone);  // 3 stale of 19 reports of sub-cell (4, 2): below 20 %
   EXPECT_FALSE(rule_.active());
   EXPECT_EQ(rule_.vehiclesReporting(), 2);
-  // A thing that stays there is seen stale again and again: at 7 of 23 reports it raises.
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
-              LatchEvent::kNone)
-        << i;
-  }
+  // A thing that stays there is seen stale again: at 4 of 20 reports it raises.
   EXPECT_EQ(rule_.onEvidence("IGV02", subCells(400, {{4, 2}}, 200, 150), clock_.advance(1.0)).event,
             LatchEvent::kRaised);
 }

@@ -170,7 +170,7 @@ def score(flagged, changed, observed, judged):
     }
 
 
-def explain(world, rules, flagged, changed, judged, params):
+def explain(world, rules, flagged, changed, judged, observed, params):
     """What the false alarms sat on, and what the judged misses looked like."""
     sub = params.cell
     things = collections.defaultdict(collections.Counter)
@@ -191,7 +191,7 @@ def explain(world, rules, flagged, changed, judged, params):
         for c in cells_of(fp, sub):
             changed_cells[c].append(what)
     print('misses among the judged tiles (tile, changed things, counted reports in changed sub-cells by vehicle):')
-    for tile in sorted(t for t in judged if t in changed and t not in flagged):
+    for tile in sorted(t for t in judged & observed if t in changed and t not in flagged):
         seen = collections.Counter()
         stale = collections.Counter()
         rule = rules.get(tile)
@@ -217,8 +217,8 @@ def main():
     # The monitor's MapStaleParams defaults.
     ap.add_argument('--cell-min-points', type=int, default=40)
     ap.add_argument('--cell-min-unexplained', type=int, default=20)
-    ap.add_argument('--share-raise', type=float, default=0.5)
-    ap.add_argument('--min-stale-ratio', type=float, default=0.3)
+    ap.add_argument('--share-raise', type=float, default=0.4)
+    ap.add_argument('--min-stale-ratio', type=float, default=0.2)
     ap.add_argument('--min-vehicles', type=int, default=2)
     ap.add_argument('--one-vehicle-reports', type=int, default=5)
     ap.add_argument('--one-vehicle-span-s', type=float, default=4.0)
@@ -239,7 +239,7 @@ def main():
     result['params'] = {k: v for k, v in vars(a).items() if k not in ('evidence', 'json', 'explain')}
     print(json.dumps(result, indent=1))
     if a.explain:
-        explain(world, rules, flagged, changed, judged, a)
+        explain(world, rules, flagged, changed, judged, observed, a)
     if a.json:
         with open(a.json, 'w') as f:
             json.dump(result, f, indent=1)

@@ -29,8 +29,8 @@ namespace duloc::monitor {
 struct MapStaleParams {
   std::uint64_t cell_min_points = 40;       ///< points a sub-cell report needs to count
   std::uint64_t cell_min_unexplained = 20;  ///< unexplained points of a stale sub-cell report
-  double share_raise = 0.50;                ///< [0, 1] unexplained share of a stale sub-cell report
-  double min_stale_ratio = 0.30;            ///< [0, 1] of a sub-cell's counted reports in the window
+  double share_raise = 0.40;                ///< [0, 1] unexplained share of a stale sub-cell report
+  double min_stale_ratio = 0.20;            ///< [0, 1] of a sub-cell's counted reports in the window
   int min_vehicles = 2;                     ///< distinct vehicles with stale evidence that raise
   int one_vehicle_reports = 5;              ///< or stale reports of one vehicle ...
   double one_vehicle_span_s = 4.0;          ///< [s] ... from first to last at least this long
