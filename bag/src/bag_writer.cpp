@@ -80,6 +80,9 @@ class BagWriter::Impl {
     db_file_name_ = path.filename().string() + "_0.db3";
     db_path_ = (path / db_file_name_).string();
     db_.emplace(db_path_, detail::SqliteDb::Mode::kCreate);
+    // 64 KB pages (before any table exists): a sweep's ~800 KB blob then spans ~13 overflow pages
+    // instead of ~200, which a reader walks page by page. Any SQLite reader handles any page size.
+    db_->exec("PRAGMA page_size=65536;");
     // rosbag2's write-optimised default (no "resilient" preset).
     db_->exec("PRAGMA journal_mode=MEMORY;");
     db_->exec("PRAGMA synchronous=OFF;");

@@ -115,12 +115,6 @@ SqliteDb::SqliteDb(std::string path, Mode mode) : path_(std::move(path)) {
     throw BagError(fmt::format("{}: cannot open database: {}", path_, message));
   }
   sqlite3_extended_result_codes(db_, 1);
-  if (mode == Mode::kReadOnly) {
-    // Read the file through a memory map: a sweep's blob spans ~200 overflow pages, which are
-    // otherwise one pread() system call each. Beyond the map (SQLite caps it at ~2 GB) pages are
-    // read as before. A failing pragma only costs speed.
-    sqlite3_exec(db_, "PRAGMA mmap_size = 2147418112;", nullptr, nullptr, nullptr);
-  }
 }
 
 SqliteDb::~SqliteDb() { sqlite3_close(db_); }

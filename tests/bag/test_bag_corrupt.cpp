@@ -105,8 +105,15 @@ TEST(CorruptBag, TruncatedDatabaseAtAnyLength) {
 TEST(CorruptBag, DamagedTablePage) {
   TempDir temp;
   writeBag(temp.sub("bag"), 10, 0, Compression::kNone);
-  // Page 2 is the root of the first table created (schema); fill it with garbage.
-  overwrite(temp.sub("bag/bag_0.db3"), 4096, std::string(4096, '\xFF'));
+  // Page 2 is the root of the first table created (schema); fill it with garbage. The page size
+  // is in the file header (bytes 16-17, big-endian; 1 means 65536).
+  std::ifstream db(temp.sub("bag/bag_0.db3"), std::ios::binary);
+  unsigned char header[18] = {};
+  db.read(reinterpret_cast<char*>(header), sizeof(header));
+  const unsigned raw = (static_cast<unsigned>(header[16]) << 8) | header[17];
+  const std::size_t page = raw == 1 ? 65536 : raw;
+  ASSERT_GE(page, 512u);
+  overwrite(temp.sub("bag/bag_0.db3"), page, std::string(page, '\xFF'));
   const std::string message = bagErrorOf([&] { readAll(temp.sub("bag")); });
   EXPECT_NE(message.find("bag_0.db3"), std::string::npos) << message;
   EXPECT_NE(message.find("malformed"), std::string::npos) << message;
