@@ -2,6 +2,7 @@
 #include "map_service_support.hpp"
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,6 +88,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const fs::path&
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed for " + argv.at(0));
   if (pid_ == 0) {
+    // A test binary that crashes must not leave its servers running on the machine.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     const int out = ::open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out >= 0) ::dup2(out, 1);
