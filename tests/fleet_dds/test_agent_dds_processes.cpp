@@ -301,3 +301,34 @@ TEST_F(AgentDdsProcesses, NoMapServerIsAClearErrorAndSigintEndsTheWait) {
 
 }  // namespace
 }  // namespace duloc::fleet
+
+namespace duloc::fleet {
+namespace {
+
+TEST_F(AgentDdsProcesses, ANeighbourTileThatNeverLoadsDoesNotKeepTheVehicleFromTracking) {
+  // The tile under the start pose is fine, the one north of it is damaged (its SHA-256 fails):
+  // after --start-timeout the agent starts on what it holds instead of giving up.
+  const fs::path tiles = dir_.path() / "tiles";
+  fs::copy(kFixture / "tiles", tiles, fs::copy_options::recursive);
+  const Trajectory truth = readTum((kFixture / "d" / "IGV01" / "ground_truth.tum").string());
+  ASSERT_FALSE(truth.empty());
+  const Eigen::Vector3d start = truth.poses().front().position;
+  map_tiles::TileId north = map_tiles::tileIdAt(start.x(), start.y(), 50.0);
+  north.iy += 1;
+  const fs::path damaged = tiles / (map_tiles::tileName(north) + ".v000001.tile");
+  ASSERT_TRUE(fs::exists(damaged)) << damaged;
+  {
+    std::fstream file(damaged, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(fs::file_size(damaged) / 2));
+    file.write("damaged", 7);
+  }
+  const fs::path out = dir_.path() / "est.tum";
+  auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--map-server", "dir:" + tiles.string(),
+                                     "--start-timeout", "3", "--rate", "0", "--out", out.string()});
+  ASSERT_EQ(agent.wait(milliseconds(120000)), 0) << agent.errors();
+  EXPECT_NE(agent.errors().find("starting with the tile under the vehicle"), std::string::npos) << agent.errors();
+  EXPECT_GT(readTum(out.string()).size(), 100u);
+}
+
+}  // namespace
+}  // namespace duloc::fleet

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -18,6 +19,7 @@
 #include "duloc/fleet/vehicle_publisher.hpp"
 #include "duloc/map_service/map_participant.hpp"
 #include "duloc/map_service/topics.hpp"
+#include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/sim/sim_sensor_source.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
@@ -171,11 +173,31 @@ bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vecto
           fmt::format("no tile manifest within {:.1f} s (is duloc-mapserver running on domain {}?)",
                       config_.start_timeout_s, config_.domain_id));
     }
+    const std::vector<std::string> missing = tiles.missingTiles();
+    if (holdsStartTile(tiles, missing, p_map)) {
+      // A busy server (a whole fleet starting at once) must not keep a vehicle from localizing:
+      // the tile under it is there, the others keep being requested and join the prior map.
+      logger_.warn("{}: {} of the tiles around the start pose not loaded within {:.1f} s; starting "
+                   "with the tile under the vehicle, the rest join as they arrive",
+                   config_.vehicle_id, missing.size(), config_.start_timeout_s);
+      return true;
+    }
     throw std::runtime_error(
-        fmt::format("the tiles around the start pose did not load within {:.1f} s ({} missing)",
-                    config_.start_timeout_s, tiles.missingTiles().size()));
+        fmt::format("the tiles around the start pose did not load within {:.1f} s ({} missing, "
+                    "the one under the vehicle among them)",
+                    config_.start_timeout_s, missing.size()));
   }
   return false;
+}
+
+bool Agent::holdsStartTile(const tile_client::TileClient& tiles, const std::vector<std::string>& missing,
+                           const Eigen::Vector3d& p_map) const {
+  const auto catalog = tiles.catalog();
+  if (!catalog || !(catalog->tile_size_m > 0.0)) return false;
+  const std::string start_tile =
+      map_tiles::tileName(map_tiles::tileIdAt(p_map.x(), p_map.y(), catalog->tile_size_m));
+  if (catalog->find(start_tile) == nullptr) return false;  // outside the map: nothing to start on
+  return std::find(missing.begin(), missing.end(), start_tile) == missing.end();
 }
 
 const bag::BagSensorSource* Agent::openSource(Session& s) const {

@@ -63,6 +63,9 @@ class Agent {
   void attachPaced(PacedSource* paced);
   /// Waits for the manifest and the tiles around p_map; false when stopped meanwhile.
   bool waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map);
+  /// Whether the tile under p_map is in the manifest and not among `missing`.
+  bool holdsStartTile(const tile_client::TileClient& tiles, const std::vector<std::string>& missing,
+                      const Eigen::Vector3d& p_map) const;
   AgentConfig config_;
   Logger logger_;
   std::atomic<bool> stop_requested_{false};
