@@ -95,6 +95,27 @@ TEST_F(FleetModelTest, AVehicleThatStopsIsOfflineWithinTwoSecondsAndBackWhenItRe
   EXPECT_EQ(model_.alerts().recentCleared().front().alert_id, "OFFLINE/IGV02");
 }
 
+TEST_F(FleetModelTest, AMonitorThatDidNotRunRaisesNoOfflineUntilTheQueuedSamplesArrive) {
+  drive({"IGV01", "IGV02"}, 3.0);
+  // The monitor's own process got no CPU for 1.6 s: its first tick after it sees every vehicle
+  // silent although their samples are only queued.
+  clock_.advance(1.6);
+  EXPECT_FALSE(has(model_.tick(clock_.now_ns), "OFFLINE/IGV01", true));
+  EXPECT_EQ(model_.counters().stalls, 1u);
+  // The samples arrive: nothing was raised, and both vehicles stay online.
+  for (const auto& a : drive({"IGV01", "IGV02"}, 2.0)) EXPECT_NE(a.kind, AlertKind::kOffline) << a.alert_id;
+  // A vehicle that really stopped during the stall is still flagged, after the held second.
+  clock_.advance(1.6);
+  model_.tick(clock_.now_ns);
+  StampNs raised = 0;
+  const StampNs resumed = clock_.now_ns;
+  for (int i = 0; i < 60 && raised == 0; ++i) {
+    if (has(drive({"IGV01"}, 0.05), "OFFLINE/IGV02", true)) raised = clock_.now_ns;
+  }
+  ASSERT_NE(raised, 0);
+  EXPECT_LE(toSeconds(raised - resumed), 1.2);
+}
+
 TEST_F(FleetModelTest, DriftIsRaisedForTheDriftingVehicleOnly) {
   drive({"IGV01", "IGV02"}, 2.0);
   std::vector<Alert> alerts;
@@ -149,9 +170,11 @@ TEST_F(FleetModelTest, ASecondWriterOfTheSameIdIsCountedNotMixedIn) {
   EXPECT_EQ(s.counters.duplicate_samples, 2u);
   EXPECT_EQ(s.vehicles.at(0).duplicate_samples, 2u);
   EXPECT_LT(s.vehicles.at(0).x_m, 100.0);  // still the first writer's pose
-  // Once the first writer is silent, the second takes over.
-  clock_.advance(1.5);
-  model_.tick(clock_.now_ns);
+  // Once the first writer is silent (the monitor ticking at 20 Hz meanwhile), the second takes over.
+  for (int i = 0; i < 30; ++i) {
+    clock_.advance(0.05);
+    model_.tick(clock_.now_ns);
+  }
   EXPECT_TRUE(has(model_.onPose(impostor, clock_.now_ns), "OFFLINE/IGV05", false));
   EXPECT_NEAR(model_.snapshot(clock_.now_ns).vehicles.at(0).x_m, 180.0, 1e-9);
 }

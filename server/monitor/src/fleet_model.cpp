@@ -34,6 +34,8 @@ struct FleetModel::Impl {
   AlertBook book;
   ModelCounters counters;
   std::map<std::string, StampNs> last_logged;
+  StampNs last_tick_ns = 0;
+  StampNs offline_hold_until_ns = 0;  ///< after a stall of the monitor itself
 
   Impl(const FleetModelParams& p, const Logger& l) : params(p), logger(l), book(p.recent_cleared) {}
 
@@ -44,6 +46,9 @@ struct FleetModel::Impl {
     it->second = now_ns;
     return true;
   }
+
+  /// Whether OFFLINE is held at this tick: the monitor itself stalled within after_s.
+  bool holdOffline(StampNs now_ns);
 
   void malformed(const std::string& kind, const std::string& reason, const std::string& id,
                  StampNs now_ns) {
@@ -211,11 +216,25 @@ std::vector<Alert> FleetModel::onManifest(const MapTiles& manifest, StampNs now_
   return out;
 }
 
+bool FleetModel::Impl::holdOffline(StampNs now_ns) {
+  const StampNs gap = last_tick_ns == 0 ? 0 : now_ns - last_tick_ns;
+  last_tick_ns = now_ns;
+  if (gap > fromSeconds(params.offline.stall_gap_s)) {
+    offline_hold_until_ns = now_ns + fromSeconds(params.offline.after_s);
+    ++counters.stalls;
+    logger.warn("the monitor did not run for {:.2f} s (tick gap; limit {:.2f} s): no OFFLINE is raised "
+                "for {:.1f} s while the queued samples arrive",
+                toSeconds(gap), params.offline.stall_gap_s, params.offline.after_s);
+  }
+  return now_ns < offline_hold_until_ns;
+}
+
 std::vector<Alert> FleetModel::tick(StampNs now_ns) {
   std::vector<Alert> out;
   std::vector<std::string> forgotten;
+  const bool hold = impl_->holdOffline(now_ns);
   for (auto& [id, track] : impl_->vehicles) {
-    impl_->emit(out, AlertKind::kOffline, id, "", track.offline.tick(now_ns), now_ns);
+    if (!hold) impl_->emit(out, AlertKind::kOffline, id, "", track.offline.tick(now_ns), now_ns);
     if (now_ns - track.offline.lastReportNs() > fromSeconds(impl_->params.forget_after_s)) {
       forgotten.push_back(id);
     }

@@ -8,6 +8,10 @@ namespace duloc::monitor {
 
 struct OfflineParams {
   double after_s = 1.0;  ///< [s] silence that raises (20 Hz poses: 20 missed samples)
+  /// [s] a gap between two ticks longer than this means the monitor itself did not run (an
+  /// overloaded host): it cannot tell silent vehicles from samples still queued for it, so no
+  /// OFFLINE is raised for after_s from then on.
+  double stall_gap_s = 0.5;
 };
 
 void validate(const OfflineParams& params);
