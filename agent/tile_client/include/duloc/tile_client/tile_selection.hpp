@@ -11,9 +11,11 @@
 namespace duloc::tile_client {
 
 struct SelectionParams {
-  double radius_m = 150.0;           ///< [m] tiles whose cell comes this close are kept loaded
+  /// [m] tiles whose cell comes this close are kept loaded: the LiDAR's 100 m usable range (the
+  /// estimator drops farther returns) plus 10 m, about two seconds of driving
+  double radius_m = 110.0;
   double prefetch_horizon_s = 8.0;   ///< [s] look-ahead along the velocity; 0 disables prefetch
-  double prefetch_radius_m = 150.0;  ///< [m] radius around the look-ahead point
+  double prefetch_radius_m = 110.0;  ///< [m] radius around the look-ahead point
 };
 
 /// Throws std::invalid_argument naming the field when a value is negative or not finite.
