@@ -32,6 +32,8 @@ struct Options {
   std::string log_level = "info";
   std::string evidence_out;
   double evidence_cell_m = 10.0;  ///< [m] grid of the map-change evidence
+  /// points per thinned sweep (the estimator's soft budget; 0: none)
+  std::size_t point_budget = duloc::core::PreprocessParams{}.max_points;
 };
 
 /// "x,y,z,yaw" (m, m, m, deg) -> a start pose with the default 0.5 m / 2 deg uncertainty.
@@ -116,6 +118,7 @@ int run(const Options& options) {
   duloc::agent::RunOptions run_options;
   run_options.estimator.mode = parseMode(options.mode);
   run_options.estimator.evidence_cell = options.evidence_cell_m;
+  run_options.estimator.preprocess.max_points = options.point_budget;
   if (!options.initial_pose.empty()) run_options.initial_pose = parseInitialPose(options.initial_pose);
   duloc::core::PriorMap prior;
   std::optional<duloc::core::MapOccupancy> occupancy;
@@ -166,6 +169,9 @@ int main(int argc, char** argv) {
                  "offline: per-sweep map-change evidence (CSV: stamp_ns, cell_m, ix, iy, points, unexplained)");
   app.add_option("--evidence-cell", options.evidence_cell_m, "offline: [m] edge of the evidence cells (dual mode)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--point-budget", options.point_budget,
+                 "offline: points per thinned sweep (soft budget: the voxel edge grows above it; 0: none)")
       ->capture_default_str();
   app.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
   app.add_option("--vehicle", live.vehicle, "live: vehicle id (DDS key, rt/duloc/<id>/odom)")->capture_default_str();
