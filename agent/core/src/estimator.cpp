@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "duloc/core/pose_search.hpp"
+
 namespace duloc::core {
 
 Estimator::Estimator(const EstimatorParams& params, const PriorMap* prior)
@@ -95,6 +97,10 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   counters_.cv_sweeps += report.constant_velocity ? 1 : 0;
   propagateTo(end_stamp);
   deskewToSweepEnd(input.points, sweep.stamp, end_stamp, history_, params_.T_imu_lidar);
+  report.lidar_gap_s = toSeconds(end_stamp - last_sweep_end_);
+  if (params_.mode != MatchMode::kLio && report.lidar_gap_s > params_.recovery_gap_s) {
+    report.recovery_shift_m = recoverAfterGap(input.points, report.lidar_gap_s);
+  }
 
   // lio mode uses the prior map only to refine the start pose, then runs as odometry.
   const LocalMap* local = params_.mode == MatchMode::kMap ? nullptr : &local_map_;
@@ -111,8 +117,27 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   return finishSweep(std::move(report), std::move(input));
 }
 
+double Estimator::recoverAfterGap(const std::vector<TimedPoint>& points, double gap_s) {
+  if (prior_ == nullptr || prior_->planeCount() == 0) return 0.0;
+  const double radius = std::clamp(params_.recovery_radius_per_s * gap_s, params_.initial_search_radius,
+                                   std::max(params_.initial_search_radius, params_.recovery_max_radius));
+  const PoseSearchResult found = searchPose(*prior_, x_, points, radius, params_.recovery_step);
+  // Clearly better only: a pose that is still right scores about as well as its neighbours.
+  if (found.score < found.start_score + std::max(10, found.start_score / 5)) return 0.0;
+  const double shift = (found.state.p_map_imu - x_.p_map_imu).norm();
+  x_ = found.state;
+  using I = ErrorIndex;
+  const double sigma_p = params_.recovery_step;
+  for (int k = 0; k < 2; ++k) P_(I::kPosition + k, I::kPosition + k) = std::max(P_(I::kPosition + k, I::kPosition + k), sigma_p * sigma_p);
+  P_(I::kRotation + 2, I::kRotation + 2) = std::max(P_(I::kRotation + 2, I::kRotation + 2), 0.01 * 0.01);
+  for (int k = 0; k < 3; ++k) P_(I::kVelocity + k, I::kVelocity + k) = std::max(P_(I::kVelocity + k, I::kVelocity + k), 0.5 * 0.5);
+  ++counters_.recoveries;
+  return shift;
+}
+
 SweepReport Estimator::finishSweep(SweepReport report, PreprocessedSweep input) {
   report.used = true;
+  last_sweep_end_ = report.end_stamp;
   report.points_used = input.points.size();
   report.voxel_size = input.voxel_size;
   report.local_map_points = local_map_.size();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "duloc/core/estimator.hpp"
+#include "duloc/core/pose_search.hpp"
 #include "duloc/core/so3.hpp"
 
 namespace duloc::core {
@@ -57,21 +58,6 @@ StaticImu staticImu(const std::vector<ImuSample>& samples, StampNs stamp, double
   return out;
 }
 
-/// Prior-map inliers (|distance| < 0.2 m) of the sweep at x: the score of the coarse yaw search.
-/// Points (a subsample of ~300) within 0.3 m of a prior-map plane: half the search grid's step
-/// and more, so the candidate nearest the truth scores on walls too.
-int priorInliers(const PriorMap& prior, const State& x, const std::vector<TimedPoint>& points) {
-  int inliers = 0;
-  const std::size_t stride = std::max<std::size_t>(1, points.size() / 300);
-  for (std::size_t i = 0; i < points.size(); i += stride) {
-    const Eigen::Vector3d p_map = pointInMap(x, points[i].p_lidar);
-    if (const auto match = prior.findPlane(p_map)) {
-      inliers += std::abs(match->plane.normal.dot(p_map - match->plane.point)) < 0.3 ? 1 : 0;
-    }
-  }
-  return inliers;
-}
-
 }  // namespace
 
 SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep input) {
@@ -100,26 +86,7 @@ SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep inp
     // Coarse search: 2 deg of start-pose error moves a point 50 m away by 1.7 m and a rough pose
     // may be off by a metre, both beyond the planes' reach; try yaw offsets and positions on a grid
     // and keep the pose the prior map explains best, then refine from it.
-    State best = x_;
-    int best_score = priorInliers(*prior_, x_, input.points);
-    const double step = params_.initial_search_step;
-    const int reach = static_cast<int>(std::floor(params_.initial_search_radius / step));
-    for (int k = -6; k <= 6; ++k) {
-      for (int ix = -reach; ix <= reach; ++ix) {
-        for (int iy = -reach; iy <= reach; ++iy) {
-          if (step * std::hypot(ix, iy) > params_.initial_search_radius) continue;
-          State candidate = x_;
-          candidate.R_map_imu = expSO3(Eigen::Vector3d(0.0, 0.0, 0.01 * k)) * x_.R_map_imu;
-          candidate.p_map_imu += Eigen::Vector3d(step * ix, step * iy, 0.0);
-          const int score = priorInliers(*prior_, candidate, input.points);
-          if (score > best_score) {
-            best = candidate;
-            best_score = score;
-          }
-        }
-      }
-    }
-    x_ = best;
+    x_ = searchPose(*prior_, x_, input.points, params_.initial_search_radius, params_.initial_search_step).state;
     IteratedUpdateParams refine = params_.update;
     refine.max_iterations = params_.initial_refine_iterations;
     SweepMatcher matcher(params_, prior_, nullptr, input.points, 2.0 * params_.prior_gate);

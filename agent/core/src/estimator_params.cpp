@@ -32,6 +32,10 @@ void EstimatorParams::validate() const {
   require(preprocess.max_range / preprocess.voxel_size < 1.0e5, "preprocess.max_range / voxel_size",
           "must be below 1e5 voxels");
   require(evidence_cell > 0.0, "evidence_cell", "must be > 0 m");
+  require(recovery_gap_s > 0.0 && recovery_radius_per_s >= 0.0, "recovery_gap_s/recovery_radius_per_s",
+          "must be > 0 s and >= 0 m/s");
+  require(recovery_step > 0.05 && recovery_max_radius >= 0.0 && recovery_max_radius <= 20.0,
+          "recovery_step/recovery_max_radius", "must be > 0.05 m and within 0..20 m");
   local_map.validate();
   local_plane.validate();
 }

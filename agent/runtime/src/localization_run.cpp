@@ -63,6 +63,10 @@ void LocalizationRun::onSweep(const LidarSweep& sweep) {
     logger_.info("tracking from {} s: {} prior-map matches after refinement, residual {:.3f} m",
                  formatSeconds(report.end_stamp), report.update.matches[0], report.update.residual_rms[0]);
   }
+  if (report.lidar_gap_s > estimator_.params().recovery_gap_s && estimator_.params().mode != core::MatchMode::kLio) {
+    logger_.info("LiDAR back at {} s after a {:.1f} s gap: pose searched on the prior map again, moved {:.2f} m",
+                 formatSeconds(report.end_stamp), report.lidar_gap_s, report.recovery_shift_m);
+  }
   if (logger_.enabled(LogLevel::kDebug)) {
     const core::State& x = estimator_.state();
     logger_.debug("sweep {}: {} pts, prior {} / local {} matches, rms {:.3f} / {:.3f} m, {} it{}, {:.2f} ms; "

@@ -32,6 +32,9 @@ struct SweepReport {
   UpdateReport update;
   std::map<CellIndex, ChangeEvidence> change_evidence;  ///< per evidence cell (dual mode)
   std::size_t local_map_points = 0;
+  double lidar_gap_s = 0.0;          ///< [s] since the previous used sweep
+  /// [m] how far the pose search after a LiDAR gap moved the pose (0: no search, or none better)
+  double recovery_shift_m = 0.0;
 };
 
 /// Counters of bad or unusual input, for logs and health.
@@ -45,6 +48,7 @@ struct InputCounters {
   std::uint64_t sweeps_used = 0;
   std::uint64_t sweeps_skipped = 0;
   std::uint64_t cv_sweeps = 0;         ///< sweeps reached by the CV model
+  std::uint64_t recoveries = 0;        ///< pose searches after a LiDAR gap that moved the pose
 };
 
 class Estimator {
@@ -85,6 +89,10 @@ class Estimator {
   SweepReport initialize(const LidarSweep& sweep, PreprocessedSweep input);
   void insertIntoLocalMap(const std::vector<TimedPoint>& points, std::uint64_t frame);
   SweepReport finishSweep(SweepReport report, PreprocessedSweep input);
+  /// After a LiDAR gap of gap_s: the pose searched on the prior map again (pose_search.hpp); when
+  /// a candidate explains the sweep clearly better, the state moves there and its position,
+  /// yaw and velocity uncertainty grow to the search's resolution. Returns the shift [m].
+  double recoverAfterGap(const std::vector<TimedPoint>& points, double gap_s);
   PropagationMode modeAt(StampNs stamp) const;
 
   EstimatorParams params_;
@@ -94,6 +102,7 @@ class Estimator {
   State x_;
   ErrorMatrix P_ = ErrorMatrix::Identity();
   StampNs t_ = 0;
+  StampNs last_sweep_end_ = 0;  ///< end stamp of the last used sweep
   StampNs last_imu_stamp_ = 0;
   bool have_imu_ = false;
   bool initialized_ = false;

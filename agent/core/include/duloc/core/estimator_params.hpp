@@ -56,6 +56,12 @@ struct EstimatorParams {
   /// of up to +-0.06 rad, before the refinement.
   double initial_search_radius = 1.6;  ///< [m]
   double initial_search_step = 0.4;    ///< [m]
+  /// After a LiDAR gap (a blackout the IMU alone bridged) the first sweep searches the pose again,
+  /// within a radius growing with the gap (dead reckoning drifts metres in ten seconds).
+  double recovery_gap_s = 2.0;          ///< [s] gaps longer than this search
+  double recovery_radius_per_s = 0.4;   ///< [m/s] search radius per second of gap
+  double recovery_max_radius = 6.0;     ///< [m]
+  double recovery_step = 0.5;           ///< [m] grid of the search
 
   double prior_sigma = 0.04;           ///< [m] point-to-plane std against the prior map (plus plane thickness)
   /// [m] ... against the local map: looser than the prior map's, so that the static prior map pins
