@@ -46,7 +46,9 @@ PriorMap scene() {
     }
   }
   for (int ix = -12; ix < 12; ++ix) {
-    for (int iy = -12; iy < 12; ++iy) planes.push_back(plane(Eigen::Vector3d(ix + 0.5, iy + 0.5, 0.0), Eigen::Vector3d::UnitZ()));
+    for (int iy = -12; iy < 12; ++iy) {
+      planes.push_back(plane(Eigen::Vector3d(ix + 0.5, iy + 0.5, 0.0), Eigen::Vector3d::UnitZ()));
+    }
   }
   PriorMap map;
   map.setTile(1, planes);

@@ -127,10 +127,11 @@ double Estimator::recoverAfterGap(const std::vector<TimedPoint>& points, double 
   const double shift = (found.state.p_map_imu - x_.p_map_imu).norm();
   x_ = found.state;
   using I = ErrorIndex;
-  const double sigma_p = params_.recovery_step;
-  for (int k = 0; k < 2; ++k) P_(I::kPosition + k, I::kPosition + k) = std::max(P_(I::kPosition + k, I::kPosition + k), sigma_p * sigma_p);
-  P_(I::kRotation + 2, I::kRotation + 2) = std::max(P_(I::kRotation + 2, I::kRotation + 2), 0.01 * 0.01);
-  for (int k = 0; k < 3; ++k) P_(I::kVelocity + k, I::kVelocity + k) = std::max(P_(I::kVelocity + k, I::kVelocity + k), 0.5 * 0.5);
+  const auto atLeast = [this](int index, double sigma) { P_(index, index) = std::max(P_(index, index), sigma * sigma); };
+  atLeast(I::kPosition, params_.recovery_step);  // x and y: the grid's resolution
+  atLeast(I::kPosition + 1, params_.recovery_step);
+  atLeast(I::kRotation + 2, 0.01);  // yaw: the search's step [rad]
+  for (int k = 0; k < 3; ++k) atLeast(I::kVelocity + k, 0.5);  // [m/s]: dead reckoning's velocity error
   ++counters_.recoveries;
   return shift;
 }
