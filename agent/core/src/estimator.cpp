@@ -98,9 +98,9 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   propagateTo(end_stamp);
   deskewToSweepEnd(input.points, sweep.stamp, end_stamp, history_, params_.T_imu_lidar);
   report.lidar_gap_s = toSeconds(end_stamp - last_sweep_end_);
-  if (params_.mode != MatchMode::kLio && report.lidar_gap_s > params_.recovery_gap_s) {
-    report.recovery_shift_m = recoverAfterGap(input.points, report.lidar_gap_s);
-  }
+  report.recovery_search = params_.mode != MatchMode::kLio && prior_ != nullptr && prior_->planeCount() > 0 &&
+                           report.lidar_gap_s > params_.recovery_gap_s;
+  if (report.recovery_search) report.recovery_shift_m = recoverAfterGap(input.points, report.lidar_gap_s);
 
   // lio mode uses the prior map only to refine the start pose, then runs as odometry.
   const LocalMap* local = params_.mode == MatchMode::kMap ? nullptr : &local_map_;
@@ -118,7 +118,6 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
 }
 
 double Estimator::recoverAfterGap(const std::vector<TimedPoint>& points, double gap_s) {
-  if (prior_ == nullptr || prior_->planeCount() == 0) return 0.0;
   const double radius = std::clamp(params_.recovery_radius_per_s * gap_s, params_.initial_search_radius,
                                    std::max(params_.initial_search_radius, params_.recovery_max_radius));
   const PoseSearchResult found = searchPose(*prior_, x_, points, radius, params_.recovery_step);

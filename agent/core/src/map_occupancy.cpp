@@ -22,6 +22,17 @@ std::uint64_t MapOccupancy::key(std::int32_t ix, std::int32_t iy) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) | static_cast<std::uint32_t>(iy);
 }
 
+std::optional<std::size_t> MapOccupancy::bitOf(const Grid& grid, std::int32_t ix, std::int32_t iy,
+                                               const Eigen::Vector3d& p_map) const {
+  const auto cx = static_cast<long>(std::floor((p_map.x() - ix * params_.tile_size) / params_.voxel_size));
+  const auto cy = static_cast<long>(std::floor((p_map.y() - iy * params_.tile_size) / params_.voxel_size));
+  const auto cz = static_cast<long>(std::floor((p_map.z() - grid.min_z) / params_.voxel_size));
+  if (cx < 0 || cy < 0 || cx >= cells_per_tile_ || cy >= cells_per_tile_ || cz < 0 || cz >= grid.layers) {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>((cz * cells_per_tile_ + cy) * cells_per_tile_ + cx);
+}
+
 void MapOccupancy::setTile(std::int32_t ix, std::int32_t iy, const std::vector<Eigen::Vector3f>& points_map) {
   removeTile(ix, iy);
   double min_z = std::numeric_limits<double>::infinity();
@@ -37,15 +48,8 @@ void MapOccupancy::setTile(std::int32_t ix, std::int32_t iy, const std::vector<E
   const auto n = static_cast<std::size_t>(cells_per_tile_) * static_cast<std::size_t>(cells_per_tile_) *
                  static_cast<std::size_t>(grid.layers);
   grid.bits.assign((n + 63) / 64, 0);
-  const double x0 = ix * params_.tile_size;
-  const double y0 = iy * params_.tile_size;
   for (const Eigen::Vector3f& p : points_map) {
-    const auto cx = static_cast<long>(std::floor((p.x() - x0) / params_.voxel_size));
-    const auto cy = static_cast<long>(std::floor((p.y() - y0) / params_.voxel_size));
-    const auto cz = static_cast<long>(std::floor((p.z() - grid.min_z) / params_.voxel_size));
-    if (cx < 0 || cy < 0 || cx >= cells_per_tile_ || cy >= cells_per_tile_ || cz < 0 || cz >= grid.layers) continue;
-    const auto bit = static_cast<std::size_t>((cz * cells_per_tile_ + cy) * cells_per_tile_ + cx);
-    grid.bits[bit / 64] |= std::uint64_t{1} << (bit % 64);
+    if (const auto bit = bitOf(grid, ix, iy, p.cast<double>())) grid.bits[*bit / 64] |= std::uint64_t{1} << (*bit % 64);
   }
   tiles_.emplace(key(ix, iy), std::move(grid));
 }
@@ -64,12 +68,8 @@ bool MapOccupancy::occupied(const Eigen::Vector3d& p_map) const {
   const auto it = tiles_.find(key(ix, iy));
   if (it == tiles_.end()) return false;
   const Grid& grid = it->second;
-  const auto cx = static_cast<long>(std::floor((p_map.x() - ix * params_.tile_size) / params_.voxel_size));
-  const auto cy = static_cast<long>(std::floor((p_map.y() - iy * params_.tile_size) / params_.voxel_size));
-  const auto cz = static_cast<long>(std::floor((p_map.z() - grid.min_z) / params_.voxel_size));
-  if (cx < 0 || cy < 0 || cx >= cells_per_tile_ || cy >= cells_per_tile_ || cz < 0 || cz >= grid.layers) return false;
-  const auto bit = static_cast<std::size_t>((cz * cells_per_tile_ + cy) * cells_per_tile_ + cx);
-  return ((grid.bits[bit / 64] >> (bit % 64)) & 1U) != 0;
+  const auto bit = bitOf(grid, ix, iy, p_map);
+  return bit && ((grid.bits[*bit / 64] >> (*bit % 64)) & 1U) != 0;
 }
 
 }  // namespace duloc::core

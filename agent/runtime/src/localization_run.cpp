@@ -63,7 +63,7 @@ void LocalizationRun::onSweep(const LidarSweep& sweep) {
     logger_.info("tracking from {} s: {} prior-map matches after refinement, residual {:.3f} m",
                  formatSeconds(report.end_stamp), report.update.matches[0], report.update.residual_rms[0]);
   }
-  if (report.lidar_gap_s > estimator_.params().recovery_gap_s && estimator_.params().mode != core::MatchMode::kLio) {
+  if (report.recovery_search) {
     logger_.info("LiDAR back at {} s after a {:.1f} s gap: pose searched on the prior map again, moved {:.2f} m",
                  formatSeconds(report.end_stamp), report.lidar_gap_s, report.recovery_shift_m);
   }

@@ -33,6 +33,7 @@ struct SweepReport {
   std::map<CellIndex, ChangeEvidence> change_evidence;  ///< per evidence cell (dual mode)
   std::size_t local_map_points = 0;
   double lidar_gap_s = 0.0;          ///< [s] since the previous used sweep
+  bool recovery_search = false;      ///< the pose was searched on the prior map again after a LiDAR gap
   /// [m] how far the pose search after a LiDAR gap moved the pose (0: no search, or none better)
   double recovery_shift_m = 0.0;
 };
@@ -91,7 +92,8 @@ class Estimator {
   SweepReport finishSweep(SweepReport report, PreprocessedSweep input);
   /// After a LiDAR gap of gap_s: the pose searched on the prior map again (pose_search.hpp); when
   /// a candidate explains the sweep clearly better, the state moves there and its position,
-  /// yaw and velocity uncertainty grow to the search's resolution. Returns the shift [m].
+  /// yaw and velocity uncertainty grow to the search's resolution. Returns the shift [m]. Needs a
+  /// prior map with planes.
   double recoverAfterGap(const std::vector<TimedPoint>& points, double gap_s);
   PropagationMode modeAt(StampNs stamp) const;
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -42,6 +43,9 @@ class MapOccupancy {
     std::vector<std::uint64_t> bits;
   };
   static std::uint64_t key(std::int32_t ix, std::int32_t iy);
+  /// The bit of p_map in tile (ix, iy)'s grid, or nullopt outside it.
+  std::optional<std::size_t> bitOf(const Grid& grid, std::int32_t ix, std::int32_t iy,
+                                   const Eigen::Vector3d& p_map) const;
 
   MapOccupancyParams params_;
   int cells_per_tile_ = 0;  ///< voxels along a tile edge
