@@ -4,6 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <random>
+#include <tuple>
+#include <vector>
 
 #include "duloc/core/motion_compensation.hpp"
 #include "duloc/core/prior_map.hpp"
@@ -29,6 +33,96 @@ TEST(SweepPreprocessing, DropsBadPointsAndThinsByVoxel) {
   EXPECT_EQ(out.bad_time, 1u);
   EXPECT_EQ(out.points.size(), 2u);
   EXPECT_NEAR(out.end_time, 0.099, 1e-6);
+}
+
+/// What the thinning must keep, the slow way: per voxel the point nearest its centre (the first of
+/// equals), voxels in the order first seen.
+std::vector<Eigen::Vector3d> referenceThinning(const LidarSweep& sweep, double edge) {
+  std::map<std::tuple<int, int, int>, std::pair<std::size_t, double>> kept;
+  std::vector<std::tuple<int, int, int>> order;
+  for (std::size_t i = 0; i < sweep.points.size(); ++i) {
+    const LidarPoint& p = sweep.points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !(p.time >= 0.0F && p.time <= 0.2F)) continue;
+    const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
+    if (r2 < 4.0F || r2 > 10000.0F) continue;
+    const float inv = static_cast<float>(1.0 / edge);
+    const float s[3] = {p.x * inv, p.y * inv, p.z * inv};
+    const auto key = std::make_tuple(static_cast<int>(std::floor(s[0])), static_cast<int>(std::floor(s[1])),
+                                     static_cast<int>(std::floor(s[2])));
+    const float d[3] = {s[0] - std::floor(s[0]) - 0.5F, s[1] - std::floor(s[1]) - 0.5F, s[2] - std::floor(s[2]) - 0.5F};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const auto found = kept.find(key);
+    if (found == kept.end()) {
+      kept.emplace(key, std::make_pair(i, d2));
+      order.push_back(key);
+    } else if (d2 < found->second.second) {
+      found->second = {i, d2};
+    }
+  }
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& key : order) {
+    const LidarPoint& p = sweep.points[kept[key].first];
+    points.emplace_back(p.x, p.y, p.z);
+  }
+  return points;
+}
+
+TEST(SweepPreprocessing, KeepsWhatTheReferenceThinningKeepsOnARandomSweep) {
+  // Runs of returns in one voxel (as along a scan line), voxels revisited later, and bad points.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> coordinate(-60.0F, 60.0F);
+  std::uniform_real_distribution<float> jitter(-0.4F, 0.4F);
+  std::uniform_real_distribution<float> time(-0.01F, 0.21F);
+  LidarSweep sweep;
+  std::vector<Eigen::Vector3f> anchors;
+  for (int run = 0; run < 9000; ++run) {  // enough voxels to grow the table twice
+    const bool revisit = !anchors.empty() && run % 3 == 0;
+    const Eigen::Vector3f anchor = revisit ? anchors[rng() % anchors.size()]
+                                           : Eigen::Vector3f(coordinate(rng), coordinate(rng), 0.1F * coordinate(rng));
+    anchors.push_back(anchor);
+    for (int i = 0; i < 1 + static_cast<int>(rng() % 12); ++i) {
+      sweep.points.push_back({anchor.x() + jitter(rng), anchor.y() + jitter(rng), anchor.z() + jitter(rng), 1.0F, 0, time(rng)});
+    }
+    if (run % 97 == 0) sweep.points.push_back({std::numeric_limits<float>::infinity(), 0.0F, 1.0F, 1.0F, 0, 0.05F});
+    if (run % 89 == 0) sweep.points.push_back({1e30F, 0.0F, 1.0F, 1.0F, 0, 0.05F});
+  }
+  for (const double edge : {1.3, 2.1}) {
+    PreprocessParams params;
+    params.voxel_size = edge;
+    const PreprocessedSweep out = preprocessSweep(sweep, params);
+    const std::vector<Eigen::Vector3d> expected = referenceThinning(sweep, edge);
+    ASSERT_EQ(out.points.size(), expected.size()) << "edge " << edge;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(out.points[i].p_lidar, expected[i]) << "point " << i << ", edge " << edge;
+    }
+    EXPECT_GT(out.non_finite, 0u);
+    EXPECT_GT(out.bad_time, 0u);
+    EXPECT_GT(out.out_of_range, 0u);
+    EXPECT_EQ(out.input_points, sweep.points.size());
+  }
+}
+
+TEST(SweepPreprocessing, KeepsTheNearerOfTwoReturnsInEachOfManyVoxels) {
+  // Far more voxels than sweeps of these sizes usually fill: the voxel table grows on the way.
+  const float edge = 1.3F;
+  PreprocessParams params;
+  params.voxel_size = edge;
+  params.max_range = 1000.0;
+  for (int columns = 4; columns <= 64; columns += 4) {
+    LidarSweep sweep;
+    for (int ix = 3; ix < 3 + columns; ++ix) {
+      for (int iy = -60; iy < 60; ++iy) {
+        const float cx = (static_cast<float>(ix) + 0.5F) * edge, cy = (static_cast<float>(iy) + 0.5F) * edge;
+        sweep.points.push_back({cx + 0.3F, cy, 0.5F * edge, 1.0F, 0, 0.05F});
+        sweep.points.push_back({cx + 0.1F, cy, 0.5F * edge, 1.0F, 0, 0.05F});  // nearer the centre: kept
+      }
+    }
+    const PreprocessedSweep out = preprocessSweep(sweep, params);
+    ASSERT_EQ(out.points.size(), sweep.points.size() / 2) << columns << " columns";
+    for (std::size_t i = 0; i < out.points.size(); ++i) {
+      ASSERT_EQ(out.points[i].p_lidar.x(), static_cast<double>(sweep.points[2 * i + 1].x)) << "voxel " << i;
+    }
+  }
 }
 
 /// A wall of points every 5 cm, 40 m x 10 m at x = 20 m: thinned, ~ (40 / edge) x (10 / edge) points.

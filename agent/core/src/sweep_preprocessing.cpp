@@ -33,21 +33,23 @@ class SweepVoxels {
   }
 
   /// Keeps point `index` for voxel `key` if it is the first or nearer the centre than the kept one.
+  /// Successive returns of a sweep mostly fall in the voxel of the one before: that slot is
+  /// remembered and compared first, without hashing.
   void offer(std::uint64_t key, std::uint32_t index, float distance2) {
-    std::size_t bucket = bucketOf(key);
-    while (true) {
-      Slot& slot = table_[bucket];
-      if (slot.key == key) {
-        if (distance2 < slot.distance2) slot = Slot{key, index, distance2};
-        return;
-      }
-      if (slot.key == kEmptyKey) {
-        slot = Slot{key, index, distance2};
-        order_.push_back(static_cast<std::uint32_t>(bucket));
-        if (2 * order_.size() > table_.size()) grow();
-        return;
-      }
-      bucket = (bucket + 1) & mask_;
+    if (key != last_key_) {
+      last_key_ = key;
+      last_bucket_ = find(key);
+    }
+    Slot& slot = table_[last_bucket_];
+    if (slot.key == key) {
+      if (distance2 < slot.distance2) slot = Slot{key, index, distance2};
+      return;
+    }
+    slot = Slot{key, index, distance2};
+    order_.push_back(static_cast<std::uint32_t>(last_bucket_));
+    if (2 * order_.size() > table_.size()) {
+      grow();
+      last_key_ = kEmptyKey;  // the buckets moved
     }
   }
 
@@ -65,6 +67,12 @@ class SweepVoxels {
     std::uint32_t index = 0;
     float distance2 = 0.0F;
   };
+  /// The bucket holding `key`, or the empty one where it goes.
+  std::size_t find(std::uint64_t key) const {
+    std::size_t bucket = bucketOf(key);
+    while (table_[bucket].key != key && table_[bucket].key != kEmptyKey) bucket = (bucket + 1) & mask_;
+    return bucket;
+  }
   std::size_t bucketOf(std::uint64_t key) const {
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 40) & mask_;
   }
@@ -85,7 +93,20 @@ class SweepVoxels {
   std::vector<Slot> table_;
   std::vector<std::uint32_t> order_;  ///< buckets of the voxels, first seen first
   std::size_t mask_ = 0;
+  std::uint64_t last_key_ = kEmptyKey;  ///< the voxel of the previous offer ...
+  std::size_t last_bucket_ = 0;         ///< ... and its bucket
 };
+
+/// Counts why `point` is not used: not finite, then a time outside [0, kMaxPointTime], then range.
+void countDropped(const LidarPoint& point, float range2, float min2, float max2, PreprocessedSweep& out) {
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z) || !std::isfinite(point.time)) {
+    ++out.non_finite;
+  } else if (point.time < 0.0F || point.time > kMaxPointTime) {
+    ++out.bad_time;
+  } else if (range2 < min2 || range2 > max2) {
+    ++out.out_of_range;
+  }
+}
 
 }  // namespace
 
@@ -100,17 +121,10 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
   float end_time = 0.0F;
   for (std::size_t i = 0; i < sweep.points.size(); ++i) {
     const LidarPoint& point = sweep.points[i];
-    if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z) || !std::isfinite(point.time)) {
-      ++out.non_finite;
-      continue;
-    }
-    if (point.time < 0.0F || point.time > kMaxPointTime) {
-      ++out.bad_time;
-      continue;
-    }
     const float range2 = point.x * point.x + point.y * point.y + point.z * point.z;
-    if (range2 < min2 || range2 > max2) {
-      ++out.out_of_range;
+    // One test for the usual point (every comparison with a NaN is false); the reason after.
+    if (!(range2 >= min2 && range2 <= max2 && point.time >= 0.0F && point.time <= kMaxPointTime)) {
+      countDropped(point, range2, min2, max2, out);
       continue;
     }
     end_time = std::max(end_time, point.time);
