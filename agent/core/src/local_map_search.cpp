@@ -229,6 +229,9 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
   const float* zs = ys + n;
   constexpr std::uint32_t kChunk = 32;
   float d2[kChunk];
+  // A local copy: the compiler keeps it in registers, where stores into hood.best would otherwise
+  // make it reload the bound from memory for every point.
+  Neighbourhood local = hood;
   for (std::uint32_t base = 0; base < count; base += kChunk) {
     const std::uint32_t m = std::min(kChunk, count - base);
     for (std::uint32_t i = 0; i < m; ++i) {  // vectorised
@@ -238,9 +241,10 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
       d2[i] = dx * dx + dy * dy + dz * dz;
     }
     for (std::uint32_t i = 0; i < m; ++i) {
-      if (hood.accepts(d2[i])) hood.add(Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]});
+      if (local.accepts(d2[i])) local.add(Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]});
     }
   }
+  hood = local;
 }
 
 namespace {
