@@ -2,6 +2,8 @@
 // both maps in one update, shrugs off gross outliers, and reports a degenerate scene.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include <random>
 
 #include "duloc/core/iterated_update.hpp"
@@ -125,6 +127,67 @@ TEST(IteratedUpdate, ReportsTheDegenerateDirection) {
   ErrorMatrix Q = priorCovariance();
   const UpdateReport closed_report = iteratedUpdate(y, Q, associateWith(closed, 0), IteratedUpdateParams{});
   EXPECT_GT(closed_report.min_position_information, 1e4);
+}
+
+/// The update written out as in the notes, every inverse explicit: per iterate the dense H over all
+/// 29 columns, P_k = J^-1 P J^-T with J^-1 = Jr(dtheta) on both rotation blocks, and the gain form.
+/// Huber weights are left out (the caller sets huber_k beyond every residual).
+ErrorMatrix referenceUpdate(State& x, const ErrorMatrix& P, const Scene& scene, const IteratedUpdateParams& params) {
+  const State x_prior = x;
+  std::vector<PlaneMatch> matches;
+  associateWith(scene, 0)(x, matches);
+  ErrorMatrix A = ErrorMatrix::Identity();
+  for (int k = 0; k < params.max_iterations; ++k) {
+    Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim> H(static_cast<Eigen::Index>(matches.size()), ErrorIndex::kDim);
+    Eigen::VectorXd r(H.rows());
+    Eigen::VectorXd R_inv(H.rows());
+    for (Eigen::Index i = 0; i < H.rows(); ++i) {
+      const PlaneMatch& m = matches[static_cast<std::size_t>(i)];
+      const PlaneJacobian J = pointToPlaneJacobian(x, m.p_lidar, m.plane);
+      H.row(i).setZero();
+      for (int b = 0; b < 4; ++b) H.row(i).segment<3>(kPlaneJacobianBlocks[b]) = J.segment<3>(3 * b);
+      r(i) = -pointToPlaneDistance(x, m.p_lidar, m.plane);
+      R_inv(i) = 1.0 / (m.sigma * m.sigma);
+    }
+    const ErrorVector dx = x.boxminus(x_prior);
+    ErrorMatrix J_inv = ErrorMatrix::Identity();
+    for (const int b : {ErrorIndex::kRotation, ErrorIndex::kExtrinsicRotation}) {
+      J_inv.block<3, 3>(b, b) = rightJacobianSO3(dx.segment<3>(b));
+    }
+    const ErrorMatrix P_k = J_inv * P * J_inv.transpose();
+    const ErrorMatrix P_k_inv = P_k.inverse();
+    A = H.transpose() * R_inv.asDiagonal() * H + P_k_inv;
+    const ErrorVector step = A.inverse() * (H.transpose() * R_inv.asDiagonal() * r - P_k_inv * (J_inv * dx));
+    x = x.boxplus(step);
+    if (step.segment<3>(ErrorIndex::kRotation).norm() < params.converged_rotation &&
+        step.segment<3>(ErrorIndex::kPosition).norm() < params.converged_translation) {
+      break;
+    }
+  }
+  const ErrorMatrix P_post = A.inverse();
+  return 0.5 * (P_post + P_post.transpose());
+}
+
+TEST(IteratedUpdate, MatchesTheUpdateWrittenOutWithExplicitInverses) {
+  std::mt19937 rng(4);
+  const State truth = truthState();
+  const Scene scene = makeScene(truth, true, rng);
+  State start = truth;  // off in pose and in both extrinsic blocks: every Jr block of J^-1 is used
+  start.p_map_imu += Eigen::Vector3d(0.25, -0.15, 0.05);
+  start.R_map_imu = start.R_map_imu * expSO3(Eigen::Vector3d(0.01, -0.005, 0.03));
+  start.R_imu_lidar = start.R_imu_lidar * expSO3(Eigen::Vector3d(-0.004, 0.006, 0.01));
+  start.p_imu_lidar += Eigen::Vector3d(0.02, 0.01, -0.01);
+  IteratedUpdateParams params;
+  params.max_iterations = 5;
+  params.huber_k[0] = params.huber_k[1] = 1e9;
+  State x = start;
+  ErrorMatrix P = priorCovariance();
+  const UpdateReport report = iteratedUpdate(x, P, associateWith(scene, 0), params);
+  State x_ref = start;
+  const ErrorMatrix P_ref = referenceUpdate(x_ref, priorCovariance(), scene, params);
+  ASSERT_GE(report.iterations, 2);
+  EXPECT_LT(x.boxminus(x_ref).norm(), 1e-9);
+  EXPECT_LT((P - P_ref).norm() / P_ref.norm(), 1e-8);
 }
 
 TEST(IteratedUpdate, NoMatchesLeavesTheStateAlone) {
