@@ -42,7 +42,10 @@ class SweepVoxels {
     }
     Slot& slot = table_[last_bucket_];
     if (slot.key == key) {
-      if (distance2 < slot.distance2) slot = Slot{key, index, distance2};
+      // Which return is nearer the centre is a coin toss: selects, not a branch to mispredict.
+      const bool nearer = distance2 < slot.distance2;
+      slot.index = nearer ? index : slot.index;
+      slot.distance2 = nearer ? distance2 : slot.distance2;
       return;
     }
     slot = Slot{key, index, distance2};
