@@ -1,6 +1,8 @@
 // What the reporter publishes: every 5th pose, health once per second of sensor time, nothing
-// after the silent-after fault.
+// after the silent-after fault; how often it checks the pose against the prior map.
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 #include "duloc/agent_fleet/vehicle_reporter.hpp"
 
@@ -63,6 +65,53 @@ TEST(VehicleReporter, SilentAfterFaultHoldsEverythingBack) {
   EXPECT_LE(out.poses.back().stamp_ns(), fromSeconds(1.5));
   EXPECT_EQ(out.health.size(), 1u);
   EXPECT_GT(reporter.counters().suppressed, 40u);
+}
+
+/// A prior map of one ground plane under the vehicle.
+core::PriorMap groundMap() {
+  core::PriorMap prior;
+  std::vector<core::PriorPlane> planes;
+  for (int x = -5; x < 5; ++x) {
+    core::PriorPlane plane;
+    plane.centroid = Eigen::Vector3f(static_cast<float>(x) + 0.5F, 0.5F, 0.0F);
+    plane.planarity = 0.9F;
+    plane.point_count = 30;
+    planes.push_back(plane);
+  }
+  prior.setTile(0, planes);
+  return prior;
+}
+
+/// Used sweeps at 10 Hz over [0, seconds); returns how many were reported.
+int sweeps(VehicleReporter& reporter, double seconds) {
+  int n = 0;
+  for (; n < static_cast<int>(seconds * 10.0); ++n) {
+    core::SweepReport report;
+    report.used = true;
+    report.end_stamp = 100'000'000LL * n;
+    reporter.onSweep(report, 3.0, 5.0);
+  }
+  return n;
+}
+
+TEST(VehicleReporter, ChecksThePoseAgainstThePriorMapOncePerPeriod) {
+  const core::Estimator estimator(core::EstimatorParams{}, nullptr);
+  const core::PriorMap prior = groundMap();
+  Published out;
+  ReporterParams params;
+  VehicleReporter every_fifth(params, estimator, &prior, out.sink());  // default 0.2 s
+  ASSERT_EQ(sweeps(every_fifth, 4.0), 40);
+  EXPECT_EQ(every_fifth.counters().map_checks, 20u);
+  EXPECT_EQ(every_fifth.mapCheckMs().size(), 20u);
+  params.map_check_period_s = 0.0;
+  VehicleReporter every_sweep(params, estimator, &prior, out.sink());
+  sweeps(every_sweep, 4.0);
+  EXPECT_EQ(every_sweep.counters().map_checks, 40u);
+  VehicleReporter no_map(params, estimator, nullptr, out.sink());
+  sweeps(no_map, 1.0);
+  EXPECT_EQ(no_map.counters().map_checks, 0u);
+  params.map_check_period_s = -1.0;
+  EXPECT_THROW(VehicleReporter(params, estimator, &prior, out.sink()), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "duloc/fleet/pose_conversions.hpp"
 
@@ -57,6 +58,9 @@ VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estim
       accumulator_(params.vehicle_id, modeMsg(), accumulatorParams(params, estimator)),
       classifier_(params.health) {
   core::validate(params_.map_check);
+  if (!(params_.map_check_period_s >= 0.0) || !std::isfinite(params_.map_check_period_s)) {
+    throw std::invalid_argument("ReporterParams.map_check_period_s must be finite and >= 0 [s]");
+  }
 }
 
 msg::LocalizationMode VehicleReporter::modeMsg() const {
@@ -97,19 +101,21 @@ void VehicleReporter::onSweep(const core::SweepReport& report, double frame_ms, 
   health.position_sigma_m = positionSigma(P);
   health.yaw_sigma_rad =
       std::sqrt(std::max(0.0, P(core::ErrorIndex::kRotation + 2, core::ErrorIndex::kRotation + 2)));
-  if (prior_ != nullptr && prior_->planeCount() > 0) {
+  if (prior_ != nullptr && prior_->planeCount() > 0 && report.end_stamp >= next_map_check_) {
+    next_map_check_ = report.end_stamp + fromSeconds(params_.map_check_period_s);
     const core::State& x = estimator_.state();
     Eigen::Isometry3d T_map_imu = Eigen::Isometry3d::Identity();
     T_map_imu.linear() = x.R_map_imu;
     T_map_imu.translation() = x.p_map_imu;
     const auto start = std::chrono::steady_clock::now();
-    health.map_check = core::checkAgainstPriorMap(estimator_.lastSweepPoints(), T_map_imu,
-                                                  imuLidar(x), *prior_, params_.map_check);
+    last_map_check_ = core::checkAgainstPriorMap(estimator_.lastSweepPoints(), T_map_imu, imuLidar(x), *prior_,
+                                                 params_.map_check);
     map_check_ms_.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
     ++counters_.map_checks;
   }
+  health.map_check = last_map_check_;
   accumulator_.onSweep(report, health);
   last_report_ = report;
   last_report_.change_evidence.clear();

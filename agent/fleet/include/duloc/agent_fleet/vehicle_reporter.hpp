@@ -28,6 +28,9 @@ struct ReporterParams {
       -1.0;  ///< [s] of sensor time after the first frame: stop publishing (fault); < 0 never
   core::HealthParams health;
   core::MapCheckParams map_check;
+  /// [s] of sensor time between two checks against the prior map (each ~0.2 ms); the last result
+  /// holds in between. Well inside the health rules' 0.3 s before a worse state is taken.
+  double map_check_period_s = 0.2;
   HealthAccumulatorParams accumulator;
 };
 
@@ -81,6 +84,8 @@ class VehicleReporter {
   core::HealthClassifier classifier_;
   ReporterCounters counters_;
   std::vector<double> map_check_ms_;
+  core::MapCheckResult last_map_check_;
+  StampNs next_map_check_ = 0;
   std::uint64_t poses_seen_ = 0;
   std::uint64_t pose_seq_ = 0;
   StampNs first_stamp_ = -1;    ///< of the first pose (silent-after fault)
