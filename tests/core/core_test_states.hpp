@@ -32,6 +32,16 @@ inline ErrorVector randomStep(std::mt19937& rng, double scale) {
   return dx;
 }
 
+/// A random symmetric positive definite covariance of the error state (variances 0.01-10).
+inline ErrorMatrix randomCovariance(std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  ErrorMatrix A;
+  for (int i = 0; i < ErrorIndex::kDim; ++i) {
+    for (int j = 0; j < ErrorIndex::kDim; ++j) A(i, j) = normal(rng);
+  }
+  return 0.1 * A * A.transpose() + 0.01 * ErrorMatrix::Identity();
+}
+
 /// Central-difference Jacobian of f: R^29 (error state at x) -> R^m (f returns an Eigen vector).
 template <typename Function>
 Eigen::MatrixXd numericJacobian(const State& x, Function f, double step = 1e-6) {

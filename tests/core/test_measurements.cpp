@@ -2,6 +2,9 @@
 // against numeric differentiation, and the IMU update's handling of saturated axes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "core_test_states.hpp"
 #include "duloc/core/imu_measurement.hpp"
 #include "duloc/core/point_to_plane.hpp"
@@ -49,6 +52,42 @@ TEST(ImuMeasurement, SaturatedAxisIsDroppedNotClipped) {
   const ImuUpdateResult result = updateWithImu(x, P, w_m, a_m, params);
   EXPECT_EQ(result.axes_used, 5);
   EXPECT_NEAR(x.w_imu.z(), w_before, 1e-6) << "a saturated reading must not drag w down";
+}
+
+TEST(ImuMeasurement, UpdateIsTheDenseJosephFormUpdate) {
+  // The update through the measured rows must equal the textbook one with dense matrices.
+  std::mt19937 rng(11);
+  ImuMeasurementParams params;
+  params.chi2_gate = 1e12;
+  for (int trial = 0; trial < 10; ++trial) {
+    State x = randomState(rng);
+    ErrorMatrix P = testing::randomCovariance(rng);
+    Eigen::Vector3d w_m = x.w_imu + x.b_w + Eigen::Vector3d(0.01, -0.02, 0.005) * trial;
+    const Eigen::Vector3d a_m = x.a_imu + x.b_a + Eigen::Vector3d(0.1, 0.05, -0.1);
+    if (trial % 3 == 1) w_m.y() = params.gyro_saturation;  // a dropped axis: 5 rows
+    std::vector<int> rows;
+    for (int k = 0; k < 6; ++k) {
+      if (std::abs(k < 3 ? w_m(k) : a_m(k - 3)) < (k < 3 ? params.gyro_saturation : params.accel_saturation)) rows.push_back(k);
+    }
+    const auto m = static_cast<Eigen::Index>(rows.size());
+    Eigen::MatrixXd H(m, ErrorIndex::kDim);
+    Eigen::VectorXd r(m);
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m, m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const int k = rows[static_cast<std::size_t>(i)];
+      H.row(i) = imuJacobian().row(k);
+      r(i) = imuResidual(x, w_m, a_m)(k);
+      R(i, i) = std::pow(k < 3 ? params.gyro_noise : params.accel_noise, 2);
+    }
+    const Eigen::MatrixXd K = P * H.transpose() * (H * P * H.transpose() + R).inverse();
+    const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(ErrorIndex::kDim, ErrorIndex::kDim) - K * H;
+    const Eigen::MatrixXd P_expected = I_KH * P * I_KH.transpose() + K * R * K.transpose();
+    const State x_expected = x.boxplus(K * r);
+    const ImuUpdateResult result = updateWithImu(x, P, w_m, a_m, params);
+    EXPECT_EQ(result.axes_used, m);
+    EXPECT_LT(x.boxminus(x_expected).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((P - P_expected).cwiseAbs().maxCoeff(), 1e-10 * P_expected.cwiseAbs().maxCoeff()) << "trial " << trial;
+  }
 }
 
 TEST(PointToPlane, JacobianMatchesNumericDifferentiation) {

@@ -33,6 +33,27 @@ TEST_P(ProcessJacobian, MatchesNumericDifferentiation) {
   }
 }
 
+TEST_P(ProcessJacobian, PropagatedCovarianceIsTheDenseProduct) {
+  // propagate() multiplies through F's rotation, position and velocity rows only: F must be the
+  // identity below them, and F P F^T must come out as the dense product does.
+  std::mt19937 rng(8);
+  const PropagationMode mode = GetParam();
+  ProcessNoise no_noise;
+  no_noise.angular_velocity_walk = no_noise.acceleration_walk = no_noise.gyro_bias_walk = 0.0;
+  no_noise.accel_bias_walk = no_noise.cv_velocity_walk = no_noise.cv_angular_velocity_walk = 0.0;
+  for (int trial = 0; trial < 10; ++trial) {
+    State x = randomState(rng);
+    const double dt = 0.01 * (trial + 1);
+    const ErrorMatrix F = processJacobian(x, dt, mode);
+    EXPECT_EQ(F.bottomRows<ErrorIndex::kDim - 9>(), (ErrorMatrix::Identity().bottomRows<ErrorIndex::kDim - 9>()));
+    if (mode != PropagationMode::kImu) continue;  // CV mode also drops correlations (tested below)
+    ErrorMatrix P = testing::randomCovariance(rng);
+    const ErrorMatrix expected = F * P * F.transpose();
+    propagate(x, P, dt, mode, no_noise);
+    EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff()) << "trial " << trial;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothModes, ProcessJacobian,
                          ::testing::Values(PropagationMode::kImu, PropagationMode::kConstantVelocity));
 

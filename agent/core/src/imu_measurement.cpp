@@ -4,7 +4,6 @@
 #include <Eigen/Cholesky>
 
 #include <cmath>
-#include <vector>
 
 namespace duloc::core {
 
@@ -26,44 +25,50 @@ Eigen::Matrix<double, 6, ErrorIndex::kDim> imuJacobian() {
 
 ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
                               const ImuMeasurementParams& params) {
-  std::vector<int> rows;
+  // At most 6 rows: fixed-capacity matrices, no heap per sample (100 Hz).
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+  using RowsByState = Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim, Eigen::RowMajor, 6, ErrorIndex::kDim>;
+  using StateByRows = Eigen::Matrix<double, ErrorIndex::kDim, Eigen::Dynamic, 0, ErrorIndex::kDim, 6>;
+  using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  int rows[6];
+  int m = 0;
   for (int k = 0; k < 3; ++k) {
-    if (std::abs(w_m(k)) < params.gyro_saturation) rows.push_back(k);
+    if (std::abs(w_m(k)) < params.gyro_saturation) rows[m++] = k;
   }
   for (int k = 0; k < 3; ++k) {
-    if (std::abs(a_m(k)) < params.accel_saturation) rows.push_back(3 + k);
+    if (std::abs(a_m(k)) < params.accel_saturation) rows[m++] = 3 + k;
   }
   ImuUpdateResult result;
-  result.axes_used = static_cast<int>(rows.size());
-  if (rows.empty()) return result;
-  const auto m = static_cast<Eigen::Index>(rows.size());
+  result.axes_used = m;
+  if (m == 0) return result;
   const Eigen::Matrix<double, 6, 1> r_full = imuResidual(x, w_m, a_m);
   const Eigen::Matrix<double, 6, ErrorIndex::kDim> H_full = imuJacobian();
-  Eigen::VectorXd r(m);
-  Eigen::MatrixXd H(m, ErrorIndex::kDim);
-  Eigen::VectorXd noise_var(m);
-  for (Eigen::Index i = 0; i < m; ++i) {
-    const int row = rows[static_cast<std::size_t>(i)];
-    r(i) = r_full(row);
-    H.row(i) = H_full.row(row);
-    const double sigma = row < 3 ? params.gyro_noise : params.accel_noise;
+  Rows r(m);
+  RowsByState H(m, ErrorIndex::kDim);
+  Rows noise_var(m);
+  for (int i = 0; i < m; ++i) {
+    r(i) = r_full(rows[i]);
+    H.row(i) = H_full.row(rows[i]);
+    const double sigma = rows[i] < 3 ? params.gyro_noise : params.accel_noise;
     noise_var(i) = sigma * sigma;
   }
-  const Eigen::MatrixXd PHt = P * H.transpose();
-  Eigen::MatrixXd S = H * PHt;
+  const RowsByState HP = H * P;  // = (P H^T)^T, P symmetric
+  Square S = HP * H.transpose();
   S.diagonal() += noise_var;
-  const Eigen::LDLT<Eigen::MatrixXd> S_ldlt(S);
+  const Eigen::LDLT<Square> S_ldlt(S);
   result.normalized_innovation = r.dot(S_ldlt.solve(r));
   if (result.normalized_innovation > params.chi2_gate) {
     result.rejected = true;
     return result;
   }
-  const Eigen::MatrixXd K = PHt * S_ldlt.solve(Eigen::MatrixXd::Identity(m, m));
+  const StateByRows K = HP.transpose() * S_ldlt.solve(Square::Identity(m, m));
   const ErrorVector dx = K * r;
   x = x.boxplus(dx);
-  // Joseph form keeps P symmetric positive definite with the reduced measurement.
-  const ErrorMatrix I_KH = ErrorMatrix::Identity() - K * H;
-  P = I_KH * P * I_KH.transpose() + K * noise_var.asDiagonal() * K.transpose();
+  // Joseph form (keeps P symmetric positive definite with the reduced measurement), through
+  // the m rows: (I - K H) P (I - K H)^T = M - (M H^T) K^T with M = P - K (H P).
+  const ErrorMatrix M = P - K * HP;
+  const StateByRows MHt = M * H.transpose();
+  P = M - MHt * K.transpose() + K * noise_var.asDiagonal() * K.transpose();
   P = 0.5 * (P + P.transpose());
   return result;
 }

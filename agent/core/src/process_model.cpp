@@ -66,7 +66,15 @@ ErrorMatrix processJacobian(const State& x, double dt, PropagationMode mode) {
 void propagate(State& x, ErrorMatrix& P, double dt, PropagationMode mode, const ProcessNoise& noise) {
   if (!(dt > 0.0)) return;
   const ErrorMatrix F = processJacobian(x, dt, mode);
-  P = F * P * F.transpose();
+  // F differs from the identity only in its rotation, position and velocity rows (eqs. (3)-(5)):
+  // F P F^T through those 9 rows and columns, a third of the dense products' flops.
+  constexpr int kMoved = 9;
+  static_assert(I::kRotation == 0 && I::kPosition == 3 && I::kVelocity == 6, "moved blocks lead the error state");
+  const Eigen::Matrix<double, kMoved, ErrorIndex::kDim> F_moved = F.topRows<kMoved>();
+  ErrorMatrix FP = P;
+  FP.topRows<kMoved>() = F_moved * P;
+  P = FP;
+  P.leftCols<kMoved>() = FP * F_moved.transpose();
   auto add = [&](int block, double density) {
     P.block<3, 3>(block, block) += Eigen::Matrix3d::Identity() * density * density * dt;
   };
