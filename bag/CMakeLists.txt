@@ -13,6 +13,7 @@ add_library(duloc_bag
   src/message_definitions.cpp
   src/point_field_reader.cpp
   src/pointcloud_codec.cpp
+  src/pointcloud_view.cpp
   src/pose_codecs.cpp
   src/sqlite_db.cpp
   src/sqlite_header.cpp
@@ -24,3 +25,4 @@ target_link_libraries(duloc_bag
   PUBLIC duloc_common
   PRIVATE duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
 duloc_target_defaults(duloc_bag)
+

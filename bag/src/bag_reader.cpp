@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "bag_files.hpp"
 #include "db_file_reader.hpp"
@@ -60,6 +61,21 @@ class BagReader::Impl {
   }
 
   std::optional<BagMessage> next() {
+    const std::optional<BagMessageView> view = nextView();
+    if (!view) return std::nullopt;
+    BagMessage message;
+    message.topic = std::string(view->topic);
+    message.recv_time = view->recv_time;
+    if (view_in_buffer_) {
+      message.data = std::move(decompressed_);  // the view is not used again
+    } else {
+      message.data.assign(view->data.data, view->data.data + view->data.size);
+    }
+    return message;
+  }
+
+  std::optional<BagMessageView> nextView() {
+    leaveRow();
     detail::DbFileReader* source = nullptr;
     for (auto& database : databases_) {
       if (database->hasRow() && (!source || database->rowStamp() < source->rowStamp())) {
@@ -67,32 +83,40 @@ class BagReader::Impl {
       }
     }
     if (!source) return std::nullopt;
-    BagMessage message;
-    message.topic = source->rowTopic().info.name;
-    message.recv_time = source->rowStamp();
-    const std::int64_t id = source->rowId();
-    const ByteView blob = source->rowData();
-    message.data.assign(blob.data, blob.data + blob.size);
-    source->advance();  // before decompressing, so a bad blob does not stall the reader
-    if (mode_ == BlobMode::kZstd || (mode_ == BlobMode::kSniff && detail::looksLikeZstdFrame(message.data))) {
-      decompress(message, *source, id);
+    // The row stays current while the view is in use; the next call moves past it, also
+    // when the blob fails to decompress, so a bad blob does not stall the reader.
+    row_source_ = source;
+    BagMessageView message{source->rowTopic().info.name, source->rowStamp(), source->rowData()};
+    if (mode_ == BlobMode::kZstd ||
+        (mode_ == BlobMode::kSniff && detail::looksLikeZstdFrame(message.data))) {
+      message.data = decompress(message, *source);
     }
     return message;
   }
 
  private:
   void startIteration() {
+    row_source_ = nullptr;
     for (auto& database : databases_) database->startIteration(filter_);
   }
 
-  void decompress(BagMessage& message, const detail::DbFileReader& source, std::int64_t id) {
+  /// Moves past the row the last view was taken from.
+  void leaveRow() {
+    view_in_buffer_ = false;
+    detail::DbFileReader* source = std::exchange(row_source_, nullptr);
+    if (source) source->advance();
+  }
+
+  ByteView decompress(const BagMessageView& message, const detail::DbFileReader& source) {
     try {
-      message.data = decompressor_.decompress(ByteView(message.data));
+      decompressed_ = decompressor_.decompress(message.data);
     } catch (const std::exception& e) {
       throw CorruptMessageError(fmt::format("{}: message id {} on '{}' at {}: {}", source.path(),
-                                            id, message.topic, formatSeconds(message.recv_time),
-                                            e.what()));
+                                            source.rowId(), message.topic,
+                                            formatSeconds(message.recv_time), e.what()));
     }
+    view_in_buffer_ = true;
+    return ByteView(decompressed_);
   }
 
   void buildInfo() {
@@ -161,6 +185,9 @@ class BagReader::Impl {
   std::vector<std::unique_ptr<detail::DbFileReader>> databases_;
   BlobMode mode_ = BlobMode::kRaw;
   detail::ZstdDecompressor decompressor_;
+  std::vector<std::uint8_t> decompressed_;         ///< the last zstd blob, decompressed
+  bool view_in_buffer_ = false;                    ///< the last view is decompressed_
+  detail::DbFileReader* row_source_ = nullptr;     ///< the file whose row the last view is
   BagInfo info_;
   std::vector<std::string> filter_;
 };
@@ -182,5 +209,6 @@ void BagReader::setTopicFilter(std::vector<std::string> topics) {
   impl().setTopicFilter(std::move(topics));
 }
 std::optional<BagMessage> BagReader::next() { return impl().next(); }
+std::optional<BagMessageView> BagReader::nextView() { return impl().nextView(); }
 
 }  // namespace duloc::bag

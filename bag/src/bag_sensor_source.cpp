@@ -42,7 +42,7 @@ void BagSensorSource::selectTopics() {
   reader_.setTopicFilter(std::move(selected));
 }
 
-BagSensorSource::Kind BagSensorSource::kindOf(const std::string& topic) const {
+BagSensorSource::Kind BagSensorSource::kindOf(std::string_view topic) const {
   if (topic == options_.lidar_topic) return Kind::kLidar;
   if (topic == options_.imu_topic) return Kind::kImu;
   if (topic == options_.initial_pose_topic) return Kind::kInitialPose;
@@ -52,9 +52,9 @@ BagSensorSource::Kind BagSensorSource::kindOf(const std::string& topic) const {
 
 std::optional<SensorFrame> BagSensorSource::next() {
   while (true) {
-    std::optional<BagMessage> message;
+    std::optional<BagMessageView> message;
     try {
-      message = reader_.next();
+      message = reader_.nextView();  // decoded in place: a sweep's bytes are not copied
     } catch (const CorruptMessageError& e) {
       skip("", 0, e.what());
       continue;
@@ -71,7 +71,7 @@ std::optional<SensorFrame> BagSensorSource::next() {
   }
 }
 
-std::optional<SensorFrame> BagSensorSource::decode(const BagMessage& message) {
+std::optional<SensorFrame> BagSensorSource::decode(const BagMessageView& message) {
   switch (kindOf(message.topic)) {
     case Kind::kLidar: {
       DecodedSweep decoded = decodeLidarSweep(message.data);
@@ -94,7 +94,7 @@ std::optional<SensorFrame> BagSensorSource::decode(const BagMessage& message) {
   return std::nullopt;
 }
 
-void BagSensorSource::skip(const std::string& topic, StampNs recv_time, const std::string& reason) {
+void BagSensorSource::skip(std::string_view topic, StampNs recv_time, const std::string& reason) {
   ++stats_.skipped_messages;
   if (topic.empty()) {
     logger_.warn("skipping a corrupt message: {}", reason);

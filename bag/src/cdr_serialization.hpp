@@ -28,9 +28,10 @@ std::vector<std::uint8_t> serializeCdr(const Message& message) {
   return out;
 }
 
-/// Throws BagError naming `type` when the bytes are not a valid CDR `Message`.
-template <typename Message>
-Message deserializeCdr(ByteView bytes, const char* type) {
+/// Runs `read(cdr)` on a Fast CDR reader over `bytes` past their encapsulation header (either
+/// endianness); throws BagError naming `type` when the bytes are short or not valid CDR.
+template <typename Read>
+void readCdr(ByteView bytes, const char* type, Read&& read) {
   if (bytes.size < 4) {
     throw BagError(fmt::format("{}: {} bytes are too short for a CDR message", type, bytes.size));
   }
@@ -39,13 +40,19 @@ Message deserializeCdr(ByteView bytes, const char* type) {
       reinterpret_cast<char*>(const_cast<std::uint8_t*>(bytes.data)), bytes.size);
   eprosima::fastcdr::Cdr cdr(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN,
                              eprosima::fastcdr::Cdr::DDS_CDR);
-  Message message;
   try {
     cdr.read_encapsulation();
-    message.deserialize(cdr);
+    read(cdr);
   } catch (const eprosima::fastcdr::exception::Exception& e) {
     throw BagError(fmt::format("{}: malformed CDR ({} bytes): {}", type, bytes.size, e.what()));
   }
+}
+
+/// Throws BagError naming `type` when the bytes are not a valid CDR `Message`.
+template <typename Message>
+Message deserializeCdr(ByteView bytes, const char* type) {
+  Message message;
+  readCdr(bytes, type, [&](eprosima::fastcdr::Cdr& cdr) { message.deserialize(cdr); });
   return message;
 }
 

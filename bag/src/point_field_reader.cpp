@@ -40,24 +40,24 @@ std::size_t pointFieldSize(std::uint8_t datatype) {
   }
 }
 
-std::optional<FieldReader> FieldReader::find(const sensor_msgs::msg::PointCloud2& cloud,
-                                             const std::string& name, const char* what) {
-  for (const auto& field : cloud.fields()) {
+std::optional<FieldReader> FieldReader::find(const CloudView& cloud, const std::string& name,
+                                             const char* what) {
+  for (const auto& field : cloud.fields) {
     if (field.name() != name) continue;
     const std::size_t size = pointFieldSize(field.datatype());
     if (size == 0) {
       throw BagError(fmt::format("{}: field '{}' has unknown datatype {}", what, name,
                                  static_cast<int>(field.datatype())));
     }
-    if (static_cast<std::uint64_t>(field.offset()) + size > cloud.point_step()) {
+    if (static_cast<std::uint64_t>(field.offset()) + size > cloud.point_step) {
       throw BagError(fmt::format("{}: field '{}' at offset {} ({} bytes) does not fit in "
                                  "point_step {}",
-                                 what, name, field.offset(), size, cloud.point_step()));
+                                 what, name, field.offset(), size, cloud.point_step));
     }
     FieldReader reader;
     reader.offset_ = field.offset();
     reader.datatype_ = field.datatype();
-    reader.swap_ = cloud.is_bigendian() != hostIsBigEndian();
+    reader.swap_ = cloud.is_bigendian != hostIsBigEndian();
     return reader;
   }
   return std::nullopt;
@@ -77,11 +77,11 @@ double FieldReader::readAny(const std::uint8_t* point) const {
   }
 }
 
-void checkCloudGeometry(const sensor_msgs::msg::PointCloud2& cloud, const char* what) {
-  const std::uint64_t width = cloud.width();
-  const std::uint64_t height = cloud.height();
-  const std::uint64_t point_step = cloud.point_step();
-  const std::uint64_t row_step = cloud.row_step();
+void checkCloudGeometry(const CloudView& cloud, const char* what) {
+  const std::uint64_t width = cloud.width;
+  const std::uint64_t height = cloud.height;
+  const std::uint64_t point_step = cloud.point_step;
+  const std::uint64_t row_step = cloud.row_step;
   if (width * height == 0) return;
   if (point_step == 0) throw BagError(fmt::format("{}: point_step is 0", what));
   if (row_step < width * point_step) {
@@ -89,10 +89,10 @@ void checkCloudGeometry(const sensor_msgs::msg::PointCloud2& cloud, const char* 
                                row_step, width, point_step));
   }
   const std::uint64_t needed = (height - 1) * row_step + width * point_step;
-  if (cloud.data().size() < needed) {
+  if (cloud.data.size < needed) {
     throw BagError(fmt::format("{}: data has {} bytes but {} x {} points of {} bytes (row_step "
                                "{}) need {}",
-                               what, cloud.data().size(), width, height, point_step, row_step,
+                               what, cloud.data.size, width, height, point_step, row_step,
                                needed));
   }
 }

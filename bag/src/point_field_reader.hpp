@@ -1,13 +1,13 @@
 // Reading named fields out of PointCloud2 data of any layout (sensor_msgs/PointField types).
 #pragma once
 
-#include <ros2_msgs.h>
-
 #include <cstdint>
 #include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "pointcloud_view.hpp"
 
 namespace duloc::bag::detail {
 
@@ -27,8 +27,8 @@ class FieldReader {
  public:
   /// The field called `name`, or nullopt. Throws BagError naming `what` when the field has an
   /// unknown datatype or does not fit inside `point_step`.
-  static std::optional<FieldReader> find(const sensor_msgs::msg::PointCloud2& cloud,
-                                         const std::string& name, const char* what);
+  static std::optional<FieldReader> find(const CloudView& cloud, const std::string& name,
+                                         const char* what);
 
   /// The first value of the field in the point starting at `point`, converted to double.
   double read(const std::uint8_t* point) const {
@@ -39,6 +39,10 @@ class FieldReader {
     return readAny(point);
   }
   bool isIntegral() const { return datatype_ != kFloat32 && datatype_ != kFloat64; }
+  /// True when the field is one `datatype` at `offset` in host byte order.
+  bool isPlain(std::size_t offset, std::uint8_t datatype) const {
+    return !swap_ && offset_ == offset && datatype_ == datatype;
+  }
 
  private:
   template <typename T>
@@ -56,13 +60,13 @@ class FieldReader {
 
 /// Throws BagError naming `what` unless data holds width x height points of point_step bytes
 /// laid out in rows of row_step bytes.
-void checkCloudGeometry(const sensor_msgs::msg::PointCloud2& cloud, const char* what);
+void checkCloudGeometry(const CloudView& cloud, const char* what);
 
 /// Start of point (row, column) in the data; geometry must have been checked.
-inline const std::uint8_t* pointAt(const sensor_msgs::msg::PointCloud2& cloud, std::uint32_t row,
+inline const std::uint8_t* pointAt(const CloudView& cloud, std::uint32_t row,
                                    std::uint32_t column) {
-  return cloud.data().data() + static_cast<std::size_t>(row) * cloud.row_step() +
-         static_cast<std::size_t>(column) * cloud.point_step();
+  return cloud.data.data + static_cast<std::size_t>(row) * cloud.row_step +
+         static_cast<std::size_t>(column) * cloud.point_step;
 }
 
 }  // namespace duloc::bag::detail

@@ -4,14 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/bag_error.hpp"
 #include "duloc/bag/ros_codecs.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
 #include "point_field_reader.hpp"
+#include "pointcloud_view.hpp"
 #include "stamp_codec.hpp"
 
 namespace duloc::bag {
@@ -60,11 +63,65 @@ std::uint16_t toRing(double value) {
   return static_cast<std::uint16_t>(std::min(value, 65535.0));
 }
 
-FieldReader requireField(const sensor_msgs::msg::PointCloud2& cloud, const char* name,
-                         const char* what) {
+FieldReader requireField(const detail::CloudView& cloud, const char* name, const char* what) {
   auto field = FieldReader::find(cloud, name, what);
   if (!field) throw BagError(fmt::format("{}: no '{}' field", what, name));
   return *field;
+}
+
+/// The fields a sweep is read from; x, y and z are required.
+struct SweepFields {
+  FieldReader x, y, z;
+  std::optional<FieldReader> intensity, ring, time;
+};
+
+/// True when each point's first bytes are a LidarPoint as this host lays it out (what our
+/// encoder writes on a little-endian host), so points can be copied whole.
+bool holdsLidarPoints(const SweepFields& f) {
+  using detail::kFloat32;
+  return f.x.isPlain(offsetof(LidarPoint, x), kFloat32) &&
+         f.y.isPlain(offsetof(LidarPoint, y), kFloat32) &&
+         f.z.isPlain(offsetof(LidarPoint, z), kFloat32) && f.intensity &&
+         f.intensity->isPlain(offsetof(LidarPoint, intensity), kFloat32) && f.ring &&
+         f.ring->isPlain(offsetof(LidarPoint, ring), detail::kUint16) && f.time &&
+         f.time->isPlain(offsetof(LidarPoint, time), kFloat32);
+}
+
+/// Every finite point of `cloud` into `out`, whole; holdsLidarPoints() must hold.
+void copyPoints(const detail::CloudView& cloud, DecodedSweep& out) {
+  for (std::uint32_t row = 0; row < cloud.height; ++row) {
+    const std::uint8_t* point = pointAt(cloud, row, 0);
+    for (std::uint32_t column = 0; column < cloud.width; ++column, point += cloud.point_step) {
+      LidarPoint p;
+      std::memcpy(&p, point, sizeof(p));
+      if (isFinite(p)) {
+        out.sweep.points.push_back(p);
+      } else {
+        ++out.dropped_points;
+      }
+    }
+  }
+}
+
+/// Every finite point of `cloud` into `out`, field by field in any layout.
+void convertPoints(const detail::CloudView& cloud, const SweepFields& f, DecodedSweep& out) {
+  for (std::uint32_t row = 0; row < cloud.height; ++row) {
+    for (std::uint32_t column = 0; column < cloud.width; ++column) {
+      const std::uint8_t* point = pointAt(cloud, row, column);
+      LidarPoint p;
+      p.x = static_cast<float>(f.x.read(point));
+      p.y = static_cast<float>(f.y.read(point));
+      p.z = static_cast<float>(f.z.read(point));
+      p.time = f.time ? static_cast<float>(f.time->read(point)) : 0.0F;
+      if (!isFinite(p)) {
+        ++out.dropped_points;
+        continue;
+      }
+      p.intensity = f.intensity ? static_cast<float>(f.intensity->read(point)) : 0.0F;
+      p.ring = f.ring ? toRing(f.ring->read(point)) : std::uint16_t{0};
+      out.sweep.points.push_back(p);
+    }
+  }
 }
 
 }  // namespace
@@ -98,33 +155,20 @@ std::vector<std::uint8_t> encodeLidarSweep(const LidarSweep& sweep) {
 
 DecodedSweep decodeLidarSweep(ByteView cdr) {
   constexpr const char* kWhat = "sensor_msgs/msg/PointCloud2";
-  const auto cloud = detail::deserializeCdr<sensor_msgs::msg::PointCloud2>(cdr, kWhat);
+  const detail::CloudView cloud = detail::parseCloud(cdr, kWhat);
   detail::checkCloudGeometry(cloud, kWhat);
-  const FieldReader x = requireField(cloud, "x", kWhat);
-  const FieldReader y = requireField(cloud, "y", kWhat);
-  const FieldReader z = requireField(cloud, "z", kWhat);
-  const auto intensity = FieldReader::find(cloud, "intensity", kWhat);
-  const auto ring = FieldReader::find(cloud, "ring", kWhat);
-  const auto time = FieldReader::find(cloud, "time", kWhat);
+  const SweepFields fields{requireField(cloud, "x", kWhat), requireField(cloud, "y", kWhat),
+                           requireField(cloud, "z", kWhat),
+                           FieldReader::find(cloud, "intensity", kWhat),
+                           FieldReader::find(cloud, "ring", kWhat),
+                           FieldReader::find(cloud, "time", kWhat)};
   DecodedSweep result;
-  result.sweep.stamp = detail::fromRosTime(cloud.header().stamp());
-  result.sweep.points.reserve(static_cast<std::size_t>(cloud.width()) * cloud.height());
-  for (std::uint32_t row = 0; row < cloud.height(); ++row) {
-    for (std::uint32_t column = 0; column < cloud.width(); ++column) {
-      const std::uint8_t* point = pointAt(cloud, row, column);
-      LidarPoint p;
-      p.x = static_cast<float>(x.read(point));
-      p.y = static_cast<float>(y.read(point));
-      p.z = static_cast<float>(z.read(point));
-      p.time = time ? static_cast<float>(time->read(point)) : 0.0F;
-      if (!isFinite(p)) {
-        ++result.dropped_points;
-        continue;
-      }
-      p.intensity = intensity ? static_cast<float>(intensity->read(point)) : 0.0F;
-      p.ring = ring ? toRing(ring->read(point)) : std::uint16_t{0};
-      result.sweep.points.push_back(p);
-    }
+  result.sweep.stamp = detail::fromRosTime(cloud.header.stamp());
+  result.sweep.points.reserve(static_cast<std::size_t>(cloud.width) * cloud.height);
+  if (holdsLidarPoints(fields)) {
+    copyPoints(cloud, result);
+  } else {
+    convertPoints(cloud, fields, result);
   }
   return result;
 }
@@ -145,15 +189,15 @@ std::vector<std::uint8_t> encodePointLabels(const LidarSweep& sweep) {
 
 PointLabels decodePointLabels(ByteView cdr) {
   constexpr const char* kWhat = "sensor_msgs/msg/PointCloud2 (point labels)";
-  const auto cloud = detail::deserializeCdr<sensor_msgs::msg::PointCloud2>(cdr, kWhat);
+  const detail::CloudView cloud = detail::parseCloud(cdr, kWhat);
   detail::checkCloudGeometry(cloud, kWhat);
   const FieldReader id = requireField(cloud, "object_id", kWhat);
   if (!id.isIntegral()) throw BagError(fmt::format("{}: 'object_id' is not an integer", kWhat));
   PointLabels labels;
-  labels.stamp = detail::fromRosTime(cloud.header().stamp());
-  labels.object_ids.reserve(static_cast<std::size_t>(cloud.width()) * cloud.height());
-  for (std::uint32_t row = 0; row < cloud.height(); ++row) {
-    for (std::uint32_t column = 0; column < cloud.width(); ++column) {
+  labels.stamp = detail::fromRosTime(cloud.header.stamp());
+  labels.object_ids.reserve(static_cast<std::size_t>(cloud.width) * cloud.height);
+  for (std::uint32_t row = 0; row < cloud.height; ++row) {
+    for (std::uint32_t column = 0; column < cloud.width; ++column) {
       const double value = id.read(pointAt(cloud, row, column));
       labels.object_ids.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(value)));
     }

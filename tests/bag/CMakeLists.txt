@@ -2,8 +2,11 @@
 # sensor source and the duloc-bag program run as a process.
 duloc_add_test(test_bag
   SOURCES test_bag_roundtrip.cpp test_ros_fixture.cpp test_bag_corrupt.cpp
-    test_pointcloud_decoder.cpp test_bag_sensor_source.cpp
-  LIBS duloc_bag SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+    test_pointcloud_decoder.cpp test_pointcloud_view.cpp test_bag_sensor_source.cpp
+    test_bag_reader_view.cpp
+  LIBS duloc_bag duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+# The in-place PointCloud2 parser is checked against Fast CDR's own deserialization.
+target_include_directories(test_bag PRIVATE ${PROJECT_SOURCE_DIR}/bag/src)
 
 # The command-line program, run as a process.
 duloc_add_test(test_bag_cli
@@ -11,3 +14,13 @@ duloc_add_test(test_bag_cli
   LIBS duloc_bag)
 target_compile_definitions(test_bag_cli PRIVATE DULOC_BAG_EXE="$<TARGET_FILE:duloc-bag>")
 add_dependencies(test_bag_cli duloc-bag)
+
+# bench_bag_replay: not a test; run by hand (the agent's bag replay path per sweep).
+if(DULOC_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_bag_replay bench_bag_replay.cpp)
+    target_link_libraries(bench_bag_replay PRIVATE duloc_bag benchmark::benchmark)
+    duloc_target_defaults(bench_bag_replay)
+  endif()
+endif()

@@ -1,8 +1,9 @@
 // Helpers for the bag tests: unique temporary directories, log capture, sample sensor data and
-// a little-endian CDR packer independent of Fast CDR (to build bytes as ROS 2 lays them out).
+// a CDR packer independent of Fast CDR (to build bytes as ROS 2 lays them out).
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -45,6 +46,14 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// Runs `sql` on the database file at `path` (to damage a bag the way a disk or tool might).
+inline void execSql(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK) << path;
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+  sqlite3_close(db);
+}
 
 /// A Logger that keeps every line, for asserting on warnings.
 struct LogCapture {
@@ -119,10 +128,13 @@ inline InitialPose makeInitialPose(StampNs stamp) {
 }
 
 /// Packs CDR the way rmw_fastrtps does: encapsulation 00 01 00 00, little endian, each value
-/// aligned to its size counted from the end of the encapsulation.
+/// aligned to its size counted from the end of the encapsulation (00 00 00 00 and big endian
+/// when `big_endian`, as a big-endian host's middleware would).
 class CdrPacker {
  public:
-  CdrPacker() : bytes_{0x00, 0x01, 0x00, 0x00} {}
+  explicit CdrPacker(bool big_endian = false)
+      : bytes_{0x00, static_cast<std::uint8_t>(big_endian ? 0x00 : 0x01), 0x00, 0x00},
+        big_endian_(big_endian) {}
 
   CdrPacker& u8(std::uint8_t v) { return raw(&v, 1, 1); }
   CdrPacker& u16(std::uint16_t v) { return le(v, 2); }
@@ -152,7 +164,10 @@ class CdrPacker {
   }
   CdrPacker& le(std::uint64_t v, std::size_t n) {
     align(n);
-    for (std::size_t i = 0; i < n; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t byte = big_endian_ ? n - 1 - i : i;
+      bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * byte)));
+    }
     return *this;
   }
   CdrPacker& raw(const std::uint8_t* p, std::size_t n, std::size_t alignment) {
@@ -161,6 +176,7 @@ class CdrPacker {
     return *this;
   }
   std::vector<std::uint8_t> bytes_;
+  bool big_endian_ = false;
 };
 
 /// One sensor_msgs/PointField for packPointCloud2.
@@ -170,7 +186,8 @@ struct PackedField {
   std::uint8_t datatype;
 };
 
-/// A whole sensor_msgs/msg/PointCloud2 message packed by hand.
+/// A whole sensor_msgs/msg/PointCloud2 message packed by hand (`big_endian` flags the point
+/// data, `big_endian_cdr` is the encapsulation's byte order).
 inline std::vector<std::uint8_t> packPointCloud2(std::int32_t sec, std::uint32_t nanosec,
                                                  const std::string& frame, std::uint32_t height,
                                                  std::uint32_t width,
@@ -178,8 +195,8 @@ inline std::vector<std::uint8_t> packPointCloud2(std::int32_t sec, std::uint32_t
                                                  bool big_endian, std::uint32_t point_step,
                                                  std::uint32_t row_step,
                                                  const std::vector<std::uint8_t>& data,
-                                                 bool dense) {
-  CdrPacker cdr;
+                                                 bool dense, bool big_endian_cdr = false) {
+  CdrPacker cdr(big_endian_cdr);
   cdr.i32(sec).u32(nanosec).str(frame).u32(height).u32(width);
   cdr.u32(static_cast<std::uint32_t>(fields.size()));
   for (const auto& field : fields) cdr.str(field.name).u32(field.offset).u8(field.datatype).u32(1);

@@ -1,7 +1,6 @@
 // Broken bags fail with BagError naming the file and the problem, never a crash: missing
 // pieces, garbage headers, truncated databases, damaged pages, bad zstd blobs, bad metadata.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <fstream>
 
@@ -122,12 +121,7 @@ TEST(CorruptBag, DamagedTablePage) {
 TEST(CorruptBag, BlobThatFailsZstdIsReportedAndSkippable) {
   TempDir temp;
   writeBag(temp.sub("bag"), 5, 0, Compression::kZstd);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(temp.sub("bag/bag_0.db3").c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 3;",
-                         nullptr, nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  test::execSql(temp.sub("bag/bag_0.db3"), "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 3;");
   BagReader reader(temp.sub("bag"));
   ASSERT_TRUE(reader.next().has_value());
   ASSERT_TRUE(reader.next().has_value());
@@ -193,10 +187,7 @@ TEST(CorruptBag, MalformedMetadataYaml) {
 TEST(CorruptBag, SqliteFileThatIsNotABag) {
   TempDir temp;
   std::filesystem::create_directories(temp.sub("other"));
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(temp.sub("other/other_0.db3").c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "CREATE TABLE t(x);", nullptr, nullptr, nullptr), SQLITE_OK);
-  sqlite3_close(db);
+  test::execSql(temp.sub("other/other_0.db3"), "CREATE TABLE t(x);");
   const std::string message = bagErrorOf([&] { BagReader reader(temp.sub("other")); });
   EXPECT_NE(message.find("not a rosbag2 database"), std::string::npos) << message;
 }

@@ -1,7 +1,6 @@
 // BagSensorSource: record-time order, ground truth only on request, undecodable and corrupt
 // messages counted and skipped, topics of the wrong type ignored.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <limits>
 
@@ -99,12 +98,7 @@ TEST(BagSensorSource, ReadsGroundTruthOnRequest) {
 TEST(BagSensorSource, SkipsBlobsThatFailToDecompress) {
   TempDir temp;
   writeVehicle(temp.sub("IGV06"), Compression::kZstd);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(temp.sub("IGV06/IGV06_0.db3").c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "UPDATE messages SET data = X'28B52FFD99' WHERE id IN (5, 6);", nullptr,
-                         nullptr, nullptr),
-            SQLITE_OK);
-  sqlite3_close(db);
+  test::execSql(temp.sub("IGV06/IGV06_0.db3"), "UPDATE messages SET data = X'28B52FFD99' WHERE id IN (5, 6);");
   test::LogCapture log;
   BagSensorSource source(temp.sub("IGV06"), {}, log.logger());
   const Counts counts = drain(source);

@@ -50,6 +50,9 @@ class BagReader {
   /// Throws CorruptMessageError for a blob that fails to decompress (the reader has moved
   /// past it, so the caller may go on) and BagError when a file itself is damaged.
   std::optional<BagMessage> next();
+  /// As next(), but the message is seen where it lies (the database row, or the reader's
+  /// decompression buffer) instead of copied out: for replaying large messages such as sweeps.
+  std::optional<BagMessageView> nextView();
 
  private:
   class Impl;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "duloc/bag/bag_reader.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
@@ -45,9 +46,9 @@ class BagSensorSource : public SensorSource {
   enum class Kind { kLidar, kImu, kInitialPose, kGroundTruth, kOther };
 
   void selectTopics();
-  Kind kindOf(const std::string& topic) const;
-  std::optional<SensorFrame> decode(const BagMessage& message);
-  void skip(const std::string& topic, StampNs recv_time, const std::string& reason);
+  Kind kindOf(std::string_view topic) const;
+  std::optional<SensorFrame> decode(const BagMessageView& message);
+  void skip(std::string_view topic, StampNs recv_time, const std::string& reason);
 
   BagSensorSourceOptions options_;
   Logger logger_;

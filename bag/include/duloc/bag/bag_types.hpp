@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "duloc/common/time.hpp"
@@ -44,6 +45,14 @@ struct BagMessage {
   std::string topic;
   StampNs recv_time = 0;
   std::vector<std::uint8_t> data;
+};
+
+/// One stored message read in place, without a copy: `topic` and `data` point into the
+/// reader and stay valid until its next call to next(), nextView() or setTopicFilter().
+struct BagMessageView {
+  std::string_view topic;
+  StampNs recv_time = 0;
+  ByteView data;  ///< CDR bytes, already decompressed
 };
 
 /// How message blobs are stored.
