@@ -73,6 +73,14 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
     if (const auto gt = ground_truth.interpolate(pose.stamp, 30'000'000)) worst = std::max(worst, (gt->position - pose.position).norm());
   }
   EXPECT_LT(worst, 0.3) << "lio drifted more than 0.3 m in 12 s";
+  // Every IMU sample the run was given is timed; the cost per period adds them to the sweeps'.
+  EXPECT_EQ(run.summary().imu_samples, imu_seen + imu_seen / 50);  // with the duplicates
+  EXPECT_GT(run.summary().imu_ms_total, 0.0);
+  double sweeps_ms = 0.0;
+  for (const double ms : run.summary().sweep_cpu_ms) sweeps_ms += ms;
+  const auto sweeps = static_cast<double>(run.summary().sweep_cpu_ms.size());
+  EXPECT_DOUBLE_EQ(estimatorMsPerPeriod(run.summary()), (sweeps_ms + run.summary().imu_ms_total) / sweeps);
+  EXPECT_EQ(estimatorMsPerPeriod(RunSummary{}), 0.0);
 }
 
 }  // namespace

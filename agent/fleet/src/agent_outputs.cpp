@@ -28,6 +28,10 @@ void writeOutputs(const AgentConfig& config, const agent::LocalizationRun& run,
                                {"frame_ms_median", medianOf(summary.sweep_ms)},
                                {"frame_cpu_ms_median", medianOf(summary.sweep_cpu_ms)},
                                {"frame_cpu_ms_mean", meanOf(summary.sweep_cpu_ms)},
+                               {"imu_ms_mean", summary.imu_samples > 0
+                                                   ? summary.imu_ms_total / static_cast<double>(summary.imu_samples)
+                                                   : 0.0},
+                               {"estimator_ms_per_period", agent::estimatorMsPerPeriod(summary)},
                                {"poses", summary.poses.size()},
                                {"cv_poses", summary.cv_poses},
                                {"poses_published", published.poses_published},

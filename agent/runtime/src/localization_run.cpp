@@ -17,6 +17,13 @@ double threadCpuMs() {
 
 }  // namespace
 
+double estimatorMsPerPeriod(const RunSummary& summary) {
+  if (summary.sweep_cpu_ms.empty()) return 0.0;
+  double sweeps_ms = 0.0;
+  for (const double ms : summary.sweep_cpu_ms) sweeps_ms += ms;
+  return (sweeps_ms + summary.imu_ms_total) / static_cast<double>(summary.sweep_cpu_ms.size());
+}
+
 LocalizationRun::LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger)
     : options_(options), estimator_(options.estimator, prior), logger_(std::move(logger)) {
   tick_period_ = fromSeconds(1.0 / options.output_rate_hz);
@@ -33,7 +40,10 @@ void LocalizationRun::run(SensorSource& source) {
 void LocalizationRun::process(const SensorFrame& frame) {
   if (const auto* imu = std::get_if<ImuSample>(&frame)) {
     emitPosesUntil(imu->stamp);
+    const auto start = std::chrono::steady_clock::now();
     estimator_.processImu(*imu);
+    summary_.imu_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ++summary_.imu_samples;
   } else if (const auto* sweep = std::get_if<LidarSweep>(&frame)) {
     onSweep(*sweep);
   } else if (const auto* pose = std::get_if<InitialPose>(&frame)) {

@@ -163,21 +163,28 @@ json tileSection(const FleetOptions& o, const FleetRunRecord& record, const std:
           {"recall_judged", share(found_judged, changed_judged)}, {"tiles", tiles}};
 }
 
-/// The real-time figure: every agent processes one sweep per sensor period, so the sum of
-/// the agents' mean estimator CPU per sweep is the estimators' CPU per period [ms]; it keeps up
-/// when below the period times the machine's cores.
+/// The real-time figure: every agent processes one sweep and its IMU samples per 100 ms sensor
+/// period, so the sum over agents of their estimator cost per period [ms] (sweep CPU plus IMU path)
+/// keeps up on one core when below the period, on the machine when below the period times its cores.
 json estimatorLoad(const json& vehicles) {
   constexpr double kSensorPeriodMs = 100.0;  // 10 Hz sweeps
-  double sum_ms = 0.0;
+  double sweeps_ms = 0.0;
+  double periods_ms = 0.0;  // sweep and the period's IMU samples
   int agents = 0;
   for (const json& v : vehicles) {
     if (!v.contains("agent_stats") || !v["agent_stats"].contains("frame_cpu_ms_mean")) continue;
-    sum_ms += v["agent_stats"]["frame_cpu_ms_mean"].get<double>();
+    const json& stats = v["agent_stats"];
+    sweeps_ms += stats["frame_cpu_ms_mean"].get<double>();
+    periods_ms += stats.value("estimator_ms_per_period", stats["frame_cpu_ms_mean"].get<double>());
     ++agents;
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return {{"agents", agents}, {"sum_frame_cpu_ms_mean", sum_ms}, {"sensor_period_ms", kSensorPeriodMs},
-          {"cores", cores}, {"share_of_machine", sum_ms / (kSensorPeriodMs * cores)}};
+  return {{"agents", agents},
+          {"sum_frame_cpu_ms_mean", sweeps_ms},
+          {"sum_estimator_ms_per_period", periods_ms},
+          {"sensor_period_ms", kSensorPeriodMs},
+          {"cores", cores},
+          {"share_of_machine", periods_ms / (kSensorPeriodMs * cores)}};
 }
 
 json processSection(const FleetRunRecord& record) {

@@ -22,11 +22,18 @@ struct RunSummary {
   std::vector<StampedPose> poses;           ///< T_map_imu at output_rate_hz from the start of tracking
   std::vector<double> sweep_ms;             ///< processing time per used sweep, wall clock [ms]
   std::vector<double> sweep_cpu_ms;         ///< the same in CPU time of the thread [ms] (load-independent)
+  double imu_ms_total = 0.0;                ///< wall time in the IMU update and propagation, all samples [ms]
+  std::size_t imu_samples = 0;              ///< IMU samples given to the estimator
   std::vector<core::SweepReport> reports;   ///< per used sweep (points cleared)
   std::size_t cv_poses = 0;                 ///< poses predicted by the constant-velocity model
   std::size_t non_finite_points = 0;
   std::size_t empty_sweeps = 0;
 };
+
+/// The estimator's cost per 10 Hz sensor period [ms]: its mean CPU per used sweep plus the wall
+/// time of the IMU samples per sweep (a thread-CPU clock read costs ~1 us here, a tenth of an IMU
+/// update, so the IMU path is timed on the steady clock). 0 before the first sweep.
+double estimatorMsPerPeriod(const RunSummary& summary);
 
 class LocalizationRun {
  public:
