@@ -71,6 +71,10 @@ class BagReader::Impl {
     } else {
       message.data.assign(view->data.data, view->data.data + view->data.size);
     }
+    // The copy is made: release the row now, while the message is alive, so that SQLite's
+    // blob and the copy are not both freed at once (glibc then trims the heap and the next
+    // pair of ~1 MB blocks page-faults in again: 4x slower reading in bench_bag).
+    leaveRow();
     return message;
   }
 
