@@ -58,6 +58,11 @@ void PriorMap::removeTile(std::int32_t tile_tag) {
   tiles_.erase(it);
 }
 
+void PriorMap::prefetch(const Eigen::Vector3d& p_map) const {
+  const std::int32_t slot = index_.find(voxelOf(p_map.cast<float>()));
+  if (slot >= 0) __builtin_prefetch(&entries_[static_cast<std::size_t>(slot)]);
+}
+
 std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) const {
   const Eigen::Vector3f p = p_map.cast<float>();
   const VoxelCoord home = voxelOf(p);

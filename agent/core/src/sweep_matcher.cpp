@@ -14,8 +14,15 @@ SweepMatcher::SweepMatcher(const EstimatorParams& params, const PriorMap* prior,
 
 void SweepMatcher::lookUp(const State& x) {
   cache_.assign(points_.size(), Cached{});
+  const bool use_local = local_ != nullptr && local_->size() > 0;
+  Eigen::Vector3d p_next = points_.empty() ? Eigen::Vector3d::Zero() : pointInMap(x, points_[0].p_lidar);
   for (std::size_t i = 0; i < points_.size(); ++i) {
-    const Eigen::Vector3d p_map = pointInMap(x, points_[i].p_lidar);
+    const Eigen::Vector3d p_map = p_next;
+    if (i + 1 < points_.size()) {
+      p_next = pointInMap(x, points_[i + 1].p_lidar);
+      if (use_local) local_->prefetch(p_next);  // loads while this point is looked up
+      if (prior_ != nullptr) prior_->prefetch(p_next);
+    }
     Cached& cached = cache_[i];
     if (prior_ != nullptr) cached.prior = prior_->findPlane(p_map);
     if (local_ != nullptr && local_->size() > 0) {

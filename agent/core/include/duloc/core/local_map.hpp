@@ -74,6 +74,16 @@ class LocalMap {
                       std::vector<Eigen::Vector3d>& neighbours,
                       std::vector<double>* squared_distances = nullptr) const;
 
+  /// Starts loading the voxel p_map falls in (a hint, no effect on results): a caller with a
+  /// stream of queries hides the memory latency of the next one behind the current one.
+  void prefetch(const Eigen::Vector3d& p_map) const {
+    if (!inSearchGrid(p_map)) return;
+    const std::int32_t slot = index_.find(coordOf(p_map));
+    if (slot < 0) return;
+    const char* block = reinterpret_cast<const char*>(&coords_[static_cast<std::size_t>(slot) * stride_]);
+    for (std::size_t line = 0; line < stride_ * sizeof(float); line += 64) __builtin_prefetch(block + line);
+  }
+
   std::size_t size() const { return point_count_; }          ///< points stored
   std::size_t voxelCount() const { return index_.size(); }   ///< voxels holding points
   /// Bytes held by the map's containers (capacity, not just use) [B].

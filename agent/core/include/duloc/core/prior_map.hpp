@@ -53,6 +53,9 @@ class PriorMap {
   /// The best plane near p_map: among the point's voxel and the seven voxels towards its nearest
   /// corner, the usable plane with the smallest |distance| to the point.
   std::optional<PriorMatch> findPlane(const Eigen::Vector3d& p_map) const;
+  /// Starts loading the plane of p_map's voxel (a hint, no effect on results), as
+  /// LocalMap::prefetch does for a stream of queries.
+  void prefetch(const Eigen::Vector3d& p_map) const;
 
  private:
   struct Entry {
