@@ -80,8 +80,9 @@ TEST(SweepPreprocessing, KeepsWhatTheReferenceThinningKeepsOnARandomSweep) {
     const Eigen::Vector3f anchor = revisit ? anchors[rng() % anchors.size()]
                                            : Eigen::Vector3f(coordinate(rng), coordinate(rng), 0.1F * coordinate(rng));
     anchors.push_back(anchor);
+    const auto ring = static_cast<std::uint16_t>(rng() % 80);  // rings beyond 64 share a cache entry
     for (int i = 0; i < 1 + static_cast<int>(rng() % 12); ++i) {
-      sweep.points.push_back({anchor.x() + jitter(rng), anchor.y() + jitter(rng), anchor.z() + jitter(rng), 1.0F, 0, time(rng)});
+      sweep.points.push_back({anchor.x() + jitter(rng), anchor.y() + jitter(rng), anchor.z() + jitter(rng), 1.0F, ring, time(rng)});
     }
     if (run % 97 == 0) sweep.points.push_back({std::numeric_limits<float>::infinity(), 0.0F, 1.0F, 1.0F, 0, 0.05F});
     if (run % 89 == 0) sweep.points.push_back({1e30F, 0.0F, 1.0F, 1.0F, 0, 0.05F});
@@ -108,19 +109,29 @@ TEST(SweepPreprocessing, KeepsTheNearerOfTwoReturnsInEachOfManyVoxels) {
   PreprocessParams params;
   params.voxel_size = edge;
   params.max_range = 1000.0;
+  // As a fused sweep interleaves lasers: 7 rings at a time, each ring's far return in its voxel,
+  // then their nearer ones.
+  constexpr int kRings = 7;
   for (int columns = 4; columns <= 64; columns += 4) {
     LidarSweep sweep;
+    std::vector<float> kept_x;
     for (int ix = 3; ix < 3 + columns; ++ix) {
-      for (int iy = -60; iy < 60; ++iy) {
-        const float cx = (static_cast<float>(ix) + 0.5F) * edge, cy = (static_cast<float>(iy) + 0.5F) * edge;
-        sweep.points.push_back({cx + 0.3F, cy, 0.5F * edge, 1.0F, 0, 0.05F});
-        sweep.points.push_back({cx + 0.1F, cy, 0.5F * edge, 1.0F, 0, 0.05F});  // nearer the centre: kept
+      for (int iy = -63; iy < 63; iy += kRings) {
+        for (const float offset : {0.3F, 0.1F}) {
+          for (int r = 0; r < kRings; ++r) {
+            const float cx = (static_cast<float>(ix) + 0.5F) * edge;
+            const float cy = (static_cast<float>(iy + r) + 0.5F) * edge;
+            const auto ring = static_cast<std::uint16_t>(r);
+            sweep.points.push_back({cx + offset, cy, 0.5F * edge, 1.0F, ring, 0.05F});
+            if (offset < 0.2F) kept_x.push_back(cx + offset);  // nearer the centre: kept
+          }
+        }
       }
     }
     const PreprocessedSweep out = preprocessSweep(sweep, params);
-    ASSERT_EQ(out.points.size(), sweep.points.size() / 2) << columns << " columns";
+    ASSERT_EQ(out.points.size(), kept_x.size()) << columns << " columns";
     for (std::size_t i = 0; i < out.points.size(); ++i) {
-      ASSERT_EQ(out.points[i].p_lidar.x(), static_cast<double>(sweep.points[2 * i + 1].x)) << "voxel " << i;
+      ASSERT_EQ(out.points[i].p_lidar.x(), static_cast<double>(kept_x[i])) << "voxel " << i;
     }
   }
 }

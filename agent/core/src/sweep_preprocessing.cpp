@@ -2,6 +2,7 @@
 #include "duloc/core/sweep_preprocessing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -33,26 +34,29 @@ class SweepVoxels {
   }
 
   /// Keeps point `index` for voxel `key` if it is the first or nearer the centre than the kept one.
-  /// Successive returns of a sweep mostly fall in the voxel of the one before: that slot is
-  /// remembered and compared first, without hashing.
-  void offer(std::uint64_t key, std::uint32_t index, float distance2) {
-    if (key != last_key_) {
-      last_key_ = key;
-      last_bucket_ = find(key);
+  /// A laser's successive returns mostly fall in one voxel, but a fused sweep interleaves the
+  /// lasers of both heads: the last voxel of each ring is remembered and compared first, without
+  /// hashing (a sweep without rings has one).
+  void offer(std::uint64_t key, std::uint16_t ring, std::uint32_t index, float distance2) {
+    Recent& recent = recent_[ring % kRecentRings];
+    if (key != recent.key) {
+      recent.key = key;
+      recent.bucket = find(key);
     }
-    Slot& slot = table_[last_bucket_];
+    Slot& slot = table_[recent.bucket];
     if (slot.key == key) {
-      // Which return is nearer the centre is a coin toss: selects, not a branch to mispredict.
-      const bool nearer = distance2 < slot.distance2;
-      slot.index = nearer ? index : slot.index;
-      slot.distance2 = nearer ? distance2 : slot.distance2;
+      // Which return is nearer the centre is a coin toss: a mask and a min, not a branch to
+      // mispredict (the compiler turned plain selects back into one).
+      const std::uint32_t nearer = 0U - static_cast<std::uint32_t>(distance2 < slot.distance2);
+      slot.index = (index & nearer) | (slot.index & ~nearer);
+      slot.distance2 = std::min(distance2, slot.distance2);
       return;
     }
     slot = Slot{key, index, distance2};
-    order_.push_back(static_cast<std::uint32_t>(last_bucket_));
+    order_.push_back(static_cast<std::uint32_t>(recent.bucket));
     if (2 * order_.size() > table_.size()) {
       grow();
-      last_key_ = kEmptyKey;  // the buckets moved
+      for (Recent& r : recent_) r.key = kEmptyKey;  // the buckets moved
     }
   }
 
@@ -96,8 +100,13 @@ class SweepVoxels {
   std::vector<Slot> table_;
   std::vector<std::uint32_t> order_;  ///< buckets of the voxels, first seen first
   std::size_t mask_ = 0;
-  std::uint64_t last_key_ = kEmptyKey;  ///< the voxel of the previous offer ...
-  std::size_t last_bucket_ = 0;         ///< ... and its bucket
+  /// The voxel a ring's previous return fell in, and its bucket.
+  struct Recent {
+    std::uint64_t key = kEmptyKey;
+    std::size_t bucket = 0;
+  };
+  static constexpr std::size_t kRecentRings = 64;
+  std::array<Recent, kRecentRings> recent_{};
 };
 
 /// Counts why `point` is not used: not finite, then a time outside [0, kMaxPointTime], then range.
@@ -136,7 +145,7 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
     const float dx = sx - static_cast<float>(key.x) - 0.5F;
     const float dy = sy - static_cast<float>(key.y) - 0.5F;
     const float dz = sz - static_cast<float>(key.z) - 0.5F;
-    voxels.offer(packVoxelKey(key), static_cast<std::uint32_t>(i), dx * dx + dy * dy + dz * dz);
+    voxels.offer(packVoxelKey(key), point.ring, static_cast<std::uint32_t>(i), dx * dx + dy * dy + dz * dz);
   }
   out.end_time = static_cast<double>(end_time);
   const std::vector<std::uint32_t> kept = voxels.kept();
