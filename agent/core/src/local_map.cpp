@@ -144,23 +144,20 @@ bool LocalMap::addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMa
   }
   const Eigen::Vector3f local =
       (p_map - originOf(voxels_[static_cast<std::size_t>(slot)].coord)).cast<float>();
-  const std::size_t n = params_.max_points_per_voxel;
-  float* xs = pointsOf(slot);
-  float* ys = xs + n;
-  float* zs = ys + n;
+  float* xyz = pointsOf(slot);
   const auto spacing_sq = static_cast<float>(params_.min_point_spacing * params_.min_point_spacing);
   for (std::uint32_t i = 0; i < count; ++i) {
-    const float dx = xs[i] - local.x();
-    const float dy = ys[i] - local.y();
-    const float dz = zs[i] - local.z();
+    const float dx = xyz[3 * i] - local.x();
+    const float dy = xyz[3 * i + 1] - local.y();
+    const float dz = xyz[3 * i + 2] - local.z();
     if (dx * dx + dy * dy + dz * dz < spacing_sq) {
       ++stats.rejected_spacing;
       return false;
     }
   }
-  xs[count] = local.x();
-  ys[count] = local.y();
-  zs[count] = local.z();
+  xyz[3 * count] = local.x();
+  xyz[3 * count + 1] = local.y();
+  xyz[3 * count + 2] = local.z();
   setCount(slot, count + 1);
   ++point_count_;
   ++stats.added;
@@ -214,10 +211,9 @@ std::vector<Eigen::Vector3d> LocalMap::points() const {
     const Voxel& v = voxels_[slot];
     if (!v.used) continue;
     const auto s = static_cast<std::int32_t>(slot);
-    const float* xs = pointsOf(s);
-    const std::size_t n = params_.max_points_per_voxel;
+    const float* xyz = pointsOf(s);
     for (std::uint32_t i = 0; i < countOf(s); ++i) {
-      out.push_back(originOf(v.coord) + Eigen::Vector3d(xs[i], xs[n + i], xs[2 * n + i]));
+      out.push_back(originOf(v.coord) + Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
     }
   }
   return out;

@@ -181,9 +181,7 @@ class LocalMap::Search {
     if (boxSq(dx, dy, dz) > bound()) return;
     const std::int32_t slot = slotAt(dx, dy, dz);
     if (slot < 0) return;
-    const char* block = reinterpret_cast<const char*>(map_.pointsOf(slot) - 1);
-    const std::size_t bytes = map_.stride_ * sizeof(float);
-    for (std::size_t line = 0; line < bytes; line += 64) __builtin_prefetch(block + line);
+    map_.prefetchSlot(slot);
     batch_[pending_++] = Pending{slot, dx, dy, dz};
     if (pending_ == kBatch) flush();
   }
@@ -223,10 +221,7 @@ class LocalMap::Search {
 void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
                          Neighbourhood& hood) const {
   const std::uint32_t count = countOf(slot);
-  const std::size_t n = params_.max_points_per_voxel;
-  const float* xs = pointsOf(slot);
-  const float* ys = xs + n;
-  const float* zs = ys + n;
+  const float* xyz = pointsOf(slot);
   constexpr std::uint32_t kChunk = 32;
   float d2[kChunk];
   // A local copy: the compiler keeps it in registers, where stores into hood.best would otherwise
@@ -234,10 +229,11 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
   Neighbourhood local = hood;
   for (std::uint32_t base = 0; base < count; base += kChunk) {
     const std::uint32_t m = std::min(kChunk, count - base);
-    for (std::uint32_t i = 0; i < m; ++i) {  // vectorised
-      const float dx = xs[base + i] - q_local.x();
-      const float dy = ys[base + i] - q_local.y();
-      const float dz = zs[base + i] - q_local.z();
+    for (std::uint32_t i = 0; i < m; ++i) {
+      const float* p = xyz + 3 * (base + i);
+      const float dx = p[0] - q_local.x();
+      const float dy = p[1] - q_local.y();
+      const float dz = p[2] - q_local.z();
       d2[i] = dx * dx + dy * dy + dz * dz;
     }
     for (std::uint32_t i = 0; i < m; ++i) {
@@ -265,13 +261,11 @@ std::size_t LocalMap::search(const Eigen::Vector3d& p_map, std::size_t k, double
   Search search(*this, p_map, k, static_cast<float>(radius * radius), best);
   const std::size_t found = search.run();
   std::sort(best, best + found, [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
-  const std::size_t n = params_.max_points_per_voxel;
   const VoxelCoord& home = search.home();
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
-    const float* xs = pointsOf(c.slot);
-    out[i] = originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) +
-             Eigen::Vector3d(xs[c.index], xs[n + c.index], xs[2 * n + c.index]);
+    const float* p = pointsOf(c.slot) + 3 * c.index;
+    out[i] = originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) + Eigen::Vector3d(p[0], p[1], p[2]);
     if (squared_distances != nullptr) squared_distances[i] = (out[i] - p_map).squaredNorm();
   }
   return found;

@@ -79,9 +79,7 @@ class LocalMap {
   void prefetch(const Eigen::Vector3d& p_map) const {
     if (!inSearchGrid(p_map)) return;
     const std::int32_t slot = index_.find(coordOf(p_map));
-    if (slot < 0) return;
-    const char* block = reinterpret_cast<const char*>(&coords_[static_cast<std::size_t>(slot) * stride_]);
-    for (std::size_t line = 0; line < stride_ * sizeof(float); line += 64) __builtin_prefetch(block + line);
+    if (slot >= 0) prefetchSlot(slot);
   }
 
   std::size_t size() const { return point_count_; }          ///< points stored
@@ -135,10 +133,10 @@ class LocalMap {
   void scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
                  Neighbourhood& hood) const;
 
-  // Each slot's block in coords_: the point count (bits of a uint32), then x[N], y[N], z[N]
-  // (N = max_points_per_voxel) relative to the voxel's origin. Count and points share cache
-  // lines, so a query touches only the voxel index and this block per voxel; the split arrays let
-  // the distance loop vectorise.
+  // Each slot's block in coords_: the point count (bits of a uint32), then the points as x, y, z
+  // triples (at most max_points_per_voxel) relative to the voxel's origin. A voxel's points are
+  // contiguous from its first byte: a voxel holds ~8 points on average, so a query reads one or
+  // two cache lines of it where three split arrays of full capacity spanned six.
   std::uint32_t countOf(std::int32_t slot) const {
     std::uint32_t count = 0;
     std::memcpy(&count, &coords_[static_cast<std::size_t>(slot) * stride_], sizeof(count));
@@ -150,6 +148,13 @@ class LocalMap {
   float* pointsOf(std::int32_t slot) { return &coords_[static_cast<std::size_t>(slot) * stride_ + 1]; }
   const float* pointsOf(std::int32_t slot) const {
     return &coords_[static_cast<std::size_t>(slot) * stride_ + 1];
+  }
+  /// Starts loading the head of a slot's block: the count and the first 10 points (the rest of a
+  /// fuller voxel follows sequentially).
+  void prefetchSlot(std::int32_t slot) const {
+    const char* block = reinterpret_cast<const char*>(&coords_[static_cast<std::size_t>(slot) * stride_]);
+    __builtin_prefetch(block);
+    if (stride_ * sizeof(float) > 64) __builtin_prefetch(block + 64);
   }
 
   LocalMapParams params_;
