@@ -17,8 +17,8 @@ void require(bool ok, const char* field, const char* rule) {
 }
 
 /// Grows a pool vector by one block without ever reserving beyond the capacity bound.
-template <typename T>
-void growBounded(std::vector<T>& v, std::size_t block, std::size_t max_blocks) {
+template <typename Vector>
+void growBounded(Vector& v, std::size_t block, std::size_t max_blocks) {
   if (v.size() + block > v.capacity()) {
     const std::size_t blocks = std::max<std::size_t>(64, 2 * (v.capacity() / block));
     v.reserve(std::min(blocks, max_blocks) * block);
@@ -222,7 +222,7 @@ std::vector<Eigen::Vector3d> LocalMap::points() const {
 void LocalMap::clear() {
   index_.clear();
   std::vector<Voxel>().swap(voxels_);
-  std::vector<float>().swap(coords_);
+  decltype(coords_)().swap(coords_);
   std::vector<std::int32_t>().swap(free_slots_);
   lru_head_ = lru_tail_ = -1;
   point_count_ = 0;

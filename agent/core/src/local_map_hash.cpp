@@ -33,7 +33,7 @@ void VoxelIndex::eraseBlock(std::size_t hole) {
 }
 
 void VoxelIndex::rehash(std::size_t buckets) {
-  std::vector<Block> old(buckets);
+  decltype(table_) old(buckets);
   old.swap(table_);
   mask_ = buckets - 1;
   blocks_ = 0;
@@ -68,7 +68,7 @@ bool VoxelIndex::erase(const VoxelCoord& c) {
 }
 
 void VoxelIndex::clear() {
-  std::vector<Block>().swap(table_);
+  decltype(table_)().swap(table_);
   mask_ = 0;
   blocks_ = 0;
   size_ = 0;

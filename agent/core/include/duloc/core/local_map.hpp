@@ -13,6 +13,7 @@
 #include <cstring>
 #include <vector>
 
+#include "duloc/common/huge_page_allocator.hpp"
 #include "duloc/core/local_map_hash.hpp"
 
 namespace duloc::core {
@@ -163,7 +164,7 @@ class LocalMap {
   std::int32_t rings_ = 2;             ///< ceil(max_search_radius / voxel_size)
   VoxelIndex index_;
   std::vector<Voxel> voxels_;          ///< slot pool
-  std::vector<float> coords_;          ///< stride_ floats per slot
+  std::vector<float, HugePageAllocator<float>> coords_;  ///< stride_ floats per slot
   std::vector<std::int32_t> free_slots_;
   std::int32_t lru_head_ = -1;         ///< most recently seen
   std::int32_t lru_tail_ = -1;         ///< least recently seen

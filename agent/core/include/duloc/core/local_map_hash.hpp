@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "duloc/common/huge_page_allocator.hpp"
+
 namespace duloc::core {
 
 /// Integer coordinates of a voxel (floor(p / voxel_size) per axis).
@@ -107,7 +109,7 @@ class VoxelIndex {
   void eraseBlock(std::size_t bucket);     ///< backward-shift deletion
   void rehash(std::size_t buckets);
 
-  std::vector<Block> table_;
+  std::vector<Block, HugePageAllocator<Block>> table_;
   std::size_t mask_ = 0;
   std::size_t blocks_ = 0;
   std::size_t size_ = 0;

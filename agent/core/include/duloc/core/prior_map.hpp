@@ -71,7 +71,7 @@ class PriorMap {
   /// Voxel -> index into entries_, in the local map's blocked open-addressing table (the eight
   /// voxels of a look-up mostly share one block: one probe, no node per plane).
   VoxelIndex index_;
-  std::vector<Entry> entries_;
+  std::vector<Entry, HugePageAllocator<Entry>> entries_;
   std::vector<std::int32_t> free_entries_;  ///< slots of entries_ freed by removed tiles
   std::unordered_map<std::int32_t, std::vector<VoxelCoord>> tiles_;
 };
