@@ -16,12 +16,15 @@
 #include "duloc/agent_fleet/health_accumulator.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/logger.hpp"
+#include "duloc/common/statistics.hpp"
 #include "duloc/common/tum.hpp"
 #include "duloc/map_service/dds_qos.hpp"
 #include "evidence_csv.hpp"
 #include "live_agent.hpp"
 
 namespace {
+
+using duloc::percentile;
 
 struct Options {
   std::string bag;
@@ -48,14 +51,6 @@ duloc::InitialPose parseInitialPose(const std::string& text) {
   pose.pose.position = Eigen::Vector3d(v[0], v[1], v[2]);
   pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(v[3] * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
   return pose;
-}
-
-double percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(std::min<double>(static_cast<double>(values.size() - 1),
-                                                                std::floor(q * static_cast<double>(values.size()))));
-  return values[index];
 }
 
 double peakRssMb() {

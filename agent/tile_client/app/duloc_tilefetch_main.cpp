@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "duloc/common/logger.hpp"
+#include "duloc/common/statistics.hpp"
 #include "duloc/map_service/dds_qos.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
@@ -25,6 +26,7 @@
 
 namespace {
 
+using duloc::percentile;
 using duloc::tile_client::TileClient;
 using Ms = std::chrono::milliseconds;
 
@@ -60,13 +62,6 @@ std::vector<std::string> chooseTiles(const Options& options,
     return all;
   }
   return split(options.tiles);
-}
-
-double percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
 }
 
 /// Every wanted tile held, at the manifest's version, with bytes that hash to the manifest's

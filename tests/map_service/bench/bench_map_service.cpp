@@ -17,21 +17,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "duloc/common/statistics.hpp"
 #include "map_service_support.hpp"
 
 namespace mst = duloc::map_service::testing;
+using duloc::percentile;
 using Ms = std::chrono::milliseconds;
-
-namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1,
-                    static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5))];
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"bench_map_service: tile fetch latency and cold start over loopback"};
