@@ -16,11 +16,4 @@ target_compile_definitions(test_bag_cli PRIVATE DULOC_BAG_EXE="$<TARGET_FILE:dul
 add_dependencies(test_bag_cli duloc-bag)
 
 # bench_bag_replay: not a test; run by hand (the agent's bag replay path per sweep).
-if(DULOC_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(bench_bag_replay bench_bag_replay.cpp)
-    target_link_libraries(bench_bag_replay PRIVATE duloc_bag benchmark::benchmark)
-    duloc_target_defaults(bench_bag_replay)
-  endif()
-endif()
+duloc_add_benchmark(bench_bag_replay SOURCES bench_bag_replay.cpp LIBS duloc_bag)

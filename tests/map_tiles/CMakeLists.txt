@@ -33,11 +33,4 @@ endif()
 
 # bench_map_tiles: not a test; run by hand for docs/BENCHMARKS.md (tiler throughput, 1 MB tile
 # encode/decode).
-if(DULOC_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(bench_map_tiles bench_map_tiles.cpp)
-    target_link_libraries(bench_map_tiles PRIVATE duloc_map_tiles benchmark::benchmark Eigen3::Eigen)
-    duloc_target_defaults(bench_map_tiles)
-  endif()
-endif()
+duloc_add_benchmark(bench_map_tiles SOURCES bench_map_tiles.cpp LIBS duloc_map_tiles Eigen3::Eigen)

@@ -5,11 +5,4 @@ duloc_add_test(test_sim_motion
   LIBS duloc_sim_motion)
 
 # bench_sim_motion: not a test; run by hand to measure evaluation and planning cost.
-if(DULOC_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(bench_sim_motion bench_motion.cpp)
-    target_link_libraries(bench_sim_motion PRIVATE duloc_sim_motion benchmark::benchmark)
-    duloc_target_defaults(bench_sim_motion)
-  endif()
-endif()
+duloc_add_benchmark(bench_sim_motion SOURCES bench_motion.cpp LIBS duloc_sim_motion)

@@ -5,11 +5,4 @@ duloc_add_test(test_sim_world
   LIBS duloc_sim_world nlohmann_json::nlohmann_json)
 
 # bench_sim_world: not a test; run by hand to measure rays/s and instance update + commit cost.
-if(DULOC_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(bench_sim_world bench_world.cpp)
-    target_link_libraries(bench_sim_world PRIVATE duloc_sim_world benchmark::benchmark)
-    duloc_target_defaults(bench_sim_world)
-  endif()
-endif()
+duloc_add_benchmark(bench_sim_world SOURCES bench_world.cpp LIBS duloc_sim_world)
