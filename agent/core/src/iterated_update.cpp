@@ -70,13 +70,14 @@ void expand(const Normal& normal, ErrorMatrix& information, ErrorVector& gradien
   }
 }
 
-/// J^-1 of d(x_k boxplus d boxminus x_prior)/dd: Jr(dtheta) on the rotation blocks, I elsewhere.
-ErrorMatrix inverseStepJacobian(const ErrorVector& dx_prior) {
-  ErrorMatrix J_inv = ErrorMatrix::Identity();
+/// J^-1 dx_prior, with J^-1 of d(x_k boxplus d boxminus x_prior)/dd: Jr(dtheta) on the rotation
+/// blocks, the identity elsewhere.
+ErrorVector inverseStepJacobianTimes(const ErrorVector& dx_prior) {
+  ErrorVector out = dx_prior;
   for (const int r : {I::kRotation, I::kExtrinsicRotation}) {
-    J_inv.block<3, 3>(r, r) = rightJacobianSO3(dx_prior.segment<3>(r));
+    out.segment<3>(r) = rightJacobianSO3(dx_prior.segment<3>(r)) * dx_prior.segment<3>(r);
   }
-  return J_inv;
+  return out;
 }
 
 /// P_k^-1 = (J^-1 P J^-T)^-1 = J^T P^-1 J from P^-1: J^-1 is the identity but for two 3 x 3
@@ -120,7 +121,7 @@ UpdateReport iteratedUpdate(State& x, ErrorMatrix& P, const AssociateFunction& a
     const ErrorMatrix P_k_inv = stepInformation(P_prior_inv, dx_prior);
     // step = (H^T R^-1 H + P^-1)^-1 (H^T R^-1 r - P^-1 J^-1 (x_k boxminus x_prior))
     A_ldlt.compute(information + P_k_inv);
-    const ErrorVector step = A_ldlt.solve(gradient - P_k_inv * (inverseStepJacobian(dx_prior) * dx_prior));
+    const ErrorVector step = A_ldlt.solve(gradient - P_k_inv * inverseStepJacobianTimes(dx_prior));
     x_k = x_k.boxplus(step);
     report = normal.report;
     report.iterations = k + 1;

@@ -25,7 +25,7 @@ void SweepMatcher::lookUp(const State& x) {
     }
     Cached& cached = cache_[i];
     if (prior_ != nullptr) cached.prior = prior_->findPlane(p_map);
-    if (local_ != nullptr && local_->size() > 0) {
+    if (use_local) {
       const std::size_t found = local_->nearest(p_map, static_cast<std::size_t>(params_.local_neighbours),
                                                 params_.local_max_neighbour_distance, neighbours_);
       if (found >= static_cast<std::size_t>(params_.local_neighbours)) {
