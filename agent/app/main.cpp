@@ -13,7 +13,6 @@
 
 #include "duloc/agent/localization_run.hpp"
 #include "duloc/agent/prior_map_tiles.hpp"
-#include "duloc/agent_fleet/health_accumulator.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
@@ -90,8 +89,8 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"frame_ms_max", percentile(summary.sweep_ms, 1.0)},
       {"frame_cpu_ms_median", percentile(summary.sweep_cpu_ms, 0.5)},
       {"frame_cpu_ms_p99", percentile(summary.sweep_cpu_ms, 0.99)},
-      {"frame_cpu_ms_mean", duloc::agent_fleet::meanOf(summary.sweep_cpu_ms)},
-      {"imu_ms_mean", summary.imu_samples > 0 ? summary.imu_ms_total / static_cast<double>(summary.imu_samples) : 0.0},
+      {"frame_cpu_ms_mean", duloc::mean(summary.sweep_cpu_ms)},
+      {"imu_ms_mean", duloc::agent::imuMsMean(summary)},
       {"estimator_ms_per_period", duloc::agent::estimatorMsPerPeriod(summary)},
       {"rss_mb", peakRssMb()},
       {"poses", summary.poses.size()},

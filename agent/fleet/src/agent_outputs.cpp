@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "duloc/common/statistics.hpp"
 #include "duloc/common/tum.hpp"
 
 namespace duloc::agent_fleet {
@@ -25,12 +26,10 @@ void writeOutputs(const AgentConfig& config, const agent::LocalizationRun& run,
   const ReporterCounters& published = reporter.counters();
   const nlohmann::json json = {{"vehicle_id", config.vehicle_id},
                                {"frames", summary.reports.size()},
-                               {"frame_ms_median", medianOf(summary.sweep_ms)},
-                               {"frame_cpu_ms_median", medianOf(summary.sweep_cpu_ms)},
-                               {"frame_cpu_ms_mean", meanOf(summary.sweep_cpu_ms)},
-                               {"imu_ms_mean", summary.imu_samples > 0
-                                                   ? summary.imu_ms_total / static_cast<double>(summary.imu_samples)
-                                                   : 0.0},
+                               {"frame_ms_median", median(summary.sweep_ms)},
+                               {"frame_cpu_ms_median", median(summary.sweep_cpu_ms)},
+                               {"frame_cpu_ms_mean", mean(summary.sweep_cpu_ms)},
+                               {"imu_ms_mean", agent::imuMsMean(summary)},
                                {"estimator_ms_per_period", agent::estimatorMsPerPeriod(summary)},
                                {"poses", summary.poses.size()},
                                {"cv_poses", summary.cv_poses},
@@ -38,7 +37,7 @@ void writeOutputs(const AgentConfig& config, const agent::LocalizationRun& run,
                                {"health_published", published.health_published},
                                {"suppressed_by_fault", published.suppressed},
                                {"map_checks", published.map_checks},
-                               {"map_check_ms_median", medianOf(reporter.mapCheckMs())},
+                               {"map_check_ms_median", median(reporter.mapCheckMs())},
                                {"final_state", core::toString(reporter.verdict().state)},
                                {"final_reason", reporter.verdict().reason},
                                {"imu_used", counters.imu_used},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "duloc/common/statistics.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 
 namespace duloc::agent_fleet {
@@ -16,20 +17,6 @@ double ratio(int part, int whole) {
 }
 
 }  // namespace
-
-double medianOf(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
-}
-
-double meanOf(const std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  return sum / static_cast<double>(values.size());
-}
 
 msg::HealthState toMsg(core::HealthState state) {
   switch (state) {
@@ -156,10 +143,10 @@ msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerd
   h.max_pose_jump_m(in.max_jump);
   h.imu_rate_hz(imuRateHz(now));
   h.lidar_rate_hz(lidarRateHz(now));
-  h.frame_ms_median(medianOf(in.frame_ms));
+  h.frame_ms_median(median(in.frame_ms));
   h.frame_ms_max(in.frame_ms.empty() ? 0.0
                                      : *std::max_element(in.frame_ms.begin(), in.frame_ms.end()));
-  h.latency_ms(medianOf(in.latency_ms));
+  h.latency_ms(median(in.latency_ms));
   h.cv_poses(cv_poses_);
   h.bad_input(bad_input_);
   h.manifest_version(tiles_.manifest_version);

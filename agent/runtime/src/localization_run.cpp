@@ -24,6 +24,10 @@ double estimatorMsPerPeriod(const RunSummary& summary) {
   return (sweeps_ms + summary.imu_ms_total) / static_cast<double>(summary.sweep_cpu_ms.size());
 }
 
+double imuMsMean(const RunSummary& summary) {
+  return summary.imu_samples > 0 ? summary.imu_ms_total / static_cast<double>(summary.imu_samples) : 0.0;
+}
+
 LocalizationRun::LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger)
     : options_(options), estimator_(options.estimator, prior), logger_(std::move(logger)) {
   tick_period_ = fromSeconds(1.0 / options.output_rate_hz);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace duloc {
@@ -16,6 +17,17 @@ inline double percentile(std::vector<double> values, double q) {
   const auto nth = values.begin() + static_cast<std::ptrdiff_t>(std::min(rank, values.size() - 1));
   std::nth_element(values.begin(), nth, values.end());
   return *nth;
+}
+
+/// The median (the upper middle value for an even count): percentile(values, 0.5). 0 for none.
+inline double median(std::vector<double> values) { return percentile(std::move(values), 0.5); }
+
+/// The mean of `values`; 0 for none.
+inline double mean(const std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  return sum / static_cast<double>(values.size());
 }
 
 }  // namespace duloc

@@ -21,10 +21,6 @@
 namespace duloc::agent_fleet {
 
 msg::HealthState toMsg(core::HealthState state);
-/// The median (upper for an even count); 0 for none.
-double medianOf(std::vector<double> values);
-/// Mean of values (0 for none).
-double meanOf(const std::vector<double>& values);
 
 struct HealthAccumulatorParams {
   /// [s] of sensor time over which rates are counted: over 2 s a 10 Hz rate reads within +-0.5 Hz

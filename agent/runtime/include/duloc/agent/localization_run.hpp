@@ -34,6 +34,8 @@ struct RunSummary {
 /// time of the IMU samples per sweep (a thread-CPU clock read costs ~1 us here, a tenth of an IMU
 /// update, so the IMU path is timed on the steady clock). 0 before the first sweep.
 double estimatorMsPerPeriod(const RunSummary& summary);
+/// [ms] mean wall time of one IMU sample in the estimator; 0 before the first.
+double imuMsMean(const RunSummary& summary);
 
 class LocalizationRun {
  public:
