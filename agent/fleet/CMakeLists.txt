@@ -1,7 +1,7 @@
-# duloc_agent_fleet: the agent as a member of the fleet: the prior-map consistency check and the
-# health state per sweep, the 1 Hz VehicleHealth, sensor sources replayed against the clock, the
-# tiles of the tile client in the estimator's prior map, and the Agent role (estimator + tiles +
-# fleet topics over one DDS participant).
+# duloc_agent_fleet: the agent as a member of the fleet: the 1 Hz VehicleHealth with the state of
+# core::HealthMonitor (prior-map consistency check, classifier), sensor sources replayed against the
+# clock, the tiles of the tile client in the estimator's prior map, and the Agent role (estimator +
+# tiles + fleet topics over one DDS participant).
 add_library(duloc_agent_fleet
   src/agent.cpp
   src/agent_outputs.cpp

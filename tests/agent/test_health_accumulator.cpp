@@ -32,7 +32,8 @@ TEST(HealthAccumulator, AveragesTheSweepsOfTheIntervalAndStartsAnew) {
   acc.onSweep(sweepReport(500, 250, 700.0), health);
   core::SweepReport skipped;  // not used: ignored
   acc.onSweep(skipped, health);
-  const msg::VehicleHealth h = acc.report(fromSeconds(1.0), {core::HealthState::kTracking, ""});
+  const msg::VehicleHealth h =
+      acc.report(fromSeconds(1.0), {core::HealthState::kTracking, ""}, {99.0, 9.5});
   EXPECT_EQ(h.vehicle_id(), "IGV07");
   EXPECT_EQ(h.seq(), 1u);
   EXPECT_EQ(h.sweeps(), 3u);
@@ -42,34 +43,20 @@ TEST(HealthAccumulator, AveragesTheSweepsOfTheIntervalAndStartsAnew) {
   EXPECT_DOUBLE_EQ(h.frame_ms_median(), 20.0);
   EXPECT_DOUBLE_EQ(h.frame_ms_max(), 30.0);
   EXPECT_EQ(h.state(), msg::HEALTH_TRACKING);
-  const msg::VehicleHealth next = acc.report(fromSeconds(2.0), {core::HealthState::kLost, "x"});
+  EXPECT_DOUBLE_EQ(h.imu_rate_hz(), 99.0);
+  EXPECT_DOUBLE_EQ(h.lidar_rate_hz(), 9.5);
+  const msg::VehicleHealth next = acc.report(fromSeconds(2.0), {core::HealthState::kLost, "x"}, {});
   EXPECT_EQ(next.seq(), 2u);
   EXPECT_EQ(next.sweeps(), 0u);
   EXPECT_EQ(next.state(), msg::HEALTH_LOST);
   EXPECT_EQ(next.reason(), "x");
 }
 
-TEST(HealthAccumulator, MeasuresSensorRatesFromArrivals) {
-  HealthAccumulator acc("IGV01", msg::MODE_LIO);
-  for (int i = 0; i < 300; ++i) acc.onImu(i * 10'000'000LL);       // 100 Hz for 3 s
-  for (int i = 0; i < 30; i += 2) acc.onLidar(i * 100'000'000LL);  // 5 Hz
-  EXPECT_NEAR(acc.imuRateHz(2'990'000'000LL), 100.0, 1.0);
-  EXPECT_NEAR(acc.lidarRateHz(2'900'000'000LL), 5.0, 1.0);
-  EXPECT_NEAR(acc.imuRateHz(5'500'000'000LL), 0.0, 1e-9) << "silent for 2.5 s";
-}
-
-TEST(HealthAccumulator, RatesAreRightBeforeAWholeWindowPassed) {
-  HealthAccumulator acc("IGV01", msg::MODE_DUAL);
-  for (int i = 0; i <= 50; ++i) acc.onImu(1'000'000'000LL + i * 10'000'000LL);  // 0.5 s at 100 Hz
-  EXPECT_NEAR(acc.imuRateHz(1'500'000'000LL), 100.0, 1e-6);
-  EXPECT_EQ(acc.lidarRateHz(1'500'000'000LL), 0.0) << "no sweep yet";
-}
-
 TEST(HealthAccumulator, PoseJumpsAreStepsBeyondConstantVelocity) {
   HealthAccumulator acc("IGV01", msg::MODE_DUAL);
   for (int i = 0; i < 10; ++i) acc.onPose(i, Eigen::Vector3d(0.05 * i, 0, 0), false);
   acc.onPose(10, Eigen::Vector3d(0.5 + 0.3, 0, 0), true);  // 0.3 m beyond the prediction
-  const msg::VehicleHealth h = acc.report(1, {});
+  const msg::VehicleHealth h = acc.report(1, {}, {});
   EXPECT_NEAR(h.max_pose_jump_m(), 0.3, 1e-9);
   EXPECT_EQ(h.cv_poses(), 1u);
 }
@@ -92,7 +79,7 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheSubCellsOfTheManifestTiles) {
   b.change_evidence[{0, -1}] = {80, 10, 5};
   acc.onSweep(a, {});
   acc.onSweep(b, {});
-  const msg::VehicleHealth h = acc.report(1, {});
+  const msg::VehicleHealth h = acc.report(1, {}, {});
   EXPECT_EQ(h.manifest_version(), 4u);
   ASSERT_EQ(h.tiles_in_use().size(), 1u);
   EXPECT_EQ(h.tiles_in_use()[0].version(), 2u);

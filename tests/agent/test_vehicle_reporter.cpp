@@ -103,14 +103,14 @@ TEST(VehicleReporter, ChecksThePoseAgainstThePriorMapOncePerPeriod) {
   ASSERT_EQ(sweeps(every_fifth, 4.0), 40);
   EXPECT_EQ(every_fifth.counters().map_checks, 20u);
   EXPECT_EQ(every_fifth.mapCheckMs().size(), 20u);
-  params.map_check_period_s = 0.0;
+  params.monitor.map_check_period_s = 0.0;
   VehicleReporter every_sweep(params, estimator, &prior, out.sink());
   sweeps(every_sweep, 4.0);
   EXPECT_EQ(every_sweep.counters().map_checks, 40u);
   VehicleReporter no_map(params, estimator, nullptr, out.sink());
   sweeps(no_map, 1.0);
   EXPECT_EQ(no_map.counters().map_checks, 0u);
-  params.map_check_period_s = -1.0;
+  params.monitor.map_check_period_s = -1.0;
   EXPECT_THROW(VehicleReporter(params, estimator, &prior, out.sink()), std::invalid_argument);
 }
 

@@ -38,43 +38,6 @@ HealthAccumulator::HealthAccumulator(std::string vehicle_id, msg::LocalizationMo
                                      const HealthAccumulatorParams& params)
     : vehicle_id_(std::move(vehicle_id)), mode_(mode), params_(params) {}
 
-void HealthAccumulator::trim(std::deque<StampNs>& stamps, StampNs now) const {
-  const StampNs start = now - fromSeconds(params_.rate_window_s);
-  while (!stamps.empty() && stamps.front() <= start) stamps.pop_front();
-}
-
-void HealthAccumulator::onImu(StampNs arrival) {
-  if (first_imu_ < 0) first_imu_ = arrival;
-  imu_arrivals_.push_back(arrival);
-  trim(imu_arrivals_, arrival);
-}
-
-void HealthAccumulator::onLidar(StampNs arrival) {
-  if (first_lidar_ < 0) first_lidar_ = arrival;
-  lidar_arrivals_.push_back(arrival);
-  trim(lidar_arrivals_, arrival);
-}
-
-double HealthAccumulator::rateHz(const std::deque<StampNs>& stamps, StampNs first,
-                                 StampNs now) const {
-  const StampNs start = now - fromSeconds(params_.rate_window_s);
-  const auto n =
-      std::count_if(stamps.begin(), stamps.end(), [&](StampNs s) { return s > start && s <= now; });
-  const double since_first = toSeconds(now - first);
-  if (first < 0 || since_first <= 0.0) return 0.0;
-  // Within the first window: the intervals seen so far, not a window still half empty.
-  if (since_first < params_.rate_window_s) return static_cast<double>(n - 1) / since_first;
-  return static_cast<double>(n) / params_.rate_window_s;
-}
-
-double HealthAccumulator::imuRateHz(StampNs now) const {
-  return rateHz(imu_arrivals_, first_imu_, now);
-}
-
-double HealthAccumulator::lidarRateHz(StampNs now) const {
-  return rateHz(lidar_arrivals_, first_lidar_, now);
-}
-
 void HealthAccumulator::onSweep(const core::SweepReport& report, const SweepHealth& health) {
   if (!report.used) return;
   last_ = health;
@@ -115,7 +78,8 @@ void HealthAccumulator::onPose(StampNs /*stamp*/, const Eigen::Vector3d& p_map_i
   poses_seen_ = std::min(poses_seen_ + 1, 2);
 }
 
-msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerdict& verdict) {
+msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerdict& verdict,
+                                             const core::SensorRates& rates) {
   msg::VehicleHealth h;
   h.vehicle_id(vehicle_id_);
   h.stamp_ns(now);
@@ -141,8 +105,8 @@ msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerd
   h.map_check_yaw_rad(check.valid ? check.yaw_rad : 0.0);
   h.map_check_inlier_ratio(check.valid ? check.inlier_ratio : 0.0);
   h.max_pose_jump_m(in.max_jump);
-  h.imu_rate_hz(imuRateHz(now));
-  h.lidar_rate_hz(lidarRateHz(now));
+  h.imu_rate_hz(rates.imu_hz);
+  h.lidar_rate_hz(rates.lidar_hz);
   h.frame_ms_median(median(in.frame_ms));
   h.frame_ms_max(in.frame_ms.empty() ? 0.0
                                      : *std::max_element(in.frame_ms.begin(), in.frame_ms.end()));

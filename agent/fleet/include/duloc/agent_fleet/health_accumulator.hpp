@@ -1,6 +1,6 @@
 // Turns the agent's per-sweep and per-sample events into the 1 Hz VehicleHealth report: means of
 // the filter's health signals since the last report, the smallest degeneracy eigenvalue, sensor
-// rates measured from arrival stamps, estimator time per sweep, pose jumps, counters, the tile
+// rates (counted by core::HealthMonitor), estimator time per sweep, pose jumps, counters, the tile
 // versions in use and the per-tile map-change evidence (the estimator's evidence cells mapped
 // onto the manifest's tile grid).
 #pragma once
@@ -9,11 +9,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "duloc/core/arrival_rate.hpp"
 #include "duloc/core/estimator.hpp"
 #include "duloc/core/health_classifier.hpp"
 #include "duloc/core/map_check.hpp"
@@ -23,8 +23,6 @@ namespace duloc::agent_fleet {
 msg::HealthState toMsg(core::HealthState state);
 
 struct HealthAccumulatorParams {
-  /// [s] of sensor time over which rates are counted: over 2 s a 10 Hz rate reads within +-0.5 Hz
-  double rate_window_s = 2.0;
   double evidence_cell_m = 10.0;  ///< [m] grid of core::SweepReport::change_evidence (EstimatorParams::evidence_cell)
 };
 
@@ -49,35 +47,21 @@ class HealthAccumulator {
   HealthAccumulator(std::string vehicle_id, msg::LocalizationMode mode,
                     const HealthAccumulatorParams& params = {});
 
-  void onImu(StampNs arrival);
-  void onLidar(StampNs arrival);
   void onSweep(const core::SweepReport& report, const SweepHealth& health);
   /// Every 100 Hz pose: pose jumps beyond a constant-velocity prediction, CV poses.
   void onPose(StampNs stamp, const Eigen::Vector3d& p_map_imu, bool constant_velocity);
   void setBadInput(std::uint64_t total) { bad_input_ = total; }
   void setTiles(TileUsage usage) { tiles_ = std::move(usage); }
 
-  /// [Hz] samples that arrived in the rate window ending at `now` (before a whole window has
-  /// passed since the first sample: intervals over the time since it).
-  double imuRateHz(StampNs now) const;
-  double lidarRateHz(StampNs now) const;
-  /// The last used sweep's map check and filter signals, for the classifier.
-  const core::MapCheckResult& lastMapCheck() const { return last_.map_check; }
-
-  /// The report for [previous report, now); starts the next interval.
-  msg::VehicleHealth report(StampNs now, const core::HealthVerdict& verdict);
+  /// The report for [previous report, now) with the verdict and sensor rates at `now`; starts the
+  /// next interval.
+  msg::VehicleHealth report(StampNs now, const core::HealthVerdict& verdict,
+                            const core::SensorRates& rates);
 
  private:
-  void trim(std::deque<StampNs>& stamps, StampNs now) const;
-  double rateHz(const std::deque<StampNs>& stamps, StampNs first, StampNs now) const;
-
   std::string vehicle_id_;
   msg::LocalizationMode mode_;
   HealthAccumulatorParams params_;
-  std::deque<StampNs> imu_arrivals_;
-  std::deque<StampNs> lidar_arrivals_;
-  StampNs first_imu_ = -1;
-  StampNs first_lidar_ = -1;
   std::uint64_t seq_ = 0;
   std::uint64_t bad_input_ = 0;
   std::uint64_t cv_poses_ = 0;

@@ -1,7 +1,8 @@
 // What the vehicle tells the fleet, decided on the estimator's thread: every 5th 100 Hz pose as
 // VehiclePose and ROS 2 odometry (20 Hz), and once per second of sensor time the VehicleHealth
-// with the classifier's state. Per sweep it runs the prior-map consistency check and feeds the
-// classifier. Publishing goes through a sink, so the reporter is tested without DDS.
+// with the health state of its core::HealthMonitor (the rates, per sweep the prior-map consistency
+// check and the classifier: the same the offline agent runs). Publishing goes through a sink, so
+// the reporter is tested without DDS.
 #pragma once
 
 #include <fleet.h>
@@ -14,8 +15,7 @@
 
 #include "duloc/agent_fleet/health_accumulator.hpp"
 #include "duloc/core/estimator.hpp"
-#include "duloc/core/health_classifier.hpp"
-#include "duloc/core/map_check.hpp"
+#include "duloc/core/health_monitor.hpp"
 
 namespace duloc::agent_fleet {
 
@@ -26,11 +26,7 @@ struct ReporterParams {
   double health_period_s = 1.0;  ///< [s] of sensor time between health reports
   double silent_after_s =
       -1.0;  ///< [s] of sensor time after the first frame: stop publishing (fault); < 0 never
-  core::HealthParams health;
-  core::MapCheckParams map_check;
-  /// [s] of sensor time between two checks against the prior map (each ~0.2 ms); the last result
-  /// holds in between. Well inside the health rules' 0.3 s before a worse state is taken.
-  double map_check_period_s = 0.2;
+  core::HealthMonitorParams monitor;  ///< health rules, map check and its period, rate window
   HealthAccumulatorParams accumulator;
 };
 
@@ -66,34 +62,25 @@ class VehicleReporter {
   void setTiles(TileUsage usage) { accumulator_.setTiles(std::move(usage)); }
   void setBadInput(std::uint64_t total) { accumulator_.setBadInput(total); }
 
-  const core::HealthVerdict& verdict() const { return classifier_.verdict(); }
+  const core::HealthVerdict& verdict() const { return monitor_.verdict(); }
   const ReporterCounters& counters() const { return counters_; }
   /// [ms] wall time of each map check so far.
-  const std::vector<double>& mapCheckMs() const { return map_check_ms_; }
+  const std::vector<double>& mapCheckMs() const { return monitor_.mapCheckMs(); }
 
  private:
-  core::HealthInput healthInput(StampNs now) const;
   bool silenced(StampNs now);
   msg::LocalizationMode modeMsg() const;
 
   ReporterParams params_;
   const core::Estimator& estimator_;
-  const core::PriorMap* prior_;
   ReporterSink sink_;
   HealthAccumulator accumulator_;
-  core::HealthClassifier classifier_;
+  core::HealthMonitor monitor_;
   ReporterCounters counters_;
-  std::vector<double> map_check_ms_;
-  core::MapCheckResult last_map_check_;
-  StampNs next_map_check_ = 0;
   std::uint64_t poses_seen_ = 0;
   std::uint64_t pose_seq_ = 0;
-  StampNs first_stamp_ = -1;    ///< of the first pose (silent-after fault)
-  StampNs first_arrival_ = -1;  ///< of the first sensor sample (rate warm-up)
+  StampNs first_stamp_ = -1;  ///< of the first pose (silent-after fault)
   StampNs next_health_ = 0;
-  StampNs last_sweep_end_ = 0;
-  bool have_sweep_ = false;
-  core::SweepReport last_report_;
 };
 
 }  // namespace duloc::agent_fleet
