@@ -10,7 +10,9 @@ add_test(NAME localization_e2e_yard_real
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_yard_real.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${DULOC_AGENT_PYTHON})
 set_tests_properties(localization_e2e_yard_real PROPERTIES TIMEOUT 900 LABELS e2e)
 
-duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp LIBS duloc_agent_runtime duloc_sim_app)
+duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp
+               test_localization_health.cpp
+               LIBS duloc_agent_runtime duloc_sim_app)
 
 # The agent on the fleet topics: map check, health classifier and accumulator, source specs.
 duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.cpp

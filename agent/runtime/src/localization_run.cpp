@@ -31,6 +31,7 @@ double imuMsMean(const RunSummary& summary) {
 LocalizationRun::LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger)
     : options_(options), estimator_(options.estimator, prior), logger_(std::move(logger)) {
   tick_period_ = fromSeconds(1.0 / options.output_rate_hz);
+  if (options_.health) health_.emplace(*options_.health, estimator_, prior, options_.estimator.mode);
   if (options_.initial_pose) {
     estimator_.setInitialPose(*options_.initial_pose);
     have_initial_pose_ = true;
@@ -43,6 +44,7 @@ void LocalizationRun::run(SensorSource& source) {
 
 void LocalizationRun::process(const SensorFrame& frame) {
   if (const auto* imu = std::get_if<ImuSample>(&frame)) {
+    if (health_) health_->onImu(imu->stamp);
     emitPosesUntil(imu->stamp);
     const auto start = std::chrono::steady_clock::now();
     estimator_.processImu(*imu);
@@ -63,7 +65,9 @@ void LocalizationRun::process(const SensorFrame& frame) {
 void LocalizationRun::onSweep(const LidarSweep& sweep) {
   float end = 0.0F;
   for (const LidarPoint& p : sweep.points) end = std::isfinite(p.time) ? std::max(end, p.time) : end;
-  emitPosesUntil(sweep.stamp + fromSeconds(end));
+  const StampNs arrival = sweep.stamp + fromSeconds(end);  // a sweep is complete at its last point
+  if (health_) health_->onLidar(arrival);
+  emitPosesUntil(arrival);
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = threadCpuMs();
   core::SweepReport report = estimator_.processSweep(sweep);
@@ -72,6 +76,10 @@ void LocalizationRun::onSweep(const LidarSweep& sweep) {
   summary_.non_finite_points += report.input.non_finite;
   if (report.input.input_points == 0) ++summary_.empty_sweeps;
   if (!report.used) return;
+  if (health_) {
+    health_->onSweep(report);
+    logHealthChange(report.end_stamp);
+  }
   if (report.initialization) {
     next_tick_ = (report.end_stamp / tick_period_ + 1) * tick_period_;
     logger_.info("tracking from {} s: {} prior-map matches after refinement, residual {:.3f} m",
@@ -102,9 +110,24 @@ void LocalizationRun::emitPosesUntil(StampNs arrival) {
     if (const auto T = estimator_.poseAt(next_tick_)) {
       summary_.poses.push_back(StampedPose::fromTransform(next_tick_, *T));
       summary_.cv_poses += estimator_.imuSilentAt(next_tick_) ? 1 : 0;
+      if (health_) {
+        // Between sweeps the facts (no sweep for long, IMU silent) change the state too.
+        const core::HealthState state = health_->update(next_tick_).state;
+        summary_.pose_health.push_back(
+            {next_tick_, state, health_->sigmaHorizontalM(), health_->sigmaVerticalM()});
+        logHealthChange(next_tick_);
+      }
     }
     next_tick_ += tick_period_;
   }
+}
+
+void LocalizationRun::logHealthChange(StampNs stamp) {
+  const core::HealthVerdict& verdict = health_->verdict();
+  if (verdict.state == logged_state_) return;
+  logger_.info("health {} -> {} at {} s{}{}", core::toString(logged_state_), core::toString(verdict.state),
+               formatSeconds(stamp), verdict.reason.empty() ? "" : ": ", verdict.reason);
+  logged_state_ = verdict.state;
 }
 
 }  // namespace duloc::agent

@@ -1,6 +1,7 @@
 // Runs the estimator over a stream of sensor frames (a bag, the simulator) as the vehicle would
 // live: frames in arrival order, a 100 Hz pose stream that never waits for a sweep or the IMU,
-// per-sweep health, and the processing time of every sweep.
+// per-sweep health signals, the processing time of every sweep and, when asked, the health state
+// and position sigmas of every pose (core::HealthMonitor, as the live agent reports them).
 #pragma once
 
 #include <optional>
@@ -9,6 +10,7 @@
 #include "duloc/common/logger.hpp"
 #include "duloc/common/sensor_data.hpp"
 #include "duloc/core/estimator.hpp"
+#include "duloc/core/health_monitor.hpp"
 
 namespace duloc::agent {
 
@@ -16,6 +18,16 @@ struct RunOptions {
   core::EstimatorParams estimator;
   std::optional<InitialPose> initial_pose;  ///< overrides the stream's /initialpose
   double output_rate_hz = 100.0;            ///< [Hz] of the pose stream
+  /// Set: a core::HealthMonitor on the run's prior map, and a RunSummary::pose_health row per pose.
+  std::optional<core::HealthMonitorParams> health;
+};
+
+/// The health that goes with one output pose.
+struct PoseHealth {
+  StampNs stamp = 0;  ///< the pose's
+  core::HealthState state = core::HealthState::kInitializing;
+  double sigma_h_m = 0.0;  ///< [m] one standard deviation of the horizontal position error (worst direction)
+  double sigma_v_m = 0.0;  ///< [m] ... of the vertical position error
 };
 
 struct RunSummary {
@@ -28,6 +40,7 @@ struct RunSummary {
   std::size_t cv_poses = 0;                 ///< poses predicted by the constant-velocity model
   std::size_t non_finite_points = 0;
   std::size_t empty_sweeps = 0;
+  std::vector<PoseHealth> pose_health;      ///< one per pose, in step (with RunOptions::health only)
 };
 
 /// The estimator's cost per 10 Hz sensor period [ms]: its mean CPU per used sweep plus the wall
@@ -39,7 +52,10 @@ double imuMsMean(const RunSummary& summary);
 
 class LocalizationRun {
  public:
+  /// `prior` (may be null) must outlive the run.
   LocalizationRun(const RunOptions& options, const core::PriorMap* prior, Logger logger = {});
+  LocalizationRun(const LocalizationRun&) = delete;  // the monitor refers to the estimator member
+  LocalizationRun& operator=(const LocalizationRun&) = delete;
 
   /// Where the prior map holds points, for the map-change evidence (see core::Estimator).
   void setMapOccupancy(const core::MapOccupancy* occupancy) { estimator_.setMapOccupancy(occupancy); }
@@ -51,14 +67,19 @@ class LocalizationRun {
 
   const RunSummary& summary() const { return summary_; }
   const core::Estimator& estimator() const { return estimator_; }
+  /// Null without RunOptions::health.
+  const core::HealthMonitor* health() const { return health_ ? &*health_ : nullptr; }
 
  private:
   void emitPosesUntil(StampNs arrival);
   void onSweep(const LidarSweep& sweep);
+  void logHealthChange(StampNs stamp);
 
   RunOptions options_;
   core::Estimator estimator_;
   Logger logger_;
+  std::optional<core::HealthMonitor> health_;
+  core::HealthState logged_state_ = core::HealthState::kInitializing;
   RunSummary summary_;
   StampNs next_tick_ = 0;
   StampNs tick_period_ = 10'000'000;
