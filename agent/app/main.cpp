@@ -1,11 +1,12 @@
 // duloc-agent (offline): localizes one vehicle from a rosbag2 bag against a prior-map tile store
-// and writes the 100 Hz T_map_imu trajectory (TUM) and run statistics.
+// and writes the 100 Hz T_map_imu trajectory (TUM), run statistics and the per-pose health.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -23,6 +24,7 @@
 #include "duloc/map_service/dds_qos.hpp"
 #include "agent_files.hpp"
 #include "evidence_csv.hpp"
+#include "health_csv.hpp"
 #include "live_agent.hpp"
 
 namespace {
@@ -40,6 +42,7 @@ struct Options {
   std::string initial_pose;
   std::string log_level = "info";
   std::string evidence_out;
+  std::string health_out;
   /// [m] grid of the map-change evidence; the command line's overrides estimator.yaml's
   std::optional<double> evidence_cell_m;
   /// points per thinned sweep (the estimator's soft budget; 0: none); overrides estimator.yaml's
@@ -80,6 +83,18 @@ duloc::core::EstimatorParams estimatorParams(const Options& options, const duloc
   return params;
 }
 
+/// Poses per health state, every state named (as the --health-out file spells them).
+std::map<std::string, std::size_t> poseStates(const std::vector<duloc::agent::PoseHealth>& rows) {
+  using duloc::core::HealthState;
+  std::map<std::string, std::size_t> counts;
+  for (const HealthState state : {HealthState::kInitializing, HealthState::kTracking, HealthState::kDegraded,
+                                  HealthState::kCvFallback, HealthState::kLost}) {
+    counts[duloc::agent_app::toCsvName(state)] = 0;
+  }
+  for (const auto& row : rows) ++counts[duloc::agent_app::toCsvName(row.state)];
+  return counts;
+}
+
 void writeStats(const std::string& path, const duloc::agent::LocalizationRun& run, const std::string& mode) {
   const auto& summary = run.summary();
   const auto& counters = run.estimator().counters();
@@ -108,6 +123,7 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"rss_mb", peakRssMb()},
       {"poses", summary.poses.size()},
       {"cv_poses", summary.cv_poses},
+      {"pose_states", poseStates(summary.pose_health)},
       {"points_mean", points / n},
       {"voxel_size_mean_m", voxel / n},
       {"prior_matches_mean", prior / n},
@@ -133,6 +149,10 @@ int run(const Options& options) {
   run_options.estimator = estimatorParams(options, calibration, logger);
   const std::string mode = duloc::config::matchModeName(run_options.estimator.mode);
   if (!options.initial_pose.empty()) run_options.initial_pose = parseInitialPose(options.initial_pose);
+  run_options.health = duloc::core::HealthMonitorParams{};  // the live agent's rules and map check
+  if (!options.health_out.empty() && !std::ofstream(options.health_out, std::ios::app)) {
+    throw std::runtime_error("cannot open '" + options.health_out + "' for --health-out");  // before the run
+  }
   duloc::core::PriorMap prior;
   std::optional<duloc::core::MapOccupancy> occupancy;
   {  // lio mode also starts from the prior map (the start-pose refinement), then runs as odometry
@@ -163,6 +183,11 @@ int run(const Options& options) {
     duloc::agent_app::writeEvidenceCsv(options.evidence_out, localization.summary().reports,
                                        run_options.estimator.evidence_cell);
   }
+  if (!options.health_out.empty()) {
+    duloc::agent_app::writeHealthCsv(options.health_out, localization.summary().pose_health);
+    logger.info("wrote the health of {} poses to {}; final state {}", localization.summary().pose_health.size(),
+                options.health_out, duloc::core::toString(localization.health()->verdict().state));
+  }
   return 0;
 }
 
@@ -191,6 +216,10 @@ int main(int argc, char** argv) {
   app.add_option("--initial-pose", options.initial_pose, "offline: start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");
   app.add_option("--evidence-out", options.evidence_out,
                  "offline: per-sweep map-change evidence (CSV: stamp_ns, cell_m, ix, iy, points, unexplained)");
+  app.add_option("--health-out", options.health_out,
+                 "offline: per-pose health (CSV: stamp_ns, state, sigma_h_m, sigma_v_m; one row per --out pose; state "
+                 "INITIALIZING, TRACKING, DEGRADED, CV or LOST as the live agent judges it; sigmas: one standard "
+                 "deviation of the horizontal (worst direction) and vertical position error the filter claims, m)");
   app.add_option("--evidence-cell", options.evidence_cell_m,
                  "offline: [m] edge of the evidence cells (dual mode) [default: estimator.yaml's evidence_cell, 10]")
       ->check(CLI::PositiveNumber);
@@ -208,6 +237,10 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout", live.start_timeout_s, "live: [s] for the manifest and the start tiles")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (*source) {
+    if (!options.health_out.empty()) {
+      std::cerr << "duloc-agent: --health-out is for the offline form (--bag); the live agent publishes its health\n";
+      return 2;
+    }
     live.mode = options.mode;
     live.config = options.config;
     live.estimator_config = options.estimator_config;

@@ -11,8 +11,8 @@ add_test(NAME localization_e2e_yard_real
 set_tests_properties(localization_e2e_yard_real PROPERTIES TIMEOUT 900 LABELS e2e)
 
 duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp
-               test_localization_health.cpp
-               LIBS duloc_agent_runtime duloc_sim_app)
+               test_localization_health.cpp test_health_csv.cpp
+               LIBS duloc_agent_runtime duloc_agent_app duloc_sim_app)
 
 # The agent on the fleet topics: map check, health classifier and accumulator, source specs.
 duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.cpp

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End to end on a small simulated port: survey -> prior map -> tiles -> a changed drive day with
 # traffic and an IMU dropout -> duloc-agent in dual, lio and map modes -> evaluator. Asserts the
-# dual-map accuracy and that the 100 Hz pose keeps flowing through the IMU dropout. On the ideal world
+# dual-map accuracy, that the 100 Hz pose keeps flowing through the IMU dropout and the per-pose health
+# (--health-out: one row per pose, mostly TRACKING, CV through the dropout). On the ideal world
 # (--realism ideal: exact calibration, clocks and sensors, a true survey), where the bounds are exact;
 # e2e_yard_real.sh runs the same pipeline on the realistic world.
 set -euo pipefail
@@ -18,7 +19,7 @@ cd "$work"
   --imu-dropout 15:3 --out d --log-level warn
 for mode in dual lio map; do
   "$bin/duloc-agent" --bag d/IGV01 --tiles tiles --mode "$mode" --out "est_$mode.tum" \
-    --stats "stats_$mode.json" --log-level warn
+    --stats "stats_$mode.json" --health-out "health_$mode.csv" --log-level warn
   "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est "est_$mode.tum" --json "eval_$mode.json" > /dev/null
 done
 
@@ -58,6 +59,31 @@ check(d["poses"] >= 3900, "100 Hz pose output through the IMU dropout")
 check(st["dual"]["cv_poses"] >= 250, "the constant-velocity model carried the dropout")
 check(ev["map"]["ate_mean_m"] <= 0.10, "map mode ATE mean <= 0.10 m")
 check(ev["lio"]["poses"] >= 3900, "lio mode runs the whole drive")
+# --health-out: one row per TUM pose (same stamps), the file's state names, finite positive sigmas.
+import csv, math
+allowed = {"INITIALIZING", "TRACKING", "DEGRADED", "CV", "LOST"}
+for m in ev:
+    with open(f"health_{m}.csv") as f:
+        header = f.readline().strip()
+        rows = list(csv.reader(f))
+    stamps = [l.split()[0].replace(".", "") for l in open(f"est_{m}.tum") if l.strip() and not l.startswith("#")]
+    check(header == "stamp_ns,state,sigma_h_m,sigma_v_m", f"{m}: health header")
+    check([r[0] for r in rows] == stamps, f"{m}: one health row per TUM pose ({len(rows)} rows, {len(stamps)} poses)")
+    check(all(r[1] in allowed for r in rows), f"{m}: health states from {sorted(allowed)}")
+    check(all(math.isfinite(float(v)) and float(v) > 0.0 for r in rows for v in r[2:4]), f"{m}: sigmas finite and > 0")
+    counts = {s: sum(r[1] == s for r in rows) for s in allowed}
+    check(st[m]["pose_states"] == counts, f"{m}: --stats pose_states match the file")
+    print(f"{m:5s} health: " + ", ".join(f"{s} {n}" for s, n in sorted(counts.items()) if n) +
+          f"; sigma_h median {sorted(float(r[2]) for r in rows)[len(rows) // 2]:.4f} m")
+    if m == "dual":
+        # The IMU dropout at 15 s for 3 s is CV, then DEGRADED while the 2 s rate window refills and
+        # for the 2 s a recovery must last; everywhere else the healthy drive is TRACKING.
+        t0 = int(rows[0][0])
+        outside = [r for r in rows if not 14.5e9 <= int(r[0]) - t0 <= 22.5e9]
+        check(counts["TRACKING"] >= 0.8 * len(rows), "dual: mostly TRACKING")
+        check(all(r[1] == "TRACKING" for r in outside), "dual: TRACKING away from the IMU dropout")
+        check(counts["CV"] >= 0.8 * st[m]["cv_poses"], "dual: CV while the constant-velocity model carried the dropout")
+        check(counts["LOST"] == 0, "dual: never LOST")
 print(f"rough start (1.45 m, 2.5 deg off): ATE mean {rough['ate_mean_m']:.3f} max {rough['ate_max_m']:.3f} m")
 check(rough["ate_mean_m"] <= 0.05 and rough["ate_max_m"] <= 0.25, "a start pose 1.45 m / 2.5 deg off is found (without the grid search it diverges)")
 if failures:
