@@ -109,6 +109,14 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
     voxel += report.voxel_size;
   }
   const double n = std::max<double>(1.0, static_cast<double>(summary.reports.size()));
+  nlohmann::json heads = nlohmann::json::array();
+  for (const auto& head : run.estimator().headCorrections()) {
+    heads.push_back({{"rotation_rad", {head.rotation.x(), head.rotation.y(), head.rotation.z()}},
+                     {"translation_m", {head.translation.x(), head.translation.y(), head.translation.z()}},
+                     {"sigma", std::vector<double>(head.sigma.data(), head.sigma.data() + 6)},
+                     {"steps", head.steps},
+                     {"rejected", head.rejected}});
+  }
   const nlohmann::json json = {
       {"mode", mode},
       {"frames", summary.reports.size()},
@@ -134,7 +142,8 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"imu_out_of_order", counters.imu_out_of_order},
       {"imu_late_used", counters.imu_late_used},
       {"sweeps_skipped", counters.sweeps_skipped},
-      {"cv_sweeps", counters.cv_sweeps}};
+      {"cv_sweeps", counters.cv_sweeps},
+      {"head_calibration", heads}};
   std::ofstream out(path);
   out << json.dump(1) << '\n';
   if (!out) throw std::runtime_error("cannot write '" + path + "'");

@@ -19,6 +19,18 @@ void applyCalibration(core::EstimatorParams& params, const VehicleCalibration& c
   // density [rad/s^2/sqrt(Hz), m/s^3/sqrt(Hz)] is the process density unchanged.
   params.process.gyro_bias_walk = imu.gyro_bias_random_walk;
   params.process.accel_bias_walk = imu.accel_bias_random_walk;
+  // Which rings of the fused sweep are whose (HeadFusion's order), with the nominal mounts the
+  // filter's head calibration starts from.
+  params.heads.clear();
+  int first_ring = 0;
+  for (const LidarHeadCalibration& head : calibration.heads) {
+    core::HeadMount mount;
+    mount.first_ring = static_cast<std::uint16_t>(first_ring);
+    mount.rings = static_cast<std::uint16_t>(head.rings);
+    mount.T_base_head = head.T_base_head;
+    params.heads.push_back(mount);
+    first_ring += head.rings;
+  }
 }
 
 }  // namespace duloc::config

@@ -47,6 +47,9 @@ class FieldReader {
       values[i] = read[i];
     }
   }
+  void flag(const char* key, bool& value, const char*) {
+    if (map_->has(key)) value = map_->boolean(key);
+  }
   void mode(const char* key, core::MatchMode& value, const char*) {
     if (!map_->has(key)) return;
     const std::string name = map_->text(key);
@@ -82,6 +85,9 @@ class FieldWriter {
   }
   void numbers(const char* key, double* values, std::size_t n, Check, const char* comment) {
     out_.list(key, std::vector<double>(values, values + n), comment);
+  }
+  void flag(const char* key, bool& value, const char* comment) {
+    out_.scalar(key, value ? "true" : "false", comment);
   }
   void mode(const char* key, core::MatchMode& value, const char* comment) {
     out_.scalar(key, matchModeName(value), comment);

@@ -10,7 +10,7 @@ namespace duloc::config {
 
 /// V has section(key, comment, fn), number(key, double&, Check, comment),
 /// count(key, integral&, min, max, comment), numbers(key, double*, n, Check, comment),
-/// mode(key, MatchMode&, comment) and transform(key, Isometry3d&, comment).
+/// flag(key, bool&, comment), mode(key, MatchMode&, comment) and transform(key, Isometry3d&, comment).
 template <class V>
 void visitEstimatorFields(V& v, core::EstimatorParams& p) {
   using C = Check;
@@ -42,6 +42,25 @@ void visitEstimatorFields(V& v, core::EstimatorParams& p) {
     v.number("accel_saturation", p.imu.accel_saturation, C::kPositive, "[m/s^2]");
     v.number("chi2_gate", p.imu.chi2_gate, C::kPositive, "normalised innovation above it: a glitch, rejected");
   });
+  v.section("imu_noise", "the IMU's noise measured from its readings (vibration); never below imu's", [&] {
+    v.flag("enabled", p.imu_noise.enabled, "false: the datasheet figures alone");
+    v.number("mean_time_s", p.imu_noise.mean_time_s, C::kPositive, "[s] running mean (high-pass corner ~0.8 Hz)");
+    v.number("variance_time_s", p.imu_noise.variance_time_s, C::kPositive, "[s] variance average");
+    v.number("max_gap_s", p.imu_noise.max_gap_s, C::kPositive, "[s] a longer gap restarts the running mean");
+  });
+  v.section("head_calibration", "each head's mount refined online against the prior map", [&] {
+    auto& h = p.head_calibration;
+    v.flag("enabled", h.enabled, "false: vehicle.yaml's nominal head mounts as they are");
+    v.count("period_sweeps", h.period_sweeps, 1, 1000, "a calibration step every n-th sweep");
+    v.number("forgetting", h.forgetting, C::kPositive, "weight of the past per step, (0, 1]");
+    v.number("prior_rotation", h.prior_rotation, C::kPositive, "[rad] 1 sigma per axis of the build tolerance");
+    v.number("prior_translation", h.prior_translation, C::kPositive, "[m] 1 sigma per axis (when estimated)");
+    v.flag("estimate_translation", h.estimate_translation, "also the heads' translations (common part unobservable)");
+    v.number("gate", h.gate, C::kPositive, "[m] farther points from their prior-map plane are not used");
+    v.count("min_points", h.min_points, 6, 1000000, "per head and step; fewer: the step is skipped");
+    v.number("max_rotation", h.max_rotation, C::kPositive, "[rad] a larger correction is refused");
+    v.number("max_translation", h.max_translation, C::kPositive, "[m] a larger correction is refused");
+  });
   v.section("update", "the iterated LiDAR update (eq. (7))", [&] {
     v.count("max_iterations", p.update.max_iterations, 1, 100, "re-associations per sweep");
     v.number("converged_rotation", p.update.converged_rotation, C::kPositive, "[rad] step below this: converged");
@@ -66,7 +85,8 @@ void visitEstimatorFields(V& v, core::EstimatorParams& p) {
     v.number("accel_bias", p.initial.accel_bias, C::kPositive, "[m/s^2]");
     v.number("gravity", p.initial.gravity, C::kPositive, "[rad] of direction");
     v.number("extrinsic_rotation", p.initial.extrinsic_rotation, C::kPositive, "[rad]");
-    v.number("extrinsic_translation", p.initial.extrinsic_translation, C::kPositive, "[m]");
+    v.number("extrinsic_translation", p.initial.extrinsic_translation, C::kPositive,
+             "[m] held near the drawing's (barely observable)");
   });
   v.count("initial_refine_iterations", p.initial_refine_iterations, 1, 1000,
           "iterations of the first prior-map refinement of the start pose");

@@ -22,6 +22,22 @@ imu:                                      # the IMU as a measurement (eqs. (8)-(
   gyro_saturation: 8.7                    # [rad/s] readings at or beyond are dropped
   accel_saturation: 78.0                  # [m/s^2]
   chi2_gate: 10000.0                      # normalised innovation above it: a glitch, rejected
+imu_noise:                                # the IMU's noise measured from its readings (vibration); never below imu's
+  enabled: true                           # false: the datasheet figures alone
+  mean_time_s: 0.2                        # [s] running mean (high-pass corner ~0.8 Hz)
+  variance_time_s: 2.0                    # [s] variance average
+  max_gap_s: 0.1                          # [s] a longer gap restarts the running mean
+head_calibration:                         # each head's mount refined online against the prior map
+  enabled: true                           # false: vehicle.yaml's nominal head mounts as they are
+  period_sweeps: 5                        # a calibration step every n-th sweep
+  forgetting: 0.995                       # weight of the past per step, (0, 1]
+  prior_rotation: 0.005                   # [rad] 1 sigma per axis of the build tolerance
+  prior_translation: 0.03                 # [m] 1 sigma per axis (when estimated)
+  estimate_translation: false             # also the heads' translations (common part unobservable)
+  gate: 0.3                               # [m] farther points from their prior-map plane are not used
+  min_points: 50                          # per head and step; fewer: the step is skipped
+  max_rotation: 0.035                     # [rad] a larger correction is refused
+  max_translation: 0.15                   # [m] a larger correction is refused
 update:                                   # the iterated LiDAR update (eq. (7))
   max_iterations: 4                       # re-associations per sweep
   converged_rotation: 0.0001              # [rad] step below this: converged
@@ -44,7 +60,7 @@ initial:                                  # one standard deviation of the initia
   accel_bias: 0.1                         # [m/s^2]
   gravity: 0.005                          # [rad] of direction
   extrinsic_rotation: 0.005               # [rad]
-  extrinsic_translation: 0.02             # [m]
+  extrinsic_translation: 0.0001           # [m] held near the drawing's (barely observable)
 initial_refine_iterations: 15             # iterations of the first prior-map refinement of the start pose
 initial_search_radius: 1.6                # [m] start pose searched on the prior map within this radius
 initial_search_step: 0.4                  # [m] grid of that search

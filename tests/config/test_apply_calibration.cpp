@@ -64,5 +64,25 @@ TEST(ApplyCalibration, NominalDatasheetGivesTheBuiltInFilterNoise) {
   EXPECT_NEAR(p.imu.accel_noise, core::ImuMeasurementParams{}.accel_noise, 1e-15);
 }
 
+TEST(ApplyCalibration, HeadsBecomeRingRangesWithTheirNominalMounts) {
+  VehicleCalibration c = calibration();
+  LidarHeadCalibration front;
+  front.rings = 16;
+  front.T_base_head = Eigen::Translation3d(7.2, 1.3, 1.05) * Eigen::AngleAxisd(0.78, Eigen::Vector3d::UnitZ());
+  LidarHeadCalibration rear;
+  rear.rings = 32;
+  rear.T_base_head = Eigen::Translation3d(-7.2, -1.3, 1.05) * Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ());
+  c.heads = {front, rear};
+  core::EstimatorParams p;
+  p.heads.resize(5);  // replaced, not appended to
+  applyCalibration(p, c);
+  ASSERT_EQ(p.heads.size(), 2U);
+  EXPECT_EQ(p.heads[0].first_ring, 0);
+  EXPECT_EQ(p.heads[0].rings, 16);
+  EXPECT_EQ(p.heads[1].first_ring, 16);  // HeadFusion puts head h's rings after head h-1's
+  EXPECT_EQ(p.heads[1].rings, 32);
+  EXPECT_TRUE(p.heads[1].T_base_head.isApprox(rear.T_base_head, 1e-12));
+}
+
 }  // namespace
 }  // namespace duloc::config

@@ -25,6 +25,8 @@ core::EstimatorParams everyFieldChanged() {
   p.late_sweep_tolerance = 0.06;
   p.process = {2.1, 8.1, 2.1e-5, 4.1e-4, 0.31, 0.11};
   p.imu = {0.011, 0.16, 8.0, 70.0, 2e4};
+  p.imu_noise = {false, 0.3, 3.0, 0.2};
+  p.head_calibration = {false, 4, 0.99, 0.006, 0.04, true, 0.25, 60, 0.03, 0.1};
   p.update.max_iterations = 5;
   p.update.converged_rotation = 2e-4;
   p.update.converged_translation = 2e-3;

@@ -12,7 +12,11 @@
 namespace duloc::core {
 
 Estimator::Estimator(const EstimatorParams& params, const PriorMap* prior)
-    : params_(params), prior_(prior), local_map_(params.local_map) {
+    : params_(params),
+      prior_(prior),
+      local_map_(params.local_map),
+      imu_noise_(params.imu_noise, datasheetSigma(params.imu)),
+      head_calibrator_(params.head_calibration, params.heads) {
   params_.validate();
 }
 
@@ -46,6 +50,7 @@ void Estimator::processImu(const ImuSample& sample) {
     ++counters_.imu_duplicate;
     return;
   }
+  const ImuSigma& sigma = imu_noise_.update(sample.stamp, sample.angular_velocity, sample.linear_acceleration);
   if (!initialized_) {
     startup_imu_.push_back(sample);
     if (startup_imu_.size() > 400) startup_imu_.erase(startup_imu_.begin());
@@ -62,7 +67,7 @@ void Estimator::processImu(const ImuSample& sample) {
   } else {
     propagateTo(sample.stamp);
   }
-  const ImuUpdateResult result = updateWithImu(x_, P_, sample.angular_velocity, sample.linear_acceleration, params_.imu);
+  const ImuUpdateResult result = updateWithImu(x_, P_, sample.angular_velocity, sample.linear_acceleration, params_.imu, sigma);
   if (result.rejected) {
     ++counters_.imu_gated;
   } else {
@@ -83,6 +88,7 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   PreprocessParams thinning = params_.preprocess;
   thinning.voxel_size = voxel_size_ > 0.0 ? voxel_size_ : params_.preprocess.voxel_size;
   PreprocessedSweep input = preprocessSweep(sweep, thinning);
+  head_calibrator_.correct(input.points);  // each head's mount as calibrated so far, before deskewing
   voxel_size_ = nextVoxelSize(thinning.voxel_size, input.points.size(), params_.preprocess);
   StampNs end_stamp = sweep.stamp + fromSeconds(input.end_time);
   // IMU samples stamped after the sweep's last point may already be in (same arrival time): then
@@ -118,6 +124,7 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   report.update = iteratedUpdate(
       x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); }, params_.update);
   if (params_.mode == MatchMode::kDual) report.change_evidence = matcher.changeEvidence(x_);
+  if (prior != nullptr) head_calibrator_.observe(x_, input.points, *prior, params_.prior_sigma);
   if (local != nullptr) insertIntoLocalMap(input.points, ++frame_);
 
   history_ = StateHistory();

@@ -36,6 +36,8 @@ void EstimatorParams::validate() const {
           "must be > 0 s and >= 0 m/s");
   require(recovery_step > 0.05 && recovery_max_radius >= 0.0 && recovery_max_radius <= 20.0,
           "recovery_step/recovery_max_radius", "must be > 0.05 m and within 0..20 m");
+  core::validate(imu_noise);
+  core::validate(head_calibration);
   local_map.validate();
   local_plane.validate();
 }

@@ -23,8 +23,19 @@ Eigen::Matrix<double, 6, ErrorIndex::kDim> imuJacobian() {
   return H;
 }
 
+ImuSigma datasheetSigma(const ImuMeasurementParams& params) {
+  ImuSigma sigma;
+  sigma << Eigen::Vector3d::Constant(params.gyro_noise), Eigen::Vector3d::Constant(params.accel_noise);
+  return sigma;
+}
+
 ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
                               const ImuMeasurementParams& params) {
+  return updateWithImu(x, P, w_m, a_m, params, datasheetSigma(params));
+}
+
+ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
+                              const ImuMeasurementParams& params, const ImuSigma& sigma) {
   // At most 6 rows: fixed-capacity matrices, no heap per sample (100 Hz).
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
   using RowsByState = Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim, Eigen::RowMajor, 6, ErrorIndex::kDim>;
@@ -49,8 +60,7 @@ ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w
   for (int i = 0; i < m; ++i) {
     r(i) = r_full(rows[i]);
     H.row(i) = H_full.row(rows[i]);
-    const double sigma = rows[i] < 3 ? params.gyro_noise : params.accel_noise;
-    noise_var(i) = sigma * sigma;
+    noise_var(i) = sigma(rows[i]) * sigma(rows[i]);
   }
   const RowsByState HP = H * P;  // = (P H^T)^T, P symmetric
   Square S = HP * H.transpose();

@@ -152,7 +152,7 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
   out.points.reserve(kept.size());
   for (const std::uint32_t index : kept) {
     const LidarPoint& point = sweep.points[index];
-    out.points.push_back({Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time)});
+    out.points.push_back({Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time), point.ring});
   }
   return out;
 }

@@ -13,6 +13,7 @@
 
 #include "duloc/common/sensor_data.hpp"
 #include "duloc/core/estimator_params.hpp"
+#include "duloc/core/imu_noise_estimator.hpp"
 #include "duloc/core/local_map.hpp"
 #include "duloc/core/motion_compensation.hpp"
 #include "duloc/core/prior_map.hpp"
@@ -81,6 +82,10 @@ class Estimator {
   StampNs time() const { return t_; }
   const InputCounters& counters() const { return counters_; }
   const LocalMap& localMap() const { return local_map_; }
+  /// [rad/s, m/s^2] the std per axis the IMU measurement uses now (ImuNoiseEstimator).
+  const ImuSigma& imuSigma() const { return imu_noise_.sigma(); }
+  /// Each head's mount correction so far (empty without head calibration).
+  const std::vector<HeadCorrection>& headCorrections() const { return head_calibrator_.corrections(); }
   /// The deskewed, thinned points (`lidar` frame at the sweep end) of the last used sweep, for
   /// checks that need the sweep itself (the prior-map consistency check).
   const std::vector<TimedPoint>& lastSweepPoints() const { return last_sweep_points_; }
@@ -102,6 +107,8 @@ class Estimator {
   const PriorMap* prior_;
   const MapOccupancy* occupancy_ = nullptr;
   LocalMap local_map_;
+  ImuNoiseEstimator imu_noise_;
+  HeadCalibrator head_calibrator_;
   State x_;
   ErrorMatrix P_ = ErrorMatrix::Identity();
   StampNs t_ = 0;

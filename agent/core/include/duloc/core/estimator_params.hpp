@@ -4,7 +4,11 @@
 
 #include <Eigen/Geometry>
 
+#include <vector>
+
+#include "duloc/core/head_calibrator.hpp"
 #include "duloc/core/imu_measurement.hpp"
+#include "duloc/core/imu_noise_estimator.hpp"
 #include "duloc/core/iterated_update.hpp"
 #include "duloc/core/local_map.hpp"
 #include "duloc/core/local_map_plane.hpp"
@@ -33,7 +37,10 @@ struct InitialUncertainty {
   double accel_bias = 0.1;        ///< [m/s^2]
   double gravity = 0.005;         ///< [rad] of direction
   double extrinsic_rotation = 0.005;     ///< [rad]
-  double extrinsic_translation = 0.02;   ///< [m]
+  /// [m] The lever arm is held near the drawing's: on a vehicle that hardly pitches or rolls it is
+  /// barely observable, and an estimate wanders with the reported IMU position (measured:
+  /// docs/BENCHMARKS.md). A larger value lets the filter estimate it.
+  double extrinsic_translation = 1e-4;
 };
 
 struct EstimatorParams {
@@ -47,6 +54,8 @@ struct EstimatorParams {
   double late_sweep_tolerance = 0.05;  ///< [s] a sweep ending this much before the filter time is still used
   ProcessNoise process;
   ImuMeasurementParams imu;
+  /// The IMU's noise measured from its readings (vibration), never below imu's datasheet figures.
+  ImuNoiseEstimatorParams imu_noise;
   IteratedUpdateParams update;         ///< the LiDAR update
   PreprocessParams preprocess;
   InitialUncertainty initial;
@@ -72,6 +81,10 @@ struct EstimatorParams {
   int local_neighbours = 5;            ///< k of the local plane fit (FAST-LIO)
   double local_max_neighbour_distance = 0.7;  ///< [m] farther neighbours make no plane
   LocalMapParams local_map;
+  /// The fused sweep's heads (ring ranges, nominal mounts): from vehicle.yaml at the edge. Empty
+  /// (a bag's single fused /lidar/points): no head calibration.
+  std::vector<HeadMount> heads;
+  HeadCalibrationParams head_calibration;  ///< each head's mount refined online against the prior map
   PlaneFitParams local_plane;          ///< a neighbour 0.1 m off the fitted plane rejects it
   double reassociate_translation = 0.10;  ///< [m] iterate moved more: associate again
   double reassociate_rotation = 0.010;    ///< [rad]

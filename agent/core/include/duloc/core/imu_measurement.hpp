@@ -30,7 +30,17 @@ struct ImuUpdateResult {
   bool rejected = false;      ///< gated out
 };
 
+/// Per-axis std of one reading: gyro (rad/s) in the head, accelerometer (m/s^2) in the tail.
+using ImuSigma = Eigen::Matrix<double, 6, 1>;
+
+/// The params' gyro_noise and accel_noise on their three axes each.
+ImuSigma datasheetSigma(const ImuMeasurementParams& params);
+
 /// One EKF update of x and P with the reading (eq. (12)); linear in the error state, so one step is exact.
+/// The reading's noise std per axis is `sigma` (see ImuNoiseEstimator).
+ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
+                              const ImuMeasurementParams& params, const ImuSigma& sigma);
+/// ... with the params' datasheet noise.
 ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
                               const ImuMeasurementParams& params);
 

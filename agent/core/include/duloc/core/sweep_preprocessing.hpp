@@ -26,6 +26,7 @@ struct PreprocessParams {
 struct TimedPoint {
   Eigen::Vector3d p_lidar = Eigen::Vector3d::Zero();  ///< [m]
   double time = 0.0;  ///< [s] after the sweep stamp
+  std::uint16_t ring = 0;  ///< the point's laser in the fused sweep (which head took it: HeadMount)
 };
 
 struct PreprocessedSweep {
