@@ -5,10 +5,14 @@
 # the simulator wrote (nominal: the true mounts, clocks and sensor errors differ) -> evaluator
 # against the true pose and the RTK reference. Asserts the pipeline holds together on a world that
 # hands the product no truth; the accuracy bounds are loose (the realistic figures are in
-# docs/BENCHMARKS.md), tight enough that a frame, clock or calibration mix-up fails.
+# docs/BENCHMARKS.md), tight enough that a frame, clock or calibration mix-up fails. Then the
+# integrity of what the agent says of itself (--health-out, scored by tools/bench/integrity.py):
+# on a day whose every container slot changed, with a 12 s LiDAR blackout, in dual and lio mode,
+# no pose may read TRACKING while it is more than 1 m off, and the blackout's excursion is LOST.
 set -euo pipefail
 bin=$1
 python=$2
+integrity=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../tools/bench" && pwd)/integrity.py
 work=$(mktemp -d "${TMPDIR:-/tmp}/duloc_e2e_real_XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -33,6 +37,14 @@ for mode in dual map; do
   "$bin/duloc-eval" --gt d/IGV01/reference_rtk.tum --est "est_$mode.tum" --max-gt-gap 0.5 \
     --json "eval_rtk_$mode.json" > /dev/null
 done
+"$bin/duloc-sim" drive --world yard --seed 21 --day-seed 9 --vehicles 1 --duration 45 --changed 1.0 --dynamic 5 \
+  --lidar-dropout 20:12 --out c --log-level warn
+for mode in dual lio; do
+  "$bin/duloc-agent" --bag c/IGV01 --tiles tiles --mode "$mode" --out "int_$mode.tum" --health-out "int_$mode.csv" \
+    --log-level warn
+  "$python" "$integrity" --gt c/IGV01/ground_truth.tum --est "int_$mode.tum" --health "int_$mode.csv" \
+    --json "integrity_$mode.json" > /dev/null
+done
 
 "$python" - <<'PY'
 import json, sys, yaml
@@ -55,14 +67,26 @@ def check(ok, what):
 check("/ins/odom" in json.dumps(json.load(open("map_report.json"))), "the map was built from /ins/odom")
 check(score["p50_m"] <= 0.10, "map points lie within 0.10 m (p50) of the true surfaces")
 d = ev["dual"]
-check(d["ate_mean_m"] <= 0.40, "dual ATE mean <= 0.40 m on the real world")
-check(d["ate_max_m"] <= 1.0, "dual ATE max <= 1.0 m on the real world")
+check(d["ate_mean_m"] <= 0.10, "dual ATE mean <= 0.10 m on the real world")
+check(d["ate_max_m"] <= 0.35, "dual ATE max <= 0.35 m on the real world")
+check(d["lateral_max_m"] <= 0.20, "dual lateral max <= 0.20 m on the real world")
 check(d["poses"] >= 3900, "100 Hz pose output for the whole 40 s drive")
 check(abs(rtk["dual"]["ate_mean_m"] - d["ate_mean_m"]) <= 0.15,
       "the RTK reference scores the estimate within 0.15 m of the truth")
 # The file the agent read is the nominal one: the drawing's values, not this vehicle's truth.
 check(abs(nominal["imu"]["T_base_imu"]["translation"][0] - 0.6) < 1e-9, "vehicle.yaml holds the nominal IMU mount")
 check("realism" in json.dumps(world), "world.json records the realism it drew")
+for m in ("dual", "lio"):
+    i = json.load(open(f"integrity_{m}.json"))
+    print(f"{m:4s} integrity (changed 1.0, 12 s LiDAR blackout): states {i['states']}, TRACKING over 1 m "
+          f"{i['tracking_over_1m']}, 3-sigma coverage {i['coverage_3sigma']:.3f}, excursions over 0.5 m "
+          f"{i['excursions']} ({i['late_excursions']} not flagged within 2 s)")
+    check(i["tracking_over_1m"] == 0, f"{m}: no TRACKING pose more than 1 m off")
+    check(i["late_excursions"] == 0, f"{m}: every excursion beyond 0.5 m DEGRADED or LOST within 2 s")
+    check(i["states"].get("LOST", 0) + i["states"].get("DEGRADED", 0) >= 100,
+          f"{m}: the blackout is reported (DEGRADED or LOST)")
+    check(i["poses_scored"] >= 4000, f"{m}: health rows for the whole drive")
+check(json.load(open("integrity_dual.json"))["coverage_3sigma"] >= 0.95, "dual: the 3-sigma bound covers the error")
 if failures:
     sys.exit("FAILED: " + "; ".join(failures))
 print("e2e (real world): all checks passed")

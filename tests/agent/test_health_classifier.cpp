@@ -109,6 +109,39 @@ TEST(HealthClassifier, ImuSilenceIsCvFallbackAtOnceAndEndsAtOnce) {
   EXPECT_EQ(classifier.update(healthy(1.1)).state, HealthState::kTracking);
 }
 
+TEST(HealthClassifier, APoseNoMapCheckConfirmsIsDegradedThenLost) {
+  // Metres off, no sweep point finds a prior-map plane within the check's gate: the check is not
+  // valid, so no offset rule fires; the time since the last valid check does.
+  HealthClassifier classifier;
+  feed(classifier, 0.0, 1.0, healthy);
+  auto unconfirmed = [](double t0) {
+    return [t0](double t) {
+      HealthInput in = healthy(t);
+      in.map_check_valid = false;
+      in.seconds_unconfirmed = t - t0;
+      return in;
+    };
+  };
+  EXPECT_EQ(feed(classifier, 1.0, 2.0, unconfirmed(1.0)).state, HealthState::kTracking);  // one missed check is not news
+  const HealthVerdict degraded = feed(classifier, 2.0, 3.5, unconfirmed(1.0));
+  EXPECT_EQ(degraded.state, HealthState::kDegraded);
+  EXPECT_NE(degraded.reason.find("not confirmed"), std::string::npos) << degraded.reason;
+  const HealthVerdict lost = feed(classifier, 3.5, 4.5, unconfirmed(1.0));
+  EXPECT_EQ(lost.state, HealthState::kLost);
+  EXPECT_NE(lost.reason.find("no valid map check"), std::string::npos) << lost.reason;
+  // It stays LOST for as long as nothing confirms it, and recovers after a confirmed stretch.
+  EXPECT_EQ(feed(classifier, 4.5, 30.0, unconfirmed(1.0)).state, HealthState::kLost);
+  EXPECT_EQ(feed(classifier, 30.0, 33.0, healthy).state, HealthState::kTracking);
+  // Without a prior map (seconds_unconfirmed < 0) the rule says nothing.
+  HealthClassifier without_map;
+  EXPECT_EQ(feed(without_map, 0.0, 10.0, [](double t) {
+              HealthInput in = healthy(t);
+              in.map_check_valid = false;
+              return in;
+            }).state,
+            HealthState::kTracking);
+}
+
 TEST(HealthClassifier, NoSweepForASecondIsLostAtOnce) {
   HealthClassifier classifier;
   feed(classifier, 0.0, 1.0, healthy);

@@ -137,11 +137,42 @@ TEST(PoseSigma, FromAKnownCovariance) {
   EXPECT_NEAR(yawSigmaRad(P), 0.02, 1e-12);
 }
 
-TEST(PoseSigma, TheMonitorReportsTheEstimatorsCovariance) {
+TEST(PoseSigma, TheMonitorReportsTheEstimatorsCovarianceAndWhatItLeavesOut) {
   const Estimator estimator(EstimatorParams{}, nullptr);  // P = I before the start pose
   const HealthMonitor monitor(HealthMonitorParams{}, estimator, nullptr, MatchMode::kDual);
-  EXPECT_DOUBLE_EQ(monitor.sigmaHorizontalM(), horizontalSigmaM(estimator.covariance()));
-  EXPECT_DOUBLE_EQ(monitor.sigmaVerticalM(), 1.0);
+  const UnmodelledErrorParams u;
+  EXPECT_DOUBLE_EQ(monitor.sigmaHorizontalM(),
+                   std::sqrt(1.0 + u.map_horizontal_m * u.map_horizontal_m + u.mounts_m * u.mounts_m));
+  EXPECT_DOUBLE_EQ(monitor.sigmaVerticalM(),
+                   std::sqrt(1.0 + u.map_vertical_m * u.map_vertical_m + u.mounts_m * u.mounts_m));
+}
+
+TEST(ReportedUncertainty, AddsTheMapsTheMountsAndTheMapChecksDisagreement) {
+  ErrorMatrix P = ErrorMatrix::Zero();
+  constexpr int kP = ErrorIndex::kPosition;
+  P.block<3, 3>(kP, kP) = Eigen::Vector3d(1e-4, 4e-4, 9e-4).asDiagonal();
+  UnmodelledErrorParams u;
+  u.map_horizontal_m = 0.03;
+  u.map_vertical_m = 0.06;
+  u.mounts_m = 0.02;
+  MapCheckResult check;
+  check.valid = true;
+  check.offset_map = Eigen::Vector3d(0.3, 0.0, 0.0);
+  const Eigen::Matrix3d C = reportedPositionCovariance(P, u, &check);
+  EXPECT_NEAR(C(0, 0), 1e-4 + 9e-4 + 4e-4 + 0.09, 1e-12);
+  EXPECT_NEAR(C(1, 1), 4e-4 + 9e-4 + 4e-4, 1e-12);
+  EXPECT_NEAR(C(2, 2), 9e-4 + 36e-4 + 4e-4, 1e-12);
+  EXPECT_NEAR(horizontalSigmaM(C), std::sqrt(C(0, 0)), 1e-12);
+  // An invalid check (too few matches) says nothing; nor does a null one.
+  check.valid = false;
+  EXPECT_NEAR(reportedPositionCovariance(P, u, &check)(0, 0), 1e-4 + 9e-4 + 4e-4, 1e-12);
+  EXPECT_NEAR(reportedPositionCovariance(P, u, nullptr)(0, 0), 1e-4 + 9e-4 + 4e-4, 1e-12);
+  // With nothing unmodelled it is the filter's own.
+  const UnmodelledErrorParams none{0.0, 0.0, 0.0, false};
+  check.valid = true;
+  EXPECT_TRUE(reportedPositionCovariance(P, none, &check).isApprox(P.block<3, 3>(kP, kP)));
+  u.mounts_m = -1.0;
+  EXPECT_THROW(validate(u), std::invalid_argument);
 }
 
 TEST(ArrivalRate, CountsTheArrivalsOfTheWindow) {

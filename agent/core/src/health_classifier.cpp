@@ -24,6 +24,10 @@ HealthVerdict lostReason(const HealthInput& in, const HealthParams& p) {
     return {HealthState::kLost,
             fmt::format("no usable sweep for {:.1f} s", in.seconds_since_sweep)};
   }
+  if (in.seconds_unconfirmed > p.lost_unconfirmed_s) {
+    return {HealthState::kLost, fmt::format("the prior map has not confirmed the pose for {:.1f} s (no valid map check)",
+                                            in.seconds_unconfirmed)};
+  }
   if (in.position_sigma_m > p.lost_position_sigma_m) {
     return {HealthState::kLost, fmt::format("position sigma {:.2f} m > {:.2f} m",
                                             in.position_sigma_m, p.lost_position_sigma_m)};
@@ -75,6 +79,9 @@ HealthVerdict degradedReason(const HealthInput& in, const HealthParams& p) {
     return degraded(fmt::format("position sigma {:.2f} m > {:.2f} m", in.position_sigma_m,
                                 p.degraded_position_sigma_m));
   }
+  if (in.seconds_unconfirmed > p.degraded_unconfirmed_s) {
+    return degraded(fmt::format("the prior map has not confirmed the pose for {:.1f} s", in.seconds_unconfirmed));
+  }
   if (in.map_check_valid) {
     if (in.map_offset_m > p.degraded_map_offset_m) {
       return degraded(fmt::format("prior map disagrees by {:.2f} m > {:.2f} m", in.map_offset_m,
@@ -121,6 +128,8 @@ void validate(const HealthParams& p) {
   require(p.degraded_position_sigma_m < p.lost_position_sigma_m, "degraded_position_sigma_m");
   require(p.degraded_map_offset_m < p.lost_map_offset_m, "degraded_map_offset_m");
   require(p.degraded_map_yaw_rad < p.lost_map_yaw_rad, "degraded_map_yaw_rad");
+  require(p.degraded_unconfirmed_s > 0.0 && p.degraded_unconfirmed_s < p.lost_unconfirmed_s,
+          "degraded_unconfirmed_s");
   require(p.enter_worse_s >= 0.0, "enter_worse_s");
   require(p.exit_better_s >= 0.0, "exit_better_s");
 }

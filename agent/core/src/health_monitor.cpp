@@ -40,6 +40,7 @@ const HealthMonitorParams& validated(const HealthMonitorParams& params) {
 void validate(const HealthMonitorParams& params) {
   validate(params.health);
   validate(params.map_check);
+  validate(params.unmodelled);
   if (!finiteNonNegative(params.map_check_period_s)) {
     throw std::invalid_argument("HealthMonitorParams.map_check_period_s must be finite and >= 0 [s]");
   }
@@ -70,6 +71,7 @@ void HealthMonitor::onLidar(StampNs arrival) {
 
 const HealthVerdict& HealthMonitor::onSweep(const SweepReport& report) {
   if (!report.used) return classifier_.verdict();
+  if (last_valid_check_ < 0) last_valid_check_ = report.end_stamp;  // the clock starts with tracking
   if (mapCheckDue(report)) runMapCheck(report.end_stamp);
   last_update_ = report.update;
   last_sweep_end_ = report.end_stamp;
@@ -91,6 +93,7 @@ void HealthMonitor::runMapCheck(StampNs end_stamp) {
   const auto start = std::chrono::steady_clock::now();
   last_map_check_ = checkAgainstPriorMap(estimator_.lastSweepPoints(), mapImu(x), imuLidar(x),
                                          *prior_, params_.map_check);
+  if (last_map_check_.valid) last_valid_check_ = end_stamp;
   map_check_ms_.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
@@ -99,9 +102,13 @@ SensorRates HealthMonitor::rates(StampNs now) const {
   return {imu_rate_.hz(now), lidar_rate_.hz(now)};
 }
 
-double HealthMonitor::sigmaHorizontalM() const { return horizontalSigmaM(estimator_.covariance()); }
+Eigen::Matrix3d HealthMonitor::positionCovariance() const {
+  return reportedPositionCovariance(estimator_.covariance(), params_.unmodelled, &last_map_check_);
+}
 
-double HealthMonitor::sigmaVerticalM() const { return verticalSigmaM(estimator_.covariance()); }
+double HealthMonitor::sigmaHorizontalM() const { return horizontalSigmaM(positionCovariance()); }
+
+double HealthMonitor::sigmaVerticalM() const { return verticalSigmaM(positionCovariance()); }
 
 HealthInput HealthMonitor::healthInput(StampNs now) const {
   HealthInput in;
@@ -125,6 +132,8 @@ HealthInput HealthMonitor::healthInput(StampNs now) const {
     in.imu_rate_hz = in.imu_silent ? in.imu_rate_hz : imu_rate_.hz(now);  // silence is CV_FALLBACK
   }
   in.map_check_valid = last_map_check_.valid;
+  const bool checkable = prior_ != nullptr && prior_->planeCount() > 0 && last_valid_check_ >= 0;
+  in.seconds_unconfirmed = checkable ? toSeconds(now - last_valid_check_) : -1.0;
   in.map_offset_m = last_map_check_.offset_m;
   in.map_yaw_rad = last_map_check_.yaw_rad;
   in.map_inlier_ratio = last_map_check_.inlier_ratio;

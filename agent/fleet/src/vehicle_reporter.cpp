@@ -8,12 +8,13 @@ namespace duloc::agent_fleet {
 
 namespace {
 
-/// The 6x6 (position, rotation) block of the filter covariance, in the wire order.
-Eigen::Matrix<double, 6, 6> poseCovariance(const core::ErrorMatrix& P) {
+/// The 6x6 (position, rotation) pose covariance in the wire order: the reported position block
+/// (the filter's plus what it leaves out, core::reportedPositionCovariance) and the filter's rotation.
+Eigen::Matrix<double, 6, 6> poseCovariance(const core::ErrorMatrix& P, const Eigen::Matrix3d& position) {
   constexpr int kP = core::ErrorIndex::kPosition;
   constexpr int kR = core::ErrorIndex::kRotation;
   Eigen::Matrix<double, 6, 6> C;
-  C.topLeftCorner<3, 3>() = P.block<3, 3>(kP, kP);
+  C.topLeftCorner<3, 3>() = position;
   C.topRightCorner<3, 3>() = P.block<3, 3>(kP, kR);
   C.bottomLeftCorner<3, 3>() = P.block<3, 3>(kR, kP);
   C.bottomRightCorner<3, 3>() = P.block<3, 3>(kR, kR);
@@ -72,7 +73,7 @@ void VehicleReporter::onSweep(const core::SweepReport& report, double frame_ms, 
   SweepHealth health;
   health.frame_ms = frame_ms;
   health.latency_ms = latency_ms;
-  health.position_sigma_m = core::positionSigmaM(P);
+  health.position_sigma_m = core::positionSigmaM(monitor_.positionCovariance());
   health.yaw_sigma_rad = core::yawSigmaRad(P);
   health.map_check = monitor_.lastMapCheck();
   accumulator_.onSweep(report, health);
@@ -93,7 +94,7 @@ void VehicleReporter::onPose(const StampedPose& pose, bool constant_velocity) {
   const core::State& x = estimator_.state();
   estimate.v_map = x.v_map;
   estimate.w_imu = x.w_imu;
-  estimate.covariance = poseCovariance(estimator_.covariance());
+  estimate.covariance = poseCovariance(estimator_.covariance(), monitor_.positionCovariance());
   estimate.mode = modeMsg();
   estimate.state = toMsg(monitor_.verdict().state);
   msg::VehiclePose sample = fleet::toVehiclePose(estimate);

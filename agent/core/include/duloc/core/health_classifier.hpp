@@ -27,7 +27,10 @@ struct HealthParams {
   // The filter's own signals (dual and map mode: of the prior map; lio: of the local map).
   int min_matches = 60;                    ///< plane matches per sweep below this: DEGRADED
   double min_inlier_ratio = 0.5;           ///< [0, 1] inliers / matches below this: DEGRADED
-  double max_residual_rms_m = 0.15;        ///< [m] higher: DEGRADED
+  /// [m] higher: DEGRADED. The RMS over the matches inside the 0.8 m gate: 0.13-0.19 m on a right
+  /// pose on the realistic port (range noise, mixed pixels, a surveyed map), ~0.46 m for matches
+  /// spread evenly over the gate (a pose that fits nothing).
+  double max_residual_rms_m = 0.25;
   double min_position_information = 50.0;  ///< [1/m^2] H^T R^-1 H position block: DEGRADED
   double degraded_position_sigma_m = 0.3;  ///< [m] larger: DEGRADED
   double lost_position_sigma_m = 2.0;      ///< [m] larger: LOST
@@ -37,6 +40,11 @@ struct HealthParams {
   double degraded_map_yaw_rad = 0.015;  ///< [rad] (0.9 deg; 1 deg is 0.5 m at 30 m)
   double lost_map_yaw_rad = 0.03;       ///< [rad] (1.7 deg)
   double min_map_inlier_ratio = 0.3;    ///< [0, 1] of the check's points: lower is DEGRADED
+  /// [s] without a valid map check (too few of the sweep's points near any prior-map plane: the
+  /// pose is off by more than the check's gate, or off the map) this long: DEGRADED, then LOST.
+  /// Without them a filter metres off, where no check can match, would read TRACKING again.
+  double degraded_unconfirmed_s = 1.0;
+  double lost_unconfirmed_s = 3.0;
   // Hysteresis.
   double enter_worse_s = 0.3;  ///< [s] a worse judged state holds this long before it is taken
   double exit_better_s = 2.0;  ///< [s] a better judged state holds this long before it is taken
@@ -61,6 +69,8 @@ struct HealthInput {
   double lidar_rate_hz = 10.0;
   double imu_rate_hz = 100.0;
   bool map_check_valid = false;
+  /// [s] since the last valid map check (or the start of tracking); < 0: no prior map to check on
+  double seconds_unconfirmed = -1.0;
   double map_offset_m = 0.0;
   double map_yaw_rad = 0.0;
   double map_inlier_ratio = 1.0;

@@ -11,6 +11,7 @@
 #include "duloc/core/estimator.hpp"
 #include "duloc/core/health_classifier.hpp"
 #include "duloc/core/map_check.hpp"
+#include "duloc/core/reported_uncertainty.hpp"
 
 namespace duloc::core {
 
@@ -23,6 +24,8 @@ struct HealthMonitorParams {
   /// [s] of sensor time over which rates are counted: over 2 s a 10 Hz rate reads within +-0.5 Hz.
   /// Rates are judged once a whole window has passed since the first sample.
   double rate_window_s = 2.0;
+  /// What the reported uncertainty adds to the filter's covariance (reported_uncertainty.hpp).
+  UnmodelledErrorParams unmodelled;
 };
 
 /// Throws std::invalid_argument naming the first bad field.
@@ -52,9 +55,12 @@ class HealthMonitor {
   const std::vector<double>& mapCheckMs() const { return map_check_ms_; }
   /// Both rates at `now` as counted, warm or not (the 1 Hz report shows them as they are).
   SensorRates rates(StampNs now) const;
-  /// [m] one standard deviation of the estimator's horizontal position error (worst direction).
+  /// [m^2] the reported position covariance in `map`: the filter's plus what it leaves out
+  /// (reportedPositionCovariance with the last map check).
+  Eigen::Matrix3d positionCovariance() const;
+  /// [m] one standard deviation of the reported horizontal position error (worst direction).
   double sigmaHorizontalM() const;
-  /// [m] ... of its vertical position error.
+  /// [m] ... of the reported vertical position error.
   double sigmaVerticalM() const;
 
  private:
@@ -73,6 +79,7 @@ class HealthMonitor {
   MapCheckResult last_map_check_;
   std::vector<double> map_check_ms_;
   StampNs next_map_check_ = 0;
+  StampNs last_valid_check_ = -1;  ///< sweep end of the last valid map check (or the first sweep)
   UpdateReport last_update_;  ///< of the last used sweep
   StampNs last_sweep_end_ = 0;
   bool have_sweep_ = false;
