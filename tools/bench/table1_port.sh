@@ -13,6 +13,7 @@
 # The survey's map and tiles are kept in OUT_DIR and reused (use one OUT_DIR per realism). Prints
 # the table (Markdown) with the paper's rows, and writes OUT_DIR/table1.json and OUT_DIR/map_score.json.
 set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 bin=$(cd "${1:?usage: table1_port.sh BUILD_BIN OUT_DIR [DAY_SEEDS...]}" && pwd)
 out=${2:?usage: table1_port.sh BUILD_BIN OUT_DIR [DAY_SEEDS...]}
 shift 2
@@ -63,12 +64,14 @@ for seed in "${seeds[@]}"; do
   for mode in $modes; do
     log "day $seed: duloc-agent --mode $mode"
     "$bin/duloc-agent" --bag "$drive/IGV01" --tiles tiles --mode "$mode" --out "$drive/est_$mode.tum" \
-      --stats "$drive/stats_$mode.json" --log-level warn
+      --stats "$drive/stats_$mode.json" --health-out "$drive/health_$mode.csv" --log-level warn
     "$bin/duloc-eval" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
       --json "$drive/eval_$mode.json" > /dev/null
     # The RTK reference has outages of seconds: poses inside them are not scored.
     "$bin/duloc-eval" --gt "$drive/IGV01/reference_rtk.tum" --est "$drive/est_$mode.tum" --max-gt-gap 0.5 \
       --json "$drive/eval_rtk_$mode.json" > /dev/null
+    python3 "$here/integrity.py" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
+      --health "$drive/health_$mode.csv" --json "$drive/integrity_$mode.json" > /dev/null
   done
 done
 
@@ -100,5 +103,21 @@ for name, vals in (("paper Fig. 4 (d)", (0.742, 0.165, 0.236, 0.031, 0.704, 0.03
                    ("paper Fig. 4 (j)", (0.553, 0.262, 0.511, 0.116, 0.472, 0.075))):
     print(f"| {name} | DuLoc | rtk | {vals[0]:.3f} | {vals[1]:.3f} | | | {vals[2]:.3f} / {vals[3]:.3f} | "
           f"{vals[4]:.3f} / {vals[5]:.3f} | | |")
+print()
+print("Integrity (`tools/bench/integrity.py` on `--health-out`, against the truth):")
+print()
+print("| day seed | mode | TRACKING poses | TRACKING > 1 m | 3-sigma coverage | NEES in 95 % band | NEES median | "
+      "excursions > 0.5 m (late) | DEGRADED / LOST / CV poses |")
+print("|---|---|---|---|---|---|---|---|---|")
+for s in seeds:
+    for m in modes:
+        i = json.load(open(f"drive_{s}/integrity_{m}.json"))
+        st = i["states"]
+        for r in rows:
+            if r["day_seed"] == int(s) and r["mode"] == m and r["reference"] == "truth":
+                r["integrity"] = {k: v for k, v in i.items() if k != "excursion_list"}
+        print(f"| {s} | {m} | {i['tracking_poses']} | {i['tracking_over_1m']} | {100 * i['coverage_3sigma']:.2f} % | "
+              f"{100 * i['nees_in_band']:.1f} % | {i['nees_median']:.1f} | {i['excursions']} ({i['late_excursions']}) | "
+              f"{st.get('DEGRADED', 0)} / {st.get('LOST', 0)} / {st.get('CV', 0)} |")
 json.dump(rows, open("table1.json", "w"), indent=1)
 PY
