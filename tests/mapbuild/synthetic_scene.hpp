@@ -28,6 +28,14 @@ struct ScanPattern {
   float max_range = 60.0F;                           ///< [m]
 };
 
+/// Distance along the unit ray `dir` from `origin` to the first surface within `max_range`, or
+/// max_range when none; `id` receives the box hit (0: ground, 0xffffffff: none).
+float castRay(const Scene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float max_range,
+              std::uint32_t* id = nullptr);
+
+/// The pattern's ray directions in the sensor's own frame (x forward, z up), ring by ring per azimuth.
+std::vector<Eigen::Vector3f> rayDirections(const ScanPattern& pattern);
+
 /// One sweep from `origin`; `ids` receives per point the id of the box hit (0: ground).
 DeskewedSweep scan(const Scene& scene, const Eigen::Vector3f& origin, const ScanPattern& pattern,
                    std::vector<std::uint32_t>* ids = nullptr);

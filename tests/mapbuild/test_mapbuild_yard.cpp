@@ -3,54 +3,22 @@
 // report and PCD, and clear errors.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <unordered_set>
 
 #include <nlohmann/json.hpp>
 
 #include "duloc/common/tum.hpp"
 #include "duloc/mapbuild/pcd_io.hpp"
+#include "mapbuild_cli.hpp"
 
 namespace duloc::mapbuild {
 namespace {
 namespace fs = std::filesystem;
 
-int runProcess(const std::string& command, std::string* output) {
-  const fs::path log = fs::temp_directory_path() / ("duloc_mapbuild_run_" + std::to_string(::getpid()) + ".log");
-  const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (output) *output = text.str();
-  fs::remove(log);
-  return WEXITSTATUS(status);
-}
-
-/// A survey simulated in a temporary directory (removed afterwards).
-class Survey {
- public:
-  Survey() : dir_(fs::temp_directory_path() / ("duloc_mapbuild_yard_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir_);
-  }
-  ~Survey() { fs::remove_all(dir_); }
-  Survey(const Survey&) = delete;
-  Survey& operator=(const Survey&) = delete;
-  const fs::path& dir() const { return dir_; }
-
- private:
-  fs::path dir_;
-};
-
-nlohmann::json readJson(const fs::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
+using testing::readJson;
+using testing::runProcess;
 
 void checkRemoval(const fs::path& dir, const std::string& output) {
   const nlohmann::json removal = readJson(dir / "report.json").at("dynamic_removal");
@@ -219,7 +187,7 @@ void checkSameMapWithoutTruth(const fs::path& dir) {
 // 120 s of the yard at 1 sweep/s with 6 traffic vehicles: about 3.7 M points, 2 % of them on
 // moving vehicles. One test, so that the survey is simulated and mapped once.
 TEST(MapbuildYard, MapsASimulatedSurveyWithTraffic) {
-  const Survey survey;
+  const testing::ScratchSurvey survey("duloc_mapbuild_yard");
   const fs::path& dir = survey.dir();
   std::string output;
   // --realism ideal: the removal and INS figures checked here are those of the ideal world (a true

@@ -124,6 +124,16 @@ TEST_F(SurveyReaderTest, ReadsTheInsNotTheTruthAndAttachesMatchingLabelsOnly) {
   }
 }
 
+TEST_F(SurveyReaderTest, AFusedSurveyCannotBeRecalibratedByHead) {
+  writeBag(true, true, false);
+  SurveyReader reader((dir_ / "survey").string());
+  EXPECT_FALSE(reader.fusesHeads());
+  VehicleCalibration calibration;
+  calibration.heads.resize(1);
+  calibration.heads[0].topic = "/lidar/front_left/points";
+  EXPECT_THROW(reader.setCalibration(calibration), std::invalid_argument);
+}
+
 TEST(WorldLabels, MovingIdsAreTheFleetTrafficAndWorkingCranes) {
   const fs::path path = fs::temp_directory_path() / ("duloc_mapbuild_world_" + std::to_string(::getpid()) + ".json");
   {

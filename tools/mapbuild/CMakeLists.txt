@@ -1,21 +1,28 @@
 # duloc_mapbuild: the prior-map algorithm (deskew, free-space carving,
-# dynamic-point removal, interval sampling, voxel filter, scan-to-map refinement); no file I/O.
+# dynamic-point removal, interval sampling, voxel filter, scan-to-map refinement, self-calibration
+# of the heads' mounts); no file I/O.
 # duloc_mapbuild_app + duloc-mapbuild: the survey bag, labels, world.json, PCD and report around it.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters)
 
 add_library(duloc_mapbuild
+  src/calibration_samples.cpp
   src/deskew.cpp
   src/dynamic_filter.cpp
   src/free_space_grid.cpp
   src/ground_grid.cpp
+  src/head_calibrator.cpp
   src/map_builder.cpp
+  src/mount_correction.cpp
+  src/plane_adjustment.cpp
+  src/plane_moments.cpp
   src/scan_refiner.cpp
   src/voxel_filter.cpp)
 target_include_directories(duloc_mapbuild PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_mapbuild PUBLIC duloc_common Eigen3::Eigen PRIVATE pcl_common pcl_filters)
+target_link_libraries(duloc_mapbuild PUBLIC duloc_common Eigen3::Eigen PRIVATE duloc_core pcl_common pcl_filters)
 duloc_target_defaults(duloc_mapbuild)
 
 add_library(duloc_mapbuild_app
+  app/src/head_calibration_stage.cpp
   app/src/mapbuild_app.cpp
   app/src/pcd_io.cpp
   app/src/progress.cpp
@@ -25,7 +32,7 @@ add_library(duloc_mapbuild_app
 target_include_directories(duloc_mapbuild_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_link_libraries(duloc_mapbuild_app
   PUBLIC duloc_mapbuild duloc_common nlohmann_json::nlohmann_json
-  PRIVATE duloc_bag duloc_core duloc_trajectory_io pcl_common pcl_io fmt::fmt)
+  PRIVATE duloc_bag duloc_config duloc_core duloc_trajectory_io pcl_common pcl_io fmt::fmt)
 duloc_target_defaults(duloc_mapbuild_app)
 
 add_executable(duloc-mapbuild app/src/main.cpp)

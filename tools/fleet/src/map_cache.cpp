@@ -46,12 +46,18 @@ std::string cacheName(std::string realism) {
   return realism;
 }
 
+/// The survey and map recipe: raised whenever duloc-sim's survey or duloc-mapbuild change what they
+/// make, so a cache of an older recipe is built again rather than reused. 2: the map builder
+/// self-calibrates the survey's head mounts.
+constexpr int kMapRecipe = 2;
+
 }  // namespace
 
 fs::path prepareTiles(const FleetOptions& options, const Toolbox& tools, const Logger& logger,
                       const std::atomic<bool>& stop) {
   const fs::path done =
-      cacheRoot(options) / fmt::format("{}_seed{}_{}", options.world, options.seed, cacheName(options.realism));
+      cacheRoot(options) / fmt::format("{}_seed{}_{}_r{}", options.world, options.seed, cacheName(options.realism),
+                                       kMapRecipe);
   if (fs::exists(done / "tiles" / "manifest.json")) {
     logger.info("prior map of {} seed {} ({} world): cached in {}", options.world, options.seed, options.realism,
                 done.string());

@@ -1,11 +1,12 @@
 // Point-to-plane Gauss-Newton against voxel planes, with an INS prior.
 #include "duloc/mapbuild/scan_refiner.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "duloc/core/so3.hpp"
+#include "duloc/mapbuild/param_checks.hpp"
 
 namespace duloc::mapbuild {
 namespace {
@@ -13,29 +14,17 @@ namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-Eigen::Matrix3d expSo3(const Eigen::Vector3d& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-12) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
-}
-
-void requirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("RefineParams.") + field + " must be > 0, got " + std::to_string(value));
-  }
-}
-
 }  // namespace
 
 void RefineParams::validate() const {
-  requirePositive(map_voxel_m, "map_voxel_m");
-  requirePositive(max_plane_thickness_m, "max_plane_thickness_m");
-  requirePositive(max_residual_m, "max_residual_m");
-  requirePositive(residual_sigma_m, "residual_sigma_m");
-  requirePositive(huber_m, "huber_m");
-  requirePositive(prior_position_sigma_m, "prior_position_sigma_m");
-  requirePositive(prior_angle_sigma_rad, "prior_angle_sigma_rad");
-  requirePositive(convergence_m, "convergence_m");
+  requirePositive(map_voxel_m, "RefineParams", "map_voxel_m");
+  requirePositive(max_plane_thickness_m, "RefineParams", "max_plane_thickness_m");
+  requirePositive(max_residual_m, "RefineParams", "max_residual_m");
+  requirePositive(residual_sigma_m, "RefineParams", "residual_sigma_m");
+  requirePositive(huber_m, "RefineParams", "huber_m");
+  requirePositive(prior_position_sigma_m, "RefineParams", "prior_position_sigma_m");
+  requirePositive(prior_angle_sigma_rad, "RefineParams", "prior_angle_sigma_rad");
+  requirePositive(convergence_m, "RefineParams", "convergence_m");
   if (min_points_for_plane < 3) throw std::invalid_argument("RefineParams.min_points_for_plane must be >= 3");
   if (point_stride < 1 || max_iterations < 1 || min_correspondences < 6) {
     throw std::invalid_argument("RefineParams: point_stride and max_iterations must be >= 1, min_correspondences >= 6");
@@ -53,27 +42,18 @@ void ScanRefiner::addToMap(const DeskewedSweep& sweep) {
   const auto stride = static_cast<std::size_t>(params_.point_stride);
   for (std::size_t i = 0; i < sweep.size(); i += stride) {
     const VoxelKey key = voxelKeyOf(sweep.p_map[i], inverse_voxel_);
-    Voxel& voxel = voxels_[key];
-    // Relative to the corner: a kilometre of map coordinates would eat the variance's digits.
-    const Eigen::Vector3d d = sweep.p_map[i].cast<double>() - Eigen::Vector3d(key.x, key.y, key.z) * size;
-    voxel.sum += d;
-    voxel.outer += d * d.transpose();
-    ++voxel.count;
+    // Relative to the corner (plane_moments.hpp).
+    voxels_[key].moments.add(sweep.p_map[i].cast<double>() - Eigen::Vector3d(key.x, key.y, key.z) * size);
   }
 }
 
 void ScanRefiner::fitPlane(const VoxelKey& key, Voxel& voxel) const {
   voxel.planar = false;
-  if (voxel.count < static_cast<std::uint32_t>(params_.min_points_for_plane)) return;
-  const double n = static_cast<double>(voxel.count);
-  const Eigen::Vector3d mean = voxel.sum / n;
-  const Eigen::Matrix3d covariance = voxel.outer / n - mean * mean.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  // Eigenvalues ascend: the smallest is the variance across the plane.
-  const double thickness = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
-  voxel.centroid = Eigen::Vector3d(key.x, key.y, key.z) * params_.map_voxel_m + mean;
-  voxel.normal = solver.eigenvectors().col(0);
-  voxel.planar = thickness <= params_.max_plane_thickness_m && solver.eigenvalues()(1) > 16.0 * solver.eigenvalues()(0);
+  if (voxel.moments.count < static_cast<std::uint32_t>(params_.min_points_for_plane)) return;
+  const PlaneFit fit = mapbuild::fitPlane(voxel.moments);
+  voxel.centroid = Eigen::Vector3d(key.x, key.y, key.z) * params_.map_voxel_m + fit.centroid;
+  voxel.normal = fit.normal;
+  voxel.planar = fit.thickness() <= params_.max_plane_thickness_m && fit.eigenvalues(1) > 16.0 * fit.eigenvalues(0);
 }
 
 void ScanRefiner::fitPlanes() {
@@ -136,7 +116,7 @@ RefineResult ScanRefiner::align(const DeskewedSweep& sweep) {
       break;
     }
     const Vector6d delta = -H.ldlt().solve(g);
-    const Eigen::Matrix3d dR = expSo3(delta.tail<3>());
+    const Eigen::Matrix3d dR = core::expSO3(delta.tail<3>());
     R = dR * R;
     t = dR * t + delta.head<3>();
     if (delta.head<3>().norm() + 10.0 * delta.tail<3>().norm() < params_.convergence_m) break;

@@ -11,11 +11,15 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"duloc-mapbuild: the prior map from a survey bag: reference poses from the survey's RTK-INS (/ins/odom), "
-               "motion compensation, dynamic-object removal by free-space carving, interval sampling, voxel filter"};
+               "the survey vehicle's head mounts self-calibrated, motion compensation, dynamic-object removal by free-space carving, interval sampling, voxel filter"};
   duloc::mapbuild::MapBuildConfig config;
   std::string calibration_file;
   duloc::mapbuild::MapBuilderParams& builder = config.builder;
   double carve_angle_deg = builder.free_space.angular_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  duloc::mapbuild::HeadCalibrationStageParams& calibrate = config.head_calibration;
+  double calibrate_prior_deg = calibrate.solver.prior_rotation_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  bool no_calibrate = false;
+  bool rotation_only = false;
   std::string log_level = "info";
   app.add_option("--survey", config.survey_dir, "survey bag directory (DIR/survey of duloc-sim survey)")->required();
   app.add_option("--out", config.out_pcd, "map to write (binary PCD, x y z intensity, map frame)")->required();
@@ -50,10 +54,37 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ground-band", builder.dynamic.ground_band_m, "points this close above the ground are kept [m]")
       ->capture_default_str();
+  app.add_flag("--no-calibrate-heads", no_calibrate,
+               "build with the nominal head mounts of --config (skip the heads' self-calibration)");
+  app.add_option("--calibration-out", config.calibration_out,
+                 "write the survey vehicle's vehicle.yaml with the calibrated T_base_head");
+  app.add_flag("--calibrate-rotation-only", rotation_only, "calibrate the heads' rotations only (translations nominal)");
+  app.add_option("--calibrate-samples", calibrate.max_samples, "head calibration: points sampled from the survey")
+      ->capture_default_str();
+  app.add_option("--calibrate-iterations", calibrate.solver.max_iterations, "head calibration: Gauss-Newton iterations")
+      ->capture_default_str();
+  app.add_option("--calibrate-voxel", calibrate.solver.planes.voxel_m, "head calibration: plane voxel [m]")
+      ->capture_default_str();
+  app.add_option("--calibrate-prior-deg", calibrate_prior_deg, "head calibration: prior sigma of a head's rotation [deg]")
+      ->capture_default_str();
+  app.add_option("--calibrate-prior-m", calibrate.solver.prior_translation_sigma_m,
+                 "head calibration: prior sigma of a head's translation [m]")
+      ->capture_default_str();
+  app.add_option("--calibrate-kernel", calibrate.solver.planes.cauchy_m, "head calibration: final Cauchy kernel width [m]")
+      ->capture_default_str();
+  app.add_option("--calibrate-initial-kernel", calibrate.solver.initial_cauchy_m,
+                 "head calibration: Cauchy kernel width of the first iteration, halved each iteration [m]")
+      ->capture_default_str();
+  app.add_option("--calibrate-jackknife", calibrate.solver.jackknife_blocks,
+                 "head calibration: survey blocks for the jackknife sigmas (0: formal sigmas only)")
+      ->capture_default_str();
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     builder.free_space.angular_sigma_rad = carve_angle_deg * duloc::mapbuild::kRadPerDeg;
+    calibrate.enabled = !no_calibrate;
+    calibrate.solver.estimate_translation = !rotation_only;
+    calibrate.solver.prior_rotation_sigma_rad = calibrate_prior_deg * duloc::mapbuild::kRadPerDeg;
     const duloc::Logger logger(duloc::makeStderrSink(), "duloc-mapbuild", duloc::parseLogLevel(log_level));
     if (!std::filesystem::is_directory(config.survey_dir)) {  // the survey first: its vehicle.yaml is in it
       throw std::runtime_error("survey directory '" + config.survey_dir + "' does not exist");

@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "duloc/config/vehicle_config.hpp"
 #include "duloc/mapbuild/pcd_io.hpp"
 #include "duloc/mapbuild/progress.hpp"
 #include "duloc/mapbuild/removal_score.hpp"
@@ -40,6 +41,22 @@ void writeJson(const std::string& path, const nlohmann::json& json) {
   fs::rename(temp, path);
 }
 
+/// "head calibration: front_left rotation [...] deg, translation [...] mm; ...", or "" when off.
+std::string headCalibrationSummary(const nlohmann::json& calibration) {
+  if (!calibration.at("enabled").get<bool>()) return "";
+  std::string text = "head calibration (in the head frames):";
+  for (const nlohmann::json& head : calibration.at("heads")) {
+    const auto& r = head.at("rotation_rad");
+    const auto& t = head.at("translation_m");
+    text += fmt::format(" {} rotation [{:+.3f} {:+.3f} {:+.3f}] deg, translation [{:+.1f} {:+.1f} {:+.1f}] mm;",
+                        head.at("name").get<std::string>(), r[0].get<double>() / kRadPerDeg,
+                        r[1].get<double>() / kRadPerDeg, r[2].get<double>() / kRadPerDeg, 1e3 * t[0].get<double>(),
+                        1e3 * t[1].get<double>(), 1e3 * t[2].get<double>());
+  }
+  return text + fmt::format(" {} of {} directions observed, {} iterations\n", calibration.at("observed_dofs").get<int>(),
+                            calibration.at("estimated_dofs").get<int>(), calibration.at("iterations").get<int>());
+}
+
 }  // namespace
 
 void applyCalibration(MapBuildConfig& config, const VehicleCalibration& calibration) {
@@ -60,8 +77,36 @@ void applyCalibration(MapBuildConfig& config, const VehicleCalibration& calibrat
 
 MapBuildApp::MapBuildApp(MapBuildConfig config, Logger logger) : config_(std::move(config)), logger_(std::move(logger)) {
   config_.builder.validate();
+  if (config_.head_calibration.enabled) config_.head_calibration.validate();
+  if (!config_.head_calibration.enabled && !config_.calibration_out.empty()) {
+    throw std::invalid_argument("a calibrated vehicle calibration ('" + config_.calibration_out +
+                                "') was asked for, but the head calibration is off");
+  }
   if (config_.refine) config_.refine_params.validate();
   if (config_.out_pcd.empty()) throw std::invalid_argument("MapBuildConfig.out_pcd is empty");
+}
+
+nlohmann::json MapBuildApp::calibrateHeadMounts(SurveyReader& survey, nlohmann::json& timing) {
+  if (!config_.head_calibration.enabled) return {{"enabled", false}};
+  if (!survey.fusesHeads()) {
+    if (!config_.calibration_out.empty()) {
+      throw std::runtime_error("survey '" + config_.survey_dir + "' has no per-head sweeps (only /lidar/points): its " +
+                               "heads cannot be calibrated, so there is no calibration for '" + config_.calibration_out + "'");
+    }
+    logger_.warn("head calibration skipped: the survey's sweeps are fused already (/lidar/points), not by head");
+    return {{"enabled", false}, {"skipped", "the survey has no per-head sweeps"}};
+  }
+  const HeadCalibrationOutcome outcome = calibrateHeads(survey, config_.calibration, config_.head_calibration, logger_);
+  applyCalibration(config_, outcome.calibrated);
+  survey.setCalibration(config_.calibration);
+  timing["head_calibration_s"] = outcome.sample_s + outcome.solve_s;
+  nlohmann::json report = toJson(outcome, config_.head_calibration);
+  if (!config_.calibration_out.empty()) {
+    config::writeVehicleCalibration(config_.calibration_out, outcome.calibrated);
+    logger_.info("calibrated vehicle calibration written to {}", config_.calibration_out);
+    report["calibration_out"] = config_.calibration_out;
+  }
+  return report;
 }
 
 nlohmann::json MapBuildApp::run() {
@@ -80,6 +125,7 @@ nlohmann::json MapBuildApp::run() {
                toSeconds(reference.endStamp() - reference.startStamp()));
 
   nlohmann::json timing;
+  const nlohmann::json head_calibration = calibrateHeadMounts(survey, timing);
   std::vector<std::pair<StampNs, Eigen::Isometry3d>> corrections;
   std::size_t refine_matched = 0;
   if (config_.refine) {
@@ -195,6 +241,7 @@ nlohmann::json MapBuildApp::run() {
         {"reported_position_sigma_m", survey.insPositionSigma()},
         {"reported_angle_sigma_deg", survey.insAngleSigma() / kRadPerDeg}}},
       {"refine", {{"enabled", config_.refine}}},
+      {"head_calibration", head_calibration},
       {"parameters",
        {{"interval", p.interval},
         {"voxel_m", p.voxel_filter.leaf_size_m},
@@ -252,7 +299,8 @@ std::string formatSummary(const nlohmann::json& report) {
   if (report.at("refine").at("enabled").get<bool>()) {
     text += fmt::format(", refined scan-to-map ({} sweeps corrected)", report.at("refine").at("sweeps_corrected").get<std::size_t>());
   }
-  text += fmt::format("\ntime {:.1f} s\n", report.at("timing").at("total_s").get<double>());
+  text += "\n" + headCalibrationSummary(report.at("head_calibration"));
+  text += fmt::format("time {:.1f} s\n", report.at("timing").at("total_s").get<double>());
   return text;
 }
 

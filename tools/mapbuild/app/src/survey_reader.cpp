@@ -123,6 +123,17 @@ class SurveyReader::Impl {
     source_ = dir_ + " " + bag::kInsOdomTopic;
   }
 
+  void setCalibration(const VehicleCalibration& calibration) {
+    if (!fusion_) throw std::invalid_argument("survey '" + dir_ + "': its sweeps are fused already, not by head");
+    for (const std::string& topic : head_topics_) {
+      const auto same = [&topic](const LidarHeadCalibration& head) { return head.topic == topic; };
+      if (std::none_of(calibration.heads.begin(), calibration.heads.end(), same)) {
+        throw std::invalid_argument("survey '" + dir_ + "': the new calibration has no head on " + topic);
+      }
+    }
+    fusion_.emplace(calibration);
+  }
+
   void forEachSweep(const std::function<void(const LidarSweep&)>& visit) {
     if (fusion_) {
       forEachHeadSweep(visit);
@@ -260,6 +271,8 @@ double SurveyReader::insPositionSigma() const { return impl_->ins_.position_sigm
 double SurveyReader::insAngleSigma() const { return impl_->ins_.angle_sigma_rad; }
 std::size_t SurveyReader::sweepCount() const { return impl_->sweep_count_; }
 bool SurveyReader::hasLabels() const { return impl_->has_labels_; }
+bool SurveyReader::fusesHeads() const { return impl_->fusion_.has_value(); }
+void SurveyReader::setCalibration(const VehicleCalibration& calibration) { impl_->setCalibration(calibration); }
 void SurveyReader::forEachSweep(const std::function<void(const LidarSweep&)>& visit) { impl_->forEachSweep(visit); }
 const SurveyReadStats& SurveyReader::stats() const { return impl_->stats_; }
 

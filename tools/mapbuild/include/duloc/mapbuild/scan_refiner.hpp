@@ -18,6 +18,7 @@
 
 #include "duloc/mapbuild/deskew.hpp"
 #include "duloc/mapbuild/angles.hpp"
+#include "duloc/mapbuild/plane_moments.hpp"
 #include "duloc/mapbuild/voxel_key.hpp"
 
 namespace duloc::mapbuild {
@@ -58,9 +59,7 @@ class ScanRefiner {
 
  private:
   struct Voxel {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();      ///< relative to the voxel's low corner [m]
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();    ///< sum of outer products of the same [m^2]
-    std::uint32_t count = 0;
+    PlaneMoments moments;  ///< relative to the voxel's low corner
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
     bool planar = false;

@@ -12,8 +12,10 @@
 #include "duloc/common/vehicle_calibration.hpp"
 #include "duloc/mapbuild/deskew.hpp"
 #include "duloc/mapbuild/angles.hpp"
+#include "duloc/mapbuild/head_calibration_stage.hpp"
 #include "duloc/mapbuild/map_builder.hpp"
 #include "duloc/mapbuild/scan_refiner.hpp"
+#include "duloc/mapbuild/survey_reader.hpp"
 
 namespace duloc::mapbuild {
 
@@ -29,6 +31,8 @@ struct MapBuildConfig {
   Eigen::Isometry3d T_lidar_imu = Eigen::Isometry3d::Identity();  ///< the IMU in the fused `lidar` (base) frame
   MapBuilderParams builder;
   VehicleCalibration calibration;  ///< the survey vehicle's (applyCalibration): its heads' topics are fused
+  HeadCalibrationStageParams head_calibration;  ///< the heads' mounts calibrated from the survey first (enabled)
+  std::string calibration_out;  ///< "" : none; else the calibration with the calibrated T_base_head (vehicle.yaml)
 };
 
 /// The survey vehicle's calibration (vehicle.yaml) into `config`: head positions from T_base_head
@@ -44,6 +48,10 @@ class MapBuildApp {
   nlohmann::json run();
 
  private:
+  /// The head calibration stage; on success the later passes use the calibrated mounts.
+  /// Returns the report's `head_calibration`.
+  nlohmann::json calibrateHeadMounts(SurveyReader& survey, nlohmann::json& timing);
+
   MapBuildConfig config_;
   Logger logger_;
 };

@@ -50,6 +50,12 @@ class SurveyReader {
   double insAngleSigma() const;
   std::size_t sweepCount() const;                 ///< sweeps of the busiest head topic (or /lidar/points)
   bool hasLabels() const;                         ///< the bag has the sweeps' /ground_truth/.../point_labels
+  /// Whether the sweeps are each head's own topic, fused here (else the bag's fused /lidar/points).
+  bool fusesHeads() const;
+  /// Fuses the later passes with `calibration`'s mounts and clock offsets (the heads' frames and
+  /// topics as before: a calibrated copy of the constructor's). Throws std::invalid_argument when
+  /// the survey's sweeps are not fused here or the heads' frames differ.
+  void setCalibration(const VehicleCalibration& calibration);
 
   /// One pass over the sweeps in record order; `object_ids` is filled when a label message
   /// with the sweep's stamp and point count exists, else empty.
