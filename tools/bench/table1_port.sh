@@ -9,7 +9,8 @@
 #
 # Environment: REALISM (real; or ideal, or a list of sources: duloc-sim --realism), WORLD (port),
 # WORLD_SEED (3), DURATION (600 s), CHANGED (0.3), DYNAMIC (20), IMU_DROPOUTS ("150:5 420:5"; "" for none),
-# SURVEY_RATE (0.5 sweeps/s), SURVEY_DURATION (9000 s), MODES ("dual lio map").
+# SURVEY_RATE (0.5 sweeps/s), SURVEY_DURATION (9000 s), MODES ("dual lio map"), MAPBUILD_ARGS (extra
+# duloc-mapbuild options, e.g. "--no-calibrate-heads"; recorded in OUT_DIR/mapbuild_args.txt).
 # The survey's map and tiles are kept in OUT_DIR and reused (use one OUT_DIR per realism). Prints
 # the table (Markdown) with the paper's rows, and writes OUT_DIR/table1.json and OUT_DIR/map_score.json.
 set -euo pipefail
@@ -35,13 +36,21 @@ if [ -f realism.txt ] && [ "$(cat realism.txt)" != "$realism $world $world_seed"
   exit 1
 fi
 
+if [ -f mapbuild_args.txt ] && [ "$(cat mapbuild_args.txt)" != "${MAPBUILD_ARGS:-}" ]; then
+  echo "table1_port.sh: $out holds a map built with '$(cat mapbuild_args.txt)', not '${MAPBUILD_ARGS:-}'" >&2
+  exit 1
+fi
+
 if [ ! -f tiles/manifest.json ]; then
   log "survey of $world seed $world_seed, realism $realism"
   "$bin/duloc-sim" survey --world "$world" --seed "$world_seed" --realism "$realism" \
     --sweep-rate "${SURVEY_RATE:-0.5}" --duration "${SURVEY_DURATION:-9000}" --no-labels --out survey \
     --log-level warn
   log "prior map from /ins/odom"
-  "$bin/duloc-mapbuild" --survey survey/survey --out map.pcd --report map_report.json --log-level warn
+  read -r -a mapbuild_args <<< "${MAPBUILD_ARGS:-}"
+  "$bin/duloc-mapbuild" --survey survey/survey --out map.pcd --report map_report.json --log-level warn \
+    "${mapbuild_args[@]}"
+  echo "${MAPBUILD_ARGS:-}" > mapbuild_args.txt
   log "map accuracy against the true surfaces"
   "$bin/duloc-mapscore" --world "$world" --seed "$world_seed" --realism "$realism" --map map.pcd \
     --report map_score.json
