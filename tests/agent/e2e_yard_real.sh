@@ -65,9 +65,10 @@ def check(ok, what):
     if not ok:
         failures.append(what)
 check("/ins/odom" in json.dumps(json.load(open("map_report.json"))), "the map was built from /ins/odom")
-check(score["p50_m"] <= 0.10, "map points lie within 0.10 m (p50) of the true surfaces")
+# The survey vehicle's mounts calibrated by duloc-mapbuild: 0.053 measured, 0.085 with the nominal mounts.
+check(score["p50_m"] <= 0.07, "map points lie within 0.07 m (p50) of the true surfaces")
 d = ev["dual"]
-check(d["ate_mean_m"] <= 0.10, "dual ATE mean <= 0.10 m on the real world")
+check(d["ate_mean_m"] <= 0.08, "dual ATE mean <= 0.08 m on the real world")
 check(d["ate_max_m"] <= 0.35, "dual ATE max <= 0.35 m on the real world")
 check(d["lateral_max_m"] <= 0.20, "dual lateral max <= 0.20 m on the real world")
 check(d["poses"] >= 3900, "100 Hz pose output for the whole 40 s drive")
