@@ -84,7 +84,8 @@ void visitEstimatorFields(V& v, core::EstimatorParams& p) {
     v.number("gyro_bias", p.initial.gyro_bias, C::kPositive, "[rad/s]");
     v.number("accel_bias", p.initial.accel_bias, C::kPositive, "[m/s^2]");
     v.number("gravity", p.initial.gravity, C::kPositive, "[rad] of direction");
-    v.number("extrinsic_rotation", p.initial.extrinsic_rotation, C::kPositive, "[rad]");
+    v.number("extrinsic_rotation", p.initial.extrinsic_rotation, C::kPositive, "[rad] roll and pitch");
+    v.number("extrinsic_yaw", p.initial.extrinsic_yaw, C::kPositive, "[rad] held near the drawing's (unobservable)");
     v.number("extrinsic_translation", p.initial.extrinsic_translation, C::kPositive,
              "[m] held near the drawing's (barely observable)");
   });

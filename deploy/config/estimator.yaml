@@ -59,7 +59,8 @@ initial:                                  # one standard deviation of the initia
   gyro_bias: 0.005                        # [rad/s]
   accel_bias: 0.1                         # [m/s^2]
   gravity: 0.005                          # [rad] of direction
-  extrinsic_rotation: 0.005               # [rad]
+  extrinsic_rotation: 0.005               # [rad] roll and pitch
+  extrinsic_yaw: 0.0001                   # [rad] held near the drawing's (unobservable)
   extrinsic_translation: 0.0001           # [m] held near the drawing's (barely observable)
 initial_refine_iterations: 15             # iterations of the first prior-map refinement of the start pose
 initial_search_radius: 1.6                # [m] start pose searched on the prior map within this radius

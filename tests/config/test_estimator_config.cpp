@@ -33,7 +33,7 @@ core::EstimatorParams everyFieldChanged() {
   p.update.huber_k[0] = 3.5;
   p.update.huber_k[1] = 1.25;
   p.preprocess = {2.5, 90.0, 1.2, 1500, 2.5};
-  p.initial = {0.6, 0.04, 0.03, 0.4, 0.06, 0.6, 0.006, 0.2, 0.006, 0.006, 0.03};
+  p.initial = {0.6, 0.04, 0.03, 0.4, 0.06, 0.6, 0.006, 0.2, 0.006, 0.006, 0.0003, 0.03};
   p.initial_refine_iterations = 12;
   p.initial_search_radius = 1.5;
   p.initial_search_step = 0.3;

@@ -27,7 +27,8 @@ ErrorMatrix initialCovariance(const InitialUncertainty& u) {
   set(I::kGyroBias, 3, u.gyro_bias);
   set(I::kAccelBias, 3, u.accel_bias);
   set(I::kGravity, 2, u.gravity);
-  set(I::kExtrinsicRotation, 3, u.extrinsic_rotation);
+  set(I::kExtrinsicRotation, 2, u.extrinsic_rotation);
+  P(I::kExtrinsicRotation + 2, I::kExtrinsicRotation + 2) = u.extrinsic_yaw * u.extrinsic_yaw;
   set(I::kExtrinsicTranslation, 3, u.extrinsic_translation);
   return P;
 }

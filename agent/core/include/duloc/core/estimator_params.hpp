@@ -36,7 +36,12 @@ struct InitialUncertainty {
   double gyro_bias = 0.005;       ///< [rad/s]
   double accel_bias = 0.1;        ///< [m/s^2]
   double gravity = 0.005;         ///< [rad] of direction
-  double extrinsic_rotation = 0.005;     ///< [rad]
+  double extrinsic_rotation = 0.005;     ///< [rad] roll and pitch of the LiDAR (base) frame in the IMU's
+  /// [rad] The extrinsic's yaw (about base z) is held near the drawing's: gravity observes only the
+  /// tilt, and the yaw trades against the IMU's own yaw with the lever arm, which only the IMU's
+  /// accelerations tell apart; estimated, it wandered to 18 deg on one realistic vehicle and took
+  /// the reported IMU position 0.2 m sideways with it (docs/ESTIMATOR.md).
+  double extrinsic_yaw = 1e-4;
   /// [m] The lever arm is held near the drawing's: on a vehicle that hardly pitches or rolls it is
   /// barely observable, and an estimate wanders with the reported IMU position (measured:
   /// docs/BENCHMARKS.md). A larger value lets the filter estimate it.
