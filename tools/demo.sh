@@ -8,7 +8,8 @@
 # Environment: DULOC_DEMO_OUT (run directory, default out/demo in the repo), DULOC_BUILD_DIR,
 # DULOC_JOBS, DULOC_DEMO_VEHICLES (8), DULOC_DEMO_DURATION (120 s), DULOC_DEMO_HTTP (8080),
 # DULOC_DEMO_REALISM (ideal: exact calibration and sensors, where the run's accuracy checks hold; real:
-# the realistic port, whose figures docs/BENCHMARKS.md records and where the accuracy checks fail today).
+# the realistic port, whose figures docs/BENCHMARKS.md records; there one vehicle of eight still fails its
+# accuracy check).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
