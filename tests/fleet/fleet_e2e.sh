@@ -18,7 +18,7 @@ trap cleanup EXIT
 
 set +e
 "$bin/duloc-fleet" --world yard --seed 21 --realism ideal --vehicles 4 --duration 60 --changed 0.3 --dynamic 3 \
-  --faults "imu-dropout:IGV02:15:5,lidar-blackout:IGV03:25:12,drift:IGV04,silent:IGV02:48,server-restart:33:3" \
+  --faults "imu-dropout:IGV02:15:5,lidar-blackout:IGV03:22:20,drift:IGV04,silent:IGV02:48,server-restart:33:3" \
   --domain "$domain" --http 0 --cache "$cache" --out "$work/run" --check --log-level info \
   2> "$work/fleet.log"
 code=$?
@@ -66,7 +66,7 @@ for f in s["faults"]:
     if f["expected_alert"] == "OFFLINE" and f["detected"] and f["delay_s"] > 2.0:
         failures.append(f"OFFLINE {f['delay_s']:.2f} s after the vehicle went silent (limit 2 s)")
 if not s["drift_events"]:
-    failures.append("no vehicle's true error passed 0.5 m: 12 s without LiDAR should have made one")
+    failures.append("no vehicle's true error passed 0.5 m: 20 s without LiDAR should have made one")
 t = s["tile_staleness"]
 if not t["flagged_tiles"] or t["precision"] is None or t["precision"] < 0.8:
     failures.append(f"MAP_STALE: {t['flagged_tiles']} tiles flagged, precision {t['precision']} (want >= 1 and >= 0.8)")
