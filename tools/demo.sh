@@ -22,8 +22,18 @@ launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 echo "demo: building (Release) in $build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+# Ninja's progress as a line every 5 % of the build (a fresh build takes a while); anything else it
+# prints (a compiler error) is shown as it comes.
 cmake --build "$build" -j "$jobs" --target duloc-fleet duloc-sim duloc-mapbuild duloc-tiler duloc-mapserver \
-  duloc-monitor duloc-agent duloc-eval >/dev/null
+  duloc-monitor duloc-agent duloc-eval | awk '
+    /^\[[0-9]+\/[0-9]+\] / { split(substr($1, 2, length($1) - 2), step, "/")
+                             done = step[1] + 0; total = step[2] + 0
+                             if (done == total || int(20 * done / total) > int(20 * (done - 1) / total)) {
+                               printf "demo: build %d/%d steps\n", done, total; fflush() }
+                             next }
+    /^ninja: no work to do/ { print "demo: build up to date"; next }
+    { print; fflush() }'
+
 
 rm -rf "$out"
 mkdir -p "$out"
