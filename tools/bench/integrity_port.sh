@@ -11,6 +11,8 @@
 # MODES ("dual lio map"). Prints a Markdown table; writes OUT_DIR/integrity.json.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=localize_and_score.sh
+source "$here/localize_and_score.sh"
 bin=$(cd "${1:?usage: integrity_port.sh BUILD_BIN OUT_DIR [DAY_SEED]}" && pwd)
 out=${2:?usage: integrity_port.sh BUILD_BIN OUT_DIR [DAY_SEED]}
 day=${3:-11}
@@ -37,12 +39,7 @@ for entry in "${cases[@]}"; do
   fi
   for mode in $modes; do
     log "$name: duloc-agent --mode $mode"
-    "$bin/duloc-agent" --bag "$drive/IGV01" --tiles tiles --mode "$mode" --out "$drive/est_$mode.tum" \
-      --health-out "$drive/health_$mode.csv" --log-level warn
-    "$bin/duloc-eval" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
-      --json "$drive/eval_$mode.json" > /dev/null
-    python3 "$here/integrity.py" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
-      --health "$drive/health_$mode.csv" --json "$drive/integrity_$mode.json" > /dev/null
+    localize_and_score "$drive" "$mode"
   done
 done
 

@@ -15,6 +15,8 @@
 # the table (Markdown) with the paper's rows, and writes OUT_DIR/table1.json and OUT_DIR/map_score.json.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# shellcheck source=localize_and_score.sh
+source "$here/localize_and_score.sh"
 bin=$(cd "${1:?usage: table1_port.sh BUILD_BIN OUT_DIR [DAY_SEEDS...]}" && pwd)
 out=${2:?usage: table1_port.sh BUILD_BIN OUT_DIR [DAY_SEEDS...]}
 shift 2
@@ -72,15 +74,10 @@ for seed in "${seeds[@]}"; do
   fi
   for mode in $modes; do
     log "day $seed: duloc-agent --mode $mode"
-    "$bin/duloc-agent" --bag "$drive/IGV01" --tiles tiles --mode "$mode" --out "$drive/est_$mode.tum" \
-      --stats "$drive/stats_$mode.json" --health-out "$drive/health_$mode.csv" --log-level warn
-    "$bin/duloc-eval" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
-      --json "$drive/eval_$mode.json" > /dev/null
+    localize_and_score "$drive" "$mode"
     # The RTK reference has outages of seconds: poses inside them are not scored.
     "$bin/duloc-eval" --gt "$drive/IGV01/reference_rtk.tum" --est "$drive/est_$mode.tum" --max-gt-gap 0.5 \
       --json "$drive/eval_rtk_$mode.json" > /dev/null
-    python3 "$here/integrity.py" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
-      --health "$drive/health_$mode.csv" --json "$drive/integrity_$mode.json" > /dev/null
   done
 done
 
