@@ -1,7 +1,6 @@
-# The vehicle side: the core estimator library (no DDS, ROS, bag or file I/O) and, around it,
-# the duloc-agent role.
-add_subdirectory(core)
-add_subdirectory(runtime)
-add_subdirectory(app)
+# The vehicle's role, duloc-agent: the estimator (core/) around its inputs (localization/), the tile
+# client, the agent as a member of the fleet over the wire (role/), and the program (app/).
+add_subdirectory(localization)
 add_subdirectory(tile_client)
-add_subdirectory(fleet)
+add_subdirectory(role)
+add_subdirectory(app)

@@ -10,11 +10,13 @@ function(duloc_target_defaults target)
 endfunction()
 
 # duloc_fastddsgen(<target> IDL <file.idl>... [INCLUDE_DIR <dir>]): runs fastddsgen at
-# build time and builds the generated type support into the static library <target>.
+# build time and builds the generated type support into the static library <target>; its headers
+# are included as <duloc/wire/gen/<name>.h>.
 function(duloc_fastddsgen target)
   cmake_parse_arguments(ARG "" "INCLUDE_DIR" "IDL" ${ARGN})
   find_program(FASTDDSGEN fastddsgen REQUIRED)
-  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_gen)
+  set(include_root ${CMAKE_CURRENT_BINARY_DIR}/${target}_gen)
+  set(out_dir ${include_root}/duloc/wire/gen)
   file(MAKE_DIRECTORY ${out_dir})
   set(sources)
   foreach(idl ${ARG_IDL})
@@ -35,7 +37,7 @@ function(duloc_fastddsgen target)
     list(APPEND sources ${gen})
   endforeach()
   add_library(${target} STATIC ${sources})
-  target_include_directories(${target} SYSTEM PUBLIC ${out_dir})
+  target_include_directories(${target} SYSTEM PUBLIC ${include_root})
   target_link_libraries(${target} PUBLIC fastcdr fastrtps)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(${target} PRIVATE -w)

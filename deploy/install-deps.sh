@@ -10,7 +10,7 @@ packages=(
   libpcl-dev libcgal-dev libembree-dev libtbb-dev
   libsqlite3-dev sqlite3 libzstd-dev libssl-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev
-  clang libclang-rt-dev
+  clang libclang-rt-dev clang-tidy clang-format
   python3 python3-matplotlib python3-numpy python3-yaml
   chromium nodejs
 )

@@ -1,4 +1,5 @@
-# duloc_map_tiles: the tile format, manifest, directory tile store and the tiler (no DDS, no PCL);
+# duloc_map_tiles: the tile format, manifest, directory tile store, the tiler, and the tile catalog
+# and tile sources the map server and the tile client read tiles through (no DDS, no PCL);
 # duloc-tiler reads PCD maps with PCL; fuzz/ holds the libFuzzer target of the decoder.
 find_package(OpenSSL REQUIRED)
 find_package(CGAL REQUIRED)
@@ -10,7 +11,9 @@ add_library(duloc_map_tiles
   src/payload_codec.cpp
   src/plane_fit.cpp
   src/sha256.cpp
+  src/store_tile_source.cpp
   src/store_lock.cpp
+  src/tile_catalog.cpp
   src/tile_change.cpp
   src/tile_codec.cpp
   src/tile_error.cpp

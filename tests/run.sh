@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The test command: installs dependencies, configures a Release build, builds, runs every test.
+# The test command: installs dependencies, configures a Release build, builds, runs every test,
+# then checks the core alone (built with Eigen and fmt only, tools/check_core_build.sh) and runs
+# clang-tidy on it (tools/run_clang_tidy.sh).
 # Works from any current directory. Set DULOC_BUILD_DIR to build elsewhere (default: build/).
 set -euo pipefail
 
@@ -17,3 +19,6 @@ cd "$build"
 # A failing test runs once more before it counts as failed: the multi-process DDS tests have a rare
 # crash of the tile client across a map-server restart that is not fixed yet (see the issue notes).
 ctest --output-on-failure -j "$jobs" --timeout 900 --repeat until-pass:2
+cd "$root"
+tools/run_clang_tidy.sh "$build"
+tools/check_core_build.sh

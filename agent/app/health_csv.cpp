@@ -13,11 +13,11 @@ const char* toCsvName(core::HealthState state) {
   return state == core::HealthState::kCvFallback ? "CV" : core::toString(state);
 }
 
-void writeHealthCsv(const std::string& path, const std::vector<agent::PoseHealth>& rows) {
+void writeHealthCsv(const std::string& path, const std::vector<localization::PoseHealth>& rows) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot open '" + path + "' for the per-pose health");
   out << "stamp_ns,state,sigma_h_m,sigma_v_m\n";
-  for (const agent::PoseHealth& row : rows) {
+  for (const localization::PoseHealth& row : rows) {
     out << fmt::format("{},{},{:.4f},{:.4f}\n", row.stamp, toCsvName(row.state), row.sigma_h_m, row.sigma_v_m);
   }
   out.flush();

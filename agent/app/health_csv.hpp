@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "duloc/agent/localization_run.hpp"
+#include "duloc/localization/localization_run.hpp"
 
 namespace duloc::agent_app {
 
@@ -15,6 +15,6 @@ const char* toCsvName(core::HealthState state);
 
 /// Writes `stamp_ns,state,sigma_h_m,sigma_v_m` and one row per entry (sigmas in metres, 4
 /// decimals). Throws std::runtime_error naming the file when it cannot.
-void writeHealthCsv(const std::string& path, const std::vector<agent::PoseHealth>& rows);
+void writeHealthCsv(const std::string& path, const std::vector<localization::PoseHealth>& rows);
 
 }  // namespace duloc::agent_app

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "agent_files.hpp"
-#include "duloc/agent_fleet/agent.hpp"
+#include "duloc/agent/agent.hpp"
 #include "duloc/config/estimator_config.hpp"
 
 namespace duloc::agent_app {
@@ -31,7 +31,7 @@ double faultValue(const std::string& fault, const std::string& name) {
   return v;
 }
 
-void applyFault(const std::string& fault, agent_fleet::AgentConfig& config) {
+void applyFault(const std::string& fault, agent::AgentConfig& config) {
   if (fault.rfind("extrinsic-yaw:", 0) == 0) {
     config.extrinsic_yaw_fault_deg = faultValue(fault, "extrinsic-yaw");
   } else if (fault.rfind("silent-after:", 0) == 0) {
@@ -43,15 +43,15 @@ void applyFault(const std::string& fault, agent_fleet::AgentConfig& config) {
   }
 }
 
-agent_fleet::AgentConfig toConfig(const LiveOptions& options, const Logger& logger) {
-  agent_fleet::AgentConfig config;
+agent::AgentConfig toConfig(const LiveOptions& options, const Logger& logger) {
+  agent::AgentConfig config;
   config.vehicle_id = options.vehicle;
-  config.source = agent_fleet::parseSourceSpec(options.source);
-  if (config.source.kind == agent_fleet::SourceSpec::Kind::kBag || !options.config.empty()) {
+  config.source = agent::parseSourceSpec(options.source);
+  if (config.source.kind == agent::SourceSpec::Kind::kBag || !options.config.empty()) {
     config.calibration = readCalibrationFile(options.config, config.source.bag_dir, logger);
   }
   config.estimator = readEstimatorFile(options.estimator_config, logger);
-  config.map_server = agent_fleet::parseMapServerSpec(options.map_server);
+  config.map_server = agent::parseMapServerSpec(options.map_server);
   config.domain_id = options.domain;
   config.rate = options.rate;
   config.mode = options.mode.empty() ? config.estimator.mode : duloc::config::parseMatchMode(options.mode);
@@ -78,7 +78,7 @@ int runLive(const LiveOptions& options) {
                       parseLogLevel(options.log_level));
   int code = 0;
   try {
-    agent_fleet::Agent agent(toConfig(options, logger), logger);
+    agent::Agent agent(toConfig(options, logger), logger);
     std::thread waiter([&] {
       int signal = 0;
       sigwait(&signals, &signal);

@@ -12,16 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "duloc/agent/fusing_sensor_source.hpp"
-#include "duloc/agent/localization_run.hpp"
-#include "duloc/agent/prior_map_tiles.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
+#include "duloc/localization/localization_run.hpp"
+#include "duloc/localization/prior_map_tiles.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
 #include "duloc/common/tum.hpp"
 #include "duloc/config/apply_calibration.hpp"
 #include "duloc/config/estimator_config.hpp"
-#include "duloc/map_service/dds_qos.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "agent_files.hpp"
 #include "evidence_csv.hpp"
 #include "health_csv.hpp"
@@ -84,7 +84,7 @@ duloc::core::EstimatorParams estimatorParams(const Options& options, const duloc
 }
 
 /// Poses per health state, every state named (as the --health-out file spells them).
-std::map<std::string, std::size_t> poseStates(const std::vector<duloc::agent::PoseHealth>& rows) {
+std::map<std::string, std::size_t> poseStates(const std::vector<duloc::localization::PoseHealth>& rows) {
   using duloc::core::HealthState;
   std::map<std::string, std::size_t> counts;
   for (const HealthState state : {HealthState::kInitializing, HealthState::kTracking, HealthState::kDegraded,
@@ -95,7 +95,7 @@ std::map<std::string, std::size_t> poseStates(const std::vector<duloc::agent::Po
   return counts;
 }
 
-void writeStats(const std::string& path, const duloc::agent::LocalizationRun& run, const std::string& mode) {
+void writeStats(const std::string& path, const duloc::localization::LocalizationRun& run, const std::string& mode) {
   const auto& summary = run.summary();
   const auto& counters = run.estimator().counters();
   double prior = 0.0;
@@ -126,8 +126,8 @@ void writeStats(const std::string& path, const duloc::agent::LocalizationRun& ru
       {"frame_cpu_ms_median", percentile(summary.sweep_cpu_ms, 0.5)},
       {"frame_cpu_ms_p99", percentile(summary.sweep_cpu_ms, 0.99)},
       {"frame_cpu_ms_mean", duloc::mean(summary.sweep_cpu_ms)},
-      {"imu_ms_mean", duloc::agent::imuMsMean(summary)},
-      {"estimator_ms_per_period", duloc::agent::estimatorMsPerPeriod(summary)},
+      {"imu_ms_mean", duloc::localization::imuMsMean(summary)},
+      {"estimator_ms_per_period", duloc::localization::estimatorMsPerPeriod(summary)},
       {"rss_mb", peakRssMb()},
       {"poses", summary.poses.size()},
       {"cv_poses", summary.cv_poses},
@@ -154,7 +154,7 @@ int run(const Options& options) {
   // What the user knows about the vehicle, beside the source of its frames.
   const duloc::VehicleCalibration calibration =
       duloc::agent_app::readCalibrationFile(options.config, options.bag, logger);
-  duloc::agent::RunOptions run_options;
+  duloc::localization::RunOptions run_options;
   run_options.estimator = estimatorParams(options, calibration, logger);
   const std::string mode = duloc::config::matchModeName(run_options.estimator.mode);
   if (!options.initial_pose.empty()) run_options.initial_pose = parseInitialPose(options.initial_pose);
@@ -171,15 +171,15 @@ int run(const Options& options) {
       occupancy_params.tile_size = store.manifest().tile_size_m;
       occupancy.emplace(occupancy_params);
     }
-    const std::size_t planes = duloc::agent::loadAllTiles(store, prior, occupancy ? &*occupancy : nullptr);
+    const std::size_t planes = duloc::localization::loadAllTiles(store, prior, occupancy ? &*occupancy : nullptr);
     logger.info("prior map '{}': {} tiles, {} usable planes, {:.1f} MB", store.manifest().map_id,
                 store.manifest().tiles.size(), planes, static_cast<double>(prior.memoryBytes()) / 1e6);
   }
   duloc::bag::BagSensorSourceOptions source_options;
   source_options.calibration = calibration;  // its head topics, frames and mounts; /tf_static only without
   duloc::bag::BagSensorSource bag_source(options.bag, source_options, logger);
-  duloc::agent::FusingSensorSource source(bag_source, bag_source.calibration());
-  duloc::agent::LocalizationRun localization(run_options, &prior, logger);
+  duloc::localization::FusingSensorSource source(bag_source, bag_source.calibration());
+  duloc::localization::LocalizationRun localization(run_options, &prior, logger);
   if (occupancy) localization.setMapOccupancy(&*occupancy);
   localization.run(source);
   const auto& poses = localization.summary().poses;
@@ -256,7 +256,7 @@ int main(int argc, char** argv) {
     live.out = options.out;
     live.stats = options.stats;
     live.log_level = options.log_level;
-    if (live.profiles.empty()) live.profiles = duloc::map_service::defaultProfilesFile();
+    if (live.profiles.empty()) live.profiles = duloc::wire::defaultProfilesFile();
     return duloc::agent_app::runLive(live);
   }
   if (options.bag.empty() || options.tiles.empty() || options.out.empty()) {

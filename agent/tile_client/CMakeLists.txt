@@ -11,7 +11,7 @@ add_library(duloc_tile_client
   src/tile_selection.cpp
   src/tile_verify.cpp)
 target_include_directories(duloc_tile_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_tile_client PUBLIC duloc_map_dds duloc_map_service duloc_map_tiles Eigen3::Eigen
+target_link_libraries(duloc_tile_client PUBLIC duloc_wire duloc_map_tiles Eigen3::Eigen
                                         PRIVATE Threads::Threads)
 duloc_target_defaults(duloc_tile_client)
 

@@ -1,6 +1,6 @@
 // LidarSweep <-> sensor_msgs/msg/PointCloud2 (points and the simulator's per-point labels).
 #include <fmt/format.h>
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include <algorithm>
 #include <cmath>

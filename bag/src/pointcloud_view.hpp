@@ -2,7 +2,7 @@
 // point data left where it lies in the message bytes (a sweep's ~1 MB is not copied).
 #pragma once
 
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
 // GroundTruthOdom and InsOdom <-> nav_msgs/msg/Odometry and InitialPose <->
 // geometry_msgs/msg/PoseWithCovarianceStamped.
 #include <fmt/format.h>
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/ros_codecs.hpp"

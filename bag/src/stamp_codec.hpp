@@ -1,7 +1,7 @@
 // builtin_interfaces/Time, std_msgs/Header and pose pieces shared by every codec.
 #pragma once
 
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include <string>
 

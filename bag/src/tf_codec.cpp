@@ -1,6 +1,6 @@
 // StampedTransform list <-> tf2_msgs/msg/TFMessage.
 #include <fmt/format.h>
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/bag_error.hpp"

@@ -3,7 +3,7 @@
   Fast DDS 2.9 profiles of the DuLoc Fleet map-tile service (duloc-mapserver and the agents'
   tile clients). The programs load this file with load_XML_profiles_file (or the one given with
   --profiles); when it is absent they use the built-in equivalents in
-  server/src/dds_qos.cpp and say so. Keep the two in step.
+  wire/src/dds_qos.cpp and say so. Keep the two in step.
 
   Why these values (measured on a 2-core host with Fast DDS 2.9.1, see server/README.md):
   - Tiles are ~1 MB replies. With the default 512 KB shared-memory segment a 1 MB reply takes
@@ -176,8 +176,8 @@
     </data_reader>
 
     <!--
-      The fleet topics (server/fleet_dds/include/duloc/fleet/topics.hpp; built-in equivalents in
-      server/fleet_dds/src/fleet_qos.cpp). Pose and odometry are streams (VOLATILE, short
+      The fleet topics (wire/include/duloc/wire/fleet_topics.hpp; built-in equivalents in
+      wire/src/fleet_qos.cpp). Pose and odometry are streams (VOLATILE, short
       KEEP_LAST: only the newest matters); health and alerts are state (TRANSIENT_LOCAL, one
       sample per key), so a monitor that starts late sees every vehicle's last report and every
       active alert at once. max_instances holds 256 vehicles / 4096 alerts (the Fast DDS default

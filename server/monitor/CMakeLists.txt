@@ -32,7 +32,7 @@ add_library(duloc_fleet_monitor
   src/dds/fleet_monitor.cpp
   src/dds/wire_conversions.cpp
   src/http/dashboard_server.cpp)
-target_link_libraries(duloc_fleet_monitor PUBLIC duloc_fleet_monitor_core duloc_fleet_dds duloc_map_dds
+target_link_libraries(duloc_fleet_monitor PUBLIC duloc_fleet_monitor_core duloc_wire
                                           PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 duloc_target_defaults(duloc_fleet_monitor)
 

@@ -12,10 +12,9 @@ set_tests_properties(localization_e2e_yard_real PROPERTIES TIMEOUT 900 LABELS e2
 
 duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp
                test_localization_health.cpp test_health_csv.cpp
-               LIBS duloc_agent_runtime duloc_agent_app duloc_sim_app)
+               LIBS duloc_localization duloc_agent_app duloc_sim_app)
 
-# The agent on the fleet topics: map check, health classifier and accumulator, source specs.
-duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.cpp
-               test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
+# The agent's role in the fleet: health accumulator, source specs, vehicle reporter, paced source.
+duloc_add_test(test_agent_role SOURCES test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
                test_paced_source.cpp
-               LIBS duloc_agent_fleet)
+               LIBS duloc_agent)

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <limits>
 
-#include "duloc/agent/localization_run.hpp"
-#include "duloc/agent/fusing_sensor_source.hpp"
+#include "duloc/localization/localization_run.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
 #include "duloc/sim/nominal_calibration.hpp"
 #include "duloc/sim/sim_sensor_source.hpp"
 
-namespace duloc::agent {
+namespace duloc::localization {
 namespace {
 
 TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
@@ -90,4 +90,4 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
 }
 
 }  // namespace
-}  // namespace duloc::agent
+}  // namespace duloc::localization

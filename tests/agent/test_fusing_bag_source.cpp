@@ -7,14 +7,14 @@
 
 #include <unistd.h>
 
-#include "duloc/agent/fusing_sensor_source.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/bag/bag_writer.hpp"
 #include "duloc/bag/message_definitions.hpp"
 #include "duloc/bag/ros_codecs.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
 
-namespace duloc::agent {
+namespace duloc::localization {
 namespace {
 
 namespace fs = std::filesystem;
@@ -109,4 +109,4 @@ TEST(FusingBagSource, AGivenCalibrationWins) {
 }
 
 }  // namespace
-}  // namespace duloc::agent
+}  // namespace duloc::localization

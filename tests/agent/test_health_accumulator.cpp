@@ -1,9 +1,9 @@
 // The 1 Hz health report built from per-sweep events.
 #include <gtest/gtest.h>
 
-#include "duloc/agent_fleet/health_accumulator.hpp"
+#include "duloc/agent/health_accumulator.hpp"
 
-namespace duloc::agent_fleet {
+namespace duloc::agent {
 namespace {
 
 core::SweepReport sweepReport(int prior_matches, int prior_inliers, double eig) {
@@ -111,4 +111,4 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheSubCellsOfTheManifestTiles) {
 }
 
 }  // namespace
-}  // namespace duloc::agent_fleet
+}  // namespace duloc::agent

@@ -10,10 +10,10 @@
 #include <unistd.h>
 
 #include "../core/synthetic_yard.hpp"
-#include "duloc/agent/localization_run.hpp"
+#include "duloc/localization/localization_run.hpp"
 #include "health_csv.hpp"
 
-namespace duloc::agent {
+namespace duloc::localization {
 namespace {
 
 namespace fs = std::filesystem;
@@ -76,4 +76,4 @@ TEST(HealthCsv, AFileThatCannotBeWrittenIsNamed) {
 }
 
 }  // namespace
-}  // namespace duloc::agent
+}  // namespace duloc::localization

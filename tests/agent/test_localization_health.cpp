@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "../core/synthetic_yard.hpp"
-#include "duloc/agent/localization_run.hpp"
+#include "duloc/localization/localization_run.hpp"
 
-namespace duloc::agent {
+namespace duloc::localization {
 namespace {
 
 using core::testing::SyntheticYard;
@@ -48,4 +48,4 @@ TEST(LocalizationHealth, WithoutTheOptionThereIsNoMonitor) {
 }
 
 }  // namespace
-}  // namespace duloc::agent
+}  // namespace duloc::localization

@@ -4,9 +4,9 @@
 
 #include <thread>
 
-#include "duloc/agent_fleet/paced_source.hpp"
+#include "duloc/agent/paced_source.hpp"
 
-namespace duloc::agent_fleet {
+namespace duloc::agent {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -81,4 +81,4 @@ TEST(PacedSource, StopEndsAWait) {
 }
 
 }  // namespace
-}  // namespace duloc::agent_fleet
+}  // namespace duloc::agent

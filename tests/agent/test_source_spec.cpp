@@ -1,9 +1,9 @@
 // --source / --map-server parsing.
 #include <gtest/gtest.h>
 
-#include "duloc/agent_fleet/source_spec.hpp"
+#include "duloc/agent/source_spec.hpp"
 
-namespace duloc::agent_fleet {
+namespace duloc::agent {
 namespace {
 
 TEST(SourceSpec, Bag) {
@@ -71,4 +71,4 @@ TEST(MapServerSpec, DdsOrDir) {
 }
 
 }  // namespace
-}  // namespace duloc::agent_fleet
+}  // namespace duloc::agent

@@ -4,9 +4,9 @@
 
 #include <stdexcept>
 
-#include "duloc/agent_fleet/vehicle_reporter.hpp"
+#include "duloc/agent/vehicle_reporter.hpp"
 
-namespace duloc::agent_fleet {
+namespace duloc::agent {
 namespace {
 
 struct Published {
@@ -115,4 +115,4 @@ TEST(VehicleReporter, ChecksThePoseAgainstThePriorMapOncePerPeriod) {
 }
 
 }  // namespace
-}  // namespace duloc::agent_fleet
+}  // namespace duloc::agent

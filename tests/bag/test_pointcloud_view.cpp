@@ -2,7 +2,7 @@
 // truncation, every corrupted byte, both CDR byte orders), and the whole-point copy of our
 // own layout against the field-by-field conversion of other layouts.
 #include <gtest/gtest.h>
-#include <ros2_msgs.h>
+#include <duloc/wire/gen/ros2_msgs.h>
 
 #include <cmath>
 #include <limits>

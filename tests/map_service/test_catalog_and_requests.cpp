@@ -2,22 +2,22 @@
 // checks (malformed, wrong map, unknown tile, version) without any DDS traffic.
 #include <gtest/gtest.h>
 
-#include "duloc/map_service/catalog_msgs.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/map_service/request_check.hpp"
 #include "duloc/map_service/tile_bytes_cache.hpp"
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 
 namespace duloc::map_service {
 namespace {
 
-TileCatalog gridCatalog(int nx, int ny, double size) {
-  TileCatalog catalog;
+map_tiles::TileCatalog gridCatalog(int nx, int ny, double size) {
+  map_tiles::TileCatalog catalog;
   catalog.map_id = "port";
   catalog.manifest_version = 7;
   catalog.tile_size_m = size;
-  for (int ix = nx - 1; ix >= 0; --ix) {  // reverse order: sortEntries must fix it
+  for (int ix = nx - 1; ix >= 0; --ix) {  // reverse order: map_tiles::sortEntries must fix it
     for (int iy = 0; iy < ny; ++iy) {
-      TileCatalogEntry e;
+      map_tiles::TileCatalogEntry e;
       e.name = "t_" + std::to_string(ix) + "_" + std::to_string(iy);
       e.ix = ix;
       e.iy = iy;
@@ -31,7 +31,7 @@ TileCatalog gridCatalog(int nx, int ny, double size) {
       catalog.tiles.push_back(e);
     }
   }
-  sortEntries(catalog);
+  map_tiles::sortEntries(catalog);
   return catalog;
 }
 
@@ -47,7 +47,7 @@ msg::TileRequest request(std::uint64_t id, const std::string& client, const std:
 }
 
 TEST(TileCatalog, FindsListedTilesOnly) {
-  const TileCatalog catalog = gridCatalog(3, 2, 50.0);
+  const map_tiles::TileCatalog catalog = gridCatalog(3, 2, 50.0);
   ASSERT_NE(catalog.find("t_2_1"), nullptr);
   EXPECT_EQ(catalog.find("t_2_1")->version, 3u);
   EXPECT_EQ(catalog.find("t_3_0"), nullptr);
@@ -55,7 +55,7 @@ TEST(TileCatalog, FindsListedTilesOnly) {
 }
 
 TEST(TileCatalog, NamesWithinRadiusNearestFirst) {
-  const TileCatalog catalog = gridCatalog(4, 4, 50.0);
+  const map_tiles::TileCatalog catalog = gridCatalog(4, 4, 50.0);
   // At (75, 75), the centre of t_1_1: its neighbours' cells are 25 m away, diagonal ones 35 m.
   const auto within_30 = catalog.namesWithin(75.0, 75.0, 30.0);
   ASSERT_EQ(within_30.size(), 5u);
@@ -63,13 +63,13 @@ TEST(TileCatalog, NamesWithinRadiusNearestFirst) {
   const auto within_40 = catalog.namesWithin(75.0, 75.0, 40.0);
   EXPECT_EQ(within_40.size(), 9u);
   EXPECT_TRUE(catalog.namesWithin(1000.0, 1000.0, 100.0).empty());
-  EXPECT_DOUBLE_EQ(squaredDistanceToCell(*catalog.find("t_3_3"), 75.0, 75.0), 2.0 * 75.0 * 75.0);
+  EXPECT_DOUBLE_EQ(map_tiles::squaredDistanceToCell(*catalog.find("t_3_3"), 75.0, 75.0), 2.0 * 75.0 * 75.0);
 }
 
 TEST(CatalogMsgs, RoundTripKeepsEveryField) {
-  TileCatalog catalog = gridCatalog(2, 2, 25.0);
+  map_tiles::TileCatalog catalog = gridCatalog(2, 2, 25.0);
   catalog.server_id = "srv-1";
-  const TileCatalog back = fromMsg(toMsg(catalog, 123));
+  const map_tiles::TileCatalog back = wire::fromMsg(wire::toMsg(catalog, 123));
   EXPECT_EQ(back.map_id, catalog.map_id);
   EXPECT_EQ(back.manifest_version, catalog.manifest_version);
   EXPECT_EQ(back.tile_size_m, catalog.tile_size_m);
@@ -100,7 +100,7 @@ TEST(RequestCheck, MalformedRequestsNamed) {
 }
 
 TEST(RequestCheck, VerdictsAgainstCatalog) {
-  const TileCatalog catalog = gridCatalog(3, 1, 50.0);
+  const map_tiles::TileCatalog catalog = gridCatalog(3, 1, 50.0);
   const auto ok = checkRequest(request(1, "IGV01", "port", "t_1_0"), catalog);
   EXPECT_EQ(ok.status, msg::TILE_OK);
   ASSERT_NE(ok.entry, nullptr);
@@ -116,7 +116,7 @@ TEST(RequestCheck, VerdictsAgainstCatalog) {
   EXPECT_NE(other.message.find("harbour"), std::string::npos);
 }
 
-TileBytes bytesOf(std::size_t n, std::uint8_t fill) {
+map_tiles::TileBytes bytesOf(std::size_t n, std::uint8_t fill) {
   return std::make_shared<const std::vector<std::uint8_t>>(n, fill);
 }
 

@@ -15,11 +15,11 @@
 namespace duloc::tile_client {
 namespace {
 
-map_service::TileCatalog row(int n, double size) {
-  map_service::TileCatalog catalog;
+map_tiles::TileCatalog row(int n, double size) {
+  map_tiles::TileCatalog catalog;
   catalog.map_id = "port";
   for (int ix = 0; ix < n; ++ix) {
-    map_service::TileCatalogEntry e;
+    map_tiles::TileCatalogEntry e;
     e.name = map_tiles::tileName({ix, 0});
     e.ix = ix;
     e.min_x_m = ix * size;
@@ -28,7 +28,7 @@ map_service::TileCatalog row(int n, double size) {
     e.version = 1;
     catalog.tiles.push_back(e);
   }
-  map_service::sortEntries(catalog);
+  map_tiles::sortEntries(catalog);
   return catalog;
 }
 
@@ -107,7 +107,7 @@ TEST(TileLru, EvictsOldestButNeverWantedTiles) {
 
 struct EncodedTile {
   std::vector<std::uint8_t> file;
-  map_service::TileCatalogEntry entry;
+  map_tiles::TileCatalogEntry entry;
 };
 
 EncodedTile encoded(const std::string& map_id) {

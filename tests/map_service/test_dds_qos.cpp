@@ -7,11 +7,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <filesystem>
 
-#include "duloc/map_service/dds_qos.hpp"
-#include "duloc/map_service/map_participant.hpp"
+#include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/map_participant.hpp"
 #include "map_service_support.hpp"
 
-namespace duloc::map_service {
+namespace duloc::wire {
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
@@ -24,7 +24,7 @@ class DdsQos : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(loadProfilesFile(kProfiles));
     participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
-        testing::testDomain(), builtinParticipantQos("qos-test"));
+        map_service::testing::testDomain(), builtinParticipantQos("qos-test"));
     ASSERT_NE(participant_, nullptr);
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -32,7 +32,7 @@ class DdsQos : public ::testing::Test {
   void TearDown() override {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-    testing::removeShmFiles({}, testing::testDomain());
+    map_service::testing::removeShmFiles({}, map_service::testing::testDomain());
   }
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
@@ -95,7 +95,7 @@ TEST_F(DdsQos, ParticipantProfileUsesSharedMemoryAndBigUdpBuffers) {
 
 TEST(MapParticipantQos, SaysWhichQosItRunsOn) {
   MapParticipantConfig config;
-  config.domain_id = testing::testDomain();
+  config.domain_id = map_service::testing::testDomain();
   config.name = "qos-source";
   config.profiles_file = kProfiles;
   {
@@ -117,8 +117,8 @@ TEST(MapParticipantQos, SaysWhichQosItRunsOn) {
   EXPECT_NE(warnings.front().find("/nonexistent/profiles.xml"), std::string::npos);
   config.domain_id = 233;
   EXPECT_THROW(MapParticipant bad(config), std::invalid_argument);
-  testing::removeShmFiles({}, testing::testDomain());
+  map_service::testing::removeShmFiles({}, map_service::testing::testDomain());
 }
 
 }  // namespace
-}  // namespace duloc::map_service
+}  // namespace duloc::wire

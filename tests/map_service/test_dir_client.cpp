@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "duloc/map_service/store_tile_source.hpp"
+#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
@@ -38,7 +38,7 @@ void flipByte(const std::filesystem::path& file) {
 TEST(StoreTileSource, ServesVerifiedBytesAndNoticesChanges) {
   mst::TempDir dir("store_source");
   const auto manifest = mst::writeSyntheticStore(dir.path(), smallGrid());
-  map_service::StoreTileSource source(dir.path());
+  map_tiles::StoreTileSource source(dir.path());
   const auto catalog = source.catalog();
   ASSERT_EQ(catalog.tiles.size(), 12u);
   EXPECT_EQ(catalog.map_id, "synthetic");
@@ -46,7 +46,7 @@ TEST(StoreTileSource, ServesVerifiedBytesAndNoticesChanges) {
   const auto bytes = source.readTile(entry.name, entry.version);
   EXPECT_EQ(map_tiles::toHex(map_tiles::sha256(bytes.data(), bytes.size())), entry.sha256);
   EXPECT_EQ(bytes.size(), entry.size_bytes);
-  EXPECT_THROW(source.readTile(entry.name, entry.version + 1), map_service::TileSourceError);
+  EXPECT_THROW(source.readTile(entry.name, entry.version + 1), map_tiles::TileSourceError);
   EXPECT_FALSE(source.refresh());
   mst::changeTiles(dir.path(), {entry.name}, smallGrid(), 99);
   EXPECT_TRUE(source.refresh());
@@ -59,16 +59,16 @@ TEST(StoreTileSource, ServesVerifiedBytesAndNoticesChanges) {
 TEST(StoreTileSource, CorruptFileOnDiskIsAnErrorNamingTheTile) {
   mst::TempDir dir("store_corrupt");
   const auto manifest = mst::writeSyntheticStore(dir.path(), smallGrid());
-  map_service::StoreTileSource source(dir.path());
+  map_tiles::StoreTileSource source(dir.path());
   const auto& entry = manifest.tiles.at(3);
   flipByte(dir.path() / entry.file);
   try {
     source.readTile(entry.name, entry.version);
     FAIL() << "corrupt tile served";
-  } catch (const map_service::TileSourceError& e) {
+  } catch (const map_tiles::TileSourceError& e) {
     EXPECT_NE(std::string(e.what()).find(entry.name), std::string::npos) << e.what();
   }
-  EXPECT_THROW(map_service::StoreTileSource(dir.path() / "missing"), map_service::TileSourceError);
+  EXPECT_THROW(map_tiles::StoreTileSource(dir.path() / "missing"), map_tiles::TileSourceError);
 }
 
 TileClientConfig dirConfig() {

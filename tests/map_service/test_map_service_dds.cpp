@@ -4,7 +4,7 @@
 // directory, and timeouts without a server.
 #include <gtest/gtest.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
-#include <map_service.h>
+#include <duloc/wire/gen/map_service.h>
 
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "duloc/map_service/map_server.hpp"
-#include "duloc/map_service/store_tile_source.hpp"
+#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
@@ -28,7 +28,7 @@ using std::chrono::milliseconds;
 /// Runs a MapServer on its own thread for the lifetime of the object.
 class ServerThread {
  public:
-  ServerThread(MapServerConfig config, std::unique_ptr<TileSource> source)
+  ServerThread(MapServerConfig config, std::unique_ptr<map_tiles::TileSource> source)
       : server_(config, std::move(source)), thread_([this] { server_.run(); }) {}
   ~ServerThread() {
     server_.stop();
@@ -42,10 +42,10 @@ class ServerThread {
 };
 
 /// Serves each tile corrupted (one flipped byte) on its first read, intact afterwards.
-class CorruptOnceSource final : public TileSource {
+class CorruptOnceSource final : public map_tiles::TileSource {
  public:
   explicit CorruptOnceSource(const std::filesystem::path& dir) : inner_(dir) {}
-  TileCatalog catalog() const override { return inner_.catalog(); }
+  map_tiles::TileCatalog catalog() const override { return inner_.catalog(); }
   std::vector<std::uint8_t> readTile(const std::string& name,
                                      std::uint64_t version) const override {
     auto bytes = inner_.readTile(name, version);
@@ -56,7 +56,7 @@ class CorruptOnceSource final : public TileSource {
   bool refresh() override { return inner_.refresh(); }
 
  private:
-  StoreTileSource inner_;
+  map_tiles::StoreTileSource inner_;
   mutable std::mutex mutex_;
   mutable std::set<std::string> corrupted_;
 };
@@ -111,7 +111,7 @@ class MapServiceDds : public ::testing::Test {
 
   std::unique_ptr<tile_client::TileClient> client(const std::string& id,
                                                   tile_client::TileClientConfig config = {}) const {
-    MapParticipantConfig p;
+    wire::MapParticipantConfig p;
     p.domain_id = domain_;
     p.name = id;
     config.client_id = id;
@@ -156,7 +156,7 @@ class MapServiceDds : public ::testing::Test {
 };
 
 TEST_F(MapServiceDds, ConcurrentClientsGetEveryTileIntact) {
-  ServerThread server(serverConfig(), std::make_unique<StoreTileSource>(tiles()));
+  ServerThread server(serverConfig(), std::make_unique<map_tiles::StoreTileSource>(tiles()));
   std::vector<std::unique_ptr<tile_client::TileClient>> clients;
   for (int i = 1; i <= 3; ++i) clients.push_back(client("IGV0" + std::to_string(i)));
   for (auto& c : clients) c->want(allNames());
@@ -181,7 +181,7 @@ TEST_F(MapServiceDds, ConcurrentClientsGetEveryTileIntact) {
 }
 
 TEST_F(MapServiceDds, UnknownTileGetsNotFound) {
-  ServerThread server(serverConfig(), std::make_unique<StoreTileSource>(tiles()));
+  ServerThread server(serverConfig(), std::make_unique<map_tiles::StoreTileSource>(tiles()));
   auto c = client("IGV07");
   const std::string unknown = "t_+0999_+0999";
   c->want({unknown, manifest_.tiles.front().name});
@@ -196,14 +196,14 @@ TEST_F(MapServiceDds, UnknownTileGetsNotFound) {
 }
 
 TEST_F(MapServiceDds, MalformedRequestsCountedDroppedAndWrongMapRejected) {
-  ServerThread server(serverConfig(), std::make_unique<StoreTileSource>(tiles()));
-  MapParticipantConfig pc;
+  ServerThread server(serverConfig(), std::make_unique<map_tiles::StoreTileSource>(tiles()));
+  wire::MapParticipantConfig pc;
   pc.domain_id = domain_;
   pc.name = "raw-client";
   ReplyCollector collector;
-  MapParticipant raw(pc);
-  auto* writer = raw.createWriter(Endpoint::kRequestWriter);
-  auto* reader = raw.createReader(Endpoint::kReplyReader, &collector);
+  wire::MapParticipant raw(pc);
+  auto* writer = raw.createWriter(wire::Endpoint::kRequestWriter);
+  auto* reader = raw.createReader(wire::Endpoint::kReplyReader, &collector);
   // Like the tile client: ask only once this side has matched the server's reply writer, or a
   // reply written before that is lost to this volatile reader.
   ASSERT_TRUE(eventually([&] {

@@ -9,7 +9,7 @@ target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 # The scripted fleet (a test program) and the multi-process tests with real processes.
 add_executable(monitor_fleet_script monitor_fleet_script.cpp fleet_script_events.cpp
                                     fleet_script_readers.cpp)
-target_link_libraries(monitor_fleet_script PRIVATE duloc_fleet_dds duloc_map_dds CLI11::CLI11
+target_link_libraries(monitor_fleet_script PRIVATE duloc_wire CLI11::CLI11
                                                    nlohmann_json::nlohmann_json)
 duloc_target_defaults(monitor_fleet_script)
 
@@ -44,13 +44,13 @@ duloc_add_test(test_dashboard_server
   LIBS duloc_fleet_monitor PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
 target_include_directories(test_dashboard_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The monitor with real agents on the yard fixture (made once, by tests/fleet_dds's script).
+# The monitor with real agents on the yard fixture (made once, by tests/wire's script).
 duloc_add_test(test_monitor_agents
   SOURCES test_monitor_agents.cpp
   LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(test_monitor_agents PRIVATE
   DULOC_MONITOR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   DULOC_MONITOR_YARD_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"
-  DULOC_MONITOR_YARD_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/fleet_dds/make_yard_fixture.sh")
+  DULOC_MONITOR_YARD_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/wire/make_yard_fixture.sh")
 add_dependencies(test_monitor_agents duloc-agent duloc-mapserver duloc-monitor duloc-sim
                  duloc-mapbuild duloc-tiler)

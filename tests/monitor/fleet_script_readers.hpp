@@ -2,7 +2,7 @@
 // and the FleetStatus samples (count and the last one).
 #pragma once
 
-#include <fleet.h>
+#include <duloc/wire/gen/fleet.h>
 
 #include <cstdint>
 #include <fastdds/dds/subscriber/DataReader.hpp>

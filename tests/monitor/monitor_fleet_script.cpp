@@ -3,7 +3,7 @@
 // 1 m/s on a grid inside the map) until --duration; --event changes what some of them report
 // (see fleet_script_events.hpp). It also reads the monitor's FleetAlert samples and prints, as
 // JSON on stdout, each event's reference time, the alert it caused and the latency between them.
-#include <fleetPubSubTypes.h>
+#include <duloc/wire/gen/fleetPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -14,19 +14,19 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "duloc/fleet/fleet_qos.hpp"
-#include "duloc/fleet/fleet_topic.hpp"
-#include "duloc/fleet/pose_conversions.hpp"
-#include "duloc/fleet/topics.hpp"
-#include "duloc/fleet/vehicle_publisher.hpp"
-#include "duloc/map_service/map_participant.hpp"
+#include "duloc/wire/fleet_qos.hpp"
+#include "duloc/wire/fleet_topic.hpp"
+#include "duloc/wire/pose_conversions.hpp"
+#include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/vehicle_publisher.hpp"
+#include "duloc/wire/map_participant.hpp"
 #include "fleet_script_events.hpp"
 #include "fleet_script_readers.hpp"
 
 namespace {
 
 namespace dds = eprosima::fastdds::dds;
-namespace fleet = duloc::fleet;
+namespace wire = duloc::wire;
 namespace mt = duloc::monitor::testing;
 using duloc::StampNs;
 using mt::wallNowNs;
@@ -42,8 +42,8 @@ struct Vehicle {
   double drift_rate = 0.0, drift_start_s = 0.0, step_offset = 0.0;
   double imu_hz = 100.0;
   std::string evidence_tile, outdated_tile;
-  std::unique_ptr<fleet::VehiclePublisher> publisher;
-  std::unique_ptr<fleet::VehiclePublisher> duplicate;
+  std::unique_ptr<wire::VehiclePublisher> publisher;
+  std::unique_ptr<wire::VehiclePublisher> duplicate;
 };
 
 struct Options {
@@ -108,14 +108,14 @@ duloc::msg::VehicleHealth healthOf(Vehicle& v, double t, StampNs stamp, const Op
 }
 
 duloc::msg::VehiclePose poseOf(Vehicle& v, StampNs stamp, double x_offset) {
-  fleet::PoseEstimate p;
+  wire::PoseEstimate p;
   p.vehicle_id = v.id;
   p.stamp = stamp;
   p.seq = ++v.pose_seq;
   p.T_map_imu.translation() = Eigen::Vector3d(v.x + x_offset, v.y, 0.0);
   p.v_map = Eigen::Vector3d(v.vx, 0.0, 0.0);
   p.covariance *= 1e-3;
-  return fleet::toVehiclePose(p);
+  return wire::toVehiclePose(p);
 }
 
 }  // namespace
@@ -143,20 +143,20 @@ class FleetScript {
       v.y = 20.0 + 20.0 * (i / 8 % 4);
       v.health_phase_s = static_cast<double>(i) / o.vehicles;
       v.next_health_s = v.health_phase_s;
-      v.publisher = std::make_unique<fleet::VehiclePublisher>(
-          participant_.participant(), fleet::VehiclePublisherConfig{v.id, false});
+      v.publisher = std::make_unique<wire::VehiclePublisher>(
+          participant_.participant(), wire::VehiclePublisherConfig{v.id, false});
       vehicles_.push_back(std::move(v));
     }
     auto* p = participant_.participant();
     subscriber_ = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    auto* topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new duloc::msg::FleetAlertPubSubType());
+    auto* topic = wire::fleetTopic(p, wire::kAlertsTopic, new duloc::msg::FleetAlertPubSubType());
     reader_ = subscriber_->create_datareader(
-        topic, fleet::readerQos(fleet::FleetEndpoint::kAlertReader, *subscriber_), &alerts_);
+        topic, wire::readerQos(wire::FleetEndpoint::kAlertReader, *subscriber_), &alerts_);
     if (reader_ == nullptr) throw std::runtime_error("cannot create the alert reader");
     auto* status_topic =
-        fleet::fleetTopic(p, fleet::kStatusTopic, new duloc::msg::FleetStatusPubSubType());
+        wire::fleetTopic(p, wire::kStatusTopic, new duloc::msg::FleetStatusPubSubType());
     status_reader_ = subscriber_->create_datareader(
-        status_topic, fleet::readerQos(fleet::FleetEndpoint::kStatusReader, *subscriber_),
+        status_topic, wire::readerQos(wire::FleetEndpoint::kStatusReader, *subscriber_),
         &status_);
     if (status_reader_ == nullptr) throw std::runtime_error("cannot create the status reader");
   }
@@ -186,7 +186,7 @@ class FleetScript {
   void run() {
     const auto start = std::chrono::steady_clock::now();
     sensor_start_ns_ = wallNowNs();
-    const double dt = 1.0 / fleet::kPoseRateHz;
+    const double dt = 1.0 / wire::kPoseRateHz;
     for (long step = 0;; ++step) {
       const double t = static_cast<double>(step) * dt;
       if (t > options_.duration_s) break;
@@ -239,12 +239,12 @@ class FleetScript {
   }
 
  private:
-  static duloc::map_service::MapParticipantConfig participantConfig(const Options& o,
+  static duloc::wire::MapParticipantConfig participantConfig(const Options& o,
                                                                     const std::string& suffix) {
-    duloc::map_service::MapParticipantConfig c;
+    duloc::wire::MapParticipantConfig c;
     c.domain_id = o.domain;
     c.name = "fleet-script-" + suffix;
-    c.profiles_file = duloc::map_service::defaultProfilesFile();
+    c.profiles_file = duloc::wire::defaultProfilesFile();
     return c;
   }
 
@@ -294,11 +294,11 @@ class FleetScript {
         break;
       case mt::EventKind::kDuplicate:
         if (!duplicate_participant_) {
-          duplicate_participant_ = std::make_unique<duloc::map_service::MapParticipant>(
+          duplicate_participant_ = std::make_unique<duloc::wire::MapParticipant>(
               participantConfig(options_, "b"));
         }
-        v.duplicate = std::make_unique<fleet::VehiclePublisher>(
-            duplicate_participant_->participant(), fleet::VehiclePublisherConfig{v.id, false});
+        v.duplicate = std::make_unique<wire::VehiclePublisher>(
+            duplicate_participant_->participant(), wire::VehiclePublisherConfig{v.id, false});
         break;
     }
   }
@@ -319,7 +319,7 @@ class FleetScript {
       count(v.duplicate->publish(other), poses_written_);
     }
     if (t + 1e-9 < v.next_health_s) return;
-    v.next_health_s += 1.0 / fleet::kHealthRateHz;
+    v.next_health_s += 1.0 / wire::kHealthRateHz;
     auto health = healthOf(v, t, stamp, options_);
     count(v.publisher->publish(health), healths_written_);
     v.last_write_ns = wallNowNs();
@@ -337,8 +337,8 @@ class FleetScript {
   }
 
   Options options_;
-  duloc::map_service::MapParticipant participant_;
-  std::unique_ptr<duloc::map_service::MapParticipant> duplicate_participant_;
+  duloc::wire::MapParticipant participant_;
+  std::unique_ptr<duloc::wire::MapParticipant> duplicate_participant_;
   std::vector<mt::ScriptEvent> events_;
   std::vector<Triggered> triggered_;
   std::vector<Vehicle> vehicles_;

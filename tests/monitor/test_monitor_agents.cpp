@@ -1,5 +1,5 @@
 // The monitor with real agents: duloc-mapserver on the yard fixture's tiles (survey -> map ->
-// 50 m tiles, as tests/fleet_dds makes it), two duloc-agent processes replaying the fixture's
+// 50 m tiles, as tests/wire makes it), two duloc-agent processes replaying the fixture's
 // drive with their tiles from the server, and duloc-monitor. The monitor sees both vehicles
 // inside the coverage with their health; a healthy vehicle raises nothing; a vehicle that falls
 // silent mid-run (--fault silent-after) is OFFLINE within 2 s of its last report. (Whether a

@@ -3,7 +3,7 @@
 # that runs it beside a real duloc-agent.
 find_program(WIRE_CONTRACT_FASTDDSGEN fastddsgen REQUIRED)
 set(wire_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
-set(wire_idl ${PROJECT_SOURCE_DIR}/idl/duloc/fleet.idl)
+set(wire_idl ${PROJECT_SOURCE_DIR}/wire/idl/duloc/fleet.idl)
 file(MAKE_DIRECTORY ${wire_gen})
 add_custom_command(
   OUTPUT ${wire_gen}/fleet.cxx ${wire_gen}/fleet.h ${wire_gen}/fleetPubSubTypes.cxx
@@ -19,12 +19,12 @@ target_link_libraries(wire_contract_subscriber PRIVATE fastrtps fastcdr)
 target_compile_features(wire_contract_subscriber PRIVATE cxx_std_11)
 target_compile_options(wire_contract_subscriber PRIVATE -w)
 
-duloc_add_test(test_agent_dds_wire_contract SOURCES test_wire_contract.cpp
+duloc_add_test(test_wire_contract SOURCES test_wire_contract.cpp
                LIBS duloc_map_service_test_support)
-target_compile_definitions(test_agent_dds_wire_contract PRIVATE
+target_compile_definitions(test_wire_contract PRIVATE
   WIRE_CONTRACT_SUBSCRIBER_BIN="$<TARGET_FILE:wire_contract_subscriber>"
   DULOC_AGENT_DDS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  DULOC_AGENT_DDS_FIXTURE="${CMAKE_BINARY_DIR}/tests/fleet_dds/yard_fixture"
-  DULOC_AGENT_DDS_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/fleet_dds/make_yard_fixture.sh")
-add_dependencies(test_agent_dds_wire_contract wire_contract_subscriber duloc-agent duloc-sim
+  DULOC_AGENT_DDS_FIXTURE="${CMAKE_BINARY_DIR}/tests/wire/yard_fixture"
+  DULOC_AGENT_DDS_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/wire/make_yard_fixture.sh")
+add_dependencies(test_wire_contract wire_contract_subscriber duloc-agent duloc-sim
                  duloc-mapbuild duloc-tiler)

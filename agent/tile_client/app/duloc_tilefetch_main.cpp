@@ -18,7 +18,7 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
-#include "duloc/map_service/dds_qos.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
@@ -32,7 +32,7 @@ using Ms = std::chrono::milliseconds;
 
 struct Options {
   std::string map_server = "dds";
-  duloc::map_service::MapParticipantConfig participant;
+  duloc::wire::MapParticipantConfig participant;
   duloc::tile_client::TileClientConfig client;
   std::string tiles = "all";  ///< "all", "first:N", or a comma-separated list
   double timeout_s = 30.0;
@@ -52,7 +52,7 @@ std::vector<std::string> split(const std::string& text) {
 }
 
 std::vector<std::string> chooseTiles(const Options& options,
-                                     const duloc::map_service::TileCatalog& catalog) {
+                                     const duloc::map_tiles::TileCatalog& catalog) {
   std::vector<std::string> all;
   for (const auto& entry : catalog.tiles) all.push_back(entry.name);
   if (options.tiles == "all") return all;
@@ -189,7 +189,7 @@ int fetch(const Options& options, const duloc::Logger& logger) {
 int main(int argc, char** argv) {
   CLI::App app{"duloc-tilefetch: fetch map tiles and check them"};
   Options options;
-  options.participant.profiles_file = duloc::map_service::defaultProfilesFile();
+  options.participant.profiles_file = duloc::wire::defaultProfilesFile();
   double budget_mb = 512.0;
   bool no_decode = false;
   app.add_option("--map-server", options.map_server, "dds, or dir:PATH for a local tile store")

@@ -1,7 +1,7 @@
 // DDS side of the tile client (see dds_tile_transport.hpp).
 #include "duloc/tile_client/dds_tile_transport.hpp"
 
-#include <map_service.h>
+#include <duloc/wire/gen/map_service.h>
 
 #include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -12,8 +12,8 @@
 #include <optional>
 #include <utility>
 
-#include "duloc/map_service/catalog_msgs.hpp"
-#include "duloc/map_service/topics.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
+#include "duloc/wire/map_topics.hpp"
 
 namespace duloc::tile_client {
 
@@ -54,7 +54,7 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
   void on_data_available(dds::DataReader* reader) override {
     std::lock_guard<std::mutex> lock(mutex_);
     // By topic, not by reader pointer: the durable manifest can arrive inside create_datareader.
-    if (reader->get_topicdescription()->get_name() == map_service::kManifestTopic) {
+    if (reader->get_topicdescription()->get_name() == wire::kManifestTopic) {
       takeManifests(reader);
     } else {
       takeReplies(reader);
@@ -63,7 +63,7 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
 
   void on_subscription_matched(dds::DataReader* reader,
                                const dds::SubscriptionMatchedStatus& status) override {
-    if (reader->get_topicdescription()->get_name() == map_service::kManifestTopic) return;
+    if (reader->get_topicdescription()->get_name() == wire::kManifestTopic) return;
     reply_writers_matched = status.current_count;
     logger_.debug("reply reader: {} server writer(s) matched", status.current_count);
   }
@@ -82,7 +82,7 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
     msg::TileManifest manifest;
     dds::SampleInfo info;
     while (reader->take_next_sample(&manifest, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && on_catalog_) on_catalog_(map_service::fromMsg(manifest));
+      if (info.valid_data && on_catalog_) on_catalog_(wire::fromMsg(manifest));
     }
   }
 
@@ -160,13 +160,13 @@ Entity* mutable_of(const Entity* entity) {
 }  // namespace
 
 struct DdsTileTransport::Impl {
-  Impl(std::shared_ptr<map_service::MapParticipant> shared, std::string id, const Logger& log)
+  Impl(std::shared_ptr<wire::MapParticipant> shared, std::string id, const Logger& log)
       : client_id(std::move(id)),
         logger(log),
         listener(client_id, log),
         participant(std::move(shared)) {
-    request_writer = participant->createWriter(map_service::Endpoint::kRequestWriter, &listener);
-    reply_reader = participant->createReader(map_service::Endpoint::kReplyReader, &listener);
+    request_writer = participant->createWriter(wire::Endpoint::kRequestWriter, &listener);
+    reply_reader = participant->createReader(wire::Endpoint::kReplyReader, &listener);
     describe = "dds:domain " + std::to_string(participant->participant()->get_domain_id()) + " (" +
                participant->qosSource() + ")";
   }
@@ -182,7 +182,7 @@ struct DdsTileTransport::Impl {
   std::string client_id;
   Logger logger;
   Listener listener;  // declared before participant: outlives the entities using it
-  std::shared_ptr<map_service::MapParticipant> participant;
+  std::shared_ptr<wire::MapParticipant> participant;
   dds::DataWriter* request_writer = nullptr;
   dds::DataReader* reply_reader = nullptr;
   dds::DataReader* manifest_reader = nullptr;
@@ -190,13 +190,13 @@ struct DdsTileTransport::Impl {
   std::mutex send_mutex;
 };
 
-DdsTileTransport::DdsTileTransport(const map_service::MapParticipantConfig& participant,
+DdsTileTransport::DdsTileTransport(const wire::MapParticipantConfig& participant,
                                    std::string client_id, const Logger& logger)
     : impl_(
-          std::make_unique<Impl>(std::make_shared<map_service::MapParticipant>(participant, logger),
+          std::make_unique<Impl>(std::make_shared<wire::MapParticipant>(participant, logger),
                                  std::move(client_id), logger)) {}
 
-DdsTileTransport::DdsTileTransport(std::shared_ptr<map_service::MapParticipant> participant,
+DdsTileTransport::DdsTileTransport(std::shared_ptr<wire::MapParticipant> participant,
                                    std::string client_id, const Logger& logger)
     : impl_(std::make_unique<Impl>(std::move(participant), std::move(client_id), logger)) {}
 
@@ -207,7 +207,7 @@ void DdsTileTransport::start(CatalogHandler on_catalog, ResponseHandler on_respo
   if (impl_->manifest_reader == nullptr) {
     // Created after the handlers are set: the durable manifest arrives right at creation.
     impl_->manifest_reader =
-        impl_->participant->createReader(map_service::Endpoint::kManifestReader, &impl_->listener);
+        impl_->participant->createReader(wire::Endpoint::kManifestReader, &impl_->listener);
   }
 }
 

@@ -60,9 +60,9 @@ TileResponse DirTileTransport::answer(std::uint64_t request_id, const std::strin
   response.request_id = request_id;
   response.name = name;
   response.source = describe();
-  const map_service::TileCatalog catalog = source_.catalog();
+  const map_tiles::TileCatalog catalog = source_.catalog();
   response.map_id = catalog.map_id;
-  const map_service::TileCatalogEntry* entry = catalog.find(name);
+  const map_tiles::TileCatalogEntry* entry = catalog.find(name);
   if (!map_id.empty() && map_id != catalog.map_id) {
     response.status = ReplyStatus::kBadRequest;
     response.message = "directory holds map '" + catalog.map_id + "'";
@@ -74,7 +74,7 @@ TileResponse DirTileTransport::answer(std::uint64_t request_id, const std::strin
     response.sha256 = entry->sha256;
     try {
       response.data = source_.readTile(name, entry->version);
-    } catch (const map_service::TileSourceError& e) {
+    } catch (const map_tiles::TileSourceError& e) {
       response.status = ReplyStatus::kUnavailable;
       response.message = e.what();
     }
@@ -95,7 +95,7 @@ void DirTileTransport::loop() {
       lock.unlock();
       try {
         if (source_.refresh()) on_catalog_(source_.catalog());
-      } catch (const map_service::TileSourceError& e) {
+      } catch (const map_tiles::TileSourceError& e) {
         logger_.error("{}", e.what());
       }
       next_poll = std::chrono::steady_clock::now() + poll;

@@ -36,7 +36,7 @@ TileClient::TileClient(const TileClientConfig& config, std::unique_ptr<TileTrans
   if (!config.fallback_dir.empty()) {
     s.fallback = std::make_unique<DirTileTransport>(config.fallback_dir, 1.0, logger);
   }
-  s.transport->start([&s](map_service::TileCatalog c) { s.onCatalog(std::move(c)); },
+  s.transport->start([&s](map_tiles::TileCatalog c) { s.onCatalog(std::move(c)); },
                      [&s](TileResponse r) { s.onResponse(std::move(r)); });
   s.worker = std::thread([&s] {
     std::unique_lock<std::mutex> lock(s.mutex);
@@ -94,7 +94,7 @@ std::vector<HeldTileInfo> TileClient::heldVersions() const {
   return out;
 }
 
-std::optional<map_service::TileCatalog> TileClient::catalog() const {
+std::optional<map_tiles::TileCatalog> TileClient::catalog() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->catalog;
 }

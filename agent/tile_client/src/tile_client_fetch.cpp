@@ -8,7 +8,7 @@
 
 namespace duloc::tile_client {
 
-void TileClient::Impl::onCatalog(map_service::TileCatalog fresh) {
+void TileClient::Impl::onCatalog(map_tiles::TileCatalog fresh) {
   std::lock_guard<std::mutex> lock(mutex);
   const std::string expected = config.map_id.empty() && catalog ? catalog->map_id : config.map_id;
   if (!expected.empty() && fresh.map_id != expected) {
@@ -86,7 +86,7 @@ void TileClient::Impl::onResponse(TileResponse response) {
 }
 
 void TileClient::Impl::handleResponse(TileResponse response, Clock::time_point arrived) {
-  std::optional<map_service::TileCatalogEntry> listed;
+  std::optional<map_tiles::TileCatalogEntry> listed;
   std::string map_id;
   const std::string name = response.name;
   {
@@ -269,7 +269,7 @@ void TileClient::Impl::sendLocked(Clock::time_point now) {
 
 void TileClient::Impl::runFallback(std::vector<std::string> names) {
   for (const auto& name : names) {
-    std::optional<map_service::TileCatalogEntry> listed;
+    std::optional<map_tiles::TileCatalogEntry> listed;
     std::string map_id;
     {
       std::lock_guard<std::mutex> lock(mutex);

@@ -46,7 +46,7 @@ struct TileClient::Impl {
 
   mutable std::mutex mutex;
   mutable std::condition_variable cv;
-  std::optional<map_service::TileCatalog> catalog;
+  std::optional<map_tiles::TileCatalog> catalog;
   bool catalog_from_fallback = false;  ///< no server manifest yet: the directory's is in force
   Eigen::Vector3d p_map = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_map = Eigen::Vector3d::Zero();
@@ -78,7 +78,7 @@ struct TileClient::Impl {
     return !held.peek(name) || outdated.count(name) > 0;
   }
 
-  void onCatalog(map_service::TileCatalog fresh);
+  void onCatalog(map_tiles::TileCatalog fresh);
   void onResponse(TileResponse response);
   void handleResponse(TileResponse response, Clock::time_point arrived);
   void tick();

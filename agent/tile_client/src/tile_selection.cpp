@@ -19,7 +19,7 @@ void validate(const SelectionParams& params) {
   check(params.prefetch_radius_m, "prefetch_radius_m");
 }
 
-Selection selectTiles(const map_service::TileCatalog& catalog, double x_map, double y_map,
+Selection selectTiles(const map_tiles::TileCatalog& catalog, double x_map, double y_map,
                       double vx_map, double vy_map, const SelectionParams& params) {
   Selection selection;
   selection.near = catalog.namesWithin(x_map, y_map, params.radius_m);

@@ -21,7 +21,7 @@ VerifyResult rejected(VerifyFailure failure, std::string message) {
 
 }  // namespace
 
-VerifyResult verifyResponse(TileResponse response, const map_service::TileCatalogEntry* listed,
+VerifyResult verifyResponse(TileResponse response, const map_tiles::TileCatalogEntry* listed,
                             const std::string& map_id, const VerifyOptions& options) {
   const std::string actual =
       map_tiles::toHex(map_tiles::sha256(response.data.data(), response.data.size()));

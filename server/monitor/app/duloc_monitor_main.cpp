@@ -11,7 +11,7 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/stop_signals.hpp"
-#include "duloc/map_service/dds_qos.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/monitor/dashboard_server.hpp"
 #include "duloc/monitor/fleet_monitor.hpp"
 
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   std::string level = "info";
   duloc::monitor::FleetMonitorConfig config;
   config.participant.name = "duloc-monitor";
-  config.participant.profiles_file = duloc::map_service::defaultProfilesFile();
+  config.participant.profiles_file = duloc::wire::defaultProfilesFile();
   duloc::monitor::DashboardConfig http;
   http.static_dir = DULOC_DASHBOARD_DIR;
   app.add_option("--domain", config.participant.domain_id, "DDS domain id")

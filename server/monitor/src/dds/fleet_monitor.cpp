@@ -2,8 +2,8 @@
 // periodic tick and the fleet log line (see fleet_monitor.hpp).
 #include "duloc/monitor/fleet_monitor.hpp"
 
-#include <fleetPubSubTypes.h>
-#include <map_servicePubSubTypes.h>
+#include <duloc/wire/gen/fleetPubSubTypes.h>
+#include <duloc/wire/gen/map_servicePubSubTypes.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,10 +12,10 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "duloc/fleet/fleet_qos.hpp"
-#include "duloc/fleet/fleet_topic.hpp"
-#include "duloc/fleet/topics.hpp"
-#include "duloc/map_service/catalog_msgs.hpp"
+#include "duloc/wire/fleet_qos.hpp"
+#include "duloc/wire/fleet_topic.hpp"
+#include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/monitor/wire_conversions.hpp"
 #include "fleet_log_line.hpp"
 
@@ -55,7 +55,7 @@ std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
 }  // namespace
 
 void validate(const FleetMonitorConfig& config) {
-  map_service::validate(config.participant);
+  wire::validate(config.participant);
   validate(config.model);
   if (!(config.tick_hz > 0.0)) throw std::invalid_argument("fleet monitor: tick_hz must be > 0");
   if (!(config.status_hz > 0.0)) {
@@ -74,7 +74,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
   std::string monitor_id;
   mutable std::mutex model_mutex;
   FleetModel model;
-  map_service::MapParticipant participant;
+  wire::MapParticipant participant;
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
   dds::DataReader* pose_reader = nullptr;
@@ -99,32 +99,32 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     publisher = required(p->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
     subscriber = required(p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
     auto* pose_topic =
-        fleet::fleetTopic(p, fleet::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
+        wire::fleetTopic(p, wire::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
     auto* health_topic =
-        fleet::fleetTopic(p, fleet::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
-    auto* alert_topic = fleet::fleetTopic(p, fleet::kAlertsTopic, new msg::FleetAlertPubSubType());
+        wire::fleetTopic(p, wire::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
+    auto* alert_topic = wire::fleetTopic(p, wire::kAlertsTopic, new msg::FleetAlertPubSubType());
     auto* status_topic =
-        fleet::fleetTopic(p, fleet::kStatusTopic, new msg::FleetStatusPubSubType());
+        wire::fleetTopic(p, wire::kStatusTopic, new msg::FleetStatusPubSubType());
     alert_writer =
         required(publisher->create_datawriter(
-                     alert_topic, fleet::writerQos(fleet::FleetEndpoint::kAlertWriter, *publisher)),
+                     alert_topic, wire::writerQos(wire::FleetEndpoint::kAlertWriter, *publisher)),
                  "alert writer");
     status_writer = required(
         publisher->create_datawriter(
-            status_topic, fleet::writerQos(fleet::FleetEndpoint::kStatusWriter, *publisher)),
+            status_topic, wire::writerQos(wire::FleetEndpoint::kStatusWriter, *publisher)),
         "status writer");
     const auto mask = dds::StatusMask::data_available();
     pose_reader =
         required(subscriber->create_datareader(
-                     pose_topic, fleet::readerQos(fleet::FleetEndpoint::kPoseReader, *subscriber),
+                     pose_topic, wire::readerQos(wire::FleetEndpoint::kPoseReader, *subscriber),
                      this, mask),
                  "pose reader");
     health_reader = required(
         subscriber->create_datareader(
-            health_topic, fleet::readerQos(fleet::FleetEndpoint::kHealthReader, *subscriber), this,
+            health_topic, wire::readerQos(wire::FleetEndpoint::kHealthReader, *subscriber), this,
             mask),
         "health reader");
-    manifest_reader = participant.createReader(map_service::Endpoint::kManifestReader, this);
+    manifest_reader = participant.createReader(wire::Endpoint::kManifestReader, this);
     logger.info("monitor {} on domain {} ({})", monitor_id, c.participant.domain_id,
                 participant.qosSource());
   }
@@ -153,7 +153,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
       });
     } else if (reader == manifest_reader) {
       taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, std::uint64_t) {
-        const auto catalog = map_service::fromMsg(sample);
+        const auto catalog = wire::fromMsg(sample);
         feed([&](StampNs now) { return model.onManifest(fromCatalog(catalog), now); });
       });
     }

@@ -47,7 +47,7 @@ HealthReport fromWire(const msg::VehicleHealth& s, std::uint64_t writer) {
   return r;
 }
 
-MapTiles fromCatalog(const map_service::TileCatalog& catalog) {
+MapTiles fromCatalog(const map_tiles::TileCatalog& catalog) {
   MapTiles tiles;
   tiles.map_id = catalog.map_id;
   tiles.manifest_version = catalog.manifest_version;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/map_service/map_participant.hpp"
+#include "duloc/wire/map_participant.hpp"
 #include "duloc/tile_client/tile_transport.hpp"
 
 namespace duloc::tile_client {
@@ -16,12 +16,12 @@ namespace duloc::tile_client {
 class DdsTileTransport final : public TileTransport {
  public:
   /// `client_id` goes into every request (e.g. "IGV07"); throws naming the DDS entity at fault.
-  DdsTileTransport(const map_service::MapParticipantConfig& participant, std::string client_id,
+  DdsTileTransport(const wire::MapParticipantConfig& participant, std::string client_id,
                    const Logger& logger = {});
   /// On a participant shared with other topics (the agent's fleet topics): one participant per
   /// vehicle, one discovery. The transport deletes its own entities, the last owner the
   /// participant.
-  DdsTileTransport(std::shared_ptr<map_service::MapParticipant> participant, std::string client_id,
+  DdsTileTransport(std::shared_ptr<wire::MapParticipant> participant, std::string client_id,
                    const Logger& logger = {});
   ~DdsTileTransport() override;
 

@@ -13,14 +13,14 @@
 #include <thread>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/map_service/store_tile_source.hpp"
+#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/tile_client/tile_transport.hpp"
 
 namespace duloc::tile_client {
 
 class DirTileTransport final : public TileTransport {
  public:
-  /// Opens the store; throws map_service::TileSourceError naming the directory when it is bad.
+  /// Opens the store; throws map_tiles::TileSourceError naming the directory when it is bad.
   explicit DirTileTransport(const std::filesystem::path& dir, double poll_interval_s = 1.0,
                             const Logger& logger = {});
   ~DirTileTransport() override;
@@ -33,7 +33,7 @@ class DirTileTransport final : public TileTransport {
   std::string describe() const override { return "dir:" + dir_.string(); }
 
   /// The store's current manifest (no thread involved).
-  map_service::TileCatalog catalog() const { return source_.catalog(); }
+  map_tiles::TileCatalog catalog() const { return source_.catalog(); }
   /// Answers one request at once, on the caller's thread.
   TileResponse answer(std::uint64_t request_id, const std::string& map_id, const std::string& name,
                       std::uint64_t version) const;
@@ -50,7 +50,7 @@ class DirTileTransport final : public TileTransport {
   std::filesystem::path dir_;
   double poll_interval_s_;
   Logger logger_;
-  map_service::StoreTileSource source_;
+  map_tiles::StoreTileSource source_;
   CatalogHandler on_catalog_;
   ResponseHandler on_response_;
   std::mutex mutex_;

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 #include "duloc/tile_client/held_tile.hpp"
 #include "duloc/tile_client/retry_policy.hpp"
 #include "duloc/tile_client/tile_selection.hpp"
@@ -69,7 +69,7 @@ class TileClient {
   using Clock = std::chrono::steady_clock;
 
   /// Starts the transport and the worker; throws std::invalid_argument for a bad config and
-  /// map_service::TileSourceError for a bad fallback directory.
+  /// map_tiles::TileSourceError for a bad fallback directory.
   TileClient(const TileClientConfig& config, std::unique_ptr<TileTransport> transport,
              const Logger& logger = {});
   ~TileClient();
@@ -85,7 +85,7 @@ class TileClient {
   std::shared_ptr<const HeldTile> tile(const std::string& name);
   /// Which tile versions this client holds, and whether the latest manifest has newer ones.
   std::vector<HeldTileInfo> heldVersions() const;
-  std::optional<map_service::TileCatalog> catalog() const;
+  std::optional<map_tiles::TileCatalog> catalog() const;
   /// Wanted tiles not held at the manifest's version.
   std::vector<std::string> missingTiles() const;
   TileClientStats stats() const;

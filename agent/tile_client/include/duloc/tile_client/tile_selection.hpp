@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 
 namespace duloc::tile_client {
 
@@ -27,7 +27,7 @@ struct Selection {
 };
 
 /// The tiles of `catalog` a vehicle at (x, y) moving with (vx, vy) [m/s] in `map` wants.
-Selection selectTiles(const map_service::TileCatalog& catalog, double x_map, double y_map,
+Selection selectTiles(const map_tiles::TileCatalog& catalog, double x_map, double y_map,
                       double vx_map, double vy_map, const SelectionParams& params);
 
 }  // namespace duloc::tile_client

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 
 namespace duloc::tile_client {
 
@@ -28,7 +28,7 @@ struct TileResponse {
   std::vector<std::uint8_t> data;
 };
 
-using CatalogHandler = std::function<void(map_service::TileCatalog)>;
+using CatalogHandler = std::function<void(map_tiles::TileCatalog)>;
 using ResponseHandler = std::function<void(TileResponse)>;
 
 class TileTransport {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 #include "duloc/tile_client/held_tile.hpp"
 #include "duloc/tile_client/tile_transport.hpp"
 
@@ -26,7 +26,7 @@ struct VerifyOptions {
 
 /// Checks an OK reply against `listed` (the manifest entry of that tile, or nullptr when the
 /// manifest does not list it: then the reply's own hash is the reference) and `map_id`.
-VerifyResult verifyResponse(TileResponse response, const map_service::TileCatalogEntry* listed,
+VerifyResult verifyResponse(TileResponse response, const map_tiles::TileCatalogEntry* listed,
                             const std::string& map_id, const VerifyOptions& options);
 
 }  // namespace duloc::tile_client

@@ -10,13 +10,13 @@
 #include <string>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/map_service/map_participant.hpp"
+#include "duloc/wire/map_participant.hpp"
 #include "duloc/monitor/fleet_model.hpp"
 
 namespace duloc::monitor {
 
 struct FleetMonitorConfig {
-  map_service::MapParticipantConfig participant;  ///< domain, name, profiles file
+  wire::MapParticipantConfig participant;  ///< domain, name, profiles file
   FleetModelParams model;
   std::string monitor_id;        ///< empty: "<participant name>-<pid>"
   double tick_hz = 20.0;         ///< [Hz] OFFLINE checks (1 s limit: raised within 50 ms of it)

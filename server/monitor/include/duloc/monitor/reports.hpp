@@ -1,6 +1,6 @@
 // What the monitor core is fed, free of DDS: a vehicle's pose and health reports as received
 // (enum values kept raw so that unknown ones can be counted, not cast), and the map's tile grid.
-// The DDS adapter converts the wire types (idl/duloc/fleet.idl, the map manifest) into these.
+// The DDS adapter converts the wire types (wire/idl/duloc/fleet.idl, the map manifest) into these.
 #pragma once
 
 #include <array>

@@ -1,13 +1,13 @@
-// Between the fleet's wire types (idl/duloc/fleet.idl, the map manifest) and the monitor core's
+// Between the fleet's wire types (wire/idl/duloc/fleet.idl, the map manifest) and the monitor core's
 // reports and alerts. Enum values cross as they are (the core checks them).
 #pragma once
 
-#include <fleet.h>
+#include <duloc/wire/gen/fleet.h>
 
 #include <cstdint>
 #include <string>
 
-#include "duloc/map_service/tile_catalog.hpp"
+#include "duloc/map_tiles/tile_catalog.hpp"
 #include "duloc/monitor/alert.hpp"
 #include "duloc/monitor/fleet_snapshot.hpp"
 #include "duloc/monitor/reports.hpp"
@@ -17,7 +17,7 @@ namespace duloc::monitor {
 /// `writer`: identifies the publishing participant (writerId()), 0 when unknown.
 PoseReport fromWire(const msg::VehiclePose& sample, std::uint64_t writer);
 HealthReport fromWire(const msg::VehicleHealth& sample, std::uint64_t writer);
-MapTiles fromCatalog(const map_service::TileCatalog& catalog);
+MapTiles fromCatalog(const map_tiles::TileCatalog& catalog);
 
 msg::FleetAlert toWire(const Alert& alert);
 msg::FleetStatus toWire(const FleetSnapshot& snapshot, const std::string& monitor_id);

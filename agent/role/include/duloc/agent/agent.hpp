@@ -1,0 +1,84 @@
+// The Agent role: one vehicle's localization live on the fleet. Sensor frames from a bag replayed
+// at its recorded rate (or the simulator in-process), prior-map tiles from the map server over
+// DDS (or a local tile store), the estimator's 100 Hz pose on board, and on the fleet topics
+// VehiclePose and rt/ odometry at 20 Hz and VehicleHealth at 1 Hz, all over ONE DDS participant.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "duloc/agent/paced_source.hpp"
+#include "duloc/agent/source_spec.hpp"
+#include "duloc/agent/vehicle_reporter.hpp"
+#include "duloc/common/logger.hpp"
+#include "duloc/common/vehicle_calibration.hpp"
+#include "duloc/core/estimator_params.hpp"
+#include "duloc/tile_client/tile_client.hpp"
+#include "duloc/tile_client/tile_selection.hpp"
+
+namespace duloc::bag {
+class BagSensorSource;
+}
+
+namespace duloc::agent {
+
+struct AgentConfig {
+  std::string vehicle_id = "IGV01";
+  SourceSpec source;
+  MapServerSpec map_server;
+  int domain_id = 0;  ///< DDS domain, 0..232
+  double rate = 1.0;  ///< replay speed (x real time); 0: as fast as possible
+  core::MatchMode mode = core::MatchMode::kDual;  ///< overrides estimator.mode
+  /// estimator.yaml's settings (or the defaults); the calibration is applied to them per run.
+  core::EstimatorParams estimator;
+  /// vehicle.yaml; required with a bag source. Empty with a sim source: the simulator's nominal
+  /// calibration (what its drawings say, never its truth).
+  std::optional<VehicleCalibration> calibration;
+  std::string out;                       ///< TUM of the 100 Hz T_map_imu; empty: none
+  std::string stats;                     ///< JSON run statistics; empty: none
+  std::string profiles_file;             ///< Fast DDS XML; empty: built-in QoS
+  double extrinsic_yaw_fault_deg = 0.0;  ///< [deg] configured T_imu_lidar rotated about z (fault)
+  double silent_after_s = -1.0;          ///< [s] of sensor time: stop publishing (fault); < 0 never
+  double start_timeout_s = 30.0;         ///< [s] for the manifest and the start tiles
+  tile_client::SelectionParams selection;  ///< tiles kept loaded around the vehicle
+  ReporterParams reporter;                 ///< vehicle_id, mode and fault are filled from above
+};
+
+/// Throws std::invalid_argument naming the field at fault.
+void validate(const AgentConfig& config);
+
+class Agent {
+ public:
+  Agent(const AgentConfig& config, const Logger& logger = {});
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  /// Runs until the source ends or stop(); writes --out and --stats at the end. Throws
+  /// std::runtime_error with the reason when it cannot start (no manifest, no start pose, ...).
+  void run();
+  /// Ends run() soon after (thread-safe, also from a signal-handling thread).
+  void stop();
+
+ private:
+  struct Session;
+  /// The bag or simulator of config.source into `s`; the bag (for its counters) or null.
+  const bag::BagSensorSource* openSource(Session& s) const;
+  /// Makes `paced` the source stop() ends (null: none); stops it at once if stop() came first.
+  void attachPaced(PacedSource* paced);
+  /// Waits for the manifest and the tiles around p_map; false when stopped meanwhile.
+  bool waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map);
+  /// Whether the tile under p_map is in the manifest and not among `missing`.
+  bool holdsStartTile(const tile_client::TileClient& tiles, const std::vector<std::string>& missing,
+                      const Eigen::Vector3d& p_map) const;
+  AgentConfig config_;
+  Logger logger_;
+  std::atomic<bool> stop_requested_{false};
+  std::mutex session_mutex_;
+  PacedSource* paced_ = nullptr;  ///< of the running session, for stop()
+};
+
+}  // namespace duloc::agent

@@ -1,0 +1,287 @@
+// The Agent role (see agent.hpp): one session wires the participant, tile client, sensor source,
+// estimator and reporter; run() feeds it frames until the source ends or stop().
+#include "duloc/agent/agent.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "agent_step.hpp"
+#include "duloc/localization/localization_run.hpp"
+#include "duloc/agent/agent_outputs.hpp"
+#include "duloc/agent/prior_map_feed.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
+#include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/config/apply_calibration.hpp"
+#include "duloc/wire/pose_conversions.hpp"
+#include "duloc/wire/vehicle_publisher.hpp"
+#include "duloc/wire/map_participant.hpp"
+#include "duloc/wire/map_topics.hpp"
+#include "duloc/map_tiles/tile_id.hpp"
+#include "duloc/sim/nominal_calibration.hpp"
+#include "duloc/sim/sim_sensor_source.hpp"
+#include "duloc/tile_client/dds_tile_transport.hpp"
+#include "duloc/tile_client/dir_tile_transport.hpp"
+#include "duloc/tile_client/tile_client.hpp"
+
+namespace duloc::agent {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Frames read ahead (up to the start pose) first, then the source's.
+class PrefixedSource final : public SensorSource {
+ public:
+  explicit PrefixedSource(SensorSource& source) : source_(source) {}
+// GCC 12 at -O3 reports moving the SensorFrame variant into std::optional as "maybe
+// uninitialized" (the false positive sim_sensor_source.cpp notes too).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  std::optional<SensorFrame> next() override {
+    if (prefix_.empty()) return source_.next();
+    std::optional<SensorFrame> frame(std::in_place, std::move(prefix_.front()));
+    prefix_.pop_front();
+    return frame;
+  }
+#pragma GCC diagnostic pop
+  /// Reads until the first InitialPose, at most `max_frames`; returns it.
+  std::optional<InitialPose> readStartPose(std::size_t max_frames) {
+    while (prefix_.size() < max_frames) {
+      std::optional<SensorFrame> frame = source_.next();
+      if (!frame) return std::nullopt;
+      prefix_.push_back(std::move(*frame));
+      if (const auto* pose = std::get_if<InitialPose>(&prefix_.back())) return *pose;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  SensorSource& source_;
+  std::deque<SensorFrame> prefix_;
+};
+
+std::unique_ptr<tile_client::TileTransport> makeTransport(
+    const AgentConfig& config, const std::shared_ptr<wire::MapParticipant>& participant,
+    const Logger& logger) {
+  if (config.map_server.kind == MapServerSpec::Kind::kDir) {
+    return std::make_unique<tile_client::DirTileTransport>(config.map_server.dir, 1.0, logger);
+  }
+  return std::make_unique<tile_client::DdsTileTransport>(participant, config.vehicle_id, logger);
+}
+
+/// estimator.yaml's settings, then the vehicle's calibration, then the command line's mode.
+core::EstimatorParams estimatorParams(const AgentConfig& config, const VehicleCalibration& calibration) {
+  core::EstimatorParams params = config.estimator;
+  duloc::config::applyCalibration(params, calibration);
+  params.mode = config.mode;
+  if (config.extrinsic_yaw_fault_deg != 0.0) {
+    params.T_imu_lidar.rotate(
+        Eigen::AngleAxisd(config.extrinsic_yaw_fault_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  }
+  return params;
+}
+
+void logHealth(const Logger& logger, const msg::VehicleHealth& h) {
+  logger.debug(
+      "health {}: {} sweeps, prior {:.0f} matches ({:.2f} inliers), local {:.0f}, map check "
+      "{:.3f} m {:.2f} deg ({:.2f} inliers), sigma {:.3f} m, IMU {:.0f} Hz, LiDAR {:.1f} Hz, "
+      "{:.1f} ms/sweep, latency {:.1f} ms, {} tiles",
+      wire::stateName(h.state()), h.sweeps(), h.prior_matches(), h.prior_inlier_ratio(),
+      h.local_matches(), h.map_check_offset_m(), h.map_check_yaw_rad() * 180.0 / M_PI,
+      h.map_check_inlier_ratio(), h.position_sigma_m(), h.imu_rate_hz(), h.lidar_rate_hz(),
+      h.frame_ms_median(), h.latency_ms(), h.tiles_in_use().size());
+}
+
+}  // namespace
+
+void validate(const AgentConfig& config) {
+  wire::validate(wire::VehiclePublisherConfig{config.vehicle_id, true});
+  if (config.domain_id < 0 || config.domain_id > wire::kMaxDomainId) {
+    throw std::invalid_argument("--domain " + std::to_string(config.domain_id) + " outside 0.." +
+                                std::to_string(wire::kMaxDomainId));
+  }
+  if (!(config.rate >= 0.0)) throw std::invalid_argument("--rate must be >= 0");
+  if (!(config.start_timeout_s > 0.0)) throw std::invalid_argument("start timeout must be > 0");
+  if (!std::isfinite(config.extrinsic_yaw_fault_deg) ||
+      std::abs(config.extrinsic_yaw_fault_deg) > 45.0) {
+    throw std::invalid_argument("--fault extrinsic-yaw must be within +-45 deg");
+  }
+  if (config.source.kind == SourceSpec::Kind::kBag && !config.calibration) {
+    throw std::invalid_argument("a bag source needs the vehicle calibration (vehicle.yaml)");
+  }
+  config.estimator.validate();
+}
+
+/// Everything one run owns, in construction order (destroyed in reverse: the reporter and the
+/// writers before the participant).
+struct Agent::Session {
+  Session(const AgentConfig& config, const Logger& logger)
+      : participant(std::make_shared<wire::MapParticipant>(
+            wire::MapParticipantConfig{
+                config.domain_id, config.vehicle_id, config.profiles_file, {}},
+            logger)),
+        tiles(clientConfig(config), makeTransport(config, participant, logger), logger),
+        publisher(participant->participant(), {config.vehicle_id, true}, logger) {}
+
+  static tile_client::TileClientConfig clientConfig(const AgentConfig& config) {
+    tile_client::TileClientConfig c;
+    c.client_id = config.vehicle_id;
+    c.selection = config.selection;
+    return c;
+  }
+
+  std::shared_ptr<wire::MapParticipant> participant;
+  tile_client::TileClient tiles;
+  wire::VehiclePublisher publisher;
+  core::PriorMap prior;
+  std::shared_ptr<sim::FleetSimulation> simulation;
+  std::unique_ptr<SensorSource> raw_source;   ///< the bag or the simulator
+  std::unique_ptr<SensorSource> source;       ///< raw_source with the heads fused
+  /// What the user knows about the vehicle the source's frames come from (set with the source).
+  VehicleCalibration calibration;
+};
+
+Agent::Agent(const AgentConfig& config, const Logger& logger) : config_(config), logger_(logger) {
+  validate(config_);
+  config_.reporter.vehicle_id = config_.vehicle_id;
+  config_.reporter.mode = config_.mode;
+  config_.reporter.silent_after_s = config_.silent_after_s;
+}
+
+Agent::~Agent() = default;
+
+void Agent::attachPaced(PacedSource* paced) {
+  std::lock_guard<std::mutex> lock(session_mutex_);
+  paced_ = paced;
+  if (paced_ != nullptr && stop_requested_) paced_->stop();
+}
+
+void Agent::stop() {
+  stop_requested_ = true;
+  std::lock_guard<std::mutex> lock(session_mutex_);
+  if (paced_ != nullptr) paced_->stop();
+}
+
+bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vector3d& p_map) {
+  // In slices, so that stop() ends the wait too.
+  const auto deadline =
+      Clock::now() + std::chrono::milliseconds(static_cast<long>(config_.start_timeout_s * 1e3));
+  const auto slice = std::chrono::milliseconds(100);
+  bool updated = false;
+  while (!stop_requested_) {
+    if (!updated && tiles.waitForManifest(slice)) {
+      tiles.update(p_map, Eigen::Vector3d::Zero());
+      updated = true;
+    }
+    if (updated && tiles.waitUntilLoaded(slice)) return true;
+    if (Clock::now() < deadline) continue;
+    if (!updated) {
+      throw std::runtime_error(
+          fmt::format("no tile manifest within {:.1f} s (is duloc-mapserver running on domain {}?)",
+                      config_.start_timeout_s, config_.domain_id));
+    }
+    const std::vector<std::string> missing = tiles.missingTiles();
+    if (holdsStartTile(tiles, missing, p_map)) {
+      // A busy server (a whole fleet starting at once) must not keep a vehicle from localizing:
+      // the tile under it is there, the others keep being requested and join the prior map.
+      logger_.warn("{}: {} of the tiles around the start pose not loaded within {:.1f} s; starting "
+                   "with the tile under the vehicle, the rest join as they arrive",
+                   config_.vehicle_id, missing.size(), config_.start_timeout_s);
+      return true;
+    }
+    throw std::runtime_error(
+        fmt::format("the tiles around the start pose did not load within {:.1f} s ({} missing, "
+                    "the one under the vehicle among them)",
+                    config_.start_timeout_s, missing.size()));
+  }
+  return false;
+}
+
+bool Agent::holdsStartTile(const tile_client::TileClient& tiles, const std::vector<std::string>& missing,
+                           const Eigen::Vector3d& p_map) const {
+  const auto catalog = tiles.catalog();
+  if (!catalog || !(catalog->tile_size_m > 0.0)) return false;
+  const std::string start_tile =
+      map_tiles::tileName(map_tiles::tileIdAt(p_map.x(), p_map.y(), catalog->tile_size_m));
+  if (catalog->find(start_tile) == nullptr) return false;  // outside the map: nothing to start on
+  return std::find(missing.begin(), missing.end(), start_tile) == missing.end();
+}
+
+const bag::BagSensorSource* Agent::openSource(Session& s) const {
+  if (config_.source.kind == SourceSpec::Kind::kSim) {
+    s.simulation = std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
+    s.calibration = config_.calibration ? *config_.calibration
+                                        : sim::nominalCalibration(s.simulation->nominalRig(), config_.vehicle_id);
+    if (!config_.calibration) logger_.info("{}: the simulator's nominal calibration", config_.vehicle_id);
+    s.raw_source = std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
+    s.source = std::make_unique<localization::FusingSensorSource>(*s.raw_source, s.calibration);
+    return nullptr;
+  }
+  s.calibration = *config_.calibration;
+  bag::BagSensorSourceOptions source_options;
+  source_options.calibration = s.calibration;  // its head topics, frames and mounts
+  auto source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir, source_options, logger_);
+  const bag::BagSensorSource* bag = source.get();
+  s.raw_source = std::move(source);
+  s.source = std::make_unique<localization::FusingSensorSource>(*s.raw_source, bag->calibration());
+  return bag;
+}
+
+void Agent::run() {
+  Session s(config_, logger_);
+  const bag::BagSensorSource* bag = openSource(s);
+  PrefixedSource prefixed(*s.source);
+  const auto start = prefixed.readStartPose(4000);  // ~40 s of frames
+  if (!start) throw std::runtime_error("no start pose (/initialpose) in the first 40 s of frames");
+  if (!waitForStartTiles(s.tiles, start->pose.position)) {
+    logger_.info("{}: stopped before tracking", config_.vehicle_id);
+    return;
+  }
+  PriorMapFeed feed(s.tiles, s.prior, logger_);
+  feed.sync();
+  logger_.info("{}: {} tiles around the start ({:.1f}, {:.1f}) m, manifest v{}, {} planes",
+               config_.vehicle_id, feed.tiles(), start->pose.position.x(), start->pose.position.y(),
+               feed.usage().manifest_version, s.prior.planeCount());
+
+  localization::RunOptions run_options;
+  run_options.estimator = estimatorParams(config_, s.calibration);
+  localization::LocalizationRun localization(run_options, &s.prior, logger_);
+  localization.setMapOccupancy(feed.occupancy());
+  ReporterSink sink;
+  sink.pose = [&s](msg::VehiclePose& p) { s.publisher.publish(p); };
+  sink.odometry = [&s](nav_msgs::msg::Odometry& o) { s.publisher.publish(o); };
+  sink.health = [&s, this](msg::VehicleHealth& h) {
+    logHealth(logger_, h);
+    s.publisher.publish(h);
+  };
+
+  VehicleReporter reporter(config_.reporter, localization.estimator(), &s.prior, sink);
+  reporter.setTiles(feed.usage());
+
+  PacedSource paced(prefixed, config_.rate);
+  attachPaced(&paced);
+  AgentStep step({s.tiles, feed, localization, reporter, paced, bag}, config_.vehicle_id, logger_);
+  try {
+    while (auto frame = paced.next()) step(*frame);
+  } catch (const std::exception& error) {
+    // A damaged bag mid-run: keep what was estimated up to there.
+    logger_.error("{}: {}; writing the outputs so far", config_.vehicle_id, error.what());
+    attachPaced(nullptr);
+    writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+    throw;
+  }
+  attachPaced(nullptr);
+  logger_.info("{}: {} after {} sweeps; {} poses, {} published at 20 Hz, {} health reports{}",
+               config_.vehicle_id, paced.stopped() ? "stopped" : "source ended",
+               localization.summary().reports.size(), localization.summary().poses.size(),
+               reporter.counters().poses_published, reporter.counters().health_published,
+               reporter.counters().suppressed > 0 ? " (silent-after fault active)" : "");
+  writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+}
+
+}  // namespace duloc::agent

@@ -1,0 +1,74 @@
+// One frame through the running agent (see agent_step.hpp).
+#include "agent_step.hpp"
+
+#include <chrono>
+
+namespace duloc::agent {
+namespace {
+
+constexpr double kTileUpdateTravel = 2.0;  ///< [m] travel before the tile client hears the new position
+
+std::uint64_t badInput(const core::InputCounters& c, const localization::RunSummary& summary) {
+  return c.imu_non_finite + c.imu_duplicate + c.imu_out_of_order + summary.empty_sweeps;
+}
+
+}  // namespace
+
+AgentStep::AgentStep(AgentParts parts, std::string vehicle_id, const Logger& logger)
+    : parts_(parts),
+      vehicle_id_(std::move(vehicle_id)),
+      logger_(logger),
+      last_state_(parts.reporter.verdict().state) {}
+
+void AgentStep::operator()(const SensorFrame& frame) {
+  const StampNs arrival = arrivalStamp(frame);
+  VehicleReporter& reporter = parts_.reporter;
+  if (std::holds_alternative<ImuSample>(frame)) reporter.onImu(arrival);
+  if (std::holds_alternative<LidarSweep>(frame)) reporter.onLidar(arrival);
+  parts_.localization.process(frame);
+  onNewReports(arrival);
+  const auto& summary = parts_.localization.summary();
+  const auto& estimator = parts_.localization.estimator();
+  for (; poses_done_ < summary.poses.size(); ++poses_done_) {
+    const StampedPose& pose = summary.poses[poses_done_];
+    reporter.onPose(pose, estimator.imuSilentAt(pose.stamp));
+  }
+  reporter.setBadInput(badInput(estimator.counters(), summary) +
+                       (parts_.bag != nullptr ? parts_.bag->stats().skipped_messages : 0));
+  logStateChange(arrival);
+}
+
+void AgentStep::onNewReports(StampNs arrival) {
+  const auto& summary = parts_.localization.summary();
+  for (; reports_done_ < summary.reports.size(); ++reports_done_) {
+    const double frame_ms = summary.sweep_ms[reports_done_];
+    // Replayed: from when the sweep was due on the clock; as fast as possible: the estimator time.
+    const double latency_ms = parts_.paced.rate() > 0.0
+                                  ? std::chrono::duration<double, std::milli>(
+                                        PacedSource::Clock::now() - parts_.paced.dueTime(arrival))
+                                        .count()
+                                  : frame_ms;
+    parts_.reporter.onSweep(summary.reports[reports_done_], frame_ms, latency_ms);
+    // The tile selection (50 m tiles within ~150 m) changes with the position on the scale of
+    // metres: telling the client after every sweep only made it recompute the same selection.
+    const core::State& x = parts_.localization.estimator().state();
+    if (!tiles_told_ || (x.p_map_imu - tiles_told_at_).norm() >= kTileUpdateTravel) {
+      parts_.tiles.update(x.p_map_imu, x.v_map);
+      tiles_told_ = true;
+      tiles_told_at_ = x.p_map_imu;
+    }
+    parts_.feed.sync();
+    parts_.reporter.setTiles(parts_.feed.usage());  // also a new manifest that changed none of ours
+  }
+}
+
+void AgentStep::logStateChange(StampNs arrival) {
+  const core::HealthVerdict& verdict = parts_.reporter.verdict();
+  if (verdict.state == last_state_) return;
+  logger_.info("{}: health {} -> {} at {} s{}{}", vehicle_id_, core::toString(last_state_),
+               core::toString(verdict.state), formatSeconds(arrival),
+               verdict.reason.empty() ? "" : ": ", verdict.reason);
+  last_state_ = verdict.state;
+}
+
+}  // namespace duloc::agent

@@ -1,0 +1,50 @@
+// One frame through the running agent: sensor arrivals to the reporter, the frame to the
+// estimator, then every new sweep report (map check, health, tiles around the new position into
+// the prior map) and every new 100 Hz pose (20 Hz publication). Internal to the Agent role.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstddef>
+
+#include "duloc/localization/localization_run.hpp"
+#include "duloc/agent/paced_source.hpp"
+#include "duloc/agent/prior_map_feed.hpp"
+#include "duloc/agent/vehicle_reporter.hpp"
+#include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/common/logger.hpp"
+#include "duloc/tile_client/tile_client.hpp"
+
+namespace duloc::agent {
+
+struct AgentParts {
+  tile_client::TileClient& tiles;
+  PriorMapFeed& feed;
+  localization::LocalizationRun& localization;
+  VehicleReporter& reporter;
+  const PacedSource& paced;
+  const bag::BagSensorSource* bag;  ///< null for the simulator
+};
+
+class AgentStep {
+ public:
+  AgentStep(AgentParts parts, std::string vehicle_id, const Logger& logger);
+
+  void operator()(const SensorFrame& frame);
+
+ private:
+  void onNewReports(StampNs arrival);
+  void logStateChange(StampNs arrival);
+
+  AgentParts parts_;
+  std::string vehicle_id_;
+  Logger logger_;
+  std::size_t poses_done_ = 0;
+  std::size_t reports_done_ = 0;
+  core::HealthState last_state_;
+  bool tiles_told_ = false;
+  Eigen::Vector3d tiles_told_at_ = Eigen::Vector3d::Zero();  ///< [m] position last given to the tile client
+
+};
+
+}  // namespace duloc::agent

@@ -1,6 +1,0 @@
-# duloc_agent_runtime: the estimator around its inputs: tiles to prior-map planes, the frame stream
-# with the 100 Hz pose output. No DDS here.
-add_library(duloc_agent_runtime src/prior_map_tiles.cpp src/localization_run.cpp src/fusing_sensor_source.cpp)
-target_include_directories(duloc_agent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_agent_runtime PUBLIC duloc_core duloc_map_tiles duloc_common)
-duloc_target_defaults(duloc_agent_runtime)

@@ -1,0 +1,73 @@
+// The fleet profiles of deploy/fastdds/duloc_profiles.xml equal the built-in QoS, endpoint by
+// endpoint, so a missing XML file changes nothing but the log line.
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "duloc/wire/fleet_qos.hpp"
+
+namespace duloc::wire {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+
+template <typename Qos>
+void expectSameTopicQos(const Qos& xml, const Qos& builtin, const char* name) {
+  SCOPED_TRACE(name);
+  EXPECT_EQ(xml.reliability().kind, builtin.reliability().kind);
+  EXPECT_EQ(xml.durability().kind, builtin.durability().kind);
+  EXPECT_EQ(xml.history().kind, builtin.history().kind);
+  EXPECT_EQ(xml.history().depth, builtin.history().depth);
+  EXPECT_EQ(xml.resource_limits().max_samples, builtin.resource_limits().max_samples);
+  EXPECT_EQ(xml.resource_limits().max_instances, builtin.resource_limits().max_instances);
+  EXPECT_EQ(xml.resource_limits().max_samples_per_instance,
+            builtin.resource_limits().max_samples_per_instance);
+  EXPECT_EQ(xml.data_sharing().kind(), builtin.data_sharing().kind());
+}
+
+TEST(FleetProfiles, XmlEqualsBuiltIn) {
+  const std::string file = std::string(DULOC_SOURCE_DIR) + "/deploy/fastdds/duloc_profiles.xml";
+  ASSERT_TRUE(std::filesystem::exists(file));
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  ASSERT_EQ(factory->load_XML_profiles_file(file),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  dds::DomainParticipantQos qos;  // UDP only: no shared-memory files left behind
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  dds::DomainParticipant* participant =
+      factory->create_participant(10 + static_cast<int>(::getpid() % 220), qos);
+  ASSERT_NE(participant, nullptr);
+  dds::Publisher* publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  dds::Subscriber* subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  for (FleetEndpoint endpoint :
+       {FleetEndpoint::kPoseWriter, FleetEndpoint::kHealthWriter, FleetEndpoint::kAlertWriter,
+        FleetEndpoint::kStatusWriter, FleetEndpoint::kOdomWriter}) {
+    bool from_xml = false;
+    const dds::DataWriterQos xml = writerQos(endpoint, *publisher, &from_xml);
+    EXPECT_TRUE(from_xml) << profileName(endpoint);
+    const dds::DataWriterQos builtin = builtinWriterQos(endpoint);
+    expectSameTopicQos(xml, builtin, profileName(endpoint));
+    EXPECT_EQ(xml.publish_mode().kind, builtin.publish_mode().kind);
+    EXPECT_EQ(xml.reliable_writer_qos().times.heartbeatPeriod,
+              builtin.reliable_writer_qos().times.heartbeatPeriod);
+  }
+  for (FleetEndpoint endpoint :
+       {FleetEndpoint::kPoseReader, FleetEndpoint::kHealthReader, FleetEndpoint::kAlertReader,
+        FleetEndpoint::kStatusReader, FleetEndpoint::kOdomReader}) {
+    bool from_xml = false;
+    const dds::DataReaderQos xml = readerQos(endpoint, *subscriber, &from_xml);
+    EXPECT_TRUE(from_xml) << profileName(endpoint);
+    expectSameTopicQos(xml, builtinReaderQos(endpoint), profileName(endpoint));
+  }
+  participant->delete_contained_entities();
+  factory->delete_participant(participant);
+}
+
+}  // namespace
+}  // namespace duloc::wire

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The core alone: configures common/ and core/ with every other layer off and every other package
+# hidden from CMake, builds them and their tests, runs the tests, and checks (from ninja's record of
+# each object's headers) that nothing outside the project, Eigen, fmt, GoogleTest and the C/C++
+# standard library was read.
+#   tools/check_core_build.sh [BUILD_DIR]     (default: a fresh temporary folder, removed after)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-}
+if [[ -z "$build" ]]; then
+  build=$(mktemp -d /tmp/duloc-core-build.XXXXXX)
+  trap 'rm -rf "$build"' EXIT
+fi
+hidden=()
+for package in fastcdr fastrtps yaml-cpp CLI11 nlohmann_json SQLite3 embree PCL CGAL OpenSSL PkgConfig \
+               benchmark nanoflann; do
+  hidden+=("-DCMAKE_DISABLE_FIND_PACKAGE_${package}=ON")
+done
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+echo "check_core_build: configuring in $build" >&2
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDULOC_BUILD_BENCHMARKS=OFF \
+  -DDULOC_BUILD_SIM=OFF -DDULOC_BUILD_AGENT=OFF -DDULOC_BUILD_SERVER=OFF -DDULOC_BUILD_TOOLS=OFF \
+  "${hidden[@]}" "${launcher[@]}" >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" -j "${DULOC_JOBS:-$(nproc)}"
+(cd "$build" && ctest --output-on-failure -j "${DULOC_JOBS:-$(nproc)}" -E '^layering$')
+
+# Every header any object read, outside the project and the build folder.
+allowed='^(/usr/include/eigen3/|/usr/include/fmt/|/usr/include/gtest/|/usr/include/gmock/|/usr/include/c\+\+/|/usr/include/x86_64-linux-gnu/|/usr/lib/gcc/|/usr/include/(sys|bits|linux|asm|asm-generic|arpa|net|netinet)/|/usr/include/[a-z_0-9]+\.h$)'
+foreign=$(cd "$build" && ninja -t deps | awk '/^ +\//{print $1}' | sort -u |
+          grep -v "^$root/" | grep -v "^$build/" | grep -Ev "$allowed" || true)
+if [[ -n "$foreign" ]]; then
+  echo "check_core_build: the core read headers of other packages:" >&2
+  echo "$foreign" >&2
+  exit 1
+fi
+targets=$(cd "$build" && ninja -t targets all | grep -c '\.o:' || true)
+echo "check_core_build: ${targets} objects, headers only from the project, Eigen, fmt, GoogleTest and the standard library"

@@ -1,0 +1,69 @@
+// QoS of the fleet topics (fleet_topics.hpp): built-in values, overridable per
+// endpoint by a profile of the same name in a loaded Fast DDS XML file
+// (deploy/fastdds/duloc_profiles.xml). Why these values: pose and odometry are
+// streams where only the newest sample matters (short KEEP_LAST, VOLATILE: a
+// late joiner waits 50 ms for the next one); health and alerts are state
+// (TRANSIENT_LOCAL, one sample per key), so a monitor that starts late sees
+// every vehicle's last report and every active alert at once. Keyed topics
+// allow up to kMaxVehicles / kMaxAlerts instances (the Fast DDS default of 10
+// instances would drop vehicles of a 32-vehicle fleet).
+#pragma once
+
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace duloc::wire {
+
+/// Instances a keyed fleet endpoint holds: vehicles (pose, health) and alerts.
+constexpr int kMaxVehicles = 256;
+constexpr int kMaxAlerts = 4096;
+
+enum class FleetEndpoint {
+  kPoseWriter,
+  kPoseReader,
+  kHealthWriter,
+  kHealthReader,
+  kAlertWriter,
+  kAlertReader,
+  kStatusWriter,
+  kStatusReader,
+  kOdomWriter,
+  kOdomReader,
+};
+
+/// XML profile name of an endpoint (topics.hpp, namespace profile).
+const char *profileName(FleetEndpoint endpoint);
+bool isWriter(FleetEndpoint endpoint);
+
+/// Built-in QoS per topic.
+eprosima::fastdds::dds::DataWriterQos vehiclePoseWriterQos();
+/// `best_effort`: a display that wants only the newest pose and never repairs
+/// lost samples.
+eprosima::fastdds::dds::DataReaderQos vehiclePoseReaderQos(bool best_effort = false);
+eprosima::fastdds::dds::DataWriterQos vehicleHealthWriterQos();
+eprosima::fastdds::dds::DataReaderQos vehicleHealthReaderQos();
+eprosima::fastdds::dds::DataWriterQos alertWriterQos();
+eprosima::fastdds::dds::DataReaderQos alertReaderQos();
+eprosima::fastdds::dds::DataWriterQos statusWriterQos();
+eprosima::fastdds::dds::DataReaderQos statusReaderQos();
+eprosima::fastdds::dds::DataWriterQos odomWriterQos();
+eprosima::fastdds::dds::DataReaderQos odomReaderQos();
+
+/// Built-in QoS of `endpoint`; throws std::invalid_argument for a reader passed
+/// to builtinWriterQos (and the reverse).
+eprosima::fastdds::dds::DataWriterQos builtinWriterQos(FleetEndpoint endpoint);
+eprosima::fastdds::dds::DataReaderQos builtinReaderQos(FleetEndpoint endpoint);
+
+/// The QoS of `endpoint`: its XML profile when `publisher` (subscriber) finds
+/// one in the loaded profiles, else the built-in value. `from_xml` tells which
+/// one was used (may be null).
+eprosima::fastdds::dds::DataWriterQos writerQos(FleetEndpoint endpoint,
+                                                const eprosima::fastdds::dds::Publisher &publisher,
+                                                bool *from_xml = nullptr);
+eprosima::fastdds::dds::DataReaderQos readerQos(
+    FleetEndpoint endpoint, const eprosima::fastdds::dds::Subscriber &subscriber,
+    bool *from_xml = nullptr);
+
+}  // namespace duloc::wire

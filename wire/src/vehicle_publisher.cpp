@@ -1,0 +1,93 @@
+// The vehicle's fleet writers (see vehicle_publisher.hpp).
+#include "duloc/wire/vehicle_publisher.hpp"
+
+#include <duloc/wire/gen/fleetPubSubTypes.h>
+#include <duloc/wire/gen/ros2_msgsPubSubTypes.h>
+
+#include <fastdds/dds/topic/TopicDescription.hpp>
+#include <stdexcept>
+
+#include "duloc/wire/fleet_topic.hpp"
+#include "duloc/wire/fleet_topics.hpp"
+
+namespace duloc::wire {
+
+namespace dds = eprosima::fastdds::dds;
+
+void validate(const VehiclePublisherConfig& config) {
+  if (config.vehicle_id.empty()) throw std::invalid_argument("vehicle publisher: empty vehicle id");
+  for (const char c : config.vehicle_id) {
+    const bool ok =
+        (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok) {
+      throw std::invalid_argument("vehicle publisher: vehicle id '" + config.vehicle_id +
+                                  "' may hold only letters, digits and '_' (it names a ROS topic)");
+    }
+  }
+}
+
+void VehiclePublisher::Listener::on_publication_matched(
+    dds::DataWriter* writer, const dds::PublicationMatchedStatus& status) {
+  const std::string topic = writer->get_topic()->get_name();
+  if (topic == kVehiclePoseTopic) {
+    pose_readers = status.current_count;
+  } else if (topic == kVehicleHealthTopic) {
+    health_readers = status.current_count;
+  } else {
+    odom_readers = status.current_count;
+  }
+}
+
+VehiclePublisher::VehiclePublisher(dds::DomainParticipant* participant,
+                                   const VehiclePublisherConfig& config, const Logger& logger)
+    : config_(config), logger_(logger), participant_(participant) {
+  validate(config_);
+  if (participant_ == nullptr) throw std::invalid_argument("vehicle publisher: no participant");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  if (publisher_ == nullptr) throw std::runtime_error("fleet: cannot create publisher");
+  try {
+    pose_writer_ =
+        createWriter(fleetTopic(participant_, kVehiclePoseTopic, new msg::VehiclePosePubSubType()),
+                     FleetEndpoint::kPoseWriter);
+    health_writer_ = createWriter(
+        fleetTopic(participant_, kVehicleHealthTopic, new msg::VehicleHealthPubSubType()),
+        FleetEndpoint::kHealthWriter);
+    if (config_.odometry) {
+      odom_writer_ = createWriter(fleetTopic(participant_, odomTopic(config_.vehicle_id),
+                                             new nav_msgs::msg::OdometryPubSubType()),
+                                  FleetEndpoint::kOdomWriter);
+    }
+  } catch (...) {
+    publisher_->delete_contained_entities();
+    participant_->delete_publisher(publisher_);
+    throw;
+  }
+}
+
+VehiclePublisher::~VehiclePublisher() {
+  publisher_->delete_contained_entities();
+  participant_->delete_publisher(publisher_);
+}
+
+dds::DataWriter* VehiclePublisher::createWriter(dds::Topic* topic, FleetEndpoint endpoint) {
+  bool from_xml = false;
+  const dds::DataWriterQos qos = writerQos(endpoint, *publisher_, &from_xml);
+  dds::DataWriter* writer = publisher_->create_datawriter(topic, qos, &listener_);
+  if (writer == nullptr) {
+    throw std::runtime_error("fleet: cannot create writer on " + topic->get_name());
+  }
+  logger_.debug("writer on {} ({})", topic->get_name(), from_xml ? "XML profile" : "built-in QoS");
+  return writer;
+}
+
+bool VehiclePublisher::publish(msg::VehiclePose& pose) { return pose_writer_->write(&pose); }
+
+bool VehiclePublisher::publish(msg::VehicleHealth& health) {
+  return health_writer_->write(&health);
+}
+
+bool VehiclePublisher::publish(nav_msgs::msg::Odometry& odometry) {
+  return odom_writer_ != nullptr && odom_writer_->write(&odometry);
+}
+
+}  // namespace duloc::wire
