@@ -25,10 +25,15 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDULOC_BUILD_B
 cmake --build "$build" -j "${DULOC_JOBS:-$(nproc)}"
 (cd "$build" && ctest --output-on-failure -j "${DULOC_JOBS:-$(nproc)}" -E '^layering$')
 
-# Every header any object read, outside the project and the build folder.
-allowed='^(/usr/include/eigen3/|/usr/include/fmt/|/usr/include/gtest/|/usr/include/gmock/|/usr/include/c\+\+/|/usr/include/x86_64-linux-gnu/|/usr/lib/gcc/|/usr/include/(sys|bits|linux|asm|asm-generic|arpa|net|netinet)/|/usr/include/[a-z_0-9]+\.h$)'
+# Every header any object read, outside the project and the build folder, that is neither the C
+# library's (the files of Debian's libc6-dev and linux-libc-dev) nor Eigen's, fmt's, GoogleTest's
+# or the compiler's.
+allowed='^(/usr/include/eigen3/|/usr/include/fmt/|/usr/include/gtest/|/usr/include/gmock/|/usr/include/c\+\+/|/usr/include/x86_64-linux-gnu/c\+\+/|/usr/lib/gcc/)'
+libc=$(mktemp)
+dpkg -L libc6-dev linux-libc-dev 2>/dev/null | grep '^/usr/include/' >"$libc" || true
 foreign=$(cd "$build" && ninja -t deps | awk '/^ +\//{print $1}' | sort -u |
-          grep -v "^$root/" | grep -v "^$build/" | grep -Ev "$allowed" || true)
+          grep -v "^$root/" | grep -v "^$build/" | grep -Ev "$allowed" | grep -vxF -f "$libc" || true)
+rm -f "$libc"
 if [[ -n "$foreign" ]]; then
   echo "check_core_build: the core read headers of other packages:" >&2
   echo "$foreign" >&2
