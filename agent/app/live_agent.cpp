@@ -10,7 +10,9 @@
 
 #include "agent_files.hpp"
 #include "duloc/agent_fleet/agent.hpp"
+#include "duloc/common/statistics.hpp"
 #include "duloc/config/estimator_config.hpp"
+#include "run_stats_json.hpp"
 
 namespace duloc::agent_app {
 
@@ -56,11 +58,36 @@ agent_fleet::AgentConfig toConfig(const LiveOptions& options, const Logger& logg
   config.rate = options.rate;
   config.mode = options.mode.empty() ? config.estimator.mode : duloc::config::parseMatchMode(options.mode);
   config.out = options.out;
-  config.stats = options.stats;
   config.profiles_file = options.profiles;
   config.start_timeout_s = options.start_timeout_s;
   for (const std::string& fault : options.faults) applyFault(fault, config);
   return config;
+}
+
+/// What the fleet side of the run counted, for the run statistics.
+LiveStats liveStats(const std::string& vehicle_id, const agent_fleet::RunEnd& end) {
+  const agent_fleet::ReporterCounters& published = end.reporter.counters();
+  LiveStats stats;
+  stats.vehicle_id = vehicle_id;
+  stats.poses_published = published.poses_published;
+  stats.health_published = published.health_published;
+  stats.suppressed_by_fault = published.suppressed;
+  stats.map_checks = published.map_checks;
+  stats.map_check_ms_median = median(end.reporter.mapCheckMs());
+  stats.final_state = core::toString(end.reporter.verdict().state);
+  stats.final_reason = end.reporter.verdict().reason;
+  stats.manifest_version = end.tiles.manifest_version;
+  stats.tiles_loaded = end.tiles.tiles_loaded;
+  stats.tile_requests = end.tiles.requests_sent;
+  return stats;
+}
+
+/// Writes --stats when a run that tracked ends; none without --stats.
+agent_fleet::RunEndSink statsWriter(const LiveOptions& options) {
+  if (options.stats.empty()) return {};
+  return [path = options.stats, vehicle = options.vehicle](const agent_fleet::RunEnd& end) {
+    writeRunStats(path, end.run, liveStats(vehicle, end));
+  };
 }
 
 }  // namespace
@@ -78,7 +105,7 @@ int runLive(const LiveOptions& options) {
                       parseLogLevel(options.log_level));
   int code = 0;
   try {
-    agent_fleet::Agent agent(toConfig(options, logger), logger);
+    agent_fleet::Agent agent(toConfig(options, logger), logger, statsWriter(options));
     std::thread waiter([&] {
       int signal = 0;
       sigwait(&signals, &signal);

@@ -6,11 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "duloc/agent/fusing_sensor_source.hpp"
 #include "duloc/agent/localization_run.hpp"
@@ -26,6 +23,7 @@
 #include "evidence_csv.hpp"
 #include "health_csv.hpp"
 #include "live_agent.hpp"
+#include "run_stats_json.hpp"
 
 namespace {
 
@@ -62,15 +60,6 @@ duloc::InitialPose parseInitialPose(const std::string& text) {
   return pose;
 }
 
-double peakRssMb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return 0.0;
-}
-
 /// estimator.yaml (or the defaults), the vehicle's calibration, then the command line's flags.
 duloc::core::EstimatorParams estimatorParams(const Options& options, const duloc::VehicleCalibration& calibration,
                                              const duloc::Logger& logger) {
@@ -81,72 +70,6 @@ duloc::core::EstimatorParams estimatorParams(const Options& options, const duloc
   if (options.point_budget) params.preprocess.max_points = *options.point_budget;
   params.validate();
   return params;
-}
-
-/// Poses per health state, every state named (as the --health-out file spells them).
-std::map<std::string, std::size_t> poseStates(const std::vector<duloc::agent::PoseHealth>& rows) {
-  using duloc::core::HealthState;
-  std::map<std::string, std::size_t> counts;
-  for (const HealthState state : {HealthState::kInitializing, HealthState::kTracking, HealthState::kDegraded,
-                                  HealthState::kCvFallback, HealthState::kLost}) {
-    counts[duloc::agent_app::toCsvName(state)] = 0;
-  }
-  for (const auto& row : rows) ++counts[duloc::agent_app::toCsvName(row.state)];
-  return counts;
-}
-
-void writeStats(const std::string& path, const duloc::agent::LocalizationRun& run, const std::string& mode) {
-  const auto& summary = run.summary();
-  const auto& counters = run.estimator().counters();
-  double prior = 0.0;
-  double local = 0.0;
-  double points = 0.0;
-  double voxel = 0.0;
-  for (const auto& report : summary.reports) {
-    prior += report.update.matches[0];
-    local += report.update.matches[1];
-    points += static_cast<double>(report.points_used);
-    voxel += report.voxel_size;
-  }
-  const double n = std::max<double>(1.0, static_cast<double>(summary.reports.size()));
-  nlohmann::json heads = nlohmann::json::array();
-  for (const auto& head : run.estimator().headCorrections()) {
-    heads.push_back({{"rotation_rad", {head.rotation.x(), head.rotation.y(), head.rotation.z()}},
-                     {"translation_m", {head.translation.x(), head.translation.y(), head.translation.z()}},
-                     {"sigma", std::vector<double>(head.sigma.data(), head.sigma.data() + 6)},
-                     {"steps", head.steps},
-                     {"rejected", head.rejected}});
-  }
-  const nlohmann::json json = {
-      {"mode", mode},
-      {"frames", summary.reports.size()},
-      {"frame_ms_median", percentile(summary.sweep_ms, 0.5)},
-      {"frame_ms_p99", percentile(summary.sweep_ms, 0.99)},
-      {"frame_ms_max", percentile(summary.sweep_ms, 1.0)},
-      {"frame_cpu_ms_median", percentile(summary.sweep_cpu_ms, 0.5)},
-      {"frame_cpu_ms_p99", percentile(summary.sweep_cpu_ms, 0.99)},
-      {"frame_cpu_ms_mean", duloc::mean(summary.sweep_cpu_ms)},
-      {"imu_ms_mean", duloc::agent::imuMsMean(summary)},
-      {"estimator_ms_per_period", duloc::agent::estimatorMsPerPeriod(summary)},
-      {"rss_mb", peakRssMb()},
-      {"poses", summary.poses.size()},
-      {"cv_poses", summary.cv_poses},
-      {"pose_states", poseStates(summary.pose_health)},
-      {"points_mean", points / n},
-      {"voxel_size_mean_m", voxel / n},
-      {"prior_matches_mean", prior / n},
-      {"local_matches_mean", local / n},
-      {"non_finite_points", summary.non_finite_points},
-      {"imu_used", counters.imu_used},
-      {"imu_duplicate", counters.imu_duplicate},
-      {"imu_out_of_order", counters.imu_out_of_order},
-      {"imu_late_used", counters.imu_late_used},
-      {"sweeps_skipped", counters.sweeps_skipped},
-      {"cv_sweeps", counters.cv_sweeps},
-      {"head_calibration", heads}};
-  std::ofstream out(path);
-  out << json.dump(1) << '\n';
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 int run(const Options& options) {
@@ -187,7 +110,9 @@ int run(const Options& options) {
   duloc::writeTum(options.out, duloc::Trajectory(poses));
   logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", poses.size(), options.out,
               localization.summary().reports.size(), percentile(localization.summary().sweep_ms, 0.5));
-  if (!options.stats.empty()) writeStats(options.stats, localization, mode);
+  if (!options.stats.empty()) {
+    duloc::agent_app::writeRunStats(options.stats, localization, duloc::agent_app::ReplayStats{mode});
+  }
   if (!options.evidence_out.empty()) {
     duloc::agent_app::writeEvidenceCsv(options.evidence_out, localization.summary().reports,
                                        run_options.estimator.evidence_cell);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <stdexcept>
+#include <utility>
 
 #include "agent_step.hpp"
 #include "duloc/agent/localization_run.hpp"
@@ -146,7 +147,8 @@ struct Agent::Session {
   VehicleCalibration calibration;
 };
 
-Agent::Agent(const AgentConfig& config, const Logger& logger) : config_(config), logger_(logger) {
+Agent::Agent(const AgentConfig& config, const Logger& logger, RunEndSink on_end)
+    : config_(config), logger_(logger), on_end_(std::move(on_end)) {
   validate(config_);
   config_.reporter.vehicle_id = config_.vehicle_id;
   config_.reporter.mode = config_.mode;
@@ -272,7 +274,7 @@ void Agent::run() {
     // A damaged bag mid-run: keep what was estimated up to there.
     logger_.error("{}: {}; writing the outputs so far", config_.vehicle_id, error.what());
     attachPaced(nullptr);
-    writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+    writeOutputs(config_, {localization, reporter, s.tiles.stats()}, on_end_, logger_);
     throw;
   }
   attachPaced(nullptr);
@@ -281,7 +283,7 @@ void Agent::run() {
                localization.summary().reports.size(), localization.summary().poses.size(),
                reporter.counters().poses_published, reporter.counters().health_published,
                reporter.counters().suppressed > 0 ? " (silent-after fault active)" : "");
-  writeOutputs(config_, localization, reporter, s.tiles.stats(), logger_);
+  writeOutputs(config_, {localization, reporter, s.tiles.stats()}, on_end_, logger_);
 }
 
 }  // namespace duloc::agent_fleet

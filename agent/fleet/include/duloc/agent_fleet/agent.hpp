@@ -11,6 +11,7 @@
 #include <string>
 
 #include "duloc/agent_fleet/paced_source.hpp"
+#include "duloc/agent_fleet/run_end.hpp"
 #include "duloc/agent_fleet/source_spec.hpp"
 #include "duloc/agent_fleet/vehicle_reporter.hpp"
 #include "duloc/common/logger.hpp"
@@ -38,7 +39,6 @@ struct AgentConfig {
   /// calibration (what its drawings say, never its truth).
   std::optional<VehicleCalibration> calibration;
   std::string out;                       ///< TUM of the 100 Hz T_map_imu; empty: none
-  std::string stats;                     ///< JSON run statistics; empty: none
   std::string profiles_file;             ///< Fast DDS XML; empty: built-in QoS
   double extrinsic_yaw_fault_deg = 0.0;  ///< [deg] configured T_imu_lidar rotated about z (fault)
   double silent_after_s = -1.0;          ///< [s] of sensor time: stop publishing (fault); < 0 never
@@ -52,12 +52,13 @@ void validate(const AgentConfig& config);
 
 class Agent {
  public:
-  Agent(const AgentConfig& config, const Logger& logger = {});
+  /// `on_end` (may be empty) gets the run when it ends, for the caller's run statistics.
+  Agent(const AgentConfig& config, const Logger& logger = {}, RunEndSink on_end = {});
   ~Agent();
   Agent(const Agent&) = delete;
   Agent& operator=(const Agent&) = delete;
 
-  /// Runs until the source ends or stop(); writes --out and --stats at the end. Throws
+  /// Runs until the source ends or stop(); writes --out and calls `on_end` at the end. Throws
   /// std::runtime_error with the reason when it cannot start (no manifest, no start pose, ...).
   void run();
   /// Ends run() soon after (thread-safe, also from a signal-handling thread).
@@ -76,6 +77,7 @@ class Agent {
                       const Eigen::Vector3d& p_map) const;
   AgentConfig config_;
   Logger logger_;
+  RunEndSink on_end_;
   std::atomic<bool> stop_requested_{false};
   std::mutex session_mutex_;
   PacedSource* paced_ = nullptr;  ///< of the running session, for stop()

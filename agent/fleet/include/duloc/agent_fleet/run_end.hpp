@@ -1,0 +1,23 @@
+// The end of a live run as the Agent hands it to its caller: the estimator's run with what the
+// reporter published and the tile client counted (duloc-agent writes its --stats from it).
+#pragma once
+
+#include <functional>
+
+#include "duloc/agent/localization_run.hpp"
+#include "duloc/agent_fleet/vehicle_reporter.hpp"
+#include "duloc/tile_client/tile_client.hpp"
+
+namespace duloc::agent_fleet {
+
+struct RunEnd {
+  const agent::LocalizationRun& run;
+  const VehicleReporter& reporter;
+  tile_client::TileClientStats tiles;
+};
+
+/// Called once when a run that tracked ends: at the end of its source, on stop(), and after a
+/// failure mid-run before the error goes on. What it throws leaves Agent::run().
+using RunEndSink = std::function<void(const RunEnd&)>;
+
+}  // namespace duloc::agent_fleet
