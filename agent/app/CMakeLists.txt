@@ -1,12 +1,14 @@
 # duloc_agent_app: duloc-agent's output files (per-sweep change evidence, per-pose health, the run
-# statistics of both forms), a library of their own so that tests read what they write.
+# statistics of both subcommands), a library of their own so that tests read what they write.
 add_library(duloc_agent_app evidence_csv.cpp health_csv.cpp run_stats_json.cpp)
 target_include_directories(duloc_agent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(duloc_agent_app PUBLIC duloc_agent_runtime PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 duloc_target_defaults(duloc_agent_app)
 
-# duloc-agent: the vehicle's localization program (offline on a bag, or live on the fleet topics).
-add_executable(duloc-agent main.cpp agent_files.cpp live_agent.cpp)
+# duloc-agent: the vehicle's localization program (`replay` offline on a bag, `live` on the fleet
+# topics; the flag-only call of earlier releases, deprecated).
+add_executable(duloc-agent main.cpp shared_options.cpp replay_command.cpp live_command.cpp legacy_command.cpp
+                           agent_files.cpp)
 target_link_libraries(duloc-agent PRIVATE duloc_agent_app duloc_agent_runtime duloc_agent_fleet duloc_bag duloc_config
                                           duloc_trajectory_io CLI11::CLI11 Threads::Threads)
 duloc_target_defaults(duloc-agent)

@@ -1,5 +1,5 @@
 // duloc-agent's run statistics (--stats, JSON with the units in the key names): one writer for
-// both forms. Every run writes the estimator's keys; the offline and the live form each add their own.
+// both subcommands. Every run writes the estimator's keys; `replay` and `live` each add their own.
 #pragma once
 
 #include <cstdint>
@@ -10,12 +10,12 @@
 
 namespace duloc::agent_app {
 
-/// What only the offline form (--bag) adds beside the run (the rest it reads from the run and /proc).
+/// What only `duloc-agent replay` adds beside the run (the rest it reads from the run and /proc).
 struct ReplayStats {
   std::string mode;  ///< the matcher's: dual, lio or map
 };
 
-/// What only the live form (--source) adds: the run as a member of the fleet.
+/// What only `duloc-agent live` adds: the run as a member of the fleet.
 struct LiveStats {
   std::string vehicle_id;
   std::uint64_t poses_published = 0;   ///< VehiclePose samples (20 Hz)
@@ -30,16 +30,16 @@ struct LiveStats {
   std::uint64_t tile_requests = 0;
 };
 
-/// The part of the statistics that depends on the form.
+/// The part of the statistics that depends on the subcommand.
 using CommandStats = std::variant<ReplayStats, LiveStats>;
 
 /// Writes the statistics of `run` to `path`; throws std::runtime_error naming the file when it
-/// cannot be written. The keys, the union of both forms' (each writes the ones it always
+/// cannot be written. The keys, the union of both subcommands' (each writes the ones it always
 /// wrote, so the files of either are the same as before one writer served both):
 /// - both: frames, frame_ms_median, frame_cpu_ms_median, frame_cpu_ms_mean, imu_ms_mean,
 ///   estimator_ms_per_period, poses, cv_poses, imu_used, imu_duplicate, imu_out_of_order,
 ///   sweeps_skipped;
-/// - offline only: mode, frame_ms_p99, frame_ms_max, frame_cpu_ms_p99, rss_mb, pose_states,
+/// - replay only: mode, frame_ms_p99, frame_ms_max, frame_cpu_ms_p99, rss_mb, pose_states,
 ///   points_mean, voxel_size_mean_m, prior_matches_mean, local_matches_mean, non_finite_points,
 ///   imu_late_used, cv_sweeps, head_calibration;
 /// - live only: vehicle_id, poses_published, health_published, suppressed_by_fault, map_checks,

@@ -1,8 +1,11 @@
-// The live duloc-agent: options to AgentConfig, signals to Agent::stop() (see live_agent.hpp).
-#include "live_agent.hpp"
+// `duloc-agent live` (see live_command.hpp): its options to AgentConfig, signals to Agent::stop(),
+// the end of the run to the run statistics.
+#include "live_command.hpp"
 
 #include <pthread.h>
 #include <signal.h>
+
+#include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <stdexcept>
@@ -12,6 +15,7 @@
 #include "duloc/agent_fleet/agent.hpp"
 #include "duloc/common/statistics.hpp"
 #include "duloc/config/estimator_config.hpp"
+#include "duloc/map_service/dds_qos.hpp"
 #include "run_stats_json.hpp"
 
 namespace duloc::agent_app {
@@ -49,16 +53,17 @@ agent_fleet::AgentConfig toConfig(const LiveOptions& options, const Logger& logg
   agent_fleet::AgentConfig config;
   config.vehicle_id = options.vehicle;
   config.source = agent_fleet::parseSourceSpec(options.source);
-  if (config.source.kind == agent_fleet::SourceSpec::Kind::kBag || !options.config.empty()) {
-    config.calibration = readCalibrationFile(options.config, config.source.bag_dir, logger);
+  if (config.source.kind == agent_fleet::SourceSpec::Kind::kBag || !options.shared.config.empty()) {
+    config.calibration = readCalibrationFile(options.shared.config, config.source.bag_dir, logger);
   }
-  config.estimator = readEstimatorFile(options.estimator_config, logger);
+  config.estimator = readEstimatorFile(options.shared.estimator_config, logger);
   config.map_server = agent_fleet::parseMapServerSpec(options.map_server);
   config.domain_id = options.domain;
   config.rate = options.rate;
-  config.mode = options.mode.empty() ? config.estimator.mode : duloc::config::parseMatchMode(options.mode);
-  config.out = options.out;
-  config.profiles_file = options.profiles;
+  const std::string& mode = options.shared.mode;
+  config.mode = mode.empty() ? config.estimator.mode : duloc::config::parseMatchMode(mode);
+  config.out = options.shared.out;
+  config.profiles_file = options.profiles.empty() ? map_service::defaultProfilesFile() : options.profiles;
   config.start_timeout_s = options.start_timeout_s;
   for (const std::string& fault : options.faults) applyFault(fault, config);
   return config;
@@ -84,13 +89,36 @@ LiveStats liveStats(const std::string& vehicle_id, const agent_fleet::RunEnd& en
 
 /// Writes --stats when a run that tracked ends; none without --stats.
 agent_fleet::RunEndSink statsWriter(const LiveOptions& options) {
-  if (options.stats.empty()) return {};
-  return [path = options.stats, vehicle = options.vehicle](const agent_fleet::RunEnd& end) {
+  if (options.shared.stats.empty()) return {};
+  return [path = options.shared.stats, vehicle = options.vehicle](const agent_fleet::RunEnd& end) {
     writeRunStats(path, end.run, liveStats(vehicle, end));
   };
 }
 
 }  // namespace
+
+void addLiveOptions(CLI::App& command, LiveOptions& options) {
+  command.add_option("--vehicle", options.vehicle, "vehicle id (DDS key, rt/duloc/<id>/odom)")->capture_default_str();
+  command.add_option("--source", options.source, "bag:DIR (replayed at --rate) or sim:KEY=VALUE,...");
+  command.add_option("--map-server", options.map_server, "dds (the tile service) or dir:TILES")->capture_default_str();
+  command.add_option("--domain", options.domain, "DDS domain 0..232")->capture_default_str();
+  command.add_option("--rate", options.rate, "replay speed (2: twice real time, 0: as fast as possible)")
+      ->capture_default_str();
+  command.add_option("--profiles", options.profiles,
+                     "Fast DDS XML profiles (default: deploy/fastdds/duloc_profiles.xml)");
+  command.add_option("--fault", options.faults, "extrinsic-yaw:DEG or silent-after:S (repeatable)");
+  command.add_option("--start-timeout", options.start_timeout_s, "[s] for the manifest and the start tiles")
+      ->capture_default_str();
+}
+
+CLI::App* addLiveCommand(CLI::App& app, LiveOptions& options) {
+  CLI::App* command = app.add_subcommand(
+      "live", "on the fleet topics: --vehicle --source, tiles over DDS (or dir:TILES), pose and health published");
+  addLiveOptions(*command, options);
+  addSharedOptions(*command, options.shared);
+  command->get_option("--source")->required();
+  return command;
+}
 
 int runLive(const LiveOptions& options) {
   // Block the stop signals in every thread (DDS threads inherit the mask); one thread waits
@@ -102,7 +130,7 @@ int runLive(const LiveOptions& options) {
   sigaddset(&signals, SIGUSR1);  // our own "run ended" wake-up of the waiting thread
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   const Logger logger(makeStderrSink(), "duloc-agent " + options.vehicle,
-                      parseLogLevel(options.log_level));
+                      parseLogLevel(options.shared.log_level));
   int code = 0;
   try {
     agent_fleet::Agent agent(toConfig(options, logger), logger, statsWriter(options));

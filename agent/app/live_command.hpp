@@ -1,0 +1,34 @@
+// `duloc-agent live`: the Agent role on the fleet topics (frames from a bag replayed at --rate or
+// the simulator in process, tiles over DDS or from a local store), stopped cleanly by SIGINT /
+// SIGTERM.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "shared_options.hpp"
+
+namespace duloc::agent_app {
+
+struct LiveOptions {
+  SharedOptions shared;
+  std::string vehicle = "IGV01";
+  std::string source;              ///< bag:DIR or sim:KEY=VALUE,...
+  std::string map_server = "dds";  ///< dds or dir:TILES
+  int domain = 0;
+  double rate = 1.0;
+  std::string profiles;             ///< Fast DDS XML; empty: deploy/fastdds/duloc_profiles.xml
+  std::vector<std::string> faults;  ///< extrinsic-yaw:DEG, silent-after:S
+  double start_timeout_s = 30.0;
+};
+
+/// Adds the live agent's own options (not the shared ones) to `command`, none of them required.
+void addLiveOptions(CLI::App& command, LiveOptions& options);
+
+/// The `live` subcommand of `app` with the shared and the live options; --source required.
+CLI::App* addLiveCommand(CLI::App& app, LiveOptions& options);
+
+/// Runs the agent until its source ends or a signal; returns the exit code (errors are printed).
+int runLive(const LiveOptions& options);
+
+}  // namespace duloc::agent_app

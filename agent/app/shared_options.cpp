@@ -1,0 +1,25 @@
+// The options of both duloc-agent subcommands (see shared_options.hpp).
+#include "shared_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace duloc::agent_app {
+
+void addSharedOptions(CLI::App& command, SharedOptions& options) {
+  command
+      .add_option("--mode", options.mode,
+                  "dual (prior + local map), lio (local map only), map (prior map only) [default: "
+                  "estimator.yaml's, else dual]")
+      ->check(CLI::IsMember({"dual", "lio", "map"}));
+  command.add_option("--config", options.config,
+                     "vehicle.yaml: the vehicle's calibration [default: vehicle.yaml in the --bag or --source "
+                     "bag: directory; the simulator's nominal one with --source sim:]");
+  command.add_option("--estimator-config", options.estimator_config,
+                     "estimator.yaml: estimator settings [default: the built-in ones]; --mode (and replay's "
+                     "--point-budget and --evidence-cell) override it");
+  command.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)");
+  command.add_option("--stats", options.stats, "run statistics (JSON)");
+  command.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
+}
+
+}  // namespace duloc::agent_app
