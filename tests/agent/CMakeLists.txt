@@ -19,3 +19,12 @@ duloc_add_test(test_agent_dds SOURCES test_map_check.cpp test_health_classifier.
                test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
                test_paced_source.cpp
                LIBS duloc_agent_fleet)
+
+# duloc-agent as a process: the subcommands' options and errors, the deprecated flag-only call
+# (on the yard fixture of tests/fleet_dds, made once by its script).
+duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp LIBS duloc_map_service_test_support)
+target_compile_definitions(test_agent_cli PRIVATE
+  DULOC_AGENT_CLI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  DULOC_AGENT_CLI_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"
+  DULOC_AGENT_CLI_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/fleet_dds/make_yard_fixture.sh")
+add_dependencies(test_agent_cli duloc-agent duloc-sim duloc-mapbuild duloc-tiler)
