@@ -18,7 +18,7 @@ cd "$work"
 "$bin/duloc-sim" drive --world yard --seed 21 --realism ideal --vehicles 1 --duration 40 --changed 0.3 --dynamic 5 \
   --imu-dropout 15:3 --out d --log-level warn
 for mode in dual lio map; do
-  "$bin/duloc-agent" --bag d/IGV01 --tiles tiles --mode "$mode" --out "est_$mode.tum" \
+  "$bin/duloc-agent" replay --bag d/IGV01 --tiles tiles --mode "$mode" --out "est_$mode.tum" \
     --stats "stats_$mode.json" --health-out "health_$mode.csv" --log-level warn
   "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est "est_$mode.tum" --json "eval_$mode.json" > /dev/null
 done
@@ -33,7 +33,7 @@ yaw = math.degrees(math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * q
 print(f"{t[1] + 1.1:.3f},{t[2] - 0.95:.3f},{t[3]:.3f},{yaw + 2.5:.3f}")
 PY
 )
-"$bin/duloc-agent" --bag d/IGV01 --tiles tiles --initial-pose "$rough" --out est_rough.tum --log-level warn
+"$bin/duloc-agent" replay --bag d/IGV01 --tiles tiles --initial-pose "$rough" --out est_rough.tum --log-level warn
 "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est est_rough.tum --json eval_rough.json > /dev/null
 
 "$python" - <<'PY'

@@ -31,7 +31,7 @@ done
 "$bin/duloc-sim" drive --world yard --seed 21 --vehicles 1 --duration 40 --changed 0.3 --dynamic 5 \
   --out d --log-level warn
 for mode in dual map; do
-  "$bin/duloc-agent" --bag d/IGV01 --tiles tiles --config d/IGV01/vehicle.yaml --mode "$mode" \
+  "$bin/duloc-agent" replay --bag d/IGV01 --tiles tiles --config d/IGV01/vehicle.yaml --mode "$mode" \
     --out "est_$mode.tum" --stats "stats_$mode.json" --log-level warn
   "$bin/duloc-eval" --gt d/IGV01/ground_truth.tum --est "est_$mode.tum" --json "eval_$mode.json" > /dev/null
   "$bin/duloc-eval" --gt d/IGV01/reference_rtk.tum --est "est_$mode.tum" --max-gt-gap 0.5 \
@@ -40,7 +40,7 @@ done
 "$bin/duloc-sim" drive --world yard --seed 21 --day-seed 9 --vehicles 1 --duration 45 --changed 1.0 --dynamic 5 \
   --lidar-dropout 20:12 --out c --log-level warn
 for mode in dual lio; do
-  "$bin/duloc-agent" --bag c/IGV01 --tiles tiles --mode "$mode" --out "int_$mode.tum" --health-out "int_$mode.csv" \
+  "$bin/duloc-agent" replay --bag c/IGV01 --tiles tiles --mode "$mode" --out "int_$mode.tum" --health-out "int_$mode.csv" \
     --log-level warn
   "$python" "$integrity" --gt c/IGV01/ground_truth.tum --est "int_$mode.tum" --health "int_$mode.csv" \
     --json "integrity_$mode.json" > /dev/null

@@ -43,7 +43,7 @@ std::string calibrationWithoutRate() {
 TEST(ConfigProcesses, AgentRefusesACalibrationWithAMissingKey) {
   ScratchDir dir;
   const std::string config = dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " --bag " + dir.path().string() + " --tiles " +
+  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
                                  dir.path().string() + " --out " + dir.file("est.tum") + " --config " + config);
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find(config + ": imu.rate_hz: missing required key"), std::string::npos) << run.output;
@@ -52,7 +52,7 @@ TEST(ConfigProcesses, AgentRefusesACalibrationWithAMissingKey) {
 TEST(ConfigProcesses, AgentReadsTheBagDirectorysCalibration) {
   ScratchDir dir;
   dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " --bag " + dir.path().string() + " --tiles " +
+  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
                                  dir.path().string() + " --out " + dir.file("est.tum"));
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.output;
@@ -61,7 +61,7 @@ TEST(ConfigProcesses, AgentReadsTheBagDirectorysCalibration) {
 TEST(ConfigProcesses, LiveAgentRefusesACalibrationWithAMissingKey) {
   ScratchDir dir;
   dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " --vehicle IGV01 --source bag:" + dir.path().string() +
+  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " live --vehicle IGV01 --source bag:" + dir.path().string() +
                                  " --map-server dir:" + dir.path().string());
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.output;
@@ -69,7 +69,7 @@ TEST(ConfigProcesses, LiveAgentRefusesACalibrationWithAMissingKey) {
 
 TEST(ConfigProcesses, AgentWithoutACalibrationSaysWhatToPass) {
   ScratchDir dir;
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " --bag " + dir.path().string() + " --tiles " +
+  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
                                  dir.path().string() + " --out " + dir.file("est.tum"));
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("no vehicle calibration: pass --config vehicle.yaml"), std::string::npos) << run.output;
@@ -78,7 +78,7 @@ TEST(ConfigProcesses, AgentWithoutACalibrationSaysWhatToPass) {
 TEST(ConfigProcesses, AgentRefusesAnUnknownEstimatorKey) {
   ScratchDir dir;
   const std::string estimator = dir.write("estimator.yaml", "update:\n  max_iteratons: 3\n");
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " --bag " + dir.path().string() + " --tiles " +
+  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
                                  dir.path().string() + " --out " + dir.file("est.tum") + " --config " +
                                  DULOC_SOURCE_DIR + "/deploy/config/vehicle.yaml --estimator-config " + estimator);
   EXPECT_NE(run.exit_code, 0) << run.output;

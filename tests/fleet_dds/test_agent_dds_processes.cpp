@@ -68,7 +68,7 @@ class AgentDdsProcesses : public ::testing::Test {
 
   mst::ChildProcess& startAgent(const std::string& vehicle, std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-agent",
-                                  "--vehicle", vehicle, "--log-level", "info"};
+                                  "live", "--vehicle", vehicle, "--log-level", "info"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return spawn(vehicle, argv);
   }

@@ -35,6 +35,7 @@ class MonitorWithAgents : public testing::MonitorProcessFixture {
   testing::mst::ChildProcess& startAgent(const std::string& vehicle,
                                          std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_MONITOR_BIN_DIR) + "/duloc-agent",
+                                  "live",
                                   "--vehicle",
                                   vehicle,
                                   "--source",

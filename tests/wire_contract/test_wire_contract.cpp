@@ -28,7 +28,7 @@ TEST(AgentDdsWireContract, PlainFastddsgenSubscriberReceivesVehiclePose) {
                                "--vehicle", "IGV02", "--count", "60", "--timeout", "40"},
       dir.path() / "subscriber.out", dir.path() / "subscriber.err");
   auto agent = std::make_unique<mst::ChildProcess>(
-      std::vector<std::string>{bin + "/duloc-agent", "--vehicle", "IGV02", "--source",
+      std::vector<std::string>{bin + "/duloc-agent", "live", "--vehicle", "IGV02", "--source",
                                "bag:" + (kFixture / "d" / "IGV02").string(), "--map-server",
                                "dir:" + (kFixture / "tiles").string(), "--rate", "2", "--domain",
                                std::to_string(domain)},

@@ -25,7 +25,7 @@ for bag in "${bags[@]}"; do
   vehicle=$(basename "$bag")
   [ -f "$work/$vehicle.json" ] && continue
   log "$vehicle"
-  "$bin/duloc-agent" --bag "$bag" --tiles "$tiles" --out "$work/$vehicle.tum" --stats "$work/$vehicle.json" \
+  "$bin/duloc-agent" replay --bag "$bag" --tiles "$tiles" --out "$work/$vehicle.tum" --stats "$work/$vehicle.json" \
     --log-level warn
 done
 

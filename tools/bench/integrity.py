@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Integrity of an estimate against the truth: what the agent said of itself (duloc-agent
---health-out CSV: stamp_ns,state,sigma_h_m,sigma_v_m per output pose) scored against its true error.
+replay --health-out CSV: stamp_ns,state,sigma_h_m,sigma_v_m per output pose) scored against its true error.
 
   integrity.py --gt ground_truth.tum --est est.tum --health health.csv [--json out.json]
 

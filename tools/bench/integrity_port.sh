@@ -38,7 +38,7 @@ for entry in "${cases[@]}"; do
       "${args[@]}" --no-labels --no-compress --out "$drive" --log-level warn
   fi
   for mode in $modes; do
-    log "$name: duloc-agent --mode $mode"
+    log "$name: duloc-agent replay --mode $mode"
     localize_and_score "$drive" "$mode"
   done
 done

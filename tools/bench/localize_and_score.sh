@@ -8,7 +8,7 @@
 # Writes DRIVE_DIR/{est,stats,health,eval,integrity}_MODE.*.
 localize_and_score() {
   local drive=$1 mode=$2
-  "$bin/duloc-agent" --bag "$drive/IGV01" --tiles tiles --mode "$mode" --out "$drive/est_$mode.tum" \
+  "$bin/duloc-agent" replay --bag "$drive/IGV01" --tiles tiles --mode "$mode" --out "$drive/est_$mode.tum" \
     --stats "$drive/stats_$mode.json" --health-out "$drive/health_$mode.csv" --log-level warn
   "$bin/duloc-eval" --gt "$drive/IGV01/ground_truth.tum" --est "$drive/est_$mode.tum" \
     --json "$drive/eval_$mode.json" > /dev/null

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Replays the monitor's MAP_STALE rule (server/monitor/src/map_stale_rule.cpp) offline on the
-per-sweep change evidence of `duloc-agent --evidence-out` and scores it against the simulator's
+per-sweep change evidence of `duloc-agent replay --evidence-out` and scores it against the simulator's
 record of the day's changes (world.json `changes`, on 50 m tiles as tools/fleet/src/changed_tiles.cpp).
 
 Reports are what the agent sends: per vehicle one per second of sensor time, per tile the evidence

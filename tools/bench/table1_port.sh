@@ -73,7 +73,7 @@ for seed in "${seeds[@]}"; do
       --no-labels --no-compress --out "$drive" --log-level warn
   fi
   for mode in $modes; do
-    log "day $seed: duloc-agent --mode $mode"
+    log "day $seed: duloc-agent replay --mode $mode"
     localize_and_score "$drive" "$mode"
     # The RTK reference has outages of seconds: poses inside them are not scored.
     "$bin/duloc-eval" --gt "$drive/IGV01/reference_rtk.tum" --est "$drive/est_$mode.tum" --max-gt-gap 0.5 \

@@ -95,7 +95,7 @@ std::vector<TimedAlert> toTimedAlerts(const std::vector<AlertSample>& samples, c
 std::vector<std::string> agentCommand(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools,
                                       const std::string& id, int domain) {
   const fs::path out = fs::path(o.out_dir) / id;
-  std::vector<std::string> argv = {tools.program("duloc-agent"), "--vehicle", id, "--source",
+  std::vector<std::string> argv = {tools.program("duloc-agent"), "live", "--vehicle", id, "--source",
                                    "bag:" + (fs::path(o.out_dir) / "sim" / id).string(), "--map-server", "dds",
                                    "--domain", std::to_string(domain), "--rate", fmt::format("{}", o.rate), "--out",
                                    (out / "estimate.tum").string(), "--stats", (out / "stats.json").string(),
