@@ -18,3 +18,12 @@ duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp 
 duloc_add_test(test_agent_role SOURCES test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
                test_paced_source.cpp
                LIBS duloc_agent)
+
+# duloc-agent as a process: the subcommands' options and errors, the deprecated flag-only call
+# (on the yard fixture of tests/wire, made once by its script).
+duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp LIBS duloc_map_service_test_support)
+target_compile_definitions(test_agent_cli PRIVATE
+  DULOC_AGENT_CLI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  DULOC_AGENT_CLI_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"
+  DULOC_AGENT_CLI_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/wire/make_yard_fixture.sh")
+add_dependencies(test_agent_cli duloc-agent duloc-sim duloc-mapbuild duloc-tiler)

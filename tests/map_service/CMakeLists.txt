@@ -7,7 +7,7 @@ duloc_target_defaults(duloc_map_service_test_support)
 
 if(DULOC_BUILD_BENCHMARKS)
   add_executable(bench_map_service bench/bench_map_service.cpp)
-  target_link_libraries(bench_map_service PRIVATE duloc_map_service_test_support CLI11::CLI11
+  target_link_libraries(bench_map_service PRIVATE duloc_map_service_test_support duloc_wire CLI11::CLI11
                                                   nlohmann_json::nlohmann_json)
   target_compile_definitions(bench_map_service PRIVATE
     DULOC_MAPSERVER_BIN="$<TARGET_FILE:duloc-mapserver>"

@@ -9,6 +9,7 @@
 
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/map_participant.hpp"
+#include "duloc/wire/domain.hpp"
 #include "map_service_support.hpp"
 
 namespace duloc::wire {
@@ -115,7 +116,7 @@ TEST(MapParticipantQos, SaysWhichQosItRunsOn) {
   }
   ASSERT_FALSE(warnings.empty());
   EXPECT_NE(warnings.front().find("/nonexistent/profiles.xml"), std::string::npos);
-  config.domain_id = 233;
+  config.domain_id = kMaxDomainId + 1;
   EXPECT_THROW(MapParticipant bad(config), std::invalid_argument);
   map_service::testing::removeShmFiles({}, map_service::testing::testDomain());
 }

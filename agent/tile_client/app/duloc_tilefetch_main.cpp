@@ -23,6 +23,7 @@
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
+#include "duloc/wire/domain.hpp"
 
 namespace {
 
@@ -196,7 +197,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--domain", options.participant.domain_id, "DDS domain id")
       ->capture_default_str()
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, duloc::wire::kMaxDomainId));
   app.add_option("--profiles", options.participant.profiles_file, "Fast DDS XML profiles")
       ->capture_default_str();
   app.add_option("--client-id", options.client.client_id, "vehicle id")->capture_default_str();

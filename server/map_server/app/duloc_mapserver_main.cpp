@@ -16,6 +16,7 @@
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/map_service/map_server.hpp"
 #include "duloc/map_tiles/store_tile_source.hpp"
+#include "duloc/wire/domain.hpp"
 
 int main(int argc, char** argv) {
   const sigset_t stop_signals = duloc::blockStopSignals();
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--domain", config.participant.domain_id, "DDS domain id")
       ->capture_default_str()
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, duloc::wire::kMaxDomainId));
   app.add_option("--profiles", config.participant.profiles_file,
                  "Fast DDS XML profiles (missing: built-in QoS)")
       ->capture_default_str();

@@ -14,6 +14,7 @@
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/monitor/dashboard_server.hpp"
 #include "duloc/monitor/fleet_monitor.hpp"
+#include "duloc/wire/domain.hpp"
 
 namespace {
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
   http.static_dir = DULOC_DASHBOARD_DIR;
   app.add_option("--domain", config.participant.domain_id, "DDS domain id")
       ->capture_default_str()
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, duloc::wire::kMaxDomainId));
   app.add_option("--http", http.port, "dashboard HTTP port (0: any free port)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "duloc/common/statistics.hpp"
+#include "duloc/wire/domain.hpp"
 #include "map_service_support.hpp"
 
 namespace mst = duloc::map_service::testing;
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   bool no_decode = false;
   bool no_preload = false;
   app.add_option("--domain", domain, "DDS domain id (default: derived from the pid)")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, duloc::wire::kMaxDomainId));
   app.add_option("--clients", clients, "client processes started at once")->capture_default_str();
   app.add_option("--tiles", tiles, "tiles per client (a number, or all)")->capture_default_str();
   app.add_option("--tile-mb", tile_mb, "[MB] synthetic tile file size")->capture_default_str();

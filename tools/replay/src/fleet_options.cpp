@@ -1,5 +1,6 @@
 // Validation of the fleet replay's settings.
 #include "duloc/replay/fleet_options.hpp"
+#include "duloc/wire/domain.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -18,7 +19,7 @@ void FleetOptions::validate() const {
   require(changed >= 0.0 && changed <= 1.0, "--changed must be within 0..1");
   require(dynamic >= 0 && dynamic <= 100, "--dynamic must be within 0..100");
   require(!out_dir.empty(), "--out is required");
-  require(domain < 233, "--domain must be within 0..232");
+  require(domain <= wire::kMaxDomainId, "--domain must be within " + wire::domainRangeText());
   require(http_port >= 0 && http_port <= 65535, "--http must be a port 0..65535");
   require(std::isfinite(rate) && rate > 0.0 && rate <= 20.0, "--rate must be within (0, 20]");
   require(start_timeout_s > 0.0, "--start-timeout must be > 0 s");

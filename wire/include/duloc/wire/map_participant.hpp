@@ -18,17 +18,18 @@
 #include "duloc/common/logger.hpp"
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/reply_filter.hpp"
+#include "duloc/wire/domain.hpp"
 
 namespace duloc::wire {
 
 struct MapParticipantConfig {
-  int domain_id = 0;               ///< DDS domain, 0..232
+  int domain_id = 0;               ///< DDS domain, 0..kMaxDomainId (domain.hpp)
   std::string name;                ///< participant name (e.g. "duloc-mapserver", "IGV07")
   std::string profiles_file;       ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
   BuiltinTransportParams builtin;  ///< used only without a profiles file
 };
 
-/// Throws std::invalid_argument naming the field for a domain outside 0..232 or an empty name.
+/// Throws std::invalid_argument naming the field for a domain outside 0..kMaxDomainId or an empty name.
 void validate(const MapParticipantConfig& config);
 
 class MapParticipant {

@@ -24,7 +24,5 @@ constexpr const char* kReplyWriter = "duloc_tile_reply_writer";
 constexpr const char* kReplyReader = "duloc_tile_reply_reader";
 }  // namespace profile
 
-/// Fast DDS computes UDP ports as 7400 + 250 * domain; beyond 232 they leave the 16-bit range.
-constexpr int kMaxDomainId = 232;
 
 }  // namespace duloc::wire
