@@ -134,7 +134,7 @@ std::vector<Sweep> scanStreet(const Street& street, std::mt19937& rng) {
         if (!hit || hit->first < 1.0) continue;
         const Eigen::Vector3d p = sweep.p_map_vehicle + (hit->first + range_noise(rng)) * d;
         const Eigen::Vector3d cell = (p / 1.1).array().floor();
-        if (!cells.insert(packVoxelKey(VoxelCoord{static_cast<std::int32_t>(cell.x()), static_cast<std::int32_t>(cell.y()),
+        if (!cells.insert(packVoxelKey(VoxelKey{static_cast<std::int32_t>(cell.x()), static_cast<std::int32_t>(cell.y()),
                                                   static_cast<std::int32_t>(cell.z())})).second) {
           continue;
         }

@@ -281,7 +281,7 @@ TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
   std::uniform_int_distribution<std::int32_t> coord(-9, 9);
   std::size_t freed_blocks = 0;
   for (std::int32_t step = 0; step < 40000; ++step) {
-    const VoxelCoord c{coord(rng), coord(rng), coord(rng)};
+    const VoxelKey c{coord(rng), coord(rng), coord(rng)};
     const std::uint64_t key = packVoxelKey(c);
     if (reference.count(key) != 0) {
       EXPECT_TRUE(index.erase(c));
@@ -299,18 +299,18 @@ TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
   for (std::int32_t x = -10; x <= 10; ++x) {
     for (std::int32_t y = -10; y <= 10; ++y) {
       for (std::int32_t z = -10; z <= 10; ++z) {
-        const auto it = reference.find(packVoxelKey(VoxelCoord{x, y, z}));
-        ASSERT_EQ(index.find(VoxelCoord{x, y, z}), it == reference.end() ? VoxelIndex::kNotFound : it->second);
+        const auto it = reference.find(packVoxelKey(VoxelKey{x, y, z}));
+        ASSERT_EQ(index.find(VoxelKey{x, y, z}), it == reference.end() ? VoxelIndex::kNotFound : it->second);
       }
     }
   }
   EXPECT_GT(freed_blocks, 0u);  // emptied blocks leave the table
   EXPECT_LE(index.blockCount(), 216u);  // blocks -3 to 2 per axis hold [-9, 9]
-  EXPECT_NE(packVoxelKey(VoxelCoord{-1, 0, 0}), packVoxelKey(VoxelCoord{0, 0, -1}));
+  EXPECT_NE(packVoxelKey(VoxelKey{-1, 0, 0}), packVoxelKey(VoxelKey{0, 0, -1}));
   // -1 and 0 are in different blocks; -4 and -1 in the same one.
-  EXPECT_NE(VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}), VoxelIndex::blockKey(VoxelCoord{0, 0, 0}));
-  EXPECT_EQ(VoxelIndex::blockKey(VoxelCoord{-4, 0, 0}), VoxelIndex::blockKey(VoxelCoord{-1, 0, 0}));
-  EXPECT_NE(VoxelIndex::cellOf(VoxelCoord{-4, 0, 0}), VoxelIndex::cellOf(VoxelCoord{-1, 0, 0}));
+  EXPECT_NE(VoxelIndex::blockKey(VoxelKey{-1, 0, 0}), VoxelIndex::blockKey(VoxelKey{0, 0, 0}));
+  EXPECT_EQ(VoxelIndex::blockKey(VoxelKey{-4, 0, 0}), VoxelIndex::blockKey(VoxelKey{-1, 0, 0}));
+  EXPECT_NE(VoxelIndex::cellOf(VoxelKey{-4, 0, 0}), VoxelIndex::cellOf(VoxelKey{-1, 0, 0}));
 }
 
 TEST(VoxelIndex, BlocksComeAndGoWithoutLosingOthers) {
@@ -321,7 +321,7 @@ TEST(VoxelIndex, BlocksComeAndGoWithoutLosingOthers) {
   std::mt19937 rng(19);
   std::uniform_int_distribution<std::int32_t> coord(-12, 12);
   for (std::int32_t step = 0; step < 30000; ++step) {
-    const VoxelCoord c{4 * coord(rng), 4 * coord(rng), 4 * (coord(rng) / 3) + 1};
+    const VoxelKey c{4 * coord(rng), 4 * coord(rng), 4 * (coord(rng) / 3) + 1};
     const std::uint64_t key = packVoxelKey(c);
     if (reference.count(key) != 0) {
       ASSERT_TRUE(index.erase(c));
@@ -333,9 +333,9 @@ TEST(VoxelIndex, BlocksComeAndGoWithoutLosingOthers) {
     ASSERT_EQ(index.blockCount(), reference.size());
     if (step % 500 == 0) {
       for (const auto& [k, slot] : reference) {
-        const VoxelCoord back{static_cast<std::int32_t>(k >> 42) - kVoxelCoordLimit,
-                              static_cast<std::int32_t>((k >> 21) & 0x1fffff) - kVoxelCoordLimit,
-                              static_cast<std::int32_t>(k & 0x1fffff) - kVoxelCoordLimit};
+        const VoxelKey back{static_cast<std::int32_t>(k >> 42) - kVoxelCoordLimit,
+                            static_cast<std::int32_t>((k >> 21) & 0x1fffff) - kVoxelCoordLimit,
+                            static_cast<std::int32_t>(k & 0x1fffff) - kVoxelCoordLimit};
         ASSERT_EQ(index.find(back), slot) << "step " << step;
       }
     }

@@ -18,7 +18,7 @@ add_library(duloc_mapbuild
   src/scan_refiner.cpp
   src/voxel_filter.cpp)
 target_include_directories(duloc_mapbuild PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_mapbuild PUBLIC duloc_common Eigen3::Eigen PRIVATE duloc_core pcl_common pcl_filters)
+target_link_libraries(duloc_mapbuild PUBLIC duloc_common duloc_core Eigen3::Eigen PRIVATE pcl_common pcl_filters)
 duloc_target_defaults(duloc_mapbuild)
 
 add_library(duloc_mapbuild_app

@@ -87,7 +87,7 @@ void LocalMap::removeVoxel(std::int32_t slot) {
   free_slots_.push_back(slot);
 }
 
-std::int32_t LocalMap::acquireVoxel(const VoxelCoord& c, std::uint64_t frame, LocalMapInsertStats& stats) {
+std::int32_t LocalMap::acquireVoxel(const VoxelKey& c, std::uint64_t frame, LocalMapInsertStats& stats) {
   if (free_slots_.empty()) {
     if (voxels_.size() < params_.max_voxels) {
       growBounded(voxels_, 1, params_.max_voxels);
@@ -186,7 +186,7 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
       ++stats.rejected_range;
       continue;
     }
-    const VoxelCoord c = coordOf(p);
+    const VoxelKey c = coordOf(p);
     const std::uint64_t key = packVoxelKey(c);
     if (key != cached_key) {
       cached_key = key;

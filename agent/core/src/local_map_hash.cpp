@@ -45,7 +45,7 @@ void VoxelIndex::rehash(std::size_t buckets) {
   }
 }
 
-void VoxelIndex::insert(const VoxelCoord& c, std::int32_t slot) {
+void VoxelIndex::insert(const VoxelKey& c, std::int32_t slot) {
   const std::uint64_t key = blockKey(c);
   const std::size_t i = locate(key);
   Block* b = i == kNoBucket ? &emplaceBlock(key) : &table_[i];
@@ -54,7 +54,7 @@ void VoxelIndex::insert(const VoxelCoord& c, std::int32_t slot) {
   ++size_;
 }
 
-bool VoxelIndex::erase(const VoxelCoord& c) {
+bool VoxelIndex::erase(const VoxelKey& c) {
   const std::uint64_t key = blockKey(c);
   const std::size_t i = locate(key);
   if (i == kNoBucket) return false;

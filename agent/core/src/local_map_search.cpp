@@ -118,7 +118,7 @@ class LocalMap::Search {
     }
     return hood_.found;
   }
-  const VoxelCoord& home() const { return home_; }
+  const VoxelKey& home() const { return home_; }
 
  private:
   struct Pending {
@@ -203,7 +203,7 @@ class LocalMap::Search {
   }
 
   const LocalMap& map_;
-  const VoxelCoord home_;
+  const VoxelKey home_;
   const Eigen::Vector3d q_;  ///< query relative to the home voxel's origin, in [0, voxel_size)^3
   const double s_;
   const std::int32_t rings_;
@@ -261,11 +261,11 @@ std::size_t LocalMap::search(const Eigen::Vector3d& p_map, std::size_t k, double
   Search search(*this, p_map, k, static_cast<float>(radius * radius), best);
   const std::size_t found = search.run();
   std::sort(best, best + found, [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
-  const VoxelCoord& home = search.home();
+  const VoxelKey& home = search.home();
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
     const float* p = pointsOf(c.slot) + 3 * c.index;
-    out[i] = originOf(VoxelCoord{home.x + c.dx, home.y + c.dy, home.z + c.dz}) + Eigen::Vector3d(p[0], p[1], p[2]);
+    out[i] = originOf(VoxelKey{home.x + c.dx, home.y + c.dy, home.z + c.dz}) + Eigen::Vector3d(p[0], p[1], p[2]);
     if (squared_distances != nullptr) squared_distances[i] = (out[i] - p_map).squaredNorm();
   }
   return found;

@@ -7,7 +7,7 @@ namespace duloc::core {
 
 PriorMap::PriorMap(const PriorMapParams& params) : params_(params) {}
 
-VoxelCoord PriorMap::voxelOf(const Eigen::Vector3f& p) const {
+VoxelKey PriorMap::voxelOf(const Eigen::Vector3f& p) const {
   const auto v = static_cast<float>(params_.voxel_size);
   return {static_cast<std::int32_t>(std::floor(p.x() / v)), static_cast<std::int32_t>(std::floor(p.y() / v)),
           static_cast<std::int32_t>(std::floor(p.z() / v))};
@@ -31,11 +31,11 @@ std::int32_t PriorMap::allocate(const Entry& entry) {
 
 void PriorMap::setTile(std::int32_t tile_tag, const std::vector<PriorPlane>& planes) {
   removeTile(tile_tag);
-  std::vector<VoxelCoord>& voxels = tiles_[tile_tag];
+  std::vector<VoxelKey>& voxels = tiles_[tile_tag];
   voxels.reserve(planes.size());
   for (const PriorPlane& plane : planes) {
     if (!usable(plane)) continue;
-    const VoxelCoord voxel = voxelOf(plane.centroid);
+    const VoxelKey voxel = voxelOf(plane.centroid);
     const std::int32_t held = index_.find(voxel);
     if (held != VoxelIndex::kNotFound) {  // a voxel another tile (or this one) already holds
       entries_[static_cast<std::size_t>(held)] = Entry{plane, tile_tag};
@@ -49,7 +49,7 @@ void PriorMap::setTile(std::int32_t tile_tag, const std::vector<PriorPlane>& pla
 void PriorMap::removeTile(std::int32_t tile_tag) {
   const auto it = tiles_.find(tile_tag);
   if (it == tiles_.end()) return;
-  for (const VoxelCoord& voxel : it->second) {
+  for (const VoxelKey& voxel : it->second) {
     const std::int32_t slot = index_.find(voxel);
     if (slot == VoxelIndex::kNotFound || entries_[static_cast<std::size_t>(slot)].tile_tag != tile_tag) continue;
     index_.erase(voxel);
@@ -65,7 +65,7 @@ void PriorMap::prefetch(const Eigen::Vector3d& p_map) const {
 
 std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) const {
   const Eigen::Vector3f p = p_map.cast<float>();
-  const VoxelCoord home = voxelOf(p);
+  const VoxelKey home = voxelOf(p);
   const auto v = static_cast<float>(params_.voxel_size);
   // The octant of neighbours on the side of the voxel the point is nearest to.
   const int step[3] = {p.x() - static_cast<float>(home.x) * v < 0.5f * v ? -1 : 1,
@@ -81,7 +81,7 @@ std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) cons
   for (int dx = 0; dx <= 1; ++dx) {
     for (int dy = 0; dy <= 1; ++dy) {
       for (int dz = 0; dz <= 1; ++dz) {
-        const VoxelCoord voxel{home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]};
+        const VoxelKey voxel{home.x + dx * step[0], home.y + dy * step[1], home.z + dz * step[2]};
         const std::uint64_t key = VoxelIndex::blockKey(voxel);
         int b = 0;
         while (b < probed && keys[b] != key) ++b;

@@ -140,8 +140,10 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
       continue;
     }
     end_time = std::max(end_time, point.time);
+    // The sweep's own thinning voxels, which no map's grid has to match: a float product and
+    // floorToInt are the cheapest floor (core::voxelKeyOf would keep other points at boundaries).
     const float sx = point.x * inverse, sy = point.y * inverse, sz = point.z * inverse;
-    const VoxelCoord key{floorToInt(sx), floorToInt(sy), floorToInt(sz)};
+    const VoxelKey key{floorToInt(sx), floorToInt(sy), floorToInt(sz)};
     const float dx = sx - static_cast<float>(key.x) - 0.5F;
     const float dy = sy - static_cast<float>(key.y) - 0.5F;
     const float dz = sz - static_cast<float>(key.z) - 0.5F;

@@ -9,9 +9,10 @@
 #include <string>
 
 namespace duloc::mapbuild {
-namespace {
 
-constexpr std::int32_t floorDiv(std::int32_t v, std::int32_t d) { return v >= 0 ? v / d : -((-v - 1) / d) - 1; }
+using core::VoxelKey;
+
+namespace {
 
 void increment(std::uint16_t& count) {
   if (count < std::numeric_limits<std::uint16_t>::max()) ++count;
@@ -37,13 +38,15 @@ void FreeSpaceParams::validate() const {
   }
 }
 
-FreeSpaceGrid::FreeSpaceGrid(const FreeSpaceParams& params) : params_(params) {
-  params_.validate();
-  inverse_voxel_ = static_cast<float>(1.0 / params_.voxel_size_m);
-}
+FreeSpaceGrid::FreeSpaceGrid(const FreeSpaceParams& params) : params_(params) { params_.validate(); }
 
 VoxelKey FreeSpaceGrid::blockOf(const VoxelKey& voxel) {
-  return {floorDiv(voxel.x, kBlockEdge), floorDiv(voxel.y, kBlockEdge), floorDiv(voxel.z, kBlockEdge)};
+  return {core::floorDiv(voxel.x, kBlockEdge), core::floorDiv(voxel.y, kBlockEdge),
+          core::floorDiv(voxel.z, kBlockEdge)};
+}
+
+VoxelKey FreeSpaceGrid::voxelOf(const Eigen::Vector3f& p_map) const {
+  return core::voxelKeyOf(p_map, params_.voxel_size_m);
 }
 
 std::size_t FreeSpaceGrid::localIndex(const VoxelKey& voxel, const VoxelKey& block) {
@@ -85,7 +88,7 @@ void FreeSpaceGrid::addHits(const std::vector<Eigen::Vector3f>& p_map, int sweep
   if (sweep_index < 0) throw std::invalid_argument("FreeSpaceGrid::addHits: negative sweep index");
   const float size = static_cast<float>(params_.voxel_size_m);
   for (const Eigen::Vector3f& p : p_map) {
-    const VoxelKey key = voxelKeyOf(p, inverse_voxel_);
+    const VoxelKey key = voxelOf(p);
     Cell& cell = cellForHit(key);
     if (cell.final_hit != sweep_index) {
       if (cell.first_hit < 0) cell.first_hit = sweep_index;
@@ -151,7 +154,7 @@ void FreeSpaceGrid::close() {
 
 void FreeSpaceGrid::markHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index) {
   for (const Eigen::Vector3f& p : p_map) {
-    if (Cell* cell = findCell(voxelKeyOf(p, inverse_voxel_))) cell->marked_hit = sweep_index;
+    if (Cell* cell = findCell(voxelOf(p))) cell->marked_hit = sweep_index;
   }
 }
 
@@ -221,7 +224,7 @@ void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3
   float t = 0.0F;
   while (t < stop) {
     // (Re)start the voxel walk at distance t along the ray.
-    const VoxelKey start = voxelKeyOf(origin + t * dir, inverse_voxel_);
+    const VoxelKey start = voxelOf(origin + t * dir);
     std::int32_t v[3] = {start.x, start.y, start.z};
     float t_max[3];
     for (int a = 0; a < 3; ++a) {
@@ -267,7 +270,7 @@ void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3
 }
 
 VoxelEvidence FreeSpaceGrid::evidence(const Eigen::Vector3f& p_map) const {
-  const Cell* cell = findCell(voxelKeyOf(p_map, inverse_voxel_));
+  const Cell* cell = findCell(voxelOf(p_map));
   if (cell == nullptr) return {};
   return {cell->hit_sweeps, cell->free_sweeps, cell->free_before, cell->free_after};
 }

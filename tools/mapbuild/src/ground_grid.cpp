@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "duloc/core/voxel_key.hpp"
+
 namespace duloc::mapbuild {
 
 void GroundParams::validate() const {
@@ -25,7 +27,6 @@ void GroundParams::validate() const {
 
 GroundGrid::GroundGrid(const GroundParams& params) : params_(params) {
   params_.validate();
-  inverse_cell_ = static_cast<float>(1.0 / params_.cell_size_m);
   near_range_sq_ = static_cast<float>(params_.near_range_m * params_.near_range_m);
 }
 
@@ -34,9 +35,8 @@ std::uint64_t GroundGrid::cellKey(std::int32_t ix, std::int32_t iy) const {
          static_cast<std::uint64_t>(static_cast<std::uint32_t>(iy));
 }
 
-std::uint64_t GroundGrid::cellOf(const Eigen::Vector3f& p) const {
-  return cellKey(static_cast<std::int32_t>(std::floor(p.x() * inverse_cell_)),
-                 static_cast<std::int32_t>(std::floor(p.y() * inverse_cell_)));
+std::uint64_t GroundGrid::cellOf(float x, float y) const {
+  return cellKey(core::cellIndex(x, params_.cell_size_m), core::cellIndex(y, params_.cell_size_m));
 }
 
 void GroundGrid::requireSizes(const std::vector<Eigen::Vector3f>& p_map,
@@ -50,7 +50,7 @@ void GroundGrid::addLowest(const std::vector<Eigen::Vector3f>& p_map, const std:
   if (candidates_started_) throw std::logic_error("GroundGrid::addLowest after addCandidates");
   for (std::size_t i = 0; i < p_map.size(); ++i) {
     const Eigen::Vector3f& p = p_map[i];
-    Cell& cell = cells_[cellOf(p)];
+    Cell& cell = cells_[cellOf(p.x(), p.y())];
     cell.lowest_any = std::min(cell.lowest_any, p.z());
     if ((p - origin_map[i]).squaredNorm() < near_range_sq_) {
       cell.lowest_near = std::min(cell.lowest_near, p.z());
@@ -66,7 +66,7 @@ void GroundGrid::addCandidates(const std::vector<Eigen::Vector3f>& p_map,
   const auto band = static_cast<float>(params_.candidate_band_m);
   for (std::size_t i = 0; i < p_map.size(); ++i) {
     const Eigen::Vector3f& p = p_map[i];
-    const auto it = cells_.find(cellOf(p));
+    const auto it = cells_.find(cellOf(p.x(), p.y()));
     if (it == cells_.end()) continue;
     Cell& cell = it->second;
     const bool near = (p - origin_map[i]).squaredNorm() < near_range_sq_;
@@ -103,8 +103,7 @@ void GroundGrid::finalize() {
 }
 
 std::optional<float> GroundGrid::height(float x, float y) const {
-  const auto it = ground_.find(cellKey(static_cast<std::int32_t>(std::floor(x * inverse_cell_)),
-                                       static_cast<std::int32_t>(std::floor(y * inverse_cell_))));
+  const auto it = ground_.find(cellOf(x, y));
   if (it == ground_.end()) return std::nullopt;
   return it->second;
 }

@@ -9,9 +9,9 @@
 #include <string>
 #include <unordered_map>
 
+#include "duloc/core/voxel_key.hpp"
 #include "duloc/mapbuild/param_checks.hpp"
 #include "duloc/mapbuild/plane_moments.hpp"
-#include "duloc/mapbuild/voxel_key.hpp"
 
 namespace duloc::mapbuild {
 namespace {
@@ -32,7 +32,7 @@ struct Voxel {
   Eigen::Vector3d b = Eigen::Vector3d::Zero();  ///< sum w a r
 };
 
-using VoxelMap = std::unordered_map<VoxelKey, Voxel, VoxelKeyHash>;
+using VoxelMap = std::unordered_map<core::VoxelKey, Voxel, core::VoxelKeyHash>;
 
 class SamplePositions {
  public:
@@ -56,12 +56,11 @@ class SamplePositions {
 
 void fillVoxels(const CalibrationSamples& samples, const SamplePositions& positions, double voxel_m,
                 SweepRange left_out, VoxelMap& voxels) {
-  const auto inverse = static_cast<float>(1.0 / voxel_m);
   for (std::size_t h = 0; h < samples.headCount(); ++h) {
     for (const HeadSample& s : samples.head(h)) {
       if (left_out.contains(s.sweep)) continue;
       const Eigen::Vector3d p = positions.at(h, s);
-      const VoxelKey key = voxelKeyOf(p.cast<float>(), inverse);
+      const core::VoxelKey key = core::voxelKeyOf(p.cast<float>(), voxel_m);
       Voxel& voxel = voxels[key];
       if (voxel.moments.count == 0) voxel.first_sweep = s.sweep;
       voxel.many_sweeps = voxel.many_sweeps || s.sweep != voxel.first_sweep;
@@ -118,7 +117,6 @@ NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
   out.H = Eigen::MatrixXd::Zero(dofs, dofs);
   out.g = Eigen::VectorXd::Zero(dofs);
   out.planes = fitPlanes(params, static_cast<std::size_t>(dofs), voxels);
-  const auto inverse = static_cast<float>(1.0 / params.voxel_m);
   const double information = 1.0 / (params.residual_sigma_m * params.residual_sigma_m);
   const double c2 = params.cauchy_m * params.cauchy_m;
   double weighted_sq = 0.0;
@@ -128,7 +126,7 @@ NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
     for (const HeadSample& s : samples.head(h)) {
       if (left_out.contains(s.sweep)) continue;
       const Eigen::Vector3d p = positions.at(h, s);
-      const auto it = voxels.find(voxelKeyOf(p.cast<float>(), inverse));
+      const auto it = voxels.find(core::voxelKeyOf(p.cast<float>(), params.voxel_m));
       if (it == voxels.end() || !it->second.planar) continue;
       Voxel& voxel = it->second;
       const Eigen::Vector3d d = p - voxel.centroid;

@@ -31,23 +31,20 @@ void RefineParams::validate() const {
   }
 }
 
-ScanRefiner::ScanRefiner(const RefineParams& params) : params_(params) {
-  params_.validate();
-  inverse_voxel_ = static_cast<float>(1.0 / params_.map_voxel_m);
-}
+ScanRefiner::ScanRefiner(const RefineParams& params) : params_(params) { params_.validate(); }
 
 void ScanRefiner::addToMap(const DeskewedSweep& sweep) {
   if (fitted_) throw std::logic_error("ScanRefiner::addToMap after align()");
   const double size = params_.map_voxel_m;
   const auto stride = static_cast<std::size_t>(params_.point_stride);
   for (std::size_t i = 0; i < sweep.size(); i += stride) {
-    const VoxelKey key = voxelKeyOf(sweep.p_map[i], inverse_voxel_);
+    const core::VoxelKey key = core::voxelKeyOf(sweep.p_map[i], size);
     // Relative to the corner (plane_moments.hpp).
     voxels_[key].moments.add(sweep.p_map[i].cast<double>() - Eigen::Vector3d(key.x, key.y, key.z) * size);
   }
 }
 
-void ScanRefiner::fitPlane(const VoxelKey& key, Voxel& voxel) const {
+void ScanRefiner::fitPlane(const core::VoxelKey& key, Voxel& voxel) const {
   voxel.planar = false;
   if (voxel.moments.count < static_cast<std::uint32_t>(params_.min_points_for_plane)) return;
   const PlaneFit fit = mapbuild::fitPlane(voxel.moments);
@@ -63,7 +60,8 @@ void ScanRefiner::fitPlanes() {
 }
 
 const ScanRefiner::Voxel* ScanRefiner::planeAt(const Eigen::Vector3d& p_map) const {
-  const auto it = voxels_.find(voxelKeyOf(p_map.cast<float>(), inverse_voxel_));
+  // Rounded to float first, as the map's points were.
+  const auto it = voxels_.find(core::voxelKeyOf(p_map.cast<float>(), params_.map_voxel_m));
   if (it == voxels_.end() || !it->second.planar) return nullptr;
   return &it->second;
 }

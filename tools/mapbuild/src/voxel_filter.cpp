@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "duloc/core/voxel_key.hpp"
+
 namespace duloc::mapbuild {
 namespace {
 
@@ -23,13 +25,13 @@ struct ChunkKey {
   bool operator==(const ChunkKey& other) const { return x == other.x && y == other.y; }
 };
 
-/// Chunks are whole numbers of leaves, computed the way pcl::VoxelGrid computes voxel indices
-/// (float product with the inverse leaf), so a voxel never straddles two chunks.
+/// Chunks are whole numbers of leaves, so a leaf never straddles two chunks. The leaves are
+/// pcl::VoxelGrid's, so its index is computed here as PCL computes it (float product with the
+/// inverse leaf), not by core::voxelKeyOf: the two can differ next to a leaf boundary.
 ChunkKey chunkOf(const Eigen::Vector3f& p, float inverse_leaf, std::int32_t leaves_per_chunk) {
   const auto vx = static_cast<std::int32_t>(std::floor(p.x() * inverse_leaf));
   const auto vy = static_cast<std::int32_t>(std::floor(p.y() * inverse_leaf));
-  auto floor_div = [](std::int32_t v, std::int32_t d) { return v >= 0 ? v / d : -((-v - 1) / d) - 1; };
-  return {floor_div(vx, leaves_per_chunk), floor_div(vy, leaves_per_chunk)};
+  return {core::floorDiv(vx, leaves_per_chunk), core::floorDiv(vy, leaves_per_chunk)};
 }
 
 }  // namespace

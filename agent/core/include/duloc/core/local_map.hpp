@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -97,7 +96,7 @@ class LocalMap {
  private:
   /// Book-keeping of a slot of the pool; the query path never reads it (see coords_).
   struct Voxel {
-    VoxelCoord coord;
+    VoxelKey coord;
     bool used = false;
     std::int32_t prev = -1;       ///< towards the most recently seen (LRU list)
     std::int32_t next = -1;       ///< towards the least recently seen
@@ -108,19 +107,15 @@ class LocalMap {
   class Search;
 
   void initSearch();  ///< sets rings_
-  VoxelCoord coordOf(const Eigen::Vector3d& p) const {
-    return VoxelCoord{static_cast<std::int32_t>(std::floor(p.x() * inv_voxel_size_)),
-                      static_cast<std::int32_t>(std::floor(p.y() * inv_voxel_size_)),
-                      static_cast<std::int32_t>(std::floor(p.z() * inv_voxel_size_))};
-  }
+  VoxelKey coordOf(const Eigen::Vector3d& p) const { return voxelKeyOf(p, params_.voxel_size); }
   /// Far enough inside the key grid for a search around p (false for NaN too).
   bool inSearchGrid(const Eigen::Vector3d& p) const {
     return p.cwiseAbs().maxCoeff() < (kVoxelCoordLimit - kMaxSearchRings - 1) * params_.voxel_size;
   }
-  Eigen::Vector3d originOf(const VoxelCoord& c) const {
+  Eigen::Vector3d originOf(const VoxelKey& c) const {
     return Eigen::Vector3d(c.x, c.y, c.z) * params_.voxel_size;
   }
-  std::int32_t acquireVoxel(const VoxelCoord& c, std::uint64_t frame, LocalMapInsertStats& stats);
+  std::int32_t acquireVoxel(const VoxelKey& c, std::uint64_t frame, LocalMapInsertStats& stats);
   void touch(std::int32_t slot, std::uint64_t frame);
   void removeVoxel(std::int32_t slot);
   void unlink(std::int32_t slot);

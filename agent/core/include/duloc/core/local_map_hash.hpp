@@ -12,15 +12,9 @@
 #include <vector>
 
 #include "duloc/common/huge_page_allocator.hpp"
+#include "duloc/core/voxel_key.hpp"
 
 namespace duloc::core {
-
-/// Integer coordinates of a voxel (floor(p / voxel_size) per axis).
-struct VoxelCoord {
-  std::int32_t x = 0;
-  std::int32_t y = 0;
-  std::int32_t z = 0;
-};
 
 /// Coordinates must lie in [-kVoxelCoordLimit, kVoxelCoordLimit): +-524 km at 0.5 m voxels.
 constexpr std::int32_t kVoxelCoordLimit = 1 << 20;
@@ -28,7 +22,7 @@ constexpr std::int32_t kVoxelCoordLimit = 1 << 20;
 constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
 
 /// 21 bits per axis in 63 bits (never kEmptyKey).
-inline std::uint64_t packVoxelKey(const VoxelCoord& c) {
+inline std::uint64_t packVoxelKey(const VoxelKey& c) {
   constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
   const auto ux = static_cast<std::uint64_t>(c.x + kVoxelCoordLimit) & kMask;
   const auto uy = static_cast<std::uint64_t>(c.y + kVoxelCoordLimit) & kMask;
@@ -58,11 +52,11 @@ class VoxelIndex {
     return (std::uint64_t{bx} << 42) | (std::uint64_t{by} << 21) | std::uint64_t{bz};
   }
   /// Key of the block holding c (coordinates inside kVoxelCoordLimit).
-  static std::uint64_t blockKey(const VoxelCoord& c) {
+  static std::uint64_t blockKey(const VoxelKey& c) {
     return packBlockKey(biased(c.x) >> kBlockBits, biased(c.y) >> kBlockBits, biased(c.z) >> kBlockBits);
   }
   /// Position of c inside its block.
-  static std::size_t cellOf(const VoxelCoord& c) {
+  static std::size_t cellOf(const VoxelKey& c) {
     constexpr std::uint32_t kMask = (1u << kBlockBits) - 1;
     return static_cast<std::size_t>(((biased(c.x) & kMask) << (2 * kBlockBits)) |
                                     ((biased(c.y) & kMask) << kBlockBits) | (biased(c.z) & kMask));
@@ -73,14 +67,14 @@ class VoxelIndex {
     const std::size_t i = locate(block_key);
     return i == kNoBucket ? nullptr : &table_[i];
   }
-  std::int32_t find(const VoxelCoord& c) const {
+  std::int32_t find(const VoxelKey& c) const {
     const Block* b = block(blockKey(c));
     return b == nullptr ? kNotFound : b->slots[cellOf(c)];
   }
   /// c must not be present; slot >= 0. Grows the table to stay at most half full.
-  void insert(const VoxelCoord& c, std::int32_t slot);
+  void insert(const VoxelKey& c, std::int32_t slot);
   /// Removes c if present; returns whether it was.
-  bool erase(const VoxelCoord& c);
+  bool erase(const VoxelKey& c);
   void clear();
 
   std::size_t size() const { return size_; }         ///< voxels

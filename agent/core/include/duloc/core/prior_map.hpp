@@ -63,7 +63,7 @@ class PriorMap {
     std::int32_t tile_tag = -1;
   };
 
-  VoxelCoord voxelOf(const Eigen::Vector3f& p) const;
+  VoxelKey voxelOf(const Eigen::Vector3f& p) const;
   bool usable(const PriorPlane& plane) const;
   std::int32_t allocate(const Entry& entry);
 
@@ -73,7 +73,7 @@ class PriorMap {
   VoxelIndex index_;
   std::vector<Entry, HugePageAllocator<Entry>> entries_;
   std::vector<std::int32_t> free_entries_;  ///< slots of entries_ freed by removed tiles
-  std::unordered_map<std::int32_t, std::vector<VoxelCoord>> tiles_;
+  std::unordered_map<std::int32_t, std::vector<VoxelKey>> tiles_;
 };
 
 }  // namespace duloc::core

@@ -20,7 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "duloc/mapbuild/voxel_key.hpp"
+#include "duloc/core/voxel_key.hpp"
 
 namespace duloc::mapbuild {
 
@@ -96,13 +96,14 @@ class FreeSpaceGrid {
   static constexpr std::size_t kBlockCells = kBlockEdge * kBlockEdge * kBlockEdge;
   static constexpr std::uint32_t kNoCell = 0xffffffffU;
 
-  static VoxelKey blockOf(const VoxelKey& voxel);
-  static std::size_t localIndex(const VoxelKey& voxel, const VoxelKey& block);
-  const Cell* findCell(const VoxelKey& voxel) const;
-  Cell* findCell(const VoxelKey& voxel);
-  Cell& cellForHit(const VoxelKey& voxel);
+  static core::VoxelKey blockOf(const core::VoxelKey& voxel);
+  static std::size_t localIndex(const core::VoxelKey& voxel, const core::VoxelKey& block);
+  const Cell* findCell(const core::VoxelKey& voxel) const;
+  Cell* findCell(const core::VoxelKey& voxel);
+  Cell& cellForHit(const core::VoxelKey& voxel);
+  core::VoxelKey voxelOf(const Eigen::Vector3f& p_map) const;
   void close();
-  void closeCell(Cell& cell, const VoxelKey& voxel) const;
+  void closeCell(Cell& cell, const core::VoxelKey& voxel) const;
   void markHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index);
   bool passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop) const;
   void carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int sweep_index);
@@ -112,8 +113,7 @@ class FreeSpaceGrid {
   void freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index);
 
   FreeSpaceParams params_;
-  float inverse_voxel_ = 2.0F;
-  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> block_index_;
+  std::unordered_map<core::VoxelKey, std::uint32_t, core::VoxelKeyHash> block_index_;
   std::vector<std::uint32_t> block_cells_;  ///< kBlockCells cell indices (or kNoCell) per block
   std::vector<Cell> cells_;
   bool closed_ = false;

@@ -52,12 +52,12 @@ class GroundGrid {
     bool has_near = false;
   };
   std::uint64_t cellKey(std::int32_t ix, std::int32_t iy) const;
-  std::uint64_t cellOf(const Eigen::Vector3f& p) const;
+  /// The key of the cell holding (x, y): core::cellIndex() per axis.
+  std::uint64_t cellOf(float x, float y) const;
   float cellGround(const Cell& cell) const;
   void requireSizes(const std::vector<Eigen::Vector3f>& p_map, const std::vector<Eigen::Vector3f>& origin_map) const;
 
   GroundParams params_;
-  float inverse_cell_ = 1.0F;
   float near_range_sq_ = 625.0F;
   bool candidates_started_ = false;
   std::unordered_map<std::uint64_t, Cell> cells_;

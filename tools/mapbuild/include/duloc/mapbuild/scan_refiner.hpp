@@ -16,10 +16,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duloc/core/voxel_key.hpp"
 #include "duloc/mapbuild/deskew.hpp"
 #include "duloc/mapbuild/angles.hpp"
 #include "duloc/mapbuild/plane_moments.hpp"
-#include "duloc/mapbuild/voxel_key.hpp"
 
 namespace duloc::mapbuild {
 
@@ -65,13 +65,12 @@ class ScanRefiner {
     bool planar = false;
   };
   const Voxel* planeAt(const Eigen::Vector3d& p_map) const;
-  void fitPlane(const VoxelKey& key, Voxel& voxel) const;
+  void fitPlane(const core::VoxelKey& key, Voxel& voxel) const;
   void fitPlanes();
 
   RefineParams params_;
-  float inverse_voxel_ = 1.0F;
   bool fitted_ = false;
-  std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;
+  std::unordered_map<core::VoxelKey, Voxel, core::VoxelKeyHash> voxels_;
 };
 
 }  // namespace duloc::mapbuild
