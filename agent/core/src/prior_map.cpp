@@ -7,10 +7,14 @@ namespace duloc::core {
 
 PriorMap::PriorMap(const PriorMapParams& params) : params_(params) {}
 
-VoxelKey PriorMap::voxelOf(const Eigen::Vector3f& p) const {
-  const auto v = static_cast<float>(params_.voxel_size);
-  return {static_cast<std::int32_t>(std::floor(p.x() / v)), static_cast<std::int32_t>(std::floor(p.y() / v)),
-          static_cast<std::int32_t>(std::floor(p.z() / v))};
+VoxelKey PriorMap::voxelOf(const Eigen::Vector3d& p_map) const {
+  return voxelKeyOf(p_map.cast<float>(), params_.voxel_size);
+}
+
+std::optional<PriorPlane> PriorMap::planeAt(const VoxelKey& voxel) const {
+  const std::int32_t slot = index_.find(voxel);
+  if (slot == VoxelIndex::kNotFound) return std::nullopt;
+  return entries_[static_cast<std::size_t>(slot)].plane;
 }
 
 bool PriorMap::usable(const PriorPlane& plane) const {
@@ -35,7 +39,7 @@ void PriorMap::setTile(std::int32_t tile_tag, const std::vector<PriorPlane>& pla
   voxels.reserve(planes.size());
   for (const PriorPlane& plane : planes) {
     if (!usable(plane)) continue;
-    const VoxelKey voxel = voxelOf(plane.centroid);
+    const VoxelKey voxel = voxelKeyOf(plane.centroid, params_.voxel_size);
     const std::int32_t held = index_.find(voxel);
     if (held != VoxelIndex::kNotFound) {  // a voxel another tile (or this one) already holds
       entries_[static_cast<std::size_t>(held)] = Entry{plane, tile_tag};
@@ -59,13 +63,13 @@ void PriorMap::removeTile(std::int32_t tile_tag) {
 }
 
 void PriorMap::prefetch(const Eigen::Vector3d& p_map) const {
-  const std::int32_t slot = index_.find(voxelOf(p_map.cast<float>()));
+  const std::int32_t slot = index_.find(voxelOf(p_map));
   if (slot >= 0) __builtin_prefetch(&entries_[static_cast<std::size_t>(slot)]);
 }
 
 std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) const {
   const Eigen::Vector3f p = p_map.cast<float>();
-  const VoxelKey home = voxelOf(p);
+  const VoxelKey home = voxelKeyOf(p, params_.voxel_size);
   const auto v = static_cast<float>(params_.voxel_size);
   // The octant of neighbours on the side of the voxel the point is nearest to.
   const int step[3] = {p.x() - static_cast<float>(home.x) * v < 0.5f * v ? -1 : 1,

@@ -11,6 +11,7 @@
 
 #include "duloc/core/local_map_hash.hpp"
 #include "duloc/core/point_to_plane.hpp"
+#include "duloc/core/voxel_key.hpp"
 
 namespace duloc::core {
 
@@ -57,13 +58,18 @@ class PriorMap {
   /// LocalMap::prefetch does for a stream of queries.
   void prefetch(const Eigen::Vector3d& p_map) const;
 
+  /// The voxel holding p_map: the one the tiler files the same map point in (voxel_key.hpp).
+  /// A query is rounded to float first, as the map's points are stored.
+  VoxelKey voxelOf(const Eigen::Vector3d& p_map) const;
+  /// The plane held for `voxel` (only usable planes are held).
+  std::optional<PriorPlane> planeAt(const VoxelKey& voxel) const;
+
  private:
   struct Entry {
     PriorPlane plane;
     std::int32_t tile_tag = -1;
   };
 
-  VoxelKey voxelOf(const Eigen::Vector3f& p) const;
   bool usable(const PriorPlane& plane) const;
   std::int32_t allocate(const Entry& entry);
 
