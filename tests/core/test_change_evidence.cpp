@@ -2,6 +2,10 @@
 // points the local map explains but the prior map's planes (and points) do not.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "duloc/core/estimator_params.hpp"
@@ -9,6 +13,7 @@
 #include "duloc/core/map_occupancy.hpp"
 #include "duloc/core/prior_map.hpp"
 #include "duloc/core/sweep_matcher.hpp"
+#include "duloc/core/voxel_key.hpp"
 
 namespace duloc::core {
 namespace {
@@ -27,6 +32,22 @@ TEST(MapOccupancy, TellsTheVoxelsThatHoldMapPointsPerTile) {
   occupancy.removeTile(0, -1);
   EXPECT_FALSE(occupancy.occupied({10.1, -3.2, 1.4}));
   EXPECT_THROW(MapOccupancy(MapOccupancyParams{0.0, 50.0}), std::invalid_argument);
+}
+
+TEST(MapOccupancy, EveryMapPointReadsOccupiedWhereATileEdgeCutsAVoxel) {
+  MapOccupancy occupancy(MapOccupancyParams{0.3, 50.0});  // 50 m is no whole number of 0.3 m voxels
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> x(-60.0F, 110.0F), y(-60.0F, 60.0F), z(-2.0F, 5.0F);
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 20000; ++i) points.emplace_back(x(rng), y(rng), z(rng));
+  for (const float edge : {-50.0F, 0.0F, 50.0F, 100.0F}) {  // on and just before each tile edge
+    points.emplace_back(edge, edge / 2, 1.0F);
+    points.emplace_back(std::nextafter(edge, -HUGE_VALF), std::nextafter(edge / 2, -HUGE_VALF), 1.0F);
+  }
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<Eigen::Vector3f>> tiles;
+  for (const Eigen::Vector3f& p : points) tiles[{cellIndex(p.x(), 50.0), cellIndex(p.y(), 50.0)}].push_back(p);
+  for (const auto& [id, tile_points] : tiles) occupancy.setTile(id.first, id.second, tile_points);
+  for (const Eigen::Vector3f& p : points) EXPECT_TRUE(occupancy.occupied(p.cast<double>())) << p.transpose();
 }
 
 /// Points of the rectangle spanned by `corner + a * u + b * v`, a in [0, len_u), b in [0, len_v).

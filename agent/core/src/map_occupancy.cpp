@@ -13,24 +13,19 @@ void MapOccupancyParams::validate() const {
   if (!(tile_size >= voxel_size)) throw std::invalid_argument("map_occupancy.tile_size: must be >= voxel_size");
 }
 
-MapOccupancy::MapOccupancy(const MapOccupancyParams& params) : params_(params) {
-  params_.validate();
-  cells_per_tile_ = static_cast<int>(std::ceil(params_.tile_size / params_.voxel_size - 1e-9));
-}
+MapOccupancy::MapOccupancy(const MapOccupancyParams& params) : params_(params) { params_.validate(); }
 
 std::uint64_t MapOccupancy::key(std::int32_t ix, std::int32_t iy) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) | static_cast<std::uint32_t>(iy);
 }
 
-std::optional<std::size_t> MapOccupancy::bitOf(const Grid& grid, std::int32_t ix, std::int32_t iy,
-                                               const Eigen::Vector3d& p_map) const {
-  const auto cx = static_cast<long>(std::floor((p_map.x() - ix * params_.tile_size) / params_.voxel_size));
-  const auto cy = static_cast<long>(std::floor((p_map.y() - iy * params_.tile_size) / params_.voxel_size));
-  const auto cz = static_cast<long>(std::floor((p_map.z() - grid.min_z) / params_.voxel_size));
-  if (cx < 0 || cy < 0 || cx >= cells_per_tile_ || cy >= cells_per_tile_ || cz < 0 || cz >= grid.layers) {
-    return std::nullopt;
-  }
-  return static_cast<std::size_t>((cz * cells_per_tile_ + cy) * cells_per_tile_ + cx);
+std::optional<std::size_t> MapOccupancy::bitOf(const Grid& grid, const Eigen::Vector3d& p_map) const {
+  const VoxelKey voxel = voxelKeyOf(p_map, params_.voxel_size);
+  const std::int64_t cx = std::int64_t{voxel.x} - grid.first.x;
+  const std::int64_t cy = std::int64_t{voxel.y} - grid.first.y;
+  const std::int64_t cz = std::int64_t{voxel.z} - grid.first.z;
+  if (cx < 0 || cy < 0 || cz < 0 || cx >= grid.nx || cy >= grid.ny || cz >= grid.nz) return std::nullopt;
+  return static_cast<std::size_t>((cz * grid.ny + cy) * grid.nx + cx);
 }
 
 void MapOccupancy::setTile(std::int32_t ix, std::int32_t iy, const std::vector<Eigen::Vector3f>& points_map) {
@@ -42,14 +37,20 @@ void MapOccupancy::setTile(std::int32_t ix, std::int32_t iy, const std::vector<E
     max_z = std::max(max_z, static_cast<double>(p.z()));
   }
   if (points_map.empty()) return;
+  // From the voxel of the tile's corner to the voxel of the last coordinate before the next tile:
+  // where the tile's edge cuts a voxel, that voxel is in both tiles' grids, each with its own points.
+  const double v = params_.voxel_size;
+  const double t = params_.tile_size;
   Grid grid;
-  grid.min_z = std::floor(min_z / params_.voxel_size) * params_.voxel_size;
-  grid.layers = static_cast<int>(std::floor((max_z - grid.min_z) / params_.voxel_size)) + 1;
-  const auto n = static_cast<std::size_t>(cells_per_tile_) * static_cast<std::size_t>(cells_per_tile_) *
-                 static_cast<std::size_t>(grid.layers);
+  grid.first = VoxelKey{cellIndex(ix * t, v), cellIndex(iy * t, v), cellIndex(min_z, v)};
+  grid.nx = cellIndex(std::nextafter((ix + 1.0) * t, -HUGE_VAL), v) - grid.first.x + 1;
+  grid.ny = cellIndex(std::nextafter((iy + 1.0) * t, -HUGE_VAL), v) - grid.first.y + 1;
+  grid.nz = cellIndex(max_z, v) - grid.first.z + 1;
+  const auto n = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.ny) *
+                 static_cast<std::size_t>(grid.nz);
   grid.bits.assign((n + 63) / 64, 0);
   for (const Eigen::Vector3f& p : points_map) {
-    if (const auto bit = bitOf(grid, ix, iy, p.cast<double>())) grid.bits[*bit / 64] |= std::uint64_t{1} << (*bit % 64);
+    if (const auto bit = bitOf(grid, p.cast<double>())) grid.bits[*bit / 64] |= std::uint64_t{1} << (*bit % 64);
   }
   tiles_.emplace(key(ix, iy), std::move(grid));
 }
@@ -63,12 +64,10 @@ std::size_t MapOccupancy::memoryBytes() const {
 }
 
 bool MapOccupancy::occupied(const Eigen::Vector3d& p_map) const {
-  const auto ix = static_cast<std::int32_t>(std::floor(p_map.x() / params_.tile_size));
-  const auto iy = static_cast<std::int32_t>(std::floor(p_map.y() / params_.tile_size));
-  const auto it = tiles_.find(key(ix, iy));
+  const auto it = tiles_.find(key(cellIndex(p_map.x(), params_.tile_size), cellIndex(p_map.y(), params_.tile_size)));
   if (it == tiles_.end()) return false;
   const Grid& grid = it->second;
-  const auto bit = bitOf(grid, ix, iy, p_map);
+  const auto bit = bitOf(grid, p_map);
   return bit && ((grid.bits[*bit / 64] >> (*bit % 64)) & 1U) != 0;
 }
 

@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duloc/core/voxel_key.hpp"
+
 namespace duloc::core {
 
 struct MapOccupancyParams {
@@ -37,18 +39,20 @@ class MapOccupancy {
   bool occupied(const Eigen::Vector3d& p_map) const;
 
  private:
+  /// The voxels (of the map's voxel grid, voxel_key.hpp) over the tile's square and its points'
+  /// heights: `first` the lowest corner, nx x ny x nz of them.
   struct Grid {
-    double min_z = 0.0;  ///< [m] bottom of voxel layer 0
-    int layers = 0;
+    VoxelKey first;
+    std::int32_t nx = 0;
+    std::int32_t ny = 0;
+    std::int32_t nz = 0;
     std::vector<std::uint64_t> bits;
   };
   static std::uint64_t key(std::int32_t ix, std::int32_t iy);
-  /// The bit of p_map in tile (ix, iy)'s grid, or nullopt outside it.
-  std::optional<std::size_t> bitOf(const Grid& grid, std::int32_t ix, std::int32_t iy,
-                                   const Eigen::Vector3d& p_map) const;
+  /// The bit of p_map in the grid, or nullopt outside it.
+  std::optional<std::size_t> bitOf(const Grid& grid, const Eigen::Vector3d& p_map) const;
 
   MapOccupancyParams params_;
-  int cells_per_tile_ = 0;  ///< voxels along a tile edge
   std::unordered_map<std::uint64_t, Grid> tiles_;
 };
 
