@@ -1,5 +1,6 @@
-# duloc_map_tiles: the tile format, manifest, directory tile store and the tiler (no DDS, no PCL);
-# duloc-tiler reads PCD maps with PCL; fuzz/ holds the libFuzzer target of the decoder.
+# duloc_map_tiles: the tile format, manifest, directory tile store and the tiler (no DDS, no PCL;
+# the voxel key is duloc_core's); duloc-tiler reads PCD maps with PCL; fuzz/ holds the libFuzzer
+# target of the decoder.
 find_package(OpenSSL REQUIRED)
 find_package(CGAL REQUIRED)
 include(CGAL_Eigen3_support)
@@ -18,12 +19,11 @@ add_library(duloc_map_tiles
   src/tile_id.cpp
   src/tile_partition.cpp
   src/tile_store.cpp
-  src/tiler.cpp
-  src/voxel_key.cpp)
+  src/tiler.cpp)
 target_include_directories(duloc_map_tiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duloc_map_tiles
-  PUBLIC duloc_common
+  PUBLIC duloc_common duloc_core
   PRIVATE OpenSSL::Crypto PkgConfig::ZSTD nlohmann_json::nlohmann_json CGAL::CGAL
           CGAL::Eigen3_support)
 duloc_target_defaults(duloc_map_tiles)

@@ -26,11 +26,14 @@ message(STATUS "map_tiles fuzzers: built with ${DULOC_FUZZ_CXX}")
 
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(decoder_sources ${src}/payload_codec.cpp ${src}/sha256.cpp ${src}/tile_codec.cpp
-    ${src}/tile_error.cpp ${src}/tile_header_codec.cpp ${src}/tile_id.cpp ${src}/voxel_key.cpp)
-file(GLOB fuzz_headers ${CMAKE_CURRENT_SOURCE_DIR}/../include/duloc/map_tiles/*.hpp ${src}/*.hpp)
+    ${src}/tile_error.cpp ${src}/tile_header_codec.cpp ${src}/tile_id.cpp)
+set(core_include ${PROJECT_SOURCE_DIR}/agent/core/include)  # the voxel key (header only)
+file(GLOB fuzz_headers ${CMAKE_CURRENT_SOURCE_DIR}/../include/duloc/map_tiles/*.hpp ${src}/*.hpp
+     ${core_include}/duloc/core/voxel_key.hpp)
 set(fuzz_flags -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -Wall -Wextra -DFMT_SHARED
-    -I${CMAKE_CURRENT_SOURCE_DIR}/../include -I${src} -I${PROJECT_SOURCE_DIR}/common/include)
+    -I${CMAKE_CURRENT_SOURCE_DIR}/../include -I${src} -I${PROJECT_SOURCE_DIR}/common/include
+    -I${core_include} -isystem ${EIGEN3_INCLUDE_DIR})
 
 # duloc_fuzzer(<name> <main source> <library sources>...)
 function(duloc_fuzzer name main)

@@ -64,9 +64,9 @@ bool allFinite(const float* values, int count) {
 
 VoxelPlane readPlane(ByteReader& r, std::uint64_t index) {
   VoxelPlane plane;
-  plane.key.vx = r.get<std::int32_t>();
-  plane.key.vy = r.get<std::int32_t>();
-  plane.key.vz = r.get<std::int32_t>();
+  plane.key.x = r.get<std::int32_t>();
+  plane.key.y = r.get<std::int32_t>();
+  plane.key.z = r.get<std::int32_t>();
   for (float& c : plane.centroid) c = r.get<float>();
   for (float& n : plane.normal) n = r.get<float>();
   plane.thickness_m = r.get<float>();
@@ -93,9 +93,9 @@ std::vector<std::uint8_t> encodePayload(const std::vector<TilePoint>& points,
   shufflePoints(points, raw.data());
   ByteWriter w(raw);
   for (const VoxelPlane& plane : planes) {
-    w.put<std::int32_t>(plane.key.vx);
-    w.put<std::int32_t>(plane.key.vy);
-    w.put<std::int32_t>(plane.key.vz);
+    w.put<std::int32_t>(plane.key.x);
+    w.put<std::int32_t>(plane.key.y);
+    w.put<std::int32_t>(plane.key.z);
     for (const float c : plane.centroid) w.put<float>(c);
     for (const float n : plane.normal) w.put<float>(n);
     w.put<float>(plane.thickness_m);

@@ -45,7 +45,7 @@ std::size_t largestCluster(const std::vector<VoxelKey>& keys) {
       for (int dx = -1; dx <= 1; ++dx) {
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dz = -1; dz <= 1; ++dz) {
-            const VoxelKey n{k.vx + dx, k.vy + dy, k.vz + dz};
+            const VoxelKey n{k.x + dx, k.y + dy, k.z + dz};
             const auto it = std::lower_bound(keys.begin(), keys.end(), n);
             if (it == keys.end() || !(*it == n)) continue;
             const auto index = static_cast<std::size_t>(it - keys.begin());

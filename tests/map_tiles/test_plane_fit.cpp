@@ -93,9 +93,9 @@ TEST(PlaneFit, OnePlanePerVoxelWithEnoughPoints) {
     if (i > 0) {
       EXPECT_LT(planes[i - 1].key, p.key);
     }
-    EXPECT_EQ(p.key.vz, 0);
-    EXPECT_GE(p.key.vx, 0);
-    EXPECT_LE(p.key.vx, 3);
+    EXPECT_EQ(p.key.z, 0);
+    EXPECT_GE(p.key.x, 0);
+    EXPECT_LE(p.key.x, 3);
     EXPECT_LT(angleDeg(p, {0, 0, 1}), 2.0);
     EXPECT_EQ(voxelKeyOf(TilePoint{p.centroid[0], p.centroid[1], p.centroid[2], 0}, 1.0), p.key);
     total += p.point_count;

@@ -65,7 +65,7 @@ TEST(TileChange, ScatteredFlipsAreNoise) {
   const Tile old_tile = planeGrid(40, 40);
   Tile flipped = old_tile;
   // Every 7th voxel on a sparse lattice vanishes: many, but never adjacent.
-  eraseIf(flipped, [](const VoxelPlane& p) { return p.key.vx % 3 == 0 && p.key.vy % 3 == 0; });
+  eraseIf(flipped, [](const VoxelPlane& p) { return p.key.x % 3 == 0 && p.key.y % 3 == 0; });
   const TileChange c = compareTiles(old_tile, flipped, {});
   EXPECT_GT(c.disappeared, 150u);
   EXPECT_EQ(c.largest_cluster, 1u);
@@ -76,7 +76,7 @@ TEST(TileChange, AConnectedBlockChangesTheTile) {
   const Tile old_tile = planeGrid(40, 40);
   Tile removed = old_tile;  // a 12 x 4 footprint vanishes
   eraseIf(removed, [](const VoxelPlane& p) {
-    return p.key.vx >= 10 && p.key.vx < 22 && p.key.vy >= 5 && p.key.vy < 9;
+    return p.key.x >= 10 && p.key.x < 22 && p.key.y >= 5 && p.key.y < 9;
   });
   TileChange c = compareTiles(old_tile, removed, {});
   EXPECT_EQ(c.disappeared, 48u);
@@ -89,7 +89,7 @@ TEST(TileChange, AConnectedBlockChangesTheTile) {
 
   Tile raised = old_tile;  // a block rising by 0.5 m
   for (VoxelPlane& p : raised.planes) {
-    if (p.key.vx < 7 && p.key.vy < 7) p.centroid[2] += 0.5f;
+    if (p.key.x < 7 && p.key.y < 7) p.centroid[2] += 0.5f;
   }
   c = compareTiles(old_tile, raised, {});
   EXPECT_EQ(c.moved, 49u);

@@ -111,7 +111,7 @@ TEST(TileCodec, HeaderLayoutIsTheDocumentedOne) {
   EXPECT_EQ(x, tile.points[1].x);
   std::int32_t vx = 0;
   std::memcpy(&vx, raw.data() + 16 * n + 48, 4);
-  EXPECT_EQ(vx, tile.planes[1].key.vx);
+  EXPECT_EQ(vx, tile.planes[1].key.x);
 }
 
 TEST(TileCodec, EmptyTileRoundTrips) {

@@ -2,6 +2,8 @@
 // agent do point-to-plane matching against the prior map without a k-NN plane fit per point.
 #pragma once
 
+#include <Eigen/Core>
+
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +22,10 @@ struct PlaneFitParams {
 /// Throws TileError(kInvalidArgument) naming the field when a value is out of range.
 void validate(const PlaneFitParams& params);
 
-/// Voxel key of a point on the voxel grid anchored at the map origin.
-VoxelKey voxelKeyOf(const TilePoint& p, double voxel_size_m);
+/// Voxel key of a point on the voxel grid anchored at the map origin (core/voxel_key.hpp).
+inline VoxelKey voxelKeyOf(const TilePoint& p, double voxel_size_m) {
+  return core::voxelKeyOf(Eigen::Vector3f(p.x, p.y, p.z), voxel_size_m);
+}
 
 /// One plane per voxel with at least `min_points` points, sorted by voxel key.
 std::vector<VoxelPlane> fitVoxelPlanes(const std::vector<TilePoint>& points,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "duloc/common/time.hpp"
+#include "duloc/core/voxel_key.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 
@@ -28,21 +29,9 @@ struct TilePoint {
   }
 };
 
-/// Integer key of a cubic voxel: floor(p / voxel_size_m) per axis, in the `map` frame.
-struct VoxelKey {
-  std::int32_t vx = 0;
-  std::int32_t vy = 0;
-  std::int32_t vz = 0;
-
-  friend bool operator==(const VoxelKey& a, const VoxelKey& b) {
-    return a.vx == b.vx && a.vy == b.vy && a.vz == b.vz;
-  }
-  friend bool operator<(const VoxelKey& a, const VoxelKey& b) {
-    if (a.vx != b.vx) return a.vx < b.vx;
-    if (a.vy != b.vy) return a.vy < b.vy;
-    return a.vz < b.vz;
-  }
-};
+/// Integer key of a cubic voxel in the `map` frame: the core's, so that the prior map finds a
+/// plane in the voxel the tiler fitted it in.
+using VoxelKey = core::VoxelKey;
 
 /// The least-squares plane through the points of one voxel.
 struct VoxelPlane {
