@@ -11,7 +11,7 @@ add_test(NAME localization_e2e_yard_real
 set_tests_properties(localization_e2e_yard_real PROPERTIES TIMEOUT 900 LABELS e2e)
 
 duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp
-               test_localization_health.cpp test_health_csv.cpp
+               test_localization_health.cpp test_health_csv.cpp test_prior_map_tiles.cpp
                LIBS duloc_agent_runtime duloc_agent_app duloc_sim_app)
 
 # The agent on the fleet topics: map check, health classifier and accumulator, source specs.
