@@ -12,6 +12,7 @@
 #include "duloc/localization/localization_run.hpp"
 #include "duloc/localization/prior_map_tiles.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
 #include "duloc/common/tum.hpp"
@@ -35,7 +36,7 @@ InitialPose parseInitialPose(const std::string& text) {
   if (!in) throw std::invalid_argument("--initial-pose '" + text + "' must be x,y,z,yaw (m, m, m, deg)");
   InitialPose pose;
   pose.pose.position = Eigen::Vector3d(v[0], v[1], v[2]);
-  pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(v[3] * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(v[3]), Eigen::Vector3d::UnitZ()));
   return pose;
 }
 

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::config {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 Eigen::Matrix3d fromRotationMatrix(YamlMap& map) {
   const std::vector<double> v = map.numbers("rotation_matrix", 9);

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::core {
 
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 /// A state that is a fact of the inputs, not a judgement of the estimate: taken at once.
 bool isFact(const HealthVerdict& verdict, const HealthInput& input, const HealthParams& params) {
@@ -39,7 +39,7 @@ HealthVerdict lostReason(const HealthInput& in, const HealthParams& p) {
   if (in.map_check_valid && std::abs(in.map_yaw_rad) > p.lost_map_yaw_rad) {
     return {HealthState::kLost,
             fmt::format("prior map disagrees by {:.2f} deg yaw > {:.2f} deg",
-                        in.map_yaw_rad * kRadToDeg, p.lost_map_yaw_rad * kRadToDeg)};
+                        in.map_yaw_rad * kDegPerRad, p.lost_map_yaw_rad * kDegPerRad)};
   }
   return {HealthState::kTracking, ""};
 }
@@ -89,7 +89,7 @@ HealthVerdict degradedReason(const HealthInput& in, const HealthParams& p) {
     }
     if (std::abs(in.map_yaw_rad) > p.degraded_map_yaw_rad) {
       return degraded(fmt::format("prior map disagrees by {:.2f} deg yaw > {:.2f} deg",
-                                  in.map_yaw_rad * kRadToDeg, p.degraded_map_yaw_rad * kRadToDeg));
+                                  in.map_yaw_rad * kDegPerRad, p.degraded_map_yaw_rad * kDegPerRad));
     }
     if (in.map_inlier_ratio < p.min_map_inlier_ratio) {
       return degraded(fmt::format("prior-map check inlier ratio {:.2f} < {:.2f}",

@@ -22,6 +22,7 @@
 #include <random>
 #include <unordered_set>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/core/local_map.hpp"
 #include "duloc/core/local_map_plane.hpp"
 
@@ -125,7 +126,7 @@ std::vector<Sweep> scanStreet(const Street& street, std::mt19937& rng) {
     const double yaw = 0.03 * std::cos(0.02 * x);
     std::unordered_set<std::uint64_t> cells;
     for (int ring = 0; ring < 32; ++ring) {
-      const double elevation = (-25.0 + 40.0 * ring / 31.0) * M_PI / 180.0;
+      const double elevation = degToRad(-25.0 + 40.0 * ring / 31.0);
       for (int step = 0; step < 720; ++step) {
         const double azimuth = yaw + 2.0 * M_PI * (step + 0.37 * ring) / 720.0;
         const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
@@ -218,7 +219,7 @@ void BM_LocalMapQuery5NN(benchmark::State& state) {
     const auto fit = fitPlane(neighbours);
     if (!fit) continue;
     ++planes;
-    error_deg += std::acos(std::min(1.0, std::abs(fit->plane.normal.dot(queries.normals[j])))) * 180.0 / M_PI;
+    error_deg += radToDeg(std::acos(std::min(1.0, std::abs(fit->plane.normal.dot(queries.normals[j])))));
   }
   state.counters["plane_ratio"] = static_cast<double>(planes) / static_cast<double>(queries.points.size());
   state.counters["normal_err_deg"] = planes > 0 ? error_deg / static_cast<double>(planes) : 0.0;

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/core/head_calibrator.hpp"
 #include "duloc/core/so3.hpp"
 #include "synthetic_yard.hpp"
@@ -11,7 +12,7 @@ namespace duloc::core {
 namespace {
 
 Eigen::Isometry3d mount(double x, double y, double z, double yaw_deg) {
-  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(degToRad(yaw_deg), Eigen::Vector3d::UnitZ());
 }
 
 /// Two heads on opposite top corners, as the standard vehicle's, 16 rings each.

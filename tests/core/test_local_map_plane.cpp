@@ -9,6 +9,7 @@
 #include <random>
 #include <utility>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/core/local_map.hpp"
 #include "duloc/core/local_map_plane.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 
 double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   // Normals have no sign: the angle between the lines.
-  return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
+  return radToDeg(std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))));
 }
 
 /// n points on the plane (normal, through origin) within a square patch of half-size `half`.

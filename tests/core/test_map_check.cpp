@@ -4,12 +4,12 @@
 #include <cmath>
 #include <random>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/core/map_check.hpp"
 
 namespace duloc::core {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 
 PriorPlane planeAt(const Eigen::Vector3f& centroid, const Eigen::Vector3f& normal) {
   PriorPlane plane;
@@ -101,7 +101,7 @@ TEST(MapCheck, RecoversAnOffsetOfFortyCentimetresAndOneDegree) {
   const Eigen::Isometry3d truth = pose(1.0, -2.0, 0.3);
   const auto points = world.sweep(truth, kImuLidar);
   const Eigen::Isometry3d estimate = Eigen::Translation3d(0.3, -0.26, 0.0) * truth *
-                                     Eigen::AngleAxisd(1.0 * kDegToRad, Eigen::Vector3d::UnitZ());
+                                     Eigen::AngleAxisd(1.0 * kRadPerDeg, Eigen::Vector3d::UnitZ());
   const MapCheckResult result = checkAgainstPriorMap(points, estimate, kImuLidar, world.map);
   ASSERT_TRUE(result.valid);
   EXPECT_FALSE(result.degenerate);
@@ -111,7 +111,7 @@ TEST(MapCheck, RecoversAnOffsetOfFortyCentimetresAndOneDegree) {
   const Eigen::Vector3d expected_offset = truth.translation() - estimate.translation();
   EXPECT_NEAR(result.offset_m, expected_offset.head<2>().norm(), 0.03);
   EXPECT_NEAR(result.offset_m, 0.4, 0.04);
-  EXPECT_NEAR(result.yaw_rad, -1.0 * kDegToRad, 0.1 * kDegToRad);
+  EXPECT_NEAR(result.yaw_rad, -1.0 * kRadPerDeg, 0.1 * kRadPerDeg);
   EXPECT_GT(result.inlier_ratio, 0.9);
 }
 
@@ -122,7 +122,7 @@ TEST(MapCheck, NoOffsetGivesNoCorrection) {
       checkAgainstPriorMap(world.sweep(truth, kImuLidar), truth, kImuLidar, world.map);
   ASSERT_TRUE(result.valid);
   EXPECT_LT(result.offset_m, 0.005);
-  EXPECT_LT(std::abs(result.yaw_rad), 0.01 * kDegToRad);
+  EXPECT_LT(std::abs(result.yaw_rad), 0.01 * kRadPerDeg);
   EXPECT_GT(result.inlier_ratio, 0.95);
   EXPECT_LT(result.residual_rms_m, 0.01);
 }
@@ -133,10 +133,10 @@ TEST(MapCheck, AWrongExtrinsicShowsAsYaw) {
   const Eigen::Isometry3d truth = pose(0.0, 0.0, 0.0);
   const auto points = world.sweep(truth, kImuLidar);
   const Eigen::Isometry3d wrong =
-      kImuLidar * Eigen::AngleAxisd(2.0 * kDegToRad, Eigen::Vector3d::UnitZ());
+      kImuLidar * Eigen::AngleAxisd(2.0 * kRadPerDeg, Eigen::Vector3d::UnitZ());
   const MapCheckResult result = checkAgainstPriorMap(points, truth, wrong, world.map);
   ASSERT_TRUE(result.valid);
-  EXPECT_NEAR(result.yaw_rad, -2.0 * kDegToRad, 0.2 * kDegToRad);
+  EXPECT_NEAR(result.yaw_rad, -2.0 * kRadPerDeg, 0.2 * kRadPerDeg);
 }
 
 TEST(MapCheck, WithoutMapPlanesThereIsNoResult) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/common/time.hpp"
 #include "duloc/common/trajectory.hpp"
 
@@ -19,7 +20,6 @@ constexpr StampNs kStartNs = 1'700'000'000LL * kNsPerSecond;
 constexpr StampNs kGtPeriodNs = 20'000'000;  ///< 50 Hz ground truth
 constexpr StampNs kEst100HzNs = 10'000'000;
 constexpr StampNs kEst20HzNs = 50'000'000;
-constexpr double kPi = 3.14159265358979323846;
 
 inline double secondsSinceStart(StampNs stamp) { return toSeconds(stamp - kStartNs); }
 

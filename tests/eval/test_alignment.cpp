@@ -11,7 +11,6 @@ namespace duloc::eval {
 namespace {
 
 using fixtures::kGtPeriodNs;
-using fixtures::kPi;
 using fixtures::kStartNs;
 
 Trajectory arcGroundTruth() {
@@ -86,7 +85,7 @@ TEST_P(RotationAboutStart, IsRemoved) {
 
 INSTANTIATE_TEST_SUITE_P(
     Axes, RotationAboutStart,
-    ::testing::Values(RotationCase{"YawFiveDegrees", Eigen::Vector3d::UnitZ(), 5.0 * kPi / 180.0},
+    ::testing::Values(RotationCase{"YawFiveDegrees", Eigen::Vector3d::UnitZ(), degToRad(5.0)},
                       RotationCase{"TiltedAxis", Eigen::Vector3d(0.3, -0.2, 1.0), 0.2}),
     [](const ::testing::TestParamInfo<RotationCase>& param_info) {
       return std::string(param_info.param.name);

@@ -12,10 +12,7 @@ namespace duloc::eval {
 namespace {
 
 using fixtures::kGtPeriodNs;
-using fixtures::kPi;
 using fixtures::kStartNs;
-
-constexpr double kDeg = kPi / 180.0;
 
 Trajectory arcGroundTruth() {
   return fixtures::sample(fixtures::circleArc, kStartNs, kStartNs + 20 * kNsPerSecond, kGtPeriodNs);
@@ -114,7 +111,7 @@ TEST(PoseErrors, SignsFollowHeadingAndLeftNormal) {
 
 TEST(PoseErrors, YawOnlyError) {
   const Trajectory gt = arcGroundTruth();
-  for (const double delta : {2.0 * kDeg, -3.5 * kDeg}) {
+  for (const double delta : {2.0 * kRadPerDeg, -3.5 * kRadPerDeg}) {
     const Trajectory est = fixtures::transformed(gt, [&](const StampedPose& pose) {
       StampedPose turned = pose;
       turned.orientation = pose.orientation * fixtures::yawQuaternion(delta);
@@ -129,11 +126,11 @@ TEST(PoseErrors, YawOnlyError) {
 
 TEST(PoseErrors, YawErrorWrapsAcrossHalfTurn) {
   PosePair pair;
-  pair.gt.orientation = fixtures::yawQuaternion(179.0 * kDeg);
-  pair.est.orientation = fixtures::yawQuaternion(-179.0 * kDeg);
-  EXPECT_NEAR(poseError(pair).yaw_rad, 2.0 * kDeg, 1e-9);
+  pair.gt.orientation = fixtures::yawQuaternion(179.0 * kRadPerDeg);
+  pair.est.orientation = fixtures::yawQuaternion(-179.0 * kRadPerDeg);
+  EXPECT_NEAR(poseError(pair).yaw_rad, 2.0 * kRadPerDeg, 1e-9);
   std::swap(pair.gt, pair.est);
-  EXPECT_NEAR(poseError(pair).yaw_rad, -2.0 * kDeg, 1e-9);
+  EXPECT_NEAR(poseError(pair).yaw_rad, -2.0 * kRadPerDeg, 1e-9);
 }
 
 TEST(PoseErrors, WrapAngleIsHalfOpen) {

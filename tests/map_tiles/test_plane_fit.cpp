@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/map_tiles/plane_fit.hpp"
 #include "duloc/map_tiles/tile_error.hpp"
 #include "tiles_test_support.hpp"
@@ -11,11 +12,9 @@
 namespace duloc::map_tiles {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 double angleDeg(const VoxelPlane& plane, const Eigen::Vector3d& normal) {
   const Eigen::Vector3d n(plane.normal[0], plane.normal[1], plane.normal[2]);
-  return std::acos(std::min(1.0, std::abs(n.dot(normal.normalized())))) * 180.0 / kPi;
+  return radToDeg(std::acos(std::min(1.0, std::abs(n.dot(normal.normalized())))));
 }
 
 struct PlaneCase {

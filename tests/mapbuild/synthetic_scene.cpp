@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::mapbuild::testing {
 namespace {
 
@@ -55,7 +57,7 @@ std::vector<Eigen::Vector3f> rayDirections(const ScanPattern& pattern) {
   for (int k = 0; k < pattern.azimuth_steps; ++k) {
     const float azimuth = 2.0F * static_cast<float>(M_PI) * static_cast<float>(k) / static_cast<float>(pattern.azimuth_steps);
     for (const float elevation_deg : pattern.elevations_deg) {
-      const float elevation = elevation_deg * static_cast<float>(M_PI) / 180.0F;
+      const float elevation = static_cast<float>(degToRad(elevation_deg));
       directions.emplace_back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                               std::sin(elevation));
     }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "duloc/mapbuild/angles.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/mapbuild/calibration_samples.hpp"
 #include "duloc/mapbuild/head_calibrator.hpp"
 #include "duloc/mapbuild/plane_adjustment.hpp"

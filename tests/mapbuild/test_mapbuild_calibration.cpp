@@ -8,6 +8,7 @@
 
 #include <filesystem>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/config/vehicle_config.hpp"
 #include "duloc/core/so3.hpp"
 #include "mapbuild_cli.hpp"
@@ -17,8 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using testing::readJson;
 using testing::runProcess;
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 Eigen::Vector3d vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
@@ -71,13 +70,13 @@ void checkCorrections(const nlohmann::json& calibration, const std::vector<Eigen
     const nlohmann::json& head = calibration.at("heads").at(h);
     const Eigen::Vector3d rotation = vec(head.at("rotation_rad"));
     const Eigen::Vector3d true_rotation = core::logSO3(truth[h].linear());
-    ASSERT_GT(true_rotation.norm(), 0.3 * kDeg) << "the survey must need a calibration for this test to mean something";
+    ASSERT_GT(true_rotation.norm(), 0.3 * kRadPerDeg) << "the survey must need a calibration for this test to mean something";
     // Measured: within 0.045 deg per axis (120 s of survey), 1-2 jackknife sigmas.
-    EXPECT_LT((rotation - true_rotation).cwiseAbs().maxCoeff(), 0.1 * kDeg)
-        << "head " << h << ": " << rotation.transpose() / kDeg << " deg, true " << true_rotation.transpose() / kDeg;
+    EXPECT_LT((rotation - true_rotation).cwiseAbs().maxCoeff(), 0.1 * kRadPerDeg)
+        << "head " << h << ": " << rotation.transpose() / kRadPerDeg << " deg, true " << true_rotation.transpose() / kRadPerDeg;
     const Eigen::Vector3d sigma = vec(head.at("rotation_sigma_rad"));
     EXPECT_GT(sigma.minCoeff(), 0.0);
-    EXPECT_LT(sigma.maxCoeff(), 0.1 * kDeg);
+    EXPECT_LT(sigma.maxCoeff(), 0.1 * kRadPerDeg);
     const Eigen::Vector3d translation = vec(head.at("translation_m"));
     EXPECT_LT((translation - truth[h].translation()).head<2>().cwiseAbs().maxCoeff(), 0.02) << "head " << h;
     z.push_back(translation.z());

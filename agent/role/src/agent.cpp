@@ -17,6 +17,7 @@
 #include "duloc/agent/prior_map_feed.hpp"
 #include "duloc/localization/fusing_sensor_source.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/config/apply_calibration.hpp"
 #include "duloc/wire/pose_conversions.hpp"
 #include "duloc/wire/vehicle_publisher.hpp"
@@ -83,7 +84,7 @@ core::EstimatorParams estimatorParams(const AgentConfig& config, const VehicleCa
   params.mode = config.mode;
   if (config.extrinsic_yaw_fault_deg != 0.0) {
     params.T_imu_lidar.rotate(
-        Eigen::AngleAxisd(config.extrinsic_yaw_fault_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+        Eigen::AngleAxisd(degToRad(config.extrinsic_yaw_fault_deg), Eigen::Vector3d::UnitZ()));
   }
   return params;
 }
@@ -94,7 +95,7 @@ void logHealth(const Logger& logger, const msg::VehicleHealth& h) {
       "{:.3f} m {:.2f} deg ({:.2f} inliers), sigma {:.3f} m, IMU {:.0f} Hz, LiDAR {:.1f} Hz, "
       "{:.1f} ms/sweep, latency {:.1f} ms, {} tiles",
       wire::stateName(h.state()), h.sweeps(), h.prior_matches(), h.prior_inlier_ratio(),
-      h.local_matches(), h.map_check_offset_m(), h.map_check_yaw_rad() * 180.0 / M_PI,
+      h.local_matches(), h.map_check_offset_m(), radToDeg(h.map_check_yaw_rad()),
       h.map_check_inlier_ratio(), h.position_sigma_m(), h.imu_rate_hz(), h.lidar_rate_hz(),
       h.frame_ms_median(), h.latency_ms(), h.tiles_in_use().size());
 }

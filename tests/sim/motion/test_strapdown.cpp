@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/motion/ground_truth.hpp"
 #include "duloc/sim/motion/imu_model.hpp"
 #include "duloc/sim/motion/imu_simulator.hpp"
@@ -66,8 +67,7 @@ StrapdownError integrateAgainstTruth(const VehicleTrajectory& traj, const Vehicl
     const GroundTruthOdom truth = groundTruthAt(traj, rig.T_lidar_imu, t0, toSeconds(samples[i].stamp));
     error.position_m = std::max(error.position_m, (x.p - truth.pose.position).norm());
     error.angle_deg = std::max(error.angle_deg,
-                               Eigen::AngleAxisd(truth.pose.orientation.toRotationMatrix().transpose() * x.R).angle() *
-                                   180.0 / M_PI);
+                               radToDeg(Eigen::AngleAxisd(truth.pose.orientation.toRotationMatrix().transpose() * x.R).angle()));
     error.max_speed = std::max(error.max_speed, truth.v_imu.norm());
   }
   return error;
@@ -108,7 +108,7 @@ TEST(Strapdown, NoiselessImuReproducesGroundTruth) {
   const StrapdownError error = integrateAgainstTruth(traj, rig, best_start, window);
   std::printf("strapdown over %.0f s from t = %.0f s (turn %.0f deg, max speed %.1f m/s): position %.2e m, "
               "attitude %.2e deg\n",
-              window, best_start, best_turn * 180.0 / M_PI, error.max_speed, error.position_m, error.angle_deg);
+              window, best_start, radToDeg(best_turn), error.max_speed, error.position_m, error.angle_deg);
   EXPECT_GT(error.max_speed, 3.0);
   EXPECT_LT(error.position_m, 0.03);
   EXPECT_LT(error.angle_deg, 0.1);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/world/lidar_error_model.hpp"
 #include "duloc/sim/world/lidar_simulator.hpp"
 #include "world_test_utils.hpp"
@@ -146,7 +147,7 @@ TEST(LidarRealism, PerLaserRangeAndElevationOffsetsMoveTheReturns) {
   params.realism = LidarRealism{exact, {}};
   constexpr int kLaser = 5;  // +5 deg
   params.realism->lasers[0][kLaser].range_offset_m = 0.05;
-  params.realism->lasers[0][kLaser + 2].elevation_offset_rad = 0.3 * M_PI / 180.0;
+  params.realism->lasers[0][kLaser + 2].elevation_offset_rad = degToRad(0.3);
   double offset_sum = 0.0, other_sum = 0.0, tilted = 0.0;
   int offset_n = 0, other_n = 0, tilted_n = 0;
   for (const WallReturn& r : wallReturns(world, wall, face_x, params)) {
@@ -168,7 +169,7 @@ TEST(LidarRealism, PerLaserRangeAndElevationOffsetsMoveTheReturns) {
   EXPECT_NEAR(other_sum / other_n, 0.0, 1e-4);
   // A beam tilted up by d meets a vertical wall further away: r_true / r_nominal = cos(e) / cos(e + d).
   const double e = vlp16::elevation(kLaser + 2);
-  const double d = 0.3 * M_PI / 180.0;
+  const double d = degToRad(0.3);
   EXPECT_NEAR(tilted / tilted_n, std::cos(e) / std::cos(e + d) - 1.0, 2e-5);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/world/fused_sweep.hpp"
 #include "duloc/sim/world/lidar_simulator.hpp"
 #include "duloc/sim/world/standard_prototypes.hpp"
@@ -367,7 +368,7 @@ TEST(LidarSimulator, GroundIntensityGrowsWithSteeperIncidence) {
   ASSERT_GT(n_shallow, 100);
   // -15 deg hits the ground at 75 deg incidence, -3 deg at 87 deg: cos ratio about 5.
   EXPECT_GT(steep / n_steep, 3.0 * shallow / n_shallow);
-  const float expected = 255.0F * defaultReflectivity()[0] * static_cast<float>(std::sin(15.0 * M_PI / 180.0));
+  const float expected = 255.0F * defaultReflectivity()[0] * static_cast<float>(std::sin(degToRad(15.0)));
   EXPECT_NEAR(steep / n_steep, expected, 0.05 * expected);
 }
 

@@ -5,16 +5,15 @@
 #include <cmath>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/world/vlp16.hpp"
 
 namespace duloc::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 TEST(Vlp16, ElevationsSpanMinus15ToPlus15EveryTwoDegrees) {
   std::vector<double> degrees;
-  for (int laser = 0; laser < vlp16::kLasers; ++laser) degrees.push_back(vlp16::elevation(laser) / kDeg);
+  for (int laser = 0; laser < vlp16::kLasers; ++laser) degrees.push_back(vlp16::elevation(laser) / kRadPerDeg);
   // Firing order interleaves low and high beams.
   EXPECT_NEAR(degrees[0], -15.0, 1e-9);
   EXPECT_NEAR(degrees[1], 1.0, 1e-9);
@@ -44,7 +43,7 @@ TEST(Vlp16, RingsNumberBeamsFromBottomToTop) {
 TEST(Vlp16, FiringTimingAndAzimuthStepAt10Hz) {
   EXPECT_NEAR(vlp16::laserOffset(15), 15 * 2.304e-6, 1e-15);
   EXPECT_NEAR(vlp16::fireTime(3, 10), 10 * 55.296e-6 + 3 * 2.304e-6, 1e-15);
-  const double step_deg = vlp16::azimuthAt(vlp16::kFiringCycle, 10.0) / kDeg;
+  const double step_deg = vlp16::azimuthAt(vlp16::kFiringCycle, 10.0) / kRadPerDeg;
   EXPECT_NEAR(step_deg, 0.2, 0.002);
   const int firings = vlp16::firingsPerSweep(10.0);
   EXPECT_EQ(firings, 1808);
@@ -61,9 +60,9 @@ TEST(Vlp16, DirectionTurnsClockwiseSeenFromAbove) {
   const Eigen::Vector3d quarter = vlp16::directionInHead(0.0, M_PI / 2.0);
   EXPECT_TRUE(ahead.isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   EXPECT_TRUE(quarter.isApprox(-Eigen::Vector3d::UnitY(), 1e-12));
-  const Eigen::Vector3d up = vlp16::directionInHead(15.0 * kDeg, 0.3);
+  const Eigen::Vector3d up = vlp16::directionInHead(15.0 * kRadPerDeg, 0.3);
   EXPECT_NEAR(up.norm(), 1.0, 1e-12);
-  EXPECT_NEAR(std::asin(up.z()), 15.0 * kDeg, 1e-12);
+  EXPECT_NEAR(std::asin(up.z()), 15.0 * kRadPerDeg, 1e-12);
 }
 
 TEST(Vlp16, HeadPosesAndBeamDirectionsFollowTheRig) {
@@ -77,7 +76,7 @@ TEST(Vlp16, HeadPosesAndBeamDirectionsFollowTheRig) {
     const Eigen::Vector3d d0 = vlp16::beamDirectionInLidar(rig, head, 0, 0, 10.0);
     EXPECT_NEAR(d0.norm(), 1.0, 1e-12);
     EXPECT_NEAR(std::atan2(d0.y(), d0.x()), yaw, 1e-9);
-    EXPECT_NEAR(std::asin(d0.z()), -15.0 * kDeg, 1e-12);
+    EXPECT_NEAR(std::asin(d0.z()), -15.0 * kRadPerDeg, 1e-12);
     // A quarter sweep later the head has turned 90 degrees clockwise.
     const int quarter = 452;  // 452 firings = 24.99 ms
     const Eigen::Vector3d dq = vlp16::beamDirectionInLidar(rig, head, 0, quarter, 10.0);

@@ -3,13 +3,9 @@
 
 #include <cmath>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::eval {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
-
 double yawOf(const Eigen::Quaterniond& q_map_imu) {
   const Eigen::Matrix3d R_map_imu = q_map_imu.normalized().toRotationMatrix();
   return std::atan2(R_map_imu(1, 0), R_map_imu(0, 0));

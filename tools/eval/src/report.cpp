@@ -5,13 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::eval {
-namespace {
-
-constexpr double kDegPerRad = 57.29577951308232;
-
-}  // namespace
-
 nlohmann::json toJson(const EvalReport& report) {
   const Metrics& m = report.metrics;
   nlohmann::json json;

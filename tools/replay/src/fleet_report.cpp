@@ -7,6 +7,7 @@
 #include <set>
 #include <thread>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/common/tum.hpp"
 #include "duloc/eval/evaluation.hpp"
 #include "duloc/eval/report.hpp"
@@ -61,7 +62,7 @@ json evaluateVehicle(const FleetOptions& o, const std::string& id, std::int64_t 
       series.t_s.push_back(t);
       series.error_m.push_back(e.translation_m);
       csv << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.3f}\n", t, e.translation_m, e.lateral_m, e.longitudinal_m,
-                         e.yaw_rad * 180.0 / M_PI);
+                         radToDeg(e.yaw_rad));
     }
   } catch (const std::exception& error) {
     logger.error("{}: no evaluation: {}", id, error.what());

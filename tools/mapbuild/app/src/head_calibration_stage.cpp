@@ -5,7 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "duloc/mapbuild/angles.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/mapbuild/progress.hpp"
 
 namespace duloc::mapbuild {

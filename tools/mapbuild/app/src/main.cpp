@@ -15,9 +15,9 @@ int main(int argc, char** argv) {
   duloc::mapbuild::MapBuildConfig config;
   std::string calibration_file;
   duloc::mapbuild::MapBuilderParams& builder = config.builder;
-  double carve_angle_deg = builder.free_space.angular_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  double carve_angle_deg = builder.free_space.angular_sigma_rad / duloc::kRadPerDeg;
   duloc::mapbuild::HeadCalibrationStageParams& calibrate = config.head_calibration;
-  double calibrate_prior_deg = calibrate.solver.prior_rotation_sigma_rad / duloc::mapbuild::kRadPerDeg;
+  double calibrate_prior_deg = calibrate.solver.prior_rotation_sigma_rad / duloc::kRadPerDeg;
   bool no_calibrate = false;
   bool rotation_only = false;
   std::string log_level = "info";
@@ -81,10 +81,10 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    builder.free_space.angular_sigma_rad = carve_angle_deg * duloc::mapbuild::kRadPerDeg;
+    builder.free_space.angular_sigma_rad = carve_angle_deg * duloc::kRadPerDeg;
     calibrate.enabled = !no_calibrate;
     calibrate.solver.estimate_translation = !rotation_only;
-    calibrate.solver.prior_rotation_sigma_rad = calibrate_prior_deg * duloc::mapbuild::kRadPerDeg;
+    calibrate.solver.prior_rotation_sigma_rad = calibrate_prior_deg * duloc::kRadPerDeg;
     const duloc::Logger logger(duloc::makeStderrSink(), "duloc-mapbuild", duloc::parseLogLevel(log_level));
     if (!std::filesystem::is_directory(config.survey_dir)) {  // the survey first: its vehicle.yaml is in it
       throw std::runtime_error("survey directory '" + config.survey_dir + "' does not exist");

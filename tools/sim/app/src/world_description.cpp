@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/world/world_json.hpp"
 #include "sensor_truth_json.hpp"
 
@@ -16,7 +17,6 @@ namespace {
 
 /// The drawn body-motion values (suspension, rail bumps, pavement): truth for scoring only.
 nlohmann::json vehicleMotionJson(const BodyMotionParams& motion) {
-  constexpr double kDeg = 180.0 / M_PI;
   const SuspensionParams& s = motion.suspension;
   const PavementParams& p = motion.road.pavement();
   nlohmann::json rails = nlohmann::json::array();
@@ -27,8 +27,8 @@ nlohmann::json vehicleMotionJson(const BodyMotionParams& motion) {
                      {"bump_length_m", rail.bump_length}});
   }
   return {{"enabled", motion.enabled},
-          {"suspension", {{"pitch_gain_deg_per_mps2", s.pitch_gain * kDeg},
-                          {"roll_gain_deg_per_mps2", s.roll_gain * kDeg},
+          {"suspension", {{"pitch_gain_deg_per_mps2", s.pitch_gain * kDegPerRad},
+                          {"roll_gain_deg_per_mps2", s.roll_gain * kDegPerRad},
                           {"natural_frequency_hz", s.natural_frequency_hz},
                           {"damping_ratio", s.damping_ratio}}},
           {"pavement", {{"seed", p.seed},

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/require_finite.hpp"
 
 #include <cmath>
@@ -12,7 +13,7 @@
 namespace duloc::sim {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kRadPerDeg;
 constexpr double kG = 9.80665;                  // [m/s^2]
 constexpr double kGaussMarkovAllanPeak = 0.6164;  // max over T of ADEV / sigma of a GM process
 

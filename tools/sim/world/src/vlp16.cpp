@@ -5,10 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "duloc/common/angles.hpp"
+
 namespace duloc::sim::vlp16 {
 namespace {
 
-constexpr double kDegree = M_PI / 180.0;
 
 void checkLaser(int laser_id) {
   if (laser_id < 0 || laser_id >= kLasers) throw std::out_of_range("vlp16: laser id " + std::to_string(laser_id) + " outside 0..15");
@@ -20,7 +21,7 @@ double elevation(int laser_id) {
   checkLaser(laser_id);
   // Interleaved: even lasers -15, -13, ... -1 deg; odd lasers +1, +3, ... +15 deg.
   const int degrees = laser_id % 2 == 0 ? laser_id - 15 : laser_id;
-  return degrees * kDegree;
+  return degToRad(degrees);
 }
 
 int ringOf(int laser_id) {

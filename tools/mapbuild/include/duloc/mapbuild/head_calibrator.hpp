@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "duloc/mapbuild/angles.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/mapbuild/calibration_samples.hpp"
 #include "duloc/mapbuild/mount_correction.hpp"
 #include "duloc/mapbuild/plane_adjustment.hpp"

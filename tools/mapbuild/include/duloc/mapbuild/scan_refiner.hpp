@@ -16,8 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/mapbuild/deskew.hpp"
-#include "duloc/mapbuild/angles.hpp"
 #include "duloc/mapbuild/plane_moments.hpp"
 #include "duloc/mapbuild/voxel_key.hpp"
 

@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/vehicle_calibration.hpp"
 #include "duloc/mapbuild/deskew.hpp"
-#include "duloc/mapbuild/angles.hpp"
 #include "duloc/mapbuild/head_calibration_stage.hpp"
 #include "duloc/mapbuild/map_builder.hpp"
 #include "duloc/mapbuild/scan_refiner.hpp"

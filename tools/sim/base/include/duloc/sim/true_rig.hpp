@@ -12,6 +12,7 @@
 
 #include <cstdint>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/vehicle_rig.hpp"
 
 namespace duloc::sim {
@@ -19,9 +20,9 @@ namespace duloc::sim {
 /// 1-sigma mount tolerances per axis. Defaults: a rig mounted from drawings and checked with a
 /// tape and a level, the figures of issue 12 (a vehicle build, not a calibration).
 struct MountTolerance {
-  double imu_rotation_sigma_rad = 0.3 * M_PI / 180.0;   ///< [rad] per axis, IMU in the body
+  double imu_rotation_sigma_rad = degToRad(0.3);        ///< [rad] per axis, IMU in the body
   double imu_translation_sigma_m = 0.02;                ///< [m] per axis
-  double head_rotation_sigma_rad = 0.15 * M_PI / 180.0; ///< [rad] per axis, each head
+  double head_rotation_sigma_rad = degToRad(0.15);      ///< [rad] per axis, each head
   double head_translation_sigma_m = 0.015;              ///< [m] per axis
 
   /// Throws std::invalid_argument naming the field for a negative or non-finite sigma.

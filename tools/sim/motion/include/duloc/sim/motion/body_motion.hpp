@@ -15,6 +15,7 @@
 #include <cmath>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/motion/quintic_hermite.hpp"
 #include "duloc/sim/motion/road_surface.hpp"
 
@@ -22,8 +23,8 @@ namespace duloc::sim {
 
 /// A heavy port vehicle (loaded IGV, ~60-90 t on air or hydro-pneumatic suspension).
 struct SuspensionParams {
-  double pitch_gain = 0.4 * M_PI / 180.0;  ///< steady pitch per longitudinal acceleration [rad/(m/s^2)]
-  double roll_gain = 0.5 * M_PI / 180.0;   ///< steady roll per lateral acceleration [rad/(m/s^2)]
+  double pitch_gain = degToRad(0.4);       ///< steady pitch per longitudinal acceleration [rad/(m/s^2)]
+  double roll_gain = degToRad(0.5);        ///< steady roll per lateral acceleration [rad/(m/s^2)]
   double natural_frequency_hz = 1.8;       ///< body mode (heave, pitch, roll alike) [Hz]
   double damping_ratio = 0.35;             ///< [-]
   int substeps = 4;                        ///< RK4 steps per trajectory grid step

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/common/sensor_data.hpp"
 #include "duloc/common/time.hpp"
 #include "duloc/common/trajectory.hpp"
@@ -33,9 +34,9 @@ struct InitialPoseNoise {
   double sigma_x = 0.5;                      ///< [m]
   double sigma_y = 0.5;                      ///< [m]
   double sigma_z = 0.2;                      ///< [m]
-  double sigma_roll = 1.0 * M_PI / 180.0;    ///< [rad]
-  double sigma_pitch = 1.0 * M_PI / 180.0;   ///< [rad]
-  double sigma_yaw = 2.0 * M_PI / 180.0;     ///< [rad]
+  double sigma_roll = degToRad(1.0);         ///< [rad]
+  double sigma_pitch = degToRad(1.0);        ///< [rad]
+  double sigma_yaw = degToRad(2.0);          ///< [rad]
 };
 
 /// The true T_map_imu at t = 0 perturbed by Gaussian errors of `noise` (deterministic for a

@@ -7,11 +7,10 @@
 
 #include <array>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/common/trajectory.hpp"
 
 namespace duloc::sim {
-
-inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 /// Exp of a small attitude error (a rotation vector [rad]) as a quaternion.
 inline Eigen::Quaterniond attitudeError(const Eigen::Vector3d& dtheta) {

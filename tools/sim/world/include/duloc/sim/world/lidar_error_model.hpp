@@ -16,13 +16,14 @@
 #include <array>
 #include <cstdint>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/sim/world/vlp16.hpp"
 
 namespace duloc::sim {
 
 struct LidarErrorModel {
-  double elevation_offset_sigma_rad = 0.15 * M_PI / 180.0;  ///< [rad] per laser, 1 sigma
-  double azimuth_offset_sigma_rad = 0.10 * M_PI / 180.0;    ///< [rad] per laser, 1 sigma
+  double elevation_offset_sigma_rad = degToRad(0.15);       ///< [rad] per laser, 1 sigma
+  double azimuth_offset_sigma_rad = degToRad(0.10);         ///< [rad] per laser, 1 sigma
   double range_offset_sigma_m = 0.015;                      ///< [m] per laser, 1 sigma
   double range_sigma_a_m = 0.012;                           ///< a of Eq. L1 [m]
   double range_sigma_b = 2.0e-4;                            ///< b of Eq. L1 [m/m]
