@@ -62,7 +62,7 @@ agent::AgentConfig toConfig(const LiveOptions& options, const Logger& logger) {
   config.domain_id = options.domain;
   config.rate = options.rate;
   const std::string& mode = options.shared.mode;
-  config.mode = mode.empty() ? config.estimator.mode : duloc::config::parseMatchMode(mode);
+  config.mode = mode.empty() ? config.estimator.mode : duloc::core::parseMatchMode(mode);
   config.out = options.shared.out;
   config.profiles_file = options.profiles.empty() ? wire::defaultProfilesFile() : options.profiles;
   config.start_timeout_s = options.start_timeout_s;

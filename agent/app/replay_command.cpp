@@ -45,7 +45,7 @@ core::EstimatorParams estimatorParams(const ReplayOptions& options, const Vehicl
                                       const Logger& logger) {
   core::EstimatorParams params = readEstimatorFile(options.shared.estimator_config, logger);
   config::applyCalibration(params, calibration);
-  if (!options.shared.mode.empty()) params.mode = config::parseMatchMode(options.shared.mode);
+  if (!options.shared.mode.empty()) params.mode = core::parseMatchMode(options.shared.mode);
   if (options.evidence_cell_m) params.evidence_cell = *options.evidence_cell_m;
   if (options.point_budget) params.preprocess.max_points = *options.point_budget;
   params.validate();
@@ -73,7 +73,7 @@ void writeOutputs(const ReplayOptions& options, const localization::Localization
   logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", summary.poses.size(), options.shared.out,
               summary.reports.size(), percentile(summary.sweep_ms, 0.5));
   if (!options.shared.stats.empty()) {
-    writeRunStats(options.shared.stats, localization, ReplayStats{config::matchModeName(run_options.estimator.mode)});
+    writeRunStats(options.shared.stats, localization, ReplayStats{core::toString(run_options.estimator.mode)});
   }
   if (!options.evidence_out.empty()) {
     writeEvidenceCsv(options.evidence_out, summary.reports, run_options.estimator.evidence_cell);

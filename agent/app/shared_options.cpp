@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "duloc/core/match_mode.hpp"
+
 namespace duloc::agent_app {
 
 void addSharedOptions(CLI::App& command, SharedOptions& options) {
@@ -10,7 +12,8 @@ void addSharedOptions(CLI::App& command, SharedOptions& options) {
       .add_option("--mode", options.mode,
                   "dual (prior + local map), lio (local map only), map (prior map only) [default: "
                   "estimator.yaml's, else dual]")
-      ->check(CLI::IsMember({"dual", "lio", "map"}));
+      ->check(CLI::IsMember({core::toString(core::MatchMode::kDual), core::toString(core::MatchMode::kLio),
+                             core::toString(core::MatchMode::kMap)}));
   command.add_option("--config", options.config,
                      "vehicle.yaml: the vehicle's calibration [default: vehicle.yaml in the --bag or --source "
                      "bag: directory; the simulator's nominal one with --source sim:]");

@@ -54,7 +54,7 @@ class FieldReader {
     if (!map_->has(key)) return;
     const std::string name = map_->text(key);
     try {
-      value = parseMatchMode(name);
+      value = core::parseMatchMode(name);
     } catch (const std::invalid_argument& error) {
       map_->fail(key, error.what());
     }
@@ -90,7 +90,7 @@ class FieldWriter {
     out_.scalar(key, value ? "true" : "false", comment);
   }
   void mode(const char* key, core::MatchMode& value, const char* comment) {
-    out_.scalar(key, matchModeName(value), comment);
+    out_.scalar(key, core::toString(value), comment);
   }
   void transform(const char* key, Eigen::Isometry3d& value, const char* comment) {
     writeTransform(out_, key, value, comment);
@@ -110,21 +110,6 @@ void validateIn(const core::EstimatorParams& params, const std::string& file) {
 }
 
 }  // namespace
-
-const char* matchModeName(core::MatchMode mode) {
-  switch (mode) {
-    case core::MatchMode::kLio: return "lio";
-    case core::MatchMode::kMap: return "map";
-    default: return "dual";
-  }
-}
-
-core::MatchMode parseMatchMode(const std::string& name) {
-  if (name == "dual") return core::MatchMode::kDual;
-  if (name == "lio") return core::MatchMode::kLio;
-  if (name == "map") return core::MatchMode::kMap;
-  throw std::invalid_argument("'" + name + "': expected dual, lio or map");
-}
 
 core::EstimatorParams readEstimatorParams(const std::string& path, core::EstimatorParams base) {
   YamlMap root(loadYamlFile(path), path, "");

@@ -101,22 +101,6 @@ HealthVerdict degradedReason(const HealthInput& in, const HealthParams& p) {
 
 }  // namespace
 
-const char* toString(HealthState state) {
-  switch (state) {
-    case HealthState::kInitializing:
-      return "INITIALIZING";
-    case HealthState::kTracking:
-      return "TRACKING";
-    case HealthState::kDegraded:
-      return "DEGRADED";
-    case HealthState::kCvFallback:
-      return "CV_FALLBACK";
-    case HealthState::kLost:
-      return "LOST";
-  }
-  return "UNKNOWN";
-}
-
 void validate(const HealthParams& p) {
   auto require = [](bool ok, const char* field) {
     if (!ok) throw std::invalid_argument(std::string("HealthParams.") + field + " out of range");

@@ -138,12 +138,5 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"T_imu_lidar:\n  translation: [0, 0, 0]\n  rotation_matrix: [1, 0, 0, 0, 2, 0, 0, 0, 1]\n",
                               "T_imu_lidar.rotation_matrix: not orthonormal"}));
 
-TEST(EstimatorConfig, MatchModeNamesRoundTrip) {
-  for (const auto mode : {core::MatchMode::kDual, core::MatchMode::kLio, core::MatchMode::kMap}) {
-    EXPECT_EQ(parseMatchMode(matchModeName(mode)), mode);
-  }
-  EXPECT_THROW(parseMatchMode("Dual"), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace duloc::config

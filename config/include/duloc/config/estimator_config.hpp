@@ -20,8 +20,4 @@ void writeEstimatorParams(const std::string& path, const core::EstimatorParams& 
 /// The text writeEstimatorParams writes (also a field-by-field comparison of two parameter sets).
 std::string estimatorParamsYaml(const core::EstimatorParams& params);
 
-/// "dual", "lio", "map" and back; parseMatchMode throws std::invalid_argument for another name.
-const char* matchModeName(core::MatchMode mode);
-core::MatchMode parseMatchMode(const std::string& name);
-
 }  // namespace duloc::config

@@ -12,18 +12,12 @@
 #include "duloc/core/iterated_update.hpp"
 #include "duloc/core/local_map.hpp"
 #include "duloc/core/local_map_plane.hpp"
+#include "duloc/core/match_mode.hpp"
 #include "duloc/core/prior_map.hpp"
 #include "duloc/core/process_model.hpp"
 #include "duloc/core/sweep_preprocessing.hpp"
 
 namespace duloc::core {
-
-/// Which maps the LiDAR update matches against (paper Table I compares them).
-enum class MatchMode {
-  kDual,  ///< prior map and local map in one update (eq. (7)): DuLoc
-  kLio,   ///< local map only: LiDAR-inertial odometry in the map frame (FAST-LIO2-like)
-  kMap    ///< prior map only: map-based localization
-};
 
 /// One standard deviation of the initial uncertainty of each state block.
 struct InitialUncertainty {

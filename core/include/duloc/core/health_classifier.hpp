@@ -10,14 +10,9 @@
 
 #include "duloc/common/time.hpp"
 #include "duloc/core/estimator_params.hpp"
+#include "duloc/core/health_state.hpp"
 
 namespace duloc::core {
-
-/// Ordered by severity (a state judged from the estimate is only left for a better one after
-/// exit_better_s).
-enum class HealthState { kInitializing, kTracking, kDegraded, kCvFallback, kLost };
-
-const char* toString(HealthState state);
 
 struct HealthParams {
   // Sensors: the nominal rates are 10 Hz LiDAR, 100 Hz IMU.
