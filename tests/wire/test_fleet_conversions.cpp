@@ -1,8 +1,10 @@
-// Pose estimate <-> VehiclePose / Odometry, sample checks, and the QoS of the fleet topics.
+// Pose estimate <-> VehiclePose / Odometry, sample checks, the fleet enums against the core's,
+// and the QoS of the fleet topics.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "duloc/wire/fleet_enums.hpp"
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/pose_conversions.hpp"
@@ -80,6 +82,24 @@ TEST(PoseConversions, RejectsMalformedSamples) {
   bad = sample;
   bad.covariance()[7] = -0.1;
   EXPECT_EQ(checkVehiclePose(bad), "negative covariance diagonal");
+}
+
+TEST(FleetEnums, HealthStatesAndModesCrossBothWaysWithTheCoresNames) {
+  for (const auto state : {core::HealthState::kInitializing, core::HealthState::kTracking,
+                           core::HealthState::kDegraded, core::HealthState::kCvFallback,
+                           core::HealthState::kLost}) {
+    EXPECT_EQ(fromMsg(toMsg(state)), state);
+    EXPECT_STREQ(stateName(toMsg(state)), core::toString(state));
+  }
+  EXPECT_EQ(toMsg(core::HealthState::kCvFallback), msg::HEALTH_CV_FALLBACK);
+  for (const auto mode : {core::MatchMode::kDual, core::MatchMode::kLio, core::MatchMode::kMap}) {
+    EXPECT_EQ(fromMsg(toMsg(mode)), mode);
+    EXPECT_STREQ(modeName(toMsg(mode)), core::toString(mode));
+  }
+  EXPECT_EQ(toMsg(core::MatchMode::kLio), msg::MODE_LIO);
+  EXPECT_STREQ(stateName(static_cast<msg::HealthState>(9)), "UNKNOWN");
+  EXPECT_STREQ(alertKindName(msg::ALERT_MAP_STALE), "MAP_STALE");
+  EXPECT_STREQ(alertKindName(static_cast<msg::AlertKind>(5)), "UNKNOWN");
 }
 
 TEST(FleetTopics, NamesAndQos) {

@@ -114,32 +114,4 @@ std::string checkVehiclePose(const msg::VehiclePose& sample) {
   return {};
 }
 
-const char* modeName(msg::LocalizationMode mode) {
-  switch (mode) {
-    case msg::MODE_DUAL:
-      return "dual";
-    case msg::MODE_LIO:
-      return "lio";
-    case msg::MODE_MAP:
-      return "map";
-  }
-  return "unknown";
-}
-
-const char* stateName(msg::HealthState state) {
-  switch (state) {
-    case msg::HEALTH_INITIALIZING:
-      return "INITIALIZING";
-    case msg::HEALTH_TRACKING:
-      return "TRACKING";
-    case msg::HEALTH_DEGRADED:
-      return "DEGRADED";
-    case msg::HEALTH_CV_FALLBACK:
-      return "CV_FALLBACK";
-    case msg::HEALTH_LOST:
-      return "LOST";
-  }
-  return "UNKNOWN";
-}
-
 }  // namespace duloc::wire

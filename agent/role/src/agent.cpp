@@ -19,7 +19,7 @@
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/angles.hpp"
 #include "duloc/config/apply_calibration.hpp"
-#include "duloc/wire/pose_conversions.hpp"
+#include "duloc/wire/fleet_enums.hpp"
 #include "duloc/wire/vehicle_publisher.hpp"
 #include "duloc/wire/map_participant.hpp"
 #include "duloc/wire/domain.hpp"

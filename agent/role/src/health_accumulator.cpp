@@ -7,6 +7,7 @@
 
 #include "duloc/common/statistics.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
+#include "duloc/wire/fleet_enums.hpp"
 
 namespace duloc::agent {
 
@@ -17,22 +18,6 @@ double ratio(int part, int whole) {
 }
 
 }  // namespace
-
-msg::HealthState toMsg(core::HealthState state) {
-  switch (state) {
-    case core::HealthState::kInitializing:
-      return msg::HEALTH_INITIALIZING;
-    case core::HealthState::kTracking:
-      return msg::HEALTH_TRACKING;
-    case core::HealthState::kDegraded:
-      return msg::HEALTH_DEGRADED;
-    case core::HealthState::kCvFallback:
-      return msg::HEALTH_CV_FALLBACK;
-    case core::HealthState::kLost:
-      return msg::HEALTH_LOST;
-  }
-  return msg::HEALTH_LOST;
-}
 
 HealthAccumulator::HealthAccumulator(std::string vehicle_id, msg::LocalizationMode mode,
                                      const HealthAccumulatorParams& params)
@@ -84,7 +69,7 @@ msg::VehicleHealth HealthAccumulator::report(StampNs now, const core::HealthVerd
   h.vehicle_id(vehicle_id_);
   h.stamp_ns(now);
   h.seq(++seq_);
-  h.state(toMsg(verdict.state));
+  h.state(wire::toMsg(verdict.state));
   h.mode(mode_);
   h.reason(verdict.reason);
   const Interval& in = interval_;

@@ -2,6 +2,7 @@
 #include "duloc/agent/vehicle_reporter.hpp"
 
 #include "duloc/core/pose_sigma.hpp"
+#include "duloc/wire/fleet_enums.hpp"
 #include "duloc/wire/pose_conversions.hpp"
 
 namespace duloc::agent {
@@ -35,20 +36,8 @@ VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estim
     : params_(params),
       estimator_(estimator),
       sink_(std::move(sink)),
-      accumulator_(params.vehicle_id, modeMsg(), accumulatorParams(params, estimator)),
+      accumulator_(params.vehicle_id, wire::toMsg(params.mode), accumulatorParams(params, estimator)),
       monitor_(params.monitor, estimator, prior, params.mode) {}
-
-msg::LocalizationMode VehicleReporter::modeMsg() const {
-  switch (params_.mode) {
-    case core::MatchMode::kLio:
-      return msg::MODE_LIO;
-    case core::MatchMode::kMap:
-      return msg::MODE_MAP;
-    case core::MatchMode::kDual:
-      break;
-  }
-  return msg::MODE_DUAL;
-}
 
 bool VehicleReporter::silenced(StampNs now) {
   if (first_stamp_ < 0) first_stamp_ = now;
@@ -95,8 +84,8 @@ void VehicleReporter::onPose(const StampedPose& pose, bool constant_velocity) {
   estimate.v_map = x.v_map;
   estimate.w_imu = x.w_imu;
   estimate.covariance = poseCovariance(estimator_.covariance(), monitor_.positionCovariance());
-  estimate.mode = modeMsg();
-  estimate.state = toMsg(monitor_.verdict().state);
+  estimate.mode = wire::toMsg(params_.mode);
+  estimate.state = wire::toMsg(monitor_.verdict().state);
   msg::VehiclePose sample = wire::toVehiclePose(estimate);
   nav_msgs::msg::Odometry odometry = wire::toOdometry(estimate);
   if (sink_.pose) sink_.pose(sample);

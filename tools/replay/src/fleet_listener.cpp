@@ -12,6 +12,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "duloc/wire/fleet_enums.hpp"
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/fleet_topics.hpp"
@@ -26,21 +27,6 @@ std::int64_t wallNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
-
-namespace {
-
-const char* alertKindName(msg::AlertKind kind) {
-  switch (kind) {
-    case msg::ALERT_DRIFT: return "DRIFT";
-    case msg::ALERT_MAP_STALE: return "MAP_STALE";
-    case msg::ALERT_OFFLINE: return "OFFLINE";
-    case msg::ALERT_SENSOR_FAULT: return "SENSOR_FAULT";
-    case msg::ALERT_OUT_OF_MAP: return "OUT_OF_MAP";
-  }
-  return "UNKNOWN";
-}
-
-}  // namespace
 
 struct FleetListener::Impl : public dds::DataReaderListener {
   Impl(int domain, const std::string& profiles, double r, const Logger& l)
@@ -117,7 +103,7 @@ struct FleetListener::Impl : public dds::DataReaderListener {
     dds::SampleInfo info;
     while (alert_reader->take_next_sample(&alert, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      AlertSample a{alert.alert_id(), alertKindName(alert.kind()), alert.vehicle_id(), alert.tile_id(),
+      AlertSample a{alert.alert_id(), wire::alertKindName(alert.kind()), alert.vehicle_id(), alert.tile_id(),
                     alert.active(), alert.raised_ns(), alert.cleared_ns(), alert.value(), alert.message()};
       logger.info("alert {} {}{}", a.active ? "raised" : "cleared", a.alert_id, a.message.empty() ? "" : ": " + a.message);
       const std::lock_guard<std::mutex> lock(mutex);

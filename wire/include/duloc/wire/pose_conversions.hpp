@@ -42,8 +42,4 @@ nav_msgs::msg::Odometry toOdometry(const PoseEstimate& pose);
 /// "non-finite position", "orientation not a unit quaternion (norm 0.31)", ...).
 std::string checkVehiclePose(const msg::VehiclePose& sample);
 
-/// "MODE_DUAL" -> "dual" etc., and "HEALTH_TRACKING" -> "TRACKING" etc.
-const char* modeName(msg::LocalizationMode mode);
-const char* stateName(msg::HealthState state);
-
 }  // namespace duloc::wire

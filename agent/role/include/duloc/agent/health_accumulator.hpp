@@ -20,8 +20,6 @@
 
 namespace duloc::agent {
 
-msg::HealthState toMsg(core::HealthState state);
-
 struct HealthAccumulatorParams {
   double evidence_cell_m = 10.0;  ///< [m] grid of core::SweepReport::change_evidence (EstimatorParams::evidence_cell)
 };

@@ -69,7 +69,6 @@ class VehicleReporter {
 
  private:
   bool silenced(StampNs now);
-  msg::LocalizationMode modeMsg() const;
 
   ReporterParams params_;
   const core::Estimator& estimator_;
