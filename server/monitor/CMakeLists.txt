@@ -24,7 +24,7 @@ add_library(duloc_fleet_monitor_core
 target_include_directories(duloc_fleet_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duloc_fleet_monitor_core
   PUBLIC duloc_common nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL)
+  PRIVATE duloc_core CGAL::CGAL)
 duloc_target_defaults(duloc_fleet_monitor_core)
 
 add_library(duloc_fleet_monitor

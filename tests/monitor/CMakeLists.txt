@@ -6,6 +6,9 @@ duloc_add_test(test_monitor_core
   LIBS duloc_fleet_monitor_core)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The monitor's DDS adapter: the wire types to the core's reports and alerts.
+duloc_add_test(test_monitor_wire SOURCES test_monitor_wire.cpp LIBS duloc_fleet_monitor)
+
 # The scripted fleet (a test program) and the multi-process tests with real processes.
 add_executable(monitor_fleet_script monitor_fleet_script.cpp fleet_script_events.cpp
                                     fleet_script_readers.cpp)

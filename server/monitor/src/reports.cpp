@@ -1,38 +1,28 @@
-// Names of the report enums and the yaw of a pose.
+// Names of the report enums (the core's: the reports' states and modes mirror its enums) and the
+// yaw of a pose.
 #include "duloc/monitor/reports.hpp"
 
 #include <cmath>
 
+#include "duloc/common/enum_names.hpp"
+#include "duloc/core/health_state.hpp"
+#include "duloc/core/match_mode.hpp"
+
 namespace duloc::monitor {
 
+static_assert(sameValue(VehicleState::kInitializing, core::HealthState::kInitializing));
+static_assert(sameValue(VehicleState::kTracking, core::HealthState::kTracking));
+static_assert(sameValue(VehicleState::kDegraded, core::HealthState::kDegraded));
+static_assert(sameValue(VehicleState::kCvFallback, core::HealthState::kCvFallback));
+static_assert(sameValue(VehicleState::kLost, core::HealthState::kLost));
+static_assert(static_cast<std::size_t>(kVehicleStateCount) == enumCount(core::HealthState::kLost));
+static_assert(static_cast<std::size_t>(kLocalizationModeCount) == enumCount(core::MatchMode::kMap));
+
 const char* toString(VehicleState state) {
-  switch (state) {
-    case VehicleState::kInitializing:
-      return "INITIALIZING";
-    case VehicleState::kTracking:
-      return "TRACKING";
-    case VehicleState::kDegraded:
-      return "DEGRADED";
-    case VehicleState::kCvFallback:
-      return "CV_FALLBACK";
-    case VehicleState::kLost:
-      return "LOST";
-  }
-  return "UNKNOWN";
+  return core::toString(static_cast<core::HealthState>(state));
 }
 
-const char* modeName(int mode) {
-  switch (mode) {
-    case 0:
-      return "dual";
-    case 1:
-      return "lio";
-    case 2:
-      return "map";
-    default:
-      return "unknown";
-  }
-}
+const char* modeName(int mode) { return core::toString(static_cast<core::MatchMode>(mode)); }
 
 double yawOf(const std::array<double, 4>& q) {
   const double x = q[0], y = q[1], z = q[2], w = q[3];

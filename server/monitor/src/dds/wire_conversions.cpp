@@ -1,7 +1,24 @@
 // Wire types to core reports and back (see wire_conversions.hpp).
 #include "duloc/monitor/wire_conversions.hpp"
 
+#include "duloc/common/enum_names.hpp"
+
 namespace duloc::monitor {
+
+// The core's enums mirror the wire's, so they cross by a cast.
+static_assert(sameValue(VehicleState::kInitializing, msg::HEALTH_INITIALIZING));
+static_assert(sameValue(VehicleState::kTracking, msg::HEALTH_TRACKING));
+static_assert(sameValue(VehicleState::kDegraded, msg::HEALTH_DEGRADED));
+static_assert(sameValue(VehicleState::kCvFallback, msg::HEALTH_CV_FALLBACK));
+static_assert(sameValue(VehicleState::kLost, msg::HEALTH_LOST));
+static_assert(static_cast<std::size_t>(kVehicleStateCount) == enumCount(msg::HEALTH_LOST));
+static_assert(static_cast<std::size_t>(kLocalizationModeCount) == enumCount(msg::MODE_MAP));
+
+static_assert(sameValue(AlertKind::kDrift, msg::ALERT_DRIFT));
+static_assert(sameValue(AlertKind::kMapStale, msg::ALERT_MAP_STALE));
+static_assert(sameValue(AlertKind::kOffline, msg::ALERT_OFFLINE));
+static_assert(sameValue(AlertKind::kSensorFault, msg::ALERT_SENSOR_FAULT));
+static_assert(sameValue(AlertKind::kOutOfMap, msg::ALERT_OUT_OF_MAP));
 
 PoseReport fromWire(const msg::VehiclePose& s, std::uint64_t writer) {
   PoseReport r;

@@ -12,7 +12,8 @@
 
 namespace duloc::monitor {
 
-/// HealthState of fleet.idl, same order.
+/// HealthState of fleet.idl and core::HealthState, same values (checked at compile time: against
+/// the core in reports.cpp, against the wire in wire_conversions.cpp).
 enum class VehicleState : int {
   kInitializing = 0,
   kTracking = 1,
@@ -23,9 +24,9 @@ enum class VehicleState : int {
 constexpr int kVehicleStateCount = 5;
 constexpr int kLocalizationModeCount = 3;  ///< LocalizationMode of fleet.idl: DUAL, LIO, MAP
 
-/// "TRACKING", ...; "UNKNOWN" outside the enum.
+/// "TRACKING", ... (core::toString of the HealthState); "UNKNOWN" outside the enum.
 const char* toString(VehicleState state);
-/// "dual", "lio", "map"; "unknown" outside the enum.
+/// "dual", "lio", "map" (core::toString of the MatchMode); "unknown" outside the enum.
 const char* modeName(int mode);
 
 struct PoseReport {
