@@ -4,6 +4,7 @@
 add_library(duloc_tile_client
   src/dds_tile_transport.cpp
   src/dir_tile_transport.cpp
+  src/reply_status.cpp
   src/retry_policy.cpp
   src/tile_client.cpp
   src/tile_client_fetch.cpp

@@ -1,7 +1,19 @@
 // Field-by-field copies between TileCatalog and duloc::msg::TileManifest.
 #include "duloc/wire/catalog_msgs.hpp"
 
+#include <array>
+
+#include "duloc/common/enum_names.hpp"
+
 namespace duloc::wire {
+
+namespace {
+
+constexpr std::array<const char*, 4> kTileStatusNames = {"OK", "NOT_FOUND", "BAD_REQUEST",
+                                                         "UNAVAILABLE"};
+static_assert(kTileStatusNames.size() == enumCount(msg::TILE_UNAVAILABLE));
+
+}  // namespace
 
 msg::TileManifest toMsg(const map_tiles::TileCatalog& catalog, std::int64_t stamp_ns) {
   msg::TileManifest out;
@@ -54,17 +66,7 @@ map_tiles::TileCatalog fromMsg(const msg::TileManifest& manifest) {
 }
 
 const char* toString(msg::TileStatus status) {
-  switch (status) {
-    case msg::TILE_OK:
-      return "OK";
-    case msg::TILE_NOT_FOUND:
-      return "NOT_FOUND";
-    case msg::TILE_BAD_REQUEST:
-      return "BAD_REQUEST";
-    case msg::TILE_UNAVAILABLE:
-      return "UNAVAILABLE";
-  }
-  return "UNKNOWN";
+  return enumName(status, kTileStatusNames, "UNKNOWN");
 }
 
 }  // namespace duloc::wire

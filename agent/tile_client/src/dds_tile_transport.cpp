@@ -14,6 +14,7 @@
 
 #include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/wire/map_topics.hpp"
+#include "reply_status.hpp"
 
 namespace duloc::tile_client {
 
@@ -21,20 +22,6 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
-
-ReplyStatus fromMsg(msg::TileStatus status) {
-  switch (status) {
-    case msg::TILE_OK:
-      return ReplyStatus::kOk;
-    case msg::TILE_NOT_FOUND:
-      return ReplyStatus::kNotFound;
-    case msg::TILE_BAD_REQUEST:
-      return ReplyStatus::kBadRequest;
-    case msg::TILE_UNAVAILABLE:
-      return ReplyStatus::kUnavailable;
-  }
-  return ReplyStatus::kUnavailable;
-}
 
 // Fast DDS listener bases have no virtual destructor; this one is final and held by value.
 #pragma GCC diagnostic push

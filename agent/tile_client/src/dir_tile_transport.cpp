@@ -6,20 +6,6 @@
 
 namespace duloc::tile_client {
 
-const char* toString(ReplyStatus status) {
-  switch (status) {
-    case ReplyStatus::kOk:
-      return "OK";
-    case ReplyStatus::kNotFound:
-      return "NOT_FOUND";
-    case ReplyStatus::kBadRequest:
-      return "BAD_REQUEST";
-    case ReplyStatus::kUnavailable:
-      return "UNAVAILABLE";
-  }
-  return "UNKNOWN";
-}
-
 DirTileTransport::DirTileTransport(const std::filesystem::path& dir, double poll_interval_s,
                                    const Logger& logger)
     : dir_(dir), poll_interval_s_(poll_interval_s), logger_(logger), source_(dir, logger) {}

@@ -12,8 +12,10 @@
 
 namespace duloc::tile_client {
 
+/// The wire's TileStatus, same values (src/reply_status.cpp checks them).
 enum class ReplyStatus { kOk, kNotFound, kBadRequest, kUnavailable };
 
+/// "OK", "NOT_FOUND", ...: the wire's names (wire::toString of the TileStatus).
 const char* toString(ReplyStatus status);
 
 struct TileResponse {
