@@ -1,40 +1,23 @@
 // Stable short names of the tile error kinds.
 #include "duloc/map_tiles/tile_error.hpp"
 
+#include <array>
+
+#include "duloc/common/enum_names.hpp"
+
 namespace duloc::map_tiles {
 
-std::string_view toString(TileErrorKind kind) {
-  switch (kind) {
-    case TileErrorKind::kIo:
-      return "io";
-    case TileErrorKind::kTruncated:
-      return "truncated";
-    case TileErrorKind::kBadMagic:
-      return "bad-magic";
-    case TileErrorKind::kUnsupportedFormat:
-      return "unsupported-format";
-    case TileErrorKind::kCorruptHeader:
-      return "corrupt-header";
-    case TileErrorKind::kHashMismatch:
-      return "hash-mismatch";
-    case TileErrorKind::kCorruptPayload:
-      return "corrupt-payload";
-    case TileErrorKind::kTooLarge:
-      return "too-large";
-    case TileErrorKind::kWrongMap:
-      return "wrong-map";
-    case TileErrorKind::kWrongTile:
-      return "wrong-tile";
-    case TileErrorKind::kWrongVersion:
-      return "wrong-version";
-    case TileErrorKind::kNotFound:
-      return "not-found";
-    case TileErrorKind::kBadManifest:
-      return "bad-manifest";
-    case TileErrorKind::kInvalidArgument:
-      return "invalid-argument";
-  }
-  return "unknown";
-}
+namespace {
+
+/// In the order of TileErrorKind.
+constexpr std::array<const char*, 14> kNames = {
+    "io", "truncated", "bad-magic", "unsupported-format", "corrupt-header", "hash-mismatch",
+    "corrupt-payload", "too-large", "wrong-map", "wrong-tile", "wrong-version", "not-found",
+    "bad-manifest", "invalid-argument"};
+static_assert(kNames.size() == enumCount(TileErrorKind::kInvalidArgument));
+
+}  // namespace
+
+std::string_view toString(TileErrorKind kind) { return enumName(kind, kNames, "unknown"); }
 
 }  // namespace duloc::map_tiles

@@ -4,12 +4,14 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
+#include <array>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 
+#include "duloc/common/enum_names.hpp"
 #include "duloc/wire/map_topics.hpp"
 
 namespace duloc::wire {
@@ -30,25 +32,15 @@ void fastHeartbeats(dds::DataWriterQos& qos) {
   qos.reliable_writer_qos().times.nackSupressionDuration = Duration_t(0, 0);
 }
 
+/// In the order of Endpoint.
+constexpr std::array<const char*, 6> kProfiles = {
+    profile::kManifestWriter, profile::kManifestReader, profile::kRequestWriter,
+    profile::kRequestReader,  profile::kReplyWriter,    profile::kReplyReader};
+static_assert(kProfiles.size() == enumCount(Endpoint::kReplyReader));
+
 }  // namespace
 
-const char* profileName(Endpoint endpoint) {
-  switch (endpoint) {
-    case Endpoint::kManifestWriter:
-      return profile::kManifestWriter;
-    case Endpoint::kManifestReader:
-      return profile::kManifestReader;
-    case Endpoint::kRequestWriter:
-      return profile::kRequestWriter;
-    case Endpoint::kRequestReader:
-      return profile::kRequestReader;
-    case Endpoint::kReplyWriter:
-      return profile::kReplyWriter;
-    case Endpoint::kReplyReader:
-      return profile::kReplyReader;
-  }
-  return "";
-}
+const char* profileName(Endpoint endpoint) { return enumName(endpoint, kProfiles, ""); }
 
 bool isWriter(Endpoint endpoint) {
   return endpoint == Endpoint::kManifestWriter || endpoint == Endpoint::kRequestWriter ||

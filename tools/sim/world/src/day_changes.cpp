@@ -3,10 +3,12 @@
 #include "duloc/sim/world/day_changes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "duloc/common/enum_names.hpp"
 #include "seeded_random.hpp"
 #include "world_builders.hpp"
 #include "world_placement.hpp"
@@ -196,23 +198,10 @@ void turnOverShips(World& world, double turnover, detail::Random& random, DayCha
 }  // namespace
 
 std::string_view slotChangeName(SlotChangeType type) {
-  switch (type) {
-    case SlotChangeType::kAdded:
-      return "added";
-    case SlotChangeType::kRemoved:
-      return "removed";
-    case SlotChangeType::kMovedOut:
-      return "moved_out";
-    case SlotChangeType::kMovedIn:
-      return "moved_in";
-    case SlotChangeType::kTierAdded:
-      return "tier_added";
-    case SlotChangeType::kTierRemoved:
-      return "tier_removed";
-    case SlotChangeType::kShifted:
-      return "shifted";
-  }
-  return "added";
+  static constexpr std::array<const char*, 7> kNames = {
+      "added", "removed", "moved_out", "moved_in", "tier_added", "tier_removed", "shifted"};
+  static_assert(kNames.size() == enumCount(SlotChangeType::kShifted));
+  return enumName(type, kNames, "added");
 }
 
 std::string_view slotChangeKind(SlotChangeType type) {
