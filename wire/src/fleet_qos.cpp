@@ -2,9 +2,11 @@
 // deploy/fastdds/duloc_profiles.xml.
 #include "duloc/wire/fleet_qos.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
+#include "duloc/common/enum_names.hpp"
 #include "duloc/wire/fleet_topics.hpp"
 
 namespace duloc::wire {
@@ -33,143 +35,98 @@ void keepLast(dds::ResourceLimitsQosPolicy &limits, dds::HistoryQosPolicy &histo
   limits.allocated_samples = depth < 100 ? depth : 100;
 }
 
-dds::DataWriterQos writer(int depth, int instances, dds::DurabilityQosPolicyKind durability) {
+/// What a topic's writer and readers share.
+struct TopicQos {
+  int depth;      ///< KEEP_LAST depth per instance
+  int instances;  ///< keys the endpoint holds
+  dds::DurabilityQosPolicyKind durability;
+};
+
+constexpr TopicQos kPose{4, kMaxVehicles, dds::VOLATILE_DURABILITY_QOS};
+constexpr TopicQos kHealth{1, kMaxVehicles, dds::TRANSIENT_LOCAL_DURABILITY_QOS};
+constexpr TopicQos kAlert{1, kMaxAlerts, dds::TRANSIENT_LOCAL_DURABILITY_QOS};
+constexpr TopicQos kStatus{1, 1, dds::VOLATILE_DURABILITY_QOS};
+constexpr TopicQos kOdom{10, 1, dds::VOLATILE_DURABILITY_QOS};  // rmw's default history depth
+
+/// In the order of FleetEndpoint, which lists each topic's writer, then its reader.
+constexpr std::array<TopicQos, 5> kTopics = {kPose, kHealth, kAlert, kStatus, kOdom};
+constexpr std::array<const char *, 10> kProfiles = {
+    profile::kPoseWriter,  profile::kPoseReader,  profile::kHealthWriter, profile::kHealthReader,
+    profile::kAlertWriter, profile::kAlertReader, profile::kStatusWriter, profile::kStatusReader,
+    profile::kOdomWriter,  profile::kOdomReader};
+static_assert(kProfiles.size() == enumCount(FleetEndpoint::kOdomReader));
+static_assert(kProfiles.size() == 2 * kTopics.size());
+
+dds::DataWriterQos writer(const TopicQos &topic) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  qos.durability().kind = durability;
+  qos.durability().kind = topic.durability;
   qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
   qos.data_sharing().off();
-  keepLast(qos.resource_limits(), qos.history(), depth, instances);
+  keepLast(qos.resource_limits(), qos.history(), topic.depth, topic.instances);
   fastHeartbeats(qos);
   return qos;
 }
 
-dds::DataReaderQos reader(int depth, int instances, dds::DurabilityQosPolicyKind durability,
-                          dds::ReliabilityQosPolicyKind reliability) {
+dds::DataReaderQos reader(const TopicQos &topic, dds::ReliabilityQosPolicyKind reliability =
+                                                     dds::RELIABLE_RELIABILITY_QOS) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = reliability;
-  qos.durability().kind = durability;
+  qos.durability().kind = topic.durability;
   qos.data_sharing().off();
-  keepLast(qos.resource_limits(), qos.history(), depth, instances);
+  keepLast(qos.resource_limits(), qos.history(), topic.depth, topic.instances);
   return qos;
 }
 
-constexpr int kPoseDepth = 4;
-constexpr int kOdomDepth = 10;  // rmw's default history depth
+/// The topic of a writer or reader; throws std::invalid_argument when `endpoint` is not the
+/// kind `want_writer` asks for.
+const TopicQos &topicOf(FleetEndpoint endpoint, bool want_writer, const char *caller) {
+  const auto index = static_cast<std::size_t>(endpoint);
+  if (index >= kProfiles.size() || isWriter(endpoint) != want_writer) {
+    throw std::invalid_argument(std::string("fleet ") + caller + ": not a " +
+                                (want_writer ? "writer: " : "reader: ") + profileName(endpoint));
+  }
+  return kTopics[index / 2];
+}
 
 }  // namespace
 
-const char *profileName(FleetEndpoint endpoint) {
-  switch (endpoint) {
-    case FleetEndpoint::kPoseWriter:
-      return profile::kPoseWriter;
-    case FleetEndpoint::kPoseReader:
-      return profile::kPoseReader;
-    case FleetEndpoint::kHealthWriter:
-      return profile::kHealthWriter;
-    case FleetEndpoint::kHealthReader:
-      return profile::kHealthReader;
-    case FleetEndpoint::kAlertWriter:
-      return profile::kAlertWriter;
-    case FleetEndpoint::kAlertReader:
-      return profile::kAlertReader;
-    case FleetEndpoint::kStatusWriter:
-      return profile::kStatusWriter;
-    case FleetEndpoint::kStatusReader:
-      return profile::kStatusReader;
-    case FleetEndpoint::kOdomWriter:
-      return profile::kOdomWriter;
-    case FleetEndpoint::kOdomReader:
-      return profile::kOdomReader;
-  }
-  return "";
-}
+const char *profileName(FleetEndpoint endpoint) { return enumName(endpoint, kProfiles, ""); }
 
 bool isWriter(FleetEndpoint endpoint) {
-  switch (endpoint) {
-    case FleetEndpoint::kPoseWriter:
-    case FleetEndpoint::kHealthWriter:
-    case FleetEndpoint::kAlertWriter:
-    case FleetEndpoint::kStatusWriter:
-    case FleetEndpoint::kOdomWriter:
-      return true;
-    default:
-      return false;
-  }
+  const auto index = static_cast<std::size_t>(endpoint);
+  return index < kProfiles.size() && index % 2 == 0;
 }
 
-dds::DataWriterQos vehiclePoseWriterQos() {
-  return writer(kPoseDepth, kMaxVehicles, dds::VOLATILE_DURABILITY_QOS);
-}
+dds::DataWriterQos vehiclePoseWriterQos() { return writer(kPose); }
 
 dds::DataReaderQos vehiclePoseReaderQos(bool best_effort) {
-  return reader(kPoseDepth, kMaxVehicles, dds::VOLATILE_DURABILITY_QOS,
+  return reader(kPose,
                 best_effort ? dds::BEST_EFFORT_RELIABILITY_QOS : dds::RELIABLE_RELIABILITY_QOS);
 }
 
-dds::DataWriterQos vehicleHealthWriterQos() {
-  return writer(1, kMaxVehicles, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
-}
+dds::DataWriterQos vehicleHealthWriterQos() { return writer(kHealth); }
 
-dds::DataReaderQos vehicleHealthReaderQos() {
-  return reader(1, kMaxVehicles, dds::TRANSIENT_LOCAL_DURABILITY_QOS,
-                dds::RELIABLE_RELIABILITY_QOS);
-}
+dds::DataReaderQos vehicleHealthReaderQos() { return reader(kHealth); }
 
-dds::DataWriterQos alertWriterQos() {
-  return writer(1, kMaxAlerts, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
-}
+dds::DataWriterQos alertWriterQos() { return writer(kAlert); }
 
-dds::DataReaderQos alertReaderQos() {
-  return reader(1, kMaxAlerts, dds::TRANSIENT_LOCAL_DURABILITY_QOS, dds::RELIABLE_RELIABILITY_QOS);
-}
+dds::DataReaderQos alertReaderQos() { return reader(kAlert); }
 
-dds::DataWriterQos statusWriterQos() { return writer(1, 1, dds::VOLATILE_DURABILITY_QOS); }
+dds::DataWriterQos statusWriterQos() { return writer(kStatus); }
 
-dds::DataReaderQos statusReaderQos() {
-  return reader(1, 1, dds::VOLATILE_DURABILITY_QOS, dds::RELIABLE_RELIABILITY_QOS);
-}
+dds::DataReaderQos statusReaderQos() { return reader(kStatus); }
 
-dds::DataWriterQos odomWriterQos() { return writer(kOdomDepth, 1, dds::VOLATILE_DURABILITY_QOS); }
+dds::DataWriterQos odomWriterQos() { return writer(kOdom); }
 
-dds::DataReaderQos odomReaderQos() {
-  return reader(kOdomDepth, 1, dds::VOLATILE_DURABILITY_QOS, dds::RELIABLE_RELIABILITY_QOS);
-}
+dds::DataReaderQos odomReaderQos() { return reader(kOdom); }
 
 dds::DataWriterQos builtinWriterQos(FleetEndpoint endpoint) {
-  switch (endpoint) {
-    case FleetEndpoint::kPoseWriter:
-      return vehiclePoseWriterQos();
-    case FleetEndpoint::kHealthWriter:
-      return vehicleHealthWriterQos();
-    case FleetEndpoint::kAlertWriter:
-      return alertWriterQos();
-    case FleetEndpoint::kStatusWriter:
-      return statusWriterQos();
-    case FleetEndpoint::kOdomWriter:
-      return odomWriterQos();
-    default:
-      throw std::invalid_argument(std::string("fleet builtinWriterQos: not a writer: ") +
-                                  profileName(endpoint));
-  }
+  return writer(topicOf(endpoint, true, "builtinWriterQos"));
 }
 
 dds::DataReaderQos builtinReaderQos(FleetEndpoint endpoint) {
-  switch (endpoint) {
-    case FleetEndpoint::kPoseReader:
-      return vehiclePoseReaderQos();
-    case FleetEndpoint::kHealthReader:
-      return vehicleHealthReaderQos();
-    case FleetEndpoint::kAlertReader:
-      return alertReaderQos();
-    case FleetEndpoint::kStatusReader:
-      return statusReaderQos();
-    case FleetEndpoint::kOdomReader:
-      return odomReaderQos();
-    default:
-      throw std::invalid_argument(std::string("fleet builtinReaderQos: not a reader: ") +
-                                  profileName(endpoint));
-  }
+  return reader(topicOf(endpoint, false, "builtinReaderQos"));
 }
 
 dds::DataWriterQos writerQos(FleetEndpoint endpoint, const dds::Publisher &publisher,

@@ -20,6 +20,7 @@ namespace duloc::wire {
 constexpr int kMaxVehicles = 256;
 constexpr int kMaxAlerts = 4096;
 
+/// Each topic's writer, then its reader (the built-in QoS are tables in this order).
 enum class FleetEndpoint {
   kPoseWriter,
   kPoseReader,
