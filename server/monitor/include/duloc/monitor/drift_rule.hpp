@@ -13,7 +13,7 @@
 
 #include <optional>
 
-#include "duloc/monitor/alert_latch.hpp"
+#include "duloc/monitor/latched_rule.hpp"
 #include "duloc/monitor/reports.hpp"
 
 namespace duloc::monitor {
@@ -41,21 +41,17 @@ struct DriftParams {
 /// Throws std::invalid_argument naming the field at fault.
 void validate(const DriftParams& params);
 
-class DriftRule {
+class DriftRule : public LatchedRule<DriftParams> {
  public:
-  explicit DriftRule(const DriftParams& params) : params_(params) {}
+  using LatchedRule::LatchedRule;
 
   RuleOutcome onHealth(const HealthReport& health, StampNs now_ns);
   /// Kinematic check against the previous pose sample (by sensor stamp).
   RuleOutcome onPose(const PoseReport& pose, StampNs now_ns);
 
-  bool active() const { return latch_.active(); }
   StampNs raisedNs() const { return latch_.raisedNs(); }
-  void clearNow() { latch_.clearNow(); }
 
  private:
-  DriftParams params_;
-  AlertLatch latch_;
   std::optional<PoseReport> last_pose_;
   StampNs last_jump_ns_ = 0;
   bool jumped_ = false;

@@ -2,8 +2,8 @@
 // cleared once it is back inside.
 #pragma once
 
-#include "duloc/monitor/alert_latch.hpp"
 #include "duloc/monitor/coverage_area.hpp"
+#include "duloc/monitor/latched_rule.hpp"
 
 namespace duloc::monitor {
 
@@ -15,19 +15,12 @@ struct OutOfMapParams {
 
 void validate(const OutOfMapParams& params);
 
-class OutOfMapRule {
+class OutOfMapRule : public LatchedRule<OutOfMapParams> {
  public:
-  explicit OutOfMapRule(const OutOfMapParams& params) : params_(params) {}
+  using LatchedRule::LatchedRule;
 
   /// No observation while the coverage is empty (no manifest yet).
   RuleOutcome onPose(const PoseReport& pose, const CoverageArea& coverage, StampNs now_ns);
-
-  bool active() const { return latch_.active(); }
-  void clearNow() { latch_.clearNow(); }
-
- private:
-  OutOfMapParams params_;
-  AlertLatch latch_;
 };
 
 }  // namespace duloc::monitor

@@ -2,7 +2,7 @@
 // longer than a grace period (enough for its tile client to fetch the new version).
 #pragma once
 
-#include "duloc/monitor/alert_latch.hpp"
+#include "duloc/monitor/latched_rule.hpp"
 #include "duloc/monitor/reports.hpp"
 
 namespace duloc::monitor {
@@ -13,19 +13,12 @@ struct OutdatedTileParams {
 
 void validate(const OutdatedTileParams& params);
 
-class OutdatedTileRule {
+class OutdatedTileRule : public LatchedRule<OutdatedTileParams> {
  public:
-  explicit OutdatedTileRule(const OutdatedTileParams& params) : params_(params) {}
+  using LatchedRule::LatchedRule;
 
   /// `tiles`: the current manifest (empty: nothing to compare against).
   RuleOutcome onHealth(const HealthReport& health, const MapTiles& tiles, StampNs now_ns);
-
-  bool active() const { return latch_.active(); }
-  void clearNow() { latch_.clearNow(); }
-
- private:
-  OutdatedTileParams params_;
-  AlertLatch latch_;
 };
 
 }  // namespace duloc::monitor

@@ -2,7 +2,7 @@
 // rig: IMU 100 Hz, two VLP-16 heads fused at 10 Hz) by more than a tolerance, held.
 #pragma once
 
-#include "duloc/monitor/alert_latch.hpp"
+#include "duloc/monitor/latched_rule.hpp"
 #include "duloc/monitor/reports.hpp"
 
 namespace duloc::monitor {
@@ -17,18 +17,11 @@ struct SensorFaultParams {
 
 void validate(const SensorFaultParams& params);
 
-class SensorFaultRule {
+class SensorFaultRule : public LatchedRule<SensorFaultParams> {
  public:
-  explicit SensorFaultRule(const SensorFaultParams& params) : params_(params) {}
+  using LatchedRule::LatchedRule;
 
   RuleOutcome onHealth(const HealthReport& health, StampNs now_ns);
-
-  bool active() const { return latch_.active(); }
-  void clearNow() { latch_.clearNow(); }
-
- private:
-  SensorFaultParams params_;
-  AlertLatch latch_;
 };
 
 }  // namespace duloc::monitor
