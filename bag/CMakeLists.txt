@@ -1,7 +1,7 @@
 # duloc_bag: rosbag2 (sqlite3 storage) reader and writer, CDR codecs between the project's sensor
 # types and the ROS 2 messages, and a SensorSource over a vehicle bag. An adapter at the edge:
 # the estimator core never links it.
-add_library(duloc_bag
+duloc_add_library(duloc_bag SOURCES
   src/bag_files.cpp
   src/bag_info_format.cpp
   src/bag_metadata.cpp
@@ -20,11 +20,7 @@ add_library(duloc_bag
   src/stamp_codec.cpp
   src/tf_codec.cpp
   src/tf_calibration.cpp
-  src/zstd_codec.cpp)
-target_include_directories(duloc_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duloc_bag
+  src/zstd_codec.cpp
   PUBLIC duloc_common
   PRIVATE duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
-duloc_target_defaults(duloc_bag)
 

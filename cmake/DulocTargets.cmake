@@ -9,6 +9,18 @@ function(duloc_target_defaults target)
     -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wnon-virtual-dtor -Werror)
 endfunction()
 
+# duloc_add_library(<name> SOURCES <file>... [PUBLIC <lib>...] [PRIVATE <lib>...]): a library in
+# the folder layout of the adapters: its interface in include/, private headers beside the sources
+# in src/, the links given, the defaults above.
+function(duloc_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  duloc_target_defaults(${name})
+endfunction()
+
 # duloc_fastddsgen(<target> IDL <file.idl>... [INCLUDE_DIR <dir>]): runs fastddsgen at
 # build time and builds the generated type support into the static library <target>; its headers
 # are included as <duloc/wire/gen/<name>.h>.

@@ -5,7 +5,7 @@ find_package(OpenSSL REQUIRED)
 find_package(CGAL REQUIRED)
 include(CGAL_Eigen3_support)
 
-add_library(duloc_map_tiles
+duloc_add_library(duloc_map_tiles SOURCES
   src/atomic_file.cpp
   src/manifest.cpp
   src/payload_codec.cpp
@@ -22,14 +22,10 @@ add_library(duloc_map_tiles
   src/tile_partition.cpp
   src/tile_store.cpp
   src/tiler.cpp
-  src/voxel_key.cpp)
-target_include_directories(duloc_map_tiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(duloc_map_tiles
+  src/voxel_key.cpp
   PUBLIC duloc_common
   PRIVATE OpenSSL::Crypto PkgConfig::ZSTD nlohmann_json::nlohmann_json CGAL::CGAL
           CGAL::Eigen3_support)
-duloc_target_defaults(duloc_map_tiles)
 
 # duloc-tiler: PCL only here, to read the PCD map.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
