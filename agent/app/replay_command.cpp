@@ -12,6 +12,7 @@
 #include "duloc/localization/localization_run.hpp"
 #include "duloc/localization/prior_map_tiles.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
+#include "duloc/common/angles.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
 #include "duloc/common/tum.hpp"
@@ -35,7 +36,7 @@ InitialPose parseInitialPose(const std::string& text) {
   if (!in) throw std::invalid_argument("--initial-pose '" + text + "' must be x,y,z,yaw (m, m, m, deg)");
   InitialPose pose;
   pose.pose.position = Eigen::Vector3d(v[0], v[1], v[2]);
-  pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(v[3] * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  pose.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(degToRad(v[3]), Eigen::Vector3d::UnitZ()));
   return pose;
 }
 
@@ -44,7 +45,7 @@ core::EstimatorParams estimatorParams(const ReplayOptions& options, const Vehicl
                                       const Logger& logger) {
   core::EstimatorParams params = readEstimatorFile(options.shared.estimator_config, logger);
   config::applyCalibration(params, calibration);
-  if (!options.shared.mode.empty()) params.mode = config::parseMatchMode(options.shared.mode);
+  if (!options.shared.mode.empty()) params.mode = core::parseMatchMode(options.shared.mode);
   if (options.evidence_cell_m) params.evidence_cell = *options.evidence_cell_m;
   if (options.point_budget) params.preprocess.max_points = *options.point_budget;
   params.validate();
@@ -72,7 +73,7 @@ void writeOutputs(const ReplayOptions& options, const localization::Localization
   logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", summary.poses.size(), options.shared.out,
               summary.reports.size(), percentile(summary.sweep_ms, 0.5));
   if (!options.shared.stats.empty()) {
-    writeRunStats(options.shared.stats, localization, ReplayStats{config::matchModeName(run_options.estimator.mode)});
+    writeRunStats(options.shared.stats, localization, ReplayStats{core::toString(run_options.estimator.mode)});
   }
   if (!options.evidence_out.empty()) {
     writeEvidenceCsv(options.evidence_out, summary.reports, run_options.estimator.evidence_cell);

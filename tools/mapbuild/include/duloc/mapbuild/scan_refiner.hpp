@@ -16,9 +16,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "duloc/common/angles.hpp"
 #include "duloc/core/voxel_key.hpp"
 #include "duloc/mapbuild/deskew.hpp"
-#include "duloc/mapbuild/angles.hpp"
 #include "duloc/mapbuild/plane_moments.hpp"
 
 namespace duloc::mapbuild {
