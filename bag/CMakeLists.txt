@@ -25,6 +25,6 @@ target_include_directories(duloc_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duloc_bag
   PUBLIC duloc_common
-  PRIVATE duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+  PRIVATE duloc_files duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
 duloc_target_defaults(duloc_bag)
 

@@ -11,6 +11,12 @@ target_include_directories(duloc_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(duloc_process PUBLIC Threads::Threads)
 duloc_target_defaults(duloc_process)
 
+# duloc_files: crash-safe replacement of a whole file (temp file, fsync, rename, fsync of the
+# directory), the one home of "write then rename" for every layer.
+add_library(duloc_files src/atomic_file.cpp)
+target_include_directories(duloc_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+duloc_target_defaults(duloc_files)
+
 # duloc_trajectory_io: TUM trajectory files (an adapter: file I/O stays out of duloc_common).
 add_library(duloc_trajectory_io src/tum.cpp)
 target_link_libraries(duloc_trajectory_io PUBLIC duloc_common)

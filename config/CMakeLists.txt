@@ -9,5 +9,5 @@ add_library(duloc_config
   src/yaml_map.cpp
   src/yaml_text.cpp)
 target_include_directories(duloc_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(duloc_config PUBLIC duloc_common duloc_core PRIVATE yaml-cpp fmt::fmt)
+target_link_libraries(duloc_config PUBLIC duloc_common duloc_core PRIVATE duloc_files yaml-cpp fmt::fmt)
 duloc_target_defaults(duloc_config)

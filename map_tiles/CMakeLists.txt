@@ -26,7 +26,7 @@ add_library(duloc_map_tiles
 target_include_directories(duloc_map_tiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(duloc_map_tiles
-  PUBLIC duloc_common
+  PUBLIC duloc_common duloc_files
   PRIVATE OpenSSL::Crypto PkgConfig::ZSTD nlohmann_json::nlohmann_json CGAL::CGAL
           CGAL::Eigen3_support)
 duloc_target_defaults(duloc_map_tiles)

@@ -4,11 +4,11 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "duloc/bag/bag_error.hpp"
+#include "duloc/common/atomic_file.hpp"
 
 namespace duloc::bag {
 namespace {
@@ -237,15 +237,11 @@ BagMetadata readMetadataFile(const std::string& path) {
 }
 
 void writeMetadataFile(const std::string& path, const BagMetadata& metadata) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << metadataToYaml(metadata, true);
-    if (!out) throw BagError(fmt::format("{}: cannot write metadata file", temporary));
+  try {
+    files::writeFileAtomic(path, metadataToYaml(metadata, true));
+  } catch (const files::FileWriteError& e) {
+    throw BagError(fmt::format("cannot write metadata file: {}", e.what()));
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw BagError(fmt::format("{}: cannot write metadata file: {}", path, error.message()));
 }
 
 }  // namespace duloc::bag

@@ -4,11 +4,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-
+#include "duloc/common/atomic_file.hpp"
 #include "duloc/config/config_error.hpp"
 
 namespace duloc::config {
@@ -61,21 +57,10 @@ std::string YamlText::quoted(const std::string& value) {
 }
 
 void writeTextFile(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    if (!out) throw ConfigError(path + ": cannot write (" + std::strerror(errno) + ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(temp.c_str());
-      throw ConfigError(path + ": error while writing");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw ConfigError(path + ": cannot rename the temporary file into place (" + reason + ")");
+  try {
+    files::writeFileAtomic(path, text);
+  } catch (const files::FileWriteError& e) {
+    throw ConfigError(e.what());
   }
 }
 

@@ -35,8 +35,8 @@ class YamlText {
   int depth_ = 0;
 };
 
-/// Writes `text` to `path`: a temporary file beside it, then a rename over the target, so a reader
-/// sees the old file or the new one, never a part. Throws ConfigError naming the path.
+/// Replaces `path` with `text` atomically (files::writeFileAtomic), so a reader sees the old file
+/// or the new one, never a part. Throws ConfigError naming the path.
 void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace duloc::config

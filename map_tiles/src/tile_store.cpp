@@ -170,7 +170,7 @@ bool TileStore::putTile(Tile tile, const EncodeOptions& options) {
   const std::vector<std::uint8_t> file = encodeTile(tile, options);
   const ManifestEntry entry = entryFor(tile, file);
   // Made durable once at commit(), before the manifest that names this file.
-  writeFileAtomic(pathOf(entry), file, FileSync::kDeferred);
+  map_tiles::writeFileAtomic(pathOf(entry), file, FileSync::kDeferred);  // not files:: (ADL)
   auto it = std::lower_bound(manifest_.tiles.begin(), manifest_.tiles.end(), entry.id,
                              [](const ManifestEntry& e, const TileId& k) { return e.id < k; });
   if (it != manifest_.tiles.end() && it->id == entry.id) {

@@ -1,2 +1,3 @@
 duloc_add_test(test_common SOURCES test_trajectory.cpp test_tum.cpp test_huge_page_allocator.cpp test_statistics.cpp
-               LIBS duloc_common duloc_trajectory_io)
+                                   test_atomic_file.cpp
+               LIBS duloc_common duloc_trajectory_io duloc_files)

@@ -11,7 +11,7 @@ add_library(duloc_sim_app
   src/rig_transforms.cpp)
 target_include_directories(duloc_sim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duloc_sim_app PUBLIC duloc_sim_world duloc_sim_motion duloc_bag duloc_trajectory_io
-                                    PRIVATE nlohmann_json::nlohmann_json)
+                                    PRIVATE duloc_files nlohmann_json::nlohmann_json)
 duloc_target_defaults(duloc_sim_app)
 
 add_executable(duloc-sim src/main.cpp)

@@ -48,7 +48,7 @@ BagMetadata metadataFromYaml(const std::string& text, const std::string& source)
 /// Reads `path` (a metadata.yaml file); throws BagError naming it.
 BagMetadata readMetadataFile(const std::string& path);
 
-/// Writes `path` atomically enough for our use (write then rename); throws BagError naming it.
+/// Replaces `path` atomically (files::writeFileAtomic); throws BagError naming it.
 void writeMetadataFile(const std::string& path, const BagMetadata& metadata);
 
 }  // namespace duloc::bag

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "duloc/common/atomic_file.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/map_tiles/manifest.hpp"
 #include "duloc/map_tiles/tile.hpp"
@@ -40,14 +41,11 @@ struct VerifyReport {
   bool ok() const { return problems.empty(); }
 };
 
-enum class FileSync {
-  kNow,       ///< fsync the file before the rename and the directory after it: durable on return
-  kDeferred,  ///< neither: the caller makes it durable later (syncFilesystem + syncDirectory)
-};
+/// kNow (durable on return) or kDeferred (the caller makes it durable: syncFilesystem + syncDirectory).
+using FileSync = files::FileSync;
 
-/// Writes `bytes` to `path` atomically: temp file in the same directory, (fsync,) rename(, fsync
-/// of the directory). Either way a reader sees the old file or the new one, never a mix; kNow
-/// also survives a power cut. Throws TileError(kIo) naming the path; on failure the old file is
+/// files::writeFileAtomic (temp file in the same directory, (fsync,) rename(, fsync of the
+/// directory)) with its failures as TileError(kIo) naming the path; on failure the old file is
 /// intact and the temp file removed.
 void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes,
                      FileSync sync = FileSync::kNow);

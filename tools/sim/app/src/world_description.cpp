@@ -2,12 +2,11 @@
 #include "world_description.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "duloc/common/atomic_file.hpp"
 #include "duloc/sim/world/world_json.hpp"
 #include "sensor_truth_json.hpp"
 
@@ -78,14 +77,7 @@ void writeWorldDescription(const FleetSimulation& sim, const std::string& path) 
   }
   json["working_cranes_and_loads"] = actors;
   json["replaced_static_ids"] = setup.actors.replaced_static_ids;
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp);
-    if (!out) throw std::runtime_error("cannot write '" + temp + "'");
-    out << json.dump(1) << '\n';
-    if (!out) throw std::runtime_error("error while writing '" + temp + "'");
-  }
-  std::filesystem::rename(temp, path);
+  files::writeFileAtomic(path, json.dump(1) + '\n');  // throws files::FileWriteError naming it
 }
 
 }  // namespace duloc::sim
