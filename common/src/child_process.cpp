@@ -1,52 +1,46 @@
-// Child processes: posix_spawn with redirected output, stop with escalation, wait4 usage.
+// Child processes: started by child_launch.cpp, stopped with escalation, reaped with wait4 usage.
 #include "duloc/common/child_process.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
 
-extern char** environ;
+#include "child_launch.hpp"
 
 namespace duloc::process {
+namespace {
+
+ChildOptions appendingTo(const std::string& log_path) {
+  ChildOptions options;
+  options.stdout_path = log_path;
+  return options;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv, const ChildOptions& options)
+    : name_(std::move(name)), options_(options) {
+  pid_ = detail::launchChild(name_, argv, nullptr, options_);
+}
 
 ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path)
-    : name_(std::move(name)) {
-  if (argv.empty()) throw std::runtime_error("child '" + name_ + "': no program");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  // Its own process group, and none of the signals this process blocks for its watcher thread
-  // blocked in the child (a simulator must die of the SIGTERM stop() sends).
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attributes, &none);
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const int error = posix_spawn(&pid_, argv[0].c_str(), &actions, &attributes, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  if (error != 0) {
-    pid_ = -1;
-    throw std::runtime_error("cannot start " + name_ + " (" + argv[0] + "): " + std::strerror(error));
-  }
+    : ChildProcess(std::move(name), argv, appendingTo(log_path)) {}
+
+ChildProcess::ChildProcess(std::string name, const std::function<int()>& body, const ChildOptions& options)
+    : name_(std::move(name)), options_(options) {
+  pid_ = detail::launchChild(name_, {}, &body, options_);
 }
 
 ChildProcess::~ChildProcess() {
@@ -63,12 +57,17 @@ bool ChildProcess::reap(int options) {
   u.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
             1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   u.max_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;
-  u.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  u.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  u.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + u.signal;
   usage_ = u;
   return true;
 }
 
 bool ChildProcess::running() { return pid_ > 0 && !reap(WNOHANG); }
+
+void ChildProcess::signal(int signal_number) {
+  if (running()) ::kill(pid_, signal_number);  // reaped first: never a recycled pid
+}
 
 std::optional<ChildUsage> ChildProcess::waitFor(double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -77,6 +76,11 @@ std::optional<ChildUsage> ChildProcess::waitFor(double timeout_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return usage_;
+}
+
+int ChildProcess::waitForExit(double timeout_s) {
+  const std::optional<ChildUsage> usage = waitFor(timeout_s);
+  return usage ? usage->exit_code : -1;
 }
 
 ChildUsage ChildProcess::stop(double grace_s) {
@@ -93,8 +97,7 @@ ChildUsage ChildProcess::stop(double grace_s) {
 
 double ChildProcess::cpuSecondsSoFar() const {
   if (usage_) return usage_->cpu_s;
-  std::ifstream stat("/proc/" + std::to_string(pid_) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::string text = readText("/proc/" + std::to_string(pid_) + "/stat");
   const auto close = text.rfind(')');
   if (close == std::string::npos) return 0.0;
   std::istringstream fields(text.substr(close + 2));
@@ -104,6 +107,12 @@ double ChildProcess::cpuSecondsSoFar() const {
     if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
   }
   return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+std::string ChildProcess::output() const { return readText(options_.stdout_path); }
+
+std::string ChildProcess::errors() const {
+  return readText(options_.stderr_path.empty() ? options_.stdout_path : options_.stderr_path);
 }
 
 }  // namespace duloc::process
