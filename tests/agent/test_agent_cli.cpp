@@ -3,7 +3,6 @@
 // call of earlier releases still runs (as the subcommand it implies) with one deprecation line.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -11,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "duloc/common/dds_shm_cleanup.hpp"
+#include "duloc/common/run_command.hpp"
 #include "map_service_support.hpp"
 
 namespace duloc::agent_app {
@@ -23,28 +24,19 @@ const std::string kAgent = std::string(DULOC_AGENT_CLI_BIN_DIR) + "/duloc-agent"
 const fs::path kFixture = DULOC_AGENT_CLI_FIXTURE;
 const std::string kDeprecation = "duloc-agent: calling without 'replay' or 'live' is deprecated; ";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;  ///< stdout
-  std::string err;  ///< stderr
-};
+using Outcome = process::CommandResult;
 
 class AgentCli : public ::testing::Test {
  protected:
-  Outcome run(const std::vector<std::string>& arguments, std::chrono::seconds timeout = std::chrono::seconds(60)) {
+  static Outcome run(const std::vector<std::string>& arguments) {
     std::vector<std::string> argv{kAgent};
     argv.insert(argv.end(), arguments.begin(), arguments.end());
-    const std::string name = "run" + std::to_string(runs_++);
-    mst::ChildProcess child(argv, dir_.path() / (name + ".out"), dir_.path() / (name + ".err"));
-    Outcome outcome;
-    outcome.exit_code = child.wait(timeout);
-    outcome.out = child.output();
-    outcome.err = child.errors();
-    return outcome;
+    process::CommandOptions options;
+    options.timeout_s = 60.0;
+    return process::runCommand(argv, options);
   }
 
   mst::TempDir dir_{"agent_cli"};
-  int runs_ = 0;
 };
 
 /// Whether the help text lists `option` as one of its options (at the start of a line).
@@ -138,7 +130,7 @@ class AgentCliFlagOnly : public AgentCli {
     ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
   }
 
-  void TearDown() override { mst::removeShmFiles({}, domain_); }
+  void TearDown() override { process::removeDdsFiles({}, domain_); }
 
   int domain_ = mst::testDomain();
 };

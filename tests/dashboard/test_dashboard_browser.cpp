@@ -37,9 +37,9 @@ TEST_F(DashboardBrowser, ShowsTheFleetItsStatesAndItsAlertsLive) {
                       "http://127.0.0.1:" + std::to_string(port) + "/", "--screenshot", screenshot,
                       "--vehicles", "6", "--state", "IGV01=TRACKING", "--state", "IGV02=OFFLINE",
                       "--alert", "OFFLINE/IGV02", "--alert", "DRIFT/IGV03", "--timeout", "40"});
-  EXPECT_EQ(page.wait(milliseconds(90000)), 0) << page.output() << page.errors() << "\nmonitor:\n"
-                                               << monitor.errors() << "\nscript:\n"
-                                               << script.errors();
+  EXPECT_EQ(page.waitForExit(90.0), 0) << page.output() << page.errors() << "\nmonitor:\n"
+                                       << monitor.errors() << "\nscript:\n"
+                                       << script.errors();
   EXPECT_NE(page.output().find("\"ok\":true"), std::string::npos) << page.output();
   ASSERT_TRUE(std::filesystem::exists(screenshot));
   EXPECT_GT(std::filesystem::file_size(screenshot), 10000u);

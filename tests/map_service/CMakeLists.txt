@@ -2,7 +2,7 @@
 # multi-process tests with a real duloc-mapserver and several duloc-tilefetch clients.
 add_library(duloc_map_service_test_support STATIC map_service_support.cpp)
 target_include_directories(duloc_map_service_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(duloc_map_service_test_support PUBLIC duloc_map_tiles)
+target_link_libraries(duloc_map_service_test_support PUBLIC duloc_map_tiles duloc_process)
 duloc_target_defaults(duloc_map_service_test_support)
 
 if(DULOC_BUILD_BENCHMARKS)

@@ -1,19 +1,13 @@
 // Test support of the map-service tests (see map_service_support.hpp).
 #include "map_service_support.hpp"
 
-#include <fcntl.h>
-#include <sys/prctl.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <random>
-#include <regex>
 #include <sstream>
-#include <stdexcept>
-#include <thread>
 
+#include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 
@@ -79,129 +73,39 @@ map_tiles::Manifest changeTiles(const fs::path& dir, const std::vector<std::stri
 
 int testDomain() { return 10 + static_cast<int>(::getpid() % 220); }
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, const fs::path& stdout_file,
-                           const fs::path& stderr_file)
-    : stdout_file_(stdout_file), stderr_file_(stderr_file) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_ = ::fork();
-  if (pid_ < 0) throw std::runtime_error("fork failed for " + argv.at(0));
-  if (pid_ == 0) {
-    // A test binary that crashes must not leave its servers running on the machine.
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    const int out = ::open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out >= 0) ::dup2(out, 1);
-    if (err >= 0) ::dup2(err, 2);
-    ::execv(args[0], args.data());
-    ::_exit(127);
+DomainProcesses::DomainProcesses(int domain, fs::path dir) : domain_(domain), dir_(std::move(dir)) {}
+
+DomainProcesses::~DomainProcesses() {
+  stopAll();
+  removeShmFiles();
+}
+
+process::ChildProcess& DomainProcesses::spawn(const std::string& name, std::vector<std::string> argv) {
+  argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
+  process::ChildOptions options;
+  options.stdout_path = (dir_ / (name + ".out")).string();
+  options.stderr_path = (dir_ / (name + ".err")).string();
+  options.append = false;
+  options.die_with_parent = true;  // a test binary that crashes must not leave its servers running
+  children_.push_back(std::make_unique<process::ChildProcess>(name, argv, options));
+  return *children_.back();
+}
+
+void DomainProcesses::noteShmFiles(const process::ChildProcess& child) {
+  shm_files_.merge(process::ddsFilesMappedBy(child.pid()));
+}
+
+void DomainProcesses::stopAll() {
+  for (auto& child : children_) {
+    if (!child->running()) continue;
+    noteShmFiles(*child);
+    child->stop(2.0);
   }
 }
 
-ChildProcess::~ChildProcess() {
-  if (!reaped_ && pid_ > 0) {
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, &status_, 0);
-  }
-}
-
-bool ChildProcess::running() {
-  if (reaped_) return false;
-  const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
-  if (r == pid_) reaped_ = true;
-  return !reaped_;
-}
-
-int ChildProcess::wait(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (running()) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status_, 0);
-      reaped_ = true;
-      return -1000;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (WIFEXITED(status_)) return WEXITSTATUS(status_);
-  return -WTERMSIG(status_);
-}
-
-void ChildProcess::signal(int signal_number) {
-  if (!reaped_) ::kill(pid_, signal_number);
-}
-
-std::set<std::string> ChildProcess::mappedShmFiles() const {
-  return testing::mappedShmFiles(std::to_string(pid_));
-}
-
-namespace {
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-}  // namespace
-
-std::string ChildProcess::output() const { return slurp(stdout_file_); }
-std::string ChildProcess::errors() const { return slurp(stderr_file_); }
-
-std::set<std::string> mappedShmFiles(const std::string& pid) {
-  std::set<std::string> files;
-  std::ifstream maps("/proc/" + pid + "/maps");
-  for (std::string line; std::getline(maps, line);) {
-    const auto at = line.find("/dev/shm/");
-    if (at == std::string::npos) continue;
-    std::string path = line.substr(at);
-    if (const auto deleted = path.find(" (deleted)"); deleted != std::string::npos)
-      path.resize(deleted);
-    const std::string name = fs::path(path).filename().string();
-    if (name.rfind("fastrtps_", 0) == 0 || name.rfind("fast_datasharing_", 0) == 0)
-      files.insert(path);
-  }
-  return files;
-}
-
-std::set<std::string> listShmFiles() {
-  std::set<std::string> files;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/dev/shm", ec)) {
-    const std::string name = entry.path().filename().string();
-    const bool fast = name.rfind("fastrtps_", 0) == 0 || name.rfind("fast_datasharing_", 0) == 0;
-    const bool lock = name.size() > 3 && name.compare(name.size() - 3, 3, "_el") == 0;
-    if (fast && !lock && name.rfind("fastrtps_port", 0) != 0) files.insert(entry.path().string());
-  }
-  return files;
-}
-
-bool isShmFileMapped(const std::string& path) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
-    const std::string pid = entry.path().filename().string();
-    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (mappedShmFiles(pid).count(path) > 0) return true;
-  }
-  return false;
-}
-
-void removeShmFiles(const std::set<std::string>& files, int domain) {
-  std::error_code ec;
-  for (const auto& file : files) {
-    fs::remove(file, ec);
-    fs::remove(file + "_el", ec);
-  }
-  // Port files are named by port, and ports by domain: 7400 + 250 * domain + offset.
-  const int first = 7400 + 250 * domain;
-  const std::regex port_file(R"((sem\.)?fastrtps_port(\d+)(_el|_mutex)?)");
-  for (const auto& entry : fs::directory_iterator("/dev/shm", ec)) {
-    std::smatch m;
-    const std::string name = entry.path().filename().string();
-    if (!std::regex_match(name, m, port_file)) continue;
-    const int port = std::stoi(m[2].str());
-    if (port >= first && port < first + 250) fs::remove(entry.path(), ec);
-  }
+void DomainProcesses::removeShmFiles() {
+  process::removeDdsFiles(shm_files_, domain_);
+  shm_files_.clear();
 }
 
 Rss rssOf(pid_t pid) {

@@ -1,6 +1,6 @@
 // Shared by the map-service tests and the benchmark: synthetic tile stores written with the real
-// tile store, a DDS domain of the test's own, child processes with captured output, and removal
-// of the Fast DDS shared-memory files those processes (and this one) leave in /dev/shm.
+// tile store, a DDS domain of the test's own, and the test's child processes on it (duloc_process's
+// ChildProcess), whose Fast DDS shared-memory files are removed when they end.
 #pragma once
 
 #include <sys/types.h>
@@ -8,10 +8,12 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "duloc/common/child_process.hpp"
 #include "duloc/map_tiles/manifest.hpp"
 
 namespace duloc::map_service::testing {
@@ -51,45 +53,34 @@ map_tiles::Manifest changeTiles(const std::filesystem::path& dir,
 /// A DDS domain id of this process's own (derived from the pid), 10..229.
 int testDomain();
 
-/// A child process with stdout and stderr sent to files.
-class ChildProcess {
+/// The child processes of one test on its DDS domain: each started with "--domain N" appended,
+/// its stdout and stderr in DIR/<name>.out and .err, killed if this process dies. The destructor
+/// (or stopAll(), then removeShmFiles()) stops what still runs and removes the Fast DDS files
+/// they mapped and the port files of the domain.
+class DomainProcesses {
  public:
-  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& stdout_file,
-               const std::filesystem::path& stderr_file);
-  ~ChildProcess();  ///< kills it if still running
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
+  DomainProcesses(int domain, std::filesystem::path dir);
+  ~DomainProcesses();
+  DomainProcesses(const DomainProcesses&) = delete;
+  DomainProcesses& operator=(const DomainProcesses&) = delete;
 
-  pid_t pid() const { return pid_; }
-  bool running();
-  /// Exit code, or -signal; -1000 when it did not end within `timeout` (it is then killed).
-  int wait(std::chrono::milliseconds timeout);
-  void signal(int signal_number);
-  /// Fast DDS shared-memory files it has mapped (to remove if it dies without cleaning up).
-  std::set<std::string> mappedShmFiles() const;
-  std::string output() const;
-  std::string errors() const;
+  process::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
+  /// Notes the Fast DDS files `child` maps now, for removal at the end: before a SIGKILL.
+  void noteShmFiles(const process::ChildProcess& child);
+  /// Stops every child that still runs (SIGTERM, then SIGKILL), its files noted first; their
+  /// objects (and output) stay until the destructor.
+  void stopAll();
+  /// Removes the noted files and the domain's port files: after stopAll(), once this process's
+  /// own participants are gone too.
+  void removeShmFiles();
+  int domain() const { return domain_; }
 
  private:
-  pid_t pid_ = -1;
-  int status_ = 0;
-  bool reaped_ = false;
-  std::filesystem::path stdout_file_;
-  std::filesystem::path stderr_file_;
+  int domain_;
+  std::filesystem::path dir_;
+  std::vector<std::unique_ptr<process::ChildProcess>> children_;
+  std::set<std::string> shm_files_;
 };
-
-/// Fast DDS /dev/shm files mapped by process `pid` ("self" for this one).
-std::set<std::string> mappedShmFiles(const std::string& pid);
-
-/// Fast DDS segment files now in /dev/shm (full paths, without their "_el" lock companions).
-std::set<std::string> listShmFiles();
-
-/// True when some live process maps this file.
-bool isShmFileMapped(const std::string& path);
-
-/// Removes the given /dev/shm files and the port files of `domain`'s port range, once no process
-/// of the test uses them. Call after every process of the test has ended.
-void removeShmFiles(const std::set<std::string>& files, int domain);
 
 /// Peak and current resident set size of a process [bytes] from /proc/<pid>/status.
 struct Rss {

@@ -7,6 +7,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <filesystem>
 
+#include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/map_participant.hpp"
 #include "duloc/wire/domain.hpp"
@@ -33,7 +34,7 @@ class DdsQos : public ::testing::Test {
   void TearDown() override {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
-    map_service::testing::removeShmFiles({}, map_service::testing::testDomain());
+    process::removeDdsFiles({}, map_service::testing::testDomain());
   }
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
@@ -118,7 +119,7 @@ TEST(MapParticipantQos, SaysWhichQosItRunsOn) {
   EXPECT_NE(warnings.front().find("/nonexistent/profiles.xml"), std::string::npos);
   config.domain_id = kMaxDomainId + 1;
   EXPECT_THROW(MapParticipant bad(config), std::invalid_argument);
-  map_service::testing::removeShmFiles({}, map_service::testing::testDomain());
+  process::removeDdsFiles({}, map_service::testing::testDomain());
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <thread>
 
+#include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/map_service/map_server.hpp"
 #include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/sha256.hpp"
@@ -95,7 +96,7 @@ class MapServiceDds : public ::testing::Test {
     params_.tiles_y = 2;
     manifest_ = mst::writeSyntheticStore(tiles(), params_);
   }
-  void TearDown() override { mst::removeShmFiles({}, domain_); }
+  void TearDown() override { process::removeDdsFiles({}, domain_); }
 
   std::filesystem::path tiles() const { return dir_.path() / "tiles"; }
 

@@ -22,48 +22,29 @@ using std::chrono::milliseconds;
 class MapServiceProcesses : public ::testing::Test {
  protected:
   void SetUp() override {
-    domain_ = mst::testDomain();
     params_.tiles_x = 4;
     params_.tiles_y = 2;
     params_.points_per_tile = 20000;  // ~300 KB tiles: several fragments each
     manifest_ = mst::writeSyntheticStore(tiles(), params_);
   }
 
-  void TearDown() override {
-    for (auto& p : processes_) {
-      if (p->running()) {
-        shm_.merge(p->mappedShmFiles());
-        p->wait(milliseconds(0));  // kills what is left
-      }
-    }
-    processes_.clear();
-    mst::removeShmFiles(shm_, domain_);
-  }
-
   std::filesystem::path tiles() const { return dir_.path() / "tiles"; }
 
-  mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv) {
-    argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
-    processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
-                                                             dir_.path() / (name + ".err")));
-    return *processes_.back();
+  process::ChildProcess& startServer(const std::string& name) {
+    return processes_.spawn(name, {DULOC_MAPSERVER_BIN, "--tiles", tiles().string(),
+                                   "--poll-interval", "0.1", "--log-level", "info"});
   }
 
-  mst::ChildProcess& startServer(const std::string& name) {
-    return spawn(name, {DULOC_MAPSERVER_BIN, "--tiles", tiles().string(), "--poll-interval", "0.1",
-                        "--log-level", "info"});
-  }
-
-  mst::ChildProcess& startClient(const std::string& id, std::vector<std::string> extra,
-                                 const std::string& timeout_s = "30") {
+  process::ChildProcess& startClient(const std::string& id, std::vector<std::string> extra,
+                                     const std::string& timeout_s = "30") {
     std::vector<std::string> argv{DULOC_TILEFETCH_BIN, "--client-id", id, "--log-level", "info",
                                   "--timeout",         timeout_s};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    return spawn(id, argv);
+    return processes_.spawn(id, argv);
   }
 
   /// Waits until the process's stderr contains `text`.
-  static bool waitForLog(mst::ChildProcess& p, const std::string& text, milliseconds timeout) {
+  static bool waitForLog(process::ChildProcess& p, const std::string& text, milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (p.errors().find(text) == std::string::npos) {
       if (std::chrono::steady_clock::now() > deadline || !p.running()) {
@@ -74,7 +55,7 @@ class MapServiceProcesses : public ::testing::Test {
     return true;
   }
 
-  static nlohmann::json report(mst::ChildProcess& p) {
+  static nlohmann::json report(process::ChildProcess& p) {
     try {
       return nlohmann::json::parse(p.output());
     } catch (const std::exception& e) {
@@ -96,20 +77,18 @@ class MapServiceProcesses : public ::testing::Test {
   }
 
   mst::TempDir dir_{"map_service_processes"};
-  int domain_ = 0;
+  mst::DomainProcesses processes_{mst::testDomain(), dir_.path()};
   mst::SyntheticStoreParams params_;
   map_tiles::Manifest manifest_;
-  std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
-  std::set<std::string> shm_;
 };
 
 TEST_F(MapServiceProcesses, SeveralClientsFetchConcurrentlyAndEveryTileArrivesIntact) {
   auto& server = startServer("server");
-  std::vector<mst::ChildProcess*> clients;
+  std::vector<process::ChildProcess*> clients;
   for (int i = 1; i <= 4; ++i)
     clients.push_back(&startClient("IGV0" + std::to_string(i), {"--tiles", "all"}));
   for (auto* c : clients) {
-    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    EXPECT_EQ(c->waitForExit(60.0), 0) << c->errors();
     const auto r = report(*c);
     expectIntact(r, manifest_);
     EXPECT_EQ(r["stats"]["hash_mismatches"], 0);
@@ -117,26 +96,26 @@ TEST_F(MapServiceProcesses, SeveralClientsFetchConcurrentlyAndEveryTileArrivesIn
   }
   ASSERT_TRUE(server.running()) << server.errors();
   server.signal(SIGTERM);
-  EXPECT_EQ(server.wait(milliseconds(10000)), 0) << server.errors();
+  EXPECT_EQ(server.waitForExit(10.0), 0) << server.errors();
   EXPECT_NE(server.errors().find("stopping"), std::string::npos);
 }
 
 TEST_F(MapServiceProcesses, UnknownTileGetsNotFoundAndServerSurvives) {
   auto& server = startServer("server");
   auto& bad = startClient("IGV05", {"--tiles", "t_+0999_+0999"}, "5");
-  EXPECT_EQ(bad.wait(milliseconds(30000)), 2);  // missing, not a crash or a hang
+  EXPECT_EQ(bad.waitForExit(30.0), 2);  // missing, not a crash or a hang
   const auto r = report(bad);
   EXPECT_EQ(r["stats"]["not_found"], 1) << r.dump();
   EXPECT_FALSE(r["tiles"][0]["held"].get<bool>());
   auto& good = startClient("IGV06", {"--tiles", "all"});
-  EXPECT_EQ(good.wait(milliseconds(30000)), 0) << good.errors();
+  EXPECT_EQ(good.waitForExit(30.0), 0) << good.errors();
   EXPECT_TRUE(server.running());
 }
 
 TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
   auto& server = startServer("server");
   const std::uint64_t next = manifest_.manifest_version + 1;
-  std::vector<mst::ChildProcess*> clients;
+  std::vector<process::ChildProcess*> clients;
   for (int i = 1; i <= 2; ++i) {
     clients.push_back(&startClient("IGV1" + std::to_string(i),
                                    {"--tiles", "all", "--wait-version", std::to_string(next)}));
@@ -147,7 +126,7 @@ TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
   const auto after = mst::changeTiles(tiles(), changed, params_, 42);
   ASSERT_EQ(after.manifest_version, next);
   for (auto* c : clients) {
-    EXPECT_EQ(c->wait(milliseconds(30000)), 0) << c->errors();
+    EXPECT_EQ(c->waitForExit(30.0), 0) << c->errors();
     const auto r = report(*c);
     EXPECT_TRUE(r["saw_version"].get<bool>());
     EXPECT_EQ(r["stats"]["manifest_version"], next);
@@ -163,22 +142,22 @@ TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
 
 TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient) {
   auto* server = &startServer("server_a");
-  std::vector<mst::ChildProcess*> clients;
+  std::vector<process::ChildProcess*> clients;
   for (int i = 1; i <= 3; ++i) {
     clients.push_back(&startClient("IGV2" + std::to_string(i),
                                    {"--tiles", "all", "--pause", "6", "--attempt-timeout", "0.5"}));
   }
   for (auto* c : clients)
     ASSERT_TRUE(waitForLog(*c, "initial load: 4 of 4", milliseconds(30000))) << c->errors();
-  shm_.merge(server->mappedShmFiles());
+  processes_.noteShmFiles(*server);
   server->signal(SIGKILL);
-  EXPECT_EQ(server->wait(milliseconds(5000)), -SIGKILL);
+  EXPECT_EQ(server->waitForExit(5.0), 128 + SIGKILL);
   // The clients pause 6 s after their first half, so they ask for the second half once server B is up
   // (with 3 s some asked while B was still starting and recorded the tiles under A's manifest).
   std::this_thread::sleep_for(milliseconds(1500));
   server = &startServer("server_b");
   for (auto* c : clients) {
-    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    EXPECT_EQ(c->waitForExit(60.0), 0) << c->errors();
     const auto r = report(*c);
     expectIntact(r, manifest_);
     ASSERT_EQ(r["server_ids"].size(), 2u);
@@ -190,13 +169,13 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
 }
 
 TEST_F(MapServiceProcesses, ClientsStartedBeforeTheServerGetTheirTiles) {
-  std::vector<mst::ChildProcess*> clients;
+  std::vector<process::ChildProcess*> clients;
   for (int i = 1; i <= 2; ++i)
     clients.push_back(&startClient("IGV3" + std::to_string(i), {"--tiles", "all"}));
   std::this_thread::sleep_for(milliseconds(1000));
   startServer("server");
   for (auto* c : clients) {
-    EXPECT_EQ(c->wait(milliseconds(60000)), 0) << c->errors();
+    EXPECT_EQ(c->waitForExit(60.0), 0) << c->errors();
     expectIntact(report(*c), manifest_);
   }
 }

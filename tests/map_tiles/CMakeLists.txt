@@ -4,7 +4,7 @@
 duloc_add_test(test_map_tiles
   SOURCES test_tile_id.cpp test_tile_codec.cpp test_plane_fit.cpp test_manifest.cpp
     test_tile_store.cpp test_store_crash.cpp test_tiler.cpp test_tile_change.cpp
-  LIBS duloc_map_tiles PkgConfig::ZSTD nlohmann_json::nlohmann_json Eigen3::Eigen)
+  LIBS duloc_map_tiles duloc_process PkgConfig::ZSTD nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_include_directories(test_map_tiles PRIVATE ${PROJECT_SOURCE_DIR}/map_tiles/src)
 
 duloc_add_test(test_map_tiles_cli

@@ -3,12 +3,12 @@
 // tiling run succeeds and sweeps the leftovers.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <thread>
 
+#include "duloc/common/child_process.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 #include "duloc/map_tiles/tiler.hpp"
 #include "tiles_test_support.hpp"
@@ -40,14 +40,12 @@ TEST(StoreCrash, AKilledWriterNeverLeavesATornStore) {
   tileMap(test::groundMap(0.0, 100.0, 0.0, 100.0, 10.0, 0), dir, params());
   std::uint64_t last_version = 1;
   for (const int delay_ms : {15, 60, 130, 240, 410, 700, 1100, 1600}) {
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) retileForever(dir);
+    process::ChildOptions options;
+    options.die_with_parent = true;
+    process::ChildProcess writer("writer", [&]() -> int { retileForever(dir); }, options);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-    ::kill(child, SIGKILL);
-    int status = 0;
-    ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the writer stopped on its own, status " << status;
+    writer.signal(SIGKILL);
+    ASSERT_EQ(writer.waitForExit(10.0), 128 + SIGKILL) << "the writer stopped on its own";
 
     const TileStore store = TileStore::open(dir);
     const VerifyReport report = store.verify();

@@ -9,7 +9,7 @@ namespace duloc::monitor::testing {
 using std::chrono::milliseconds;
 
 MonitorProcessSet::MonitorProcessSet(int domain)
-    : domain_(domain < 0 ? mst::testDomain() : domain) {
+    : domain_(domain < 0 ? mst::testDomain() : domain), processes_(domain_, dir_.path()) {
   mst::SyntheticStoreParams params;
   params.tiles_x = 4;
   params.tiles_y = 2;
@@ -17,39 +17,24 @@ MonitorProcessSet::MonitorProcessSet(int domain)
   mst::writeSyntheticStore(dir_.path() / "tiles", params);
 }
 
-MonitorProcessSet::~MonitorProcessSet() {
-  std::set<std::string> shm;
-  for (auto& p : processes_) {
-    if (p->running()) {
-      shm.merge(p->mappedShmFiles());
-      p->wait(milliseconds(0));  // kills what is left
-    }
-  }
-  processes_.clear();
-  mst::removeShmFiles(shm, domain_);
+process::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
+                                                std::vector<std::string> argv) {
+  return processes_.spawn(name, std::move(argv));
 }
 
-mst::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
-                                            std::vector<std::string> argv) {
-  argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
-  processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
-                                                           dir_.path() / (name + ".err")));
-  return *processes_.back();
-}
-
-mst::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::path& tiles) {
+process::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::path& tiles) {
   const auto store = tiles.empty() ? dir_.path() / "tiles" : tiles;
   return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", store.string()});
 }
 
-mst::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra) {
+process::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra) {
   std::vector<std::string> argv{DULOC_MONITOR_BIN, "--http", "0", "--log-interval", "2"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return spawn("monitor", argv);
 }
 
-mst::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
-                                                  const std::vector<std::string>& events) {
+process::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
+                                                      const std::vector<std::string>& events) {
   std::vector<std::string> argv{DULOC_FLEET_SCRIPT_BIN, "--vehicles", std::to_string(vehicles),
                                 "--duration", std::to_string(duration_s)};
   for (const auto& e : events) argv.insert(argv.end(), {"--event", e});
@@ -65,7 +50,7 @@ int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monito
   return port;
 }
 
-bool MonitorProcessSet::waitForLog(mst::ChildProcess& p, const std::string& text,
+bool MonitorProcessSet::waitForLog(process::ChildProcess& p, const std::string& text,
                                    milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (p.errors().find(text) == std::string::npos) {
@@ -77,7 +62,7 @@ bool MonitorProcessSet::waitForLog(mst::ChildProcess& p, const std::string& text
   return true;
 }
 
-int MonitorProcessSet::waitForHttpPort(mst::ChildProcess& monitor) {
+int MonitorProcessSet::waitForHttpPort(process::ChildProcess& monitor) {
   if (!waitForLog(monitor, "http port ", milliseconds(30000))) return -1;
   std::smatch match;
   const std::string errors = monitor.errors();

@@ -1,7 +1,7 @@
 // The processes of the monitor's multi-process tests, browser test and benchmark: a map server
 // over a synthetic tile store (4 x 2 tiles of 50 m), duloc-monitor with --http 0, and the
-// scripted fleet, all on one DDS domain; the destructor kills what is left and removes the
-// /dev/shm files they leave.
+// scripted fleet, all on one DDS domain; the destructor stops what is left and removes the
+// /dev/shm files they leave (mst::DomainProcesses).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -22,28 +22,27 @@ class MonitorProcessSet {
  public:
   /// `domain` < 0: one derived from the pid.
   explicit MonitorProcessSet(int domain = -1);
-  ~MonitorProcessSet();
   MonitorProcessSet(const MonitorProcessSet&) = delete;
   MonitorProcessSet& operator=(const MonitorProcessSet&) = delete;
 
   /// Appends "--domain N" to argv; output goes to <dir>/<name>.out and .err.
-  mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
+  process::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
   /// Serves `tiles` (default: the synthetic store).
-  mst::ChildProcess& startMapServer(const std::filesystem::path& tiles = {});
-  mst::ChildProcess& startMonitor(const std::vector<std::string>& extra);
-  mst::ChildProcess& startScript(int vehicles, double duration_s,
-                                 const std::vector<std::string>& events);
+  process::ChildProcess& startMapServer(const std::filesystem::path& tiles = {});
+  process::ChildProcess& startMonitor(const std::vector<std::string>& extra);
+  process::ChildProcess& startScript(int vehicles, double duration_s,
+                                     const std::vector<std::string>& events);
 
   /// Starts the map server (on `tiles`, default the synthetic store) and the monitor, and waits
   /// until the monitor serves HTTP and holds the manifest; returns the port, -1 on timeout
   /// (the monitor's log then says why: monitor()->errors()).
   int startMapAndMonitor(const std::vector<std::string>& monitor_args,
                          const std::filesystem::path& tiles = {});
-  mst::ChildProcess* monitor() const { return monitor_; }
+  process::ChildProcess* monitor() const { return monitor_; }
 
   /// The port the monitor logged ("http port N"), -1 when it did not within 30 s.
-  static int waitForHttpPort(mst::ChildProcess& monitor);
-  static bool waitForLog(mst::ChildProcess& p, const std::string& text,
+  static int waitForHttpPort(process::ChildProcess& monitor);
+  static bool waitForLog(process::ChildProcess& p, const std::string& text,
                          std::chrono::milliseconds timeout);
 
   int domain() const { return domain_; }
@@ -52,8 +51,8 @@ class MonitorProcessSet {
  private:
   mst::TempDir dir_{"monitor_processes"};
   int domain_ = 0;
-  std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
-  mst::ChildProcess* monitor_ = nullptr;
+  mst::DomainProcesses processes_;
+  process::ChildProcess* monitor_ = nullptr;
 };
 
 /// The gtest fixture over one process set.

@@ -32,8 +32,8 @@ class MonitorWithAgents : public testing::MonitorProcessFixture {
     ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
   }
 
-  testing::mst::ChildProcess& startAgent(const std::string& vehicle,
-                                         std::vector<std::string> extra) {
+  process::ChildProcess& startAgent(const std::string& vehicle,
+                                    std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_MONITOR_BIN_DIR) + "/duloc-agent",
                                   "live",
                                   "--vehicle",
@@ -106,7 +106,7 @@ TEST_F(MonitorWithAgents, SeesEveryVehicleAndFlagsTheOneThatFallsSilent) {
   // The healthy vehicle drove its whole run without a DRIFT, SENSOR_FAULT, OUT_OF_MAP or
   // MAP_STALE alert. (OFFLINE is left out: on a loaded 2-core machine an agent can really go
   // more than 1 s without publishing.)
-  ASSERT_EQ(healthy.wait(milliseconds(60000)), 0) << healthy.errors();
+  ASSERT_EQ(healthy.waitForExit(60.0), 0) << healthy.errors();
   for (const auto* list : {&alerts["active"], &alerts["recent_cleared"]}) {
     for (const auto& a : *list) {
       if (a["kind"] == "OFFLINE") continue;

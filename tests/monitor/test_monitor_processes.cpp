@@ -36,7 +36,7 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
       8, 14.0,
       {"stop:IGV02@3", "drift:IGV03:0.15@2", "evidence:IGV04,IGV05:t_+0001_+0000@2",
        "imu:IGV06:40@2", "outdated:IGV07:t_+0000_+0000@2", "leave:IGV08@2", "duplicate:IGV01@2"});
-  ASSERT_EQ(script.wait(milliseconds(90000)), 0) << script.errors();
+  ASSERT_EQ(script.waitForExit(90.0), 0) << script.errors();
   const auto report = nlohmann::json::parse(script.output());
   EXPECT_EQ(report["write_failures"], 0);
   // FleetStatus at 1 Hz, the last one with the whole fleet and its alerts.
@@ -84,7 +84,7 @@ TEST_F(MonitorProcesses, EveryScriptedFaultIsRaisedOverDdsAndOnTheDashboardFeed)
 
   EXPECT_NE(monitor.errors().find("published by two writers"), std::string::npos);
   monitor.signal(SIGTERM);
-  EXPECT_EQ(monitor.wait(milliseconds(10000)), 0) << monitor.errors();
+  EXPECT_EQ(monitor.waitForExit(10.0), 0) << monitor.errors();
 }
 
 TEST_F(MonitorProcesses, AHealthyFleetRaisesNothingButOfflineWhenItLeaves) {
@@ -93,7 +93,7 @@ TEST_F(MonitorProcesses, AHealthyFleetRaisesNothingButOfflineWhenItLeaves) {
   ASSERT_GT(startMapAndMonitor({"--offline-after", "3"}), 0) << monitor()->errors();
   auto& monitor = *this->monitor();
   auto& script = startScript(6, 8.0, {});
-  ASSERT_EQ(script.wait(milliseconds(60000)), 0) << script.errors();
+  ASSERT_EQ(script.waitForExit(60.0), 0) << script.errors();
   const auto report = nlohmann::json::parse(script.output());
   EXPECT_TRUE(report["alerts"].empty()) << report["alerts"].dump(1);
   EXPECT_GE(report["poses_written"].get<int>(), 6 * 8 * 20);

@@ -40,47 +40,31 @@ class AgentDdsProcesses : public ::testing::Test {
     ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
   }
 
-  void SetUp() override { domain_ = mst::testDomain(); }
-
   void TearDown() override {
-    for (auto& p : processes_) {
-      if (p->running()) {
-        shm_.merge(p->mappedShmFiles());
-        p->wait(milliseconds(0));  // kills what is left
-      }
-    }
-    processes_.clear();
+    processes_.stopAll();
     reader_.reset();
-    mst::removeShmFiles(shm_, domain_);
+    processes_.removeShmFiles();
   }
 
-  mst::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv) {
-    argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
-    processes_.push_back(std::make_unique<mst::ChildProcess>(argv, dir_.path() / (name + ".out"),
-                                                             dir_.path() / (name + ".err")));
-    return *processes_.back();
+  process::ChildProcess& startServer() {
+    return processes_.spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver",
+                                       "--tiles", (kFixture / "tiles").string(), "--log-level", "info"});
   }
 
-  mst::ChildProcess& startServer() {
-    return spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver", "--tiles",
-                            (kFixture / "tiles").string(), "--log-level", "info"});
-  }
-
-  mst::ChildProcess& startAgent(const std::string& vehicle, std::vector<std::string> extra) {
+  process::ChildProcess& startAgent(const std::string& vehicle, std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-agent",
                                   "live", "--vehicle", vehicle, "--log-level", "info"};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    return spawn(vehicle, argv);
+    return processes_.spawn(vehicle, argv);
   }
 
   std::string bag(const std::string& vehicle) const {
     return "bag:" + (kFixture / "d" / vehicle).string();
   }
 
-  int domain_ = 0;
+  int domain_ = mst::testDomain();
   mst::TempDir dir_{"agent_dds"};
-  std::vector<std::unique_ptr<mst::ChildProcess>> processes_;
-  std::set<std::string> shm_;
+  mst::DomainProcesses processes_{domain_, dir_.path()};
   std::unique_ptr<testing::FleetTestReader> reader_;
 };
 
@@ -102,7 +86,7 @@ TEST_F(AgentDdsProcesses, PublishesPoseHealthAndOdometryWithTilesFromTheServer) 
   const fs::path out = dir_.path() / "est.tum";
   auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--map-server", "dds", "--rate", "4",
                                      "--out", out.string()});
-  ASSERT_EQ(agent.wait(milliseconds(60000)), 0) << agent.errors();
+  ASSERT_EQ(agent.waitForExit(60.0), 0) << agent.errors();
   std::this_thread::sleep_for(milliseconds(300));  // the last samples in flight
 
   const auto poses = reader_->poses();
@@ -172,8 +156,8 @@ TEST_F(AgentDdsProcesses, TwoVehiclesOnOneDomainAreTwoInstances) {
   startServer();
   auto& one = startAgent("IGV01", {"--source", bag("IGV01"), "--rate", "4"});
   auto& two = startAgent("IGV02", {"--source", bag("IGV02"), "--rate", "4"});
-  ASSERT_EQ(one.wait(milliseconds(60000)), 0) << one.errors();
-  ASSERT_EQ(two.wait(milliseconds(60000)), 0) << two.errors();
+  ASSERT_EQ(one.waitForExit(60.0), 0) << one.errors();
+  ASSERT_EQ(two.waitForExit(60.0), 0) << two.errors();
   std::this_thread::sleep_for(milliseconds(300));
   std::map<std::string, std::vector<msg::VehiclePose>> by_vehicle;
   for (const auto& p : reader_->poses()) by_vehicle[p.vehicle_id()].push_back(p);
@@ -199,7 +183,7 @@ TEST_F(AgentDdsProcesses, SigintStopsCleanlyAndWritesTheTrajectory) {
                 "--rate", "1", "--out", out.string()});
   ASSERT_TRUE(reader_->waitForPoses(40, milliseconds(30000))) << agent.errors();
   agent.signal(SIGINT);
-  ASSERT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
+  ASSERT_EQ(agent.waitForExit(10.0), 0) << agent.errors();
   EXPECT_NE(agent.errors().find("stopped"), std::string::npos) << agent.errors();
   const Trajectory written = readTum(out.string());
   // About five 100 Hz poses per 20 Hz sample received.
@@ -223,7 +207,7 @@ TEST_F(AgentDdsProcesses, SilentAfterFaultStopsPublishingButKeepsRunning) {
   std::this_thread::sleep_for(milliseconds(1000));
   EXPECT_EQ(reader_->poses().size(), poses.size()) << "still publishing";
   agent.signal(SIGTERM);
-  EXPECT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
+  EXPECT_EQ(agent.waitForExit(10.0), 0) << agent.errors();
 }
 
 TEST_F(AgentDdsProcesses, SimulatorSourceInProcessTracksOnTheServersTiles) {
@@ -233,7 +217,7 @@ TEST_F(AgentDdsProcesses, SimulatorSourceInProcessTracksOnTheServersTiles) {
   auto& agent = startAgent(
       "IGV02", {"--source", "sim:seed=21,day_seed=7,vehicle=2,duration=8,imu_dropout=4:1",
                 "--map-server", "dds", "--rate", "0"});
-  ASSERT_EQ(agent.wait(milliseconds(60000)), 0) << agent.errors();
+  ASSERT_EQ(agent.waitForExit(60.0), 0) << agent.errors();
   std::this_thread::sleep_for(milliseconds(300));
   const auto poses = reader_->poses();
   ASSERT_GT(poses.size(), 120u) << agent.errors();
@@ -251,8 +235,8 @@ TEST_F(AgentDdsProcesses, ATileChangedOnTheServerReachesThePriorMapAndTheHealthR
   const fs::path tiles = dir_.path() / "tiles";
   fs::copy(kFixture / "tiles", tiles, fs::copy_options::recursive);
   reader_ = std::make_unique<testing::FleetTestReader>(domain_, "IGV01");
-  spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver", "--tiles",
-                   tiles.string(), "--poll-interval", "0.2", "--log-level", "info"});
+  processes_.spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver", "--tiles",
+                              tiles.string(), "--poll-interval", "0.2", "--log-level", "info"});
   auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--rate", "1"});
   ASSERT_TRUE(reader_->waitForPoses(20, milliseconds(30000))) << agent.errors();
   // The tile under the vehicle gets a new version (same planes, one point fewer).
@@ -282,20 +266,20 @@ TEST_F(AgentDdsProcesses, ATileChangedOnTheServerReachesThePriorMapAndTheHealthR
   EXPECT_EQ(reader_->health().back().state(), msg::HEALTH_TRACKING)
       << reader_->health().back().reason();
   agent.signal(SIGINT);
-  EXPECT_EQ(agent.wait(milliseconds(10000)), 0) << agent.errors();
+  EXPECT_EQ(agent.waitForExit(10.0), 0) << agent.errors();
 }
 
 TEST_F(AgentDdsProcesses, NoMapServerIsAClearErrorAndSigintEndsTheWait) {
   auto& agent = startAgent(
       "IGV01", {"--source", bag("IGV01"), "--map-server", "dds", "--start-timeout", "2"});
-  EXPECT_EQ(agent.wait(milliseconds(20000)), 1);
+  EXPECT_EQ(agent.waitForExit(20.0), 1);
   EXPECT_NE(agent.errors().find("no tile manifest within 2.0 s"), std::string::npos)
       << agent.errors();
   auto& waiting = startAgent(
       "IGV02", {"--source", bag("IGV02"), "--map-server", "dds", "--start-timeout", "60"});
   std::this_thread::sleep_for(milliseconds(1000));
   waiting.signal(SIGINT);
-  EXPECT_EQ(waiting.wait(milliseconds(3000)), 0) << waiting.errors();
+  EXPECT_EQ(waiting.waitForExit(3.0), 0) << waiting.errors();
   EXPECT_NE(waiting.errors().find("stopped before tracking"), std::string::npos)
       << waiting.errors();
 }
@@ -326,7 +310,7 @@ TEST_F(AgentDdsProcesses, ANeighbourTileThatNeverLoadsDoesNotKeepTheVehicleFromT
   const fs::path out = dir_.path() / "est.tum";
   auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--map-server", "dir:" + tiles.string(),
                                      "--start-timeout", "3", "--rate", "0", "--out", out.string()});
-  ASSERT_EQ(agent.wait(milliseconds(120000)), 0) << agent.errors();
+  ASSERT_EQ(agent.waitForExit(120.0), 0) << agent.errors();
   EXPECT_NE(agent.errors().find("starting with the tile under the vehicle"), std::string::npos) << agent.errors();
   EXPECT_GT(readTum(out.string()).size(), 100u);
 }

@@ -2,9 +2,10 @@
 // and linked to no DuLoc library receives a real duloc-agent's VehiclePose samples.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
 
 #include "map_service_support.hpp"
 
@@ -12,7 +13,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mst = duloc::map_service::testing;
-using std::chrono::milliseconds;
 
 const fs::path kFixture = DULOC_AGENT_DDS_FIXTURE;
 
@@ -20,30 +20,23 @@ TEST(AgentDdsWireContract, PlainFastddsgenSubscriberReceivesVehiclePose) {
   const std::string fixture = std::string(DULOC_AGENT_DDS_FIXTURE_SCRIPT) + " " +
                               DULOC_AGENT_DDS_BIN_DIR + " " + kFixture.string();
   ASSERT_EQ(std::system(fixture.c_str()), 0) << fixture;
-  const int domain = mst::testDomain();
   mst::TempDir dir("agent_dds_wire");
+  mst::DomainProcesses processes(mst::testDomain(), dir.path());  // appends "--domain N"
   const std::string bin = DULOC_AGENT_DDS_BIN_DIR;
-  auto subscriber = std::make_unique<mst::ChildProcess>(
-      std::vector<std::string>{WIRE_CONTRACT_SUBSCRIBER_BIN, "--domain", std::to_string(domain),
-                               "--vehicle", "IGV02", "--count", "60", "--timeout", "40"},
-      dir.path() / "subscriber.out", dir.path() / "subscriber.err");
-  auto agent = std::make_unique<mst::ChildProcess>(
-      std::vector<std::string>{bin + "/duloc-agent", "live", "--vehicle", "IGV02", "--source",
-                               "bag:" + (kFixture / "d" / "IGV02").string(), "--map-server",
-                               "dir:" + (kFixture / "tiles").string(), "--rate", "2", "--domain",
-                               std::to_string(domain)},
-      dir.path() / "agent.out", dir.path() / "agent.err");
-  const int code = subscriber->wait(milliseconds(45000));
-  std::set<std::string> shm = agent->mappedShmFiles();
-  agent->signal(SIGINT);
-  EXPECT_EQ(agent->wait(milliseconds(10000)), 0) << agent->errors();
-  EXPECT_EQ(code, 0) << subscriber->output() << subscriber->errors() << agent->errors();
-  EXPECT_NE(subscriber->output().find("received 60 valid, 0 invalid"), std::string::npos)
-      << subscriber->output();
-  EXPECT_NE(subscriber->output().find("type duloc::msg::VehiclePose"), std::string::npos);
-  agent.reset();
-  subscriber.reset();
-  mst::removeShmFiles(shm, domain);
+  auto& subscriber = processes.spawn(
+      "subscriber", {WIRE_CONTRACT_SUBSCRIBER_BIN, "--vehicle", "IGV02", "--count", "60", "--timeout", "40"});
+  auto& agent = processes.spawn(
+      "agent", {bin + "/duloc-agent", "live", "--vehicle", "IGV02", "--source",
+                "bag:" + (kFixture / "d" / "IGV02").string(), "--map-server",
+                "dir:" + (kFixture / "tiles").string(), "--rate", "2"});
+  const int code = subscriber.waitForExit(45.0);
+  processes.noteShmFiles(agent);
+  agent.signal(SIGINT);
+  EXPECT_EQ(agent.waitForExit(10.0), 0) << agent.errors();
+  EXPECT_EQ(code, 0) << subscriber.output() << subscriber.errors() << agent.errors();
+  EXPECT_NE(subscriber.output().find("received 60 valid, 0 invalid"), std::string::npos)
+      << subscriber.output();
+  EXPECT_NE(subscriber.output().find("type duloc::msg::VehiclePose"), std::string::npos);
 }
 
 }  // namespace

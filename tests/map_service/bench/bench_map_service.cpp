@@ -17,11 +17,13 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/common/statistics.hpp"
 #include "duloc/wire/domain.hpp"
 #include "map_service_support.hpp"
 
 namespace mst = duloc::map_service::testing;
+namespace process = duloc::process;
 using duloc::percentile;
 using Ms = std::chrono::milliseconds;
 
@@ -76,15 +78,15 @@ int main(int argc, char** argv) {
     if (!keep_store.empty()) return 0;
   }
   if (domain < 0) domain = mst::testDomain();
-  const auto shm_before = mst::listShmFiles();
-  std::vector<std::string> common{"--domain", std::to_string(domain)};
+  const auto run_start = std::chrono::system_clock::now();
+  mst::DomainProcesses processes(domain, work.path());  // appends "--domain N"
+  std::vector<std::string> common;
   if (!profiles.empty()) common.insert(common.end(), {"--profiles", profiles});
   std::vector<std::string> server_argv{DULOC_MAPSERVER_BIN, "--tiles", tiles_dir,
                                        "--stats-interval", "0"};
   server_argv.insert(server_argv.end(), common.begin(), common.end());
   if (no_preload) server_argv.push_back("--no-preload");
-  auto server = std::make_unique<mst::ChildProcess>(server_argv, work.path() / "server.out",
-                                                    work.path() / "server.err");
+  process::ChildProcess* server = &processes.spawn("server", server_argv);
   // Until the server is up (and has preloaded): the clients' cold start is what is measured.
   const auto up_deadline = std::chrono::steady_clock::now() + Ms(60000);
   while (server->errors().find("serving map") == std::string::npos &&
@@ -93,7 +95,7 @@ int main(int argc, char** argv) {
   }
   const auto rss_idle = mst::rssOf(server->pid());
 
-  std::vector<std::unique_ptr<mst::ChildProcess>> fetchers;
+  std::vector<process::ChildProcess*> fetchers;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < clients; ++i) {
     char id[16];
@@ -113,10 +115,9 @@ int main(int argc, char** argv) {
                                std::to_string(max_in_flight)};
     if (no_decode) a.push_back("--no-decode");
     a.insert(a.end(), common.begin(), common.end());
-    fetchers.push_back(std::make_unique<mst::ChildProcess>(
-        a, work.path() / (std::string(id) + ".out"), work.path() / (std::string(id) + ".err")));
+    fetchers.push_back(&processes.spawn(id, a));
   }
-  std::set<std::string> shm = server->mappedShmFiles();
+  processes.noteShmFiles(*server);
   // Every client has discovered the server and holds the manifest: start their fetches at once.
   const auto ready_deadline = std::chrono::steady_clock::now() + Ms(120000);
   for (auto& f : fetchers) {
@@ -138,7 +139,7 @@ int main(int argc, char** argv) {
   std::uint64_t retries = 0;
   std::uint64_t rejected = 0;
   for (auto& f : fetchers) {
-    const int rc = f->wait(Ms(120000));
+    const int rc = f->waitForExit(120.0);
     failed += rc == 0 ? 0 : 1;
     if (rc != 0) {
       const std::string err = f->errors();
@@ -163,12 +164,11 @@ int main(int argc, char** argv) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto rss = mst::rssOf(server->pid());
   server->signal(SIGINT);
-  server->wait(Ms(10000));
+  server->waitForExit(10.0);
+  processes.stopAll();
+  processes.removeShmFiles();
   // Also the files of clients that died without cleaning up: new since the start, mapped by none.
-  for (const auto& file : mst::listShmFiles()) {
-    if (shm_before.count(file) == 0 && !mst::isShmFileMapped(file)) shm.insert(file);
-  }
-  mst::removeShmFiles(shm, domain);
+  process::removeStaleDdsFiles(domain, run_start);
   nlohmann::json out{{"clients", clients},
                      {"tiles_per_client", count},
                      {"tile_mb", tile_mb},

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
                 .count());
       }
     }
-    if (script.wait(milliseconds(120000)) != 0) {
+    if (script.waitForExit(120.0) != 0) {
       std::cerr << "bench_monitor: fleet script failed\n" << script.errors();
       return 1;
     }
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       (e["kind"] == "step" ? drift_ms : offline_ms).push_back(e["latency_ms"].get<double>());
     }
     monitor.signal(SIGTERM);
-    monitor.wait(milliseconds(10000));
+    monitor.waitForExit(10.0);
     const nlohmann::json out = {{"vehicles", vehicles},
                                 {"duration_s", duration_s},
                                 {"poses_written", report["poses_written"]},
