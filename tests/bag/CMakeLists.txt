@@ -11,7 +11,7 @@ target_include_directories(test_bag PRIVATE ${PROJECT_SOURCE_DIR}/bag/src)
 # The command-line program, run as a process.
 duloc_add_test(test_bag_cli
   SOURCES test_bag_info_cli.cpp
-  LIBS duloc_bag)
+  LIBS duloc_bag duloc_process)
 target_compile_definitions(test_bag_cli PRIVATE DULOC_BAG_EXE="$<TARGET_FILE:duloc-bag>")
 add_dependencies(test_bag_cli duloc-bag)
 

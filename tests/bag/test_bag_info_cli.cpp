@@ -1,12 +1,11 @@
 // `duloc-bag info` run as a separate process: the ros2 bag info layout with the right counts,
 // and a non-zero exit with a clear message on a bad bag.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "bag_test_support.hpp"
 #include "duloc/bag/bag_info_format.hpp"
@@ -14,6 +13,7 @@
 #include "duloc/bag/message_definitions.hpp"
 #include "duloc/bag/ros_codecs.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
+#include "duloc/common/run_command.hpp"
 
 #ifndef DULOC_BAG_EXE
 #error "DULOC_BAG_EXE must name the duloc-bag executable"
@@ -24,22 +24,15 @@ namespace {
 
 using test::TempDir;
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr
-};
+using ProcessResult = process::CommandResult;
 
-ProcessResult runDulocBag(const std::string& arguments) {
-  const std::string command = std::string("TZ=UTC '") + DULOC_BAG_EXE + "' " + arguments + " 2>&1";
-  ProcessResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.output.append(buffer, got);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+/// duloc-bag with `arguments`, in UTC; its stdout and stderr in `out`.
+ProcessResult runDulocBag(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), DULOC_BAG_EXE);
+  process::CommandOptions options;
+  options.merge_stderr = true;
+  options.environment = {"TZ=UTC"};
+  return process::runCommand(arguments, options);
 }
 
 void writeBag(const std::string& dir) {
@@ -57,9 +50,9 @@ void writeBag(const std::string& dir) {
 TEST(DulocBagInfo, PrintsTheRos2BagInfoSummary) {
   TempDir temp;
   writeBag(temp.sub("IGV07"));
-  const ProcessResult result = runDulocBag("info '" + temp.sub("IGV07") + "'");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  const std::string& out = result.output;
+  const ProcessResult result = runDulocBag({"info", temp.sub("IGV07")});
+  ASSERT_EQ(result.exit_code, 0) << result.out;
+  const std::string& out = result.out;
   EXPECT_NE(out.find("Files:             IGV07_0.db3\n"), std::string::npos) << out;
   EXPECT_NE(out.find("Storage id:        sqlite3\n"), std::string::npos) << out;
   EXPECT_NE(out.find("ROS Distro:        jazzy\n"), std::string::npos) << out;
@@ -85,21 +78,21 @@ TEST(DulocBagInfo, FailsClearlyOnABadBag) {
   TempDir temp;
   writeBag(temp.sub("bad"));
   std::ofstream(temp.sub("bad/bad_0.db3"), std::ios::trunc) << "not a database at all, sorry";
-  const ProcessResult result = runDulocBag("info '" + temp.sub("bad") + "'");
+  const ProcessResult result = runDulocBag({"info", temp.sub("bad")});
   EXPECT_NE(result.exit_code, 0);
-  EXPECT_NE(result.output.find("bad_0.db3"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("not an SQLite database"), std::string::npos) << result.output;
-  const ProcessResult missing = runDulocBag("info '" + temp.sub("missing") + "'");
+  EXPECT_NE(result.out.find("bad_0.db3"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("not an SQLite database"), std::string::npos) << result.out;
+  const ProcessResult missing = runDulocBag({"info", temp.sub("missing")});
   EXPECT_NE(missing.exit_code, 0);
-  EXPECT_NE(missing.output.find("does not exist"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.out.find("does not exist"), std::string::npos) << missing.out;
 }
 
 TEST(DulocBagInfo, HelpAndUsageErrors) {
-  const ProcessResult help = runDulocBag("--help");
+  const ProcessResult help = runDulocBag({"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("info"), std::string::npos) << help.output;
-  EXPECT_NE(runDulocBag("").exit_code, 0);
-  EXPECT_NE(runDulocBag("info").exit_code, 0);
+  EXPECT_NE(help.out.find("info"), std::string::npos) << help.out;
+  EXPECT_NE(runDulocBag({}).exit_code, 0);
+  EXPECT_NE(runDulocBag({"info"}).exit_code, 0);
 }
 
 TEST(BagInfoFormat, ListsServiceEventTopicsAsServices) {

@@ -2,33 +2,22 @@
 // all, ends them with a non-zero exit and a message naming the key (or what to pass).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "config_test_files.hpp"
+#include "duloc/common/run_command.hpp"
 
 namespace duloc::config {
 namespace {
 
 using testing::ScratchDir;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr
-};
-
-Outcome runProgram(const std::string& command) {
-  Outcome outcome;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return outcome;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) outcome.output += buffer.data();
-  const int status = ::pclose(pipe);
-  outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
+/// `argv` run to its end; its stdout and stderr in `out`.
+process::CommandResult runProgram(const std::vector<std::string>& argv) {
+  process::CommandOptions options;
+  options.merge_stderr = true;
+  return process::runCommand(argv, options);
 }
 
 /// The sample vehicle.yaml without its IMU's rate_hz line.
@@ -43,63 +32,63 @@ std::string calibrationWithoutRate() {
 TEST(ConfigProcesses, AgentRefusesACalibrationWithAMissingKey) {
   ScratchDir dir;
   const std::string config = dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
-                                 dir.path().string() + " --out " + dir.file("est.tum") + " --config " + config);
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find(config + ": imu.rate_hz: missing required key"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_AGENT_BIN, "replay", "--bag", dir.path().string(), "--tiles", dir.path().string(),
+                               "--out", dir.file("est.tum"), "--config", config});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find(config + ": imu.rate_hz: missing required key"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, AgentReadsTheBagDirectorysCalibration) {
   ScratchDir dir;
   dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
-                                 dir.path().string() + " --out " + dir.file("est.tum"));
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_AGENT_BIN, "replay", "--bag", dir.path().string(), "--tiles", dir.path().string(),
+                               "--out", dir.file("est.tum")});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, LiveAgentRefusesACalibrationWithAMissingKey) {
   ScratchDir dir;
   dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " live --vehicle IGV01 --source bag:" + dir.path().string() +
-                                 " --map-server dir:" + dir.path().string());
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_AGENT_BIN, "live", "--vehicle", "IGV01", "--source", "bag:" + dir.path().string(),
+                               "--map-server", "dir:" + dir.path().string()});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("vehicle.yaml: imu.rate_hz: missing required key"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, AgentWithoutACalibrationSaysWhatToPass) {
   ScratchDir dir;
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
-                                 dir.path().string() + " --out " + dir.file("est.tum"));
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("no vehicle calibration: pass --config vehicle.yaml"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_AGENT_BIN, "replay", "--bag", dir.path().string(), "--tiles", dir.path().string(),
+                               "--out", dir.file("est.tum")});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("no vehicle calibration: pass --config vehicle.yaml"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, AgentRefusesAnUnknownEstimatorKey) {
   ScratchDir dir;
   const std::string estimator = dir.write("estimator.yaml", "update:\n  max_iteratons: 3\n");
-  const Outcome run = runProgram(std::string(DULOC_AGENT_BIN) + " replay --bag " + dir.path().string() + " --tiles " +
-                                 dir.path().string() + " --out " + dir.file("est.tum") + " --config " +
-                                 DULOC_SOURCE_DIR + "/deploy/config/vehicle.yaml --estimator-config " + estimator);
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find(estimator + ": update.max_iteratons: unknown key"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_AGENT_BIN, "replay", "--bag", dir.path().string(), "--tiles", dir.path().string(),
+                               "--out", dir.file("est.tum"), "--config",
+                               std::string(DULOC_SOURCE_DIR) + "/deploy/config/vehicle.yaml", "--estimator-config",
+                               estimator});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find(estimator + ": update.max_iteratons: unknown key"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, MapbuildRefusesACalibrationWithAMissingKey) {
   ScratchDir dir;
   const std::string config = dir.write("vehicle.yaml", calibrationWithoutRate());
-  const Outcome run = runProgram(std::string(DULOC_MAPBUILD_BIN) + " --survey " + dir.path().string() + " --out " +
-                                 dir.file("map.pcd") + " --config " + config);
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find(config + ": imu.rate_hz: missing required key"), std::string::npos) << run.output;
+  const auto run =
+      runProgram({DULOC_MAPBUILD_BIN, "--survey", dir.path().string(), "--out", dir.file("map.pcd"), "--config", config});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find(config + ": imu.rate_hz: missing required key"), std::string::npos) << run.out;
 }
 
 TEST(ConfigProcesses, MapbuildWithoutACalibrationSaysWhatToPass) {
   ScratchDir dir;
-  const Outcome run =
-      runProgram(std::string(DULOC_MAPBUILD_BIN) + " --survey " + dir.path().string() + " --out " + dir.file("map.pcd"));
-  EXPECT_NE(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("no vehicle calibration: pass --config vehicle.yaml"), std::string::npos) << run.output;
+  const auto run = runProgram({DULOC_MAPBUILD_BIN, "--survey", dir.path().string(), "--out", dir.file("map.pcd")});
+  EXPECT_NE(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("no vehicle calibration: pass --config vehicle.yaml"), std::string::npos) << run.out;
 }
 
 }  // namespace

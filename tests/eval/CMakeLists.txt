@@ -5,7 +5,7 @@ duloc_add_test(test_eval
   LIBS duloc_eval)
 
 duloc_add_test(test_eval_cli SOURCES test_eval_cli.cpp
-               LIBS duloc_trajectory_io nlohmann_json::nlohmann_json)
+               LIBS duloc_trajectory_io duloc_process nlohmann_json::nlohmann_json)
 target_include_directories(test_eval_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_eval_cli PRIVATE DULOC_EVAL_BIN="$<TARGET_FILE:duloc-eval>")
 add_dependencies(test_eval_cli duloc-eval)

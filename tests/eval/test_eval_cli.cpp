@@ -1,15 +1,15 @@
 // duloc-eval as a program: JSON output, exit status and messages on bad input.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "duloc/common/run_command.hpp"
 #include "duloc/common/tum.hpp"
 #include "eval_fixtures.hpp"
 
@@ -18,11 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using RunResult = process::CommandResult;
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path);
@@ -55,19 +51,15 @@ class EvalCli : public ::testing::Test {
              }));
   }
 
-  RunResult run(const std::string& arguments) const {
-    const std::string command = std::string(DULOC_EVAL_BIN) + " " + arguments + " >" +
-                                path("stdout.txt") + " 2>" + path("stderr.txt");
-    const int status = std::system(command.c_str());
-    RunResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = readText(path("stdout.txt"));
-    result.err = readText(path("stderr.txt"));
-    return result;
+  static RunResult run(std::vector<std::string> arguments) {
+    arguments.insert(arguments.begin(), DULOC_EVAL_BIN);
+    return process::runCommand(arguments);
   }
 
-  std::string standardArguments() const {
-    return "--gt " + path("gt.tum") + " --est " + path("est.tum") + " --json " + path("out.json");
+  std::vector<std::string> standardArguments(const std::vector<std::string>& more = {}) const {
+    std::vector<std::string> arguments{"--gt", path("gt.tum"), "--est", path("est.tum"), "--json", path("out.json")};
+    arguments.insert(arguments.end(), more.begin(), more.end());
+    return arguments;
   }
 
   nlohmann::json readJson() const { return nlohmann::json::parse(readText(path("out.json"))); }
@@ -77,7 +69,7 @@ class EvalCli : public ::testing::Test {
 };
 
 TEST_F(EvalCli, HelpListsOptions) {
-  const RunResult result = run("--help");
+  const RunResult result = run({"--help"});
   EXPECT_EQ(result.exit_code, 0);
   for (const char* option : {"--gt", "--est", "--json", "--align", "--max-dt"}) {
     EXPECT_NE(result.out.find(option), std::string::npos) << option;
@@ -111,7 +103,7 @@ TEST_F(EvalCli, AlignRemovesMapOffset) {
   writeOffsetEstimate(Eigen::Vector3d(2.0, -1.0, 0.0));
   ASSERT_EQ(run(standardArguments()).exit_code, 0);
   EXPECT_NEAR(readJson()["ate_mean_m"].get<double>(), std::sqrt(5.0), 2e-6);
-  const RunResult result = run(standardArguments() + " --align");
+  const RunResult result = run(standardArguments({"--align"}));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = readJson();
   EXPECT_LT(json["ate_max_m"].get<double>(), 2e-6);
@@ -121,7 +113,7 @@ TEST_F(EvalCli, AlignRemovesMapOffset) {
 
 TEST_F(EvalCli, MissingFileIsNamed) {
   const RunResult result =
-      run("--gt " + path("gt.tum") + " --est " + path("none.tum") + " --json " + path("out.json"));
+      run({"--gt", path("gt.tum"), "--est", path("none.tum"), "--json", path("out.json")});
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find(path("none.tum")), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(path("out.json")));
@@ -147,14 +139,14 @@ TEST_F(EvalCli, NoOverlapIsAnError) {
 }
 
 TEST_F(EvalCli, MissingRequiredOptionIsAnError) {
-  const RunResult result = run("--gt " + path("gt.tum") + " --json " + path("out.json"));
+  const RunResult result = run({"--gt", path("gt.tum"), "--json", path("out.json")});
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("--est"), std::string::npos) << result.err;
 }
 
 TEST_F(EvalCli, NegativeMaxDtIsNamed) {
   writeOffsetEstimate(Eigen::Vector3d::Zero());
-  const RunResult result = run(standardArguments() + " --max-dt -1");
+  const RunResult result = run(standardArguments({"--max-dt", "-1"}));
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("max_dt_s"), std::string::npos) << result.err;
 }
@@ -163,7 +155,7 @@ TEST_F(EvalCli, UnwritableJsonIsNamed) {
   writeOffsetEstimate(Eigen::Vector3d::Zero());
   const std::string bad = path("no_such_dir") + "/out.json";
   const RunResult result =
-      run("--gt " + path("gt.tum") + " --est " + path("est.tum") + " --json " + bad);
+      run({"--gt", path("gt.tum"), "--est", path("est.tum"), "--json", bad});
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find(bad), std::string::npos) << result.err;
 }

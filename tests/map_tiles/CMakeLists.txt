@@ -9,7 +9,7 @@ target_include_directories(test_map_tiles PRIVATE ${PROJECT_SOURCE_DIR}/map_tile
 
 duloc_add_test(test_map_tiles_cli
   SOURCES test_tiler_cli.cpp
-  LIBS duloc_map_tiles nlohmann_json::nlohmann_json Eigen3::Eigen)
+  LIBS duloc_map_tiles duloc_process nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_map_tiles_cli PRIVATE DULOC_TILER_EXE="$<TARGET_FILE:duloc-tiler>")
 add_dependencies(test_map_tiles_cli duloc-tiler)
 

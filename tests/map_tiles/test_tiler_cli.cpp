@@ -1,12 +1,13 @@
 // duloc-tiler run as a process: a PCD map becomes a verified store; corrupted tiles make
 // --verify exit non-zero naming each of them; re-tiling a changed map bumps only its tiles.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
+#include "duloc/common/run_command.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 #include "tiles_test_support.hpp"
 
@@ -19,31 +20,19 @@ namespace {
 
 using test::TempDir;
 
-struct ProcessResult {
-  int exit_code = -1;
-  std::string out;  ///< stdout only (stderr carries logs and progress)
-};
+using ProcessResult = process::CommandResult;  ///< `out`: its report (stderr: logs and progress)
 
-ProcessResult runTiler(const std::string& arguments) {
-  const std::string command =
-      std::string("'") + DULOC_TILER_EXE + "' " + arguments + " 2>/dev/null";
-  ProcessResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) result.out.append(buffer, got);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+ProcessResult runTiler(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), DULOC_TILER_EXE);
+  return process::runCommand(arguments);
 }
 
 TEST(DulocTiler, TilesAPcdMapAndVerifiesIt) {
   TempDir temp;
   const std::vector<TilePoint> points = test::groundMap(-40.0, 60.0, -20.0, 30.0, 3.0, 1);
   test::writePcd(temp.sub("map.pcd"), points);
-  const ProcessResult r = runTiler("--map " + temp.sub("map.pcd") + " --out " + temp.sub("tiles") +
-                                   " --tile-size 50 --map-id yard --voxel 1.0");
+  const ProcessResult r = runTiler({"--map", temp.sub("map.pcd"), "--out", temp.sub("tiles"), "--tile-size", "50",
+                                    "--map-id", "yard", "--voxel", "1.0"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report.at("points_in").get<std::size_t>(), points.size());
@@ -55,7 +44,7 @@ TEST(DulocTiler, TilesAPcdMapAndVerifiesIt) {
   for (const ManifestEntry& e : store.manifest().tiles) total += store.readTile(e.id).points.size();
   EXPECT_EQ(total, points.size());
 
-  const ProcessResult v = runTiler("--verify " + temp.sub("tiles"));
+  const ProcessResult v = runTiler({"--verify", temp.sub("tiles")});
   EXPECT_EQ(v.exit_code, 0) << v.out;
   EXPECT_NE(v.out.find("0 bad"), std::string::npos) << v.out;
 }
@@ -72,7 +61,7 @@ TEST(DulocTiler, ReadsAsciiPcdWithOtherFieldsAndNoIntensity) {
     }
   }
   const ProcessResult r =
-      runTiler("--map " + temp.sub("ascii.pcd") + " --out " + temp.sub("tiles") + " --tile-size 2");
+      runTiler({"--map", temp.sub("ascii.pcd"), "--out", temp.sub("tiles"), "--tile-size", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const TileStore store = TileStore::open(temp.sub("tiles"));
   EXPECT_EQ(store.manifest().map_id, "ascii");  // from the file name
@@ -92,7 +81,7 @@ TEST(DulocTiler, ReadsAsciiPcdWithOtherFieldsAndNoIntensity) {
 TEST(DulocTiler, VerifyExitsNonZeroNamingEachBadTile) {
   TempDir temp;
   test::writePcd(temp.sub("map.pcd"), test::groundMap(0.0, 150.0, 0.0, 50.0, 1.0, 2));
-  ASSERT_EQ(runTiler("--map " + temp.sub("map.pcd") + " --out " + temp.sub("tiles")).exit_code, 0);
+  ASSERT_EQ(runTiler({"--map", temp.sub("map.pcd"), "--out", temp.sub("tiles")}).exit_code, 0);
   const TileStore store = TileStore::open(temp.sub("tiles"));
   ASSERT_EQ(store.manifest().tiles.size(), 3u);
   const ManifestEntry& a = store.manifest().tiles[0];
@@ -104,7 +93,7 @@ TEST(DulocTiler, VerifyExitsNonZeroNamingEachBadTile) {
   bytes.resize(200);
   test::writeAll(store.pathOf(c), bytes);
 
-  const ProcessResult v = runTiler("--verify " + temp.sub("tiles"));
+  const ProcessResult v = runTiler({"--verify", temp.sub("tiles")});
   EXPECT_EQ(v.exit_code, 1) << v.out;
   EXPECT_NE(v.out.find("BAD " + a.name), std::string::npos) << v.out;
   EXPECT_NE(v.out.find("BAD " + c.name), std::string::npos) << v.out;
@@ -117,13 +106,13 @@ TEST(DulocTiler, RetilingAChangedMapBumpsOnlyItsTiles) {
   std::vector<TilePoint> points = test::groundMap(0.0, 100.0, 0.0, 50.0, 1.0, 3);
   test::writePcd(temp.sub("day1.pcd"), points);
   ASSERT_EQ(
-      runTiler("--map " + temp.sub("day1.pcd") + " --out " + temp.sub("tiles") + " --map-id yard")
+      runTiler({"--map", temp.sub("day1.pcd"), "--out", temp.sub("tiles"), "--map-id", "yard"})
           .exit_code,
       0);
   for (int i = 0; i < 50; ++i)
     points.push_back({70.0f, 20.0f + 0.1f * static_cast<float>(i), 3.0f, 0.0f});
   test::writePcd(temp.sub("day2.pcd"), points);
-  const ProcessResult r = runTiler("--map " + temp.sub("day2.pcd") + " --out " + temp.sub("tiles"));
+  const ProcessResult r = runTiler({"--map", temp.sub("day2.pcd"), "--out", temp.sub("tiles")});
   ASSERT_EQ(r.exit_code, 0) << r.out;  // map id taken from the existing store
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report.at("tiles_written").get<int>(), 1);
@@ -137,18 +126,18 @@ TEST(DulocTiler, RetilingAChangedMapBumpsOnlyItsTiles) {
 TEST(DulocTiler, BadInputGivesAnErrorNotACrash) {
   TempDir temp;
   test::writeAll(temp.path() / "junk.pcd", {'n', 'o', 't', ' ', 'p', 'c', 'd'});
-  EXPECT_EQ(runTiler("--map " + temp.sub("junk.pcd") + " --out " + temp.sub("tiles")).exit_code, 2);
-  EXPECT_NE(runTiler("--map " + temp.sub("missing.pcd") + " --out " + temp.sub("t")).exit_code, 0);
+  EXPECT_EQ(runTiler({"--map", temp.sub("junk.pcd"), "--out", temp.sub("tiles")}).exit_code, 2);
+  EXPECT_NE(runTiler({"--map", temp.sub("missing.pcd"), "--out", temp.sub("t")}).exit_code, 0);
   test::writePcd(temp.sub("cut.pcd"), test::groundMap(0.0, 10.0, 0.0, 10.0, 5.0, 4));
   std::filesystem::resize_file(temp.path() / "cut.pcd",
                                std::filesystem::file_size(temp.path() / "cut.pcd") - 100);
-  EXPECT_EQ(runTiler("--map " + temp.sub("cut.pcd") + " --out " + temp.sub("tiles")).exit_code, 2);
+  EXPECT_EQ(runTiler({"--map", temp.sub("cut.pcd"), "--out", temp.sub("tiles")}).exit_code, 2);
   test::writePcd(temp.sub("none.pcd"), {});
-  EXPECT_EQ(runTiler("--map " + temp.sub("none.pcd") + " --out " + temp.sub("tiles")).exit_code, 2);
+  EXPECT_EQ(runTiler({"--map", temp.sub("none.pcd"), "--out", temp.sub("tiles")}).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(temp.path() / "tiles" / kManifestFileName));
-  EXPECT_EQ(runTiler("").exit_code, 2);
+  EXPECT_EQ(runTiler({}).exit_code, 2);
   std::filesystem::create_directories(temp.path() / "empty");
-  EXPECT_EQ(runTiler("--verify " + temp.sub("empty")).exit_code, 2);  // no manifest
+  EXPECT_EQ(runTiler({"--verify", temp.sub("empty")}).exit_code, 2);  // no manifest
 }
 
 }  // namespace

@@ -3,15 +3,17 @@
 
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "duloc/bag/bag_reader.hpp"
+#include "duloc/common/run_command.hpp"
 #include "duloc/common/tum.hpp"
 
 namespace {
@@ -28,16 +30,14 @@ class DulocSimCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  int run(const std::string& arguments, std::string* output = nullptr) const {
-    const fs::path log = dir_.string() + ".log";
-    const std::string command = std::string(DULOC_SIM_BIN) + " " + arguments + " >" + log.string() + " 2>&1";
-    const int status = std::system(command.c_str());
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (output) *output = text.str();
-    fs::remove(log);
-    return WEXITSTATUS(status);
+  /// duloc-sim's exit code; its stdout and stderr in `output`.
+  static int run(std::vector<std::string> arguments, std::string* output = nullptr) {
+    arguments.insert(arguments.begin(), DULOC_SIM_BIN);
+    duloc::process::CommandOptions options;
+    options.merge_stderr = true;
+    const duloc::process::CommandResult result = duloc::process::runCommand(arguments, options);
+    if (output) *output = result.out;
+    return result.exit_code;
   }
 
   fs::path dir_;
@@ -52,8 +52,9 @@ std::map<std::string, std::uint64_t> countTopics(const fs::path& bag) {
 
 TEST_F(DulocSimCli, DriveWritesOneBagPerVehicleAndTheWorld) {
   std::string output;
-  ASSERT_EQ(run("drive --world yard --seed 2 --vehicles 2 --duration 3 --changed 0.25 --dynamic 2 "
-                "--imu-dropout 1:0.5 --out " + dir_.string() + " --stats " + (dir_ / "stats.json").string(),
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "2", "--vehicles", "2", "--duration", "3", "--changed", "0.25",
+                 "--dynamic", "2", "--imu-dropout", "1:0.5", "--out", dir_.string(), "--stats",
+                 (dir_ / "stats.json").string()},
                 &output), 0) << output;
   for (const char* vehicle : {"IGV01", "IGV02"}) {
     const fs::path bag = dir_ / vehicle;
@@ -85,8 +86,10 @@ TEST_F(DulocSimCli, DriveWritesOneBagPerVehicleAndTheWorld) {
 }
 
 TEST_F(DulocSimCli, SameSeedSameGroundTruthAndWorld) {
-  ASSERT_EQ(run("drive --world yard --seed 9 --duration 2 --no-compress --out " + (dir_ / "a").string()), 0);
-  ASSERT_EQ(run("drive --world yard --seed 9 --duration 2 --no-compress --out " + (dir_ / "b").string()), 0);
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress", "--out",
+                 (dir_ / "a").string()}), 0);
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress", "--out",
+                 (dir_ / "b").string()}), 0);
   auto read = [](const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
@@ -105,7 +108,8 @@ TEST_F(DulocSimCli, SameSeedSameGroundTruthAndWorld) {
 }
 
 TEST_F(DulocSimCli, SurveyKeepsFewerSweeps) {
-  ASSERT_EQ(run("survey --world yard --seed 2 --duration 4 --sweep-rate 2 --out " + dir_.string()), 0);
+  ASSERT_EQ(run({"survey", "--world", "yard", "--seed", "2", "--duration", "4", "--sweep-rate", "2", "--out",
+                 dir_.string()}), 0);
   const auto counts = countTopics(dir_ / "survey");
   EXPECT_EQ(counts.at("/lidar/front_left/points"), 8u);
   EXPECT_EQ(counts.at("/lidar/rear_right/points"), 8u);
@@ -115,15 +119,15 @@ TEST_F(DulocSimCli, SurveyKeepsFewerSweeps) {
 
 TEST_F(DulocSimCli, BadInputGetsAClearError) {
   std::string output;
-  EXPECT_NE(run("drive --world yard --changed 1.5 --out " + dir_.string(), &output), 0);
+  EXPECT_NE(run({"drive", "--world", "yard", "--changed", "1.5", "--out", dir_.string()}, &output), 0);
   EXPECT_NE(output.find("changed"), std::string::npos) << output;
-  EXPECT_NE(run("drive --world moon --out " + dir_.string(), &output), 0);
-  EXPECT_NE(run("drive --world yard --imu-dropout 5 --out " + dir_.string(), &output), 0);
+  EXPECT_NE(run({"drive", "--world", "moon", "--out", dir_.string()}, &output), 0);
+  EXPECT_NE(run({"drive", "--world", "yard", "--imu-dropout", "5", "--out", dir_.string()}, &output), 0);
   EXPECT_NE(output.find("START:DURATION"), std::string::npos) << output;
-  ASSERT_EQ(run("drive --world yard --duration 0.5 --out " + dir_.string()), 0);
-  EXPECT_NE(run("drive --world yard --duration 0.5 --out " + dir_.string(), &output), 0);
+  ASSERT_EQ(run({"drive", "--world", "yard", "--duration", "0.5", "--out", dir_.string()}), 0);
+  EXPECT_NE(run({"drive", "--world", "yard", "--duration", "0.5", "--out", dir_.string()}, &output), 0);
   EXPECT_NE(output.find("exists"), std::string::npos) << output;
-  EXPECT_EQ(run("--help", &output), 0);
+  EXPECT_EQ(run({"--help"}, &output), 0);
   EXPECT_NE(output.find("survey"), std::string::npos);
 }
 
