@@ -22,5 +22,5 @@ duloc_add_library(duloc_bag SOURCES
   src/tf_calibration.cpp
   src/zstd_codec.cpp
   PUBLIC duloc_common
-  PRIVATE duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+  PRIVATE duloc_files duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
 

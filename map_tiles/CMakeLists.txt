@@ -23,7 +23,7 @@ duloc_add_library(duloc_map_tiles SOURCES
   src/tile_partition.cpp
   src/tile_store.cpp
   src/tiler.cpp
-  PUBLIC duloc_common duloc_core
+  PUBLIC duloc_common duloc_core duloc_files
   PRIVATE OpenSSL::Crypto PkgConfig::ZSTD nlohmann_json::nlohmann_json CGAL::CGAL
           CGAL::Eigen3_support)
 
