@@ -7,11 +7,12 @@
 
 namespace duloc::agent_app {
 
-VehicleCalibration readCalibrationFile(const std::string& given, const std::string& bag_dir, const Logger& logger) {
+VehicleCalibration readCalibrationFile(const std::string& given, const std::string& bag_dir,
+                                       const Logger& logger) {
   const std::string path = config::vehicleCalibrationPath(given, bag_dir, "--config");
   VehicleCalibration calibration = config::readVehicleCalibration(path);
-  logger.info("calibration {}: vehicle '{}', {} LiDAR heads, IMU at {:.0f} Hz", path, calibration.vehicle_id,
-              calibration.heads.size(), calibration.imu.rate_hz);
+  logger.info("calibration {}: vehicle '{}', {} LiDAR heads, IMU at {:.0f} Hz", path,
+              calibration.vehicle_id, calibration.heads.size(), calibration.imu.rate_hz);
   return calibration;
 }
 

@@ -11,7 +11,8 @@
 namespace duloc::agent_app {
 
 /// `given`, else `bag_dir`/vehicle.yaml; throws config::ConfigError saying what to pass.
-VehicleCalibration readCalibrationFile(const std::string& given, const std::string& bag_dir, const Logger& logger);
+VehicleCalibration readCalibrationFile(const std::string& given, const std::string& bag_dir,
+                                       const Logger& logger);
 
 /// estimator.yaml at `path`, or the built-in defaults when it is empty.
 core::EstimatorParams readEstimatorFile(const std::string& path, const Logger& logger);

@@ -12,6 +12,7 @@ namespace duloc::agent_app {
 /// Writes `stamp_ns,cell_m,ix,iy,points,unexplained,unoccupied` rows (cell (ix, iy) spans
 /// [ix * cell_m, (ix + 1) * cell_m) in map x, likewise y; core::ChangeEvidence's counts). Throws
 /// naming the file when it cannot.
-void writeEvidenceCsv(const std::string& path, const std::vector<core::SweepReport>& reports, double cell_m);
+void writeEvidenceCsv(const std::string& path, const std::vector<core::SweepReport>& reports,
+                      double cell_m);
 
 }  // namespace duloc::agent_app

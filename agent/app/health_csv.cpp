@@ -18,7 +18,8 @@ void writeHealthCsv(const std::string& path, const std::vector<localization::Pos
   if (!out) throw std::runtime_error("cannot open '" + path + "' for the per-pose health");
   out << "stamp_ns,state,sigma_h_m,sigma_v_m\n";
   for (const localization::PoseHealth& row : rows) {
-    out << fmt::format("{},{},{:.4f},{:.4f}\n", row.stamp, toCsvName(row.state), row.sigma_h_m, row.sigma_v_m);
+    out << fmt::format("{},{},{:.4f},{:.4f}\n", row.stamp, toCsvName(row.state), row.sigma_h_m,
+                       row.sigma_v_m);
   }
   out.flush();
   if (!out) throw std::runtime_error("cannot write '" + path + "'");

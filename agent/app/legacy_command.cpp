@@ -2,7 +2,6 @@
 #include "legacy_command.hpp"
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <string>
 
@@ -29,7 +28,8 @@ bool isLegacyCall(int argc, const char* const* argv) {
 
 int runLegacyCall(int argc, char** argv) {
   CLI::App app{
-      "duloc-agent (deprecated flag-only form: call 'duloc-agent replay' or 'duloc-agent live'). Offline: "
+      "duloc-agent (deprecated flag-only form: call 'duloc-agent replay' or 'duloc-agent live'). "
+      "Offline: "
       "--bag --tiles --out; live: --vehicle --source"};
   ReplayOptions replay;
   LiveOptions live;
@@ -40,7 +40,8 @@ int runLegacyCall(int argc, char** argv) {
   if (app.get_option("--source")->count() > 0) {
     printDeprecation("'duloc-agent live ...'");
     if (!replay.health_out.empty()) {
-      std::cerr << "duloc-agent: --health-out is for the offline form (--bag); the live agent publishes its health\n";
+      std::cerr << "duloc-agent: --health-out is for the offline form (--bag); the live agent "
+                   "publishes its health\n";
       return 2;
     }
     live.shared = replay.shared;

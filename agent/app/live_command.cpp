@@ -6,7 +6,6 @@
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 #include <stdexcept>
 #include <thread>
@@ -99,22 +98,31 @@ agent::RunEndSink statsWriter(const LiveOptions& options) {
 }  // namespace
 
 void addLiveOptions(CLI::App& command, LiveOptions& options) {
-  command.add_option("--vehicle", options.vehicle, "vehicle id (DDS key, rt/duloc/<id>/odom)")->capture_default_str();
-  command.add_option("--source", options.source, "bag:DIR (replayed at --rate) or sim:KEY=VALUE,...");
-  command.add_option("--map-server", options.map_server, "dds (the tile service) or dir:TILES")->capture_default_str();
-  command.add_option("--domain", options.domain, "DDS domain " + duloc::wire::domainRangeText())->capture_default_str();
-  command.add_option("--rate", options.rate, "replay speed (2: twice real time, 0: as fast as possible)")
+  command.add_option("--vehicle", options.vehicle, "vehicle id (DDS key, rt/duloc/<id>/odom)")
+      ->capture_default_str();
+  command.add_option("--source", options.source,
+                     "bag:DIR (replayed at --rate) or sim:KEY=VALUE,...");
+  command.add_option("--map-server", options.map_server, "dds (the tile service) or dir:TILES")
+      ->capture_default_str();
+  command.add_option("--domain", options.domain, "DDS domain " + duloc::wire::domainRangeText())
+      ->capture_default_str();
+  command
+      .add_option("--rate", options.rate,
+                  "replay speed (2: twice real time, 0: as fast as possible)")
       ->capture_default_str();
   command.add_option("--profiles", options.profiles,
                      "Fast DDS XML profiles (default: deploy/fastdds/duloc_profiles.xml)");
   command.add_option("--fault", options.faults, "extrinsic-yaw:DEG or silent-after:S (repeatable)");
-  command.add_option("--start-timeout", options.start_timeout_s, "[s] for the manifest and the start tiles")
+  command
+      .add_option("--start-timeout", options.start_timeout_s,
+                  "[s] for the manifest and the start tiles")
       ->capture_default_str();
 }
 
 CLI::App* addLiveCommand(CLI::App& app, LiveOptions& options) {
-  CLI::App* command = app.add_subcommand(
-      "live", "on the fleet topics: --vehicle --source, tiles over DDS (or dir:TILES), pose and health published");
+  CLI::App* command = app.add_subcommand("live",
+                                         "on the fleet topics: --vehicle --source, tiles over DDS "
+                                         "(or dir:TILES), pose and health published");
   addLiveOptions(*command, options);
   addSharedOptions(*command, options.shared);
   command->get_option("--source")->required();

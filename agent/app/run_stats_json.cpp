@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "duloc/common/statistics.hpp"
 #include "health_csv.hpp"
@@ -28,8 +27,9 @@ double peakRssMb() {
 std::map<std::string, std::size_t> poseStates(const std::vector<localization::PoseHealth>& rows) {
   using core::HealthState;
   std::map<std::string, std::size_t> counts;
-  for (const HealthState state : {HealthState::kInitializing, HealthState::kTracking, HealthState::kDegraded,
-                                  HealthState::kCvFallback, HealthState::kLost}) {
+  for (const HealthState state :
+       {HealthState::kInitializing, HealthState::kTracking, HealthState::kDegraded,
+        HealthState::kCvFallback, HealthState::kLost}) {
     counts[toCsvName(state)] = 0;
   }
   for (const auto& row : rows) ++counts[toCsvName(row.state)];
@@ -39,11 +39,12 @@ std::map<std::string, std::size_t> poseStates(const std::vector<localization::Po
 nlohmann::json headCalibration(const core::Estimator& estimator) {
   nlohmann::json heads = nlohmann::json::array();
   for (const auto& head : estimator.headCorrections()) {
-    heads.push_back({{"rotation_rad", {head.rotation.x(), head.rotation.y(), head.rotation.z()}},
-                     {"translation_m", {head.translation.x(), head.translation.y(), head.translation.z()}},
-                     {"sigma", std::vector<double>(head.sigma.data(), head.sigma.data() + 6)},
-                     {"steps", head.steps},
-                     {"rejected", head.rejected}});
+    heads.push_back(
+        {{"rotation_rad", {head.rotation.x(), head.rotation.y(), head.rotation.z()}},
+         {"translation_m", {head.translation.x(), head.translation.y(), head.translation.z()}},
+         {"sigma", std::vector<double>(head.sigma.data(), head.sigma.data() + 6)},
+         {"steps", head.steps},
+         {"rejected", head.rejected}});
   }
   return heads;
 }
@@ -66,7 +67,8 @@ nlohmann::json commonStats(const localization::LocalizationRun& run) {
           {"sweeps_skipped", counters.sweeps_skipped}};
 }
 
-void addReplayStats(nlohmann::json& json, const localization::LocalizationRun& run, const ReplayStats& replay) {
+void addReplayStats(nlohmann::json& json, const localization::LocalizationRun& run,
+                    const ReplayStats& replay) {
   const auto& summary = run.summary();
   const auto& counters = run.estimator().counters();
   double prior = 0.0;
@@ -112,7 +114,8 @@ void addLiveStats(nlohmann::json& json, const LiveStats& live) {
 
 }  // namespace
 
-void writeRunStats(const std::string& path, const localization::LocalizationRun& run, const CommandStats& command) {
+void writeRunStats(const std::string& path, const localization::LocalizationRun& run,
+                   const CommandStats& command) {
   nlohmann::json json = commonStats(run);
   if (const auto* replay = std::get_if<ReplayStats>(&command)) {
     addReplayStats(json, run, *replay);

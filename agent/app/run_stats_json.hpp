@@ -18,13 +18,13 @@ struct ReplayStats {
 /// What only `duloc-agent live` adds: the run as a member of the fleet.
 struct LiveStats {
   std::string vehicle_id;
-  std::uint64_t poses_published = 0;   ///< VehiclePose samples (20 Hz)
-  std::uint64_t health_published = 0;  ///< VehicleHealth samples (1 Hz)
+  std::uint64_t poses_published = 0;      ///< VehiclePose samples (20 Hz)
+  std::uint64_t health_published = 0;     ///< VehicleHealth samples (1 Hz)
   std::uint64_t suppressed_by_fault = 0;  ///< samples the silent-after fault held back
   std::uint64_t map_checks = 0;
-  double map_check_ms_median = 0.0;  ///< [ms]
-  std::string final_state;           ///< the health state at the end (TRACKING, ...)
-  std::string final_reason;          ///< why it is not TRACKING; "" when it is
+  double map_check_ms_median = 0.0;    ///< [ms]
+  std::string final_state;             ///< the health state at the end (TRACKING, ...)
+  std::string final_reason;            ///< why it is not TRACKING; "" when it is
   std::uint64_t manifest_version = 0;  ///< of the tile manifest in force at the end
   std::uint64_t tiles_loaded = 0;
   std::uint64_t tile_requests = 0;
@@ -44,6 +44,7 @@ using CommandStats = std::variant<ReplayStats, LiveStats>;
 ///   imu_late_used, cv_sweeps, head_calibration;
 /// - live only: vehicle_id, poses_published, health_published, suppressed_by_fault, map_checks,
 ///   map_check_ms_median, final_state, final_reason, manifest_version, tiles_loaded, tile_requests.
-void writeRunStats(const std::string& path, const localization::LocalizationRun& run, const CommandStats& command);
+void writeRunStats(const std::string& path, const localization::LocalizationRun& run,
+                   const CommandStats& command);
 
 }  // namespace duloc::agent_app

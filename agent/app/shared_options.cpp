@@ -12,17 +12,21 @@ void addSharedOptions(CLI::App& command, SharedOptions& options) {
       .add_option("--mode", options.mode,
                   "dual (prior + local map), lio (local map only), map (prior map only) [default: "
                   "estimator.yaml's, else dual]")
-      ->check(CLI::IsMember({core::toString(core::MatchMode::kDual), core::toString(core::MatchMode::kLio),
+      ->check(CLI::IsMember({core::toString(core::MatchMode::kDual),
+                             core::toString(core::MatchMode::kLio),
                              core::toString(core::MatchMode::kMap)}));
-  command.add_option("--config", options.config,
-                     "vehicle.yaml: the vehicle's calibration [default: vehicle.yaml in the --bag or --source "
-                     "bag: directory; the simulator's nominal one with --source sim:]");
-  command.add_option("--estimator-config", options.estimator_config,
-                     "estimator.yaml: estimator settings [default: the built-in ones]; --mode (and replay's "
-                     "--point-budget and --evidence-cell) override it");
+  command.add_option(
+      "--config", options.config,
+      "vehicle.yaml: the vehicle's calibration [default: vehicle.yaml in the --bag or --source "
+      "bag: directory; the simulator's nominal one with --source sim:]");
+  command.add_option(
+      "--estimator-config", options.estimator_config,
+      "estimator.yaml: estimator settings [default: the built-in ones]; --mode (and replay's "
+      "--point-budget and --evidence-cell) override it");
   command.add_option("--out", options.out, "estimated T_map_imu at 100 Hz (TUM)");
   command.add_option("--stats", options.stats, "run statistics (JSON)");
-  command.add_option("--log-level", options.log_level, "debug, info, warn or error")->capture_default_str();
+  command.add_option("--log-level", options.log_level, "debug, info, warn or error")
+      ->capture_default_str();
 }
 
 }  // namespace duloc::agent_app

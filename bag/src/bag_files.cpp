@@ -138,13 +138,15 @@ void locateBagFiles(const std::string& path, const Logger& logger, BagFiles& out
   } else {
     listDirectory(out.directory, out);
     if (out.stored.empty()) {
-      throw BagError(fmt::format("{}: neither metadata.yaml nor any .db3 file: not a rosbag2 "
-                                 "sqlite3 bag",
-                                 out.directory.string()));
+      throw BagError(
+          fmt::format("{}: neither metadata.yaml nor any .db3 file: not a rosbag2 "
+                      "sqlite3 bag",
+                      out.directory.string()));
     }
-    logger.warn("{}: metadata.yaml is missing; reading topics and counts from {} database "
-                "file(s)",
-                out.directory.string(), out.stored.size());
+    logger.warn(
+        "{}: metadata.yaml is missing; reading topics and counts from {} database "
+        "file(s)",
+        out.directory.string(), out.stored.size());
   }
   decompressStored(out, logger);
 }

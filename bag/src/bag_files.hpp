@@ -27,11 +27,11 @@ class TempDir {
 
 struct BagFiles {
   std::filesystem::path directory;
-  std::optional<BagMetadata> metadata;          ///< parsed metadata.yaml, if present
-  std::vector<std::string> relative_paths;      ///< as metadata.yaml lists them (or found)
-  std::vector<std::filesystem::path> stored;    ///< files as they lie on disk
-  std::vector<std::filesystem::path> databases; ///< readable .db3 files (maybe in `temp`)
-  std::optional<TempDir> temp;                  ///< holds decompressed FILE-mode databases
+  std::optional<BagMetadata> metadata;           ///< parsed metadata.yaml, if present
+  std::vector<std::string> relative_paths;       ///< as metadata.yaml lists them (or found)
+  std::vector<std::filesystem::path> stored;     ///< files as they lie on disk
+  std::vector<std::filesystem::path> databases;  ///< readable .db3 files (maybe in `temp`)
+  std::optional<TempDir> temp;                   ///< holds decompressed FILE-mode databases
 };
 
 /// Throws BagError naming the path at fault.

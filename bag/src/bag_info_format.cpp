@@ -90,8 +90,8 @@ std::string formatBagInfo(const BagInfo& info) {
   }
   out += label("Bag size:") + formatFileSize(info.bag_size_bytes) + "\n";
   out += label("Storage id:") + metadata.storage_identifier + "\n";
-  out += label("ROS Distro:") + (metadata.ros_distro.empty() ? "unknown" : metadata.ros_distro) +
-         "\n";
+  out +=
+      label("ROS Distro:") + (metadata.ros_distro.empty() ? "unknown" : metadata.ros_distro) + "\n";
   out += label("Duration:") + formatDurationSeconds(metadata.duration) + "s\n";
   out += label("Start:") + formatTimePoint(metadata.starting_time) + "\n";
   out += label("End:") + formatTimePoint(metadata.starting_time + metadata.duration) + "\n";

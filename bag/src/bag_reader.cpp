@@ -144,8 +144,8 @@ class BagReader::Impl {
       if (!error) info_.bag_size_bytes += size;
     }
     if (files_.metadata && listed_count != metadata.message_count) {
-      logger_.warn("{}: metadata.yaml lists {} messages but the database holds {}",
-                   info_.directory, listed_count, metadata.message_count);
+      logger_.warn("{}: metadata.yaml lists {} messages but the database holds {}", info_.directory,
+                   listed_count, metadata.message_count);
     }
   }
 
@@ -189,9 +189,9 @@ class BagReader::Impl {
   std::vector<std::unique_ptr<detail::DbFileReader>> databases_;
   BlobMode mode_ = BlobMode::kRaw;
   detail::ZstdDecompressor decompressor_;
-  std::vector<std::uint8_t> decompressed_;         ///< the last zstd blob, decompressed
-  bool view_in_buffer_ = false;                    ///< the last view is decompressed_
-  detail::DbFileReader* row_source_ = nullptr;     ///< the file whose row the last view is
+  std::vector<std::uint8_t> decompressed_;      ///< the last zstd blob, decompressed
+  bool view_in_buffer_ = false;                 ///< the last view is decompressed_
+  detail::DbFileReader* row_source_ = nullptr;  ///< the file whose row the last view is
   BagInfo info_;
   std::vector<std::string> filter_;
 };

@@ -27,7 +27,8 @@ void BagSensorSource::readTfStatic(const std::string& bag_path) {
     tf_reader.setTopicFilter({kTfStaticTopic});
     while (auto message = tf_reader.next()) {
       try {
-        for (StampedTransform& t : decodeTfMessage(message->data)) transforms.push_back(std::move(t));
+        for (StampedTransform& t : decodeTfMessage(message->data))
+          transforms.push_back(std::move(t));
       } catch (const BagError& e) {
         skip(message->topic, message->recv_time, e.what());
       }
@@ -44,7 +45,8 @@ void BagSensorSource::selectTopics() {
     const std::string* name;
     const char* type;
   };
-  // Each head's own topic: the calibration's, and the standard ones; the fused one if none is there.
+  // Each head's own topic: the calibration's, and the standard ones; the fused one if none is
+  // there.
   std::vector<std::string> head_topics{kFrontLeftLidarTopic, kRearRightLidarTopic};
   for (const LidarHeadCalibration& head : calibration_.heads) head_topics.push_back(head.topic);
   std::vector<Wanted> wanted;
@@ -58,7 +60,7 @@ void BagSensorSource::selectTopics() {
     wanted.push_back({&options_.lidar_topic, kPointCloud2Type});
   }
   wanted.insert(wanted.end(), {{&options_.imu_topic, kImuType},
-                                {&options_.initial_pose_topic, kPoseWithCovarianceStampedType}});
+                               {&options_.initial_pose_topic, kPoseWithCovarianceStampedType}});
   if (options_.read_ground_truth) wanted.push_back({&options_.ground_truth_topic, kOdometryType});
   std::vector<std::string> selected;
   for (const auto& topic : wanted) {

@@ -63,8 +63,8 @@ void prepareDirectory(const fs::path& path) {
   }
   fs::create_directories(path, error);
   if (error) {
-    throw BagError(fmt::format("{}: cannot create bag directory: {}", path.string(),
-                               error.message()));
+    throw BagError(
+        fmt::format("{}: cannot create bag directory: {}", path.string(), error.message()));
   }
 }
 
@@ -175,8 +175,8 @@ class BagWriter::Impl {
     commit();
     const BagMetadata metadata = buildMetadata();
     {
-      auto insert = db_->prepare(
-          "INSERT INTO metadata (metadata_version, metadata) VALUES (?, ?);", "insert metadata");
+      auto insert = db_->prepare("INSERT INTO metadata (metadata_version, metadata) VALUES (?, ?);",
+                                 "insert metadata");
       insert.bindInt64(1, metadata.version);
       insert.bindText(2, metadataToYaml(metadata, false));
       insert.step();
@@ -239,8 +239,8 @@ class BagWriter::Impl {
       metadata.compression_mode = "MESSAGE";
     }
     metadata.relative_file_paths = {db_file_name_};
-    metadata.files = {BagFileInfo{db_file_name_, metadata.starting_time, metadata.duration,
-                                  message_count_}};
+    metadata.files = {
+        BagFileInfo{db_file_name_, metadata.starting_time, metadata.duration, message_count_}};
     metadata.custom_data = options_.custom_data;
     metadata.ros_distro = options_.ros_distro;
     return metadata;

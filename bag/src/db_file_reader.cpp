@@ -25,8 +25,8 @@ SqliteDb openChecked(const std::string& path) {
 DbFileReader::DbFileReader(std::string path) : path_(std::move(path)), db_(openChecked(path_)) {
   // The first query is where SQLite notices a file that is not a database.
   if (!db_.tableExists("topics") || !db_.tableExists("messages")) {
-    throw BagError(fmt::format("{}: not a rosbag2 database: no 'topics' or 'messages' table",
-                               path_));
+    throw BagError(
+        fmt::format("{}: not a rosbag2 database: no 'topics' or 'messages' table", path_));
   }
   readSchema();
   readTopics();
@@ -96,9 +96,10 @@ void DbFileReader::readCounts() {
     auto it = std::find_if(topics_.begin(), topics_.end(),
                            [id](const DbTopic& topic) { return topic.id == id; });
     if (it == topics_.end()) {
-      throw BagError(fmt::format("{}: messages refer to topic id {} which the topics table "
-                                 "does not list",
-                                 path_, id));
+      throw BagError(
+          fmt::format("{}: messages refer to topic id {} which the topics table "
+                      "does not list",
+                      path_, id));
     }
     it->count = static_cast<std::uint64_t>(statement.columnInt64(1));
     it->first_stamp = statement.columnInt64(2);
@@ -124,7 +125,8 @@ void DbFileReader::startIteration(const std::vector<std::string>& topic_names) {
       "SELECT id, timestamp, topic_id, data FROM messages" + where + " ORDER BY timestamp, id;",
       "read messages"));
   if (!topic_names.empty()) {
-    for (std::size_t i = 0; i < ids.size(); ++i) cursor_->bindInt64(static_cast<int>(i + 1), ids[i]);
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      cursor_->bindInt64(static_cast<int>(i + 1), ids[i]);
   }
   advance();
 }

@@ -1,6 +1,6 @@
 // ImuSample <-> sensor_msgs/msg/Imu.
-#include <fmt/format.h>
 #include <duloc/wire/gen/ros2_msgs.h>
+#include <fmt/format.h>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/ros_codecs.hpp"

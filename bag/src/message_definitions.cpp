@@ -31,11 +31,13 @@ constexpr std::array<MsgSpec, 17> kSpecs = {{
     {"geometry_msgs/Quaternion", "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n"},
     {"geometry_msgs/Pose", "Point position\nQuaternion orientation\n"},
     {"geometry_msgs/PoseWithCovariance", "Pose pose\nfloat64[36] covariance\n"},
-    {"geometry_msgs/PoseWithCovarianceStamped", "std_msgs/Header header\nPoseWithCovariance pose\n"},
+    {"geometry_msgs/PoseWithCovarianceStamped",
+     "std_msgs/Header header\nPoseWithCovariance pose\n"},
     {"geometry_msgs/Twist", "Vector3  linear\nVector3  angular\n"},
     {"geometry_msgs/TwistWithCovariance", "Twist twist\nfloat64[36] covariance\n"},
     {"geometry_msgs/Transform", "Vector3 translation\nQuaternion rotation\n"},
-    {"geometry_msgs/TransformStamped", "std_msgs/Header header\nstring child_frame_id\nTransform transform\n"},
+    {"geometry_msgs/TransformStamped",
+     "std_msgs/Header header\nstring child_frame_id\nTransform transform\n"},
     {"tf2_msgs/TFMessage", "geometry_msgs/TransformStamped[] transforms\n"},
     {"nav_msgs/Odometry",
      "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
@@ -79,8 +81,8 @@ const MsgSpec* findSpec(std::string_view name) {
 
 bool isPrimitive(std::string_view type) {
   static constexpr std::array<std::string_view, 14> kPrimitives = {
-      "bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16",
-      "int32", "uint32", "int64", "uint64", "string"};
+      "bool",  "byte",   "char",  "float32", "float64", "int8",   "uint8",
+      "int16", "uint16", "int32", "uint32",  "int64",   "uint64", "string"};
   for (auto primitive : kPrimitives) {
     if (primitive == type) return true;
   }

@@ -32,11 +32,20 @@ bool hostIsBigEndian() {
 
 std::size_t pointFieldSize(std::uint8_t datatype) {
   switch (datatype) {
-    case kInt8: case kUint8: return 1;
-    case kInt16: case kUint16: return 2;
-    case kInt32: case kUint32: case kFloat32: return 4;
-    case kFloat64: return 8;
-    default: return 0;
+    case kInt8:
+    case kUint8:
+      return 1;
+    case kInt16:
+    case kUint16:
+      return 2;
+    case kInt32:
+    case kUint32:
+    case kFloat32:
+      return 4;
+    case kFloat64:
+      return 8;
+    default:
+      return 0;
   }
 }
 
@@ -50,9 +59,10 @@ std::optional<FieldReader> FieldReader::find(const CloudView& cloud, const std::
                                  static_cast<int>(field.datatype())));
     }
     if (static_cast<std::uint64_t>(field.offset()) + size > cloud.point_step) {
-      throw BagError(fmt::format("{}: field '{}' at offset {} ({} bytes) does not fit in "
-                                 "point_step {}",
-                                 what, name, field.offset(), size, cloud.point_step));
+      throw BagError(
+          fmt::format("{}: field '{}' at offset {} ({} bytes) does not fit in "
+                      "point_step {}",
+                      what, name, field.offset(), size, cloud.point_step));
     }
     FieldReader reader;
     reader.offset_ = field.offset();
@@ -66,14 +76,22 @@ std::optional<FieldReader> FieldReader::find(const CloudView& cloud, const std::
 double FieldReader::readAny(const std::uint8_t* point) const {
   const std::uint8_t* bytes = point + offset_;
   switch (datatype_) {
-    case kInt8: return load<std::int8_t>(bytes, false);
-    case kUint8: return load<std::uint8_t>(bytes, false);
-    case kInt16: return load<std::int16_t>(bytes, swap_);
-    case kUint16: return load<std::uint16_t>(bytes, swap_);
-    case kInt32: return load<std::int32_t>(bytes, swap_);
-    case kUint32: return load<std::uint32_t>(bytes, swap_);
-    case kFloat32: return load<float>(bytes, swap_);
-    default: return load<double>(bytes, swap_);
+    case kInt8:
+      return load<std::int8_t>(bytes, false);
+    case kUint8:
+      return load<std::uint8_t>(bytes, false);
+    case kInt16:
+      return load<std::int16_t>(bytes, swap_);
+    case kUint16:
+      return load<std::uint16_t>(bytes, swap_);
+    case kInt32:
+      return load<std::int32_t>(bytes, swap_);
+    case kUint32:
+      return load<std::uint32_t>(bytes, swap_);
+    case kFloat32:
+      return load<float>(bytes, swap_);
+    default:
+      return load<double>(bytes, swap_);
   }
 }
 
@@ -90,10 +108,10 @@ void checkCloudGeometry(const CloudView& cloud, const char* what) {
   }
   const std::uint64_t needed = (height - 1) * row_step + width * point_step;
   if (cloud.data.size < needed) {
-    throw BagError(fmt::format("{}: data has {} bytes but {} x {} points of {} bytes (row_step "
-                               "{}) need {}",
-                               what, cloud.data.size, width, height, point_step, row_step,
-                               needed));
+    throw BagError(
+        fmt::format("{}: data has {} bytes but {} x {} points of {} bytes (row_step "
+                    "{}) need {}",
+                    what, cloud.data.size, width, height, point_step, row_step, needed));
   }
 }
 

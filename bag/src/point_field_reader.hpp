@@ -13,7 +13,13 @@ namespace duloc::bag::detail {
 
 /// sensor_msgs/msg/PointField datatype constants.
 enum PointFieldType : std::uint8_t {
-  kInt8 = 1, kUint8 = 2, kInt16 = 3, kUint16 = 4, kInt32 = 5, kUint32 = 6, kFloat32 = 7,
+  kInt8 = 1,
+  kUint8 = 2,
+  kInt16 = 3,
+  kUint16 = 4,
+  kInt32 = 5,
+  kUint32 = 6,
+  kFloat32 = 7,
   kFloat64 = 8,
 };
 

@@ -1,6 +1,6 @@
 // LidarSweep <-> sensor_msgs/msg/PointCloud2 (points and the simulator's per-point labels).
-#include <fmt/format.h>
 #include <duloc/wire/gen/ros2_msgs.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +38,8 @@ sensor_msgs::msg::PointField pointField(const char* name, std::uint32_t offset,
 }
 
 /// A one-row cloud of `count` points of `point_step` bytes with `fields`.
-sensor_msgs::msg::PointCloud2 makeCloud(StampNs stamp, const std::string& frame_id, std::size_t count,
-                                        std::uint32_t point_step,
+sensor_msgs::msg::PointCloud2 makeCloud(StampNs stamp, const std::string& frame_id,
+                                        std::size_t count, std::uint32_t point_step,
                                         std::vector<sensor_msgs::msg::PointField> fields) {
   if (count * point_step > std::numeric_limits<std::uint32_t>::max()) {
     throw BagError(fmt::format("PointCloud2: {} points do not fit one uint32 row", count));
@@ -129,13 +129,12 @@ void convertPoints(const detail::CloudView& cloud, const SweepFields& f, Decoded
 
 std::vector<std::uint8_t> encodeLidarSweep(const LidarSweep& sweep) {
   using detail::kFloat32;
-  sensor_msgs::msg::PointCloud2 cloud =
-      makeCloud(sweep.stamp, sweep.frame_id, sweep.points.size(), kPointStep,
-                {pointField("x", kOffsetX, kFloat32), pointField("y", kOffsetY, kFloat32),
-                 pointField("z", kOffsetZ, kFloat32),
-                 pointField("intensity", kOffsetIntensity, kFloat32),
-                 pointField("ring", kOffsetRing, detail::kUint16),
-                 pointField("time", kOffsetTime, kFloat32)});
+  sensor_msgs::msg::PointCloud2 cloud = makeCloud(
+      sweep.stamp, sweep.frame_id, sweep.points.size(), kPointStep,
+      {pointField("x", kOffsetX, kFloat32), pointField("y", kOffsetY, kFloat32),
+       pointField("z", kOffsetZ, kFloat32), pointField("intensity", kOffsetIntensity, kFloat32),
+       pointField("ring", kOffsetRing, detail::kUint16),
+       pointField("time", kOffsetTime, kFloat32)});
   std::vector<std::uint8_t> data(sweep.points.size() * kPointStep, 0);
   bool dense = true;
   std::uint8_t* out = data.data();
@@ -158,11 +157,10 @@ DecodedSweep decodeLidarSweep(ByteView cdr) {
   constexpr const char* kWhat = "sensor_msgs/msg/PointCloud2";
   const detail::CloudView cloud = detail::parseCloud(cdr, kWhat);
   detail::checkCloudGeometry(cloud, kWhat);
-  const SweepFields fields{requireField(cloud, "x", kWhat), requireField(cloud, "y", kWhat),
-                           requireField(cloud, "z", kWhat),
-                           FieldReader::find(cloud, "intensity", kWhat),
-                           FieldReader::find(cloud, "ring", kWhat),
-                           FieldReader::find(cloud, "time", kWhat)};
+  const SweepFields fields{
+      requireField(cloud, "x", kWhat),         requireField(cloud, "y", kWhat),
+      requireField(cloud, "z", kWhat),         FieldReader::find(cloud, "intensity", kWhat),
+      FieldReader::find(cloud, "ring", kWhat), FieldReader::find(cloud, "time", kWhat)};
   DecodedSweep result;
   result.sweep.stamp = detail::fromRosTime(cloud.header.stamp());
   result.sweep.frame_id = cloud.header.frame_id();
@@ -177,11 +175,12 @@ DecodedSweep decodeLidarSweep(ByteView cdr) {
 
 std::vector<std::uint8_t> encodePointLabels(const LidarSweep& sweep) {
   if (sweep.object_ids.size() != sweep.points.size()) {
-    throw BagError(fmt::format("point labels: {} object ids for {} points",
-                               sweep.object_ids.size(), sweep.points.size()));
+    throw BagError(fmt::format("point labels: {} object ids for {} points", sweep.object_ids.size(),
+                               sweep.points.size()));
   }
-  sensor_msgs::msg::PointCloud2 cloud = makeCloud(sweep.stamp, sweep.frame_id, sweep.object_ids.size(), 4,
-                                                  {pointField("object_id", 0, detail::kUint32)});
+  sensor_msgs::msg::PointCloud2 cloud =
+      makeCloud(sweep.stamp, sweep.frame_id, sweep.object_ids.size(), 4,
+                {pointField("object_id", 0, detail::kUint32)});
   std::vector<std::uint8_t> data(sweep.object_ids.size() * 4);
   if (!data.empty()) std::memcpy(data.data(), sweep.object_ids.data(), data.size());
   cloud.data(std::move(data));

@@ -1,7 +1,7 @@
 // GroundTruthOdom and InsOdom <-> nav_msgs/msg/Odometry and InitialPose <->
 // geometry_msgs/msg/PoseWithCovarianceStamped.
-#include <fmt/format.h>
 #include <duloc/wire/gen/ros2_msgs.h>
+#include <fmt/format.h>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/ros_codecs.hpp"
@@ -27,7 +27,8 @@ std::array<double, 36> toRowMajor(const Covariance6& covariance) {
 Covariance6 fromRowMajor(const std::array<double, 36>& values) {
   Covariance6 out;
   for (int row = 0; row < 6; ++row) {
-    for (int col = 0; col < 6; ++col) out(row, col) = values[static_cast<std::size_t>(row * 6 + col)];
+    for (int col = 0; col < 6; ++col)
+      out(row, col) = values[static_cast<std::size_t>(row * 6 + col)];
   }
   return out;
 }
@@ -62,7 +63,8 @@ InsOdom decodeInsOdom(ByteView cdr) {
   const auto msg = detail::deserializeCdr<nav_msgs::msg::Odometry>(cdr, kWhat);
   InsOdom ins;
   GroundTruthOdom& odom = ins.odom;
-  odom.pose = detail::fromRosPose(msg.pose().pose(), detail::fromRosTime(msg.header().stamp()), kWhat);
+  odom.pose =
+      detail::fromRosPose(msg.pose().pose(), detail::fromRosTime(msg.header().stamp()), kWhat);
   const auto& twist = msg.twist().twist();
   odom.v_imu = Eigen::Vector3d(twist.linear().x(), twist.linear().y(), twist.linear().z());
   odom.w_imu = Eigen::Vector3d(twist.angular().x(), twist.angular().y(), twist.angular().z());
@@ -70,7 +72,8 @@ InsOdom decodeInsOdom(ByteView cdr) {
     throw BagError(fmt::format("{}: non-finite twist", kWhat));
   }
   ins.pose_covariance = fromRowMajor(msg.pose().covariance());
-  if (!ins.pose_covariance.allFinite()) throw BagError(fmt::format("{}: non-finite covariance", kWhat));
+  if (!ins.pose_covariance.allFinite())
+    throw BagError(fmt::format("{}: non-finite covariance", kWhat));
   return ins;
 }
 
@@ -84,9 +87,11 @@ std::vector<std::uint8_t> encodeInitialPose(const InitialPose& pose) {
 
 InitialPose decodeInitialPose(ByteView cdr) {
   constexpr const char* kWhat = "geometry_msgs/msg/PoseWithCovarianceStamped";
-  const auto msg = detail::deserializeCdr<geometry_msgs::msg::PoseWithCovarianceStamped>(cdr, kWhat);
+  const auto msg =
+      detail::deserializeCdr<geometry_msgs::msg::PoseWithCovarianceStamped>(cdr, kWhat);
   InitialPose pose;
-  pose.pose = detail::fromRosPose(msg.pose().pose(), detail::fromRosTime(msg.header().stamp()), kWhat);
+  pose.pose =
+      detail::fromRosPose(msg.pose().pose(), detail::fromRosTime(msg.header().stamp()), kWhat);
   pose.covariance = fromRowMajor(msg.pose().covariance());
   if (!pose.covariance.allFinite()) throw BagError(fmt::format("{}: non-finite covariance", kWhat));
   return pose;

@@ -14,11 +14,16 @@ namespace {
 /// What an SQLite result code means for a bag file, beyond SQLite's own words.
 const char* hint(int code) {
   switch (code & 0xFF) {
-    case SQLITE_CORRUPT: return " (the file is damaged)";
-    case SQLITE_NOTADB: return " (not an SQLite database)";
-    case SQLITE_FULL: return " (disk full)";
-    case SQLITE_IOERR: return " (I/O error)";
-    default: return "";
+    case SQLITE_CORRUPT:
+      return " (the file is damaged)";
+    case SQLITE_NOTADB:
+      return " (not an SQLite database)";
+    case SQLITE_FULL:
+      return " (disk full)";
+    case SQLITE_IOERR:
+      return " (I/O error)";
+    default:
+      return "";
   }
 }
 
@@ -27,7 +32,8 @@ const char* hint(int code) {
 SqliteStatement::SqliteStatement(sqlite3* db, const std::string& sql, std::string file,
                                  std::string context)
     : db_(db), file_(std::move(file)), context_(std::move(context)) {
-  const int rc = sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
+  const int rc =
+      sqlite3_prepare_v2(db_, sql.c_str(), static_cast<int>(sql.size()), &stmt_, nullptr);
   if (rc != SQLITE_OK) fail(rc, "preparing the statement");
 }
 
@@ -61,8 +67,8 @@ void SqliteStatement::bindInt64(int index, std::int64_t value) {
 }
 
 void SqliteStatement::bindText(int index, const std::string& value) {
-  const int rc = sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT,
-                                     SQLITE_UTF8);
+  const int rc =
+      sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8);
   if (rc != SQLITE_OK) fail(rc, "binding text");
 }
 
@@ -125,8 +131,8 @@ void SqliteDb::exec(const std::string& sql) {
   if (rc != SQLITE_OK) {
     const std::string message = error ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw BagError(fmt::format("{}: '{}' failed: {}{} [sqlite code {}]", path_, sql, message,
-                               hint(rc), rc));
+    throw BagError(
+        fmt::format("{}: '{}' failed: {}{} [sqlite code {}]", path_, sql, message, hint(rc), rc));
   }
 }
 
@@ -135,8 +141,8 @@ SqliteStatement SqliteDb::prepare(const std::string& sql, const std::string& con
 }
 
 bool SqliteDb::tableExists(const std::string& table) {
-  auto statement =
-      prepare("SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?;", "look up table " + table);
+  auto statement = prepare("SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?;",
+                           "look up table " + table);
   statement.bindText(1, table);
   return statement.step() && statement.columnInt64(0) > 0;
 }

@@ -33,14 +33,16 @@ void checkSqliteFile(const std::string& path) {
   std::array<std::uint8_t, kHeaderSize> header{};
   in.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
   if (static_cast<std::size_t>(in.gcount()) < kHeaderSize) {
-    throw BagError(fmt::format("{}: not an SQLite database: only {} bytes, shorter than the "
-                               "100-byte SQLite header (truncated or empty file)",
-                               path, file_size));
+    throw BagError(
+        fmt::format("{}: not an SQLite database: only {} bytes, shorter than the "
+                    "100-byte SQLite header (truncated or empty file)",
+                    path, file_size));
   }
   if (std::memcmp(header.data(), kMagic, sizeof(kMagic)) != 0) {
-    throw BagError(fmt::format("{}: not an SQLite database: the file does not start with "
-                               "\"SQLite format 3\" (garbage or foreign file header)",
-                               path));
+    throw BagError(
+        fmt::format("{}: not an SQLite database: the file does not start with "
+                    "\"SQLite format 3\" (garbage or foreign file header)",
+                    path));
   }
   // Page size 1 encodes 65536.
   const std::uint32_t raw_page_size = (std::uint32_t{header[16]} << 8) | header[17];
@@ -53,9 +55,10 @@ void checkSqliteFile(const std::string& path) {
     throw BagError(fmt::format("{}: corrupt SQLite header: invalid page size {}", path, page_size));
   }
   if (count_valid && file_size < page_size * page_count) {
-    throw BagError(fmt::format("{}: truncated database: the header declares {} pages of {} bytes "
-                               "({} bytes) but the file has {} bytes",
-                               path, page_count, page_size, page_size * page_count, file_size));
+    throw BagError(
+        fmt::format("{}: truncated database: the header declares {} pages of {} bytes "
+                    "({} bytes) but the file has {} bytes",
+                    path, page_count, page_size, page_size * page_count, file_size));
   }
 }
 

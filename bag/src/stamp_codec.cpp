@@ -19,8 +19,8 @@ builtin_interfaces::msg::Time toRosTime(StampNs stamp) {
   }
   if (seconds < std::numeric_limits<std::int32_t>::min() ||
       seconds > std::numeric_limits<std::int32_t>::max()) {
-    throw BagError(fmt::format("stamp {} ns does not fit builtin_interfaces/Time (int32 sec)",
-                               stamp));
+    throw BagError(
+        fmt::format("stamp {} ns does not fit builtin_interfaces/Time (int32 sec)", stamp));
   }
   builtin_interfaces::msg::Time time;
   time.sec(static_cast<std::int32_t>(seconds));

@@ -15,7 +15,8 @@ VehicleCalibration calibrationFromTfStatic(const std::vector<StampedTransform>& 
     const std::string& child = transform.child_frame;
     if (child == calibration.imu.frame_id) {
       calibration.imu.T_base_imu = transform.T_parent_child;
-    } else if (child.size() > kHeadPrefix.size() && child.compare(0, kHeadPrefix.size(), kHeadPrefix) == 0 &&
+    } else if (child.size() > kHeadPrefix.size() &&
+               child.compare(0, kHeadPrefix.size(), kHeadPrefix) == 0 &&
                calibration.headByFrame(child) == nullptr) {
       LidarHeadCalibration head;
       head.name = child.substr(kHeadPrefix.size());

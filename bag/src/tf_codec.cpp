@@ -1,6 +1,6 @@
 // StampedTransform list <-> tf2_msgs/msg/TFMessage.
-#include <fmt/format.h>
 #include <duloc/wire/gen/ros2_msgs.h>
+#include <fmt/format.h>
 
 #include "cdr_serialization.hpp"
 #include "duloc/bag/bag_error.hpp"
@@ -15,7 +15,8 @@ std::vector<std::uint8_t> encodeTfMessage(const std::vector<StampedTransform>& t
     geometry_msgs::msg::TransformStamped out;
     out.header(detail::makeHeader(in.stamp, in.parent_frame));
     out.child_frame_id(in.child_frame);
-    const geometry_msgs::msg::Pose pose = detail::toRosPose(StampedPose::fromTransform(in.stamp, in.T_parent_child));
+    const geometry_msgs::msg::Pose pose =
+        detail::toRosPose(StampedPose::fromTransform(in.stamp, in.T_parent_child));
     out.transform().translation().x(pose.position().x());
     out.transform().translation().y(pose.position().y());
     out.transform().translation().z(pose.position().z());
@@ -40,7 +41,8 @@ std::vector<StampedTransform> decodeTfMessage(ByteView cdr) {
     pose.position().y(in.transform().translation().y());
     pose.position().z(in.transform().translation().z());
     pose.orientation(in.transform().rotation());
-    const std::string what = fmt::format("{} ({} -> {})", kWhat, transform.parent_frame, transform.child_frame);
+    const std::string what =
+        fmt::format("{} ({} -> {})", kWhat, transform.parent_frame, transform.child_frame);
     transform.T_parent_child = detail::fromRosPose(pose, transform.stamp, what.c_str()).transform();
     out.push_back(std::move(transform));
   }

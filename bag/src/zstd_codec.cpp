@@ -107,8 +107,8 @@ void decompressFile(const std::string& in_path, const std::string& out_path) {
       last = ZSTD_decompressStream(context, &output, &input);
       if (ZSTD_isError(last)) {
         ZSTD_freeDCtx(context);
-        throw BagError(fmt::format("{}: zstd decompression failed: {}", in_path,
-                                   ZSTD_getErrorName(last)));
+        throw BagError(
+            fmt::format("{}: zstd decompression failed: {}", in_path, ZSTD_getErrorName(last)));
       }
       out.write(out_chunk.data(), static_cast<std::streamsize>(output.pos));
     }

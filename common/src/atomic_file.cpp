@@ -45,7 +45,8 @@ class TempFile {
     if (::close(fd) != 0) throw FileWriteError(pattern_, "close", errno);
   }
   void renameTo(const fs::path& target) {
-    if (::rename(pattern_.c_str(), target.c_str()) != 0) throw FileWriteError(target, "rename", errno);
+    if (::rename(pattern_.c_str(), target.c_str()) != 0)
+      throw FileWriteError(target, "rename", errno);
     renamed_ = true;
   }
 
@@ -77,7 +78,8 @@ void syncOpenDirectory(const fs::path& dir, const std::string& step, SyncCall sy
 }  // namespace
 
 FileWriteError::FileWriteError(const fs::path& path, const std::string& step, int error_number)
-    : std::system_error(error_number, std::generic_category(), path.string() + ": " + step + " failed"),
+    : std::system_error(error_number, std::generic_category(),
+                        path.string() + ": " + step + " failed"),
       path_(path),
       step_(step) {}
 

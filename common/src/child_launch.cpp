@@ -40,10 +40,14 @@ struct Plan {
 
 const char* stepName(int step) {
   switch (step) {
-    case kStdin: return "opening /dev/null as stdin";
-    case kStdout: return "opening its stdout file";
-    case kStderr: return "opening its stderr file";
-    default: return "exec";
+    case kStdin:
+      return "opening /dev/null as stdin";
+    case kStdout:
+      return "opening its stdout file";
+    case kStderr:
+      return "opening its stderr file";
+    default:
+      return "exec";
   }
 }
 
@@ -95,8 +99,9 @@ bool openOnto(const char* path, int flags, int target) {
   ::sigprocmask(SIG_SETMASK, &none, nullptr);  // none of the parent's blocked stop signals
   if (!openOnto("/dev/null", O_RDONLY, STDIN_FILENO)) fail(report_fd, kStdin);
   if (!openOnto(plan.stdout_path, plan.output_flags, STDOUT_FILENO)) fail(report_fd, kStdout);
-  const bool err_ok = plan.stderr_path == nullptr ? ::dup2(STDOUT_FILENO, STDERR_FILENO) >= 0
-                                                  : openOnto(plan.stderr_path, plan.output_flags, STDERR_FILENO);
+  const bool err_ok = plan.stderr_path == nullptr
+                          ? ::dup2(STDOUT_FILENO, STDERR_FILENO) >= 0
+                          : openOnto(plan.stderr_path, plan.output_flags, STDERR_FILENO);
   if (!err_ok) fail(report_fd, kStderr);
   if (body != nullptr) {
     ::close(report_fd);
@@ -140,7 +145,8 @@ pid_t launchChild(const std::string& name, const std::vector<std::string>& argv,
   plan.die_with_parent = options.die_with_parent;
   plan.parent = ::getpid();
   int report[2];
-  if (::pipe2(report, O_CLOEXEC) != 0) throw std::runtime_error("cannot start " + name + ": pipe: " + std::strerror(errno));
+  if (::pipe2(report, O_CLOEXEC) != 0)
+    throw std::runtime_error("cannot start " + name + ": pipe: " + std::strerror(errno));
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(report[0]);

@@ -30,15 +30,18 @@ std::string readText(const std::string& path) {
 
 }  // namespace
 
-ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv, const ChildOptions& options)
+ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv,
+                           const ChildOptions& options)
     : name_(std::move(name)), options_(options) {
   pid_ = detail::launchChild(name_, argv, nullptr, options_);
 }
 
-ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv, const std::string& log_path)
+ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv,
+                           const std::string& log_path)
     : ChildProcess(std::move(name), argv, appendingTo(log_path)) {}
 
-ChildProcess::ChildProcess(std::string name, const std::function<int()>& body, const ChildOptions& options)
+ChildProcess::ChildProcess(std::string name, const std::function<int()>& body,
+                           const ChildOptions& options)
     : name_(std::move(name)), options_(options) {
   pid_ = detail::launchChild(name_, {}, &body, options_);
 }

@@ -15,10 +15,13 @@ namespace {
 
 const fs::path kShm = "/dev/shm";
 
-bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& text, const std::string& prefix) {
+  return text.rfind(prefix, 0) == 0;
+}
 
 bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return text.size() > suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// The segment or port file a companion belongs to ("sem.fastrtps_port7411_mutex" ->
@@ -26,7 +29,8 @@ bool endsWith(const std::string& text, const std::string& suffix) {
 std::string ownerOf(std::string name) {
   if (startsWith(name, "sem.")) name.erase(0, 4);
   for (const char* suffix : {"_el", "_mutex"}) {
-    if (endsWith(name, suffix)) return name.substr(0, name.size() - std::char_traits<char>::length(suffix));
+    if (endsWith(name, suffix))
+      return name.substr(0, name.size() - std::char_traits<char>::length(suffix));
   }
   return name;
 }
@@ -57,7 +61,8 @@ bool removeShmFile(const std::string& name) {
 }  // namespace
 
 bool isDdsShmFile(const std::string& name) {
-  return startsWith(name, "fastrtps_") || startsWith(name, "sem.fastrtps_") || startsWith(name, "fast_datasharing_");
+  return startsWith(name, "fastrtps_") || startsWith(name, "sem.fastrtps_") ||
+         startsWith(name, "fast_datasharing_");
 }
 
 bool isDdsPortFileOf(const std::string& name, int domain) {
@@ -76,7 +81,8 @@ std::set<std::string> ddsFilesMappedBy(pid_t pid) {
     const auto at = line.find("/dev/shm/");
     if (at == std::string::npos) continue;
     std::string path = line.substr(at);
-    if (const auto deleted = path.find(" (deleted)"); deleted != std::string::npos) path.resize(deleted);
+    if (const auto deleted = path.find(" (deleted)"); deleted != std::string::npos)
+      path.resize(deleted);
     const std::string name = fs::path(path).filename().string();
     if (isDdsShmFile(name)) files.insert(name);
   }
@@ -86,7 +92,8 @@ std::set<std::string> ddsFilesMappedBy(pid_t pid) {
 std::size_t removeDdsFiles(const std::set<std::string>& names, int domain) {
   std::size_t removed = 0;
   for (const std::string& name : names) {
-    for (const std::string& file : {name, name + "_el", name + "_mutex", "sem." + name + "_mutex"}) {
+    for (const std::string& file :
+         {name, name + "_el", name + "_mutex", "sem." + name + "_mutex"}) {
       removed += removeShmFile(file) ? 1 : 0;
     }
   }

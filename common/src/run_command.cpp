@@ -20,7 +20,8 @@ class ScratchFile {
   ScratchFile() {
     path_ = (std::filesystem::temp_directory_path() / "duloc_command.XXXXXX").string();
     const int fd = ::mkstemp(path_.data());
-    if (fd < 0) throw std::runtime_error(path_ + ": cannot create a temporary file: " + std::strerror(errno));
+    if (fd < 0)
+      throw std::runtime_error(path_ + ": cannot create a temporary file: " + std::strerror(errno));
     ::close(fd);
   }
   ~ScratchFile() { ::unlink(path_.c_str()); }

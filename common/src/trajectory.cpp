@@ -1,12 +1,12 @@
 // Trajectory storage and SE(3) interpolation.
 #include "duloc/common/trajectory.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
-
-#include <fmt/format.h>
 
 namespace duloc {
 
@@ -28,9 +28,9 @@ StampedPose StampedPose::fromTransform(StampNs stamp, const Eigen::Isometry3d& T
 Trajectory::Trajectory(std::vector<StampedPose> poses) : poses_(std::move(poses)) {
   for (std::size_t i = 1; i < poses_.size(); ++i) {
     if (poses_[i].stamp <= poses_[i - 1].stamp) {
-      throw std::invalid_argument(fmt::format(
-          "trajectory stamps must increase strictly: pose {} at {} s follows {} s", i,
-          formatSeconds(poses_[i].stamp), formatSeconds(poses_[i - 1].stamp)));
+      throw std::invalid_argument(
+          fmt::format("trajectory stamps must increase strictly: pose {} at {} s follows {} s", i,
+                      formatSeconds(poses_[i].stamp), formatSeconds(poses_[i - 1].stamp)));
     }
   }
 }
@@ -39,9 +39,9 @@ std::optional<StampedPose> Trajectory::interpolate(StampNs stamp, StampNs max_ga
   if (poses_.empty() || stamp < poses_.front().stamp || stamp > poses_.back().stamp) {
     return std::nullopt;
   }
-  const auto after = std::lower_bound(
-      poses_.begin(), poses_.end(), stamp,
-      [](const StampedPose& pose, StampNs t) { return pose.stamp < t; });
+  const auto after =
+      std::lower_bound(poses_.begin(), poses_.end(), stamp,
+                       [](const StampedPose& pose, StampNs t) { return pose.stamp < t; });
   if (after->stamp == stamp) return *after;
   const auto before = std::prev(after);
   if (after->stamp - before->stamp > max_gap_ns) return std::nullopt;

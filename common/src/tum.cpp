@@ -1,12 +1,12 @@
 // TUM trajectory reading and writing.
 #include "duloc/common/tum.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace duloc {
 namespace {
@@ -49,8 +49,8 @@ Trajectory readTum(const std::string& path) {
     fields >> stamp_text;
     for (double& value : v) fields >> value;
     if (!fields) {
-      throw std::runtime_error(fmt::format(
-          "{}:{}: expected 'timestamp tx ty tz qx qy qz qw'", path, line_number));
+      throw std::runtime_error(
+          fmt::format("{}:{}: expected 'timestamp tx ty tz qx qy qz qw'", path, line_number));
     }
     StampedPose pose;
     try {
@@ -73,8 +73,8 @@ Trajectory readTum(const std::string& path) {
     }
     pose.orientation.normalize();
     if (!poses.empty() && pose.stamp <= poses.back().stamp) {
-      throw std::runtime_error(fmt::format("{}:{}: timestamp {} does not increase", path,
-                                           line_number, stamp_text));
+      throw std::runtime_error(
+          fmt::format("{}:{}: timestamp {} does not increase", path, line_number, stamp_text));
     }
     poses.push_back(pose);
   }

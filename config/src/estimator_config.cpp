@@ -42,7 +42,8 @@ class FieldReader {
     const std::vector<double> read = map_->numbers(key, n);
     for (std::size_t i = 0; i < n; ++i) {
       if (check == Check::kPositive && !(read[i] > 0.0)) {
-        failAt(map_->file(), fmt::format("{}[{}]", map_->keyPath(key), i), fmt::format("must be > 0, got {}", read[i]));
+        failAt(map_->file(), fmt::format("{}[{}]", map_->keyPath(key), i),
+               fmt::format("must be > 0, got {}", read[i]));
       }
       values[i] = read[i];
     }
@@ -122,7 +123,8 @@ core::EstimatorParams readEstimatorParams(const std::string& path, core::Estimat
 
 std::string estimatorParamsYaml(const core::EstimatorParams& params) {
   YamlText out;
-  out.comment("Estimator settings: every value of core::EstimatorParams with its unit (config/README.md).");
+  out.comment(
+      "Estimator settings: every value of core::EstimatorParams with its unit (config/README.md).");
   out.comment("A key left out keeps its built-in default; an unknown key is an error.");
   core::EstimatorParams copy = params;
   FieldWriter writer(out);

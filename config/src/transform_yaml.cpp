@@ -21,7 +21,8 @@ Eigen::Matrix3d fromRotationMatrix(YamlMap& map) {
   if (error > kRotationTolerance) {
     map.fail("rotation_matrix", fmt::format("not orthonormal (|R^T R - I| = {:.3g})", error));
   }
-  if (R.determinant() < 0.0) map.fail("rotation_matrix", "a reflection (det R = -1), not a rotation");
+  if (R.determinant() < 0.0)
+    map.fail("rotation_matrix", "a reflection (det R = -1), not a rotation");
   return R;
 }
 
@@ -37,7 +38,8 @@ Eigen::Matrix3d fromQuaternion(YamlMap& map) {
 Eigen::Matrix3d fromRpyDeg(YamlMap& map) {
   const std::vector<double> v = map.numbers("rpy_deg", 3);
   for (std::size_t i = 0; i < 3; ++i) {
-    if (std::abs(v[i]) > 360.0) map.fail("rpy_deg", fmt::format("[{}] = {} deg is outside +-360 deg", i, v[i]));
+    if (std::abs(v[i]) > 360.0)
+      map.fail("rpy_deg", fmt::format("[{}] = {} deg is outside +-360 deg", i, v[i]));
   }
   return (Eigen::AngleAxisd(v[2] / kDegPerRad, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(v[1] / kDegPerRad, Eigen::Vector3d::UnitY()) *
@@ -57,15 +59,17 @@ Eigen::Isometry3d readTransform(YamlMap& parent, const std::string& key) {
   const std::vector<double> t = map.numbers("translation", 3);
   const Eigen::Vector3d translation(t[0], t[1], t[2]);
   if (translation.norm() > kMaxTranslationM) {
-    map.fail("translation", fmt::format("{:.3f} m from the origin: beyond {} m (millimetres for metres?)",
-                                        translation.norm(), kMaxTranslationM));
+    map.fail("translation",
+             fmt::format("{:.3f} m from the origin: beyond {} m (millimetres for metres?)",
+                         translation.norm(), kMaxTranslationM));
   }
   const char* forms[] = {"rotation_matrix", "quaternion", "rpy_deg"};
   int given = 0;
   for (const char* form : forms) given += map.has(form) ? 1 : 0;
   if (given != 1) {
-    failAt(map.file(), map.path(),
-           fmt::format("needs exactly one of rotation_matrix, quaternion, rpy_deg ({} given)", given));
+    failAt(
+        map.file(), map.path(),
+        fmt::format("needs exactly one of rotation_matrix, quaternion, rpy_deg ({} given)", given));
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = translation;
@@ -76,14 +80,17 @@ Eigen::Isometry3d readTransform(YamlMap& parent, const std::string& key) {
   return T;
 }
 
-void writeTransform(YamlText& out, const std::string& key, const Eigen::Isometry3d& T, const std::string& comment) {
+void writeTransform(YamlText& out, const std::string& key, const Eigen::Isometry3d& T,
+                    const std::string& comment) {
   out.begin(key, comment);
   const Eigen::Vector3d t = T.translation();
   out.list("translation", {t.x(), t.y(), t.z()}, "[m]");
   // Rounded to 1e-10 deg (2e-12 rad): 45 deg is written as 45, not 45.00000000000001.
   // (+ 0.0 turns a rounded -0 into 0.)
-  const Eigen::Vector3d rpy = ((rollPitchYaw(T.linear()) * kDegPerRad * 1e10).array().round() / 1e10 + 0.0).matrix();
-  out.list("rpy_deg", {rpy.x(), rpy.y(), rpy.z()}, "[deg] roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)");
+  const Eigen::Vector3d rpy =
+      ((rollPitchYaw(T.linear()) * kDegPerRad * 1e10).array().round() / 1e10 + 0.0).matrix();
+  out.list("rpy_deg", {rpy.x(), rpy.y(), rpy.z()},
+           "[deg] roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)");
   out.end();
 }
 

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <string>
 
 #include "yaml_map.hpp"
@@ -21,7 +20,8 @@ inline constexpr double kRotationTolerance = 1e-6;
 Eigen::Isometry3d readTransform(YamlMap& parent, const std::string& key);
 
 /// Writes it as translation and rpy_deg (the form a drawing gives).
-void writeTransform(YamlText& out, const std::string& key, const Eigen::Isometry3d& T, const std::string& comment);
+void writeTransform(YamlText& out, const std::string& key, const Eigen::Isometry3d& T,
+                    const std::string& comment);
 
 /// (roll, pitch, yaw) [rad] of R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R);

@@ -50,16 +50,19 @@ ImuCalibration readImu(YamlMap map) {
   return imu;
 }
 
-void require(bool ok, const std::string& source, const std::string& path, const std::string& message) {
+void require(bool ok, const std::string& source, const std::string& path,
+             const std::string& message) {
   if (!ok) failAt(source, path, message);
 }
 
-void checkTransform(const Eigen::Isometry3d& T, const std::string& source, const std::string& path) {
+void checkTransform(const Eigen::Isometry3d& T, const std::string& source,
+                    const std::string& path) {
   require(T.matrix().allFinite(), source, path, "not finite");
   require(T.translation().norm() <= kMaxTranslationM, source, path + ".translation",
           fmt::format("beyond {} m from the origin", kMaxTranslationM));
   const double error = (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).norm();
-  require(error <= kRotationTolerance, source, path, fmt::format("rotation not orthonormal (|R^T R - I| = {:.3g})", error));
+  require(error <= kRotationTolerance, source, path,
+          fmt::format("rotation not orthonormal (|R^T R - I| = {:.3g})", error));
 }
 
 void checkFrame(const std::string& frame, const std::string& source, const std::string& path) {
@@ -76,7 +79,8 @@ void checkImu(const ImuCalibration& imu, const std::string& source) {
   checkFrame(imu.frame_id, source, "imu.frame_id");
   checkTopic(imu.topic, source, "imu.topic");
   checkTransform(imu.T_base_imu, source, "imu.T_base_imu");
-  require(std::isfinite(imu.rate_hz) && imu.rate_hz > 0.0 && imu.rate_hz <= kMaxImuRateHz, source, "imu.rate_hz",
+  require(std::isfinite(imu.rate_hz) && imu.rate_hz > 0.0 && imu.rate_hz <= kMaxImuRateHz, source,
+          "imu.rate_hz",
           fmt::format("{} Hz: must be within (0, {}] Hz", imu.rate_hz, kMaxImuRateHz));
   // White noise must be > 0 (a zero density makes every reading exact); bias walks may be 0.
   const struct {
@@ -115,17 +119,21 @@ void validateVehicleCalibration(const VehicleCalibration& calibration, const std
     const std::string path = headPath(i);
     require(isLowercaseIdentifier(head.name), source, path + ".name",
             "'" + head.name + "' is not a lowercase identifier ([a-z][a-z0-9_]*)");
-    require(names.insert(head.name).second, source, path + ".name", "duplicate head name '" + head.name + "'");
+    require(names.insert(head.name).second, source, path + ".name",
+            "duplicate head name '" + head.name + "'");
     checkFrame(head.frame_id, source, path + ".frame_id");
-    require(frames.insert(head.frame_id).second, source, path + ".frame_id",
-            "duplicate frame '" + head.frame_id + "' (each head, the IMU and the base need their own)");
+    require(
+        frames.insert(head.frame_id).second, source, path + ".frame_id",
+        "duplicate frame '" + head.frame_id + "' (each head, the IMU and the base need their own)");
     checkTopic(head.topic, source, path + ".topic");
-    require(topics.insert(head.topic).second, source, path + ".topic", "duplicate topic '" + head.topic + "'");
+    require(topics.insert(head.topic).second, source, path + ".topic",
+            "duplicate topic '" + head.topic + "'");
     require(!head.model.empty(), source, path + ".model", "empty");
     require(head.rings >= 1 && head.rings <= 256, source, path + ".rings", "must be within 1..256");
     checkTransform(head.T_base_head, source, path + ".T_base_head");
-    require(std::isfinite(head.time_offset_s) && std::abs(head.time_offset_s) <= kMaxTimeOffsetS, source,
-            path + ".time_offset_s", fmt::format("{} s: must be within +-{} s", head.time_offset_s, kMaxTimeOffsetS));
+    require(std::isfinite(head.time_offset_s) && std::abs(head.time_offset_s) <= kMaxTimeOffsetS,
+            source, path + ".time_offset_s",
+            fmt::format("{} s: must be within +-{} s", head.time_offset_s, kMaxTimeOffsetS));
   }
   checkImu(calibration.imu, source);
 }
@@ -136,15 +144,16 @@ VehicleCalibration readVehicleCalibration(const std::string& path) {
   calibration.vehicle_id = root.text("vehicle_id");
   calibration.base_frame = root.text("base_frame");
   const YAML::Node heads = root.list("heads");
-  for (std::size_t i = 0; i < heads.size(); ++i) calibration.heads.push_back(readHead(heads[i], path, i));
+  for (std::size_t i = 0; i < heads.size(); ++i)
+    calibration.heads.push_back(readHead(heads[i], path, i));
   calibration.imu = readImu(root.map("imu"));
   root.finish();
   validateVehicleCalibration(calibration, path);
   return calibration;
 }
 
-const LidarHeadCalibration& headByName(const VehicleCalibration& calibration, const std::string& name,
-                                       const std::string& source) {
+const LidarHeadCalibration& headByName(const VehicleCalibration& calibration,
+                                       const std::string& name, const std::string& source) {
   std::string known;
   for (const LidarHeadCalibration& head : calibration.heads) {
     if (head.name == name) return head;
@@ -156,10 +165,12 @@ const LidarHeadCalibration& headByName(const VehicleCalibration& calibration, co
 void writeVehicleCalibration(const std::string& path, const VehicleCalibration& calibration) {
   validateVehicleCalibration(calibration, path);
   YamlText out;
-  out.comment("Vehicle calibration: nominal mounts (drawings), head clock offsets, IMU datasheet noise.");
+  out.comment(
+      "Vehicle calibration: nominal mounts (drawings), head clock offsets, IMU datasheet noise.");
   out.comment("Schema: config/README.md. Frames: base = body centre, x forward, y left, z up.");
   out.scalar("vehicle_id", YamlText::quoted(calibration.vehicle_id), "IGVnn; empty: any vehicle");
-  out.scalar("base_frame", YamlText::quoted(calibration.base_frame), "the body frame the mounts are given in");
+  out.scalar("base_frame", YamlText::quoted(calibration.base_frame),
+             "the body frame the mounts are given in");
   out.begin("heads", "one spinning LiDAR each, in ring order of the fused sweep");
   for (const LidarHeadCalibration& head : calibration.heads) {
     out.beginItem("name", YamlText::quoted(head.name));
@@ -168,7 +179,8 @@ void writeVehicleCalibration(const std::string& path, const VehicleCalibration& 
     out.scalar("model", YamlText::quoted(head.model), "informational");
     out.scalar("rings", std::to_string(head.rings), "lasers (ring field 0..rings-1)");
     writeTransform(out, "T_base_head", head.T_base_head, "the head's pose in base");
-    out.scalar("time_offset_s", YamlText::number(head.time_offset_s), "[s] t_imu = t_head - offset");
+    out.scalar("time_offset_s", YamlText::number(head.time_offset_s),
+               "[s] t_imu = t_head - offset");
     out.end();
   }
   out.end();
@@ -180,8 +192,10 @@ void writeVehicleCalibration(const std::string& path, const VehicleCalibration& 
   out.scalar("rate_hz", YamlText::number(imu.rate_hz), "[Hz]");
   out.scalar("gyro_noise_density", YamlText::number(imu.gyro_noise_density), "[rad/s/sqrt(Hz)]");
   out.scalar("accel_noise_density", YamlText::number(imu.accel_noise_density), "[m/s^2/sqrt(Hz)]");
-  out.scalar("gyro_bias_random_walk", YamlText::number(imu.gyro_bias_random_walk), "[rad/s^2/sqrt(Hz)]");
-  out.scalar("accel_bias_random_walk", YamlText::number(imu.accel_bias_random_walk), "[m/s^3/sqrt(Hz)]");
+  out.scalar("gyro_bias_random_walk", YamlText::number(imu.gyro_bias_random_walk),
+             "[rad/s^2/sqrt(Hz)]");
+  out.scalar("accel_bias_random_walk", YamlText::number(imu.accel_bias_random_walk),
+             "[m/s^3/sqrt(Hz)]");
   out.end();
   writeTextFile(path, out.str());
 }

@@ -15,28 +15,40 @@ namespace {
 
 const char* kindOf(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing";
-    default: return "a scalar";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "nothing";
+    default:
+      return "a scalar";
   }
 }
 
 const char* checkRule(Check check) {
   switch (check) {
-    case Check::kPositive: return "must be > 0";
-    case Check::kNonNegative: return "must be >= 0";
-    case Check::kFraction: return "must be within [0, 1]";
-    default: return "";
+    case Check::kPositive:
+      return "must be > 0";
+    case Check::kNonNegative:
+      return "must be >= 0";
+    case Check::kFraction:
+      return "must be within [0, 1]";
+    default:
+      return "";
   }
 }
 
 bool passes(double value, Check check) {
   switch (check) {
-    case Check::kPositive: return value > 0.0;
-    case Check::kNonNegative: return value >= 0.0;
-    case Check::kFraction: return value >= 0.0 && value <= 1.0;
-    default: return true;
+    case Check::kPositive:
+      return value > 0.0;
+    case Check::kNonNegative:
+      return value >= 0.0;
+    case Check::kFraction:
+      return value >= 0.0 && value <= 1.0;
+    default:
+      return true;
   }
 }
 
@@ -74,7 +86,9 @@ YAML::Node loadYamlFile(const std::string& file) {
     if (!node.IsDefined() || node.IsNull()) failAt(file, "", "the file is empty");
     return node;
   } catch (const YAML::Exception& error) {
-    failAt(file, "", fmt::format("line {}, column {}: {}", error.mark.line + 1, error.mark.column + 1, error.msg));
+    failAt(file, "",
+           fmt::format("line {}, column {}: {}", error.mark.line + 1, error.mark.column + 1,
+                       error.msg));
   }
 }
 
@@ -83,9 +97,13 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
   if (!node_.IsMap()) failAt(file_, path_, std::string("expected a map, got ") + kindOf(node_));
 }
 
-std::string YamlMap::keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string YamlMap::keyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
 
-void YamlMap::fail(const std::string& key, const std::string& message) const { failAt(file_, keyPath(key), message); }
+void YamlMap::fail(const std::string& key, const std::string& message) const {
+  failAt(file_, keyPath(key), message);
+}
 
 bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
@@ -137,22 +155,26 @@ std::string YamlMap::text(const std::string& key) { return scalar(key, "a string
 bool YamlMap::boolean(const std::string& key) {
   const YAML::Node value = scalar(key, "true or false");
   bool b = false;
-  if (!YAML::convert<bool>::decode(value, b)) fail(key, "expected true or false, got '" + value.Scalar() + "'");
+  if (!YAML::convert<bool>::decode(value, b))
+    fail(key, "expected true or false, got '" + value.Scalar() + "'");
   return b;
 }
 
 std::vector<double> YamlMap::numbers(const std::string& key, std::size_t size) {
   const YAML::Node value = list(key);
-  if (value.size() != size) fail(key, fmt::format("expected {} numbers, got {}", size, value.size()));
+  if (value.size() != size)
+    fail(key, fmt::format("expected {} numbers, got {}", size, value.size()));
   std::vector<double> out;
   for (std::size_t i = 0; i < size; ++i) {
     const YAML::Node item = value[i];
     double v = 0.0;
     if (!item.IsScalar() || !parseNumber(item, v)) {
       failAt(file_, fmt::format("{}[{}]", keyPath(key), i),
-             std::string("expected a number, got ") + (item.IsScalar() ? "'" + item.Scalar() + "'" : kindOf(item)));
+             std::string("expected a number, got ") +
+                 (item.IsScalar() ? "'" + item.Scalar() + "'" : kindOf(item)));
     }
-    if (!std::isfinite(v)) failAt(file_, fmt::format("{}[{}]", keyPath(key), i), "must be finite, got " + item.Scalar());
+    if (!std::isfinite(v))
+      failAt(file_, fmt::format("{}[{}]", keyPath(key), i), "must be finite, got " + item.Scalar());
     out.push_back(v);
   }
   return out;

@@ -65,6 +65,7 @@ class YamlMap {
 };
 
 /// "FILE: PATH: message" (PATH may be empty).
-[[noreturn]] void failAt(const std::string& file, const std::string& path, const std::string& message);
+[[noreturn]] void failAt(const std::string& file, const std::string& path,
+                         const std::string& message);
 
 }  // namespace duloc::config

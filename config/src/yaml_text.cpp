@@ -21,11 +21,13 @@ std::string withComment(std::string line, const std::string& comment) {
 
 void YamlText::comment(const std::string& text) { text_ += indent() + "# " + text + '\n'; }
 
-void YamlText::scalar(const std::string& key, const std::string& value, const std::string& comment) {
+void YamlText::scalar(const std::string& key, const std::string& value,
+                      const std::string& comment) {
   text_ += withComment(indent() + key + ": " + value, comment);
 }
 
-void YamlText::list(const std::string& key, const std::vector<double>& values, const std::string& comment) {
+void YamlText::list(const std::string& key, const std::vector<double>& values,
+                    const std::string& comment) {
   std::string line = indent() + key + ": [";
   for (std::size_t i = 0; i < values.size(); ++i) line += (i > 0 ? ", " : "") + number(values[i]);
   text_ += withComment(line + "]", comment);
@@ -45,7 +47,8 @@ void YamlText::end() { --depth_; }
 
 std::string YamlText::number(double value) {
   std::string text = fmt::format("{}", value);  // shortest round-trip form
-  // "1e-05" and "2" read back as numbers too, but a decimal point makes a float obvious to a reader.
+  // "1e-05" and "2" read back as numbers too, but a decimal point makes a float obvious to a
+  // reader.
   if (text.find_first_of(".en") == std::string::npos) text += ".0";
   return text;
 }

@@ -14,7 +14,8 @@ class YamlText {
   /// `key: value  # comment`; value is written as given (see number(), quoted()).
   void scalar(const std::string& key, const std::string& value, const std::string& comment = "");
   /// `key: [a, b, c]  # comment`
-  void list(const std::string& key, const std::vector<double>& values, const std::string& comment = "");
+  void list(const std::string& key, const std::vector<double>& values,
+            const std::string& comment = "");
   /// `key:  # comment`, then the keys until end() indented below it.
   void begin(const std::string& key, const std::string& comment = "");
   /// `- key: value`: the first key of a list item, the item's other keys follow indented.

@@ -34,7 +34,9 @@ void Estimator::propagateTo(StampNs stamp) {
   // eq. (5): without IMU the 100 Hz timer steps the CV model; with IMU one step to the stamp.
   while (stamp > t_) {
     const PropagationMode mode = modeAt(stamp);
-    const StampNs step = mode == PropagationMode::kImu ? stamp - t_ : std::min(stamp - t_, fromSeconds(params_.cv_step));
+    const StampNs step = mode == PropagationMode::kImu
+                             ? stamp - t_
+                             : std::min(stamp - t_, fromSeconds(params_.cv_step));
     propagate(x_, P_, toSeconds(step), mode, params_.process);
     t_ += step;
     history_.push(t_, x_, mode);
@@ -50,7 +52,8 @@ void Estimator::processImu(const ImuSample& sample) {
     ++counters_.imu_duplicate;
     return;
   }
-  const ImuSigma& sigma = imu_noise_.update(sample.stamp, sample.angular_velocity, sample.linear_acceleration);
+  const ImuSigma& sigma =
+      imu_noise_.update(sample.stamp, sample.angular_velocity, sample.linear_acceleration);
   if (!initialized_) {
     startup_imu_.push_back(sample);
     if (startup_imu_.size() > 400) startup_imu_.erase(startup_imu_.begin());
@@ -67,7 +70,8 @@ void Estimator::processImu(const ImuSample& sample) {
   } else {
     propagateTo(sample.stamp);
   }
-  const ImuUpdateResult result = updateWithImu(x_, P_, sample.angular_velocity, sample.linear_acceleration, params_.imu, sigma);
+  const ImuUpdateResult result = updateWithImu(x_, P_, sample.angular_velocity,
+                                               sample.linear_acceleration, params_.imu, sigma);
   if (result.rejected) {
     ++counters_.imu_gated;
   } else {
@@ -83,12 +87,14 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
     // A head's own sweep (its frame, its clock) read as the fused one would put every point metres
     // off: refuse it loudly rather than diverge.
     throw std::invalid_argument("Estimator: a sweep in frame '" + sweep.frame_id + "' (expected '" +
-                                std::string(kFusedLidarFrame) + "': fuse the heads first, core::HeadFusion)");
+                                std::string(kFusedLidarFrame) +
+                                "': fuse the heads first, core::HeadFusion)");
   }
   PreprocessParams thinning = params_.preprocess;
   thinning.voxel_size = voxel_size_ > 0.0 ? voxel_size_ : params_.preprocess.voxel_size;
   PreprocessedSweep input = preprocessSweep(sweep, thinning);
-  head_calibrator_.correct(input.points);  // each head's mount as calibrated so far, before deskewing
+  head_calibrator_.correct(
+      input.points);  // each head's mount as calibrated so far, before deskewing
   voxel_size_ = nextVoxelSize(thinning.voxel_size, input.points.size(), params_.preprocess);
   StampNs end_stamp = sweep.stamp + fromSeconds(input.end_time);
   // IMU samples stamped after the sweep's last point may already be in (same arrival time): then
@@ -112,9 +118,10 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   propagateTo(end_stamp);
   deskewToSweepEnd(input.points, sweep.stamp, end_stamp, history_, params_.T_imu_lidar);
   report.lidar_gap_s = toSeconds(end_stamp - last_sweep_end_);
-  report.recovery_search = params_.mode != MatchMode::kLio && prior_ != nullptr && prior_->planeCount() > 0 &&
-                           report.lidar_gap_s > params_.recovery_gap_s;
-  if (report.recovery_search) report.recovery_shift_m = recoverAfterGap(input.points, report.lidar_gap_s);
+  report.recovery_search = params_.mode != MatchMode::kLio && prior_ != nullptr &&
+                           prior_->planeCount() > 0 && report.lidar_gap_s > params_.recovery_gap_s;
+  if (report.recovery_search)
+    report.recovery_shift_m = recoverAfterGap(input.points, report.lidar_gap_s);
 
   // lio mode uses the prior map only to refine the start pose, then runs as odometry.
   const LocalMap* local = params_.mode == MatchMode::kMap ? nullptr : &local_map_;
@@ -122,7 +129,8 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
   SweepMatcher matcher(params_, prior, local, input.points, params_.prior_gate);
   matcher.setOccupancy(occupancy_);
   report.update = iteratedUpdate(
-      x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); }, params_.update);
+      x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); },
+      params_.update);
   if (params_.mode == MatchMode::kDual) report.change_evidence = matcher.changeEvidence(x_);
   if (prior != nullptr) head_calibrator_.observe(x_, input.points, *prior, params_.prior_sigma);
   if (local != nullptr) insertIntoLocalMap(input.points, ++frame_);
@@ -133,19 +141,23 @@ SweepReport Estimator::processSweep(const LidarSweep& sweep) {
 }
 
 double Estimator::recoverAfterGap(const std::vector<TimedPoint>& points, double gap_s) {
-  const double radius = std::clamp(params_.recovery_radius_per_s * gap_s, params_.initial_search_radius,
-                                   std::max(params_.initial_search_radius, params_.recovery_max_radius));
+  const double radius =
+      std::clamp(params_.recovery_radius_per_s * gap_s, params_.initial_search_radius,
+                 std::max(params_.initial_search_radius, params_.recovery_max_radius));
   const PoseSearchResult found = searchPose(*prior_, x_, points, radius, params_.recovery_step);
   // Clearly better only: a pose that is still right scores about as well as its neighbours.
   if (found.score < found.start_score + std::max(10, found.start_score / 5)) return 0.0;
   const double shift = (found.state.p_map_imu - x_.p_map_imu).norm();
   x_ = found.state;
   using I = ErrorIndex;
-  const auto atLeast = [this](int index, double sigma) { P_(index, index) = std::max(P_(index, index), sigma * sigma); };
+  const auto atLeast = [this](int index, double sigma) {
+    P_(index, index) = std::max(P_(index, index), sigma * sigma);
+  };
   atLeast(I::kPosition, params_.recovery_step);  // x and y: the grid's resolution
   atLeast(I::kPosition + 1, params_.recovery_step);
   atLeast(I::kRotation + 2, 0.01);  // yaw: the search's step [rad]
-  for (int k = 0; k < 3; ++k) atLeast(I::kVelocity + k, 0.5);  // [m/s]: dead reckoning's velocity error
+  for (int k = 0; k < 3; ++k)
+    atLeast(I::kVelocity + k, 0.5);  // [m/s]: dead reckoning's velocity error
   ++counters_.recoveries;
   return shift;
 }

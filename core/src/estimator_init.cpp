@@ -1,6 +1,6 @@
 // Start of tracking: the rough start pose, gravity and gyro bias aligned from the IMU while the
-// vehicle stands, the pose refined on the prior map (a coarse yaw search, then the iterated update),
-// the first sweep into the local map.
+// vehicle stands, the pose refined on the prior map (a coarse yaw search, then the iterated
+// update), the first sweep into the local map.
 #include <algorithm>
 #include <cmath>
 
@@ -54,8 +54,10 @@ StaticImu staticImu(const std::vector<ImuSample>& samples, StampNs stamp, double
   out.gyro /= static_cast<double>(recent.size());
   out.accel /= static_cast<double>(recent.size());
   double gyro_spread = 0.0;
-  for (const ImuSample* s : recent) gyro_spread = std::max(gyro_spread, (s->angular_velocity - out.gyro).norm());
-  out.at_rest = out.gyro.norm() < 0.05 && gyro_spread < 0.1 && std::abs(out.accel.norm() - gravity) < 0.3;
+  for (const ImuSample* s : recent)
+    gyro_spread = std::max(gyro_spread, (s->angular_velocity - out.gyro).norm());
+  out.at_rest =
+      out.gyro.norm() < 0.05 && gyro_spread < 0.1 && std::abs(out.accel.norm() - gravity) < 0.3;
   return out;
 }
 
@@ -76,7 +78,8 @@ SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep inp
   if (imu.at_rest) {
     // At rest the accelerometer points along -g: tilt the start pose onto it (its yaw stays).
     const Eigen::Vector3d up_measured = x_.R_map_imu * imu.accel.normalized();
-    x_.R_map_imu = Eigen::Quaterniond::FromTwoVectors(up_measured, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+    x_.R_map_imu = Eigen::Quaterniond::FromTwoVectors(up_measured, Eigen::Vector3d::UnitZ())
+                       .toRotationMatrix() *
                    x_.R_map_imu;
     x_.b_w = imu.gyro;
     x_.a_imu = imu.accel;
@@ -87,12 +90,15 @@ SweepReport Estimator::initialize(const LidarSweep& sweep, PreprocessedSweep inp
     // Coarse search: 2 deg of start-pose error moves a point 50 m away by 1.7 m and a rough pose
     // may be off by a metre, both beyond the planes' reach; try yaw offsets and positions on a grid
     // and keep the pose the prior map explains best, then refine from it.
-    x_ = searchPose(*prior_, x_, input.points, params_.initial_search_radius, params_.initial_search_step).state;
+    x_ = searchPose(*prior_, x_, input.points, params_.initial_search_radius,
+                    params_.initial_search_step)
+             .state;
     IteratedUpdateParams refine = params_.update;
     refine.max_iterations = params_.initial_refine_iterations;
     SweepMatcher matcher(params_, prior_, nullptr, input.points, 2.0 * params_.prior_gate);
     report.update = iteratedUpdate(
-        x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); }, refine);
+        x_, P_, [&matcher](const State& x, std::vector<PlaneMatch>& m) { matcher.associate(x, m); },
+        refine);
   }
   t_ = report.end_stamp;
   last_imu_stamp_ = have_imu_ ? std::min(last_imu_stamp_, t_) : t_;

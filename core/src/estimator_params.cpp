@@ -27,13 +27,13 @@ void EstimatorParams::validate() const {
   require(initial_search_step > 0.05, "initial_search_step", "must be > 0.05 m");
   require(preprocess.max_voxel_size >= preprocess.voxel_size, "preprocess.max_voxel_size",
           "must be >= preprocess.voxel_size");
-  require(preprocess.min_range >= 0.0 && preprocess.max_range > preprocess.min_range, "preprocess range",
-          "must satisfy 0 <= min_range < max_range");
+  require(preprocess.min_range >= 0.0 && preprocess.max_range > preprocess.min_range,
+          "preprocess range", "must satisfy 0 <= min_range < max_range");
   require(preprocess.max_range / preprocess.voxel_size < 1.0e5, "preprocess.max_range / voxel_size",
           "must be below 1e5 voxels");
   require(evidence_cell > 0.0, "evidence_cell", "must be > 0 m");
-  require(recovery_gap_s > 0.0 && recovery_radius_per_s >= 0.0, "recovery_gap_s/recovery_radius_per_s",
-          "must be > 0 s and >= 0 m/s");
+  require(recovery_gap_s > 0.0 && recovery_radius_per_s >= 0.0,
+          "recovery_gap_s/recovery_radius_per_s", "must be > 0 s and >= 0 m/s");
   require(recovery_step > 0.05 && recovery_max_radius >= 0.0 && recovery_max_radius <= 20.0,
           "recovery_step/recovery_max_radius", "must be > 0.05 m and within 0..20 m");
   core::validate(imu_noise);

@@ -2,7 +2,6 @@
 #include "duloc/core/head_calibrator.hpp"
 
 #include <Eigen/Cholesky>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,7 +13,9 @@ namespace duloc::core {
 
 void validate(const HeadCalibrationParams& params) {
   const auto require = [](bool ok, const char* name, const char* rule) {
-    if (!ok) throw std::invalid_argument(std::string("HeadCalibrationParams.") + name + " must be " + rule);
+    if (!ok)
+      throw std::invalid_argument(std::string("HeadCalibrationParams.") + name + " must be " +
+                                  rule);
   };
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   require(params.period_sweeps >= 1, "period_sweeps", ">= 1");
@@ -43,7 +44,8 @@ HeadCalibrator::HeadCalibrator(const HeadCalibrationParams& params, std::vector<
 
 int HeadCalibrator::headOf(std::uint16_t ring) const {
   for (std::size_t h = 0; h < heads_.size(); ++h) {
-    if (ring >= heads_[h].first_ring && ring < heads_[h].first_ring + heads_[h].rings) return static_cast<int>(h);
+    if (ring >= heads_[h].first_ring && ring < heads_[h].first_ring + heads_[h].rings)
+      return static_cast<int>(h);
   }
   return -1;
 }
@@ -61,14 +63,16 @@ void HeadCalibrator::correct(std::vector<TimedPoint>& points) const {
   if (!active()) return;
   for (TimedPoint& point : points) {
     const int head = headOf(point.ring);
-    if (head >= 0) point.p_lidar = base_corrections_[static_cast<std::size_t>(head)] * point.p_lidar;
+    if (head >= 0)
+      point.p_lidar = base_corrections_[static_cast<std::size_t>(head)] * point.p_lidar;
   }
 }
 
-Eigen::Matrix<double, 3, 6> HeadCalibrator::pointJacobian(int head, const Eigen::Vector3d& p_base) const {
+Eigen::Matrix<double, 3, 6> HeadCalibrator::pointJacobian(int head,
+                                                          const Eigen::Vector3d& p_base) const {
   // p_base = R_bh (Exp(phi) p_head + rho) + t_bh; with v = Exp(phi) p_head (the point in the head
-  // frame as corrected), a right perturbation Exp(phi) Exp(dphi) moves it by -R_bh Exp(phi) [p_head]x dphi
-  // = -R_bh [v]x Exp(phi) dphi, and rho by R_bh.
+  // frame as corrected), a right perturbation Exp(phi) Exp(dphi) moves it by -R_bh Exp(phi)
+  // [p_head]x dphi = -R_bh [v]x Exp(phi) dphi, and rho by R_bh.
   const HeadCorrection& c = estimates_[static_cast<std::size_t>(head)];
   const Eigen::Isometry3d& T_base_head = heads_[static_cast<std::size_t>(head)].T_base_head;
   const Eigen::Matrix3d& R_bh = T_base_head.linear();
@@ -79,15 +83,15 @@ Eigen::Matrix<double, 3, 6> HeadCalibrator::pointJacobian(int head, const Eigen:
   return J;
 }
 
-void HeadCalibrator::observe(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior,
-                             double point_sigma) {
+void HeadCalibrator::observe(const State& x, const std::vector<TimedPoint>& points,
+                             const PriorMap& prior, double point_sigma) {
   if (!active()) return;
   if (++sweeps_ % params_.period_sweeps != 0) return;
   step(x, points, prior, point_sigma);
 }
 
-void HeadCalibrator::step(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior,
-                          double point_sigma) {
+void HeadCalibrator::step(const State& x, const std::vector<TimedPoint>& points,
+                          const PriorMap& prior, double point_sigma) {
   std::vector<Matrix6> information(heads_.size(), Matrix6::Zero());
   std::vector<Vector6> gradient(heads_.size(), Vector6::Zero());
   std::vector<int> used(heads_.size(), 0);
@@ -125,7 +129,8 @@ void HeadCalibrator::solve(std::size_t head) {
   // Minimises sum (r + J (delta - delta_k))^2 / sigma^2 over the remembered steps plus the prior
   // |delta|^2 / prior^2: (A + Lambda_0) delta = -b, b = sum J^T W (r - J delta_k).
   Vector6 prior_information;
-  prior_information << Eigen::Vector3d::Constant(1.0 / (params_.prior_rotation * params_.prior_rotation)),
+  prior_information << Eigen::Vector3d::Constant(1.0 /
+                                                 (params_.prior_rotation * params_.prior_rotation)),
       Eigen::Vector3d::Constant(1.0 / (params_.prior_translation * params_.prior_translation));
   Matrix6 A = information_[head];
   A.diagonal() += prior_information;

@@ -11,11 +11,13 @@ namespace {
 /// Each head's points are in time order; the fused sweep keeps that order over every head.
 void mergeByTime(std::vector<LidarPoint>& points, std::size_t begin) {
   const auto by_time = [](const LidarPoint& a, const LidarPoint& b) { return a.time < b.time; };
-  std::inplace_merge(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(begin), points.end(), by_time);
+  std::inplace_merge(points.begin(), points.begin() + static_cast<std::ptrdiff_t>(begin),
+                     points.end(), by_time);
 }
 
 /// The same merge, with each point's source index moved along (for the labels).
-void mergeByTime(std::vector<LidarPoint>& points, std::vector<std::uint32_t>& order, std::size_t begin) {
+void mergeByTime(std::vector<LidarPoint>& points, std::vector<std::uint32_t>& order,
+                 std::size_t begin) {
   struct Tagged {
     LidarPoint point;
     std::uint32_t index;
@@ -23,21 +25,24 @@ void mergeByTime(std::vector<LidarPoint>& points, std::vector<std::uint32_t>& or
   std::vector<Tagged> tagged(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) tagged[i] = {points[i], order[i]};
   const auto by_time = [](const Tagged& a, const Tagged& b) { return a.point.time < b.point.time; };
-  std::inplace_merge(tagged.begin(), tagged.begin() + static_cast<std::ptrdiff_t>(begin), tagged.end(), by_time);
+  std::inplace_merge(tagged.begin(), tagged.begin() + static_cast<std::ptrdiff_t>(begin),
+                     tagged.end(), by_time);
   for (std::size_t i = 0; i < points.size(); ++i) {
     points[i] = tagged[i].point;
     order[i] = tagged[i].index;
   }
 }
 
-
 /// [ns] overlap of [a0, a1] and [b0, b1]; negative when apart.
-StampNs overlap(StampNs a0, StampNs a1, StampNs b0, StampNs b1) { return std::min(a1, b1) - std::max(a0, b0); }
+StampNs overlap(StampNs a0, StampNs a1, StampNs b0, StampNs b1) {
+  return std::min(a1, b1) - std::max(a0, b0);
+}
 
 }  // namespace
 
 bool HeadFusion::Revolution::has(std::size_t head) const {
-  return std::any_of(heads.begin(), heads.end(), [head](const HeadSweep& h) { return h.head == head; });
+  return std::any_of(heads.begin(), heads.end(),
+                     [head](const HeadSweep& h) { return h.head == head; });
 }
 
 HeadFusion::HeadFusion(const VehicleCalibration& calibration, HeadFusionParams params)
@@ -57,16 +62,18 @@ std::size_t HeadFusion::headOf(const std::string& frame_id) const {
   for (std::size_t h = 0; h < calibration_.heads.size(); ++h) {
     if (calibration_.heads[h].frame_id == frame_id) return h;
   }
-  throw std::invalid_argument("HeadFusion: a sweep in frame '" + frame_id +
-                              "', which is no head of the vehicle calibration (no mount configured for it "
-                              "and none in /tf_static)");
+  throw std::invalid_argument(
+      "HeadFusion: a sweep in frame '" + frame_id +
+      "', which is no head of the vehicle calibration (no mount configured for it "
+      "and none in /tf_static)");
 }
 
 HeadFusion::HeadSweep HeadFusion::onImuClock(std::size_t head, LidarSweep sweep) const {
   HeadSweep out;
   out.head = head;
   // t_imu = t_head - offset (VehicleCalibration).
-  out.start = sweep.stamp - static_cast<StampNs>(std::llround(calibration_.heads[head].time_offset_s * 1e9));
+  out.start = sweep.stamp -
+              static_cast<StampNs>(std::llround(calibration_.heads[head].time_offset_s * 1e9));
   float first = 0.0F;
   float last = 0.0F;
   if (!sweep.points.empty()) {
@@ -104,7 +111,8 @@ void HeadFusion::place(HeadSweep sweep, std::vector<LidarSweep>& out) {
     return;
   }
   // A revolution that already holds this head is complete once the head's next sweep comes.
-  while (!pending_.empty() && pending_.front().has(sweep.head) && pending_.front().end < sweep.end) {
+  while (!pending_.empty() && pending_.front().has(sweep.head) &&
+         pending_.front().end < sweep.end) {
     emitFront(out);
   }
   Revolution* best = nullptr;
@@ -121,8 +129,9 @@ void HeadFusion::place(HeadSweep sweep, std::vector<LidarSweep>& out) {
     revolution.start = sweep.start;
     revolution.end = sweep.end;
     revolution.heads.push_back(std::move(sweep));
-    const auto at = std::find_if(pending_.begin(), pending_.end(),
-                                 [&revolution](const Revolution& r) { return r.start > revolution.start; });
+    const auto at =
+        std::find_if(pending_.begin(), pending_.end(),
+                     [&revolution](const Revolution& r) { return r.start > revolution.start; });
     pending_.insert(at, std::move(revolution));
     return;
   }
@@ -148,7 +157,8 @@ std::vector<LidarSweep> HeadFusion::flush() {
 }
 
 void HeadFusion::emitFront(std::vector<LidarSweep>& out) {
-  emitted_start_ = emitted_any_ ? std::max(emitted_start_, pending_.front().start) : pending_.front().start;
+  emitted_start_ =
+      emitted_any_ ? std::max(emitted_start_, pending_.front().start) : pending_.front().start;
   emitted_any_ = true;
   out.push_back(fuse(std::move(pending_.front())));
   pending_.pop_front();
@@ -167,7 +177,8 @@ LidarSweep HeadFusion::fuse(Revolution revolution) const {
     labelled = labelled || !h.sweep.object_ids.empty();
   }
   // Labels (simulator only) ride along when every head has one per point.
-  for (const HeadSweep& h : revolution.heads) labelled = labelled && h.sweep.object_ids.size() == h.sweep.points.size();
+  for (const HeadSweep& h : revolution.heads)
+    labelled = labelled && h.sweep.object_ids.size() == h.sweep.points.size();
   fused.points.reserve(count);
   std::vector<std::uint32_t> order;  // per fused point: its index in the heads' concatenation
   if (labelled) order.reserve(count);
@@ -192,7 +203,8 @@ LidarSweep HeadFusion::fuse(Revolution revolution) const {
     }
     if (labelled) {
       all_ids.insert(all_ids.end(), h.sweep.object_ids.begin(), h.sweep.object_ids.end());
-      for (std::size_t i = begin; i < fused.points.size(); ++i) order.push_back(static_cast<std::uint32_t>(i));
+      for (std::size_t i = begin; i < fused.points.size(); ++i)
+        order.push_back(static_cast<std::uint32_t>(i));
       mergeByTime(fused.points, order, begin);
     } else {
       mergeByTime(fused.points, begin);

@@ -25,8 +25,10 @@ HealthVerdict lostReason(const HealthInput& in, const HealthParams& p) {
             fmt::format("no usable sweep for {:.1f} s", in.seconds_since_sweep)};
   }
   if (in.seconds_unconfirmed > p.lost_unconfirmed_s) {
-    return {HealthState::kLost, fmt::format("the prior map has not confirmed the pose for {:.1f} s (no valid map check)",
-                                            in.seconds_unconfirmed)};
+    return {
+        HealthState::kLost,
+        fmt::format("the prior map has not confirmed the pose for {:.1f} s (no valid map check)",
+                    in.seconds_unconfirmed)};
   }
   if (in.position_sigma_m > p.lost_position_sigma_m) {
     return {HealthState::kLost, fmt::format("position sigma {:.2f} m > {:.2f} m",
@@ -80,7 +82,8 @@ HealthVerdict degradedReason(const HealthInput& in, const HealthParams& p) {
                                 p.degraded_position_sigma_m));
   }
   if (in.seconds_unconfirmed > p.degraded_unconfirmed_s) {
-    return degraded(fmt::format("the prior map has not confirmed the pose for {:.1f} s", in.seconds_unconfirmed));
+    return degraded(fmt::format("the prior map has not confirmed the pose for {:.1f} s",
+                                in.seconds_unconfirmed));
   }
   if (in.map_check_valid) {
     if (in.map_offset_m > p.degraded_map_offset_m) {
@@ -89,7 +92,8 @@ HealthVerdict degradedReason(const HealthInput& in, const HealthParams& p) {
     }
     if (std::abs(in.map_yaw_rad) > p.degraded_map_yaw_rad) {
       return degraded(fmt::format("prior map disagrees by {:.2f} deg yaw > {:.2f} deg",
-                                  in.map_yaw_rad * kDegPerRad, p.degraded_map_yaw_rad * kDegPerRad));
+                                  in.map_yaw_rad * kDegPerRad,
+                                  p.degraded_map_yaw_rad * kDegPerRad));
     }
     if (in.map_inlier_ratio < p.min_map_inlier_ratio) {
       return degraded(fmt::format("prior-map check inlier ratio {:.2f} < {:.2f}",

@@ -42,7 +42,8 @@ void validate(const HealthMonitorParams& params) {
   validate(params.map_check);
   validate(params.unmodelled);
   if (!finiteNonNegative(params.map_check_period_s)) {
-    throw std::invalid_argument("HealthMonitorParams.map_check_period_s must be finite and >= 0 [s]");
+    throw std::invalid_argument(
+        "HealthMonitorParams.map_check_period_s must be finite and >= 0 [s]");
   }
   if (!(params.rate_window_s > 0.0) || !std::isfinite(params.rate_window_s)) {
     throw std::invalid_argument("HealthMonitorParams.rate_window_s must be finite and > 0 [s]");
@@ -71,7 +72,8 @@ void HealthMonitor::onLidar(StampNs arrival) {
 
 const HealthVerdict& HealthMonitor::onSweep(const SweepReport& report) {
   if (!report.used) return classifier_.verdict();
-  if (last_valid_check_ < 0) last_valid_check_ = report.end_stamp;  // the clock starts with tracking
+  if (last_valid_check_ < 0)
+    last_valid_check_ = report.end_stamp;  // the clock starts with tracking
   if (mapCheckDue(report)) runMapCheck(report.end_stamp);
   last_update_ = report.update;
   last_sweep_end_ = report.end_stamp;
@@ -125,8 +127,7 @@ HealthInput HealthMonitor::healthInput(StampNs now) const {
   in.position_information = last_update_.min_position_information;
   in.position_sigma_m = positionSigmaM(estimator_.covariance());
   // Rates count over a window: judged once a whole window of sensor time has passed.
-  const bool warm =
-      first_arrival_ >= 0 && toSeconds(now - first_arrival_) >= params_.rate_window_s;
+  const bool warm = first_arrival_ >= 0 && toSeconds(now - first_arrival_) >= params_.rate_window_s;
   if (warm) {
     in.lidar_rate_hz = lidar_rate_.hz(now);
     in.imu_rate_hz = in.imu_silent ? in.imu_rate_hz : imu_rate_.hz(now);  // silence is CV_FALLBACK

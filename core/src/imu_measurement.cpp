@@ -2,12 +2,12 @@
 #include "duloc/core/imu_measurement.hpp"
 
 #include <Eigen/Cholesky>
-
 #include <cmath>
 
 namespace duloc::core {
 
-Eigen::Matrix<double, 6, 1> imuResidual(const State& x, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m) {
+Eigen::Matrix<double, 6, 1> imuResidual(const State& x, const Eigen::Vector3d& w_m,
+                                        const Eigen::Vector3d& a_m) {
   Eigen::Matrix<double, 6, 1> r;
   r.head<3>() = w_m - (x.w_imu + x.b_w);
   r.tail<3>() = a_m - (x.a_imu + x.b_a);
@@ -25,21 +25,25 @@ Eigen::Matrix<double, 6, ErrorIndex::kDim> imuJacobian() {
 
 ImuSigma datasheetSigma(const ImuMeasurementParams& params) {
   ImuSigma sigma;
-  sigma << Eigen::Vector3d::Constant(params.gyro_noise), Eigen::Vector3d::Constant(params.accel_noise);
+  sigma << Eigen::Vector3d::Constant(params.gyro_noise),
+      Eigen::Vector3d::Constant(params.accel_noise);
   return sigma;
 }
 
-ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
-                              const ImuMeasurementParams& params) {
+ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m,
+                              const Eigen::Vector3d& a_m, const ImuMeasurementParams& params) {
   return updateWithImu(x, P, w_m, a_m, params, datasheetSigma(params));
 }
 
-ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m,
-                              const ImuMeasurementParams& params, const ImuSigma& sigma) {
+ImuUpdateResult updateWithImu(State& x, ErrorMatrix& P, const Eigen::Vector3d& w_m,
+                              const Eigen::Vector3d& a_m, const ImuMeasurementParams& params,
+                              const ImuSigma& sigma) {
   // At most 6 rows: fixed-capacity matrices, no heap per sample (100 Hz).
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
-  using RowsByState = Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim, Eigen::RowMajor, 6, ErrorIndex::kDim>;
-  using StateByRows = Eigen::Matrix<double, ErrorIndex::kDim, Eigen::Dynamic, 0, ErrorIndex::kDim, 6>;
+  using RowsByState =
+      Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim, Eigen::RowMajor, 6, ErrorIndex::kDim>;
+  using StateByRows =
+      Eigen::Matrix<double, ErrorIndex::kDim, Eigen::Dynamic, 0, ErrorIndex::kDim, 6>;
   using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   int rows[6];
   int m = 0;

@@ -10,7 +10,8 @@ namespace duloc::core {
 void validate(const ImuNoiseEstimatorParams& params) {
   const auto positive = [](double value, const char* name) {
     if (!(value > 0.0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string("ImuNoiseEstimatorParams.") + name + " must be finite and > 0 [s]");
+      throw std::invalid_argument(std::string("ImuNoiseEstimatorParams.") + name +
+                                  " must be finite and > 0 [s]");
     }
   };
   positive(params.mean_time_s, "mean_time_s");
@@ -22,11 +23,13 @@ ImuNoiseEstimator::ImuNoiseEstimator(const ImuNoiseEstimatorParams& params, cons
     : params_(params), floor_(floor), sigma_(floor) {
   validate(params_);
   if (!(floor_.array() > 0.0).all() || !floor_.allFinite()) {
-    throw std::invalid_argument("ImuNoiseEstimator: the datasheet std of every axis must be finite and > 0");
+    throw std::invalid_argument(
+        "ImuNoiseEstimator: the datasheet std of every axis must be finite and > 0");
   }
 }
 
-const ImuSigma& ImuNoiseEstimator::update(StampNs stamp, const Eigen::Vector3d& w_m, const Eigen::Vector3d& a_m) {
+const ImuSigma& ImuNoiseEstimator::update(StampNs stamp, const Eigen::Vector3d& w_m,
+                                          const Eigen::Vector3d& a_m) {
   if (!params_.enabled) return sigma_;
   Eigen::Matrix<double, 6, 1> reading;
   reading << w_m, a_m;

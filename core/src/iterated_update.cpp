@@ -3,7 +3,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 
 #include "duloc/core/so3.hpp"
@@ -22,7 +21,8 @@ struct Normal {
   UpdateReport report;
 };
 
-Normal accumulate(const State& x, const std::vector<PlaneMatch>& matches, const double (&huber_ks)[2]) {
+Normal accumulate(const State& x, const std::vector<PlaneMatch>& matches,
+                  const double (&huber_ks)[2]) {
   Normal normal;
   double squared[2] = {0.0, 0.0};
   // sqrt(w) J^T, a batch of matches per column: H^T R^-1 H is then one small matrix product per
@@ -31,12 +31,14 @@ Normal accumulate(const State& x, const std::vector<PlaneMatch>& matches, const 
   Eigen::Matrix<double, 12, kBatch> Jt_batch;
   int filled = 0;
   const auto flush = [&normal, &Jt_batch, &filled]() {
-    normal.information.noalias() += Jt_batch.leftCols(filled) * Jt_batch.leftCols(filled).transpose();
+    normal.information.noalias() +=
+        Jt_batch.leftCols(filled) * Jt_batch.leftCols(filled).transpose();
     filled = 0;
   };
   for (const PlaneMatch& match : matches) {
     const auto source = static_cast<int>(match.source);
-    const double residual = -pointToPlaneDistance(x, match.p_lidar, match.plane);  // z - h with z = 0
+    const double residual =
+        -pointToPlaneDistance(x, match.p_lidar, match.plane);  // z - h with z = 0
     const double scaled = std::abs(residual) / match.sigma;
     const double huber_k = huber_ks[source];
     const double huber = scaled <= huber_k ? 1.0 : huber_k / scaled;
@@ -81,7 +83,8 @@ ErrorVector inverseStepJacobianTimes(const ErrorVector& dx_prior) {
 }
 
 /// P_k^-1 = (J^-1 P J^-T)^-1 = J^T P^-1 J from P^-1: J^-1 is the identity but for two 3 x 3
-/// blocks, so this costs a few hundred flops where inverting P_k again would cost tens of thousands.
+/// blocks, so this costs a few hundred flops where inverting P_k again would cost tens of
+/// thousands.
 ErrorMatrix stepInformation(const ErrorMatrix& P_prior_inv, const ErrorVector& dx_prior) {
   ErrorMatrix information = P_prior_inv;
   for (const int r : {I::kRotation, I::kExtrinsicRotation}) {

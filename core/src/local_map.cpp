@@ -32,7 +32,8 @@ void LocalMapParams::validate() const {
   require(std::isfinite(voxel_size) && voxel_size > 0.0, "voxel_size", "> 0 [m]");
   require(max_points_per_voxel >= 1 && max_points_per_voxel <= 4096, "max_points_per_voxel",
           "in [1, 4096]");
-  require(std::isfinite(min_point_spacing) && min_point_spacing >= 0.0, "min_point_spacing", ">= 0 [m]");
+  require(std::isfinite(min_point_spacing) && min_point_spacing >= 0.0, "min_point_spacing",
+          ">= 0 [m]");
   require(max_voxels >= 1 && max_voxels < (std::size_t{1} << 30), "max_voxels", "in [1, 2^30)");
   require(max_range > 0.0, "max_range", "> 0 [m]");
   require(std::isfinite(range_check_travel) && range_check_travel >= 0.0, "range_check_travel",
@@ -51,10 +52,14 @@ LocalMap::LocalMap(const LocalMapParams& params) : params_(params) {
 
 void LocalMap::unlink(std::int32_t slot) {
   Voxel& v = voxels_[static_cast<std::size_t>(slot)];
-  if (v.prev >= 0) voxels_[static_cast<std::size_t>(v.prev)].next = v.next;
-  else lru_head_ = v.next;
-  if (v.next >= 0) voxels_[static_cast<std::size_t>(v.next)].prev = v.prev;
-  else lru_tail_ = v.prev;
+  if (v.prev >= 0)
+    voxels_[static_cast<std::size_t>(v.prev)].next = v.next;
+  else
+    lru_head_ = v.next;
+  if (v.next >= 0)
+    voxels_[static_cast<std::size_t>(v.next)].prev = v.prev;
+  else
+    lru_tail_ = v.prev;
   v.prev = v.next = -1;
 }
 
@@ -87,7 +92,8 @@ void LocalMap::removeVoxel(std::int32_t slot) {
   free_slots_.push_back(slot);
 }
 
-std::int32_t LocalMap::acquireVoxel(const VoxelKey& c, std::uint64_t frame, LocalMapInsertStats& stats) {
+std::int32_t LocalMap::acquireVoxel(const VoxelKey& c, std::uint64_t frame,
+                                    LocalMapInsertStats& stats) {
   if (free_slots_.empty()) {
     if (voxels_.size() < params_.max_voxels) {
       growBounded(voxels_, 1, params_.max_voxels);
@@ -113,13 +119,14 @@ std::int32_t LocalMap::acquireVoxel(const VoxelKey& c, std::uint64_t frame, Loca
 void LocalMap::pruneRangeAndAge(const Eigen::Vector3d& p_map_vehicle, std::uint64_t frame,
                                 LocalMapInsertStats& stats) {
   if (params_.max_age_frames > 0) {
-    while (lru_tail_ >= 0 &&
-           frame - voxels_[static_cast<std::size_t>(lru_tail_)].last_seen > params_.max_age_frames) {
+    while (lru_tail_ >= 0 && frame - voxels_[static_cast<std::size_t>(lru_tail_)].last_seen >
+                                 params_.max_age_frames) {
       removeVoxel(lru_tail_);
       ++stats.evicted_voxels;
     }
   }
-  if (has_range_origin_ && (p_map_vehicle - range_origin_).norm() < params_.range_check_travel) return;
+  if (has_range_origin_ && (p_map_vehicle - range_origin_).norm() < params_.range_check_travel)
+    return;
   has_range_origin_ = true;
   range_origin_ = p_map_vehicle;
   const double half = 0.5 * params_.voxel_size;
@@ -136,7 +143,8 @@ void LocalMap::pruneRangeAndAge(const Eigen::Vector3d& p_map_vehicle, std::uint6
   }
 }
 
-bool LocalMap::addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats) {
+bool LocalMap::addPoint(std::int32_t slot, const Eigen::Vector3d& p_map,
+                        LocalMapInsertStats& stats) {
   const std::uint32_t count = countOf(slot);
   if (count >= params_.max_points_per_voxel) {
     ++stats.rejected_full;
@@ -168,9 +176,11 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
                                      const Eigen::Vector3d& p_map_vehicle, std::uint64_t frame) {
   if (frame < last_frame_) {
     throw std::invalid_argument("LocalMap::insert: frame " + std::to_string(frame) +
-                                " is older than the last inserted frame " + std::to_string(last_frame_));
+                                " is older than the last inserted frame " +
+                                std::to_string(last_frame_));
   }
-  if (!p_map_vehicle.allFinite()) throw std::invalid_argument("LocalMap::insert: p_map_vehicle is not finite");
+  if (!p_map_vehicle.allFinite())
+    throw std::invalid_argument("LocalMap::insert: p_map_vehicle is not finite");
   last_frame_ = frame;
   LocalMapInsertStats stats;
   pruneRangeAndAge(p_map_vehicle, frame, stats);
@@ -191,8 +201,10 @@ LocalMapInsertStats LocalMap::insert(const std::vector<Eigen::Vector3d>& points_
     if (key != cached_key) {
       cached_key = key;
       cached_slot = index_.find(c);
-      if (cached_slot < 0) cached_slot = acquireVoxel(c, frame, stats);
-      else touch(cached_slot, frame);
+      if (cached_slot < 0)
+        cached_slot = acquireVoxel(c, frame, stats);
+      else
+        touch(cached_slot, frame);
     }
     addPoint(cached_slot, p, stats);
   }
@@ -213,7 +225,8 @@ std::vector<Eigen::Vector3d> LocalMap::points() const {
     const auto s = static_cast<std::int32_t>(slot);
     const float* xyz = pointsOf(s);
     for (std::uint32_t i = 0; i < countOf(s); ++i) {
-      out.push_back(originOf(v.coord) + Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
+      out.push_back(originOf(v.coord) +
+                    Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
     }
   }
   return out;

@@ -2,7 +2,6 @@
 #include "duloc/core/local_map_plane.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -14,10 +13,12 @@ void PlaneFitParams::validate() const {
   if (!(max_point_distance > 0.0)) {
     throw std::invalid_argument("PlaneFitParams.max_point_distance must be > 0 [m]");
   }
-  if (!(min_spread >= 0.0)) throw std::invalid_argument("PlaneFitParams.min_spread must be >= 0 [m]");
+  if (!(min_spread >= 0.0))
+    throw std::invalid_argument("PlaneFitParams.min_spread must be >= 0 [m]");
 }
 
-std::optional<PlaneFit> fitPlane(const std::vector<Eigen::Vector3d>& neighbours, const PlaneFitParams& params) {
+std::optional<PlaneFit> fitPlane(const std::vector<Eigen::Vector3d>& neighbours,
+                                 const PlaneFitParams& params) {
   const std::size_t n = neighbours.size();
   if (n < std::max<std::size_t>(params.min_points, 3)) return std::nullopt;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

@@ -30,7 +30,8 @@ struct AxisTable {
   std::array<std::uint32_t, kMaxWidth> cell;
 };
 
-AxisTable axisTable(std::int32_t home, double q, double s, std::int32_t rings, std::int32_t reach, int cell_shift) {
+AxisTable axisTable(std::int32_t home, double q, double s, std::int32_t rings, std::int32_t reach,
+                    int cell_shift) {
   AxisTable t;  // entries outside [-rings, rings] stay unset and unread
   const std::uint32_t u = VoxelIndex::biased(home);
   const auto home_block = static_cast<std::int32_t>(u >> VoxelIndex::kBlockBits);
@@ -38,7 +39,8 @@ AxisTable axisTable(std::int32_t home, double q, double s, std::int32_t rings, s
     const auto i = static_cast<std::size_t>(d + rings);
     const double gap = d > 0 ? d * s - q : (d < 0 ? q - (d + 1) * s : 0.0);
     t.gap_sq[i] = gap * gap;
-    const std::uint32_t v = u + static_cast<std::uint32_t>(d);  // u >= rings: no wrap inside the limit
+    const std::uint32_t v =
+        u + static_cast<std::uint32_t>(d);  // u >= rings: no wrap inside the limit
     t.block[i] = static_cast<std::int32_t>(v >> VoxelIndex::kBlockBits) - home_block + reach;
     t.cell[i] = (v & static_cast<std::uint32_t>(kBlockEdge - 1)) << cell_shift;
   }
@@ -52,8 +54,8 @@ AxisTable axisTable(std::int32_t home, double q, double s, std::int32_t rings, s
 struct LocalMap::Candidate {
   float distance_sq;
   std::int32_t slot;
-  std::uint32_t index;   ///< point in the voxel
-  std::int32_t dx;       ///< the voxel is home + (dx, dy, dz)
+  std::uint32_t index;  ///< point in the voxel
+  std::int32_t dx;      ///< the voxel is home + (dx, dy, dz)
   std::int32_t dy;
   std::int32_t dz;
 };
@@ -76,7 +78,8 @@ struct LocalMap::Neighbourhood {
       best[worst] = c;
     }
     worst = 0;
-    for (std::size_t i = 1; i < k; ++i) worst = best[i].distance_sq > best[worst].distance_sq ? i : worst;
+    for (std::size_t i = 1; i < k; ++i)
+      worst = best[i].distance_sq > best[worst].distance_sq ? i : worst;
     bound = best[worst].distance_sq;
   }
 };
@@ -90,7 +93,8 @@ void LocalMap::initSearch() {
 /// the batch of voxels being prefetched.
 class LocalMap::Search {
  public:
-  Search(const LocalMap& map, const Eigen::Vector3d& p_map, std::size_t k, float radius_sq, Candidate* best)
+  Search(const LocalMap& map, const Eigen::Vector3d& p_map, std::size_t k, float radius_sq,
+         Candidate* best)
       : map_(map),
         home_(map.coordOf(p_map)),
         q_(p_map - map.originOf(home_)),
@@ -140,9 +144,10 @@ class LocalMap::Search {
     const auto b = static_cast<std::size_t>((bx * block_width_ + by) * block_width_ + bz);
     if (!looked_up_[b]) {
       looked_up_[b] = true;
-      blocks_[b] = map_.index_.block(VoxelIndex::packBlockKey(home_block_[0] + static_cast<std::uint32_t>(bx - reach_),
-                                                              home_block_[1] + static_cast<std::uint32_t>(by - reach_),
-                                                              home_block_[2] + static_cast<std::uint32_t>(bz - reach_)));
+      blocks_[b] = map_.index_.block(
+          VoxelIndex::packBlockKey(home_block_[0] + static_cast<std::uint32_t>(bx - reach_),
+                                   home_block_[1] + static_cast<std::uint32_t>(by - reach_),
+                                   home_block_[2] + static_cast<std::uint32_t>(bz - reach_)));
     }
     if (blocks_[b] == nullptr) return VoxelIndex::kNotFound;
     return blocks_[b]->slots[axes_[0].cell[at(dx)] | axes_[1].cell[at(dy)] | axes_[2].cell[at(dz)]];
@@ -152,7 +157,8 @@ class LocalMap::Search {
   bool visitRing(std::int32_t ring) {
     std::int32_t lo[3];
     std::int32_t hi[3];
-    double ring_min = std::numeric_limits<double>::infinity();  // one axis at +-ring, the others free
+    double ring_min =
+        std::numeric_limits<double>::infinity();  // one axis at +-ring, the others free
     for (int a = 0; a < 3; ++a) {
       const auto& g = axes_[a].gap_sq;
       for (lo[a] = -ring; lo[a] < 0 && g[at(lo[a])] > bound(); ++lo[a]) {
@@ -196,7 +202,8 @@ class LocalMap::Search {
   }
 
   void scan(const Pending& p) {
-    const Eigen::Vector3f q_local(static_cast<float>(q_.x() - p.dx * s_), static_cast<float>(q_.y() - p.dy * s_),
+    const Eigen::Vector3f q_local(static_cast<float>(q_.x() - p.dx * s_),
+                                  static_cast<float>(q_.y() - p.dy * s_),
                                   static_cast<float>(q_.z() - p.dz * s_));
     const std::int32_t offset[3] = {p.dx, p.dy, p.dz};
     map_.scanVoxel(p.slot, offset, q_local, hood_);
@@ -207,7 +214,7 @@ class LocalMap::Search {
   const Eigen::Vector3d q_;  ///< query relative to the home voxel's origin, in [0, voxel_size)^3
   const double s_;
   const std::int32_t rings_;
-  const std::int32_t reach_;        ///< blocks the rings can reach on either side of the home block
+  const std::int32_t reach_;  ///< blocks the rings can reach on either side of the home block
   const std::int32_t block_width_;
   AxisTable axes_[3];
   std::uint32_t home_block_[3];
@@ -218,8 +225,8 @@ class LocalMap::Search {
   std::size_t pending_ = 0;
 };
 
-void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
-                         Neighbourhood& hood) const {
+void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3],
+                         const Eigen::Vector3f& q_local, Neighbourhood& hood) const {
   const std::uint32_t count = countOf(slot);
   const float* xyz = pointsOf(slot);
   constexpr std::uint32_t kChunk = 32;
@@ -237,7 +244,8 @@ void LocalMap::scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], con
       d2[i] = dx * dx + dy * dy + dz * dz;
     }
     for (std::uint32_t i = 0; i < m; ++i) {
-      if (local.accepts(d2[i])) local.add(Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]});
+      if (local.accepts(d2[i]))
+        local.add(Candidate{d2[i], slot, base + i, offset[0], offset[1], offset[2]});
     }
   }
   hood = local;
@@ -247,25 +255,28 @@ namespace {
 
 void requireK(std::size_t k) {
   if (k > LocalMap::kMaxNeighbours) {
-    throw std::invalid_argument("LocalMap::nearest: k = " + std::to_string(k) + " exceeds kMaxNeighbours");
+    throw std::invalid_argument("LocalMap::nearest: k = " + std::to_string(k) +
+                                " exceeds kMaxNeighbours");
   }
 }
 
 }  // namespace
 
-std::size_t LocalMap::search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance, Eigen::Vector3d* out,
-                             double* squared_distances) const {
+std::size_t LocalMap::search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance,
+                             Eigen::Vector3d* out, double* squared_distances) const {
   const double radius = std::min(max_distance, params_.max_search_radius);
   if (k == 0 || !(radius > 0.0) || index_.size() == 0 || !inSearchGrid(p_map)) return 0;
   Candidate best[kMaxNeighbours];
   Search search(*this, p_map, k, static_cast<float>(radius * radius), best);
   const std::size_t found = search.run();
-  std::sort(best, best + found, [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
+  std::sort(best, best + found,
+            [](const Candidate& a, const Candidate& b) { return a.distance_sq < b.distance_sq; });
   const VoxelKey& home = search.home();
   for (std::size_t i = 0; i < found; ++i) {
     const Candidate& c = best[i];
     const float* p = pointsOf(c.slot) + 3 * c.index;
-    out[i] = originOf(VoxelKey{home.x + c.dx, home.y + c.dy, home.z + c.dz}) + Eigen::Vector3d(p[0], p[1], p[2]);
+    out[i] = originOf(VoxelKey{home.x + c.dx, home.y + c.dy, home.z + c.dz}) +
+             Eigen::Vector3d(p[0], p[1], p[2]);
     if (squared_distances != nullptr) squared_distances[i] = (out[i] - p_map).squaredNorm();
   }
   return found;
@@ -277,8 +288,9 @@ std::size_t LocalMap::nearest(const Eigen::Vector3d& p_map, std::size_t k, doubl
   requireK(k);
   neighbours.resize(k);
   if (squared_distances != nullptr) squared_distances->resize(k);
-  const std::size_t found = search(p_map, k, max_distance, neighbours.data(),
-                                   squared_distances != nullptr ? squared_distances->data() : nullptr);
+  const std::size_t found =
+      search(p_map, k, max_distance, neighbours.data(),
+             squared_distances != nullptr ? squared_distances->data() : nullptr);
   neighbours.resize(found);
   if (squared_distances != nullptr) squared_distances->resize(found);
   return found;

@@ -119,7 +119,8 @@ MapCheckResult checkAgainstPriorMap(const std::vector<TimedPoint>& points_lidar,
   result.correction.translation() =
       centre - correction.linear() * centre + correction.translation();
   result.offset_map = correction.translation();
-  result.offset_m = result.offset_map.norm();  // vertical drift (lio pitch walk) counts as much as horizontal
+  result.offset_m =
+      result.offset_map.norm();  // vertical drift (lio pitch walk) counts as much as horizontal
   const Eigen::Matrix3d& R = correction.linear();
   result.yaw_rad = std::atan2(R(1, 0), R(0, 0));
   return result;

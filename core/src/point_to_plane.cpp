@@ -13,17 +13,19 @@ double pointToPlaneDistance(const State& x, const Eigen::Vector3d& p_lidar, cons
   return plane.normal.dot(pointInMap(x, p_lidar) - plane.point);
 }
 
-PlaneJacobian pointToPlaneJacobian(const State& x, const Eigen::Vector3d& p_lidar, const MapPlane& plane) {
+PlaneJacobian pointToPlaneJacobian(const State& x, const Eigen::Vector3d& p_lidar,
+                                   const MapPlane& plane) {
   // With a = R_map_imu^T u and b = R_imu_lidar^T a, u^T R hat(v) = a^T hat(v) = -(v x a)^T: the
   // rotation columns are cross products (a few dozen flops, no 3x3 products per point).
   const Eigen::Vector3d p_imu = x.R_imu_lidar * p_lidar + x.p_imu_lidar;
   const Eigen::Vector3d a = x.R_map_imu.transpose() * plane.normal;
   const Eigen::Vector3d b = x.R_imu_lidar.transpose() * a;
   PlaneJacobian J;
-  J.segment<3>(0) = p_imu.cross(a).transpose();    // d/d dtheta = -u^T R_map_imu hat(p_imu)
-  J.segment<3>(3) = plane.normal.transpose();      // d/d dp
-  J.segment<3>(6) = p_lidar.cross(b).transpose();  // d/d dtheta_IL = -u^T R_map_imu R_imu_lidar hat(p_lidar)
-  J.segment<3>(9) = a.transpose();                 // d/d dp_IL = u^T R_map_imu
+  J.segment<3>(0) = p_imu.cross(a).transpose();  // d/d dtheta = -u^T R_map_imu hat(p_imu)
+  J.segment<3>(3) = plane.normal.transpose();    // d/d dp
+  J.segment<3>(6) =
+      p_lidar.cross(b).transpose();  // d/d dtheta_IL = -u^T R_map_imu R_imu_lidar hat(p_lidar)
+  J.segment<3>(9) = a.transpose();   // d/d dp_IL = u^T R_map_imu
   return J;
 }
 

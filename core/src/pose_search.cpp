@@ -26,8 +26,8 @@ int priorInliers(const PriorMap& prior, const State& x, const std::vector<TimedP
 
 }  // namespace
 
-PoseSearchResult searchPose(const PriorMap& prior, const State& x, const std::vector<TimedPoint>& points,
-                            double radius_m, double step_m) {
+PoseSearchResult searchPose(const PriorMap& prior, const State& x,
+                            const std::vector<TimedPoint>& points, double radius_m, double step_m) {
   PoseSearchResult result{x, priorInliers(prior, x, points), 0};
   result.start_score = result.score;
   const int reach = static_cast<int>(std::floor(radius_m / step_m));

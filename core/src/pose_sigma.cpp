@@ -1,11 +1,11 @@
 // Standard deviations of the pose from the covariance (see pose_sigma.hpp).
 #include "duloc/core/pose_sigma.hpp"
 
-#include "duloc/core/reported_uncertainty.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+
+#include "duloc/core/reported_uncertainty.hpp"
 
 namespace duloc::core {
 namespace {
@@ -18,7 +18,9 @@ double sigmaOf(double variance) { return std::sqrt(std::max(0.0, variance)); }
 
 }  // namespace
 
-double positionSigmaM(const ErrorMatrix& P) { return positionSigmaM(Eigen::Matrix3d(P.block<3, 3>(kP, kP))); }
+double positionSigmaM(const ErrorMatrix& P) {
+  return positionSigmaM(Eigen::Matrix3d(P.block<3, 3>(kP, kP)));
+}
 
 double horizontalSigmaM(const ErrorMatrix& P) {
   return horizontalSigmaM(Eigen::Matrix3d(P.block<3, 3>(kP, kP)));

@@ -55,7 +55,9 @@ void PriorMap::removeTile(std::int32_t tile_tag) {
   if (it == tiles_.end()) return;
   for (const VoxelKey& voxel : it->second) {
     const std::int32_t slot = index_.find(voxel);
-    if (slot == VoxelIndex::kNotFound || entries_[static_cast<std::size_t>(slot)].tile_tag != tile_tag) continue;
+    if (slot == VoxelIndex::kNotFound ||
+        entries_[static_cast<std::size_t>(slot)].tile_tag != tile_tag)
+      continue;
     index_.erase(voxel);
     free_entries_.push_back(slot);
   }
@@ -75,7 +77,8 @@ std::optional<PriorMatch> PriorMap::findPlane(const Eigen::Vector3d& p_map) cons
   const int step[3] = {p.x() - static_cast<float>(home.x) * v < 0.5f * v ? -1 : 1,
                        p.y() - static_cast<float>(home.y) * v < 0.5f * v ? -1 : 1,
                        p.z() - static_cast<float>(home.z) * v < 0.5f * v ? -1 : 1};
-  const float max_centroid2 = static_cast<float>(params_.max_centroid_distance * params_.max_centroid_distance);
+  const float max_centroid2 =
+      static_cast<float>(params_.max_centroid_distance * params_.max_centroid_distance);
   const Entry* best = nullptr;
   float best_distance = 0.0f;
   // The eight voxels mostly share one or two index blocks: each block is probed once.

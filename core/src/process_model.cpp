@@ -23,7 +23,8 @@ State predictState(const State& x, double dt, PropagationMode mode) {
   next.v_map = expSO3(x.R_map_imu * x.w_imu * dt) * x.v_map;
   next.p_map_imu = x.p_map_imu + 0.5 * dt * (x.v_map + next.v_map);
   // Keep the specific force consistent with the motion, for when the IMU returns.
-  next.a_imu = next.R_map_imu.transpose() * ((next.R_map_imu * x.w_imu).cross(next.v_map) - x.g_map);
+  next.a_imu =
+      next.R_map_imu.transpose() * ((next.R_map_imu * x.w_imu).cross(next.v_map) - x.g_map);
   return next;
 }
 
@@ -63,13 +64,15 @@ ErrorMatrix processJacobian(const State& x, double dt, PropagationMode mode) {
   return F;
 }
 
-void propagate(State& x, ErrorMatrix& P, double dt, PropagationMode mode, const ProcessNoise& noise) {
+void propagate(State& x, ErrorMatrix& P, double dt, PropagationMode mode,
+               const ProcessNoise& noise) {
   if (!(dt > 0.0)) return;
   const ErrorMatrix F = processJacobian(x, dt, mode);
   // F differs from the identity only in its rotation, position and velocity rows (eqs. (3)-(5)):
   // F P F^T through those 9 rows and columns, a third of the dense products' flops.
   constexpr int kMoved = 9;
-  static_assert(I::kRotation == 0 && I::kPosition == 3 && I::kVelocity == 6, "moved blocks lead the error state");
+  static_assert(I::kRotation == 0 && I::kPosition == 3 && I::kVelocity == 6,
+                "moved blocks lead the error state");
   const Eigen::Matrix<double, kMoved, ErrorIndex::kDim> F_moved = F.topRows<kMoved>();
   ErrorMatrix FP = P;
   FP.topRows<kMoved>() = F_moved * P;

@@ -2,7 +2,6 @@
 #include "duloc/core/reported_uncertainty.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,7 +12,8 @@ namespace duloc::core {
 void validate(const UnmodelledErrorParams& params) {
   const auto require = [](double v, const char* name) {
     if (!(v >= 0.0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("UnmodelledErrorParams.") + name + " must be finite and >= 0 [m]");
+      throw std::invalid_argument(std::string("UnmodelledErrorParams.") + name +
+                                  " must be finite and >= 0 [m]");
     }
   };
   require(params.map_horizontal_m, "map_horizontal_m");
@@ -21,7 +21,8 @@ void validate(const UnmodelledErrorParams& params) {
   require(params.mounts_m, "mounts_m");
 }
 
-Eigen::Matrix3d reportedPositionCovariance(const ErrorMatrix& P, const UnmodelledErrorParams& params,
+Eigen::Matrix3d reportedPositionCovariance(const ErrorMatrix& P,
+                                           const UnmodelledErrorParams& params,
                                            const MapCheckResult* check) {
   constexpr int kP = ErrorIndex::kPosition;
   Eigen::Matrix3d C = 0.5 * (P.block<3, 3>(kP, kP) + P.block<3, 3>(kP, kP).transpose());
@@ -29,7 +30,8 @@ Eigen::Matrix3d reportedPositionCovariance(const ErrorMatrix& P, const Unmodelle
   C.diagonal() += Eigen::Vector3d(params.map_horizontal_m * params.map_horizontal_m + mounts,
                                   params.map_horizontal_m * params.map_horizontal_m + mounts,
                                   params.map_vertical_m * params.map_vertical_m + mounts);
-  if (params.map_check_disagreement && check != nullptr && check->valid && check->offset_map.allFinite()) {
+  if (params.map_check_disagreement && check != nullptr && check->valid &&
+      check->offset_map.allFinite()) {
     C += check->offset_map * check->offset_map.transpose();
   }
   return C;

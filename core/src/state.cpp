@@ -57,8 +57,8 @@ ErrorVector State::boxminus(const State& other) const {
   const Eigen::Vector3d b = g_map.normalized();
   const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
   const Eigen::Vector3d axis = a.cross(b);
-  const Eigen::Vector3d rotation = axis.norm() > 1e-12 ? Eigen::Vector3d(angle * axis.normalized())
-                                                       : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d rotation =
+      axis.norm() > 1e-12 ? Eigen::Vector3d(angle * axis.normalized()) : Eigen::Vector3d::Zero();
   dx.segment<2>(I::kGravity) = gravityTangentBasis(other.g_map).transpose() * rotation;
   dx.segment<3>(I::kExtrinsicRotation) = logSO3(other.R_imu_lidar.transpose() * R_imu_lidar);
   dx.segment<3>(I::kExtrinsicTranslation) = p_imu_lidar - other.p_imu_lidar;

@@ -17,7 +17,8 @@ inline int floorToInt(float v) {
   return i - (v < static_cast<float>(i) ? 1 : 0);
 }
 
-constexpr float kMaxPointTime = 0.2F;  // [s] a 10 Hz sweep spans 0.1 s; beyond twice that is corrupt
+constexpr float kMaxPointTime =
+    0.2F;  // [s] a 10 Hz sweep spans 0.1 s; beyond twice that is corrupt
 
 /// The voxels of one sweep: key -> the point nearest the voxel's centre so far, kept inline in an
 /// open-addressing table (linear probing, at most half full), with the voxels' first-seen order
@@ -77,7 +78,8 @@ class SweepVoxels {
   /// The bucket holding `key`, or the empty one where it goes.
   std::size_t find(std::uint64_t key) const {
     std::size_t bucket = bucketOf(key);
-    while (table_[bucket].key != key && table_[bucket].key != kEmptyKey) bucket = (bucket + 1) & mask_;
+    while (table_[bucket].key != key && table_[bucket].key != kEmptyKey)
+      bucket = (bucket + 1) & mask_;
     return bucket;
   }
   std::size_t bucketOf(std::uint64_t key) const {
@@ -110,8 +112,10 @@ class SweepVoxels {
 };
 
 /// Counts why `point` is not used: not finite, then a time outside [0, kMaxPointTime], then range.
-void countDropped(const LidarPoint& point, float range2, float min2, float max2, PreprocessedSweep& out) {
-  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z) || !std::isfinite(point.time)) {
+void countDropped(const LidarPoint& point, float range2, float min2, float max2,
+                  PreprocessedSweep& out) {
+  if (!std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z) ||
+      !std::isfinite(point.time)) {
     ++out.non_finite;
   } else if (point.time < 0.0F || point.time > kMaxPointTime) {
     ++out.bad_time;
@@ -147,14 +151,16 @@ PreprocessedSweep preprocessSweep(const LidarSweep& sweep, const PreprocessParam
     const float dx = sx - static_cast<float>(key.x) - 0.5F;
     const float dy = sy - static_cast<float>(key.y) - 0.5F;
     const float dz = sz - static_cast<float>(key.z) - 0.5F;
-    voxels.offer(packVoxelKey(key), point.ring, static_cast<std::uint32_t>(i), dx * dx + dy * dy + dz * dz);
+    voxels.offer(packVoxelKey(key), point.ring, static_cast<std::uint32_t>(i),
+                 dx * dx + dy * dy + dz * dz);
   }
   out.end_time = static_cast<double>(end_time);
   const std::vector<std::uint32_t> kept = voxels.kept();
   out.points.reserve(kept.size());
   for (const std::uint32_t index : kept) {
     const LidarPoint& point = sweep.points[index];
-    out.points.push_back({Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time), point.ring});
+    out.points.push_back(
+        {Eigen::Vector3d(point.x, point.y, point.z), static_cast<double>(point.time), point.ring});
   }
   return out;
 }

@@ -1,11 +1,12 @@
 // The tile store's file I/O: crash-safe writes through duloc_files (common/atomic_file.hpp), with
 // its errors translated to TileError(kIo) at this edge, and whole-file reads.
+#include "duloc/common/atomic_file.hpp"
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <string>
 
-#include "duloc/common/atomic_file.hpp"
 #include "duloc/map_tiles/tile_error.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 

@@ -10,10 +10,20 @@ namespace duloc::map_tiles {
 namespace {
 
 /// In the order of TileErrorKind.
-constexpr std::array<const char*, 14> kNames = {
-    "io", "truncated", "bad-magic", "unsupported-format", "corrupt-header", "hash-mismatch",
-    "corrupt-payload", "too-large", "wrong-map", "wrong-tile", "wrong-version", "not-found",
-    "bad-manifest", "invalid-argument"};
+constexpr std::array<const char*, 14> kNames = {"io",
+                                                "truncated",
+                                                "bad-magic",
+                                                "unsupported-format",
+                                                "corrupt-header",
+                                                "hash-mismatch",
+                                                "corrupt-payload",
+                                                "too-large",
+                                                "wrong-map",
+                                                "wrong-tile",
+                                                "wrong-version",
+                                                "not-found",
+                                                "bad-manifest",
+                                                "invalid-argument"};
 static_assert(kNames.size() == enumCount(TileErrorKind::kInvalidArgument));
 
 }  // namespace

@@ -44,20 +44,24 @@ bool listsOption(const std::string& help, const std::string& option) {
   std::istringstream lines(help);
   for (std::string line; std::getline(lines, line);) {
     const auto first = line.find_first_not_of(' ');
-    if (first != std::string::npos && line.compare(first, option.size() + 1, option + " ") == 0) return true;
+    if (first != std::string::npos && line.compare(first, option.size() + 1, option + " ") == 0)
+      return true;
   }
   return false;
 }
 
-const std::vector<std::string> kSharedOptions{"--mode", "--config", "--estimator-config", "--out", "--stats",
-                                              "--log-level"};
-const std::vector<std::string> kReplayOptions{"--bag",          "--tiles",         "--initial-pose", "--evidence-out",
-                                              "--health-out",   "--evidence-cell", "--point-budget"};
-const std::vector<std::string> kLiveOptions{"--vehicle", "--source",  "--map-server", "--domain",
-                                            "--rate",    "--profiles", "--fault",      "--start-timeout"};
+const std::vector<std::string> kSharedOptions{"--mode", "--config", "--estimator-config",
+                                              "--out",  "--stats",  "--log-level"};
+const std::vector<std::string> kReplayOptions{"--bag",          "--tiles",      "--initial-pose",
+                                              "--evidence-out", "--health-out", "--evidence-cell",
+                                              "--point-budget"};
+const std::vector<std::string> kLiveOptions{"--vehicle", "--source",       "--map-server",
+                                            "--domain",  "--rate",         "--profiles",
+                                            "--fault",   "--start-timeout"};
 
 void expectLists(const std::string& help, const std::vector<std::string>& options, bool listed) {
-  for (const std::string& option : options) EXPECT_EQ(listsOption(help, option), listed) << option << " in\n" << help;
+  for (const std::string& option : options)
+    EXPECT_EQ(listsOption(help, option), listed) << option << " in\n" << help;
 }
 
 TEST_F(AgentCli, TopLevelHelpListsBothSubcommands) {
@@ -70,7 +74,8 @@ TEST_F(AgentCli, TopLevelHelpListsBothSubcommands) {
 }
 
 /// A subcommand's help: exit 0, its own options and the shared ones, none of the other's.
-void expectHelpLists(const Outcome& help, const std::vector<std::string>& own, const std::vector<std::string>& other) {
+void expectHelpLists(const Outcome& help, const std::vector<std::string>& own,
+                     const std::vector<std::string>& other) {
   ASSERT_EQ(help.exit_code, 0) << help.err;
   expectLists(help.out, own, true);
   expectLists(help.out, kSharedOptions, true);
@@ -88,18 +93,22 @@ TEST_F(AgentCli, LiveHelpListsItsOwnOptionsAndTheSharedOnes) {
 TEST_F(AgentCli, AnUnknownSubcommandIsNamedWithTheTwoThereAre) {
   const Outcome call = run({"replya", "--bag", "d/IGV01"});
   EXPECT_NE(call.exit_code, 0);
-  EXPECT_NE(call.err.find("duloc-agent: unknown subcommand 'replya': give 'replay'"), std::string::npos) << call.err;
+  EXPECT_NE(call.err.find("duloc-agent: unknown subcommand 'replya': give 'replay'"),
+            std::string::npos)
+      << call.err;
   EXPECT_NE(call.err.find("or 'live'"), std::string::npos) << call.err;
 }
 
 TEST_F(AgentCli, NoSubcommandIsAnError) {
   const Outcome call = run({});
   EXPECT_NE(call.exit_code, 0);
-  EXPECT_NE(call.err.find("duloc-agent: no subcommand: give 'replay'"), std::string::npos) << call.err;
+  EXPECT_NE(call.err.find("duloc-agent: no subcommand: give 'replay'"), std::string::npos)
+      << call.err;
 }
 
 TEST_F(AgentCli, ReplayWithoutABagSaysSo) {
-  const Outcome call = run({"replay", "--tiles", dir_.path().string(), "--out", (dir_.path() / "e.tum").string()});
+  const Outcome call =
+      run({"replay", "--tiles", dir_.path().string(), "--out", (dir_.path() / "e.tum").string()});
   EXPECT_NE(call.exit_code, 0);
   EXPECT_NE(call.err.find("--bag is required"), std::string::npos) << call.err;
   EXPECT_EQ(call.err.find(kDeprecation), std::string::npos) << call.err;
@@ -113,7 +122,8 @@ TEST_F(AgentCli, LiveWithoutASourceSaysSo) {
 }
 
 TEST_F(AgentCli, EachSubcommandRefusesTheOthersOptions) {
-  const Outcome replay = run({"replay", "--bag", "b", "--tiles", "t", "--out", "e.tum", "--source", "bag:b"});
+  const Outcome replay =
+      run({"replay", "--bag", "b", "--tiles", "t", "--out", "e.tum", "--source", "bag:b"});
   EXPECT_NE(replay.exit_code, 0);
   EXPECT_NE(replay.err.find("--source"), std::string::npos) << replay.err;
   const Outcome live = run({"live", "--source", "bag:b", "--health-out", "h.csv"});
@@ -125,8 +135,8 @@ TEST_F(AgentCli, EachSubcommandRefusesTheOthersOptions) {
 class AgentCliFlagOnly : public AgentCli {
  protected:
   static void SetUpTestSuite() {
-    const std::string command = std::string(DULOC_AGENT_CLI_FIXTURE_SCRIPT) + " " + DULOC_AGENT_CLI_BIN_DIR + " " +
-                                kFixture.string();
+    const std::string command = std::string(DULOC_AGENT_CLI_FIXTURE_SCRIPT) + " " +
+                                DULOC_AGENT_CLI_BIN_DIR + " " + kFixture.string();
     ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
   }
 
@@ -153,12 +163,14 @@ TEST_F(AgentCliFlagOnly, StillRunsAsTheSubcommandItImpliesWithOneDeprecationLine
   const std::string tiles = (kFixture / "tiles").string();
   const fs::path flags_tum = dir_.path() / "flags.tum";
   const fs::path replay_tum = dir_.path() / "replay.tum";
-  const Outcome flags = run({"--bag", bag, "--tiles", tiles, "--out", flags_tum.string(), "--log-level", "warn"});
+  const Outcome flags =
+      run({"--bag", bag, "--tiles", tiles, "--out", flags_tum.string(), "--log-level", "warn"});
   ASSERT_EQ(flags.exit_code, 0) << flags.err;
   EXPECT_EQ(count(flags.err, kDeprecation), 1u) << flags.err;
-  EXPECT_NE(flags.err.find("call 'duloc-agent replay ...' instead"), std::string::npos) << flags.err;
-  const Outcome replay = run({"replay", "--bag", bag, "--tiles", tiles, "--out", replay_tum.string(), "--log-level",
-                              "warn"});
+  EXPECT_NE(flags.err.find("call 'duloc-agent replay ...' instead"), std::string::npos)
+      << flags.err;
+  const Outcome replay = run({"replay", "--bag", bag, "--tiles", tiles, "--out",
+                              replay_tum.string(), "--log-level", "warn"});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_EQ(replay.err.find(kDeprecation), std::string::npos) << replay.err;
   EXPECT_FALSE(readFile(flags_tum).empty());
@@ -166,9 +178,9 @@ TEST_F(AgentCliFlagOnly, StillRunsAsTheSubcommandItImpliesWithOneDeprecationLine
 
   // --source: the live agent (on a local tile store, as fast as possible).
   const fs::path live_tum = dir_.path() / "live.tum";
-  const Outcome live = run({"--vehicle", "IGV01", "--source", "bag:" + bag, "--map-server", "dir:" + tiles, "--rate",
-                            "0", "--domain", std::to_string(domain_), "--out", live_tum.string(), "--log-level",
-                            "warn"});
+  const Outcome live = run({"--vehicle", "IGV01", "--source", "bag:" + bag, "--map-server",
+                            "dir:" + tiles, "--rate", "0", "--domain", std::to_string(domain_),
+                            "--out", live_tum.string(), "--log-level", "warn"});
   ASSERT_EQ(live.exit_code, 0) << live.err;
   EXPECT_EQ(count(live.err, kDeprecation), 1u) << live.err;
   EXPECT_NE(live.err.find("call 'duloc-agent live ...' instead"), std::string::npos) << live.err;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "duloc/localization/localization_run.hpp"
 #include "duloc/localization/fusing_sensor_source.hpp"
+#include "duloc/localization/localization_run.hpp"
 #include "duloc/sim/nominal_calibration.hpp"
 #include "duloc/sim/sim_sensor_source.hpp"
 
@@ -37,7 +37,8 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
   std::optional<ImuSample> held;  // to swap two samples: out of order
   while (auto frame = source.next()) {
     if (auto* odom = std::get_if<GroundTruthOdom>(&*frame)) {
-      if (truth.empty()) {  // start from the true pose: this test is about input, not initialisation
+      if (truth
+              .empty()) {  // start from the true pose: this test is about input, not initialisation
         InitialPose start;
         start.pose = odom->pose;
         run.process(SensorFrame(start));
@@ -63,7 +64,8 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
     auto& sweep = std::get<LidarSweep>(*frame);
     ++sweeps_seen;
     if (sweeps_seen % 20 == 0) sweep.points.clear();  // an empty sweep
-    for (std::size_t i = 0; i < sweep.points.size(); i += 100) sweep.points[i].x = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t i = 0; i < sweep.points.size(); i += 100)
+      sweep.points[i].x = std::numeric_limits<float>::quiet_NaN();
     run.process(*frame);
   }
   const auto& counters = run.estimator().counters();
@@ -76,7 +78,8 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
   const Trajectory ground_truth(truth);
   double worst = 0.0;
   for (const StampedPose& pose : run.summary().poses) {
-    if (const auto gt = ground_truth.interpolate(pose.stamp, 30'000'000)) worst = std::max(worst, (gt->position - pose.position).norm());
+    if (const auto gt = ground_truth.interpolate(pose.stamp, 30'000'000))
+      worst = std::max(worst, (gt->position - pose.position).norm());
   }
   EXPECT_LT(worst, 0.3) << "lio drifted more than 0.3 m in 12 s";
   // Every IMU sample the run was given is timed; the cost per period adds them to the sweeps'.
@@ -85,7 +88,8 @@ TEST(EstimatorInput, SurvivesDamagedInputAndStaysOnTrack) {
   double sweeps_ms = 0.0;
   for (const double ms : run.summary().sweep_cpu_ms) sweeps_ms += ms;
   const auto sweeps = static_cast<double>(run.summary().sweep_cpu_ms.size());
-  EXPECT_DOUBLE_EQ(estimatorMsPerPeriod(run.summary()), (sweeps_ms + run.summary().imu_ms_total) / sweeps);
+  EXPECT_DOUBLE_EQ(estimatorMsPerPeriod(run.summary()),
+                   (sweeps_ms + run.summary().imu_ms_total) / sweeps);
   EXPECT_EQ(estimatorMsPerPeriod(RunSummary{}), 0.0);
 }
 

@@ -1,18 +1,17 @@
 // A bag of per-head sweeps through BagSensorSource and FusingSensorSource: the mounts from the
 // bag's /tf_static or from a given calibration; a head frame with neither is refused by name.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <stdexcept>
 
-#include <unistd.h>
-
-#include "duloc/localization/fusing_sensor_source.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/bag/bag_writer.hpp"
 #include "duloc/bag/message_definitions.hpp"
 #include "duloc/bag/ros_codecs.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
 
 namespace duloc::localization {
 namespace {
@@ -33,15 +32,21 @@ LidarSweep headSweep(const std::string& frame, StampNs stamp) {
 
 /// Two revolutions of both heads; /tf_static with the front head only when `rear_in_tf` is false.
 fs::path writeBag(const std::string& name, bool rear_in_tf) {
-  const fs::path dir = fs::temp_directory_path() / ("duloc_fusing_bag_" + name + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("duloc_fusing_bag_" + name + std::to_string(::getpid()));
   fs::remove_all(dir);
   bag::BagWriter writer(dir.string(), {});
-  const int tf = writer.addTopic(bag::standardTopicInfo(bag::kTfStaticTopic, bag::kTfMessageType, true));
-  const int front = writer.addTopic(bag::standardTopicInfo(bag::kFrontLeftLidarTopic, bag::kPointCloud2Type));
-  const int rear = writer.addTopic(bag::standardTopicInfo(bag::kRearRightLidarTopic, bag::kPointCloud2Type));
+  const int tf =
+      writer.addTopic(bag::standardTopicInfo(bag::kTfStaticTopic, bag::kTfMessageType, true));
+  const int front =
+      writer.addTopic(bag::standardTopicInfo(bag::kFrontLeftLidarTopic, bag::kPointCloud2Type));
+  const int rear =
+      writer.addTopic(bag::standardTopicInfo(bag::kRearRightLidarTopic, bag::kPointCloud2Type));
   std::vector<bag::StampedTransform> transforms = {
       {kT0, "base", "lidar_front_left", Eigen::Isometry3d(Eigen::Translation3d(7.0, 1.0, 1.0))}};
-  if (rear_in_tf) transforms.push_back({kT0, "base", "lidar_rear_right", Eigen::Isometry3d(Eigen::Translation3d(-7.0, 0.0, 1.0))});
+  if (rear_in_tf)
+    transforms.push_back(
+        {kT0, "base", "lidar_rear_right", Eigen::Isometry3d(Eigen::Translation3d(-7.0, 0.0, 1.0))});
   writer.write(tf, kT0, bag::encodeTfMessage(transforms));
   for (int k = 0; k < 2; ++k) {
     const StampNs t = kT0 + k * 100'000'000LL;
@@ -96,7 +101,8 @@ TEST(FusingBagSource, AGivenCalibrationWins) {
   for (const char* frame : {"lidar_front_left", "lidar_rear_right"}) {
     LidarHeadCalibration head;
     head.frame_id = frame;
-    head.topic = std::string(frame) == "lidar_front_left" ? bag::kFrontLeftLidarTopic : bag::kRearRightLidarTopic;
+    head.topic = std::string(frame) == "lidar_front_left" ? bag::kFrontLeftLidarTopic
+                                                          : bag::kRearRightLidarTopic;
     calibration.heads.push_back(head);
   }
   options.calibration = calibration;

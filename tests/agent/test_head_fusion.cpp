@@ -77,10 +77,14 @@ TEST(HeadFusion, ArrivalOrderDoesNotMatter) {
   std::vector<LidarSweep> b;
   for (int k = 0; k < 5; ++k) {
     const StampNs t = kT0 + k * 100'000'000LL;
-    for (LidarSweep& s : in_order.add(headSweep("lidar_front_left", t + 2'000'000))) a.push_back(std::move(s));
-    for (LidarSweep& s : in_order.add(headSweep("lidar_rear_right", t + 4'000'000))) a.push_back(std::move(s));
-    for (LidarSweep& s : reversed.add(headSweep("lidar_rear_right", t + 4'000'000))) b.push_back(std::move(s));
-    for (LidarSweep& s : reversed.add(headSweep("lidar_front_left", t + 2'000'000))) b.push_back(std::move(s));
+    for (LidarSweep& s : in_order.add(headSweep("lidar_front_left", t + 2'000'000)))
+      a.push_back(std::move(s));
+    for (LidarSweep& s : in_order.add(headSweep("lidar_rear_right", t + 4'000'000)))
+      a.push_back(std::move(s));
+    for (LidarSweep& s : reversed.add(headSweep("lidar_rear_right", t + 4'000'000)))
+      b.push_back(std::move(s));
+    for (LidarSweep& s : reversed.add(headSweep("lidar_front_left", t + 2'000'000)))
+      b.push_back(std::move(s));
   }
   ASSERT_EQ(a.size(), 5U);
   ASSERT_EQ(b.size(), 5U);
@@ -100,7 +104,8 @@ TEST(HeadFusion, ADeadHeadDoesNotStallTheStream) {
   HeadFusion fusion(twoHeads());
   std::vector<LidarSweep> out;
   for (int k = 0; k < 4; ++k) {
-    for (LidarSweep& s : fusion.add(headSweep("lidar_front_left", kT0 + k * 100'000'000LL + 2'000'000))) {
+    for (LidarSweep& s :
+         fusion.add(headSweep("lidar_front_left", kT0 + k * 100'000'000LL + 2'000'000))) {
       out.push_back(std::move(s));
     }
   }
@@ -121,7 +126,8 @@ TEST(HeadFusion, ALateHeadIsLeftOutAfterTheWait) {
   HeadFusion fusion(twoHeads(), params);
   EXPECT_TRUE(fusion.add(headSweep("lidar_front_left", kT0 + 2'000'000)).empty());
   // The rear head's sweep of the next revolution ends 0.19 s after the first one's end.
-  const std::vector<LidarSweep> out = fusion.add(headSweep("lidar_rear_right", kT0 + 104'000'000 + 100'000'000));
+  const std::vector<LidarSweep> out =
+      fusion.add(headSweep("lidar_rear_right", kT0 + 104'000'000 + 100'000'000));
   ASSERT_EQ(out.size(), 1U);
   EXPECT_EQ(out[0].points.size(), 2U);
   // A rear sweep starting before the fused stamp, arriving now, is too late.

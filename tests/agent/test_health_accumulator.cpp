@@ -72,9 +72,10 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheSubCellsOfTheManifestTiles) {
   usage.tiles.push_back(tile);
   acc.setTiles(usage);
   core::SweepReport a = sweepReport(500, 400, 100.0);
-  a.change_evidence[{0, -1}] = {120, 30, 25};   // x 0..10 m, y -10..0 m: sub-cell (0, 4) of t_+0000_-0001
-  a.change_evidence[{4, -5}] = {10, 2, 0};      // x 40..50 m, y -50..-40 m: sub-cell (4, 0)
-  a.change_evidence[{-2, 3}] = {10, 0, 0};      // x -20..-10 m, y 30..40 m: t_-0001_+0000
+  a.change_evidence[{0, -1}] = {120, 30,
+                                25};  // x 0..10 m, y -10..0 m: sub-cell (0, 4) of t_+0000_-0001
+  a.change_evidence[{4, -5}] = {10, 2, 0};  // x 40..50 m, y -50..-40 m: sub-cell (4, 0)
+  a.change_evidence[{-2, 3}] = {10, 0, 0};  // x -20..-10 m, y 30..40 m: t_-0001_+0000
   core::SweepReport b = a;
   b.change_evidence[{0, -1}] = {80, 10, 5};
   acc.onSweep(a, {});
@@ -86,7 +87,8 @@ TEST(HealthAccumulator, ChangeEvidenceGoesToTheSubCellsOfTheManifestTiles) {
   ASSERT_EQ(h.change_evidence().size(), 2u);
   EXPECT_EQ(h.change_evidence()[0].tile_id(), "t_+0000_-0001");
   EXPECT_EQ(h.change_evidence()[0].points(), 220u);
-  EXPECT_EQ(h.change_evidence()[0].unexplained(), 30u);  // the unoccupied count, not the plane count
+  EXPECT_EQ(h.change_evidence()[0].unexplained(),
+            30u);  // the unoccupied count, not the plane count
   EXPECT_DOUBLE_EQ(h.change_evidence()[0].cell_m(), 10.0);
   const auto& cells = h.change_evidence()[0].cells();
   ASSERT_EQ(cells.size(), 2u);

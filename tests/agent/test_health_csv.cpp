@@ -1,13 +1,13 @@
 // The --health-out file: its header, the state names it spells, one row per pose of a real
 // offline run (the synthetic yard), sigmas with 4 decimals, a clear error for a bad path.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "../core/synthetic_yard.hpp"
 #include "duloc/localization/localization_run.hpp"
@@ -21,7 +21,8 @@ using core::testing::SyntheticYard;
 
 /// A scratch file in the temp directory, removed at the end of the test.
 struct ScratchFile {
-  fs::path path = fs::temp_directory_path() / ("duloc_health_" + std::to_string(::getpid()) + ".csv");
+  fs::path path =
+      fs::temp_directory_path() / ("duloc_health_" + std::to_string(::getpid()) + ".csv");
   ~ScratchFile() { fs::remove(path); }
 };
 
@@ -71,7 +72,8 @@ TEST(HealthCsv, AFileThatCannotBeWrittenIsNamed) {
     agent_app::writeHealthCsv("/nonexistent_dir/health.csv", {});
     FAIL() << "no error";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("/nonexistent_dir/health.csv"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("/nonexistent_dir/health.csv"), std::string::npos)
+        << error.what();
   }
 }
 

@@ -30,8 +30,10 @@ TEST(LocalizationHealth, EveryPoseHasItsHealthRow) {
     const PoseHealth& row = summary.pose_health[i];
     ASSERT_EQ(row.stamp, summary.poses[i].stamp) << "row " << i;
     EXPECT_EQ(row.state, core::HealthState::kTracking) << "row " << i;
-    EXPECT_TRUE(std::isfinite(row.sigma_h_m) && row.sigma_h_m > 0.0 && row.sigma_h_m < 0.1) << row.sigma_h_m;
-    EXPECT_TRUE(std::isfinite(row.sigma_v_m) && row.sigma_v_m > 0.0 && row.sigma_v_m < 0.1) << row.sigma_v_m;
+    EXPECT_TRUE(std::isfinite(row.sigma_h_m) && row.sigma_h_m > 0.0 && row.sigma_h_m < 0.1)
+        << row.sigma_h_m;
+    EXPECT_TRUE(std::isfinite(row.sigma_v_m) && row.sigma_v_m > 0.0 && row.sigma_v_m < 0.1)
+        << row.sigma_v_m;
   }
   ASSERT_NE(run.health(), nullptr);
   EXPECT_FALSE(run.health()->mapCheckMs().empty()) << "the run's prior map is checked";

@@ -50,7 +50,8 @@ std::vector<std::vector<TilePoint>> boundaryPatches(double edge) {
   for (int axis = 0; axis < 3; ++axis) {
     for (const std::int32_t k : {-12345, -3, -1, 0, 1, 2, 7, 12345}) {
       const auto on = static_cast<float>(k * edge);
-      for (const float boundary : {std::nextafter(on, -HUGE_VALF), on, std::nextafter(on, HUGE_VALF)}) {
+      for (const float boundary :
+           {std::nextafter(on, -HUGE_VALF), on, std::nextafter(on, HUGE_VALF)}) {
         const std::int32_t side = patches.size() % 2 == 0 ? 1 : -1;
         while (acrossTiles(side * cell, edge)) cell += 3;
         patches.push_back(patch(axis, boundary, side * cell, edge));
@@ -77,7 +78,8 @@ TEST_P(PriorMapFromTiles, FindsEveryPointInTheVoxelTheTilerPutItIn) {
   core::PriorMapParams params;
   params.voxel_size = store.manifest().voxel_size_m;
   core::PriorMap prior(params);
-  ASSERT_EQ(loadAllTiles(store, prior), patches.size()) << "one plane per patch, none lost to a shared voxel";
+  ASSERT_EQ(loadAllTiles(store, prior), patches.size())
+      << "one plane per patch, none lost to a shared voxel";
 
   std::size_t planes = 0;
   for (const map_tiles::ManifestEntry& entry : store.manifest().tiles) {
@@ -85,7 +87,8 @@ TEST_P(PriorMapFromTiles, FindsEveryPointInTheVoxelTheTilerPutItIn) {
       ++planes;
       const std::optional<core::PriorPlane> held = prior.planeAt(plane.key);
       ASSERT_TRUE(held.has_value()) << plane.key.x << " " << plane.key.y << " " << plane.key.z;
-      EXPECT_EQ(held->centroid, Eigen::Vector3f(plane.centroid[0], plane.centroid[1], plane.centroid[2]));
+      EXPECT_EQ(held->centroid,
+                Eigen::Vector3f(plane.centroid[0], plane.centroid[1], plane.centroid[2]));
     }
   }
   EXPECT_EQ(planes, patches.size());
@@ -103,7 +106,8 @@ TEST_P(PriorMapFromTiles, FindsEveryPointInTheVoxelTheTilerPutItIn) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(VoxelEdges, PriorMapFromTiles, ::testing::Values(1.0, 0.5, 0.3, 0.2, 0.15));
+INSTANTIATE_TEST_SUITE_P(VoxelEdges, PriorMapFromTiles,
+                         ::testing::Values(1.0, 0.5, 0.3, 0.2, 0.15));
 
 }  // namespace
 }  // namespace duloc::localization

@@ -61,11 +61,9 @@ struct LogCapture {
 
   Logger logger() const {
     auto sink_lines = lines;
-    return Logger(
-        [sink_lines](LogLevel, std::string_view, std::string_view message) {
-          sink_lines->emplace_back(message);
-        },
-        "test", LogLevel::kDebug);
+    return Logger([sink_lines](LogLevel, std::string_view,
+                               std::string_view message) { sink_lines->emplace_back(message); },
+                  "test", LogLevel::kDebug);
   }
   bool contains(const std::string& text) const {
     for (const auto& line : *lines) {
@@ -188,14 +186,11 @@ struct PackedField {
 
 /// A whole sensor_msgs/msg/PointCloud2 message packed by hand (`big_endian` flags the point
 /// data, `big_endian_cdr` is the encapsulation's byte order).
-inline std::vector<std::uint8_t> packPointCloud2(std::int32_t sec, std::uint32_t nanosec,
-                                                 const std::string& frame, std::uint32_t height,
-                                                 std::uint32_t width,
-                                                 const std::vector<PackedField>& fields,
-                                                 bool big_endian, std::uint32_t point_step,
-                                                 std::uint32_t row_step,
-                                                 const std::vector<std::uint8_t>& data,
-                                                 bool dense, bool big_endian_cdr = false) {
+inline std::vector<std::uint8_t> packPointCloud2(
+    std::int32_t sec, std::uint32_t nanosec, const std::string& frame, std::uint32_t height,
+    std::uint32_t width, const std::vector<PackedField>& fields, bool big_endian,
+    std::uint32_t point_step, std::uint32_t row_step, const std::vector<std::uint8_t>& data,
+    bool dense, bool big_endian_cdr = false) {
   CdrPacker cdr(big_endian_cdr);
   cdr.i32(sec).u32(nanosec).str(frame).u32(height).u32(width);
   cdr.u32(static_cast<std::uint32_t>(fields.size()));

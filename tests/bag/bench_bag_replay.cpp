@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 namespace bag = duloc::bag;
 
 constexpr std::size_t kRings = 32;
-constexpr std::size_t kColumns = 1200;            // 38 400 points per sweep
-constexpr int kSweeps = 50;                       // 5 s at 10 Hz
-constexpr int kImuPerSweep = 20;                  // 200 Hz
+constexpr std::size_t kColumns = 1200;  // 38 400 points per sweep
+constexpr int kSweeps = 50;             // 5 s at 10 Hz
+constexpr int kImuPerSweep = 20;        // 200 Hz
 constexpr duloc::StampNs kSweepPeriodNs = 100'000'000;
 
 /// A ring scan of a 20 m cylinder with a few hundred missing (NaN) returns, as a sensor
@@ -55,7 +55,8 @@ duloc::LidarSweep ringScan(duloc::StampNs stamp) {
 void writeBag(const std::string& dir) {
   fs::remove_all(dir);
   bag::BagWriter writer(dir);
-  const int lidar = writer.addTopic(bag::standardTopicInfo(bag::kLidarTopic, bag::kPointCloud2Type));
+  const int lidar =
+      writer.addTopic(bag::standardTopicInfo(bag::kLidarTopic, bag::kPointCloud2Type));
   const int imu = writer.addTopic(bag::standardTopicInfo(bag::kImuTopic, bag::kImuType));
   duloc::ImuSample sample;
   sample.linear_acceleration = Eigen::Vector3d(0.0, 0.0, 9.81);
@@ -70,9 +71,8 @@ void writeBag(const std::string& dir) {
 }
 
 void BM_ReplayVehicleBag(benchmark::State& state) {
-  const std::string dir = (fs::temp_directory_path() /
-                           ("duloc_bench_replay_" + std::to_string(::getpid())))
-                              .string();
+  const std::string dir =
+      (fs::temp_directory_path() / ("duloc_bench_replay_" + std::to_string(::getpid()))).string();
   writeBag(dir);
   std::size_t sweeps = 0;
   std::size_t points = 0;

@@ -22,10 +22,12 @@ void writeBag(const std::string& dir, int count, int sweeps, Compression compres
   options.compression = compression;
   BagWriter writer(dir, options);
   const int imu = writer.addTopic(standardTopicInfo("/imu/data", "sensor_msgs/msg/Imu"));
-  const int lidar = writer.addTopic(standardTopicInfo("/lidar/points", "sensor_msgs/msg/PointCloud2"));
+  const int lidar =
+      writer.addTopic(standardTopicInfo("/lidar/points", "sensor_msgs/msg/PointCloud2"));
   for (int i = 0; i < count; ++i) writer.write(imu, i, encodeImu(test::makeImu(i, i)));
   for (int i = 0; i < sweeps; ++i) {
-    writer.write(lidar, count + i, encodeLidarSweep(test::makeSweep(i, 2000, static_cast<std::uint32_t>(i))));
+    writer.write(lidar, count + i,
+                 encodeLidarSweep(test::makeSweep(i, 2000, static_cast<std::uint32_t>(i))));
   }
 }
 
@@ -121,7 +123,8 @@ TEST(CorruptBag, DamagedTablePage) {
 TEST(CorruptBag, BlobThatFailsZstdIsReportedAndSkippable) {
   TempDir temp;
   writeBag(temp.sub("bag"), 5, 0, Compression::kZstd);
-  test::execSql(temp.sub("bag/bag_0.db3"), "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 3;");
+  test::execSql(temp.sub("bag/bag_0.db3"),
+                "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 3;");
   BagReader reader(temp.sub("bag"));
   ASSERT_TRUE(reader.next().has_value());
   ASSERT_TRUE(reader.next().has_value());
@@ -145,7 +148,8 @@ TEST(CorruptBag, MissingMetadataIsAWarningOnly) {
   std::filesystem::remove(temp.sub("bag/metadata.yaml"));
   test::LogCapture log;
   BagReader reader(temp.sub("bag"), log.logger());
-  EXPECT_TRUE(log.contains("metadata.yaml is missing")) << (log.lines->empty() ? "" : log.lines->front());
+  EXPECT_TRUE(log.contains("metadata.yaml is missing"))
+      << (log.lines->empty() ? "" : log.lines->front());
   EXPECT_FALSE(reader.info().has_metadata_file);
   EXPECT_EQ(reader.info().metadata.version, 0);
   EXPECT_EQ(reader.info().metadata.message_count, 8U);
@@ -195,7 +199,8 @@ TEST(CorruptBag, SqliteFileThatIsNotABag) {
 TEST(CorruptBag, TruncatedMessageBytesFailToDecode) {
   const std::vector<std::uint8_t> imu = encodeImu(test::makeImu(1, 1.0));
   for (std::size_t length : {std::size_t{0}, std::size_t{3}, std::size_t{20}, imu.size() - 1}) {
-    const std::vector<std::uint8_t> cut(imu.begin(), imu.begin() + static_cast<std::ptrdiff_t>(length));
+    const std::vector<std::uint8_t> cut(imu.begin(),
+                                        imu.begin() + static_cast<std::ptrdiff_t>(length));
     const std::string message = bagErrorOf([&] { decodeImu(cut); });
     EXPECT_NE(message.find("sensor_msgs/msg/Imu"), std::string::npos) << message;
   }

@@ -64,11 +64,12 @@ TEST(DulocBagInfo, PrintsTheRos2BagInfoSummary) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("Messages:          28\n"), std::string::npos) << out;
-  EXPECT_NE(out.find("Topic information: Topic: /imu/data | Type: sensor_msgs/msg/Imu | Count: 25 | "
-                     "Serialization Format: cdr\n"
-                     "                   Topic: /lidar/points | Type: sensor_msgs/msg/PointCloud2 | "
-                     "Count: 3 | Serialization Format: cdr\n"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("Topic information: Topic: /imu/data | Type: sensor_msgs/msg/Imu | Count: 25 | "
+               "Serialization Format: cdr\n"
+               "                   Topic: /lidar/points | Type: sensor_msgs/msg/PointCloud2 | "
+               "Count: 3 | Serialization Format: cdr\n"),
+      std::string::npos)
       << out;
   EXPECT_NE(out.find("Bag size:          "), std::string::npos) << out;
   EXPECT_NE(out.find("Service:           0\nService information: \n"), std::string::npos) << out;
@@ -107,7 +108,8 @@ TEST(BagInfoFormat, ListsServiceEventTopicsAsServices) {
   service.type = "example_interfaces/srv/AddTwoInts_Event";
   info.metadata.topics_with_message_count = {{service, 4}, {topic, 13}};
   const std::string text = formatBagInfo(info);
-  EXPECT_EQ(text.rfind("\nFiles:             a_0.db3\n                   a_1.db3\n", 0), 0U) << text;
+  EXPECT_EQ(text.rfind("\nFiles:             a_0.db3\n                   a_1.db3\n", 0), 0U)
+      << text;
   EXPECT_NE(text.find("Messages:          13\n"), std::string::npos) << text;
   EXPECT_NE(text.find("Topic information: Topic: /odom | Type: nav_msgs/msg/Odometry | Count: 13 | "
                       "Serialization Format: cdr\nService:           1\n"

@@ -30,7 +30,9 @@ void writeDrive(const std::string& dir, Compression compression, StampNs phase) 
   for (int i = 0; i < 20; ++i) {
     const StampNs t = phase + 10 * i;
     writer.write(imu, t, encodeImu(test::makeImu(t, i)));
-    if (i % 5 == 0) writer.write(lidar, t, encodeLidarSweep(test::makeSweep(t, 300, static_cast<std::uint32_t>(i))));
+    if (i % 5 == 0)
+      writer.write(lidar, t,
+                   encodeLidarSweep(test::makeSweep(t, 300, static_cast<std::uint32_t>(i))));
   }
 }
 
@@ -93,7 +95,8 @@ TEST_P(ReaderView, MergesASplitBagAndMixesWithNext) {
   BagReader reader(dir);
   const std::vector<Copied> owned = readOwned(reader);
   ASSERT_EQ(owned.size(), 48U);
-  for (std::size_t i = 1; i < owned.size(); ++i) EXPECT_LE(owned[i - 1].recv_time, owned[i].recv_time);
+  for (std::size_t i = 1; i < owned.size(); ++i)
+    EXPECT_LE(owned[i - 1].recv_time, owned[i].recv_time);
   reader.setTopicFilter({});
   std::vector<Copied> mixed;
   for (std::size_t i = 0; i < owned.size(); ++i) {
@@ -113,15 +116,19 @@ TEST_P(ReaderView, MergesASplitBagAndMixesWithNext) {
   EXPECT_TRUE(owned == mixed);
 }
 
-INSTANTIATE_TEST_SUITE_P(Blobs, ReaderView, ::testing::Values(Compression::kNone, Compression::kZstd),
-                         [](const auto& test_info) { return test_info.param == Compression::kZstd ? "Zstd" : "Raw"; });
+INSTANTIATE_TEST_SUITE_P(Blobs, ReaderView,
+                         ::testing::Values(Compression::kNone, Compression::kZstd),
+                         [](const auto& test_info) {
+                           return test_info.param == Compression::kZstd ? "Zstd" : "Raw";
+                         });
 
 TEST(ReaderViewCorrupt, BlobThatFailsZstdIsSkippable) {
   TempDir temp;
   writeDrive(temp.sub("bag"), Compression::kZstd, 0);
-  test::execSql(temp.sub("bag/bag_0.db3"), "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 2;");
+  test::execSql(temp.sub("bag/bag_0.db3"),
+                "UPDATE messages SET data = X'28B52FFD0011223344' WHERE id = 2;");
   BagReader reader(temp.sub("bag"));
-  ASSERT_TRUE(reader.nextView().has_value());  // id 1, the first IMU sample
+  ASSERT_TRUE(reader.nextView().has_value());            // id 1, the first IMU sample
   EXPECT_THROW(reader.nextView(), CorruptMessageError);  // id 2, the first sweep
   std::vector<StampNs> after;
   while (auto m = reader.nextView()) after.push_back(m->recv_time);

@@ -50,7 +50,8 @@ Recorded writeVehicleBag(const std::string& dir, BagWriterOptions options) {
     writer.write(imu, t, encodeImu(recorded.imu.back()));
     if (i % 10 == 9) {
       const StampNs sweep_stamp = t - 100'000'000LL;
-      recorded.sweeps.push_back(test::makeSweep(sweep_stamp, 1000 + 10 * i, static_cast<std::uint32_t>(i)));
+      recorded.sweeps.push_back(
+          test::makeSweep(sweep_stamp, 1000 + 10 * i, static_cast<std::uint32_t>(i)));
       writer.write(lidar, t, encodeLidarSweep(recorded.sweeps.back()));
       writer.write(labels, t, encodePointLabels(recorded.sweeps.back()));
       recorded.odom.push_back(test::makeOdom(t, i));
@@ -187,11 +188,11 @@ TEST(BagWriter, StoresTheRosbag2SqliteSchema) {
   EXPECT_EQ(profiles[0]["reliability"].as<std::string>(), "reliable");
   EXPECT_EQ(profiles[0]["durability"].as<std::string>(), "transient_local");
   // One definition per type, although two topics carry PointCloud2.
-  EXPECT_EQ(query(db, "SELECT topic_type || ' ' || encoding FROM message_definitions ORDER BY id;"),
-            (std::vector<std::string>{"sensor_msgs/msg/PointCloud2 ros2msg",
-                                      "sensor_msgs/msg/Imu ros2msg",
-                                      "nav_msgs/msg/Odometry ros2msg",
-                                      "geometry_msgs/msg/PoseWithCovarianceStamped ros2msg"}));
+  EXPECT_EQ(
+      query(db, "SELECT topic_type || ' ' || encoding FROM message_definitions ORDER BY id;"),
+      (std::vector<std::string>{"sensor_msgs/msg/PointCloud2 ros2msg",
+                                "sensor_msgs/msg/Imu ros2msg", "nav_msgs/msg/Odometry ros2msg",
+                                "geometry_msgs/msg/PoseWithCovarianceStamped ros2msg"}));
   EXPECT_EQ(query(db, "SELECT metadata_version FROM metadata;"), (std::vector<std::string>{"9"}));
 }
 
@@ -221,8 +222,9 @@ TEST(MessageDefinitions, FollowRosbag2DependencyLayout) {
     EXPECT_NE(first, std::string::npos) << dependency;
     EXPECT_EQ(odometry->find(block, first + 1), std::string::npos) << dependency << " twice";
   }
-  EXPECT_NE(messageDefinitionText("sensor_msgs/msg/PointCloud2")->find("MSG: sensor_msgs/PointField\n"),
-            std::string::npos);
+  EXPECT_NE(
+      messageDefinitionText("sensor_msgs/msg/PointCloud2")->find("MSG: sensor_msgs/PointField\n"),
+      std::string::npos);
   EXPECT_FALSE(messageDefinitionText("foo_msgs/msg/Bar").has_value());
   EXPECT_THROW(standardTopicInfo("/x", "foo_msgs/msg/Bar"), BagError);
 }
@@ -274,7 +276,8 @@ TEST(BagWriter, ZstdMessageModeStoresOneFramePerBlob) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(temp.sub("z/z_0.db3").c_str(), &db), SQLITE_OK);
   sqlite3_stmt* statement = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT data FROM messages;", -1, &statement, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT data FROM messages;", -1, &statement, nullptr),
+            SQLITE_OK);
   ASSERT_EQ(sqlite3_step(statement), SQLITE_ROW);
   const auto* blob = static_cast<const char*>(sqlite3_column_blob(statement, 0));
   const auto size = static_cast<std::size_t>(sqlite3_column_bytes(statement, 0));

@@ -26,7 +26,8 @@ void writeVehicle(const std::string& dir, Compression compression) {
   const int lidar = writer.addTopic(standardTopicInfo(kLidarTopic, kPointCloud2Type));
   const int imu = writer.addTopic(standardTopicInfo(kImuTopic, kImuType));
   const int odom = writer.addTopic(standardTopicInfo(kGroundTruthOdomTopic, kOdometryType));
-  const int initial = writer.addTopic(standardTopicInfo(kInitialPoseTopic, kPoseWithCovarianceStampedType));
+  const int initial =
+      writer.addTopic(standardTopicInfo(kInitialPoseTopic, kPoseWithCovarianceStampedType));
   writer.write(initial, 0, encodeInitialPose(test::makeInitialPose(0)));
   for (int i = 1; i <= 100; ++i) {
     const StampNs t = i * 10 * kMs;
@@ -38,7 +39,8 @@ void writeVehicle(const std::string& dir, Compression compression) {
     if (i % 10 == 0) {
       LidarSweep sweep = test::makeSweep(t - 100 * kMs, 500, static_cast<std::uint32_t>(i));
       if (i == 30) {
-        for (int k = 0; k < 5; ++k) sweep.points[static_cast<std::size_t>(k)].x = std::numeric_limits<float>::quiet_NaN();
+        for (int k = 0; k < 5; ++k)
+          sweep.points[static_cast<std::size_t>(k)].x = std::numeric_limits<float>::quiet_NaN();
       }
       writer.write(lidar, t, encodeLidarSweep(sweep));
       writer.write(odom, t, encodeGroundTruthOdom(test::makeOdom(t, i)));
@@ -79,9 +81,9 @@ TEST(BagSensorSource, YieldsSensorFramesInRecordOrderWithoutGroundTruth) {
   EXPECT_TRUE(log.contains("skipping undecodable message on /imu/data recorded at 0.500000000"));
   // A sweep arrives after the IMU samples up to its end, although stamped at its start.
   ASSERT_GE(stamps.size(), 12U);
-  EXPECT_EQ(stamps[0], 0);                 // initial pose
-  EXPECT_EQ(stamps[10], 100 * kMs);        // IMU sample at the sweep's record time ...
-  EXPECT_EQ(stamps[11], 0);                // ... then the sweep stamped 100 ms earlier
+  EXPECT_EQ(stamps[0], 0);           // initial pose
+  EXPECT_EQ(stamps[10], 100 * kMs);  // IMU sample at the sweep's record time ...
+  EXPECT_EQ(stamps[11], 0);          // ... then the sweep stamped 100 ms earlier
 }
 
 TEST(BagSensorSource, ReadsGroundTruthOnRequest) {
@@ -98,7 +100,8 @@ TEST(BagSensorSource, ReadsGroundTruthOnRequest) {
 TEST(BagSensorSource, SkipsBlobsThatFailToDecompress) {
   TempDir temp;
   writeVehicle(temp.sub("IGV06"), Compression::kZstd);
-  test::execSql(temp.sub("IGV06/IGV06_0.db3"), "UPDATE messages SET data = X'28B52FFD99' WHERE id IN (5, 6);");
+  test::execSql(temp.sub("IGV06/IGV06_0.db3"),
+                "UPDATE messages SET data = X'28B52FFD99' WHERE id IN (5, 6);");
   test::LogCapture log;
   BagSensorSource source(temp.sub("IGV06"), {}, log.logger());
   const Counts counts = drain(source);

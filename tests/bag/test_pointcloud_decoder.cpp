@@ -30,11 +30,14 @@ TEST(PointCloudDecoder, Float64CoordinatesAndUint8Ring) {
     put(data, base + 25, static_cast<std::uint8_t>(31 - i));   // ring
     put(data, base + 26, 0.0625 * static_cast<double>(i));     // time
   }
-  const auto bytes = test::packPointCloud2(
-      7, 8, "os_sensor", 1, 2,
-      {{"x", 0, kFloat64}, {"y", 8, kFloat64}, {"z", 16, kFloat64}, {"intensity", 24, kUint8},
-       {"ring", 25, kUint8}, {"time", 26, kFloat64}},
-      false, step, 2 * step, data, true);
+  const auto bytes = test::packPointCloud2(7, 8, "os_sensor", 1, 2,
+                                           {{"x", 0, kFloat64},
+                                            {"y", 8, kFloat64},
+                                            {"z", 16, kFloat64},
+                                            {"intensity", 24, kUint8},
+                                            {"ring", 25, kUint8},
+                                            {"time", 26, kFloat64}},
+                                           false, step, 2 * step, data, true);
   const DecodedSweep decoded = decodeLidarSweep(bytes);
   EXPECT_EQ(decoded.sweep.stamp, 7'000'000'008LL);
   ASSERT_EQ(decoded.sweep.points.size(), 2U);
@@ -62,8 +65,9 @@ TEST(PointCloudDecoder, BigEndianDataAndPaddedRows) {
     }
   }
   const auto bytes = test::packPointCloud2(
-      1, 0, "lidar", 2, 2, {{"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 8, kFloat32}, {"ring", 12, kUint16}},
-      true, step, row, data, true);
+      1, 0, "lidar", 2, 2,
+      {{"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 8, kFloat32}, {"ring", 12, kUint16}}, true,
+      step, row, data, true);
   const DecodedSweep decoded = decodeLidarSweep(bytes);
   ASSERT_EQ(decoded.sweep.points.size(), 4U);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -88,7 +92,8 @@ TEST(PointCloudDecoder, CountsNanAndInfPointsAsDropped) {
   ASSERT_EQ(decoded.sweep.points.size(), 97U);
   EXPECT_EQ(decoded.sweep.points[10].x, sweep.points[11].x);
   for (const auto& p : decoded.sweep.points) {
-    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.time));
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+                std::isfinite(p.time));
   }
 }
 
@@ -105,11 +110,14 @@ TEST(PointCloudDecoder, OurEncoderWritesTheDocumentedLayoutByteForByte) {
     put(data, i * 24 + 16, p.ring);
     put(data, i * 24 + 20, p.time);
   }
-  const auto expected = test::packPointCloud2(
-      2, 123, "lidar", 1, 3,
-      {{"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 8, kFloat32}, {"intensity", 12, kFloat32},
-       {"ring", 16, kUint16}, {"time", 20, kFloat32}},
-      false, 24, 72, data, false);
+  const auto expected = test::packPointCloud2(2, 123, "lidar", 1, 3,
+                                              {{"x", 0, kFloat32},
+                                               {"y", 4, kFloat32},
+                                               {"z", 8, kFloat32},
+                                               {"intensity", 12, kFloat32},
+                                               {"ring", 16, kUint16},
+                                               {"time", 20, kFloat32}},
+                                              false, 24, 72, data, false);
   EXPECT_EQ(encodeLidarSweep(sweep), expected);
   sweep.points[1].y = 0.0F;
   EXPECT_EQ(encodeLidarSweep(sweep).back(), 1);  // is_dense, the last byte
@@ -120,8 +128,8 @@ TEST(PointCloudDecoder, RejectsMalformedClouds) {
   auto message = [&](std::uint32_t height, std::uint32_t width, std::vector<PackedField> fields,
                      std::uint32_t step, std::uint32_t row_step, std::size_t bytes) {
     try {
-      decodeLidarSweep(test::packPointCloud2(0, 0, "l", height, width, fields, false, step, row_step,
-                                             std::vector<std::uint8_t>(bytes, 0), true));
+      decodeLidarSweep(test::packPointCloud2(0, 0, "l", height, width, fields, false, step,
+                                             row_step, std::vector<std::uint8_t>(bytes, 0), true));
     } catch (const BagError& e) {
       return std::string(e.what());
     }
@@ -129,8 +137,9 @@ TEST(PointCloudDecoder, RejectsMalformedClouds) {
   };
   EXPECT_NE(message(1, 3, xyz, 12, 36, 35).find("data has 35 bytes"), std::string::npos);
   EXPECT_NE(message(2, 3, xyz, 12, 36, 36 + 35).find("need 72"), std::string::npos);
-  EXPECT_NE(message(1, 3, {{"x", 0, kFloat32}, {"y", 4, kFloat32}}, 12, 36, 36).find("no 'z' field"),
-            std::string::npos);
+  EXPECT_NE(
+      message(1, 3, {{"x", 0, kFloat32}, {"y", 4, kFloat32}}, 12, 36, 36).find("no 'z' field"),
+      std::string::npos);
   EXPECT_NE(message(1, 3, {{"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 10, kFloat32}}, 12, 36, 36)
                 .find("does not fit in point_step 12"),
             std::string::npos);
@@ -151,8 +160,8 @@ TEST(PointCloudDecoder, PointLabelsRoundTripAndNeedAnIntegerField) {
   EXPECT_THROW(encodePointLabels(mismatched), BagError);
   std::vector<std::uint8_t> data(8, 0);
   put(data, 0, 1.5F);
-  EXPECT_THROW(decodePointLabels(test::packPointCloud2(0, 0, "l", 1, 2, {{"object_id", 0, kFloat32}},
-                                                       false, 4, 8, data, true)),
+  EXPECT_THROW(decodePointLabels(test::packPointCloud2(
+                   0, 0, "l", 1, 2, {{"object_id", 0, kFloat32}}, false, 4, 8, data, true)),
                BagError);
   put(data, 0, std::uint32_t{77});
   put(data, 4, std::uint32_t{4'000'000'000U});

@@ -1,8 +1,8 @@
 // The in-place PointCloud2 parser against Fast CDR's whole-message deserialization (every
 // truncation, every corrupted byte, both CDR byte orders), and the whole-point copy of our
 // own layout against the field-by-field conversion of other layouts.
-#include <gtest/gtest.h>
 #include <duloc/wire/gen/ros2_msgs.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
@@ -36,11 +36,13 @@ std::optional<std::string> errorOf(Parse parse) {
 
 /// Asserts that parseCloud and the generated PointCloud2::deserialize agree on `bytes`: both
 /// fail with the same message or both give the same members, the data seen in place.
-void expectSameAsFullDeserialization(const std::vector<std::uint8_t>& bytes, const std::string& label) {
+void expectSameAsFullDeserialization(const std::vector<std::uint8_t>& bytes,
+                                     const std::string& label) {
   SCOPED_TRACE(label);
   sensor_msgs::msg::PointCloud2 full;
   detail::CloudView view;
-  const auto full_error = errorOf([&] { full = detail::deserializeCdr<sensor_msgs::msg::PointCloud2>(bytes, kWhat); });
+  const auto full_error =
+      errorOf([&] { full = detail::deserializeCdr<sensor_msgs::msg::PointCloud2>(bytes, kWhat); });
   const auto view_error = errorOf([&] { view = detail::parseCloud(bytes, kWhat); });
   ASSERT_EQ(full_error, view_error);
   if (full_error) {
@@ -67,7 +69,8 @@ TEST(PointCloudView, AgreesWithFastCdrOnEveryTruncation) {
   const std::vector<std::uint8_t> bytes = encodeLidarSweep(test::makeSweep(3'000'000'001LL, 6, 2));
   expectSameAsFullDeserialization(bytes, "whole");
   for (std::size_t length = 0; length < bytes.size(); ++length) {
-    const std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(length));
+    const std::vector<std::uint8_t> cut(bytes.begin(),
+                                        bytes.begin() + static_cast<std::ptrdiff_t>(length));
     expectSameAsFullDeserialization(cut, "first " + std::to_string(length) + " bytes");
     // Every strict prefix lacks at least is_dense, so every one is a clear error.
     const auto error = errorOf([&] { decodeLidarSweep(cut); });
@@ -83,7 +86,8 @@ TEST(PointCloudView, AgreesWithFastCdrOnEveryCorruptedByte) {
     for (std::uint8_t value : {std::uint8_t{0x00}, std::uint8_t{0x7F}, std::uint8_t{0xFF}}) {
       std::vector<std::uint8_t> corrupt = bytes;
       corrupt[at] = value;
-      expectSameAsFullDeserialization(corrupt, "byte " + std::to_string(at) + " = " + std::to_string(value));
+      expectSameAsFullDeserialization(corrupt,
+                                      "byte " + std::to_string(at) + " = " + std::to_string(value));
       // The decoder either gives a sweep or a BagError, whatever the damage.
       const auto error = errorOf([&] {
         const DecodedSweep decoded = decodeLidarSweep(corrupt);
@@ -106,8 +110,10 @@ TEST(PointCloudView, ReadsBigEndianCdr) {
   }
   const std::vector<test::PackedField> fields = {
       {"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 8, kFloat32}, {"ring", 12, kUint16}};
-  const auto little = test::packPointCloud2(12, 345, "lidar", 1, 2, fields, false, 16, 32, data, true);
-  const auto big = test::packPointCloud2(12, 345, "lidar", 1, 2, fields, false, 16, 32, data, true, true);
+  const auto little =
+      test::packPointCloud2(12, 345, "lidar", 1, 2, fields, false, 16, 32, data, true);
+  const auto big =
+      test::packPointCloud2(12, 345, "lidar", 1, 2, fields, false, 16, 32, data, true, true);
   ASSERT_NE(little, big);
   EXPECT_EQ(big[1], 0x00);  // CDR_BE encapsulation
   expectSameAsFullDeserialization(big, "big-endian CDR");
@@ -123,7 +129,8 @@ TEST(PointCloudView, ReadsBigEndianCdr) {
   EXPECT_EQ(from_big.sweep.points[1].ring, 8);
   // Truncated big-endian messages fail like little-endian ones.
   for (std::size_t length = 0; length < big.size(); ++length) {
-    const std::vector<std::uint8_t> cut(big.begin(), big.begin() + static_cast<std::ptrdiff_t>(length));
+    const std::vector<std::uint8_t> cut(big.begin(),
+                                        big.begin() + static_cast<std::ptrdiff_t>(length));
     EXPECT_TRUE(errorOf([&] { decodeLidarSweep(cut); }).has_value()) << length;
   }
 }
@@ -154,10 +161,15 @@ ThreeLayouts threeLayouts(const LidarSweep& sweep) {
       put(*data, base + 20, p.time);
     }
   }
-  const auto pack = [&](std::uint8_t ring_type, std::uint32_t step, const std::vector<std::uint8_t>& data) {
+  const auto pack = [&](std::uint8_t ring_type, std::uint32_t step,
+                        const std::vector<std::uint8_t>& data) {
     return test::packPointCloud2(1, 2, "lidar", 1, static_cast<std::uint32_t>(n),
-                                 {{"x", 0, kFloat32}, {"y", 4, kFloat32}, {"z", 8, kFloat32},
-                                  {"intensity", 12, kFloat32}, {"ring", 16, ring_type}, {"time", 20, kFloat32}},
+                                 {{"x", 0, kFloat32},
+                                  {"y", 4, kFloat32},
+                                  {"z", 8, kFloat32},
+                                  {"intensity", 12, kFloat32},
+                                  {"ring", 16, ring_type},
+                                  {"time", 20, kFloat32}},
                                  false, step, static_cast<std::uint32_t>(n * step), data, false);
   };
   return {encodeLidarSweep(sweep), pack(kUint32, 24, converted), pack(kUint16, 32, padded)};
@@ -209,9 +221,11 @@ TEST(PointCloudView, PointLabelsReadInPlaceAcrossRows) {
   for (std::uint32_t r = 0; r < 2; ++r) {
     for (std::uint32_t c = 0; c < 3; ++c) put(data, r * 16 + c * 4, 100 * r + c);
   }
-  const auto bytes = test::packPointCloud2(0, 9, "lidar", 2, 3, {{"object_id", 0, kUint32}}, false, 4, 16, data, true);
+  const auto bytes = test::packPointCloud2(0, 9, "lidar", 2, 3, {{"object_id", 0, kUint32}}, false,
+                                           4, 16, data, true);
   expectSameAsFullDeserialization(bytes, "labels");
-  EXPECT_EQ(decodePointLabels(bytes).object_ids, (std::vector<std::uint32_t>{0, 1, 2, 100, 101, 102}));
+  EXPECT_EQ(decodePointLabels(bytes).object_ids,
+            (std::vector<std::uint32_t>{0, 1, 2, 100, 101, 102}));
 }
 
 }  // namespace

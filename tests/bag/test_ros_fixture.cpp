@@ -29,11 +29,13 @@ void exec(sqlite3* db, const std::string& sql) {
       << sql << ": " << (error ? error : "");
 }
 
-void insertMessage(sqlite3* db, int topic_id, StampNs stamp, const std::vector<std::uint8_t>& data) {
+void insertMessage(sqlite3* db, int topic_id, StampNs stamp,
+                   const std::vector<std::uint8_t>& data) {
   sqlite3_stmt* statement = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "INSERT INTO messages (topic_id, timestamp, data) VALUES (?, ?, ?);",
-                               -1, &statement, nullptr),
-            SQLITE_OK);
+  ASSERT_EQ(
+      sqlite3_prepare_v2(db, "INSERT INTO messages (topic_id, timestamp, data) VALUES (?, ?, ?);",
+                         -1, &statement, nullptr),
+      SQLITE_OK);
   sqlite3_bind_int(statement, 1, topic_id);
   sqlite3_bind_int64(statement, 2, stamp);
   sqlite3_bind_blob(statement, 3, data.data(), static_cast<int>(data.size()), SQLITE_TRANSIENT);
@@ -45,13 +47,13 @@ void insertMessage(sqlite3* db, int topic_id, StampNs stamp, const std::vector<s
 std::vector<std::uint8_t> packImu(std::int32_t sec, std::uint32_t nanosec) {
   CdrPacker cdr;
   cdr.i32(sec).u32(nanosec).str("imu_link");
-  cdr.f64(0.0).f64(0.0).f64(0.0).f64(1.0);                  // orientation
+  cdr.f64(0.0).f64(0.0).f64(0.0).f64(1.0);  // orientation
   cdr.f64(-1.0);
-  for (int i = 1; i < 9; ++i) cdr.f64(0.0);                 // orientation_covariance
-  cdr.f64(0.125).f64(-0.25).f64(0.5);                       // angular_velocity
-  for (int i = 0; i < 9; ++i) cdr.f64(0.001 * i);           // angular_velocity_covariance
-  cdr.f64(0.75).f64(-1.5).f64(9.80665);                     // linear_acceleration
-  for (int i = 0; i < 9; ++i) cdr.f64(0.0);                 // linear_acceleration_covariance
+  for (int i = 1; i < 9; ++i) cdr.f64(0.0);        // orientation_covariance
+  cdr.f64(0.125).f64(-0.25).f64(0.5);              // angular_velocity
+  for (int i = 0; i < 9; ++i) cdr.f64(0.001 * i);  // angular_velocity_covariance
+  cdr.f64(0.75).f64(-1.5).f64(9.80665);            // linear_acceleration
+  for (int i = 0; i < 9; ++i) cdr.f64(0.0);        // linear_acceleration_covariance
   return cdr.bytes();
 }
 
@@ -71,8 +73,12 @@ std::vector<std::uint8_t> packVelodyneCloud() {
     test::put(data, base + 24, 0.025F * static_cast<float>(i));
   }
   return test::packPointCloud2(1'650'000'000, 999'999'999, "velodyne", 1, 3,
-                               {{"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"intensity", 16, 7},
-                                {"ring", 20, 4}, {"time", 24, 7}},
+                               {{"x", 0, 7},
+                                {"y", 4, 7},
+                                {"z", 8, 7},
+                                {"intensity", 16, 7},
+                                {"ring", 20, 4},
+                                {"time", 24, 7}},
                                false, step, 3 * step, data, false);
 }
 
@@ -118,17 +124,21 @@ void makeHumbleBag(const std::string& dir) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open((dir + "/humble_bag_0.db3").c_str(), &db), SQLITE_OK);
   exec(db, "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY,ros_distro TEXT NOT NULL);");
-  exec(db, "CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
-           "metadata TEXT NOT NULL);");
-  exec(db, "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-           "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);");
-  exec(db, "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-           "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
+  exec(db,
+       "CREATE TABLE metadata(id INTEGER PRIMARY KEY,metadata_version INTEGER NOT NULL,"
+       "metadata TEXT NOT NULL);");
+  exec(db,
+       "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+       "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);");
+  exec(db,
+       "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+       "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
   exec(db, "CREATE INDEX timestamp_idx ON messages (timestamp ASC);");
   exec(db, "INSERT INTO schema VALUES (3, 'humble');");
-  exec(db, "INSERT INTO topics (id, name, type, serialization_format, offered_qos_profiles) "
-           "VALUES (1, '/imu', 'sensor_msgs/msg/Imu', 'cdr', ''), "
-           "(2, '/velodyne_points', 'sensor_msgs/msg/PointCloud2', 'cdr', '');");
+  exec(db,
+       "INSERT INTO topics (id, name, type, serialization_format, offered_qos_profiles) "
+       "VALUES (1, '/imu', 'sensor_msgs/msg/Imu', 'cdr', ''), "
+       "(2, '/velodyne_points', 'sensor_msgs/msg/PointCloud2', 'cdr', '');");
   insertMessage(db, 1, 1'650'000'000'010'000'000LL, packImu(1'650'000'000, 10'000'000));
   insertMessage(db, 2, 1'650'000'000'005'000'000LL, packVelodyneCloud());
   insertMessage(db, 1, 1'650'000'000'000'000'000LL, packImu(1'650'000'000, 0));
@@ -216,7 +226,8 @@ TEST(RosFixture, HandPackedOdometryAndInitialPoseMatchOurEncoders) {
   for (int i = 0; i < 36; ++i) expected_odom.f64(0.0);
   EXPECT_EQ(encodeGroundTruthOdom(odom), expected_odom.bytes());
 
-  const InitialPose initial = test::makeInitialPose(-1);  // before the epoch: sec -1, nanosec 999999999
+  const InitialPose initial =
+      test::makeInitialPose(-1);  // before the epoch: sec -1, nanosec 999999999
   CdrPacker expected_pose;
   expected_pose.i32(-1).u32(999'999'999).str("map");
   const auto& ip = initial.pose.position;
@@ -235,10 +246,12 @@ TEST(RosFixture, FoxyBagWithoutSchemaTableOrQosColumn) {
   std::filesystem::create_directories(dir);
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open((dir + "/foxy_0.db3").c_str(), &db), SQLITE_OK);
-  exec(db, "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
-           "serialization_format TEXT NOT NULL);");
-  exec(db, "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
-           "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
+  exec(db,
+       "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+       "serialization_format TEXT NOT NULL);");
+  exec(db,
+       "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+       "timestamp INTEGER NOT NULL, data BLOB NOT NULL);");
   exec(db, "INSERT INTO topics VALUES (1, '/imu', 'sensor_msgs/msg/Imu', 'cdr');");
   insertMessage(db, 1, 5, packImu(0, 5));
   sqlite3_close(db);
@@ -295,7 +308,8 @@ TEST(RosFixture, FileModeCompressionIsDecompressedToATemporaryFile) {
     writer.write(imu, 42, encodeImu(test::makeImu(42, 1.0)));
   }
   std::ifstream in(temp.sub("plain/plain_0.db3"), std::ios::binary);
-  const std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char> raw((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
   std::vector<char> packed(ZSTD_compressBound(raw.size()));
   packed.resize(ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3));
   const std::string dir = temp.sub("filemode");

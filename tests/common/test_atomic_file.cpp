@@ -23,7 +23,8 @@ class AtomicFile : public ::testing::Test {
  protected:
   std::vector<std::string> names() const {
     std::vector<std::string> all;
-    for (const auto& entry : fs::directory_iterator(dir_)) all.push_back(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(dir_))
+      all.push_back(entry.path().filename().string());
     std::sort(all.begin(), all.end());
     return all;
   }

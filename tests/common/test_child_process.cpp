@@ -62,7 +62,10 @@ TEST_F(ChildProcessTest, DeliversASignalAndReportsIt) {
 
 TEST_F(ChildProcessTest, AppendsBothStreamsToOneLogAndSetsTheEnvironment) {
   const std::string log = (dir_ / "run.log").string();
-  { ChildProcess first("first", shell("echo one"), log); EXPECT_EQ(first.waitForExit(10.0), 0); }
+  {
+    ChildProcess first("first", shell("echo one"), log);
+    EXPECT_EQ(first.waitForExit(10.0), 0);
+  }
   ChildOptions options;
   options.stdout_path = log;
   options.environment = {"DULOC_CHILD_TEST=two"};
@@ -73,7 +76,8 @@ TEST_F(ChildProcessTest, AppendsBothStreamsToOneLogAndSetsTheEnvironment) {
 }
 
 TEST_F(ChildProcessTest, RunsAForkedBodyWithItsReturnValueAsExitCode) {
-  ChildProcess child("body", [] { return 7; }, apart());
+  ChildProcess child(
+      "body", [] { return 7; }, apart());
   EXPECT_EQ(child.waitForExit(10.0), 7);
 }
 

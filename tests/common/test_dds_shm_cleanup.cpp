@@ -1,8 +1,8 @@
 // The Fast DDS /dev/shm files on stand-ins made by the test (on domain 231, which no test uses):
 // which names are Fast DDS's and a domain's port files, which files a process maps, and what each
 // cleanup removes and keeps.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -51,8 +51,9 @@ TEST(DdsShmNames, KnowsTheFastDdsFilesAndTheDomainsPortFiles) {
 }
 
 TEST_F(DdsShmFiles, TeardownRemovesTheGivenSegmentsTheirCompanionsAndTheDomainsPorts) {
-  for (const std::string& name : {segment(), segment() + "_el", "sem." + segment() + "_mutex", kOwnPort,
-                                  kOwnPort + "_el", "sem." + kOwnPort + "_mutex", kOtherPort}) {
+  for (const std::string& name :
+       {segment(), segment() + "_el", "sem." + segment() + "_mutex", kOwnPort, kOwnPort + "_el",
+        "sem." + kOwnPort + "_mutex", kOtherPort}) {
     make(name);
   }
   EXPECT_EQ(removeDdsFiles({segment()}, kDomain), 6u);
@@ -67,7 +68,8 @@ TEST_F(DdsShmFiles, SeesTheFilesAProcessMapsAndKeepsThemAfterARun) {
   const auto run_start = std::chrono::system_clock::now() + std::chrono::hours(1);
   for (const std::string& name : {segment(), segment() + "_el", kOwnPort}) {
     make(name);
-    fs::last_write_time(fs::path("/dev/shm") / name, fs::file_time_type::clock::now() + std::chrono::hours(1));
+    fs::last_write_time(fs::path("/dev/shm") / name,
+                        fs::file_time_type::clock::now() + std::chrono::hours(1));
   }
   const int fd = ::open(("/dev/shm/" + segment()).c_str(), O_RDONLY);
   ASSERT_GE(fd, 0);

@@ -25,7 +25,8 @@ TEST(HugePageAllocator, LargeArraysAreHugePageAlignedAndSmallOnesKeepTheirAlignm
 
 TEST(HugePageAllocator, AGrowingVectorKeepsItsContents) {
   std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> values;
-  for (std::uint32_t i = 0; i < 3'000'000; ++i) values.push_back(i * 7U);  // 12 MB, through both kinds
+  for (std::uint32_t i = 0; i < 3'000'000; ++i)
+    values.push_back(i * 7U);  // 12 MB, through both kinds
   for (std::uint32_t i = 0; i < values.size(); i += 997) ASSERT_EQ(values[i], i * 7U);
   values.clear();
   values.shrink_to_fit();

@@ -13,7 +13,7 @@ TEST(Percentile, NearestRankOfTheSortedValues) {
   EXPECT_EQ(percentile(values, 0.0), 1.0);
   EXPECT_EQ(percentile(values, 0.5), 3.0);
   EXPECT_EQ(percentile(values, 1.0), 5.0);
-  EXPECT_EQ(percentile(values, 0.6), 3.0);  // rank 2.4 -> 2
+  EXPECT_EQ(percentile(values, 0.6), 3.0);   // rank 2.4 -> 2
   EXPECT_EQ(percentile(values, 0.65), 4.0);  // rank 2.6 -> 3
   EXPECT_EQ(percentile(values, 2.0), 5.0);   // clamped
   EXPECT_EQ(percentile({}, 0.5), 0.0);

@@ -12,7 +12,8 @@ namespace {
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
-          (name + "_" + std::to_string(::getpid()) + ".tum")).string();
+          (name + "_" + std::to_string(::getpid()) + ".tum"))
+      .string();
 }
 
 TEST(Tum, RoundTripKeepsNanoseconds) {

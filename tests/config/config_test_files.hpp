@@ -3,14 +3,13 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
-
-#include <unistd.h>
 
 #include "duloc/config/config_error.hpp"
 
@@ -23,7 +22,8 @@ class ScratchDir {
     // Parameterised names hold '/': one flat directory, so that removing it leaves nothing behind.
     std::string name = std::string(test->test_suite_name()) + "_" + test->name();
     std::replace(name.begin(), name.end(), '/', '_');
-    path_ = std::filesystem::temp_directory_path() / ("duloc_config_" + std::to_string(::getpid()) + "_" + name);
+    path_ = std::filesystem::temp_directory_path() /
+            ("duloc_config_" + std::to_string(::getpid()) + "_" + name);
     std::filesystem::create_directories(path_);
   }
   ~ScratchDir() { std::filesystem::remove_all(path_); }
@@ -41,7 +41,8 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
-/// The message of the ConfigError `call` throws; fails the test if it throws nothing or another type.
+/// The message of the ConfigError `call` throws; fails the test if it throws nothing or another
+/// type.
 inline std::string configError(const std::function<void()>& call) {
   try {
     call();

@@ -10,7 +10,8 @@ namespace {
 
 VehicleCalibration calibration() {
   VehicleCalibration c;
-  c.imu.T_base_imu = Eigen::Translation3d(0.6, -0.2, -0.35) * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ());
+  c.imu.T_base_imu =
+      Eigen::Translation3d(0.6, -0.2, -0.35) * Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ());
   c.imu.rate_hz = 400.0;
   c.imu.gyro_noise_density = 2.0e-3;
   c.imu.accel_noise_density = 3.0e-2;
@@ -24,7 +25,8 @@ TEST(ApplyCalibration, ExtrinsicIsTheInverseImuMount) {
   const VehicleCalibration c = calibration();
   applyCalibration(p, c);
   EXPECT_TRUE((p.T_imu_lidar * c.imu.T_base_imu).isApprox(Eigen::Isometry3d::Identity(), 1e-12));
-  EXPECT_TRUE(p.T_imu_lidar.translation().isApprox(c.imu.T_base_imu.inverse().translation(), 1e-12));
+  EXPECT_TRUE(
+      p.T_imu_lidar.translation().isApprox(c.imu.T_base_imu.inverse().translation(), 1e-12));
 }
 
 TEST(ApplyCalibration, ReadingNoiseIsDensityTimesSqrtRate) {
@@ -68,10 +70,12 @@ TEST(ApplyCalibration, HeadsBecomeRingRangesWithTheirNominalMounts) {
   VehicleCalibration c = calibration();
   LidarHeadCalibration front;
   front.rings = 16;
-  front.T_base_head = Eigen::Translation3d(7.2, 1.3, 1.05) * Eigen::AngleAxisd(0.78, Eigen::Vector3d::UnitZ());
+  front.T_base_head =
+      Eigen::Translation3d(7.2, 1.3, 1.05) * Eigen::AngleAxisd(0.78, Eigen::Vector3d::UnitZ());
   LidarHeadCalibration rear;
   rear.rings = 32;
-  rear.T_base_head = Eigen::Translation3d(-7.2, -1.3, 1.05) * Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ());
+  rear.T_base_head =
+      Eigen::Translation3d(-7.2, -1.3, 1.05) * Eigen::AngleAxisd(-2.3, Eigen::Vector3d::UnitZ());
   c.heads = {front, rear};
   core::EstimatorParams p;
   p.heads.resize(5);  // replaced, not appended to

@@ -17,7 +17,8 @@ using testing::ScratchDir;
 core::EstimatorParams everyFieldChanged() {
   core::EstimatorParams p;
   p.mode = core::MatchMode::kLio;
-  p.T_imu_lidar = Eigen::Translation3d(0.1, 0.2, 0.3) * Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 1, 0).normalized());
+  p.T_imu_lidar = Eigen::Translation3d(0.1, 0.2, 0.3) *
+                  Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 1, 0).normalized());
   p.gravity = 9.81;
   p.imu_timeout = 0.03;
   p.cv_step = 0.02;
@@ -70,7 +71,8 @@ TEST(EstimatorConfig, RoundTripKeepsEveryField) {
   while (std::getline(a, la) && std::getline(b, lb)) {
     const std::string code = la.substr(0, la.find('#'));
     const std::size_t colon = code.find(':');
-    const bool has_value = colon != std::string::npos && code.find_first_not_of(' ', colon + 1) != std::string::npos;
+    const bool has_value =
+        colon != std::string::npos && code.find_first_not_of(' ', colon + 1) != std::string::npos;
     if (!has_value) continue;  // a comment or a map's header line
     EXPECT_NE(la, lb) << "field not changed by the test (or not written): " << la;
     ++values;
@@ -120,23 +122,27 @@ TEST_P(EstimatorConfigRefuses, NamingTheKey) {
 
 INSTANTIATE_TEST_SUITE_P(
     BadInput, EstimatorConfigRefuses,
-    ::testing::Values(BadCase{"prior_sigmaa: 0.04\n", "prior_sigmaa: unknown key"},
-                      BadCase{"update:\n  max_iteration: 4\n", "update.max_iteration: unknown key"},
-                      BadCase{"update: 4\n", "update: expected a map"},
-                      BadCase{"mode: fast\n", "mode: 'fast': expected dual, lio or map"},
-                      BadCase{"gravity: heavy\n", "gravity: expected a number, got 'heavy'"},
-                      BadCase{"gravity: .inf\n", "gravity: must be finite"},
-                      BadCase{"gravity: 50\n", "gravity must be within (5, 15)"},
-                      BadCase{"imu:\n  gyro_noise: -0.01\n", "imu.gyro_noise: must be > 0"},
-                      BadCase{"process:\n  accel_bias_walk: -1e-4\n", "process.accel_bias_walk: must be >= 0"},
-                      BadCase{"update:\n  max_iterations: 2.5\n", "update.max_iterations: expected a whole number"},
-                      BadCase{"update:\n  max_iterations: 0\n", "update.max_iterations: must be within 1..100"},
-                      BadCase{"update:\n  huber_k: [4.0]\n", "update.huber_k: expected 2 numbers"},
-                      BadCase{"update:\n  huber_k: [4.0, -1]\n", "update.huber_k[1]: must be > 0"},
-                      BadCase{"preprocess:\n  max_points: -5\n", "preprocess.max_points: must be within 0.."},
-                      BadCase{"preprocess:\n  voxel_size: 3.0\n", "preprocess.max_voxel_size must be >= preprocess.voxel_size"},
-                      BadCase{"T_imu_lidar:\n  translation: [0, 0, 0]\n  rotation_matrix: [1, 0, 0, 0, 2, 0, 0, 0, 1]\n",
-                              "T_imu_lidar.rotation_matrix: not orthonormal"}));
+    ::testing::Values(
+        BadCase{"prior_sigmaa: 0.04\n", "prior_sigmaa: unknown key"},
+        BadCase{"update:\n  max_iteration: 4\n", "update.max_iteration: unknown key"},
+        BadCase{"update: 4\n", "update: expected a map"},
+        BadCase{"mode: fast\n", "mode: 'fast': expected dual, lio or map"},
+        BadCase{"gravity: heavy\n", "gravity: expected a number, got 'heavy'"},
+        BadCase{"gravity: .inf\n", "gravity: must be finite"},
+        BadCase{"gravity: 50\n", "gravity must be within (5, 15)"},
+        BadCase{"imu:\n  gyro_noise: -0.01\n", "imu.gyro_noise: must be > 0"},
+        BadCase{"process:\n  accel_bias_walk: -1e-4\n", "process.accel_bias_walk: must be >= 0"},
+        BadCase{"update:\n  max_iterations: 2.5\n",
+                "update.max_iterations: expected a whole number"},
+        BadCase{"update:\n  max_iterations: 0\n", "update.max_iterations: must be within 1..100"},
+        BadCase{"update:\n  huber_k: [4.0]\n", "update.huber_k: expected 2 numbers"},
+        BadCase{"update:\n  huber_k: [4.0, -1]\n", "update.huber_k[1]: must be > 0"},
+        BadCase{"preprocess:\n  max_points: -5\n", "preprocess.max_points: must be within 0.."},
+        BadCase{"preprocess:\n  voxel_size: 3.0\n",
+                "preprocess.max_voxel_size must be >= preprocess.voxel_size"},
+        BadCase{"T_imu_lidar:\n  translation: [0, 0, 0]\n  rotation_matrix: [1, 0, 0, 0, 2, 0, 0, "
+                "0, 1]\n",
+                "T_imu_lidar.rotation_matrix: not orthonormal"}));
 
 }  // namespace
 }  // namespace duloc::config

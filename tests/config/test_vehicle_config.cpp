@@ -70,9 +70,12 @@ TEST(VehicleConfig, ReadsEveryFieldAndTheDefaults) {
   EXPECT_EQ(c.heads[1].frame_id, "lidar_rr");
   EXPECT_DOUBLE_EQ(c.heads[0].time_offset_s, 0.002);
   // rpy_deg and quaternion forms of the same kind of mount: yaw 45 deg and -135 deg.
-  EXPECT_NEAR(std::atan2(c.heads[0].T_base_head.linear()(1, 0), c.heads[0].T_base_head.linear()(0, 0)), M_PI / 4, 1e-12);
-  EXPECT_NEAR(std::atan2(c.heads[1].T_base_head.linear()(1, 0), c.heads[1].T_base_head.linear()(0, 0)),
-              -3 * M_PI / 4, 1e-12);
+  EXPECT_NEAR(
+      std::atan2(c.heads[0].T_base_head.linear()(1, 0), c.heads[0].T_base_head.linear()(0, 0)),
+      M_PI / 4, 1e-12);
+  EXPECT_NEAR(
+      std::atan2(c.heads[1].T_base_head.linear()(1, 0), c.heads[1].T_base_head.linear()(0, 0)),
+      -3 * M_PI / 4, 1e-12);
   EXPECT_TRUE(c.imu.T_base_imu.translation().isApprox(Eigen::Vector3d(0.6, -0.2, -0.35)));
   EXPECT_DOUBLE_EQ(c.imu.accel_noise_density, 0.015);
 }
@@ -107,7 +110,8 @@ TEST(VehicleConfig, RoundTripKeepsEveryValue) {
 }
 
 TEST(VehicleConfig, SampleFileIsTheSimulatorsNominalRig) {
-  const VehicleCalibration sample = readVehicleCalibration(std::string(DULOC_SOURCE_DIR) + "/deploy/config/vehicle.yaml");
+  const VehicleCalibration sample =
+      readVehicleCalibration(std::string(DULOC_SOURCE_DIR) + "/deploy/config/vehicle.yaml");
   const VehicleCalibration nominal = sim::nominalCalibration(sim::VehicleRig{}, sample.vehicle_id);
   ASSERT_EQ(sample.heads.size(), nominal.heads.size());
   for (std::size_t i = 0; i < nominal.heads.size(); ++i) {
@@ -132,7 +136,8 @@ TEST(VehicleConfig, SimulatorsNominalCalibrationIsValidAndWritable) {
   EXPECT_EQ(back.vehicle_id, "IGV03");
   EXPECT_EQ(back.heads[1].frame_id, "lidar_rear_right");
   EXPECT_TRUE(back.imu.T_base_imu.isApprox(sim::VehicleRig{}.T_lidar_imu, 1e-12));
-  EXPECT_NE(testing::readText(dir.file("vehicle.yaml")).find("rpy_deg: [0.0, 0.0, -135.0]"), std::string::npos);
+  EXPECT_NE(testing::readText(dir.file("vehicle.yaml")).find("rpy_deg: [0.0, 0.0, -135.0]"),
+            std::string::npos);
 }
 
 struct BadCase {
@@ -156,39 +161,55 @@ TEST_P(VehicleConfigRefuses, NamingTheKey) {
 INSTANTIATE_TEST_SUITE_P(
     BadInput, VehicleConfigRefuses,
     ::testing::Values(
-        BadCase{"missing", "    time_offset_s: -0.001\n", "", "heads[1].time_offset_s", "missing required key"},
+        BadCase{"missing", "    time_offset_s: -0.001\n", "", "heads[1].time_offset_s",
+                "missing required key"},
         BadCase{"missing imu key", "  rate_hz: 100\n", "", "imu.rate_hz", "missing required key"},
-        BadCase{"unknown", "  rate_hz: 100\n", "  rate_hz: 100\n  rate_hx: 100\n", "imu.rate_hx", "unknown key"},
-        BadCase{"unknown in a transform", "      rpy_deg: [0, 0, 45]\n", "      rpy_deg: [0, 0, 45]\n      scale: 1\n",
-                "heads[0].T_base_head.scale", "unknown key"},
-        BadCase{"wrong type", "    rings: 16\n    T_base_head:\n      translation: [7.2", "    rings: sixteen\n    T_base_head:\n      translation: [7.2",
-                "heads[0].rings", "expected a whole number"},
-        BadCase{"list for a number", "rate_hz: 100", "rate_hz: [100]", "imu.rate_hz", "expected a number, got a list"},
-        BadCase{"non-finite", "time_offset_s: 0.002", "time_offset_s: .nan", "heads[0].time_offset_s", "finite"},
-        BadCase{"out of range", "time_offset_s: 0.002", "time_offset_s: 5", "heads[0].time_offset_s", "within +-1 s"},
-        BadCase{"far mount", "[7.2, 1.3, 1.05]", "[7200, 1300, 1050]", "heads[0].T_base_head.translation", "beyond"},
-        BadCase{"negative density", "gyro_noise_density: 0.001", "gyro_noise_density: -0.001", "imu.gyro_noise_density",
-                "must be > 0"},
-        BadCase{"negative walk", "accel_bias_random_walk: 4.0e-4", "accel_bias_random_walk: -4.0e-4",
-                "imu.accel_bias_random_walk", "must be >= 0"},
-        BadCase{"negative rate", "rate_hz: 100", "rate_hz: -100", "imu.rate_hz", "must be within (0,"},
+        BadCase{"unknown", "  rate_hz: 100\n", "  rate_hz: 100\n  rate_hx: 100\n", "imu.rate_hx",
+                "unknown key"},
+        BadCase{"unknown in a transform", "      rpy_deg: [0, 0, 45]\n",
+                "      rpy_deg: [0, 0, 45]\n      scale: 1\n", "heads[0].T_base_head.scale",
+                "unknown key"},
+        BadCase{"wrong type", "    rings: 16\n    T_base_head:\n      translation: [7.2",
+                "    rings: sixteen\n    T_base_head:\n      translation: [7.2", "heads[0].rings",
+                "expected a whole number"},
+        BadCase{"list for a number", "rate_hz: 100", "rate_hz: [100]", "imu.rate_hz",
+                "expected a number, got a list"},
+        BadCase{"non-finite", "time_offset_s: 0.002", "time_offset_s: .nan",
+                "heads[0].time_offset_s", "finite"},
+        BadCase{"out of range", "time_offset_s: 0.002", "time_offset_s: 5",
+                "heads[0].time_offset_s", "within +-1 s"},
+        BadCase{"far mount", "[7.2, 1.3, 1.05]", "[7200, 1300, 1050]",
+                "heads[0].T_base_head.translation", "beyond"},
+        BadCase{"negative density", "gyro_noise_density: 0.001", "gyro_noise_density: -0.001",
+                "imu.gyro_noise_density", "must be > 0"},
+        BadCase{"negative walk", "accel_bias_random_walk: 4.0e-4",
+                "accel_bias_random_walk: -4.0e-4", "imu.accel_bias_random_walk", "must be >= 0"},
+        BadCase{"negative rate", "rate_hz: 100", "rate_hz: -100", "imu.rate_hz",
+                "must be within (0,"},
         BadCase{"non-orthonormal", "[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[1, 0.03, 0, 0, 1, 0, 0, 0, 1]",
                 "imu.T_base_imu.rotation_matrix", "not orthonormal (|R^T R - I| = 0.0424)"},
         BadCase{"reflection", "[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[1, 0, 0, 0, 1, 0, 0, 0, -1]",
                 "imu.T_base_imu.rotation_matrix", "reflection"},
-        BadCase{"non-unit quaternion", "0.9238795325112867, -0.3826834323650898]", "0.93, -0.3826834323650898]",
-                "heads[1].T_base_head.quaternion", "not of unit length"},
-        BadCase{"two rotations", "      rpy_deg: [0, 0, 45]\n", "      rpy_deg: [0, 0, 45]\n      quaternion: [0, 0, 0, 1]\n",
+        BadCase{"non-unit quaternion", "0.9238795325112867, -0.3826834323650898]",
+                "0.93, -0.3826834323650898]", "heads[1].T_base_head.quaternion",
+                "not of unit length"},
+        BadCase{"two rotations", "      rpy_deg: [0, 0, 45]\n",
+                "      rpy_deg: [0, 0, 45]\n      quaternion: [0, 0, 0, 1]\n",
                 "heads[0].T_base_head", "exactly one of"},
-        BadCase{"no rotation", "      rpy_deg: [0, 0, 45]\n", "", "heads[0].T_base_head", "exactly one of"},
-        BadCase{"short list", "translation: [0.6, -0.2, -0.35]", "translation: [0.6, -0.2]", "imu.T_base_imu.translation",
-                "expected 3 numbers"},
-        BadCase{"duplicate name", "name: rear_right", "name: front_left", "heads[1].name", "duplicate head name"},
-        BadCase{"duplicate frame", "frame_id: lidar_rr", "frame_id: lidar_front_left", "heads[1].frame_id",
+        BadCase{"no rotation", "      rpy_deg: [0, 0, 45]\n", "", "heads[0].T_base_head",
+                "exactly one of"},
+        BadCase{"short list", "translation: [0.6, -0.2, -0.35]", "translation: [0.6, -0.2]",
+                "imu.T_base_imu.translation", "expected 3 numbers"},
+        BadCase{"duplicate name", "name: rear_right", "name: front_left", "heads[1].name",
+                "duplicate head name"},
+        BadCase{"duplicate frame", "frame_id: lidar_rr", "frame_id: lidar_front_left",
+                "heads[1].frame_id", "duplicate frame"},
+        BadCase{"frame of the imu", "frame_id: lidar_rr", "frame_id: imu", "heads[1].frame_id",
                 "duplicate frame"},
-        BadCase{"frame of the imu", "frame_id: lidar_rr", "frame_id: imu", "heads[1].frame_id", "duplicate frame"},
-        BadCase{"not lowercase", "name: rear_right", "name: RearRight", "heads[1].name", "not a lowercase identifier"},
-        BadCase{"not an identifier", "name: rear_right", "name: rear-right", "heads[1].name", "not a lowercase identifier"}),
+        BadCase{"not lowercase", "name: rear_right", "name: RearRight", "heads[1].name",
+                "not a lowercase identifier"},
+        BadCase{"not an identifier", "name: rear_right", "name: rear-right", "heads[1].name",
+                "not a lowercase identifier"}),
     [](const ::testing::TestParamInfo<BadCase>& param) {
       std::string name = param.param.what;
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -196,7 +217,9 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(VehicleConfig, RefusesAMissingFileAndBrokenSyntax) {
-  EXPECT_NE(configError([] { readVehicleCalibration("/nonexistent/vehicle.yaml"); }).find("/nonexistent/vehicle.yaml: cannot read"),
+  EXPECT_NE(configError([] {
+              readVehicleCalibration("/nonexistent/vehicle.yaml");
+            }).find("/nonexistent/vehicle.yaml: cannot read"),
             std::string::npos);
   ScratchDir dir;
   const std::string path = dir.write("vehicle.yaml", "heads: [\n");
@@ -208,14 +231,18 @@ TEST(VehicleConfig, UnknownHeadNameIsRefusedWithTheKnownOnes) {
   const VehicleCalibration c = readVehicleCalibration(dir.write("vehicle.yaml", kValid));
   EXPECT_EQ(&headByName(c, "rear_right", "--heads"), &c.heads[1]);
   const std::string message = configError([&] { headByName(c, "front_right", "--heads"); });
-  EXPECT_NE(message.find("unknown head 'front_right' (heads: front_left, rear_right)"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown head 'front_right' (heads: front_left, rear_right)"),
+            std::string::npos)
+      << message;
 }
 
 TEST(VehicleConfig, WriterRefusesAnInvalidCalibration) {
   ScratchDir dir;
   VehicleCalibration c = sim::nominalCalibration(sim::VehicleRig{}, "IGV01");
   c.imu.gyro_noise_density = -1.0;
-  EXPECT_NE(configError([&] { writeVehicleCalibration(dir.file("v.yaml"), c); }).find("imu.gyro_noise_density"),
+  EXPECT_NE(configError([&] {
+              writeVehicleCalibration(dir.file("v.yaml"), c);
+            }).find("imu.gyro_noise_density"),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir.file("v.yaml")));
 }

@@ -13,7 +13,6 @@
 #pragma GCC diagnostic pop
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -41,8 +40,8 @@ struct Box {
 
 struct Street {
   std::vector<Box> boxes;
-  double wall_y = 16.0;       ///< walls at y = +-wall_y [m]
-  double wall_height = 8.0;   ///< [m]
+  double wall_y = 16.0;      ///< walls at y = +-wall_y [m]
+  double wall_height = 8.0;  ///< [m]
 };
 
 Street makeStreet(std::mt19937& rng) {
@@ -52,13 +51,15 @@ Street makeStreet(std::mt19937& rng) {
     for (const double y : {-11.5, 8.5}) {  // a row of 12 m containers each side, one or two high
       if (u(rng) < 0.25) continue;
       const double height = u(rng) < 0.5 ? 2.6 : 5.2;
-      street.boxes.push_back({Eigen::Vector3d(x, y, 0.0), Eigen::Vector3d(x + 12.0, y + 2.5, height)});
+      street.boxes.push_back(
+          {Eigen::Vector3d(x, y, 0.0), Eigen::Vector3d(x + 12.0, y + 2.5, height)});
     }
   }
   for (int i = 0; i < 60; ++i) {  // pallets and barriers off the driving lane
     const double x = -100.0 + 360.0 * u(rng);
     const double y = (u(rng) < 0.5 ? -1.0 : 1.0) * (3.5 + 3.5 * u(rng));
-    street.boxes.push_back({Eigen::Vector3d(x, y, 0.0), Eigen::Vector3d(x + 1.2, y + 1.0, 0.4 + u(rng))});
+    street.boxes.push_back(
+        {Eigen::Vector3d(x, y, 0.0), Eigen::Vector3d(x + 1.2, y + 1.0, 0.4 + u(rng))});
   }
   return street;
 }
@@ -90,7 +91,8 @@ std::optional<std::pair<double, Eigen::Vector3d>> hitBox(const Box& b, const Eig
 
 /// The nearest surface along the ray within max_range: distance and the surface normal.
 std::optional<std::pair<double, Eigen::Vector3d>> castRay(const Street& s, const Eigen::Vector3d& o,
-                                                          const Eigen::Vector3d& d, double max_range) {
+                                                          const Eigen::Vector3d& d,
+                                                          double max_range) {
   std::optional<std::pair<double, Eigen::Vector3d>> best;
   const auto consider = [&](double t, const Eigen::Vector3d& n) {
     if (t > 0.0 && t <= max_range && (!best || t < best->first)) best = std::make_pair(t, n);
@@ -129,14 +131,17 @@ std::vector<Sweep> scanStreet(const Street& street, std::mt19937& rng) {
       const double elevation = degToRad(-25.0 + 40.0 * ring / 31.0);
       for (int step = 0; step < 720; ++step) {
         const double azimuth = yaw + 2.0 * M_PI * (step + 0.37 * ring) / 720.0;
-        const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                                std::sin(elevation));
+        const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
+                                std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
         const auto hit = castRay(street, sweep.p_map_vehicle, d, 80.0);
         if (!hit || hit->first < 1.0) continue;
         const Eigen::Vector3d p = sweep.p_map_vehicle + (hit->first + range_noise(rng)) * d;
         const Eigen::Vector3d cell = (p / 1.1).array().floor();
-        if (!cells.insert(packVoxelKey(VoxelKey{static_cast<std::int32_t>(cell.x()), static_cast<std::int32_t>(cell.y()),
-                                                  static_cast<std::int32_t>(cell.z())})).second) {
+        if (!cells
+                 .insert(packVoxelKey(VoxelKey{static_cast<std::int32_t>(cell.x()),
+                                               static_cast<std::int32_t>(cell.y()),
+                                               static_cast<std::int32_t>(cell.z())}))
+                 .second) {
           continue;
         }
         sweep.points.push_back(p);
@@ -207,7 +212,8 @@ void BM_LocalMapQuery5NN(benchmark::State& state) {
   std::vector<Eigen::Vector3d> neighbours;
   std::size_t q = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(map.nearest(queries.points[q], kNeighbours, kMaxNeighbourDistance, neighbours));
+    benchmark::DoNotOptimize(
+        map.nearest(queries.points[q], kNeighbours, kMaxNeighbourDistance, neighbours));
     if (++q == queries.points.size()) q = 0;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
@@ -215,13 +221,17 @@ void BM_LocalMapQuery5NN(benchmark::State& state) {
   std::size_t planes = 0;
   double error_deg = 0.0;
   for (std::size_t j = 0; j < queries.points.size(); ++j) {
-    if (map.nearest(queries.points[j], kNeighbours, kMaxNeighbourDistance, neighbours) < kNeighbours) continue;
+    if (map.nearest(queries.points[j], kNeighbours, kMaxNeighbourDistance, neighbours) <
+        kNeighbours)
+      continue;
     const auto fit = fitPlane(neighbours);
     if (!fit) continue;
     ++planes;
-    error_deg += radToDeg(std::acos(std::min(1.0, std::abs(fit->plane.normal.dot(queries.normals[j])))));
+    error_deg +=
+        radToDeg(std::acos(std::min(1.0, std::abs(fit->plane.normal.dot(queries.normals[j])))));
   }
-  state.counters["plane_ratio"] = static_cast<double>(planes) / static_cast<double>(queries.points.size());
+  state.counters["plane_ratio"] =
+      static_cast<double>(planes) / static_cast<double>(queries.points.size());
   state.counters["normal_err_deg"] = planes > 0 ? error_deg / static_cast<double>(planes) : 0.0;
   state.counters["map_points"] = static_cast<double>(map.size());
 }
@@ -262,7 +272,8 @@ void BM_LocalMapEstimatorSweep(benchmark::State& state) {
     }
     std::size_t planes = 0;
     for (const Eigen::Vector3d& p : sweeps[i].points) {
-      if (map.nearest(p, kNeighbours, kMaxNeighbourDistance, neighbours) == kNeighbours && fitPlane(neighbours)) {
+      if (map.nearest(p, kNeighbours, kMaxNeighbourDistance, neighbours) == kNeighbours &&
+          fitPlane(neighbours)) {
         ++planes;
       }
     }
@@ -279,9 +290,13 @@ struct Cloud {
   std::size_t kdtree_get_point_count() const { return points.size(); }
   float kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
   template <class Bbox>
-  bool kdtree_get_bbox(Bbox&) const { return false; }
+  bool kdtree_get_bbox(Bbox&) const {
+    return false;
+  }
 };
-using KdTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, 3>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud,
+                                               3>;
 
 std::array<float, 3> toFloat(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
@@ -291,12 +306,14 @@ void addToTree(Cloud& cloud, KdTree& tree, const std::vector<Eigen::Vector3d>& p
   if (points.empty()) return;
   const std::size_t start = cloud.points.size();
   for (const Eigen::Vector3d& p : points) cloud.points.push_back(toFloat(p));
-  tree.addPoints(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(cloud.points.size() - 1));
+  tree.addPoints(static_cast<std::uint32_t>(start),
+                 static_cast<std::uint32_t>(cloud.points.size() - 1));
 }
 
 /// 5-NN within the radius: nanoflann's k-NN, then the far ones dropped.
 std::size_t treeNearest(const KdTree& tree, const Eigen::Vector3d& q, std::size_t k, double radius,
-                        std::array<std::size_t, kNeighbours>& idx, std::array<float, kNeighbours>& d2) {
+                        std::array<std::size_t, kNeighbours>& idx,
+                        std::array<float, kNeighbours>& d2) {
   nanoflann::KNNResultSet<float> result(k);
   result.init(idx.data(), d2.data());
   const std::array<float, 3> qf = toFloat(q);
@@ -307,14 +324,17 @@ std::size_t treeNearest(const KdTree& tree, const Eigen::Vector3d& q, std::size_
 }
 
 std::size_t treeMemoryBytes(const Cloud& cloud, const KdTree& tree) {
-  std::size_t bytes = cloud.points.capacity() * sizeof(cloud.points[0]) + cloud.points.size() * sizeof(int);
+  std::size_t bytes =
+      cloud.points.capacity() * sizeof(cloud.points[0]) + cloud.points.size() * sizeof(int);
   for (const auto& index : tree.getAllIndices()) {
-    bytes += index.pool.usedMemory + index.pool.wastedMemory + index.vAcc.capacity() * sizeof(std::size_t);
+    bytes += index.pool.usedMemory + index.pool.wastedMemory +
+             index.vAcc.capacity() * sizeof(std::size_t);
   }
   return bytes;
 }
 
-/// The points the LocalMap (default settings) stores from each sweep: the same content for the tree.
+/// The points the LocalMap (default settings) stores from each sweep: the same content for the
+/// tree.
 const std::vector<std::vector<Eigen::Vector3d>>& acceptedPerSweep() {
   static const std::vector<std::vector<Eigen::Vector3d>> accepted = [] {
     std::vector<std::vector<Eigen::Vector3d>> out;
@@ -334,7 +354,8 @@ const std::vector<std::vector<Eigen::Vector3d>>& acceptedPerSweep() {
 /// A dynamic k-d tree with its point storage (the tree keeps a reference to it).
 struct TreeMap {
   std::unique_ptr<Cloud> cloud = std::make_unique<Cloud>();
-  std::unique_ptr<KdTree> tree = std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  std::unique_ptr<KdTree> tree =
+      std::make_unique<KdTree>(3, *cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   void add(const std::vector<Eigen::Vector3d>& points) { addToTree(*cloud, *tree, points); }
 };
 
@@ -390,8 +411,9 @@ void BM_KdTreeQuery5NN(benchmark::State& state) {
   TreeMap trees;  // the same content, grown sweep-sized chunk by chunk
   const std::vector<Eigen::Vector3d> content = map.points();
   for (std::size_t start = 0; start < content.size(); start += 2000) {
-    trees.add({content.begin() + static_cast<std::ptrdiff_t>(start),
-               content.begin() + static_cast<std::ptrdiff_t>(std::min(start + 2000, content.size()))});
+    trees.add(
+        {content.begin() + static_cast<std::ptrdiff_t>(start),
+         content.begin() + static_cast<std::ptrdiff_t>(std::min(start + 2000, content.size()))});
   }
   const KdTree& tree = *trees.tree;
   const Sweep& queries = streetSweeps()[kQuerySweep];
@@ -399,7 +421,8 @@ void BM_KdTreeQuery5NN(benchmark::State& state) {
   std::array<float, kNeighbours> d2{};
   std::size_t q = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(treeNearest(tree, queries.points[q], kNeighbours, kMaxNeighbourDistance, idx, d2));
+    benchmark::DoNotOptimize(
+        treeNearest(tree, queries.points[q], kNeighbours, kMaxNeighbourDistance, idx, d2));
     if (++q == queries.points.size()) q = 0;
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
@@ -410,7 +433,8 @@ void BM_KdTreeQuery5NN(benchmark::State& state) {
   for (const Eigen::Vector3d& p : queries.points) {
     const std::size_t a = map.nearest(p, kNeighbours, kMaxNeighbourDistance, neighbours, &map_d2);
     const std::size_t b = treeNearest(tree, p, kNeighbours, kMaxNeighbourDistance, idx, d2);
-    if (a != b || (a > 0 && std::abs(map_d2[a - 1] - static_cast<double>(d2[b - 1])) > 1e-4)) ++mismatches;
+    if (a != b || (a > 0 && std::abs(map_d2[a - 1] - static_cast<double>(d2[b - 1])) > 1e-4))
+      ++mismatches;
   }
   state.counters["mismatches"] = static_cast<double>(mismatches);
   state.counters["map_points"] = static_cast<double>(trees.cloud->points.size());

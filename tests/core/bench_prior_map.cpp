@@ -30,7 +30,8 @@ std::vector<PriorPlane> tilePlanes(int ix, int iy) {
       if (y % 13 == 0) {  // a wall along x, 5 voxels high
         for (int z = 0; z < 5; ++z) {
           plane.centroid = Eigen::Vector3f(static_cast<float>(ix * kTileSize + x + 0.5),
-                                           static_cast<float>(iy * kTileSize + y + 0.5), static_cast<float>(z) + 0.5f);
+                                           static_cast<float>(iy * kTileSize + y + 0.5),
+                                           static_cast<float>(z) + 0.5f);
           plane.normal = Eigen::Vector3f::UnitY();
           planes.push_back(plane);
         }

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <optional>
 #include <random>
@@ -21,7 +20,8 @@ class SyntheticYard : public SensorSource {
  public:
   /// `seconds` [s] of frames; the first sweep ends after 1 s of IMU (the static alignment's).
   explicit SyntheticYard(double seconds) : end_(fromSeconds(seconds)) {
-    T_map_imu_ = Eigen::Translation3d(2.0, -3.0, 1.7) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+    T_map_imu_ =
+        Eigen::Translation3d(2.0, -3.0, 1.7) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int n = 0; n < 6000; ++n) surface_.push_back(surfacePoint(n, u(rng), u(rng), u(rng)));
@@ -44,7 +44,8 @@ class SyntheticYard : public SensorSource {
     };
     for (int i = -20; i <= 20; ++i) {
       const float c = static_cast<float>(i) + 0.5F;
-      for (int j = -20; j <= 20; ++j) add(c, static_cast<float>(j) + 0.5F, 0.5F, Eigen::Vector3f::UnitZ());
+      for (int j = -20; j <= 20; ++j)
+        add(c, static_cast<float>(j) + 0.5F, 0.5F, Eigen::Vector3f::UnitZ());
       for (int z = 0; z < 4; ++z) {
         const float h = static_cast<float>(z) + 0.5F;
         add(20.5F, c, h, -Eigen::Vector3f::UnitX());
@@ -81,7 +82,8 @@ class SyntheticYard : public SensorSource {
     if (imu_stamp_ > end_) return std::nullopt;
     ImuSample imu;
     imu.stamp = imu_stamp_;
-    imu.linear_acceleration = T_map_imu_.rotation().transpose() * Eigen::Vector3d(0.0, 0.0, EstimatorParams{}.gravity);
+    imu.linear_acceleration =
+        T_map_imu_.rotation().transpose() * Eigen::Vector3d(0.0, 0.0, EstimatorParams{}.gravity);
     imu_stamp_ += kImuPeriod;
     // A sweep arrives once the IMU has passed its last point (99 ms after its stamp).
     if (imu.stamp >= sweep_stamp_ + kSweepSpan) sweep_due_ = true;
@@ -120,11 +122,13 @@ class SyntheticYard : public SensorSource {
     const Eigen::Isometry3d T_lidar_map = (T_map_imu_ * EstimatorParams{}.T_imu_lidar).inverse();
     std::normal_distribution<double> noise(0.0, 0.01);
     for (std::size_t i = 0; i < surface_.size(); ++i) {
-      const Eigen::Vector3d p = T_lidar_map * surface_[i] + Eigen::Vector3d(noise(rng_), noise(rng_), noise(rng_));
+      const Eigen::Vector3d p =
+          T_lidar_map * surface_[i] + Eigen::Vector3d(noise(rng_), noise(rng_), noise(rng_));
       const auto time = static_cast<float>(toSeconds(kSweepSpan) * static_cast<double>(i) /
                                            static_cast<double>(surface_.size()));
-      sweep.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), 100.0F,
-                              static_cast<std::uint16_t>(i % 32), time});
+      sweep.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
+                              static_cast<float>(p.z()), 100.0F, static_cast<std::uint16_t>(i % 32),
+                              time});
     }
     sweep_stamp_ = stamp + kSweepPeriod;
     return sweep;

@@ -21,7 +21,7 @@ namespace {
 TEST(MapOccupancy, TellsTheVoxelsThatHoldMapPointsPerTile) {
   MapOccupancy occupancy;  // 0.5 m voxels, 50 m tiles
   occupancy.setTile(0, -1, {{10.1F, -3.2F, 1.4F}, {10.2F, -3.3F, 7.9F}, {60.0F, -3.0F, 1.0F}});
-  EXPECT_TRUE(occupancy.occupied({10.4, -3.1, 1.1}));   // same voxel as the first point
+  EXPECT_TRUE(occupancy.occupied({10.4, -3.1, 1.1}));  // same voxel as the first point
   EXPECT_TRUE(occupancy.occupied({10.0, -3.4, 7.6}));
   EXPECT_FALSE(occupancy.occupied({10.6, -3.1, 1.1}));  // the next voxel in x
   EXPECT_FALSE(occupancy.occupied({10.1, -3.2, 4.0}));  // between the two heights
@@ -42,17 +42,21 @@ TEST(MapOccupancy, EveryMapPointReadsOccupiedWhereATileEdgeCutsAVoxel) {
   for (int i = 0; i < 20000; ++i) points.emplace_back(x(rng), y(rng), z(rng));
   for (const float edge : {-50.0F, 0.0F, 50.0F, 100.0F}) {  // on and just before each tile edge
     points.emplace_back(edge, edge / 2, 1.0F);
-    points.emplace_back(std::nextafter(edge, -HUGE_VALF), std::nextafter(edge / 2, -HUGE_VALF), 1.0F);
+    points.emplace_back(std::nextafter(edge, -HUGE_VALF), std::nextafter(edge / 2, -HUGE_VALF),
+                        1.0F);
   }
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<Eigen::Vector3f>> tiles;
-  for (const Eigen::Vector3f& p : points) tiles[{cellIndex(p.x(), 50.0), cellIndex(p.y(), 50.0)}].push_back(p);
+  for (const Eigen::Vector3f& p : points)
+    tiles[{cellIndex(p.x(), 50.0), cellIndex(p.y(), 50.0)}].push_back(p);
   for (const auto& [id, tile_points] : tiles) occupancy.setTile(id.first, id.second, tile_points);
-  for (const Eigen::Vector3f& p : points) EXPECT_TRUE(occupancy.occupied(p.cast<double>())) << p.transpose();
+  for (const Eigen::Vector3f& p : points)
+    EXPECT_TRUE(occupancy.occupied(p.cast<double>())) << p.transpose();
 }
 
 /// Points of the rectangle spanned by `corner + a * u + b * v`, a in [0, len_u), b in [0, len_v).
-std::vector<Eigen::Vector3d> patch(const Eigen::Vector3d& corner, const Eigen::Vector3d& u, double len_u,
-                                   const Eigen::Vector3d& v, double len_v, double step, double offset) {
+std::vector<Eigen::Vector3d> patch(const Eigen::Vector3d& corner, const Eigen::Vector3d& u,
+                                   double len_u, const Eigen::Vector3d& v, double len_v,
+                                   double step, double offset) {
   std::vector<Eigen::Vector3d> points;
   for (double a = offset; a < len_u; a += step) {
     for (double b = offset; b < len_v; b += step) points.push_back(corner + a * u + b * v);
@@ -76,7 +80,8 @@ TEST(ChangeEvidence, ANewWallIsUnoccupiedAFenceTheMapHoldsWithoutPlanesIsNot) {
   for (int ix = 0; ix < 20; ++ix) {
     for (int iy = -10; iy < 10; ++iy) {
       PriorPlane plane;
-      plane.centroid = Eigen::Vector3f(static_cast<float>(ix) + 0.5F, static_cast<float>(iy) + 0.5F, 0.0F);
+      plane.centroid =
+          Eigen::Vector3f(static_cast<float>(ix) + 0.5F, static_cast<float>(iy) + 0.5F, 0.0F);
       plane.thickness = 0.01F;
       plane.planarity = 0.9F;
       plane.point_count = 50;
@@ -96,13 +101,15 @@ TEST(ChangeEvidence, ANewWallIsUnoccupiedAFenceTheMapHoldsWithoutPlanesIsNot) {
   local.insert(world, Eigen::Vector3d(10, 0, 1), 1);
   MapOccupancy occupancy;
   std::vector<Eigen::Vector3f> fence_points;
-  for (const auto& p : patch({8, -6, 0.25}, y_axis, 4, z_axis, 1.6, 0.1, 0.05)) fence_points.push_back(p.cast<float>());
+  for (const auto& p : patch({8, -6, 0.25}, y_axis, 4, z_axis, 1.6, 0.1, 0.05))
+    fence_points.push_back(p.cast<float>());
   occupancy.setTile(0, -1, fence_points);
 
   // A sweep (lidar = map: the identity state) that sees all three, between the map's points.
   std::vector<TimedPoint> sweep;
   for (const auto* part : {&ground, &wall, &fence}) {
-    for (const auto& p : *part) sweep.push_back({p + Eigen::Vector3d(0.0, 0.125, part == &ground ? 0.0 : 0.125), 0.0});
+    for (const auto& p : *part)
+      sweep.push_back({p + Eigen::Vector3d(0.0, 0.125, part == &ground ? 0.0 : 0.125), 0.0});
   }
   EstimatorParams params;  // 10 m evidence cells
   const State x;
@@ -119,8 +126,8 @@ TEST(ChangeEvidence, ANewWallIsUnoccupiedAFenceTheMapHoldsWithoutPlanesIsNot) {
   EXPECT_EQ(unoccupied(evidence, {1, 0}), unexplained(evidence, {1, 0}));  // the map never had it
   EXPECT_GT(unexplained(evidence, {0, -1}), 30);                           // the fence: no plane
   EXPECT_EQ(unoccupied(evidence, {0, -1}), 0);                             // but the map holds it
-  EXPECT_EQ(unoccupied(plain, {0, -1}), unexplained(plain, {0, -1}));      // without the grid it counts
-  EXPECT_EQ(unexplained(evidence, {0, 0}), 0);                             // ground only: explained
+  EXPECT_EQ(unoccupied(plain, {0, -1}), unexplained(plain, {0, -1}));  // without the grid it counts
+  EXPECT_EQ(unexplained(evidence, {0, 0}), 0);                         // ground only: explained
   EXPECT_GT(evidence.at({0, 0}).local_matched, 500);
 }
 

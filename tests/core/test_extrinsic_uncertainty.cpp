@@ -1,5 +1,6 @@
-// The LiDAR-IMU extrinsic's start uncertainty: its tilt estimated (gravity observes it), its yaw and
-// lever arm held near the drawing's; on a running estimator the held yaw stays where it was put.
+// The LiDAR-IMU extrinsic's start uncertainty: its tilt estimated (gravity observes it), its yaw
+// and lever arm held near the drawing's; on a running estimator the held yaw stays where it was
+// put.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,9 +43,11 @@ TEST(ExtrinsicUncertainty, TiltIsEstimatedYawAndLeverArmAreHeld) {
   EXPECT_LE(std::sqrt(P(r + 2, r + 2)), 2e-4 * (1.0 + 1e-9));
   EXPECT_GT(std::sqrt(P(r, r)), 10 * 2e-4);
   EXPECT_GT(std::sqrt(P(r + 1, r + 1)), 10 * 2e-4);
-  EXPECT_LE(std::sqrt(P(I::kExtrinsicTranslation, I::kExtrinsicTranslation)), params.initial.extrinsic_translation * (1.0 + 1e-9));
+  EXPECT_LE(std::sqrt(P(I::kExtrinsicTranslation, I::kExtrinsicTranslation)),
+            params.initial.extrinsic_translation * (1.0 + 1e-9));
   // The estimate's yaw against the nominal extrinsic stays within a few of its sigmas.
-  const Eigen::Vector3d d = logSO3(params.T_imu_lidar.linear().transpose() * estimator.state().R_imu_lidar);
+  const Eigen::Vector3d d =
+      logSO3(params.T_imu_lidar.linear().transpose() * estimator.state().R_imu_lidar);
   EXPECT_LT(std::abs(d.z()), 3 * 2e-4);
 }
 
@@ -57,7 +60,8 @@ TEST(ExtrinsicUncertainty, AYawLeftFreeStartsWithItsOwnSigma) {
   drive(yard, estimator);
   ASSERT_TRUE(estimator.tracking());
   const int r = I::kExtrinsicRotation;
-  EXPECT_GT(std::sqrt(estimator.covariance()(r + 2, r + 2)), 2e-4 * 10) << "the yaw's sigma comes from extrinsic_yaw";
+  EXPECT_GT(std::sqrt(estimator.covariance()(r + 2, r + 2)), 2e-4 * 10)
+      << "the yaw's sigma comes from extrinsic_yaw";
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace duloc::core {
 namespace {
 
 Eigen::Isometry3d mount(double x, double y, double z, double yaw_deg) {
-  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(degToRad(yaw_deg), Eigen::Vector3d::UnitZ());
+  return Eigen::Translation3d(x, y, z) *
+         Eigen::AngleAxisd(degToRad(yaw_deg), Eigen::Vector3d::UnitZ());
 }
 
 /// Two heads on opposite top corners, as the standard vehicle's, 16 rings each.
@@ -52,9 +53,11 @@ class HeadCalibrationScene {
     std::vector<TimedPoint> points;
     for (std::size_t h = 0; h < nominal.size(); ++h) {
       for (int n = 0; n < 300; ++n) {
-        const Eigen::Vector3d p_base_true = x_.R_map_imu.transpose() * (surfacePoint() - x_.p_map_imu);
+        const Eigen::Vector3d p_base_true =
+            x_.R_map_imu.transpose() * (surfacePoint() - x_.p_map_imu);
         const Eigen::Vector3d p_head = true_mounts[h].inverse() * p_base_true;
-        points.push_back({nominal[h].T_base_head * p_head, 0.0, static_cast<std::uint16_t>(nominal[h].first_ring + n % 16)});
+        points.push_back({nominal[h].T_base_head * p_head, 0.0,
+                          static_cast<std::uint16_t>(nominal[h].first_ring + n % 16)});
       }
     }
     return points;
@@ -66,11 +69,16 @@ class HeadCalibrationScene {
     std::uniform_real_distribution<double> u(-19.0, 19.0);
     std::uniform_real_distribution<double> h(0.7, 3.8);
     switch (std::uniform_int_distribution<int>(0, 5)(rng_)) {
-      case 0: return {20.5, u(rng_), h(rng_)};
-      case 1: return {-20.5, u(rng_), h(rng_)};
-      case 2: return {u(rng_), 20.5, h(rng_)};
-      case 3: return {u(rng_), -20.5, h(rng_)};
-      default: return {u(rng_), u(rng_), 0.5};
+      case 0:
+        return {20.5, u(rng_), h(rng_)};
+      case 1:
+        return {-20.5, u(rng_), h(rng_)};
+      case 2:
+        return {u(rng_), 20.5, h(rng_)};
+      case 3:
+        return {u(rng_), -20.5, h(rng_)};
+      default:
+        return {u(rng_), u(rng_), 0.5};
     }
   }
 
@@ -84,8 +92,8 @@ const PriorMap& yard() {
 }
 
 /// Runs `sweeps` sweeps through correct() and observe() with the true pose held.
-void calibrate(HeadCalibrator& calibrator, HeadCalibrationScene& scene, const std::vector<Eigen::Isometry3d>& truth,
-               int sweeps) {
+void calibrate(HeadCalibrator& calibrator, HeadCalibrationScene& scene,
+               const std::vector<Eigen::Isometry3d>& truth, int sweeps) {
   for (int k = 0; k < sweeps; ++k) {
     std::vector<TimedPoint> points = scene.sweep(truth);
     calibrator.correct(points);
@@ -94,8 +102,8 @@ void calibrate(HeadCalibrator& calibrator, HeadCalibrationScene& scene, const st
 }
 
 /// p_base of a head point under the correction (phi, rho): T_base_head (Exp(phi) p_head + rho).
-Eigen::Vector3d correctedPoint(const HeadMount& head, const Eigen::Vector3d& phi, const Eigen::Vector3d& rho,
-                               const Eigen::Vector3d& p_head) {
+Eigen::Vector3d correctedPoint(const HeadMount& head, const Eigen::Vector3d& phi,
+                               const Eigen::Vector3d& rho, const Eigen::Vector3d& p_head) {
   return head.T_base_head * (expSO3(phi) * p_head + rho);
 }
 
@@ -127,7 +135,8 @@ TEST(HeadCalibrator, PointJacobianMatchesNumericDifferentiation) {
   HeadCalibrationScene scene;
   const std::vector<HeadMount> nominal = nominalHeads();
   calibrate(calibrator, scene,
-            {nominal[0].T_base_head, perturbed(nominal[1].T_base_head, {0.003, 0.006, -0.002}, Eigen::Vector3d::Zero())},
+            {nominal[0].T_base_head,
+             perturbed(nominal[1].T_base_head, {0.003, 0.006, -0.002}, Eigen::Vector3d::Zero())},
             60);
   ASSERT_GT(calibrator.corrections()[1].rotation.norm(), 0.003);
   expectJacobianMatchesNumeric(calibrator, 1);
@@ -138,22 +147,25 @@ TEST(HeadCalibrator, RecoversATiltedHeadAndLeavesTheTrueOneAlone) {
   const Eigen::Vector3d tilt(0.002, 0.005, -0.003);  // [rad] 0.3 deg: a bracket off its drawing
   HeadCalibrator calibrator({}, nominal);
   HeadCalibrationScene scene;
-  calibrate(calibrator, scene, {nominal[0].T_base_head, perturbed(nominal[1].T_base_head, tilt, Eigen::Vector3d::Zero())},
-            100);
+  calibrate(
+      calibrator, scene,
+      {nominal[0].T_base_head, perturbed(nominal[1].T_base_head, tilt, Eigen::Vector3d::Zero())},
+      100);
   const auto& c = calibrator.corrections();
   EXPECT_LT((c[1].rotation - tilt).norm(), 3e-4) << c[1].rotation.transpose();
   EXPECT_LT(c[0].rotation.norm(), 3e-4) << c[0].rotation.transpose();
-  EXPECT_EQ(c[1].steps, 20);  // every 5th sweep
+  EXPECT_EQ(c[1].steps, 20);                             // every 5th sweep
   EXPECT_EQ(c[1].translation, Eigen::Vector3d::Zero());  // not estimated by default
   // The corrected sweep now fits the map: the rear head's points lie on their planes.
-  std::vector<TimedPoint> points =
-      scene.sweep({nominal[0].T_base_head, perturbed(nominal[1].T_base_head, tilt, Eigen::Vector3d::Zero())});
+  std::vector<TimedPoint> points = scene.sweep(
+      {nominal[0].T_base_head, perturbed(nominal[1].T_base_head, tilt, Eigen::Vector3d::Zero())});
   calibrator.correct(points);
   double worst = 0.0;
   for (const TimedPoint& point : points) {
     const auto match = yard().findPlane(pointInMap(scene.state(), point.p_lidar));
     ASSERT_TRUE(match.has_value());
-    worst = std::max(worst, std::abs(match->plane.normal.dot(pointInMap(scene.state(), point.p_lidar) - match->plane.point)));
+    worst = std::max(worst, std::abs(match->plane.normal.dot(
+                                pointInMap(scene.state(), point.p_lidar) - match->plane.point)));
   }
   EXPECT_LT(worst, 0.01);
 }
@@ -172,7 +184,9 @@ TEST(HeadCalibrator, AHeadKnockedFarOutIsNotTakenAsCalibration) {
   HeadCalibrationScene scene;
   // 0.1 rad (6 deg): far beyond a build tolerance (and the 0.3 m gate keeps most points out).
   calibrate(calibrator, scene,
-            {nominal[0].T_base_head, perturbed(nominal[1].T_base_head, {0.0, 0.1, 0.0}, Eigen::Vector3d::Zero())}, 100);
+            {nominal[0].T_base_head,
+             perturbed(nominal[1].T_base_head, {0.0, 0.1, 0.0}, Eigen::Vector3d::Zero())},
+            100);
   EXPECT_LE(calibrator.corrections()[1].rotation.norm(), HeadCalibrationParams{}.max_rotation);
 }
 
@@ -185,7 +199,8 @@ TEST(HeadCalibrator, OneHeadOrDisabledDoesNothing) {
   HeadCalibrator disabled(off, nominalHeads());
   EXPECT_FALSE(disabled.active());
   HeadCalibrationScene scene;
-  std::vector<TimedPoint> points = scene.sweep({nominalHeads()[0].T_base_head, nominalHeads()[1].T_base_head});
+  std::vector<TimedPoint> points =
+      scene.sweep({nominalHeads()[0].T_base_head, nominalHeads()[1].T_base_head});
   const std::vector<TimedPoint> before = points;
   disabled.correct(points);
   EXPECT_EQ(points[7].p_lidar, before[7].p_lidar);

@@ -122,7 +122,8 @@ TEST(HealthClassifier, APoseNoMapCheckConfirmsIsDegradedThenLost) {
       return in;
     };
   };
-  EXPECT_EQ(feed(classifier, 1.0, 2.0, unconfirmed(1.0)).state, HealthState::kTracking);  // one missed check is not news
+  EXPECT_EQ(feed(classifier, 1.0, 2.0, unconfirmed(1.0)).state,
+            HealthState::kTracking);  // one missed check is not news
   const HealthVerdict degraded = feed(classifier, 2.0, 3.5, unconfirmed(1.0));
   EXPECT_EQ(degraded.state, HealthState::kDegraded);
   EXPECT_NE(degraded.reason.find("not confirmed"), std::string::npos) << degraded.reason;
@@ -134,11 +135,13 @@ TEST(HealthClassifier, APoseNoMapCheckConfirmsIsDegradedThenLost) {
   EXPECT_EQ(feed(classifier, 30.0, 33.0, healthy).state, HealthState::kTracking);
   // Without a prior map (seconds_unconfirmed < 0) the rule says nothing.
   HealthClassifier without_map;
-  EXPECT_EQ(feed(without_map, 0.0, 10.0, [](double t) {
-              HealthInput in = healthy(t);
-              in.map_check_valid = false;
-              return in;
-            }).state,
+  EXPECT_EQ(feed(without_map, 0.0, 10.0,
+                 [](double t) {
+                   HealthInput in = healthy(t);
+                   in.map_check_valid = false;
+                   return in;
+                 })
+                .state,
             HealthState::kTracking);
 }
 

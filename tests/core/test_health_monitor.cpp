@@ -141,8 +141,9 @@ TEST(PoseSigma, TheMonitorReportsTheEstimatorsCovarianceAndWhatItLeavesOut) {
   const Estimator estimator(EstimatorParams{}, nullptr);  // P = I before the start pose
   const HealthMonitor monitor(HealthMonitorParams{}, estimator, nullptr, MatchMode::kDual);
   const UnmodelledErrorParams u;
-  EXPECT_DOUBLE_EQ(monitor.sigmaHorizontalM(),
-                   std::sqrt(1.0 + u.map_horizontal_m * u.map_horizontal_m + u.mounts_m * u.mounts_m));
+  EXPECT_DOUBLE_EQ(
+      monitor.sigmaHorizontalM(),
+      std::sqrt(1.0 + u.map_horizontal_m * u.map_horizontal_m + u.mounts_m * u.mounts_m));
   EXPECT_DOUBLE_EQ(monitor.sigmaVerticalM(),
                    std::sqrt(1.0 + u.map_vertical_m * u.map_vertical_m + u.mounts_m * u.mounts_m));
 }

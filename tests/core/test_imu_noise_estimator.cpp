@@ -15,7 +15,8 @@ const ImuSigma kFloor = (ImuSigma() << 0.0014, 0.0014, 0.0014, 0.006, 0.006, 0.0
 
 /// Feeds `seconds` of readings a(t) + Gaussian noise (accel std accel_noise, gyro at the floor).
 template <class Signal>
-ImuSigma run(ImuNoiseEstimator& estimator, double seconds, double accel_noise, Signal signal, unsigned seed = 1) {
+ImuSigma run(ImuNoiseEstimator& estimator, double seconds, double accel_noise, Signal signal,
+             unsigned seed = 1) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   ImuSigma sigma = kFloor;

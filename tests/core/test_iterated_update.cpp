@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-
 #include <random>
 
 #include "duloc/core/iterated_update.hpp"
@@ -71,7 +70,8 @@ AssociateFunction associateWith(const Scene& scene, int outlier_every) {
       match.sigma = 0.03;
       match.source = i % 2 == 0 ? MapSource::kPrior : MapSource::kLocal;  // eq. (7): both maps
       if (outlier_every > 0 && i % static_cast<std::size_t>(outlier_every) == 0) {
-        match.plane.point += 1.5 * match.plane.normal;  // a point on a moving truck, matched to a wall
+        match.plane.point +=
+            1.5 * match.plane.normal;  // a point on a moving truck, matched to a wall
       }
       matches.push_back(match);
     }
@@ -95,7 +95,8 @@ TEST(IteratedUpdate, ConvergesFromARoughPrior) {
   EXPECT_EQ(report.matches[0], 1000);
   EXPECT_EQ(report.matches[1], 1000);
   EXPECT_LT(report.residual_rms[0], 0.02);
-  const double position_variance = P.block<3, 3>(ErrorIndex::kPosition, ErrorIndex::kPosition).trace();
+  const double position_variance =
+      P.block<3, 3>(ErrorIndex::kPosition, ErrorIndex::kPosition).trace();
   EXPECT_LT(position_variance, 1e-3);
 }
 
@@ -108,7 +109,8 @@ TEST(IteratedUpdate, GrossOutliersDoNotDragThePose) {
   ErrorMatrix P = priorCovariance();
   IteratedUpdateParams params;
   params.max_iterations = 8;
-  const UpdateReport report = iteratedUpdate(x, P, associateWith(scene, 5), params);  // 20 % outliers
+  const UpdateReport report =
+      iteratedUpdate(x, P, associateWith(scene, 5), params);  // 20 % outliers
   EXPECT_LT((x.p_map_imu - truth.p_map_imu).norm(), 0.05);
   EXPECT_LT(report.inliers[0] + report.inliers[1], 1700);
 }
@@ -119,33 +121,38 @@ TEST(IteratedUpdate, ReportsTheDegenerateDirection) {
   const Scene street = makeScene(truth, false, rng);  // nothing constrains x along the street
   State x = truth;
   ErrorMatrix P = priorCovariance();
-  const UpdateReport report = iteratedUpdate(x, P, associateWith(street, 0), IteratedUpdateParams{});
+  const UpdateReport report =
+      iteratedUpdate(x, P, associateWith(street, 0), IteratedUpdateParams{});
   EXPECT_LT(report.min_position_information, 1.0);
   EXPECT_GT(std::abs(report.weakest_direction.x()), 0.99);
   const Scene closed = makeScene(truth, true, rng);
   State y = truth;
   ErrorMatrix Q = priorCovariance();
-  const UpdateReport closed_report = iteratedUpdate(y, Q, associateWith(closed, 0), IteratedUpdateParams{});
+  const UpdateReport closed_report =
+      iteratedUpdate(y, Q, associateWith(closed, 0), IteratedUpdateParams{});
   EXPECT_GT(closed_report.min_position_information, 1e4);
 }
 
 /// The update written out as in the notes, every inverse explicit: per iterate the dense H over all
 /// 29 columns, P_k = J^-1 P J^-T with J^-1 = Jr(dtheta) on both rotation blocks, and the gain form.
 /// Huber weights are left out (the caller sets huber_k beyond every residual).
-ErrorMatrix referenceUpdate(State& x, const ErrorMatrix& P, const Scene& scene, const IteratedUpdateParams& params) {
+ErrorMatrix referenceUpdate(State& x, const ErrorMatrix& P, const Scene& scene,
+                            const IteratedUpdateParams& params) {
   const State x_prior = x;
   std::vector<PlaneMatch> matches;
   associateWith(scene, 0)(x, matches);
   ErrorMatrix A = ErrorMatrix::Identity();
   for (int k = 0; k < params.max_iterations; ++k) {
-    Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim> H(static_cast<Eigen::Index>(matches.size()), ErrorIndex::kDim);
+    Eigen::Matrix<double, Eigen::Dynamic, ErrorIndex::kDim> H(
+        static_cast<Eigen::Index>(matches.size()), ErrorIndex::kDim);
     Eigen::VectorXd r(H.rows());
     Eigen::VectorXd R_inv(H.rows());
     for (Eigen::Index i = 0; i < H.rows(); ++i) {
       const PlaneMatch& m = matches[static_cast<std::size_t>(i)];
       const PlaneJacobian J = pointToPlaneJacobian(x, m.p_lidar, m.plane);
       H.row(i).setZero();
-      for (int b = 0; b < 4; ++b) H.row(i).segment<3>(kPlaneJacobianBlocks[b]) = J.segment<3>(3 * b);
+      for (int b = 0; b < 4; ++b)
+        H.row(i).segment<3>(kPlaneJacobianBlocks[b]) = J.segment<3>(3 * b);
       r(i) = -pointToPlaneDistance(x, m.p_lidar, m.plane);
       R_inv(i) = 1.0 / (m.sigma * m.sigma);
     }
@@ -157,7 +164,8 @@ ErrorMatrix referenceUpdate(State& x, const ErrorMatrix& P, const Scene& scene, 
     const ErrorMatrix P_k = J_inv * P * J_inv.transpose();
     const ErrorMatrix P_k_inv = P_k.inverse();
     A = H.transpose() * R_inv.asDiagonal() * H + P_k_inv;
-    const ErrorVector step = A.inverse() * (H.transpose() * R_inv.asDiagonal() * r - P_k_inv * (J_inv * dx));
+    const ErrorVector step =
+        A.inverse() * (H.transpose() * R_inv.asDiagonal() * r - P_k_inv * (J_inv * dx));
     x = x.boxplus(step);
     if (step.segment<3>(ErrorIndex::kRotation).norm() < params.converged_rotation &&
         step.segment<3>(ErrorIndex::kPosition).norm() < params.converged_translation) {
@@ -194,8 +202,8 @@ TEST(IteratedUpdate, NoMatchesLeavesTheStateAlone) {
   State x = truthState();
   ErrorMatrix P = priorCovariance();
   const ErrorMatrix before = P;
-  const UpdateReport report =
-      iteratedUpdate(x, P, [](const State&, std::vector<PlaneMatch>&) {}, IteratedUpdateParams{});
+  const UpdateReport report = iteratedUpdate(
+      x, P, [](const State&, std::vector<PlaneMatch>&) {}, IteratedUpdateParams{});
   EXPECT_EQ(report.iterations, 0);
   EXPECT_EQ((P - before).norm(), 0.0);
 }

@@ -13,8 +13,8 @@
 namespace duloc::core {
 namespace {
 
-std::vector<Eigen::Vector3d> randomPoints(std::size_t n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                                          std::mt19937& rng) {
+std::vector<Eigen::Vector3d> randomPoints(std::size_t n, const Eigen::Vector3d& lo,
+                                          const Eigen::Vector3d& hi, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Eigen::Vector3d> points(n);
   for (Eigen::Vector3d& p : points) {
@@ -24,8 +24,9 @@ std::vector<Eigen::Vector3d> randomPoints(std::size_t n, const Eigen::Vector3d& 
 }
 
 /// The k nearest of `cloud` within radius, sorted, by exhaustive search: the reference answer.
-std::vector<double> bruteForceSquaredDistances(const std::vector<Eigen::Vector3d>& cloud, const Eigen::Vector3d& q,
-                                               std::size_t k, double radius) {
+std::vector<double> bruteForceSquaredDistances(const std::vector<Eigen::Vector3d>& cloud,
+                                               const Eigen::Vector3d& q, std::size_t k,
+                                               double radius) {
   std::vector<double> d2;
   for (const Eigen::Vector3d& p : cloud) {
     const double d = (p - q).squaredNorm();
@@ -62,7 +63,8 @@ TEST_P(LocalMapBruteForce, NearestEqualsExhaustiveSearchWithinRadius) {
 
   std::vector<Eigen::Vector3d> neighbours;
   std::vector<double> d2;
-  const auto queries = randomPoints(300, lo - Eigen::Vector3d::Constant(0.5), hi + Eigen::Vector3d::Constant(0.5), rng);
+  const auto queries = randomPoints(300, lo - Eigen::Vector3d::Constant(0.5),
+                                    hi + Eigen::Vector3d::Constant(0.5), rng);
   std::size_t total_found = 0;
   for (const Eigen::Vector3d& q : queries) {
     for (const std::size_t k : {std::size_t{1}, std::size_t{5}, std::size_t{17}}) {
@@ -90,7 +92,7 @@ TEST_P(LocalMapBruteForce, NearestEqualsExhaustiveSearchWithinRadius) {
 INSTANTIATE_TEST_SUITE_P(VoxelAndRadius, LocalMapBruteForce,
                          ::testing::Values(BruteForceCase{0.5, 0.5}, BruteForceCase{0.5, 1.0},
                                            BruteForceCase{0.3, 1.0}, BruteForceCase{1.0, 0.4},
-                                           BruteForceCase{1.0, 1.0},    // the defaults
+                                           BruteForceCase{1.0, 1.0},      // the defaults
                                            BruteForceCase{0.15, 1.05}));  // 7 rings: blocks 2 away
 
 TEST(LocalMap, NearestOnEmptyMapAndZeroRadiusFindsNothing) {
@@ -146,9 +148,10 @@ TEST(LocalMap, SpacingThresholdAndFullVoxel) {
   const Eigen::Vector3d a(0.2, 0.2, 0.2);
   EXPECT_EQ(map.insert({a, a + Eigen::Vector3d(0.09, 0, 0)}, Eigen::Vector3d::Zero(), 0).added, 1u);
   EXPECT_EQ(map.insert({a + Eigen::Vector3d(0.11, 0, 0)}, Eigen::Vector3d::Zero(), 0).added, 1u);
-  const LocalMapInsertStats stats = map.insert(
-      {a + Eigen::Vector3d(0, 0.15, 0), a + Eigen::Vector3d(0, 0, 0.15), a - Eigen::Vector3d(0.15, 0, 0)},
-      Eigen::Vector3d::Zero(), 0);
+  const LocalMapInsertStats stats =
+      map.insert({a + Eigen::Vector3d(0, 0.15, 0), a + Eigen::Vector3d(0, 0, 0.15),
+                  a - Eigen::Vector3d(0.15, 0, 0)},
+                 Eigen::Vector3d::Zero(), 0);
   EXPECT_EQ(stats.added, 1u);
   EXPECT_EQ(stats.rejected_full, 2u);
   EXPECT_EQ(map.size(), 3u);
@@ -166,7 +169,8 @@ TEST(LocalMap, CapacityEvictsLeastRecentlySeenVoxels) {
   std::vector<Eigen::Vector3d> neighbours;
   for (std::uint64_t frame = 0; frame < 20; ++frame) {
     std::vector<Eigen::Vector3d> sweep{keep};
-    for (std::uint64_t i = 0; i < 10; ++i) sweep.emplace_back(1.5 + static_cast<double>(frame * 10 + i), 0.5, 0.5);
+    for (std::uint64_t i = 0; i < 10; ++i)
+      sweep.emplace_back(1.5 + static_cast<double>(frame * 10 + i), 0.5, 0.5);
     const LocalMapInsertStats stats = map.insert(sweep, Eigen::Vector3d::Zero(), frame);
     EXPECT_LE(map.voxelCount(), params.max_voxels);
     EXPECT_EQ(map.size(), map.voxelCount());
@@ -190,7 +194,8 @@ TEST(LocalMap, RangeRuleDropsFarVoxelsAndFarPoints) {
   params.range_check_travel = 1.0;
   LocalMap map(params);
   std::mt19937 rng(3);
-  const auto near_start = randomPoints(2000, Eigen::Vector3d(-10, -10, 0), Eigen::Vector3d(10, 10, 2), rng);
+  const auto near_start =
+      randomPoints(2000, Eigen::Vector3d(-10, -10, 0), Eigen::Vector3d(10, 10, 2), rng);
   map.insert(near_start, Eigen::Vector3d::Zero(), 0);
   const std::size_t start_size = map.size();
   ASSERT_GT(start_size, 1000u);
@@ -240,7 +245,8 @@ TEST(LocalMap, RejectsBadInputAndParams) {
   map.insert({Eigen::Vector3d(1, 1, 1)}, Eigen::Vector3d::Zero(), 5);
   EXPECT_THROW(map.insert({}, Eigen::Vector3d::Zero(), 4), std::invalid_argument);
   const double nan = std::nan("");
-  const LocalMapInsertStats stats = map.insert({Eigen::Vector3d(nan, 0, 0)}, Eigen::Vector3d::Zero(), 5);
+  const LocalMapInsertStats stats =
+      map.insert({Eigen::Vector3d(nan, 0, 0)}, Eigen::Vector3d::Zero(), 5);
   EXPECT_EQ(stats.rejected_range, 1u);
   EXPECT_EQ(map.size(), 1u);
 
@@ -300,11 +306,12 @@ TEST(VoxelIndex, MatchesAStandardMapAcrossBlockBordersAndNegativeCoordinates) {
     for (std::int32_t y = -10; y <= 10; ++y) {
       for (std::int32_t z = -10; z <= 10; ++z) {
         const auto it = reference.find(packVoxelKey(VoxelKey{x, y, z}));
-        ASSERT_EQ(index.find(VoxelKey{x, y, z}), it == reference.end() ? VoxelIndex::kNotFound : it->second);
+        ASSERT_EQ(index.find(VoxelKey{x, y, z}),
+                  it == reference.end() ? VoxelIndex::kNotFound : it->second);
       }
     }
   }
-  EXPECT_GT(freed_blocks, 0u);  // emptied blocks leave the table
+  EXPECT_GT(freed_blocks, 0u);          // emptied blocks leave the table
   EXPECT_LE(index.blockCount(), 216u);  // blocks -3 to 2 per axis hold [-9, 9]
   EXPECT_NE(packVoxelKey(VoxelKey{-1, 0, 0}), packVoxelKey(VoxelKey{0, 0, -1}));
   // -1 and 0 are in different blocks; -4 and -1 in the same one.

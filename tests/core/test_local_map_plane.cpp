@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -22,15 +21,17 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 /// n points on the plane (normal, through origin) within a square patch of half-size `half`.
-std::vector<Eigen::Vector3d> planePatch(const Eigen::Vector3d& normal, const Eigen::Vector3d& origin, double half,
-                                        double noise, std::size_t n, std::mt19937& rng) {
+std::vector<Eigen::Vector3d> planePatch(const Eigen::Vector3d& normal,
+                                        const Eigen::Vector3d& origin, double half, double noise,
+                                        std::size_t n, std::mt19937& rng) {
   const Eigen::Vector3d u = normal.unitOrthogonal();
   const Eigen::Vector3d v = normal.cross(u);
   std::uniform_real_distribution<double> along(-half, half);
   std::normal_distribution<double> off(0.0, noise);
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < n; ++i) {
-    points.push_back(origin + along(rng) * u + along(rng) * v + (noise > 0.0 ? off(rng) : 0.0) * normal);
+    points.push_back(origin + along(rng) * u + along(rng) * v +
+                     (noise > 0.0 ? off(rng) : 0.0) * normal);
   }
   return points;
 }
@@ -62,13 +63,14 @@ TEST(FitPlane, RecoversTheNormalOfRandomPlanes) {
 
 TEST(FitPlane, RejectsEdgesAndCorners) {
   // Each face holds a point within 0.1 m of the edge and one 0.5-0.7 m from it, so a plane within
-  // 0.1 m of both is within ~20 deg of that face: no plane can be that close to two faces at 90 deg.
-  const std::vector<Eigen::Vector3d> edge{{0.05, 0.0, 0.0}, {0.6, 0.1, 0.0}, {0.3, -0.1, 0.0},
-                                          {0.0, 0.1, 0.08}, {0.0, -0.1, 0.55}};
+  // 0.1 m of both is within ~20 deg of that face: no plane can be that close to two faces at 90
+  // deg.
+  const std::vector<Eigen::Vector3d> edge{
+      {0.05, 0.0, 0.0}, {0.6, 0.1, 0.0}, {0.3, -0.1, 0.0}, {0.0, 0.1, 0.08}, {0.0, -0.1, 0.55}};
   EXPECT_FALSE(fitPlane(edge).has_value());
   // A box corner: a near and a far point on each of three faces.
-  const std::vector<Eigen::Vector3d> corner{{0.05, 0.1, 0.0}, {0.6, 0.5, 0.0}, {0.0, 0.05, 0.1},
-                                            {0.0, 0.5, 0.6}, {0.1, 0.0, 0.05}, {0.5, 0.0, 0.6}};
+  const std::vector<Eigen::Vector3d> corner{{0.05, 0.1, 0.0}, {0.6, 0.5, 0.0},  {0.0, 0.05, 0.1},
+                                            {0.0, 0.5, 0.6},  {0.1, 0.0, 0.05}, {0.5, 0.0, 0.6}};
   EXPECT_FALSE(fitPlane(corner).has_value());
 
   // Random edges: a wide triangle on one face pins any plane within 0.1 m of it to within ~40 deg
@@ -94,7 +96,8 @@ TEST(FitPlane, RejectsEdgesAndCorners) {
 }
 
 TEST(FitPlane, RejectsTooFewCollinearAndOffPlanePoints) {
-  const std::vector<Eigen::Vector3d> flat{{0, 0, 0}, {0.2, 0, 0}, {0, 0.2, 0}, {0.2, 0.2, 0}, {0.1, 0.1, 0}};
+  const std::vector<Eigen::Vector3d> flat{
+      {0, 0, 0}, {0.2, 0, 0}, {0, 0.2, 0}, {0.2, 0.2, 0}, {0.1, 0.1, 0}};
   ASSERT_TRUE(fitPlane(flat).has_value());
   EXPECT_LT(angleDeg(fitPlane(flat)->plane.normal, Eigen::Vector3d::UnitZ()), 1e-6);
 
@@ -103,7 +106,8 @@ TEST(FitPlane, RejectsTooFewCollinearAndOffPlanePoints) {
   three.min_points = 3;
   EXPECT_TRUE(fitPlane({flat.begin(), flat.begin() + 3}, three).has_value());
 
-  const std::vector<Eigen::Vector3d> line{{0, 0, 0}, {0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, {0.4, 0.4, 0.4}};
+  const std::vector<Eigen::Vector3d> line{
+      {0, 0, 0}, {0.1, 0.1, 0.1}, {0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}, {0.4, 0.4, 0.4}};
   EXPECT_FALSE(fitPlane(line).has_value());
 
   // One point lifted: rejected once it is off the fitted plane by more than 0.1 m.

@@ -10,7 +10,6 @@
 namespace duloc::core {
 namespace {
 
-
 PriorPlane planeAt(const Eigen::Vector3f& centroid, const Eigen::Vector3f& normal) {
   PriorPlane plane;
   plane.centroid = centroid;

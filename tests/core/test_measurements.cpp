@@ -22,9 +22,8 @@ TEST(ImuMeasurement, JacobianMatchesNumericDifferentiation) {
   for (int trial = 0; trial < 10; ++trial) {
     const State x = randomState(rng);
     // residual = z - h(x), so dh/ddx = -d residual / ddx
-    const Eigen::MatrixXd numeric = -numericJacobian(x, [&](const State& y) -> Eigen::VectorXd {
-      return imuResidual(y, w_m, a_m);
-    });
+    const Eigen::MatrixXd numeric = -numericJacobian(
+        x, [&](const State& y) -> Eigen::VectorXd { return imuResidual(y, w_m, a_m); });
     EXPECT_LT((imuJacobian() - numeric).cwiseAbs().maxCoeff(), 1e-8);
   }
 }
@@ -67,7 +66,9 @@ TEST(ImuMeasurement, UpdateIsTheDenseJosephFormUpdate) {
     if (trial % 3 == 1) w_m.y() = params.gyro_saturation;  // a dropped axis: 5 rows
     std::vector<int> rows;
     for (int k = 0; k < 6; ++k) {
-      if (std::abs(k < 3 ? w_m(k) : a_m(k - 3)) < (k < 3 ? params.gyro_saturation : params.accel_saturation)) rows.push_back(k);
+      if (std::abs(k < 3 ? w_m(k) : a_m(k - 3)) <
+          (k < 3 ? params.gyro_saturation : params.accel_saturation))
+        rows.push_back(k);
     }
     const auto m = static_cast<Eigen::Index>(rows.size());
     Eigen::MatrixXd H(m, ErrorIndex::kDim);
@@ -80,13 +81,15 @@ TEST(ImuMeasurement, UpdateIsTheDenseJosephFormUpdate) {
       R(i, i) = std::pow(k < 3 ? params.gyro_noise : params.accel_noise, 2);
     }
     const Eigen::MatrixXd K = P * H.transpose() * (H * P * H.transpose() + R).inverse();
-    const Eigen::MatrixXd I_KH = Eigen::MatrixXd::Identity(ErrorIndex::kDim, ErrorIndex::kDim) - K * H;
+    const Eigen::MatrixXd I_KH =
+        Eigen::MatrixXd::Identity(ErrorIndex::kDim, ErrorIndex::kDim) - K * H;
     const Eigen::MatrixXd P_expected = I_KH * P * I_KH.transpose() + K * R * K.transpose();
     const State x_expected = x.boxplus(K * r);
     const ImuUpdateResult result = updateWithImu(x, P, w_m, a_m, params);
     EXPECT_EQ(result.axes_used, m);
     EXPECT_LT(x.boxminus(x_expected).norm(), 1e-9) << "trial " << trial;
-    EXPECT_LT((P - P_expected).cwiseAbs().maxCoeff(), 1e-10 * P_expected.cwiseAbs().maxCoeff()) << "trial " << trial;
+    EXPECT_LT((P - P_expected).cwiseAbs().maxCoeff(), 1e-10 * P_expected.cwiseAbs().maxCoeff())
+        << "trial " << trial;
   }
 }
 

@@ -61,7 +61,8 @@ std::vector<TimedPoint> sweepFrom(const State& truth) {
   for (const Wall& w : kWalls) {
     const Eigen::Vector2d along = (w.b - w.a).normalized();
     for (double s = 0.1; s < (w.b - w.a).norm(); s += 0.37) {
-      for (double z = 0.2; z < 3.8; z += 0.6) points_map.emplace_back((w.a + s * along).x(), (w.a + s * along).y(), z);
+      for (double z = 0.2; z < 3.8; z += 0.6)
+        points_map.emplace_back((w.a + s * along).x(), (w.a + s * along).y(), z);
     }
   }
   for (double x = -9.0; x < 9.0; x += 1.3) {
@@ -92,8 +93,10 @@ TEST(PoseSearch, FindsAVehicleMetresOffWithinTheGridResolution) {
   guess.R_map_imu = expSO3(Eigen::Vector3d(0.0, 0.0, 0.03)) * truth.R_map_imu;
   const PoseSearchResult found = searchPose(map, guess, points, 4.0, 0.5);
   EXPECT_GT(found.score, found.start_score + 50);
-  EXPECT_LT((found.state.p_map_imu - truth.p_map_imu).head<2>().norm(), 0.36);  // half a grid diagonal
-  EXPECT_LT(logSO3(truth.R_map_imu.transpose() * found.state.R_map_imu).norm(), 0.011);  // one yaw step
+  EXPECT_LT((found.state.p_map_imu - truth.p_map_imu).head<2>().norm(),
+            0.36);  // half a grid diagonal
+  EXPECT_LT(logSO3(truth.R_map_imu.transpose() * found.state.R_map_imu).norm(),
+            0.011);  // one yaw step
 }
 
 TEST(PoseSearch, LeavesARightPoseWhereItIs) {

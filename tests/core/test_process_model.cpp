@@ -27,9 +27,11 @@ TEST_P(ProcessJacobian, MatchesNumericDifferentiation) {
     const ErrorMatrix F = processJacobian(x, dt, mode);
     // The a-block rows in CV mode are reset, not propagated; they feed nothing in that mode.
     Eigen::MatrixXd difference = F - numeric;
-    if (mode == PropagationMode::kConstantVelocity) difference.middleRows<3>(ErrorIndex::kAcceleration).setZero();
+    if (mode == PropagationMode::kConstantVelocity)
+      difference.middleRows<3>(ErrorIndex::kAcceleration).setZero();
     EXPECT_LT(difference.cwiseAbs().maxCoeff(), 1e-5 * std::max(1.0, numeric.cwiseAbs().maxCoeff()))
-        << "trial " << trial << "\n" << difference;
+        << "trial " << trial << "\n"
+        << difference;
   }
 }
 
@@ -45,17 +47,20 @@ TEST_P(ProcessJacobian, PropagatedCovarianceIsTheDenseProduct) {
     State x = randomState(rng);
     const double dt = 0.01 * (trial + 1);
     const ErrorMatrix F = processJacobian(x, dt, mode);
-    EXPECT_EQ(F.bottomRows<ErrorIndex::kDim - 9>(), (ErrorMatrix::Identity().bottomRows<ErrorIndex::kDim - 9>()));
+    EXPECT_EQ(F.bottomRows<ErrorIndex::kDim - 9>(),
+              (ErrorMatrix::Identity().bottomRows<ErrorIndex::kDim - 9>()));
     if (mode != PropagationMode::kImu) continue;  // CV mode also drops correlations (tested below)
     ErrorMatrix P = testing::randomCovariance(rng);
     const ErrorMatrix expected = F * P * F.transpose();
     propagate(x, P, dt, mode, no_noise);
-    EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff()) << "trial " << trial;
+    EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+        << "trial " << trial;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, ProcessJacobian,
-                         ::testing::Values(PropagationMode::kImu, PropagationMode::kConstantVelocity));
+                         ::testing::Values(PropagationMode::kImu,
+                                           PropagationMode::kConstantVelocity));
 
 TEST(ProcessModel, ConstantSpecificForceIsExactKinematics) {
   State x;
@@ -86,7 +91,8 @@ TEST(ProcessModel, ConstantVelocityModelDrivesAConstantTurn) {
   EXPECT_LT(worst, 0.01) << "not on the 20 m circle";
   EXPECT_NEAR((y.p_map_imu - x.p_map_imu).norm(), 0.0, 0.05) << "did not close the circle";
   EXPECT_NEAR(y.v_map.norm(), 5.0, 1e-3);
-  EXPECT_NEAR((y.R_map_imu.transpose() * y.v_map - Eigen::Vector3d(5.0, 0.0, 0.0)).norm(), 0.0, 1e-3)
+  EXPECT_NEAR((y.R_map_imu.transpose() * y.v_map - Eigen::Vector3d(5.0, 0.0, 0.0)).norm(), 0.0,
+              1e-3)
       << "velocity must stay constant in the body frame";
 }
 
@@ -100,11 +106,13 @@ TEST(ProcessModel, CovarianceGrowsFasterWithoutImu) {
   for (int i = 0; i < 50; ++i) {
     propagate(x_imu, P_imu, 0.01, PropagationMode::kImu, noise);
     // With an IMU, every sample is a measurement of w and a (eqs. (10)-(11)).
-    updateWithImu(x_imu, P_imu, x_imu.w_imu + x_imu.b_w, x_imu.a_imu + x_imu.b_a, ImuMeasurementParams{});
+    updateWithImu(x_imu, P_imu, x_imu.w_imu + x_imu.b_w, x_imu.a_imu + x_imu.b_a,
+                  ImuMeasurementParams{});
     propagate(x_cv, P_cv, 0.01, PropagationMode::kConstantVelocity, noise);
   }
   const double velocity_cv = P_cv.block<3, 3>(ErrorIndex::kVelocity, ErrorIndex::kVelocity).trace();
-  const double velocity_imu = P_imu.block<3, 3>(ErrorIndex::kVelocity, ErrorIndex::kVelocity).trace();
+  const double velocity_imu =
+      P_imu.block<3, 3>(ErrorIndex::kVelocity, ErrorIndex::kVelocity).trace();
   EXPECT_GT(velocity_cv, velocity_imu);
   const double position_cv = P_cv.block<3, 3>(ErrorIndex::kPosition, ErrorIndex::kPosition).trace();
   EXPECT_GT(position_cv, 3e-4);

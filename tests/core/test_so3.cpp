@@ -10,9 +10,9 @@ namespace duloc::core {
 namespace {
 
 std::vector<Eigen::Vector3d> samplePoints() {
-  std::vector<Eigen::Vector3d> points = {Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-9, -2e-9, 3e-9),
-                                         Eigen::Vector3d(1e-6, 0.0, -1e-6),
-                                         Eigen::Vector3d(0.0, 0.0, 3.1)};
+  std::vector<Eigen::Vector3d> points = {
+      Eigen::Vector3d::Zero(), Eigen::Vector3d(1e-9, -2e-9, 3e-9),
+      Eigen::Vector3d(1e-6, 0.0, -1e-6), Eigen::Vector3d(0.0, 0.0, 3.1)};
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 20; ++i) {

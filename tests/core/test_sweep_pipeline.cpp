@@ -20,12 +20,13 @@ namespace {
 TEST(SweepPreprocessing, DropsBadPointsAndThinsByVoxel) {
   LidarSweep sweep;
   for (int i = 0; i < 1000; ++i) {  // 1000 points within one 0.6 m voxel at 10 m
-    sweep.points.push_back({10.0F + 0.0005F * static_cast<float>(i % 10), 0.1F, 0.1F, 10.0F, 3, 0.001F * static_cast<float>(i % 100)});
+    sweep.points.push_back({10.0F + 0.0005F * static_cast<float>(i % 10), 0.1F, 0.1F, 10.0F, 3,
+                            0.001F * static_cast<float>(i % 100)});
   }
   sweep.points.push_back({std::numeric_limits<float>::quiet_NaN(), 0.0F, 0.0F, 0.0F, 0, 0.01F});
-  sweep.points.push_back({0.5F, 0.0F, 0.0F, 0.0F, 0, 0.01F});     // too near
-  sweep.points.push_back({30.0F, 0.0F, 0.0F, 0.0F, 0, 5.0F});     // time far outside the sweep
-  sweep.points.push_back({30.0F, 5.0F, 1.0F, 0.0F, 0, 0.099F});   // a second voxel
+  sweep.points.push_back({0.5F, 0.0F, 0.0F, 0.0F, 0, 0.01F});    // too near
+  sweep.points.push_back({30.0F, 0.0F, 0.0F, 0.0F, 0, 5.0F});    // time far outside the sweep
+  sweep.points.push_back({30.0F, 5.0F, 1.0F, 0.0F, 0, 0.099F});  // a second voxel
   const PreprocessedSweep out = preprocessSweep(sweep, PreprocessParams{});
   EXPECT_EQ(out.input_points, 1004u);
   EXPECT_EQ(out.non_finite, 1u);
@@ -42,14 +43,18 @@ std::vector<Eigen::Vector3d> referenceThinning(const LidarSweep& sweep, double e
   std::vector<std::tuple<int, int, int>> order;
   for (std::size_t i = 0; i < sweep.points.size(); ++i) {
     const LidarPoint& p = sweep.points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !(p.time >= 0.0F && p.time <= 0.2F)) continue;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+        !(p.time >= 0.0F && p.time <= 0.2F))
+      continue;
     const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
     if (r2 < 4.0F || r2 > 10000.0F) continue;
     const float inv = static_cast<float>(1.0 / edge);
     const float s[3] = {p.x * inv, p.y * inv, p.z * inv};
-    const auto key = std::make_tuple(static_cast<int>(std::floor(s[0])), static_cast<int>(std::floor(s[1])),
-                                     static_cast<int>(std::floor(s[2])));
-    const float d[3] = {s[0] - std::floor(s[0]) - 0.5F, s[1] - std::floor(s[1]) - 0.5F, s[2] - std::floor(s[2]) - 0.5F};
+    const auto key =
+        std::make_tuple(static_cast<int>(std::floor(s[0])), static_cast<int>(std::floor(s[1])),
+                        static_cast<int>(std::floor(s[2])));
+    const float d[3] = {s[0] - std::floor(s[0]) - 0.5F, s[1] - std::floor(s[1]) - 0.5F,
+                        s[2] - std::floor(s[2]) - 0.5F};
     const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     const auto found = kept.find(key);
     if (found == kept.end()) {
@@ -77,14 +82,18 @@ TEST(SweepPreprocessing, KeepsWhatTheReferenceThinningKeepsOnARandomSweep) {
   std::vector<Eigen::Vector3f> anchors;
   for (int run = 0; run < 9000; ++run) {  // enough voxels to grow the table twice
     const bool revisit = !anchors.empty() && run % 3 == 0;
-    const Eigen::Vector3f anchor = revisit ? anchors[rng() % anchors.size()]
-                                           : Eigen::Vector3f(coordinate(rng), coordinate(rng), 0.1F * coordinate(rng));
+    const Eigen::Vector3f anchor =
+        revisit ? anchors[rng() % anchors.size()]
+                : Eigen::Vector3f(coordinate(rng), coordinate(rng), 0.1F * coordinate(rng));
     anchors.push_back(anchor);
-    const auto ring = static_cast<std::uint16_t>(rng() % 80);  // rings beyond 64 share a cache entry
+    const auto ring =
+        static_cast<std::uint16_t>(rng() % 80);  // rings beyond 64 share a cache entry
     for (int i = 0; i < 1 + static_cast<int>(rng() % 12); ++i) {
-      sweep.points.push_back({anchor.x() + jitter(rng), anchor.y() + jitter(rng), anchor.z() + jitter(rng), 1.0F, ring, time(rng)});
+      sweep.points.push_back({anchor.x() + jitter(rng), anchor.y() + jitter(rng),
+                              anchor.z() + jitter(rng), 1.0F, ring, time(rng)});
     }
-    if (run % 97 == 0) sweep.points.push_back({std::numeric_limits<float>::infinity(), 0.0F, 1.0F, 1.0F, 0, 0.05F});
+    if (run % 97 == 0)
+      sweep.points.push_back({std::numeric_limits<float>::infinity(), 0.0F, 1.0F, 1.0F, 0, 0.05F});
     if (run % 89 == 0) sweep.points.push_back({1e30F, 0.0F, 1.0F, 1.0F, 0, 0.05F});
   }
   for (const double edge : {1.3, 2.1}) {
@@ -136,12 +145,14 @@ TEST(SweepPreprocessing, KeepsTheNearerOfTwoReturnsInEachOfManyVoxels) {
   }
 }
 
-/// A wall of points every 5 cm, 40 m x 10 m at x = 20 m: thinned, ~ (40 / edge) x (10 / edge) points.
+/// A wall of points every 5 cm, 40 m x 10 m at x = 20 m: thinned, ~ (40 / edge) x (10 / edge)
+/// points.
 LidarSweep denseWall() {
   LidarSweep sweep;
   for (int iy = -400; iy < 400; ++iy) {
     for (int iz = -100; iz < 100; ++iz) {
-      sweep.points.push_back({20.0F, 0.05F * static_cast<float>(iy), 0.05F * static_cast<float>(iz), 1.0F, 0, 0.05F});
+      sweep.points.push_back(
+          {20.0F, 0.05F * static_cast<float>(iy), 0.05F * static_cast<float>(iz), 1.0F, 0, 0.05F});
     }
   }
   return sweep;
@@ -198,10 +209,12 @@ TEST(MotionCompensation, RestoresAStraightWall) {
   const StampNs t_end = t0 + fromSeconds(0.099);
   const Eigen::Isometry3d T_map_lidar_end = history.poseAt(t_end) * T_imu_lidar;
   double distorted = 0.0;
-  for (const TimedPoint& point : points) distorted = std::max(distorted, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
+  for (const TimedPoint& point : points)
+    distorted = std::max(distorted, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
   deskewToSweepEnd(points, t0, t_end, history, T_imu_lidar);
   double deskewed = 0.0;
-  for (const TimedPoint& point : points) deskewed = std::max(deskewed, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
+  for (const TimedPoint& point : points)
+    deskewed = std::max(deskewed, std::abs((T_map_lidar_end * point.p_lidar).y() - 10.0));
   EXPECT_GT(distorted, 0.1) << "the test sweep is not distorted";
   EXPECT_LT(deskewed, 1e-6);
 }
@@ -222,9 +235,12 @@ TEST(PriorMap, FindsTheNearestUsablePlaneAndForgetsRemovedTiles) {
   const auto match = map.findPlane(Eigen::Vector3d(0.7, 0.4, 0.1));
   ASSERT_TRUE(match.has_value());
   EXPECT_EQ(match->tile_tag, 7);
-  EXPECT_NEAR(match->plane.normal.dot(Eigen::Vector3d(0.7, 0.4, 0.1) - match->plane.point), 0.08, 1e-6);
-  EXPECT_TRUE(map.findPlane(Eigen::Vector3d(0.9, 0.9, 0.6)).has_value());  // neighbouring voxel above
-  EXPECT_FALSE(map.findPlane(Eigen::Vector3d(1.7, 0.5, 0.0)).has_value()) << "the rough plane was kept";
+  EXPECT_NEAR(match->plane.normal.dot(Eigen::Vector3d(0.7, 0.4, 0.1) - match->plane.point), 0.08,
+              1e-6);
+  EXPECT_TRUE(
+      map.findPlane(Eigen::Vector3d(0.9, 0.9, 0.6)).has_value());  // neighbouring voxel above
+  EXPECT_FALSE(map.findPlane(Eigen::Vector3d(1.7, 0.5, 0.0)).has_value())
+      << "the rough plane was kept";
   EXPECT_FALSE(map.findPlane(Eigen::Vector3d(5.0, 5.0, 0.0)).has_value());
   map.removeTile(7);
   EXPECT_FALSE(map.findPlane(Eigen::Vector3d(0.7, 0.4, 0.1)).has_value());

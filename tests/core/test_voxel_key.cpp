@@ -32,7 +32,8 @@ TEST_P(VoxelBoundary, ACoordinateOnABoundaryOpensTheCellAbove) {
   for (std::int32_t k = -1000; k <= 1000; ++k) {
     const double b = k * edge;
     // Below 0 the next double is subnormal, and divided by an edge above 1 it rounds to -0.
-    const double below = k == 0 ? -std::numeric_limits<double>::min() : std::nextafter(b, -HUGE_VAL);
+    const double below =
+        k == 0 ? -std::numeric_limits<double>::min() : std::nextafter(b, -HUGE_VAL);
     EXPECT_EQ(cellIndex(b, edge), k) << b;
     EXPECT_EQ(cellIndex(below, edge), k - 1) << b;
     EXPECT_EQ(cellIndex(std::nextafter(b, HUGE_VAL), edge), k) << b;
@@ -96,7 +97,8 @@ TEST(VoxelKey, HugeAndNonFiniteValuesClampToTheIntRange) {
 TEST(VoxelKey, FloorDivisionFindsTheBlockOfAnyCell) {
   for (std::int32_t d = 1; d <= 9; ++d) {
     for (std::int32_t v = -200; v <= 200; ++v) {
-      EXPECT_EQ(floorDiv(v, d), static_cast<std::int32_t>(std::floor(static_cast<double>(v) / d))) << v << "/" << d;
+      EXPECT_EQ(floorDiv(v, d), static_cast<std::int32_t>(std::floor(static_cast<double>(v) / d)))
+          << v << "/" << d;
     }
     for (const std::int32_t v : {kMin, kMin + 1, kMax - 1, kMax}) {
       const std::int64_t q = floorDiv(v, d);

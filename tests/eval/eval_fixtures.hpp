@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <functional>
 #include <vector>

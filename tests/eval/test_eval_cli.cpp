@@ -1,10 +1,10 @@
 // duloc-eval as a program: JSON output, exit status and messages on bad input.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,7 +57,8 @@ class EvalCli : public ::testing::Test {
   }
 
   std::vector<std::string> standardArguments(const std::vector<std::string>& more = {}) const {
-    std::vector<std::string> arguments{"--gt", path("gt.tum"), "--est", path("est.tum"), "--json", path("out.json")};
+    std::vector<std::string> arguments{"--gt",          path("gt.tum"), "--est",
+                                       path("est.tum"), "--json",       path("out.json")};
     arguments.insert(arguments.end(), more.begin(), more.end());
     return arguments;
   }
@@ -81,10 +82,10 @@ TEST_F(EvalCli, WritesEveryRequiredKey) {
   const RunResult result = run(standardArguments());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const nlohmann::json json = readJson();
-  for (const char* key : {"ate_mean_m", "ate_rmse_m", "ate_max_m", "ate_h_mean_m", "ate_h_max_m",
-                          "ate_v_mean_m", "ate_v_max_m", "lateral_mean_m",
-                          "lateral_max_m", "longitudinal_mean_m", "longitudinal_max_m",
-                          "yaw_mean_deg", "yaw_max_deg", "availability", "poses"}) {
+  for (const char* key :
+       {"ate_mean_m", "ate_rmse_m", "ate_max_m", "ate_h_mean_m", "ate_h_max_m", "ate_v_mean_m",
+        "ate_v_max_m", "lateral_mean_m", "lateral_max_m", "longitudinal_mean_m",
+        "longitudinal_max_m", "yaw_mean_deg", "yaw_max_deg", "availability", "poses"}) {
     ASSERT_TRUE(json.contains(key)) << key;
     EXPECT_TRUE(json[key].is_number()) << key;
   }
@@ -154,8 +155,7 @@ TEST_F(EvalCli, NegativeMaxDtIsNamed) {
 TEST_F(EvalCli, UnwritableJsonIsNamed) {
   writeOffsetEstimate(Eigen::Vector3d::Zero());
   const std::string bad = path("no_such_dir") + "/out.json";
-  const RunResult result =
-      run({"--gt", path("gt.tum"), "--est", path("est.tum"), "--json", bad});
+  const RunResult result = run({"--gt", path("gt.tum"), "--est", path("est.tum"), "--json", bad});
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find(bad), std::string::npos) << result.err;
 }

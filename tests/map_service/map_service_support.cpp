@@ -73,14 +73,16 @@ map_tiles::Manifest changeTiles(const fs::path& dir, const std::vector<std::stri
 
 int testDomain() { return 10 + static_cast<int>(::getpid() % 220); }
 
-DomainProcesses::DomainProcesses(int domain, fs::path dir) : domain_(domain), dir_(std::move(dir)) {}
+DomainProcesses::DomainProcesses(int domain, fs::path dir)
+    : domain_(domain), dir_(std::move(dir)) {}
 
 DomainProcesses::~DomainProcesses() {
   stopAll();
   removeShmFiles();
 }
 
-process::ChildProcess& DomainProcesses::spawn(const std::string& name, std::vector<std::string> argv) {
+process::ChildProcess& DomainProcesses::spawn(const std::string& name,
+                                              std::vector<std::string> argv) {
   argv.insert(argv.end(), {"--domain", std::to_string(domain_)});
   process::ChildOptions options;
   options.stdout_path = (dir_ / (name + ".out")).string();

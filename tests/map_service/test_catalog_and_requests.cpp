@@ -2,10 +2,10 @@
 // checks (malformed, wrong map, unknown tile, version) without any DDS traffic.
 #include <gtest/gtest.h>
 
-#include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/map_service/request_check.hpp"
 #include "duloc/map_service/tile_bytes_cache.hpp"
 #include "duloc/map_tiles/tile_catalog.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
 
 namespace duloc::map_service {
 namespace {
@@ -63,7 +63,8 @@ TEST(TileCatalog, NamesWithinRadiusNearestFirst) {
   const auto within_40 = catalog.namesWithin(75.0, 75.0, 40.0);
   EXPECT_EQ(within_40.size(), 9u);
   EXPECT_TRUE(catalog.namesWithin(1000.0, 1000.0, 100.0).empty());
-  EXPECT_DOUBLE_EQ(map_tiles::squaredDistanceToCell(*catalog.find("t_3_3"), 75.0, 75.0), 2.0 * 75.0 * 75.0);
+  EXPECT_DOUBLE_EQ(map_tiles::squaredDistanceToCell(*catalog.find("t_3_3"), 75.0, 75.0),
+                   2.0 * 75.0 * 75.0);
 }
 
 TEST(CatalogMsgs, RoundTripKeepsEveryField) {

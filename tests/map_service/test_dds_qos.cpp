@@ -9,8 +9,8 @@
 
 #include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/wire/dds_qos.hpp"
-#include "duloc/wire/map_participant.hpp"
 #include "duloc/wire/domain.hpp"
+#include "duloc/wire/map_participant.hpp"
 #include "map_service_support.hpp"
 
 namespace duloc::wire {

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/sha256.hpp"
+#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"

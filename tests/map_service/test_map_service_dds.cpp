@@ -2,10 +2,9 @@
 // participant, on a domain of this test's own): concurrent clients, NOT_FOUND and BAD_REQUEST
 // replies, malformed requests, corrupt replies rejected and fetched again, the fallback
 // directory, and timeouts without a server.
-#include <gtest/gtest.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <duloc/wire/gen/map_service.h>
-
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <gtest/gtest.h>
 
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -14,8 +13,8 @@
 
 #include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/map_service/map_server.hpp"
-#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/map_tiles/sha256.hpp"
+#include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 #include "map_service_support.hpp"
@@ -165,9 +164,9 @@ TEST_F(MapServiceDds, ConcurrentClientsGetEveryTileIntact) {
     ASSERT_TRUE(c->waitUntilLoaded(milliseconds(20000)))
         << c->missingTiles().size() << " missing; manifests " << c->stats().manifests << ", sent "
         << c->stats().requests_sent << ", timeouts " << c->stats().timeouts << ", stale "
-        << c->stats().stale_replies << ", loaded " << c->stats().tiles_loaded << "; server requests "
-        << server.server().stats().requests << ", unmatched " << server.server().stats().unmatched
-        << ", ok " << server.server().stats().replies_ok;
+        << c->stats().stale_replies << ", loaded " << c->stats().tiles_loaded
+        << "; server requests " << server.server().stats().requests << ", unmatched "
+        << server.server().stats().unmatched << ", ok " << server.server().stats().replies_ok;
     expectAllIntact(*c);
     EXPECT_EQ(c->stats().hash_mismatches, 0u);
     EXPECT_EQ(c->stats().manifest_version, manifest_.manifest_version);

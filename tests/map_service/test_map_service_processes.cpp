@@ -152,8 +152,8 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
   processes_.noteShmFiles(*server);
   server->signal(SIGKILL);
   EXPECT_EQ(server->waitForExit(5.0), 128 + SIGKILL);
-  // The clients pause 6 s after their first half, so they ask for the second half once server B is up
-  // (with 3 s some asked while B was still starting and recorded the tiles under A's manifest).
+  // The clients pause 6 s after their first half, so they ask for the second half once server B is
+  // up (with 3 s some asked while B was still starting and recorded the tiles under A's manifest).
   std::this_thread::sleep_for(milliseconds(1500));
   server = &startServer("server_b");
   for (auto* c : clients) {

@@ -42,7 +42,8 @@ TEST(StoreCrash, AKilledWriterNeverLeavesATornStore) {
   for (const int delay_ms : {15, 60, 130, 240, 410, 700, 1100, 1600}) {
     process::ChildOptions options;
     options.die_with_parent = true;
-    process::ChildProcess writer("writer", [&]() -> int { retileForever(dir); }, options);
+    process::ChildProcess writer(
+        "writer", [&]() -> int { retileForever(dir); }, options);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     writer.signal(SIGKILL);
     ASSERT_EQ(writer.waitForExit(10.0), 128 + SIGKILL) << "the writer stopped on its own";

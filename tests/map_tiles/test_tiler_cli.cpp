@@ -31,8 +31,8 @@ TEST(DulocTiler, TilesAPcdMapAndVerifiesIt) {
   TempDir temp;
   const std::vector<TilePoint> points = test::groundMap(-40.0, 60.0, -20.0, 30.0, 3.0, 1);
   test::writePcd(temp.sub("map.pcd"), points);
-  const ProcessResult r = runTiler({"--map", temp.sub("map.pcd"), "--out", temp.sub("tiles"), "--tile-size", "50",
-                                    "--map-id", "yard", "--voxel", "1.0"});
+  const ProcessResult r = runTiler({"--map", temp.sub("map.pcd"), "--out", temp.sub("tiles"),
+                                    "--tile-size", "50", "--map-id", "yard", "--voxel", "1.0"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report.at("points_in").get<std::size_t>(), points.size());

@@ -7,17 +7,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace duloc::mapbuild::testing {
 
 /// Runs `command` through the shell; returns its exit status, its stdout and stderr in `output`.
 inline int runProcess(const std::string& command, std::string* output) {
   namespace fs = std::filesystem;
-  const fs::path log = fs::temp_directory_path() / ("duloc_mapbuild_run_" + std::to_string(::getpid()) + ".log");
+  const fs::path log =
+      fs::temp_directory_path() / ("duloc_mapbuild_run_" + std::to_string(::getpid()) + ".log");
   const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream text;
@@ -27,7 +27,8 @@ inline int runProcess(const std::string& command, std::string* output) {
   return WEXITSTATUS(status);
 }
 
-/// A survey simulated in a temporary directory named after `name` and the process (removed afterwards).
+/// A survey simulated in a temporary directory named after `name` and the process (removed
+/// afterwards).
 class ScratchSurvey {
  public:
   explicit ScratchSurvey(const std::string& name)

@@ -15,7 +15,8 @@ float hitBox(const Box& box, const Eigen::Vector3f& origin, const Eigen::Vector3
   float t_far = std::numeric_limits<float>::infinity();
   for (int a = 0; a < 3; ++a) {
     if (std::abs(dir[a]) < 1e-9F) {
-      if (origin[a] < box.min[a] || origin[a] > box.max[a]) return std::numeric_limits<float>::infinity();
+      if (origin[a] < box.min[a] || origin[a] > box.max[a])
+        return std::numeric_limits<float>::infinity();
       continue;
     }
     float t0 = (box.min[a] - origin[a]) / dir[a];
@@ -30,8 +31,8 @@ float hitBox(const Box& box, const Eigen::Vector3f& origin, const Eigen::Vector3
 
 }  // namespace
 
-float castRay(const Scene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float max_range,
-              std::uint32_t* id) {
+float castRay(const Scene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+              float max_range, std::uint32_t* id) {
   float best = max_range;
   std::uint32_t best_id = 0xffffffffU;
   if (dir.z() < 0.0F) {
@@ -55,11 +56,12 @@ float castRay(const Scene& scene, const Eigen::Vector3f& origin, const Eigen::Ve
 std::vector<Eigen::Vector3f> rayDirections(const ScanPattern& pattern) {
   std::vector<Eigen::Vector3f> directions;
   for (int k = 0; k < pattern.azimuth_steps; ++k) {
-    const float azimuth = 2.0F * static_cast<float>(M_PI) * static_cast<float>(k) / static_cast<float>(pattern.azimuth_steps);
+    const float azimuth = 2.0F * static_cast<float>(M_PI) * static_cast<float>(k) /
+                          static_cast<float>(pattern.azimuth_steps);
     for (const float elevation_deg : pattern.elevations_deg) {
       const float elevation = static_cast<float>(degToRad(elevation_deg));
-      directions.emplace_back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                              std::sin(elevation));
+      directions.emplace_back(std::cos(elevation) * std::cos(azimuth),
+                              std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
     }
   }
   return directions;

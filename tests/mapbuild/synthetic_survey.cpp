@@ -17,9 +17,15 @@ Scene yard() {
   std::uint32_t id = 1;
   for (const float sx : {-1.0F, 1.0F}) {
     for (const float sy : {-1.0F, 1.0F}) {
-      scene.boxes.push_back({{sx * 10.0F - 6.0F, sy * 9.0F - 1.25F, 0.0F}, {sx * 10.0F + 6.0F, sy * 9.0F + 1.25F, 2.6F}, id++});
-      scene.boxes.push_back({{sx * 24.0F - 1.25F, sy * 14.0F - 6.0F, 0.0F}, {sx * 24.0F + 1.25F, sy * 14.0F + 6.0F, 5.2F}, id++});
-      scene.boxes.push_back({{sx * 14.0F - 1.0F, sy * 22.0F - 1.0F, 0.0F}, {sx * 14.0F + 1.0F, sy * 22.0F + 1.0F, 3.5F}, id++});
+      scene.boxes.push_back({{sx * 10.0F - 6.0F, sy * 9.0F - 1.25F, 0.0F},
+                             {sx * 10.0F + 6.0F, sy * 9.0F + 1.25F, 2.6F},
+                             id++});
+      scene.boxes.push_back({{sx * 24.0F - 1.25F, sy * 14.0F - 6.0F, 0.0F},
+                             {sx * 24.0F + 1.25F, sy * 14.0F + 6.0F, 5.2F},
+                             id++});
+      scene.boxes.push_back({{sx * 14.0F - 1.0F, sy * 22.0F - 1.0F, 0.0F},
+                             {sx * 14.0F + 1.0F, sy * 22.0F + 1.0F, 3.5F},
+                             id++});
     }
   }
   scene.boxes.push_back({{-45.0F, 30.0F, 0.0F}, {45.0F, 31.0F, 8.0F}, id++});
@@ -56,14 +62,17 @@ std::vector<Eigen::Isometry3d> lanePoses(double spacing_m) {
   const int steps = static_cast<int>(std::lround(60.0 / spacing_m));
   for (int i = 0; i <= steps; ++i) poses.push_back(pose(-30.0 + spacing_m * i, -1.5, 0.85, 0.0));
   for (int i = 0; i <= steps; ++i) poses.push_back(pose(30.0 - spacing_m * i, 1.5, 0.85, M_PI));
-  for (int i = 0; i <= steps / 2; ++i) poses.push_back(pose(1.5, -15.0 + spacing_m * i, 0.85, M_PI / 2.0));
-  for (int i = 0; i <= steps / 2; ++i) poses.push_back(pose(-1.5, 15.0 - spacing_m * i, 0.85, -M_PI / 2.0));
+  for (int i = 0; i <= steps / 2; ++i)
+    poses.push_back(pose(1.5, -15.0 + spacing_m * i, 0.85, M_PI / 2.0));
+  for (int i = 0; i <= steps / 2; ++i)
+    poses.push_back(pose(-1.5, 15.0 - spacing_m * i, 0.85, -M_PI / 2.0));
   return poses;
 }
 
 }  // namespace
 
-SyntheticSurvey makeSyntheticSurvey(const std::vector<MountCorrection>& errors, double sweep_spacing_m) {
+SyntheticSurvey makeSyntheticSurvey(const std::vector<MountCorrection>& errors,
+                                    double sweep_spacing_m) {
   SyntheticSurvey survey;
   survey.nominal = rig();
   survey.errors = errors;
@@ -79,11 +88,13 @@ SyntheticSurvey makeSyntheticSurvey(const std::vector<MountCorrection>& errors, 
     sweep.stamp = stamp;
     for (std::size_t h = 0; h < survey.nominal.heads.size(); ++h) {
       const Eigen::Isometry3d& T_nominal = survey.nominal.heads[h].T_base_head;
-      const Eigen::Isometry3f T_map_head = (T_map_base * errors[h].applyTo(T_nominal)).cast<float>();
+      const Eigen::Isometry3f T_map_head =
+          (T_map_base * errors[h].applyTo(T_nominal)).cast<float>();
       const Eigen::Isometry3f T_base_head_nominal = T_nominal.cast<float>();
       for (std::size_t k = 0; k < directions.size(); ++k) {
         std::uint32_t id = 0;
-        const float range = castRay(scene, T_map_head.translation(), T_map_head.linear() * directions[k], pattern.max_range, &id);
+        const float range = castRay(scene, T_map_head.translation(),
+                                    T_map_head.linear() * directions[k], pattern.max_range, &id);
         if (id == 0xffffffffU) continue;
         const Eigen::Vector3f p_base = T_base_head_nominal * (range * directions[k]);
         LidarPoint point;

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <vector>
 
 #include "duloc/common/sensor_data.hpp"
@@ -16,13 +15,14 @@
 namespace duloc::mapbuild::testing {
 
 struct SyntheticSurvey {
-  VehicleCalibration nominal;            ///< what vehicle.yaml says
-  std::vector<MountCorrection> errors;   ///< per head: true mount = nominal * error
-  Trajectory T_map_imu;                  ///< exact INS, one pose per sweep
-  std::vector<LidarSweep> sweeps;        ///< fused in `base` with the nominal mounts
+  VehicleCalibration nominal;           ///< what vehicle.yaml says
+  std::vector<MountCorrection> errors;  ///< per head: true mount = nominal * error
+  Trajectory T_map_imu;                 ///< exact INS, one pose per sweep
+  std::vector<LidarSweep> sweeps;       ///< fused in `base` with the nominal mounts
 };
 
 /// `errors`: one per head (front_left, rear_right); `sweep_spacing_m` along each lane.
-SyntheticSurvey makeSyntheticSurvey(const std::vector<MountCorrection>& errors, double sweep_spacing_m = 2.0);
+SyntheticSurvey makeSyntheticSurvey(const std::vector<MountCorrection>& errors,
+                                    double sweep_spacing_m = 2.0);
 
 }  // namespace duloc::mapbuild::testing

@@ -44,7 +44,8 @@ LidarSweep scanWall(const Eigen::Isometry3d& T_imu_lidar, int points) {
   sweep.stamp = kStart + fromSeconds(0.2);
   for (int i = 0; i < points; ++i) {
     const double time = 0.1 * i / points;
-    const Eigen::Vector3d p_map(12.0, -4.0 + 8.0 * i / points + 2.0 * time * 10.0, 0.5 + 2.0 * ((i * 7) % 11) / 11.0);
+    const Eigen::Vector3d p_map(12.0, -4.0 + 8.0 * i / points + 2.0 * time * 10.0,
+                                0.5 + 2.0 * ((i * 7) % 11) / 11.0);
     const Eigen::Isometry3d T_map_lidar = vehicleAt(0.2 + time) * T_imu_lidar;
     const Eigen::Vector3f p_lidar = (T_map_lidar.inverse() * p_map).cast<float>();
     LidarPoint point;
@@ -76,7 +77,8 @@ TEST(Deskew, RestoresAStraightWallFromAMovingPose) {
   for (LidarPoint& point : frozen.points) point.time = 0.0F;
   const DeskewedSweep smeared = deskewSweep(frozen, T_map_imu, T_imu_lidar, params);
   double smeared_worst = 0.0;
-  for (const Eigen::Vector3f& p : smeared.p_map) smeared_worst = std::max(smeared_worst, std::abs(p.x() - 12.0));
+  for (const Eigen::Vector3f& p : smeared.p_map)
+    smeared_worst = std::max(smeared_worst, std::abs(p.x() - 12.0));
   EXPECT_GT(smeared_worst, 0.5);
 }
 
@@ -86,14 +88,17 @@ TEST(Deskew, OriginsAreTheHeadOfEachRingAtThePointsTime) {
   LidarSweep sweep = scanWall(T_imu_lidar, 64);
   DeskewParams params;
   params.min_range_m = 0.0;
-  params.sensors.p_lidar_head = {Eigen::Vector3d(7.2, 1.3, 1.05), Eigen::Vector3d(-7.2, -1.3, 1.05)};
+  params.sensors.p_lidar_head = {Eigen::Vector3d(7.2, 1.3, 1.05),
+                                 Eigen::Vector3d(-7.2, -1.3, 1.05)};
   const DeskewedSweep deskewed = deskewSweep(sweep, T_map_imu, T_imu_lidar, params);
   ASSERT_EQ(deskewed.size(), sweep.points.size());
   for (std::size_t i = 0; i < deskewed.size(); ++i) {
     const LidarPoint& point = sweep.points[deskewed.source_index[i]];
-    const Eigen::Isometry3d T_map_lidar = vehicleAt(0.2 + static_cast<double>(point.time)) * T_imu_lidar;
+    const Eigen::Isometry3d T_map_lidar =
+        vehicleAt(0.2 + static_cast<double>(point.time)) * T_imu_lidar;
     const Eigen::Vector3d head = params.sensors.p_lidar_head[point.ring / 16];
-    EXPECT_LT((deskewed.origin_map[i].cast<double>() - T_map_lidar * head).norm(), 1e-3) << "point " << i;
+    EXPECT_LT((deskewed.origin_map[i].cast<double>() - T_map_lidar * head).norm(), 1e-3)
+        << "point " << i;
   }
 }
 
@@ -126,11 +131,17 @@ TEST(Deskew, AppliesTheCorrectionToPointsAndOrigins) {
   T_correction.translation() = Eigen::Vector3d(0.1, -0.2, 0.05);
   T_correction.linear() = Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const DeskewedSweep plain = deskewSweep(sweep, T_map_imu, Eigen::Isometry3d::Identity(), params);
-  const DeskewedSweep corrected = deskewSweep(sweep, T_map_imu, Eigen::Isometry3d::Identity(), params, T_correction);
+  const DeskewedSweep corrected =
+      deskewSweep(sweep, T_map_imu, Eigen::Isometry3d::Identity(), params, T_correction);
   ASSERT_EQ(plain.size(), corrected.size());
   for (std::size_t i = 0; i < plain.size(); ++i) {
-    EXPECT_LT((corrected.p_map[i].cast<double>() - T_correction * plain.p_map[i].cast<double>()).norm(), 1e-4);
-    EXPECT_LT((corrected.origin_map[i].cast<double>() - T_correction * plain.origin_map[i].cast<double>()).norm(), 1e-4);
+    EXPECT_LT(
+        (corrected.p_map[i].cast<double>() - T_correction * plain.p_map[i].cast<double>()).norm(),
+        1e-4);
+    EXPECT_LT(
+        (corrected.origin_map[i].cast<double>() - T_correction * plain.origin_map[i].cast<double>())
+            .norm(),
+        1e-4);
   }
 }
 

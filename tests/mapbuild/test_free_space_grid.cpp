@@ -22,7 +22,9 @@ Points patch(float x, float y0, float y1, float z0, float z1, float step = 0.05F
   return points;
 }
 
-Points origins(const Points& points, const Eigen::Vector3f& origin) { return Points(points.size(), origin); }
+Points origins(const Points& points, const Eigen::Vector3f& origin) {
+  return Points(points.size(), origin);
+}
 
 TEST(FreeSpaceGrid, AVehicleThatLeavesIsSeenThroughAndTheWallBehindItIsNot) {
   FreeSpaceGrid grid;
@@ -86,7 +88,8 @@ TEST(FreeSpaceGrid, RaysEndingJustBehindASurfaceAndRaysOfTheSameSweepFreeNothing
   const Eigen::Vector3f sensor(0.0F, 0.0F, 1.0F);
   const Points surface = patch(10.0F, -0.5F, 0.5F, 0.6F, 1.4F);
   Points just_behind;
-  for (const Eigen::Vector3f& p : surface) just_behind.push_back(p + (p - sensor).normalized() * 0.6F);
+  for (const Eigen::Vector3f& p : surface)
+    just_behind.push_back(p + (p - sensor).normalized() * 0.6F);
   grid.addHits(surface, 0);
   grid.addHits(just_behind, 1);
   grid.carve(origins(surface, sensor), surface, 0);

@@ -15,7 +15,8 @@
 namespace duloc::mapbuild {
 namespace {
 
-MountCorrection correction(const Eigen::Vector3d& rotation_deg, const Eigen::Vector3d& translation_m) {
+MountCorrection correction(const Eigen::Vector3d& rotation_deg,
+                           const Eigen::Vector3d& translation_m) {
   MountCorrection c;
   c.rotation_rad = rotation_deg * kRadPerDeg;
   c.translation_m = translation_m;
@@ -30,8 +31,9 @@ CalibrationSamples samplesOf(const testing::SyntheticSurvey& survey, int points_
   return samples;
 }
 
-double residual(const Eigen::Vector3d& n_map, const Eigen::Vector3d& c_map, const Eigen::Isometry3d& T_map_nominal,
-                const MountCorrection& correction, const Eigen::Vector3d& p_head) {
+double residual(const Eigen::Vector3d& n_map, const Eigen::Vector3d& c_map,
+                const Eigen::Isometry3d& T_map_nominal, const MountCorrection& correction,
+                const Eigen::Vector3d& p_head) {
   return n_map.dot(T_map_nominal * (correction.transform() * p_head) - c_map);
 }
 
@@ -57,8 +59,10 @@ TEST(MountCorrection, JacobianMatchesNumericDifferences) {
       Vector6d delta = Vector6d::Zero();
       delta(i) = 1e-6;
       const double numeric = (residual(n_map, c_map, T_map_nominal, c.plus(delta), p_head) -
-                              residual(n_map, c_map, T_map_nominal, c.plus(-delta), p_head)) / 2e-6;
-      EXPECT_NEAR(J(i), numeric, 1e-6 * std::max(1.0, std::abs(numeric))) << "trial " << trial << " dof " << i;
+                              residual(n_map, c_map, T_map_nominal, c.plus(-delta), p_head)) /
+                             2e-6;
+      EXPECT_NEAR(J(i), numeric, 1e-6 * std::max(1.0, std::abs(numeric)))
+          << "trial " << trial << " dof " << i;
     }
   }
 }
@@ -70,16 +74,20 @@ TEST(MountCorrection, AppliesInTheHeadFrameAsTheSimulatorDrawsIt) {
   const MountCorrection c = correction({0.0, 0.0, 1.0}, {0.01, 0.0, 0.0});
   const Eigen::Isometry3d T = c.applyTo(T_base_head);
   // The translation is along the head's x (45 deg in base), the rotation adds to its yaw.
-  EXPECT_TRUE(T.translation().isApprox(Eigen::Vector3d(7.2 + 0.01 * M_SQRT1_2, 1.3 + 0.01 * M_SQRT1_2, 1.05), 1e-12));
+  EXPECT_TRUE(T.translation().isApprox(
+      Eigen::Vector3d(7.2 + 0.01 * M_SQRT1_2, 1.3 + 0.01 * M_SQRT1_2, 1.05), 1e-12));
   EXPECT_NEAR(Eigen::AngleAxisd(T.linear()).angle(), 46.0 * kRadPerDeg, 1e-12);
 }
 
 TEST(PlaneAdjustment, GradientIsTheNumericChangeOfTheRefittedCost) {
-  const testing::SyntheticSurvey survey = testing::makeSyntheticSurvey(
-      {correction({0.2, -0.15, 0.1}, {0.01, -0.01, 0.0}), correction({-0.1, 0.2, -0.2}, {0.0, 0.01, 0.01})}, 4.0);
+  const testing::SyntheticSurvey survey =
+      testing::makeSyntheticSurvey({correction({0.2, -0.15, 0.1}, {0.01, -0.01, 0.0}),
+                                    correction({-0.1, 0.2, -0.2}, {0.0, 0.01, 0.01})},
+                                   4.0);
   const CalibrationSamples samples = samplesOf(survey, 1000);
   PlaneAdjustmentParams params;
-  params.cauchy_m = 1e3;  // least squares: the fitted plane is then the optimum the gradient assumes
+  params.cauchy_m =
+      1e3;  // least squares: the fitted plane is then the optimum the gradient assumes
   const std::vector<MountCorrection> at(2);
   const NormalEquations ne = linearizePlaneAdjustment(samples, at, params);
   ASSERT_GT(ne.planes, 500u);
@@ -92,13 +100,15 @@ TEST(PlaneAdjustment, GradientIsTheNumericChangeOfTheRefittedCost) {
     plus[static_cast<std::size_t>(i / 6)] = at[static_cast<std::size_t>(i / 6)].plus(delta);
     minus[static_cast<std::size_t>(i / 6)] = at[static_cast<std::size_t>(i / 6)].plus(-delta);
     const double numeric = (linearizePlaneAdjustment(samples, plus, params).cost -
-                            linearizePlaneAdjustment(samples, minus, params).cost) / 2e-7;
+                            linearizePlaneAdjustment(samples, minus, params).cost) /
+                           2e-7;
     EXPECT_NEAR(ne.g(i), numeric, 1e-3 * ne.g.cwiseAbs().maxCoeff()) << "dof " << i;
   }
 }
 
 TEST(CalibrationSamples, PutEachHeadsPointsInItsOwnFrameWithItsMountsPose) {
-  const testing::SyntheticSurvey survey = testing::makeSyntheticSurvey({MountCorrection{}, MountCorrection{}}, 30.0);
+  const testing::SyntheticSurvey survey =
+      testing::makeSyntheticSurvey({MountCorrection{}, MountCorrection{}}, 30.0);
   CalibrationSampleParams params;
   params.points_per_head = 200;
   CalibrationSamples samples(survey.nominal, survey.T_map_imu, params);
@@ -111,8 +121,10 @@ TEST(CalibrationSamples, PutEachHeadsPointsInItsOwnFrameWithItsMountsPose) {
     ASSERT_LE(samples.head(h).size(), 210u);
     const Eigen::Isometry3d T_map_head = T_map_base * survey.nominal.heads[h].T_base_head;
     for (const HeadSample& s : samples.head(h)) {
-      EXPECT_TRUE(s.q_map_nominal.cast<double>().toRotationMatrix().isApprox(T_map_head.linear(), 1e-6));
-      EXPECT_TRUE((s.t_map_nominal.cast<double>() + samples.origin()).isApprox(T_map_head.translation(), 1e-6));
+      EXPECT_TRUE(
+          s.q_map_nominal.cast<double>().toRotationMatrix().isApprox(T_map_head.linear(), 1e-6));
+      EXPECT_TRUE((s.t_map_nominal.cast<double>() + samples.origin())
+                      .isApprox(T_map_head.translation(), 1e-6));
       const double range = s.p_head.norm();
       EXPECT_GE(range, params.min_range_m);
       EXPECT_LE(range, params.max_range_m);
@@ -132,7 +144,8 @@ void expectRecovered(const HeadCalibrationResult& result, const std::vector<Moun
   for (std::size_t h = 0; h < truth.size(); ++h) {
     const MountCorrection& estimate = result.heads[h].correction;
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(estimate.rotation_rad(i) / kRadPerDeg, truth[h].rotation_rad(i) / kRadPerDeg, rotation_tolerance_deg)
+      EXPECT_NEAR(estimate.rotation_rad(i) / kRadPerDeg, truth[h].rotation_rad(i) / kRadPerDeg,
+                  rotation_tolerance_deg)
           << "head " << h << " rotation axis " << i;
       EXPECT_NEAR(estimate.translation_m(i), truth[h].translation_m(i), translation_tolerance_m)
           << "head " << h << " translation axis " << i;
@@ -160,7 +173,8 @@ TEST(HeadCalibrator, RecoversKnownHeadMountErrors) {
 TEST(HeadCalibrator, LeavesACalibratedRigAtZero) {
   const std::vector<MountCorrection> truth(2);
   const testing::SyntheticSurvey survey = testing::makeSyntheticSurvey(truth, 3.0);
-  const HeadCalibrationResult result = HeadCalibrator(fastParams()).calibrate(samplesOf(survey, 2000));
+  const HeadCalibrationResult result =
+      HeadCalibrator(fastParams()).calibrate(samplesOf(survey, 2000));
   EXPECT_TRUE(result.converged);
   expectRecovered(result, truth, 0.003, 0.001);
 }
@@ -171,7 +185,8 @@ TEST(HeadCalibrator, LeavesTheHeadsCommonHeightAtTheNominalMount) {
   const std::vector<MountCorrection> truth = {correction({0.0, 0.0, 0.0}, {0.0, 0.0, 0.03}),
                                               correction({0.0, 0.0, 0.0}, {0.0, 0.0, 0.03})};
   const testing::SyntheticSurvey survey = testing::makeSyntheticSurvey(truth, 3.0);
-  const HeadCalibrationResult result = HeadCalibrator(fastParams()).calibrate(samplesOf(survey, 2000));
+  const HeadCalibrationResult result =
+      HeadCalibrator(fastParams()).calibrate(samplesOf(survey, 2000));
   ASSERT_EQ(result.unobserved.cols(), 1);
   // The unobserved direction is the two heights together (dofs 5 and 11).
   EXPECT_NEAR(std::abs(result.unobserved(5, 0)), M_SQRT1_2, 0.02);
@@ -180,12 +195,14 @@ TEST(HeadCalibrator, LeavesTheHeadsCommonHeightAtTheNominalMount) {
   EXPECT_GT(result.information_ratios(1), 100.0);
   expectRecovered(result, std::vector<MountCorrection>(2), 0.003, 0.001);
   // Its sigma is the prior's.
-  EXPECT_NEAR(result.heads[0].translation_sigma_m.z(), HeadCalibrationParams{}.prior_translation_sigma_m * M_SQRT1_2, 1e-3);
+  EXPECT_NEAR(result.heads[0].translation_sigma_m.z(),
+              HeadCalibrationParams{}.prior_translation_sigma_m * M_SQRT1_2, 1e-3);
 }
 
 TEST(HeadCalibrator, RotationsOnlyKeepTheNominalTranslationsAndJackknifeGivesSigmas) {
-  const std::vector<MountCorrection> truth = {correction({0.3, -0.25, 0.2}, Eigen::Vector3d::Zero()),
-                                              correction({-0.2, 0.35, -0.3}, Eigen::Vector3d::Zero())};
+  const std::vector<MountCorrection> truth = {
+      correction({0.3, -0.25, 0.2}, Eigen::Vector3d::Zero()),
+      correction({-0.2, 0.35, -0.3}, Eigen::Vector3d::Zero())};
   const testing::SyntheticSurvey survey = testing::makeSyntheticSurvey(truth, 3.0);
   HeadCalibrationParams params;
   params.estimate_translation = false;

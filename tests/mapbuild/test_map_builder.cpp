@@ -29,7 +29,9 @@ Scene sceneAt(int sweep) {
   return scene;
 }
 
-Eigen::Vector3f sensorAt(int sweep) { return {-20.0F + 1.0F * static_cast<float>(sweep), 0.0F, 1.9F}; }
+Eigen::Vector3f sensorAt(int sweep) {
+  return {-20.0F + 1.0F * static_cast<float>(sweep), 0.0F, 1.9F};
+}
 
 struct Scan {
   DeskewedSweep sweep;
@@ -73,10 +75,13 @@ TEST(MapBuilder, RemovesAPassingVehicleAndKeepsTheStaticScene) {
     }
   }
   ASSERT_GT(vehicle_above_band, 2000u);
-  EXPECT_GT(static_cast<double>(vehicle_above_band_removed) / static_cast<double>(vehicle_above_band), 0.9);
+  EXPECT_GT(
+      static_cast<double>(vehicle_above_band_removed) / static_cast<double>(vehicle_above_band),
+      0.9);
   for (const std::uint32_t id : {0U, kWall, kContainer, kPole}) {
     ASSERT_GT(total[id], 100u) << "object " << id;
-    EXPECT_LT(static_cast<double>(removed[id]) / static_cast<double>(total[id]), 0.01) << "object " << id;
+    EXPECT_LT(static_cast<double>(removed[id]) / static_cast<double>(total[id]), 0.01)
+        << "object " << id;
   }
   EXPECT_EQ(builder.stats().points_in, points);
   EXPECT_EQ(builder.stats().points_dynamic, flagged);
@@ -103,7 +108,8 @@ TEST(MapBuilder, RunsItsStagesInOrder) {
   builder.addOccupancy(scans[0].sweep);
   builder.addFreeSpace(scans[0].sweep);
   EXPECT_THROW(builder.addOccupancy(scans[1].sweep), std::logic_error);
-  EXPECT_THROW(builder.addFreeSpace(scans[1].sweep), std::logic_error) << "more sweeps than stage 1 had";
+  EXPECT_THROW(builder.addFreeSpace(scans[1].sweep), std::logic_error)
+      << "more sweeps than stage 1 had";
   builder.accumulate(scans[0].sweep);
   EXPECT_THROW(builder.addFreeSpace(scans[0].sweep), std::logic_error);
   builder.finish();

@@ -5,9 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <unordered_set>
-
 #include <nlohmann/json.hpp>
+#include <unordered_set>
 
 #include "duloc/common/tum.hpp"
 #include "duloc/mapbuild/pcd_io.hpp"
@@ -32,7 +31,8 @@ void checkRemoval(const fs::path& dir, const std::string& output) {
   const double ground_removed = kinds.at("static ground").at("removed").get<double>();
   EXPECT_LT(ground_removed / kinds.at("static ground").at("points").get<double>(), 0.001);
   const double containers_removed = kinds.at("static container_stack").at("removed").get<double>();
-  EXPECT_LT(containers_removed / kinds.at("static container_stack").at("points").get<double>(), 0.01);
+  EXPECT_LT(containers_removed / kinds.at("static container_stack").at("points").get<double>(),
+            0.01);
   EXPECT_NE(output.find("precision"), std::string::npos) << "the summary goes to stdout";
 }
 
@@ -41,13 +41,16 @@ void checkReportAgreesWithMap(const fs::path& dir) {
   const PointMap map = readMapPcd((dir / "map.pcd").string());
   EXPECT_EQ(map.size(), r.at("points_out").get<std::size_t>());
   EXPECT_EQ(r.at("sweeps_used").get<std::size_t>(), 120u);
-  EXPECT_EQ(r.at("points_accumulated").get<std::size_t>() + r.at("points_dropped_no_pose").get<std::size_t>() +
+  EXPECT_EQ(r.at("points_accumulated").get<std::size_t>() +
+                r.at("points_dropped_no_pose").get<std::size_t>() +
                 r.at("points_dropped_too_close").get<std::size_t>(),
             r.at("points_in").get<std::size_t>());
-  EXPECT_EQ(r.at("dynamic_removal").at("scored_points").get<std::size_t>(), r.at("points_accumulated").get<std::size_t>());
+  EXPECT_EQ(r.at("dynamic_removal").at("scored_points").get<std::size_t>(),
+            r.at("points_accumulated").get<std::size_t>());
   EXPECT_GT(r.at("points_after_interval_sampling").get<std::size_t>(), map.size());
   // The reference poses are the survey's INS (/ins/odom at 50 Hz), never ground truth.
-  EXPECT_NE(r.at("reference_poses").at("source").get<std::string>().find("/ins/odom"), std::string::npos);
+  EXPECT_NE(r.at("reference_poses").at("source").get<std::string>().find("/ins/odom"),
+            std::string::npos);
   EXPECT_GT(r.at("reference_poses").at("poses").get<std::size_t>(), 50u * 110u);
   EXPECT_FALSE(r.contains("ground_truth"));
   EXPECT_GT(r.at("timing").at("total_s").get<double>(), 0.0);
@@ -80,7 +83,8 @@ void checkParkedContainersKept(const fs::path& dir) {
     for (const nlohmann::json& shape : object.at("shapes")) {
       OrientedBox box;
       const double yaw = shape.at("yaw_rad").get<double>();
-      box.centre = Eigen::Vector2d(shape.at("centre_m")[0].get<double>(), shape.at("centre_m")[1].get<double>());
+      box.centre = Eigen::Vector2d(shape.at("centre_m")[0].get<double>(),
+                                   shape.at("centre_m")[1].get<double>());
       box.u = Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
       box.v = Eigen::Vector2d(-std::sin(yaw), std::cos(yaw));
       box.half_l = 0.5 * shape.at("size_m")[0].get<double>();
@@ -93,7 +97,8 @@ void checkParkedContainersKept(const fs::path& dir) {
   ASSERT_GT(boxes.size(), 50u);
   const Trajectory truth = readTum((dir / "survey" / "ground_truth.tum").string());
   std::vector<Eigen::Vector2d> path;
-  for (std::size_t i = 0; i < truth.size(); i += 25) path.push_back(truth.poses()[i].position.head<2>());
+  for (std::size_t i = 0; i < truth.size(); i += 25)
+    path.push_back(truth.poses()[i].position.head<2>());
 
   // Map points hashed in 0.25 m cells for the nearest-point checks.
   const PointMap map = readMapPcd((dir / "map.pcd").string());
@@ -132,9 +137,11 @@ void checkParkedContainersKept(const fs::path& dir) {
         for (const Eigen::Vector2d& q : path) {
           const Eigen::Vector2d to_vehicle = q - on_face;
           const double distance = to_vehicle.norm();
-          if (distance < 3.0 || distance > 20.0 || to_vehicle.dot(normal) < 0.7 * distance) continue;
+          if (distance < 3.0 || distance > 20.0 || to_vehicle.dot(normal) < 0.7 * distance)
+            continue;
           bool blocked = false;
-          for (const OrientedBox& other : boxes) blocked = blocked || (other.z0 < 1.0 && other.blocks(on_face, q));
+          for (const OrientedBox& other : boxes)
+            blocked = blocked || (other.z0 < 1.0 && other.blocks(on_face, q));
           if (!blocked) {
             seen = true;
             break;
@@ -149,7 +156,8 @@ void checkParkedContainersKept(const fs::path& dir) {
     }
   }
   ASSERT_GT(visible, 200u);
-  EXPECT_GT(static_cast<double>(kept) / static_cast<double>(visible), 0.95) << kept << " of " << visible;
+  EXPECT_GT(static_cast<double>(kept) / static_cast<double>(visible), 0.95)
+      << kept << " of " << visible;
 }
 
 /// A copy of the survey bag with every trace of truth removed: ground_truth.tum, the
@@ -163,7 +171,8 @@ fs::path surveyWithoutTruth(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(copy)) {
     if (entry.path().extension() != ".db3") continue;
     const std::string sql =
-        "DELETE FROM messages WHERE topic_id IN (SELECT id FROM topics WHERE name LIKE '/ground_truth/%'); "
+        "DELETE FROM messages WHERE topic_id IN (SELECT id FROM topics WHERE name LIKE "
+        "'/ground_truth/%'); "
         "DELETE FROM topics WHERE name LIKE '/ground_truth/%'; VACUUM;";
     EXPECT_EQ(runProcess("sqlite3 " + entry.path().string() + " \"" + sql + "\"", nullptr), 0);
   }
@@ -174,8 +183,12 @@ void checkSameMapWithoutTruth(const fs::path& dir) {
   const fs::path blind = surveyWithoutTruth(dir);
   std::string output;
   ASSERT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --survey " + blind.string() + " --out " +
-                       (dir / "map_no_truth.pcd").string(), &output), 0) << output;
-  EXPECT_NE(output.find("not scored"), std::string::npos) << "no labels left to score the removal with";
+                           (dir / "map_no_truth.pcd").string(),
+                       &output),
+            0)
+      << output;
+  EXPECT_NE(output.find("not scored"), std::string::npos)
+      << "no labels left to score the removal with";
   const PointMap with_truth = readMapPcd((dir / "map.pcd").string());
   const PointMap without = readMapPcd((dir / "map_no_truth.pcd").string());
   ASSERT_EQ(with_truth.size(), without.size());
@@ -192,10 +205,18 @@ TEST(MapbuildYard, MapsASimulatedSurveyWithTraffic) {
   std::string output;
   // --realism ideal: the removal and INS figures checked here are those of the ideal world (a true
   // survey pose, exact sensors, exactly these 6 traffic vehicles and no ships).
-  ASSERT_EQ(runProcess(std::string(DULOC_SIM_BIN) + " survey --world yard --seed 7 --duration 120 --sweep-rate 1 "
-                       "--dynamic 6 --realism ideal --log-level warn --out " + dir.string(), &output), 0) << output;
-  ASSERT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --survey " + (dir / "survey").string() + " --out " +
-                       (dir / "map.pcd").string() + " --report " + (dir / "report.json").string(), &output), 0)
+  ASSERT_EQ(runProcess(std::string(DULOC_SIM_BIN) +
+                           " survey --world yard --seed 7 --duration 120 --sweep-rate 1 "
+                           "--dynamic 6 --realism ideal --log-level warn --out " +
+                           dir.string(),
+                       &output),
+            0)
+      << output;
+  ASSERT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --survey " + (dir / "survey").string() +
+                           " --out " + (dir / "map.pcd").string() + " --report " +
+                           (dir / "report.json").string(),
+                       &output),
+            0)
       << output;
   {
     SCOPED_TRACE("dynamic removal");
@@ -217,16 +238,20 @@ TEST(MapbuildYard, MapsASimulatedSurveyWithTraffic) {
 
 TEST(MapbuildCli, FailsClearlyOnAMissingSurveyAndExplainsItself) {
   std::string output;
-  const fs::path missing = fs::temp_directory_path() / ("duloc_mapbuild_missing_" + std::to_string(::getpid()));
-  EXPECT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --survey " + missing.string() + " --out " +
-                           (missing / "map.pcd").string(), &output), 1);
+  const fs::path missing =
+      fs::temp_directory_path() / ("duloc_mapbuild_missing_" + std::to_string(::getpid()));
+  EXPECT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --survey " + missing.string() +
+                           " --out " + (missing / "map.pcd").string(),
+                       &output),
+            1);
   EXPECT_NE(output.find("does not exist"), std::string::npos) << output;
   EXPECT_NE(output.find(missing.string()), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(missing));
   EXPECT_EQ(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --help", &output), 0);
   EXPECT_NE(output.find("--survey"), std::string::npos);
   EXPECT_NE(output.find("--voxel"), std::string::npos);
-  EXPECT_NE(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --out x.pcd", &output), 0) << "--survey is required";
+  EXPECT_NE(runProcess(std::string(DULOC_MAPBUILD_BIN) + " --out x.pcd", &output), 0)
+      << "--survey is required";
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ TEST(ScanRefiner, PullsADisplacedSweepBackOntoTheSurveyPlanes) {
   params.point_stride = 2;
   ScanRefiner refiner(params);
   for (int k = 0; k < 20; ++k) {
-    refiner.addToMap(testing::scan(scene, Eigen::Vector3f(-15.0F + 1.5F * static_cast<float>(k), 0.0F, 1.9F), pattern));
+    refiner.addToMap(testing::scan(
+        scene, Eigen::Vector3f(-15.0F + 1.5F * static_cast<float>(k), 0.0F, 1.9F), pattern));
   }
   const DeskewedSweep truth = testing::scan(scene, Eigen::Vector3f(0.7F, 0.3F, 1.9F), pattern);
   Eigen::Isometry3d T_error = Eigen::Isometry3d::Identity();
@@ -61,7 +62,8 @@ TEST(ScanRefiner, KeepsTheInsPoseWithoutEnoughPlanes) {
   empty.ground_z = -100.0F;  // nothing within range
   testing::Scene scene = structuredScene();
   refiner.addToMap(testing::scan(scene, Eigen::Vector3f(0.0F, 0.0F, 1.9F), testing::ScanPattern{}));
-  DeskewedSweep far_away = testing::scan(scene, Eigen::Vector3f(0.0F, 0.0F, 1.9F), testing::ScanPattern{});
+  DeskewedSweep far_away =
+      testing::scan(scene, Eigen::Vector3f(0.0F, 0.0F, 1.9F), testing::ScanPattern{});
   for (Eigen::Vector3f& p : far_away.p_map) p += Eigen::Vector3f(500.0F, 0.0F, 0.0F);
   const RefineResult result = refiner.align(far_away);
   EXPECT_TRUE(result.T_correction.isApprox(Eigen::Isometry3d::Identity()));

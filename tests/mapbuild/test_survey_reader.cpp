@@ -1,19 +1,18 @@
 // The survey side of duloc-mapbuild: clear errors for a missing survey, a bag without the
 // survey's INS (/ins/odom, even when it has ground truth) or without sweeps; the INS poses and
-// reported sigmas; labels attached only when they match the sweep; world.json reading and removal scoring.
+// reported sigmas; labels attached only when they match the sweep; world.json reading and removal
+// scoring.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "duloc/common/tum.hpp"
-
 #include "duloc/bag/bag_writer.hpp"
 #include "duloc/bag/message_definitions.hpp"
 #include "duloc/bag/ros_codecs.hpp"
 #include "duloc/bag/vehicle_topics.hpp"
+#include "duloc/common/tum.hpp"
 #include "duloc/mapbuild/removal_score.hpp"
 #include "duloc/mapbuild/survey_reader.hpp"
 #include "duloc/mapbuild/world_labels.hpp"
@@ -25,8 +24,9 @@ namespace fs = std::filesystem;
 class SurveyReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("duloc_mapbuild_survey_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("duloc_mapbuild_survey_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -47,15 +47,21 @@ class SurveyReaderTest : public ::testing::Test {
   /// (`odom`); `truth` adds /ground_truth/odom and ground_truth.tum, which must never be read.
   void writeBag(bool lidar, bool odom, bool labels, bool truth = true) {
     bag::BagWriter writer((dir_ / "survey").string());
-    const int lidar_topic = writer.addTopic(bag::standardTopicInfo(bag::kLidarTopic, bag::kPointCloud2Type));
-    const int label_topic = writer.addTopic(bag::standardTopicInfo(bag::kPointLabelsTopic, bag::kPointCloud2Type));
-    const int odom_topic = writer.addTopic(bag::standardTopicInfo(bag::kInsOdomTopic, bag::kOdometryType));
-    const int truth_topic = writer.addTopic(bag::standardTopicInfo(bag::kGroundTruthOdomTopic, bag::kOdometryType));
+    const int lidar_topic =
+        writer.addTopic(bag::standardTopicInfo(bag::kLidarTopic, bag::kPointCloud2Type));
+    const int label_topic =
+        writer.addTopic(bag::standardTopicInfo(bag::kPointLabelsTopic, bag::kPointCloud2Type));
+    const int odom_topic =
+        writer.addTopic(bag::standardTopicInfo(bag::kInsOdomTopic, bag::kOdometryType));
+    const int truth_topic =
+        writer.addTopic(bag::standardTopicInfo(bag::kGroundTruthOdomTopic, bag::kOdometryType));
     for (int k = 0; k < 2; ++k) {
       const StampNs stamp = kNsPerSecond * (10 + k);
       const LidarSweep sweep = sweepAt(stamp, 4);
       if (lidar) writer.write(lidar_topic, stamp + 100'000'000, bag::encodeLidarSweep(sweep));
-      if (labels) writer.write(label_topic, stamp + 100'000'000, bag::encodePointLabels(k == 0 ? sweep : sweepAt(stamp, 3)));
+      if (labels)
+        writer.write(label_topic, stamp + 100'000'000,
+                     bag::encodePointLabels(k == 0 ? sweep : sweepAt(stamp, 3)));
     }
     std::vector<StampedPose> truth_poses;
     for (int k = 0; k < 200; ++k) {
@@ -67,10 +73,12 @@ class SurveyReaderTest : public ::testing::Test {
       GroundTruthOdom true_pose = ins.odom;
       true_pose.pose.position.y() = 100.0;  // far from the INS: a reader of truth would show it
       truth_poses.push_back(true_pose.pose);
-      if (truth) writer.write(truth_topic, true_pose.pose.stamp, bag::encodeGroundTruthOdom(true_pose));
+      if (truth)
+        writer.write(truth_topic, true_pose.pose.stamp, bag::encodeGroundTruthOdom(true_pose));
     }
     writer.close();
-    if (truth) writeTum((dir_ / "survey" / "ground_truth.tum").string(), Trajectory(std::move(truth_poses)));
+    if (truth)
+      writeTum((dir_ / "survey" / "ground_truth.tum").string(), Trajectory(std::move(truth_poses)));
   }
 
   fs::path dir_;
@@ -102,14 +110,16 @@ TEST_F(SurveyReaderTest, NamesABagWithoutSweepsAndADirectoryThatIsNoBag) {
   writeBag(false, true, false);
   EXPECT_NE(errorOf((dir_ / "survey").string()).find("/lidar/points"), std::string::npos);
   fs::create_directories(dir_ / "empty");
-  EXPECT_NE(errorOf((dir_ / "empty").string()).find("cannot read the survey bag"), std::string::npos);
+  EXPECT_NE(errorOf((dir_ / "empty").string()).find("cannot read the survey bag"),
+            std::string::npos);
 }
 
 TEST_F(SurveyReaderTest, ReadsTheInsNotTheTruthAndAttachesMatchingLabelsOnly) {
   writeBag(true, true, true);
   SurveyReader reader((dir_ / "survey").string());
   ASSERT_EQ(reader.insTrajectory().size(), 200u);
-  EXPECT_EQ(reader.insTrajectory().poses().back().position.y(), 0.0) << "read the truth instead of the INS";
+  EXPECT_EQ(reader.insTrajectory().poses().back().position.y(), 0.0)
+      << "read the truth instead of the INS";
   EXPECT_NE(reader.insSource().find("/ins/odom"), std::string::npos);
   EXPECT_NEAR(reader.insPositionSigma(), 0.03, 1e-9);
   EXPECT_NEAR(reader.insAngleSigma(), 0.002, 1e-9);
@@ -117,7 +127,8 @@ TEST_F(SurveyReaderTest, ReadsTheInsNotTheTruthAndAttachesMatchingLabelsOnly) {
   EXPECT_TRUE(reader.hasLabels());
   for (int pass = 0; pass < 2; ++pass) {  // the builder reads the survey several times
     std::vector<std::size_t> labels;
-    reader.forEachSweep([&](const LidarSweep& sweep) { labels.push_back(sweep.object_ids.size()); });
+    reader.forEachSweep(
+        [&](const LidarSweep& sweep) { labels.push_back(sweep.object_ids.size()); });
     EXPECT_EQ(labels, (std::vector<std::size_t>{4, 0}));
     EXPECT_EQ(reader.stats().labelled_sweeps, 1u);
     EXPECT_EQ(reader.stats().mismatched_labels, 1u);
@@ -135,7 +146,8 @@ TEST_F(SurveyReaderTest, AFusedSurveyCannotBeRecalibratedByHead) {
 }
 
 TEST(WorldLabels, MovingIdsAreTheFleetTrafficAndWorkingCranes) {
-  const fs::path path = fs::temp_directory_path() / ("duloc_mapbuild_world_" + std::to_string(::getpid()) + ".json");
+  const fs::path path =
+      fs::temp_directory_path() / ("duloc_mapbuild_world_" + std::to_string(::getpid()) + ".json");
   {
     std::ofstream out(path);
     out << R"({"objects": [{"id": 1, "kind": "ground", "static": true},

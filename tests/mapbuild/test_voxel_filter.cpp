@@ -18,7 +18,8 @@ PointMap randomCloud(std::size_t n, unsigned seed) {
   std::uniform_real_distribution<float> z(0.0F, 3.0F);
   std::uniform_real_distribution<float> intensity(0.0F, 255.0F);
   PointMap cloud;
-  for (std::size_t i = 0; i < n; ++i) cloud.push_back({xy(random), xy(random), z(random)}, intensity(random));
+  for (std::size_t i = 0; i < n; ++i)
+    cloud.push_back({xy(random), xy(random), z(random)}, intensity(random));
   return cloud;
 }
 
@@ -28,7 +29,8 @@ std::map<Key, Eigen::Vector4f> byVoxel(const PointMap& map, float leaf) {
   std::map<Key, Eigen::Vector4f> out;
   for (std::size_t i = 0; i < map.size(); ++i) {
     const Eigen::Vector3f& p = map.points[i];
-    out[{std::lround(std::floor(p.x() / leaf)), std::lround(std::floor(p.y() / leaf)), std::lround(std::floor(p.z() / leaf))}] =
+    out[{std::lround(std::floor(p.x() / leaf)), std::lround(std::floor(p.y() / leaf)),
+         std::lround(std::floor(p.z() / leaf))}] =
         Eigen::Vector4f(p.x(), p.y(), p.z(), map.intensity[i]);
   }
   return out;

@@ -16,10 +16,10 @@
 
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
-#include "duloc/wire/pose_conversions.hpp"
 #include "duloc/wire/fleet_topics.hpp"
-#include "duloc/wire/vehicle_publisher.hpp"
 #include "duloc/wire/map_participant.hpp"
+#include "duloc/wire/pose_conversions.hpp"
+#include "duloc/wire/vehicle_publisher.hpp"
 #include "fleet_script_events.hpp"
 #include "fleet_script_readers.hpp"
 
@@ -156,8 +156,7 @@ class FleetScript {
     auto* status_topic =
         wire::fleetTopic(p, wire::kStatusTopic, new duloc::msg::FleetStatusPubSubType());
     status_reader_ = subscriber_->create_datareader(
-        status_topic, wire::readerQos(wire::FleetEndpoint::kStatusReader, *subscriber_),
-        &status_);
+        status_topic, wire::readerQos(wire::FleetEndpoint::kStatusReader, *subscriber_), &status_);
     if (status_reader_ == nullptr) throw std::runtime_error("cannot create the status reader");
   }
 
@@ -240,7 +239,7 @@ class FleetScript {
 
  private:
   static duloc::wire::MapParticipantConfig participantConfig(const Options& o,
-                                                                    const std::string& suffix) {
+                                                             const std::string& suffix) {
     duloc::wire::MapParticipantConfig c;
     c.domain_id = o.domain;
     c.name = "fleet-script-" + suffix;
@@ -294,8 +293,8 @@ class FleetScript {
         break;
       case mt::EventKind::kDuplicate:
         if (!duplicate_participant_) {
-          duplicate_participant_ = std::make_unique<duloc::wire::MapParticipant>(
-              participantConfig(options_, "b"));
+          duplicate_participant_ =
+              std::make_unique<duloc::wire::MapParticipant>(participantConfig(options_, "b"));
         }
         v.duplicate = std::make_unique<wire::VehiclePublisher>(
             duplicate_participant_->participant(), wire::VehiclePublisherConfig{v.id, false});

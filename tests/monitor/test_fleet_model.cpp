@@ -103,7 +103,8 @@ TEST_F(FleetModelTest, AMonitorThatDidNotRunRaisesNoOfflineUntilTheQueuedSamples
   EXPECT_FALSE(has(model_.tick(clock_.now_ns), "OFFLINE/IGV01", true));
   EXPECT_EQ(model_.counters().stalls, 1u);
   // The samples arrive: nothing was raised, and both vehicles stay online.
-  for (const auto& a : drive({"IGV01", "IGV02"}, 2.0)) EXPECT_NE(a.kind, AlertKind::kOffline) << a.alert_id;
+  for (const auto& a : drive({"IGV01", "IGV02"}, 2.0))
+    EXPECT_NE(a.kind, AlertKind::kOffline) << a.alert_id;
   // A vehicle that really stopped during the stall is still flagged, after the held second.
   clock_.advance(1.6);
   model_.tick(clock_.now_ns);
@@ -170,7 +171,8 @@ TEST_F(FleetModelTest, ASecondWriterOfTheSameIdIsCountedNotMixedIn) {
   EXPECT_EQ(s.counters.duplicate_samples, 2u);
   EXPECT_EQ(s.vehicles.at(0).duplicate_samples, 2u);
   EXPECT_LT(s.vehicles.at(0).x_m, 100.0);  // still the first writer's pose
-  // Once the first writer is silent (the monitor ticking at 20 Hz meanwhile), the second takes over.
+  // Once the first writer is silent (the monitor ticking at 20 Hz meanwhile), the second takes
+  // over.
   for (int i = 0; i < 30; ++i) {
     clock_.advance(0.05);
     model_.tick(clock_.now_ns);

@@ -30,8 +30,10 @@ TileEvidence subCells(std::uint64_t points, const std::vector<std::pair<int, int
   TileEvidence e{"t_+0001_+0000", 0, 0, 10.0, {}};
   for (int ix = 0; ix < 5; ++ix) {
     for (int iy = 0; iy < 5; ++iy) {
-      const bool is_changed = std::find(changed.begin(), changed.end(), std::make_pair(ix, iy)) != changed.end();
-      e.cells.push_back({ix, iy, is_changed ? changed_points : points, is_changed ? unexplained : 0});
+      const bool is_changed =
+          std::find(changed.begin(), changed.end(), std::make_pair(ix, iy)) != changed.end();
+      e.cells.push_back(
+          {ix, iy, is_changed ? changed_points : points, is_changed ? unexplained : 0});
       e.points += e.cells.back().points;
       e.unexplained += e.cells.back().unexplained;
     }
@@ -71,14 +73,17 @@ TEST_F(TileStaleRuleTest, ATransientObjectDoesNotRaise) {
   // The sub-cells along the lane were seen explained many times before.
   for (int i = 0; i < 4; ++i) {
     for (const char* vehicle : {"IGV03", "IGV04"}) {
-      EXPECT_EQ(rule_.onEvidence(vehicle, subCells(400, {}, 0, 0), clock_.advance(1.0)).event, LatchEvent::kNone);
+      EXPECT_EQ(rule_.onEvidence(vehicle, subCells(400, {}, 0, 0), clock_.advance(1.0)).event,
+                LatchEvent::kNone);
     }
   }
-  // A truck drives along row 2, two reports per sub-cell, and a second vehicle glimpses it at the end.
+  // A truck drives along row 2, two reports per sub-cell, and a second vehicle glimpses it at the
+  // end.
   for (int ix = 0; ix < 5; ++ix) {
     for (int k = 0; k < 2; ++k) {
-      EXPECT_EQ(rule_.onEvidence("IGV01", subCells(400, {{ix, 2}}, 200, 150), clock_.advance(1.0)).event,
-                LatchEvent::kNone)
+      EXPECT_EQ(
+          rule_.onEvidence("IGV01", subCells(400, {{ix, 2}}, 200, 150), clock_.advance(1.0)).event,
+          LatchEvent::kNone)
           << ix;
     }
   }

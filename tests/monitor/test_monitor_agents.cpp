@@ -32,8 +32,7 @@ class MonitorWithAgents : public testing::MonitorProcessFixture {
     ASSERT_EQ(std::system(command.c_str()), 0) << "fixture: " << command;
   }
 
-  process::ChildProcess& startAgent(const std::string& vehicle,
-                                    std::vector<std::string> extra) {
+  process::ChildProcess& startAgent(const std::string& vehicle, std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_MONITOR_BIN_DIR) + "/duloc-agent",
                                   "live",
                                   "--vehicle",

@@ -14,11 +14,13 @@ namespace {
 
 TEST(FaultPlan, ParsesEveryKindAndTurnsItIntoArguments) {
   const FaultPlan plan = FaultPlan::parse(
-      "imu-dropout:IGV02:10:5,lidar-blackout:IGV03:20:8,drift:IGV04,silent:IGV01:30,server-restart:25", 4, 60.0);
+      "imu-dropout:IGV02:10:5,lidar-blackout:IGV03:20:8,drift:IGV04,silent:IGV01:30,server-restart:"
+      "25",
+      4, 60.0);
   ASSERT_EQ(plan.faults.size(), 5u);
   EXPECT_EQ(plan.simulatorArguments(),
-            (std::vector<std::string>{"--vehicle-fault", "IGV02:imu-dropout:10:5", "--vehicle-fault",
-                                      "IGV03:lidar-dropout:20:8"}));
+            (std::vector<std::string>{"--vehicle-fault", "IGV02:imu-dropout:10:5",
+                                      "--vehicle-fault", "IGV03:lidar-dropout:20:8"}));
   EXPECT_EQ(plan.agentArguments("IGV04"), (std::vector<std::string>{"--mode", "lio"}));
   EXPECT_EQ(plan.agentArguments("IGV01"), (std::vector<std::string>{"--fault", "silent-after:30"}));
   ASSERT_TRUE(plan.serverRestart().has_value());
@@ -28,8 +30,9 @@ TEST(FaultPlan, ParsesEveryKindAndTurnsItIntoArguments) {
 }
 
 TEST(FaultPlan, RejectsBadItemsByName) {
-  for (const char* bad : {"imu-dropout:IGV09:10:5", "imu-dropout:IGV02:10", "warp:IGV01", "silent:IGV01:-3",
-                          "lidar-blackout:IGV02:70:5", "imu-dropout:IGV02:10:0", "server-restart"}) {
+  for (const char* bad :
+       {"imu-dropout:IGV09:10:5", "imu-dropout:IGV02:10", "warp:IGV01", "silent:IGV01:-3",
+        "lidar-blackout:IGV02:70:5", "imu-dropout:IGV02:10:0", "server-restart"}) {
     EXPECT_THROW(FaultPlan::parse(bad, 4, 60.0), std::invalid_argument) << bad;
   }
   EXPECT_TRUE(FaultPlan::parse("none", 4, 60.0).faults.empty());
@@ -58,7 +61,8 @@ ErrorSeries ramp(const std::string& vehicle, double t_cross) {
 
 TEST(AlertScoring, MatchesFaultsDriftAndFalseAlarms) {
   const FaultPlan plan = FaultPlan::parse("imu-dropout:IGV02:10:5,silent:IGV03:40", 4, 60.0);
-  std::vector<ErrorSeries> errors = {ramp("IGV01", 1e9), ramp("IGV02", 1e9), ramp("IGV03", 1e9), ramp("IGV04", 30.0)};
+  std::vector<ErrorSeries> errors = {ramp("IGV01", 1e9), ramp("IGV02", 1e9), ramp("IGV03", 1e9),
+                                     ramp("IGV04", 30.0)};
   const double cross = driftCrossings(errors[3], 60.0, ScoringParams{}).at(0);
   EXPECT_NEAR(cross, 30.0, 0.2);
   std::vector<TimedAlert> alerts = {
@@ -133,12 +137,19 @@ TEST(ReportChecks, FailOnAccuracyMissedFaultsAndFalseAlarms) {
        {{{"vehicle", "IGV01"}, {"ate_mean_m", 0.03}, {"ate_max_m", 0.1}, {"availability", 0.999}},
         {{"vehicle", "IGV02"}, {"ate_mean_m", 0.04}, {"ate_max_m", 0.2}, {"availability", 0.99}},
         {{"vehicle", "IGV03"}, {"ate_mean_m", 2.0}, {"ate_max_m", 5.0}, {"availability", 0.1}}}},
-      {"faults", {{{"fault", "imu-dropout:IGV02:10:5"}, {"expected_alert", "SENSOR_FAULT"}, {"detected", true},
-                   {"delay_s", 2.0}},
-                  {{"fault", "drift:IGV03"}, {"expected_alert", ""}, {"detected", false}, {"delay_s", nullptr}}}},
+      {"faults",
+       {{{"fault", "imu-dropout:IGV02:10:5"},
+         {"expected_alert", "SENSOR_FAULT"},
+         {"detected", true},
+         {"delay_s", 2.0}},
+        {{"fault", "drift:IGV03"},
+         {"expected_alert", ""},
+         {"detected", false},
+         {"delay_s", nullptr}}}},
       {"drift_events", {{{"vehicle", "IGV03"}, {"detected", true}}}},
       {"false_alerts", nlohmann::json::array()}};
-  EXPECT_TRUE(allPassed(runChecks(summary, plan, options)));  // IGV03 drifts on purpose: no accuracy check
+  EXPECT_TRUE(
+      allPassed(runChecks(summary, plan, options)));  // IGV03 drifts on purpose: no accuracy check
   summary["vehicles"][0]["ate_mean_m"] = 0.2;
   EXPECT_FALSE(allPassed(runChecks(summary, plan, options)));
   summary["vehicles"][0]["ate_mean_m"] = 0.03;

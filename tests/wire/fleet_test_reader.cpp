@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/fleet_topics.hpp"
-#include "duloc/wire/dds_qos.hpp"
 
 namespace duloc::wire::testing {
 

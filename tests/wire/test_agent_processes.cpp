@@ -15,11 +15,11 @@
 #include <thread>
 
 #include "duloc/common/tum.hpp"
-#include "duloc/wire/pose_conversions.hpp"
-#include "duloc/wire/fleet_topics.hpp"
 #include "duloc/map_tiles/manifest.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
+#include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/pose_conversions.hpp"
 #include "fleet_test_reader.hpp"
 #include "map_service_support.hpp"
 
@@ -47,13 +47,18 @@ class AgentDdsProcesses : public ::testing::Test {
   }
 
   process::ChildProcess& startServer() {
-    return processes_.spawn("server", {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver",
-                                       "--tiles", (kFixture / "tiles").string(), "--log-level", "info"});
+    return processes_.spawn("server",
+                            {std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-mapserver", "--tiles",
+                             (kFixture / "tiles").string(), "--log-level", "info"});
   }
 
   process::ChildProcess& startAgent(const std::string& vehicle, std::vector<std::string> extra) {
     std::vector<std::string> argv{std::string(DULOC_AGENT_DDS_BIN_DIR) + "/duloc-agent",
-                                  "live", "--vehicle", vehicle, "--log-level", "info"};
+                                  "live",
+                                  "--vehicle",
+                                  vehicle,
+                                  "--log-level",
+                                  "info"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return processes_.spawn(vehicle, argv);
   }
@@ -308,10 +313,12 @@ TEST_F(AgentDdsProcesses, ANeighbourTileThatNeverLoadsDoesNotKeepTheVehicleFromT
     file.write("damaged", 7);
   }
   const fs::path out = dir_.path() / "est.tum";
-  auto& agent = startAgent("IGV01", {"--source", bag("IGV01"), "--map-server", "dir:" + tiles.string(),
-                                     "--start-timeout", "3", "--rate", "0", "--out", out.string()});
+  auto& agent =
+      startAgent("IGV01", {"--source", bag("IGV01"), "--map-server", "dir:" + tiles.string(),
+                           "--start-timeout", "3", "--rate", "0", "--out", out.string()});
   ASSERT_EQ(agent.waitForExit(120.0), 0) << agent.errors();
-  EXPECT_NE(agent.errors().find("starting with the tile under the vehicle"), std::string::npos) << agent.errors();
+  EXPECT_NE(agent.errors().find("starting with the tile under the vehicle"), std::string::npos)
+      << agent.errors();
   EXPECT_GT(readTum(out.string()).size(), 100u);
 }
 

@@ -7,8 +7,8 @@
 #include "duloc/wire/fleet_enums.hpp"
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
-#include "duloc/wire/pose_conversions.hpp"
 #include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/pose_conversions.hpp"
 
 namespace duloc::wire {
 namespace {
@@ -85,9 +85,9 @@ TEST(PoseConversions, RejectsMalformedSamples) {
 }
 
 TEST(FleetEnums, HealthStatesAndModesCrossBothWaysWithTheCoresNames) {
-  for (const auto state : {core::HealthState::kInitializing, core::HealthState::kTracking,
-                           core::HealthState::kDegraded, core::HealthState::kCvFallback,
-                           core::HealthState::kLost}) {
+  for (const auto state :
+       {core::HealthState::kInitializing, core::HealthState::kTracking,
+        core::HealthState::kDegraded, core::HealthState::kCvFallback, core::HealthState::kLost}) {
     EXPECT_EQ(fromMsg(toMsg(state)), state);
     EXPECT_STREQ(stateName(toMsg(state)), core::toString(state));
   }

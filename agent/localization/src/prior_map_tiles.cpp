@@ -4,8 +4,10 @@
 namespace duloc::localization {
 
 std::int32_t tileTag(const map_tiles::TileId& id) {
-  const auto ux = static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(id.ix)));
-  const auto uy = static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(id.iy)));
+  const auto ux =
+      static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(id.ix)));
+  const auto uy =
+      static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(id.iy)));
   return static_cast<std::int32_t>((ux << 16) | uy);
 }
 
@@ -39,7 +41,8 @@ std::vector<Eigen::Vector3f> tilePoints(const map_tiles::Tile& tile) {
   return points;
 }
 
-std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior, core::MapOccupancy* occupancy) {
+std::size_t loadAllTiles(const map_tiles::TileStore& store, core::PriorMap& prior,
+                         core::MapOccupancy* occupancy) {
   for (const map_tiles::ManifestEntry& entry : store.manifest().tiles) {
     const map_tiles::Tile tile = store.readTile(entry.id);
     prior.setTile(tileTag(entry.id), priorPlanes(tile));

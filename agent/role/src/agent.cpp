@@ -12,24 +12,24 @@
 #include <utility>
 
 #include "agent_step.hpp"
-#include "duloc/localization/localization_run.hpp"
 #include "duloc/agent/agent_outputs.hpp"
 #include "duloc/agent/prior_map_feed.hpp"
-#include "duloc/localization/fusing_sensor_source.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/angles.hpp"
 #include "duloc/config/apply_calibration.hpp"
-#include "duloc/wire/fleet_enums.hpp"
-#include "duloc/wire/vehicle_publisher.hpp"
-#include "duloc/wire/map_participant.hpp"
-#include "duloc/wire/domain.hpp"
-#include "duloc/wire/map_topics.hpp"
+#include "duloc/localization/fusing_sensor_source.hpp"
+#include "duloc/localization/localization_run.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/sim/nominal_calibration.hpp"
 #include "duloc/sim/sim_sensor_source.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
+#include "duloc/wire/domain.hpp"
+#include "duloc/wire/fleet_enums.hpp"
+#include "duloc/wire/map_participant.hpp"
+#include "duloc/wire/map_topics.hpp"
+#include "duloc/wire/vehicle_publisher.hpp"
 
 namespace duloc::agent {
 
@@ -78,7 +78,8 @@ std::unique_ptr<tile_client::TileTransport> makeTransport(
 }
 
 /// estimator.yaml's settings, then the vehicle's calibration, then the command line's mode.
-core::EstimatorParams estimatorParams(const AgentConfig& config, const VehicleCalibration& calibration) {
+core::EstimatorParams estimatorParams(const AgentConfig& config,
+                                      const VehicleCalibration& calibration) {
   core::EstimatorParams params = config.estimator;
   duloc::config::applyCalibration(params, calibration);
   params.mode = config.mode;
@@ -143,8 +144,8 @@ struct Agent::Session {
   wire::VehiclePublisher publisher;
   core::PriorMap prior;
   std::shared_ptr<sim::FleetSimulation> simulation;
-  std::unique_ptr<SensorSource> raw_source;   ///< the bag or the simulator
-  std::unique_ptr<SensorSource> source;       ///< raw_source with the heads fused
+  std::unique_ptr<SensorSource> raw_source;  ///< the bag or the simulator
+  std::unique_ptr<SensorSource> source;      ///< raw_source with the heads fused
   /// What the user knows about the vehicle the source's frames come from (set with the source).
   VehicleCalibration calibration;
 };
@@ -193,9 +194,10 @@ bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vecto
     if (holdsStartTile(tiles, missing, p_map)) {
       // A busy server (a whole fleet starting at once) must not keep a vehicle from localizing:
       // the tile under it is there, the others keep being requested and join the prior map.
-      logger_.warn("{}: {} of the tiles around the start pose not loaded within {:.1f} s; starting "
-                   "with the tile under the vehicle, the rest join as they arrive",
-                   config_.vehicle_id, missing.size(), config_.start_timeout_s);
+      logger_.warn(
+          "{}: {} of the tiles around the start pose not loaded within {:.1f} s; starting "
+          "with the tile under the vehicle, the rest join as they arrive",
+          config_.vehicle_id, missing.size(), config_.start_timeout_s);
       return true;
     }
     throw std::runtime_error(
@@ -206,7 +208,8 @@ bool Agent::waitForStartTiles(tile_client::TileClient& tiles, const Eigen::Vecto
   return false;
 }
 
-bool Agent::holdsStartTile(const tile_client::TileClient& tiles, const std::vector<std::string>& missing,
+bool Agent::holdsStartTile(const tile_client::TileClient& tiles,
+                           const std::vector<std::string>& missing,
                            const Eigen::Vector3d& p_map) const {
   const auto catalog = tiles.catalog();
   if (!catalog || !(catalog->tile_size_m > 0.0)) return false;
@@ -218,18 +221,23 @@ bool Agent::holdsStartTile(const tile_client::TileClient& tiles, const std::vect
 
 const bag::BagSensorSource* Agent::openSource(Session& s) const {
   if (config_.source.kind == SourceSpec::Kind::kSim) {
-    s.simulation = std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
-    s.calibration = config_.calibration ? *config_.calibration
-                                        : sim::nominalCalibration(s.simulation->nominalRig(), config_.vehicle_id);
-    if (!config_.calibration) logger_.info("{}: the simulator's nominal calibration", config_.vehicle_id);
-    s.raw_source = std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
+    s.simulation =
+        std::make_shared<sim::FleetSimulation>(config_.source.sim, sim::VehicleRig{}, logger_);
+    s.calibration = config_.calibration
+                        ? *config_.calibration
+                        : sim::nominalCalibration(s.simulation->nominalRig(), config_.vehicle_id);
+    if (!config_.calibration)
+      logger_.info("{}: the simulator's nominal calibration", config_.vehicle_id);
+    s.raw_source =
+        std::make_unique<sim::SimSensorSource>(s.simulation, config_.source.vehicle_index);
     s.source = std::make_unique<localization::FusingSensorSource>(*s.raw_source, s.calibration);
     return nullptr;
   }
   s.calibration = *config_.calibration;
   bag::BagSensorSourceOptions source_options;
   source_options.calibration = s.calibration;  // its head topics, frames and mounts
-  auto source = std::make_unique<bag::BagSensorSource>(config_.source.bag_dir, source_options, logger_);
+  auto source =
+      std::make_unique<bag::BagSensorSource>(config_.source.bag_dir, source_options, logger_);
   const bag::BagSensorSource* bag = source.get();
   s.raw_source = std::move(source);
   s.source = std::make_unique<localization::FusingSensorSource>(*s.raw_source, bag->calibration());

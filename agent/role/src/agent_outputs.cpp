@@ -5,7 +5,8 @@
 
 namespace duloc::agent {
 
-void writeOutputs(const AgentConfig& config, const RunEnd& end, const RunEndSink& on_end, const Logger& logger) {
+void writeOutputs(const AgentConfig& config, const RunEnd& end, const RunEndSink& on_end,
+                  const Logger& logger) {
   const auto& summary = end.run.summary();
   if (!config.out.empty()) {
     if (summary.poses.empty()) {

@@ -6,7 +6,8 @@
 namespace duloc::agent {
 namespace {
 
-constexpr double kTileUpdateTravel = 2.0;  ///< [m] travel before the tile client hears the new position
+constexpr double kTileUpdateTravel =
+    2.0;  ///< [m] travel before the tile client hears the new position
 
 std::uint64_t badInput(const core::InputCounters& c, const localization::RunSummary& summary) {
   return c.imu_non_finite + c.imu_duplicate + c.imu_out_of_order + summary.empty_sweeps;

@@ -4,15 +4,14 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 
-#include "duloc/localization/localization_run.hpp"
 #include "duloc/agent/paced_source.hpp"
 #include "duloc/agent/prior_map_feed.hpp"
 #include "duloc/agent/vehicle_reporter.hpp"
 #include "duloc/bag/bag_sensor_source.hpp"
 #include "duloc/common/logger.hpp"
+#include "duloc/localization/localization_run.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 
 namespace duloc::agent {
@@ -43,8 +42,8 @@ class AgentStep {
   std::size_t reports_done_ = 0;
   core::HealthState last_state_;
   bool tiles_told_ = false;
-  Eigen::Vector3d tiles_told_at_ = Eigen::Vector3d::Zero();  ///< [m] position last given to the tile client
-
+  Eigen::Vector3d tiles_told_at_ =
+      Eigen::Vector3d::Zero();  ///< [m] position last given to the tile client
 };
 
 }  // namespace duloc::agent

@@ -125,7 +125,8 @@ std::vector<msg::TileChangeEvidence> tileEvidence(
     tile.unexplained(tile.unexplained() + unexplained);
     msg::CellChangeEvidence sub;
     const auto local = [per_edge](double v, double origin, double edge) {
-      return static_cast<std::uint16_t>(std::clamp<long>(static_cast<long>(std::floor((v - origin) / edge)), 0, per_edge - 1));
+      return static_cast<std::uint16_t>(
+          std::clamp<long>(static_cast<long>(std::floor((v - origin) / edge)), 0, per_edge - 1));
     };
     sub.ix(local(x, id.ix * tile_size_m, cell_m));
     sub.iy(local(y, id.iy * tile_size_m, cell_m));

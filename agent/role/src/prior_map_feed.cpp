@@ -33,7 +33,8 @@ int PriorMapFeed::sync() {
     if (!tile || !tile->tile) continue;  // evicted meanwhile, or kept undecoded
     const std::int32_t tag = localization::tileTag(map_tiles::parseTileName(info.name));
     prior_.setTile(tag, localization::priorPlanes(*tile->tile));
-    occupancy_.setTile(tile->tile->header.id.ix, tile->tile->header.id.iy, localization::tilePoints(*tile->tile));
+    occupancy_.setTile(tile->tile->header.id.ix, tile->tile->header.id.iy,
+                       localization::tilePoints(*tile->tile));
     logger_.info("prior map: tile {} v{} ({} planes, from {}){}", info.name, tile->version,
                  tile->tile->planes.size(), tile->source,
                  it == loaded_.end() ? "" : " replaces v" + std::to_string(it->second));

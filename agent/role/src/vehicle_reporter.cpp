@@ -10,8 +10,10 @@ namespace duloc::agent {
 namespace {
 
 /// The 6x6 (position, rotation) pose covariance in the wire order: the reported position block
-/// (the filter's plus what it leaves out, core::reportedPositionCovariance) and the filter's rotation.
-Eigen::Matrix<double, 6, 6> poseCovariance(const core::ErrorMatrix& P, const Eigen::Matrix3d& position) {
+/// (the filter's plus what it leaves out, core::reportedPositionCovariance) and the filter's
+/// rotation.
+Eigen::Matrix<double, 6, 6> poseCovariance(const core::ErrorMatrix& P,
+                                           const Eigen::Matrix3d& position) {
   constexpr int kP = core::ErrorIndex::kPosition;
   constexpr int kR = core::ErrorIndex::kRotation;
   Eigen::Matrix<double, 6, 6> C;
@@ -23,7 +25,8 @@ Eigen::Matrix<double, 6, 6> poseCovariance(const core::ErrorMatrix& P, const Eig
 }
 
 /// The evidence grid is the estimator's, whatever the reporter's params say.
-HealthAccumulatorParams accumulatorParams(const ReporterParams& params, const core::Estimator& estimator) {
+HealthAccumulatorParams accumulatorParams(const ReporterParams& params,
+                                          const core::Estimator& estimator) {
   HealthAccumulatorParams p = params.accumulator;
   p.evidence_cell_m = estimator.params().evidence_cell;
   return p;
@@ -36,7 +39,8 @@ VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estim
     : params_(params),
       estimator_(estimator),
       sink_(std::move(sink)),
-      accumulator_(params.vehicle_id, wire::toMsg(params.mode), accumulatorParams(params, estimator)),
+      accumulator_(params.vehicle_id, wire::toMsg(params.mode),
+                   accumulatorParams(params, estimator)),
       monitor_(params.monitor, estimator, prior, params.mode) {}
 
 bool VehicleReporter::silenced(StampNs now) {

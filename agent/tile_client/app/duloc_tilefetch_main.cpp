@@ -18,11 +18,11 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/statistics.hpp"
-#include "duloc/wire/dds_qos.hpp"
 #include "duloc/map_tiles/sha256.hpp"
 #include "duloc/tile_client/dds_tile_transport.hpp"
 #include "duloc/tile_client/dir_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/domain.hpp"
 
 namespace {

@@ -179,9 +179,8 @@ struct DdsTileTransport::Impl {
 
 DdsTileTransport::DdsTileTransport(const wire::MapParticipantConfig& participant,
                                    std::string client_id, const Logger& logger)
-    : impl_(
-          std::make_unique<Impl>(std::make_shared<wire::MapParticipant>(participant, logger),
-                                 std::move(client_id), logger)) {}
+    : impl_(std::make_unique<Impl>(std::make_shared<wire::MapParticipant>(participant, logger),
+                                   std::move(client_id), logger)) {}
 
 DdsTileTransport::DdsTileTransport(std::shared_ptr<wire::MapParticipant> participant,
                                    std::string client_id, const Logger& logger)

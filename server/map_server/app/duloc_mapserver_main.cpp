@@ -13,9 +13,9 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/stop_signals.hpp"
-#include "duloc/wire/dds_qos.hpp"
 #include "duloc/map_service/map_server.hpp"
 #include "duloc/map_tiles/store_tile_source.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/domain.hpp"
 
 int main(int argc, char** argv) {

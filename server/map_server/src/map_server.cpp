@@ -2,8 +2,8 @@
 // with synchronous writes, while run() watches the store and republishes the manifest.
 #include "duloc/map_service/map_server.hpp"
 
-#include <fastdds/rtps/common/WriteParams.h>
 #include <duloc/wire/gen/map_service.h>
+#include <fastdds/rtps/common/WriteParams.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/map_service/request_check.hpp"
 #include "duloc/map_service/tile_bytes_cache.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
 #include "request_intake.hpp"
 
 namespace duloc::map_service {

@@ -30,7 +30,8 @@ std::string malformedReason(const msg::TileRequest& request) {
   return idProblem(request.map_id(), "map_id", true);
 }
 
-RequestVerdict checkRequest(const msg::TileRequest& request, const map_tiles::TileCatalog& catalog) {
+RequestVerdict checkRequest(const msg::TileRequest& request,
+                            const map_tiles::TileCatalog& catalog) {
   RequestVerdict verdict;
   if (!request.map_id().empty() && request.map_id() != catalog.map_id) {
     verdict.status = msg::TILE_BAD_REQUEST;

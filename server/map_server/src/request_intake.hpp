@@ -3,8 +3,8 @@
 // client participants the reply writer has matched, since a reply written before that is lost.
 #pragma once
 
-#include <fastdds/rtps/common/SampleIdentity.h>
 #include <duloc/wire/gen/map_service.h>
+#include <fastdds/rtps/common/SampleIdentity.h>
 
 #include <atomic>
 #include <chrono>

@@ -13,7 +13,8 @@ map_tiles::TileBytes TileBytesCache::get(const std::string& name, std::uint64_t 
   return it->second->bytes;
 }
 
-void TileBytesCache::put(const std::string& name, std::uint64_t version, map_tiles::TileBytes bytes) {
+void TileBytesCache::put(const std::string& name, std::uint64_t version,
+                         map_tiles::TileBytes bytes) {
   if (!bytes) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (const auto it = index_.find(name); it != index_.end()) {

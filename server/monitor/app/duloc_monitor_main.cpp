@@ -11,9 +11,9 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/stop_signals.hpp"
-#include "duloc/wire/dds_qos.hpp"
 #include "duloc/monitor/dashboard_server.hpp"
 #include "duloc/monitor/fleet_monitor.hpp"
+#include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/domain.hpp"
 
 namespace {

@@ -222,9 +222,10 @@ bool FleetModel::Impl::holdOffline(StampNs now_ns) {
   if (gap > fromSeconds(params.offline.stall_gap_s)) {
     offline_hold_until_ns = now_ns + fromSeconds(params.offline.after_s);
     ++counters.stalls;
-    logger.warn("the monitor did not run for {:.2f} s (tick gap; limit {:.2f} s): no OFFLINE is raised "
-                "for {:.1f} s while the queued samples arrive",
-                toSeconds(gap), params.offline.stall_gap_s, params.offline.after_s);
+    logger.warn(
+        "the monitor did not run for {:.2f} s (tick gap; limit {:.2f} s): no OFFLINE is raised "
+        "for {:.1f} s while the queued samples arrive",
+        toSeconds(gap), params.offline.stall_gap_s, params.offline.after_s);
   }
   return now_ns < offline_hold_until_ns;
 }

@@ -19,7 +19,8 @@ void validate(const MapStaleParams& p) {
     throw std::invalid_argument("map_stale.min_stale_ratio: in [0, 1]");
   }
   if (p.min_vehicles < 1) throw std::invalid_argument("map_stale.min_vehicles: at least 1");
-  if (p.one_vehicle_reports < 1) throw std::invalid_argument("map_stale.one_vehicle_reports: at least 1");
+  if (p.one_vehicle_reports < 1)
+    throw std::invalid_argument("map_stale.one_vehicle_reports: at least 1");
   if (p.clear_reports < 1) throw std::invalid_argument("map_stale.clear_reports: at least 1");
   detail::requireNonNegative(p.one_vehicle_span_s, "map_stale.one_vehicle_span_s");
   detail::requireNonNegative(p.window_s, "map_stale.window_s");
@@ -48,7 +49,8 @@ void TileStaleRule::forget(StampNs now_ns) {
 }
 
 bool TileStaleRule::enough(const std::deque<CellReport>& reports) const {
-  std::map<std::string, std::pair<int, std::pair<StampNs, StampNs>>> stale;  // vehicle -> (n, first, last)
+  std::map<std::string, std::pair<int, std::pair<StampNs, StampNs>>>
+      stale;  // vehicle -> (n, first, last)
   for (const auto& r : reports) {
     if (!r.stale) continue;
     const auto it = stale.try_emplace(r.vehicle_id, 0, std::make_pair(r.at_ns, r.at_ns)).first;
@@ -76,7 +78,8 @@ auto TileStaleRule::count(const std::string& vehicle_id, const TileEvidence& e, 
   for (const CellEvidence& c : cellsOf(e)) {
     if (c.unexplained > c.points || c.points < params_.cell_min_points) continue;
     const double share = static_cast<double>(c.unexplained) / static_cast<double>(c.points);
-    const bool stale = c.unexplained >= params_.cell_min_unexplained && share >= params_.share_raise;
+    const bool stale =
+        c.unexplained >= params_.cell_min_unexplained && share >= params_.share_raise;
     auto& reports = cells_[{c.ix, c.iy}];
     reports.push_back({vehicle_id, now_ns, share, stale});
     tally_.max_share = std::max(tally_.max_share, share);
@@ -143,9 +146,11 @@ RuleOutcome TileStaleRule::onEvidence(const std::string& vehicle_id, const TileE
     out.event = LatchEvent::kRaised;
     out.value = staleShare();
     out.message = fmt::format(
-        "{:.0f} % of a {:g} m sub-cell's points unexplained by the prior map, from {} vehicle(s) in "
+        "{:.0f} % of a {:g} m sub-cell's points unexplained by the prior map, from {} vehicle(s) "
+        "in "
         "{} of its {} report(s)",
-        100.0 * out.value, e.cells.empty() ? 0.0 : e.cell_m, vehicles.size(), stale, raising->size());
+        100.0 * out.value, e.cells.empty() ? 0.0 : e.cell_m, vehicles.size(), stale,
+        raising->size());
   }
   return out;
 }

@@ -9,7 +9,8 @@ namespace duloc::monitor {
 
 void validate(const OfflineParams& params) {
   detail::requireNonNegative(params.after_s, "offline.after_s");
-  if (!(params.stall_gap_s > 0.0)) throw std::invalid_argument("offline.stall_gap_s: must be > 0 s");
+  if (!(params.stall_gap_s > 0.0))
+    throw std::invalid_argument("offline.stall_gap_s: must be > 0 s");
 }
 
 bool OfflineRule::online(StampNs now_ns) const {

@@ -1,16 +1,14 @@
 // duloc-sim as a user runs it: output layout, bag contents, world.json, determinism, clear errors.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "duloc/bag/bag_reader.hpp"
 #include "duloc/common/run_command.hpp"
@@ -52,10 +50,12 @@ std::map<std::string, std::uint64_t> countTopics(const fs::path& bag) {
 
 TEST_F(DulocSimCli, DriveWritesOneBagPerVehicleAndTheWorld) {
   std::string output;
-  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "2", "--vehicles", "2", "--duration", "3", "--changed", "0.25",
-                 "--dynamic", "2", "--imu-dropout", "1:0.5", "--out", dir_.string(), "--stats",
-                 (dir_ / "stats.json").string()},
-                &output), 0) << output;
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "2", "--vehicles", "2", "--duration", "3",
+                 "--changed", "0.25", "--dynamic", "2", "--imu-dropout", "1:0.5", "--out",
+                 dir_.string(), "--stats", (dir_ / "stats.json").string()},
+                &output),
+            0)
+      << output;
   for (const char* vehicle : {"IGV01", "IGV02"}) {
     const fs::path bag = dir_ / vehicle;
     ASSERT_TRUE(fs::exists(bag / "metadata.yaml")) << vehicle;
@@ -86,10 +86,12 @@ TEST_F(DulocSimCli, DriveWritesOneBagPerVehicleAndTheWorld) {
 }
 
 TEST_F(DulocSimCli, SameSeedSameGroundTruthAndWorld) {
-  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress", "--out",
-                 (dir_ / "a").string()}), 0);
-  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress", "--out",
-                 (dir_ / "b").string()}), 0);
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress",
+                 "--out", (dir_ / "a").string()}),
+            0);
+  ASSERT_EQ(run({"drive", "--world", "yard", "--seed", "9", "--duration", "2", "--no-compress",
+                 "--out", (dir_ / "b").string()}),
+            0);
   auto read = [](const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream text;
@@ -108,8 +110,9 @@ TEST_F(DulocSimCli, SameSeedSameGroundTruthAndWorld) {
 }
 
 TEST_F(DulocSimCli, SurveyKeepsFewerSweeps) {
-  ASSERT_EQ(run({"survey", "--world", "yard", "--seed", "2", "--duration", "4", "--sweep-rate", "2", "--out",
-                 dir_.string()}), 0);
+  ASSERT_EQ(run({"survey", "--world", "yard", "--seed", "2", "--duration", "4", "--sweep-rate", "2",
+                 "--out", dir_.string()}),
+            0);
   const auto counts = countTopics(dir_ / "survey");
   EXPECT_EQ(counts.at("/lidar/front_left/points"), 8u);
   EXPECT_EQ(counts.at("/lidar/rear_right/points"), 8u);
@@ -119,13 +122,16 @@ TEST_F(DulocSimCli, SurveyKeepsFewerSweeps) {
 
 TEST_F(DulocSimCli, BadInputGetsAClearError) {
   std::string output;
-  EXPECT_NE(run({"drive", "--world", "yard", "--changed", "1.5", "--out", dir_.string()}, &output), 0);
+  EXPECT_NE(run({"drive", "--world", "yard", "--changed", "1.5", "--out", dir_.string()}, &output),
+            0);
   EXPECT_NE(output.find("changed"), std::string::npos) << output;
   EXPECT_NE(run({"drive", "--world", "moon", "--out", dir_.string()}, &output), 0);
-  EXPECT_NE(run({"drive", "--world", "yard", "--imu-dropout", "5", "--out", dir_.string()}, &output), 0);
+  EXPECT_NE(
+      run({"drive", "--world", "yard", "--imu-dropout", "5", "--out", dir_.string()}, &output), 0);
   EXPECT_NE(output.find("START:DURATION"), std::string::npos) << output;
   ASSERT_EQ(run({"drive", "--world", "yard", "--duration", "0.5", "--out", dir_.string()}), 0);
-  EXPECT_NE(run({"drive", "--world", "yard", "--duration", "0.5", "--out", dir_.string()}, &output), 0);
+  EXPECT_NE(run({"drive", "--world", "yard", "--duration", "0.5", "--out", dir_.string()}, &output),
+            0);
   EXPECT_NE(output.find("exists"), std::string::npos) << output;
   EXPECT_EQ(run({"--help"}, &output), 0);
   EXPECT_NE(output.find("survey"), std::string::npos);

@@ -32,8 +32,10 @@ struct Collected {
 
 Collected runAll(FleetSimulation& sim) {
   const int n = sim.vehicleCount();
-  Collected c{std::vector<std::size_t>(static_cast<std::size_t>(n)), std::vector<std::size_t>(static_cast<std::size_t>(n)),
-              std::vector<std::size_t>(static_cast<std::size_t>(n)), std::vector<std::set<std::uint32_t>>(static_cast<std::size_t>(n)),
+  Collected c{std::vector<std::size_t>(static_cast<std::size_t>(n)),
+              std::vector<std::size_t>(static_cast<std::size_t>(n)),
+              std::vector<std::size_t>(static_cast<std::size_t>(n)),
+              std::vector<std::set<std::uint32_t>>(static_cast<std::size_t>(n)),
               {}};
   std::vector<int> all;
   for (int v = 0; v < n; ++v) all.push_back(v);
@@ -50,7 +52,8 @@ Collected runAll(FleetSimulation& sim) {
         const LidarSweep& sweep = periods[v].head_sweeps[h];
         points += sweep.points.size();
         EXPECT_EQ(sweep.object_ids.size(), sweep.points.size());
-        EXPECT_GT(periods[v].head_arrival[h], sweep.stamp) << "a sweep arrives after its first point";
+        EXPECT_GT(periods[v].head_arrival[h], sweep.stamp)
+            << "a sweep arrives after its first point";
         c.seen_ids[v].insert(sweep.object_ids.begin(), sweep.object_ids.end());
       }
       c.points.push_back(points);
@@ -83,8 +86,8 @@ TEST(FleetSimulation, FaultsRemoveSamplesAndSweeps) {
   config.faults.dead_lidar_head = 1;
   FleetSimulation sim(config, VehicleRig{});
   const Collected c = runAll(sim);
-  EXPECT_NEAR(static_cast<double>(c.imu[0]), 500.0, 1.0);  // 100 samples lost in [2, 3) s
-  EXPECT_EQ(c.sweeps[0], 55u);                            // 5 sweeps lost in [4, 4.5) s
+  EXPECT_NEAR(static_cast<double>(c.imu[0]), 500.0, 1.0);         // 100 samples lost in [2, 3) s
+  EXPECT_EQ(c.sweeps[0], 55u);                                    // 5 sweeps lost in [4, 4.5) s
   for (std::size_t points : c.points) EXPECT_LT(points, 30000u);  // one head only
 }
 
@@ -96,7 +99,7 @@ TEST(FleetSimulation, VehicleFaultsHitOnlyTheirVehicle) {
   const Collected c = runAll(sim);
   EXPECT_NEAR(static_cast<double>(c.imu[0]), 600.0, 1.0);
   EXPECT_NEAR(static_cast<double>(c.imu[1]), 400.0, 1.0);  // 200 samples lost in [1, 3) s
-  EXPECT_EQ(c.sweeps[0], 50u);                            // 10 sweeps lost in [3, 4) s
+  EXPECT_EQ(c.sweeps[0], 50u);                             // 10 sweeps lost in [3, 4) s
   EXPECT_EQ(c.sweeps[1], 60u);
 }
 
@@ -106,8 +109,8 @@ TEST(VehicleFault, ParsesAndRejectsClearly) {
   EXPECT_FALSE(fault.imu);
   EXPECT_DOUBLE_EQ(fault.window.start_s, 12.5);
   EXPECT_DOUBLE_EQ(fault.window.duration_s, 3.0);
-  for (const char* bad : {"IGV7:imu-dropout:1:2", "IGV00:imu-dropout:1:2", "IGV01:gps-dropout:1:2", "IGV01:imu-dropout:1",
-                          "IGV01:imu-dropout:-1:2", "imu-dropout:1:2"}) {
+  for (const char* bad : {"IGV7:imu-dropout:1:2", "IGV00:imu-dropout:1:2", "IGV01:gps-dropout:1:2",
+                          "IGV01:imu-dropout:1", "IGV01:imu-dropout:-1:2", "imu-dropout:1:2"}) {
     EXPECT_THROW(parseVehicleFault(bad), std::invalid_argument) << bad;
   }
   SimConfig config = yardDrive();
@@ -124,7 +127,8 @@ TEST(FleetSimulation, VehiclesSeeMovingThingsButNotThemselves) {
   const Collected c = runAll(sim);
   std::size_t moving_seen = 0;
   for (std::size_t v = 0; v < c.seen_ids.size(); ++v) {
-    EXPECT_EQ(c.seen_ids[v].count(setup.fleet_object_ids[v]), 0u) << "vehicle " << v << " saw its own body";
+    EXPECT_EQ(c.seen_ids[v].count(setup.fleet_object_ids[v]), 0u)
+        << "vehicle " << v << " saw its own body";
     for (std::uint32_t id : c.seen_ids[v]) moving_seen += moving.count(id);
   }
   EXPECT_GT(moving_seen, 0u) << "no vehicle saw any traffic or fleet vehicle";
@@ -154,7 +158,8 @@ TEST(FleetSimulation, SameSeedSameData) {
   EXPECT_EQ(pa[0].imu.back().linear_acceleration, pb[0].imu.back().linear_acceleration);
   config.day_seed = 999;
   FleetSimulation c(config, VehicleRig{});
-  EXPECT_NE(c.simulatePeriod({0})[0].imu.back().linear_acceleration, pa[0].imu.back().linear_acceleration);
+  EXPECT_NE(c.simulatePeriod({0})[0].imu.back().linear_acceleration,
+            pa[0].imu.back().linear_acceleration);
 }
 
 }  // namespace

@@ -112,9 +112,11 @@ TEST(RealismClocks, HeadStampsCarryTheirClockOffsetAndDrift) {
         ++compared;
       }
       ASSERT_EQ(a[v].imu.size(), b[v].imu.size());
-      for (std::size_t k = 0; k < a[v].imu.size(); ++k) {  // jitter moves the stamp, not the reading
+      for (std::size_t k = 0; k < a[v].imu.size();
+           ++k) {  // jitter moves the stamp, not the reading
         EXPECT_EQ(a[v].imu[k].angular_velocity, b[v].imu[k].angular_velocity);
-        EXPECT_LT(std::abs(toSeconds(b[v].imu[k].stamp - a[v].imu[k].stamp)), 6.0 * clocks.imu_jitter_sigma_s);
+        EXPECT_LT(std::abs(toSeconds(b[v].imu[k].stamp - a[v].imu[k].stamp)),
+                  6.0 * clocks.imu_jitter_sigma_s);
       }
     }
     ideal.advance();
@@ -136,7 +138,8 @@ TEST(RealismCalibration, NominalAndTrueRigs) {
   FleetSimulation ideal(smallDrive(RealismSources::ideal()), VehicleRig{});
   const GroundTruthOdom truth = sim.simulatePeriod({0}).front().ground_truth.back();
   const GroundTruthOdom nominal = ideal.simulatePeriod({0}).front().ground_truth.back();
-  const Eigen::Isometry3d expected = nominal.pose.transform() * drawing.T_lidar_imu.inverse() * sim.trueRig(0).T_lidar_imu;
+  const Eigen::Isometry3d expected =
+      nominal.pose.transform() * drawing.T_lidar_imu.inverse() * sim.trueRig(0).T_lidar_imu;
   EXPECT_LT((truth.pose.transform().translation() - expected.translation()).norm(), 1e-9);
   EXPECT_TRUE(truth.pose.transform().linear().isApprox(expected.linear(), 1e-9));
 }

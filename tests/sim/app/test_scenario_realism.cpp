@@ -2,7 +2,6 @@
 // scenario is the ideal one; the vehicle source moves only the fleet's bodies, the port source
 // only the world, the survey source only adds the survey day's traffic.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,7 +16,8 @@ namespace {
 
 std::string worldText(const ScenarioSetup& setup) {
   const std::string path = (std::filesystem::temp_directory_path() /
-                            ("duloc_scenario_realism_" + std::to_string(::getpid()) + ".json")).string();
+                            ("duloc_scenario_realism_" + std::to_string(::getpid()) + ".json"))
+                               .string();
   writeWorldJson(setup.world, setup.changes ? &*setup.changes : nullptr, path);
   std::ifstream in(path);
   std::stringstream text;
@@ -30,8 +30,10 @@ double maxPoseDifference(const ScenarioSetup& a, const ScenarioSetup& b) {
   double worst = 0.0;
   for (std::size_t v = 0; v < a.fleet_trajectories.size(); ++v) {
     for (double t = 0.0; t <= a.duration_s; t += 0.05) {
-      worst = std::max(worst, (a.fleet_trajectories[v].poseAt(t).matrix() - b.fleet_trajectories[v].poseAt(t).matrix())
-                                  .cwiseAbs().maxCoeff());
+      worst = std::max(worst, (a.fleet_trajectories[v].poseAt(t).matrix() -
+                               b.fleet_trajectories[v].poseAt(t).matrix())
+                                  .cwiseAbs()
+                                  .maxCoeff());
     }
   }
   return worst;
@@ -43,7 +45,8 @@ SimConfig driveConfig(const RealismSources& realism) {
   config.duration_s = 40.0;
   config.changed_fraction = 0.2;
   config.realism = realism;
-  config.out_dir = std::filesystem::temp_directory_path().string();  // validated, never written here
+  config.out_dir =
+      std::filesystem::temp_directory_path().string();  // validated, never written here
   return config;
 }
 
@@ -51,7 +54,8 @@ TEST(ScenarioRealism, OtherSourcesLeaveTheIdealScenario) {
   // Every source but vehicle, port and survey on: those act on sensors, not on world and motion.
   RealismSources others = RealismSources::real();
   others.vehicle = others.port = others.survey = false;
-  const ScenarioSetup ideal = buildScenario(driveConfig(RealismSources::ideal()), VehicleRig{}, Logger{});
+  const ScenarioSetup ideal =
+      buildScenario(driveConfig(RealismSources::ideal()), VehicleRig{}, Logger{});
   const ScenarioSetup rest = buildScenario(driveConfig(others), VehicleRig{}, Logger{});
   EXPECT_EQ(worldText(ideal), worldText(rest));
   EXPECT_EQ(maxPoseDifference(ideal, rest), 0.0);
@@ -63,7 +67,8 @@ TEST(ScenarioRealism, VehicleMovesTheBodiesAndPortAgesTheWorld) {
   vehicle.vehicle = true;
   RealismSources port = RealismSources::ideal();
   port.port = true;
-  const ScenarioSetup ideal = buildScenario(driveConfig(RealismSources::ideal()), VehicleRig{}, Logger{});
+  const ScenarioSetup ideal =
+      buildScenario(driveConfig(RealismSources::ideal()), VehicleRig{}, Logger{});
   const ScenarioSetup moved = buildScenario(driveConfig(vehicle), VehicleRig{}, Logger{});
   const ScenarioSetup aged = buildScenario(driveConfig(port), VehicleRig{}, Logger{});
   EXPECT_EQ(worldText(ideal), worldText(moved));

@@ -24,7 +24,8 @@ TEST(SimSensorSource, DeliversFramesInArrivalOrder) {
   std::size_t sweeps = 0;
   StampNs last_imu = 0;
   while (auto frame = source.next()) {
-    EXPECT_FALSE(std::holds_alternative<GroundTruthOdom>(*frame)) << "ground truth leaked to the agent";
+    EXPECT_FALSE(std::holds_alternative<GroundTruthOdom>(*frame))
+        << "ground truth leaked to the agent";
     if (const auto* sample = std::get_if<ImuSample>(&*frame)) {
       EXPECT_GT(sample->stamp, last_imu);
       last_imu = sample->stamp;
@@ -34,7 +35,8 @@ TEST(SimSensorSource, DeliversFramesInArrivalOrder) {
       // one period), in that head's own frame.
       EXPECT_GE(last_imu, sweep->stamp + 90'000'000);
       EXPECT_FALSE(sweep->points.empty());
-      EXPECT_TRUE(sweep->frame_id == "lidar_front_left" || sweep->frame_id == "lidar_rear_right") << sweep->frame_id;
+      EXPECT_TRUE(sweep->frame_id == "lidar_front_left" || sweep->frame_id == "lidar_rear_right")
+          << sweep->frame_id;
       ++sweeps;
     }
   }
@@ -49,9 +51,11 @@ TEST(SimSensorSource, GroundTruthOnlyWhenAsked) {
   config.out_dir = "unused";
   SimSensorSource source(std::make_shared<FleetSimulation>(config, VehicleRig{}), 0, true);
   std::size_t ground_truth = 0;
-  while (auto frame = source.next()) ground_truth += std::holds_alternative<GroundTruthOdom>(*frame) ? 1 : 0;
+  while (auto frame = source.next())
+    ground_truth += std::holds_alternative<GroundTruthOdom>(*frame) ? 1 : 0;
   EXPECT_EQ(ground_truth, 25u);
-  EXPECT_THROW(SimSensorSource(std::make_shared<FleetSimulation>(config, VehicleRig{}), 3), std::out_of_range);
+  EXPECT_THROW(SimSensorSource(std::make_shared<FleetSimulation>(config, VehicleRig{}), 3),
+               std::out_of_range);
 }
 
 }  // namespace

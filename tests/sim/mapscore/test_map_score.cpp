@@ -42,7 +42,8 @@ std::vector<SurfaceSample> sampleSurfaces(const World& world, std::uint64_t seed
       for (int k = 0; k < 4; ++k) {
         const double a = unit(random) * 0.5 * shape.size.x();
         const double b = unit(random) * 0.5 * shape.size.y();
-        const Eigen::Vector3d p = shape.centre + Eigen::Vector3d(c * a - s * b, s * a + c * b, 0.5 * shape.size.z());
+        const Eigen::Vector3d p =
+            shape.centre + Eigen::Vector3d(c * a - s * b, s * a + c * b, 0.5 * shape.size.z());
         const SurfaceSample sample{p, Eigen::Vector3d::UnitZ()};
         if (unambiguous(world, sample)) samples.push_back(sample);
       }
@@ -53,7 +54,8 @@ std::vector<SurfaceSample> sampleSurfaces(const World& world, std::uint64_t seed
   for (int k = 0; k < 5000; ++k) {
     const double px = x(random);
     const double py = y(random);
-    const SurfaceSample sample{Eigen::Vector3d(px, py, world.terrain.height(px, py)), world.terrain.normal(px, py)};
+    const SurfaceSample sample{Eigen::Vector3d(px, py, world.terrain.height(px, py)),
+                               world.terrain.normal(px, py)};
     if (unambiguous(world, sample)) samples.push_back(sample);
   }
   return samples;
@@ -75,7 +77,8 @@ TEST(MapScore, PointsFiveCentimetresOffTheSurfaceScoreFiveCentimetres) {
   const World world = generateWorld(WorldPreset::kYard, 3);
   const SurfaceDistance surfaces(world);
   std::vector<Eigen::Vector3d> points;
-  for (const SurfaceSample& sample : sampleSurfaces(world, 2)) points.push_back(sample.p + 0.05 * sample.normal);
+  for (const SurfaceSample& sample : sampleSurfaces(world, 2))
+    points.push_back(sample.p + 0.05 * sample.normal);
   const MapScore score = scoreMap(points, surfaces);
   EXPECT_NEAR(score.p50_m, 0.05, 1e-5);
   EXPECT_NEAR(score.p99_m, 0.05, 1e-5);
@@ -85,14 +88,19 @@ TEST(MapScore, PointsFiveCentimetresOffTheSurfaceScoreFiveCentimetres) {
 }
 
 TEST(MapScore, DistanceToABoxAndACylinderFromInsideAndOutside) {
-  const Shape box = boxShape(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(4.0, 2.0, 2.0), 0.5 * M_PI);
-  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(0.0, 2.3, 1.0)), 0.3, 1e-12);  // yawed: long side on y
-  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(0.0, 0.0, 1.2)), 0.8, 1e-12);  // inside, nearest face x
-  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(1.3, 2.4, 1.0)), 0.5, 1e-12);  // corner edge 3-4-5
+  const Shape box =
+      boxShape(Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(4.0, 2.0, 2.0), 0.5 * M_PI);
+  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(0.0, 2.3, 1.0)), 0.3,
+              1e-12);  // yawed: long side on y
+  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(0.0, 0.0, 1.2)), 0.8,
+              1e-12);  // inside, nearest face x
+  EXPECT_NEAR(shapeSurfaceDistance(box, Eigen::Vector3d(1.3, 2.4, 1.0)), 0.5,
+              1e-12);  // corner edge 3-4-5
   const Shape post = cylinderShape(Eigen::Vector3d(5.0, 0.0, 4.0), 0.4, 8.0);
   EXPECT_NEAR(shapeSurfaceDistance(post, Eigen::Vector3d(5.5, 0.0, 4.0)), 0.3, 1e-12);
   EXPECT_NEAR(shapeSurfaceDistance(post, Eigen::Vector3d(5.0, 0.0, 8.25)), 0.25, 1e-12);
-  EXPECT_THROW(scoreMap({}, SurfaceDistance(generateWorld(WorldPreset::kYard, 3))), std::invalid_argument);
+  EXPECT_THROW(scoreMap({}, SurfaceDistance(generateWorld(WorldPreset::kYard, 3))),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ struct Scene {
 const VehicleTrajectory& sharedTrajectory() {
   static const VehicleTrajectory trajectory = [] {
     const Scene scene;
-    return planVehicleTrajectory(scene.graph, scene.terrain, scene.rig, MotionLimits{}, 600.0, 1, 10);
+    return planVehicleTrajectory(scene.graph, scene.terrain, scene.rig, MotionLimits{}, 600.0, 1,
+                                 10);
   }();
   return trajectory;
 }
@@ -50,8 +51,8 @@ void BM_Plan600s(benchmark::State& state) {
   const Scene scene;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        planVehicleTrajectory(scene.graph, scene.terrain, scene.rig, MotionLimits{}, 600.0, seed++, 10));
+    benchmark::DoNotOptimize(planVehicleTrajectory(scene.graph, scene.terrain, scene.rig,
+                                                   MotionLimits{}, 600.0, seed++, 10));
   }
 }
 BENCHMARK(BM_Plan600s)->Unit(benchmark::kMillisecond);
@@ -67,7 +68,8 @@ BENCHMARK(BM_Imu600s)->Unit(benchmark::kMillisecond);
 
 void BM_Traffic10Actors600s(benchmark::State& state) {
   const Scene scene;
-  for (auto _ : state) benchmark::DoNotOptimize(planTraffic(scene.graph, scene.terrain, 10, 600.0, 3));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(planTraffic(scene.graph, scene.terrain, 10, 600.0, 3));
 }
 BENCHMARK(BM_Traffic10Actors600s)->Unit(benchmark::kMillisecond);
 

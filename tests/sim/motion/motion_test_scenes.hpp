@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <limits>
 
@@ -58,7 +57,8 @@ inline Terrain flatTerrain() {
 /// The default port ground: grade and undulations of a few centimetres.
 inline Terrain portTerrain(std::uint64_t seed = 7) { return Terrain(TerrainParams{}, seed); }
 
-inline double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+inline double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (p - (a + t * ab)).norm();

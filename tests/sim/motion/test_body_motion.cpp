@@ -16,14 +16,16 @@ constexpr double kRate = 100.0;  // [Hz]
 
 /// Heading +x, starting at x0 with speed v0, longitudinal acceleration a_long after t_step and
 /// lateral acceleration a_lat (along +y) after t_step, for `duration` seconds.
-TrajectoryChannels straightDrive(double x0, double v0, double a_long, double a_lat, double t_step, double duration) {
+TrajectoryChannels straightDrive(double x0, double v0, double a_long, double a_lat, double t_step,
+                                 double duration) {
   TrajectoryChannels samples(static_cast<std::size_t>(std::lround(duration * kRate)) + 1);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const double t = static_cast<double>(i) / kRate;
     const double tau = std::max(0.0, t - t_step);
     const double ax = t >= t_step ? a_long : 0.0;
     const double ay = t >= t_step ? a_lat : 0.0;
-    samples[i][VehicleTrajectory::kX] = {x0 + v0 * t + 0.5 * a_long * tau * tau, v0 + a_long * tau, ax};
+    samples[i][VehicleTrajectory::kX] = {x0 + v0 * t + 0.5 * a_long * tau * tau, v0 + a_long * tau,
+                                         ax};
     samples[i][VehicleTrajectory::kY] = {0.5 * a_lat * tau * tau, a_lat * tau, ay};
   }
   return samples;
@@ -82,15 +84,18 @@ TEST(BodyMotion, RailCrossingGivesFrontThenRearImpulseAtTheAxleDelay) {
   const double rear_t = (20.0 + 0.5 * wheel_base) / speed;
   const auto [front_when, front_a] = peak(0.0, 0.5 * (front_t + rear_t));
   const auto [rear_when, rear_a] = peak(0.5 * (front_t + rear_t), 10.0);
-  std::printf("rail at %.1f m/s: impulses at %.2f s and %.2f s (%.2f, %.2f m/s^2), delay %.2f s\n", speed,
-              front_when, rear_when, front_a, rear_a, rear_when - front_when);
+  std::printf("rail at %.1f m/s: impulses at %.2f s and %.2f s (%.2f, %.2f m/s^2), delay %.2f s\n",
+              speed, front_when, rear_when, front_a, rear_a, rear_when - front_when);
   EXPECT_NEAR(front_when, front_t, 0.1);
   EXPECT_NEAR(rear_when, rear_t, 0.1);
   EXPECT_NEAR(rear_when - front_when, wheel_base / speed, 0.05);
   EXPECT_GT(front_a, 0.5);
   EXPECT_NEAR(rear_a, front_a, 0.05 * front_a);
   // The front wheel lifts the nose (pitch < 0), the rear wheel the tail (pitch > 0).
-  const auto pitchAt = [&](double t) { return samples[static_cast<std::size_t>(std::lround(t * kRate))][VehicleTrajectory::kPitch].value; };
+  const auto pitchAt = [&](double t) {
+    return samples[static_cast<std::size_t>(std::lround(t * kRate))][VehicleTrajectory::kPitch]
+        .value;
+  };
   EXPECT_LT(pitchAt(front_t + 0.05), 0.0);
   EXPECT_GT(pitchAt(rear_t + 0.05), 0.0);
   // Quiet before the first and long after the last crossing.
@@ -132,10 +137,13 @@ TEST(BodyMotion, PavementRmsAndCorrelationLengthMatch) {
 
 TEST(BodyMotion, GradientIsTheDerivativeOfTheHeight) {
   const RoadSurface road({RoadRail{{0.0, 5.0}, {100.0, 5.0}}}, PavementParams{});
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(3.0, 4.9), Eigen::Vector2d(50.0, 5.2), Eigen::Vector2d(7.0, 11.0)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(3.0, 4.9), Eigen::Vector2d(50.0, 5.2), Eigen::Vector2d(7.0, 11.0)}) {
     const double e = 1e-6;
-    const Eigen::Vector2d numeric((road.height(p + Eigen::Vector2d(e, 0)) - road.height(p - Eigen::Vector2d(e, 0))) / (2 * e),
-                                  (road.height(p + Eigen::Vector2d(0, e)) - road.height(p - Eigen::Vector2d(0, e))) / (2 * e));
+    const Eigen::Vector2d numeric(
+        (road.height(p + Eigen::Vector2d(e, 0)) - road.height(p - Eigen::Vector2d(e, 0))) / (2 * e),
+        (road.height(p + Eigen::Vector2d(0, e)) - road.height(p - Eigen::Vector2d(0, e))) /
+            (2 * e));
     EXPECT_LT((numeric - road.gradient(p)).norm(), 1e-6);
   }
 }
@@ -146,11 +154,14 @@ TEST(BodyMotion, OffLeavesThePlannedTrajectoryAsItWas) {
   RouteParams off;
   off.body_motion.enabled = false;
   off.body_motion.road = RoadSurface({RoadRail{{-10.0, 30.0}, {250.0, 30.0}}}, PavementParams{});
-  const VehicleTrajectory a = planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3);
-  const VehicleTrajectory b = planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3, off);
+  const VehicleTrajectory a =
+      planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3);
+  const VehicleTrajectory b =
+      planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3, off);
   RouteParams on = off;
   on.body_motion.enabled = true;
-  const VehicleTrajectory c = planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3, on);
+  const VehicleTrajectory c =
+      planVehicleTrajectory(graph, terrain, VehicleRig{}, MotionLimits{}, 60.0, 5, 3, on);
   double max_on = 0.0;
   for (double t = 0.0; t <= 60.0; t += 0.05) {
     EXPECT_EQ(a.poseAt(t).matrix(), b.poseAt(t).matrix()) << t;

@@ -29,7 +29,8 @@ Eigen::Vector2d integrateHeading(double heading0, double k0, double c, double le
 TEST(Path, ClothoidMatchesFineIntegration) {
   Path path(Eigen::Vector2d(3.0, -2.0), 0.4);
   path.appendClothoid(17.0, 0.01, 0.004);
-  const Eigen::Vector2d expected = Eigen::Vector2d(3.0, -2.0) + integrateHeading(0.4, 0.01, 0.004, 17.0);
+  const Eigen::Vector2d expected =
+      Eigen::Vector2d(3.0, -2.0) + integrateHeading(0.4, 0.01, 0.004, 17.0);
   EXPECT_LT((path.end().position - expected).norm(), 1e-7);
   EXPECT_NEAR(path.end().heading, 0.4 + 0.01 * 17.0 + 0.5 * 0.004 * 17.0 * 17.0, 1e-12);
   EXPECT_NEAR(path.end().curvature, 0.01 + 0.004 * 17.0, 1e-12);
@@ -75,14 +76,17 @@ TEST_P(CornerTest, TurnsExactlyAndRespectsCurvatureLimits) {
   }
   EXPECT_LE(max_curvature, 1.0 / radius + 1e-12);
   EXPECT_LE(max_rate, rate + 1e-12);
-  // The curve starts on the incoming line and ends on the outgoing line, tangent_length from the node.
+  // The curve starts on the incoming line and ends on the outgoing line, tangent_length from the
+  // node.
   const Eigen::Vector2d node(corner.tangent_length, 0.0);
-  const Eigen::Vector2d expected_end = node + corner.tangent_length * Eigen::Vector2d(std::cos(turn), std::sin(turn));
+  const Eigen::Vector2d expected_end =
+      node + corner.tangent_length * Eigen::Vector2d(std::cos(turn), std::sin(turn));
   EXPECT_LT((path.end().position - expected_end).norm(), 1e-7);
   EXPECT_GT(corner.lane_offset, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Turns, CornerTest, ::testing::Values(0.05, -0.3, M_PI / 4.0, M_PI / 2.0, -M_PI / 2.0, 2.0));
+INSTANTIATE_TEST_SUITE_P(Turns, CornerTest,
+                         ::testing::Values(0.05, -0.3, M_PI / 4.0, M_PI / 2.0, -M_PI / 2.0, 2.0));
 
 TEST(Corner, RightAngleOffsetMatchesArcGeometry) {
   // Without transitions a quarter arc of radius R lies R (1 - sin 45 deg) from the lanes at its

@@ -17,7 +17,8 @@ struct Scene {
   VehicleRig rig;
   VehicleTrajectory traj;
   Scene() {
-    rig.T_lidar_imu.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    rig.T_lidar_imu.linear() =
+        Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     traj = planVehicleTrajectory(graph, terrain, rig, MotionLimits{}, 60.0, 2, 5);
   }
 };
@@ -39,7 +40,8 @@ TEST(GroundTruth, FiftyHertzImuPosesAndVelocities) {
     const GroundTruthOdom before = groundTruthAt(scene.traj, scene.rig.T_lidar_imu, kT0, t - h);
     const GroundTruthOdom after = groundTruthAt(scene.traj, scene.rig.T_lidar_imu, kT0, t + h);
     const Eigen::Matrix3d R = gt[i].pose.orientation.toRotationMatrix();
-    const Eigen::Vector3d v_num = R.transpose() * (after.pose.position - before.pose.position) / (2 * h);
+    const Eigen::Vector3d v_num =
+        R.transpose() * (after.pose.position - before.pose.position) / (2 * h);
     EXPECT_LT((gt[i].v_imu - v_num).norm(), 1e-6) << t;
     const Eigen::AngleAxisd turn(before.pose.orientation.toRotationMatrix().transpose() *
                                  after.pose.orientation.toRotationMatrix());
@@ -56,7 +58,8 @@ TEST(InitialPose, PerturbationMatchesItsCovariance) {
   const int trials = 2000;
   Eigen::Matrix<double, 6, 1> sum_sq = Eigen::Matrix<double, 6, 1>::Zero();
   for (int seed = 0; seed < trials; ++seed) {
-    const InitialPose pose = makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise, static_cast<std::uint64_t>(seed));
+    const InitialPose pose = makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise,
+                                             static_cast<std::uint64_t>(seed));
     EXPECT_EQ(pose.pose.stamp, kT0);
     const Eigen::Isometry3d T = pose.pose.transform();
     const Eigen::AngleAxisd d(T.rotation() * truth.rotation().transpose());  // error about map axes
@@ -65,9 +68,11 @@ TEST(InitialPose, PerturbationMatchesItsCovariance) {
     sum_sq += e.cwiseProduct(e);
     if (seed == 0) {
       const Eigen::Matrix<double, 6, 1> sigma =
-          (Eigen::Matrix<double, 6, 1>() << noise.sigma_x, noise.sigma_y, noise.sigma_z, noise.sigma_roll,
-           noise.sigma_pitch, noise.sigma_yaw).finished();
-      EXPECT_TRUE(pose.covariance.isApprox(Eigen::Matrix<double, 6, 6>(sigma.cwiseProduct(sigma).asDiagonal())));
+          (Eigen::Matrix<double, 6, 1>() << noise.sigma_x, noise.sigma_y, noise.sigma_z,
+           noise.sigma_roll, noise.sigma_pitch, noise.sigma_yaw)
+              .finished();
+      EXPECT_TRUE(pose.covariance.isApprox(
+          Eigen::Matrix<double, 6, 6>(sigma.cwiseProduct(sigma).asDiagonal())));
     }
   }
   const Eigen::Matrix<double, 6, 1> measured = (sum_sq / trials).cwiseSqrt();
@@ -78,8 +83,12 @@ TEST(InitialPose, PerturbationMatchesItsCovariance) {
   EXPECT_NEAR(measured(4), noise.sigma_pitch, 0.1 * noise.sigma_pitch);
   EXPECT_NEAR(measured(5), noise.sigma_yaw, 0.1 * noise.sigma_yaw);
   // Deterministic for a seed.
-  EXPECT_TRUE(makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise, 4).pose.transform().isApprox(
-      makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise, 4).pose.transform(), 0.0));
+  EXPECT_TRUE(
+      makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise, 4)
+          .pose.transform()
+          .isApprox(
+              makeInitialPose(scene.traj, scene.rig.T_lidar_imu, kT0, noise, 4).pose.transform(),
+              0.0));
 }
 
 }  // namespace

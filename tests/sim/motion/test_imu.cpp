@@ -30,12 +30,13 @@ ImuNoise silentNoise() {
 VehicleTrajectory restingTrajectory(const Terrain& terrain, double duration) {
   RouteParams route;
   route.initial_rest_s = duration + 10.0;
-  return planVehicleTrajectory(gridGraph(3, 3, 60.0), terrain, VehicleRig{}, MotionLimits{}, duration, 1, 4, route);
+  return planVehicleTrajectory(gridGraph(3, 3, 60.0), terrain, VehicleRig{}, MotionLimits{},
+                               duration, 1, 4, route);
 }
 
 VehicleTrajectory drivingTrajectory(double duration) {
-  return planVehicleTrajectory(gridGraph(4, 4, 60.0), testing::portTerrain(), VehicleRig{}, MotionLimits{},
-                               duration, 5, 0);
+  return planVehicleTrajectory(gridGraph(4, 4, 60.0), testing::portTerrain(), VehicleRig{},
+                               MotionLimits{}, duration, 5, 0);
 }
 
 double stddev(const std::vector<double>& x) {
@@ -88,7 +89,8 @@ TEST(ImuSimulator, GravityAtRestOnFlatGround) {
   for (const ImuSample& s : samples) {
     EXPECT_NEAR(s.linear_acceleration.norm(), kG, 5.0 * sigma);
     EXPECT_GT(s.linear_acceleration.z(), kG - 5.0 * sigma);  // along +z of the imu
-    EXPECT_LT(s.angular_velocity.norm(), 5.0 * rig.imu.gyro_noise_density * std::sqrt(rig.imu.rate_hz) * std::sqrt(3.0));
+    EXPECT_LT(s.angular_velocity.norm(),
+              5.0 * rig.imu.gyro_noise_density * std::sqrt(rig.imu.rate_hz) * std::sqrt(3.0));
     mean += s.linear_acceleration;
   }
   mean /= static_cast<double>(samples.size());
@@ -102,9 +104,11 @@ TEST(ImuSimulator, TiltedMountSeesGravityInItsOwnAxes) {
   const VehicleTrajectory traj = restingTrajectory(testing::flatTerrain(), 2.0);
   VehicleRig rig;
   rig.imu = silentNoise();
-  rig.T_lidar_imu.linear() = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  rig.T_lidar_imu.linear() =
+      Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   ImuSimulator sim(traj, rig, ImuSimulatorParams{}, 3, kT0);
-  // imu z points along lidar -y, imu y along lidar +z: gravity's reaction reads along +y of the imu.
+  // imu z points along lidar -y, imu y along lidar +z: gravity's reaction reads along +y of the
+  // imu.
   for (const ImuSample& s : sim.generateAll()) {
     EXPECT_LT((s.linear_acceleration - Eigen::Vector3d(0.0, kG, 0.0)).norm(), 1e-9);
   }
@@ -143,8 +147,10 @@ TEST(ImuSimulator, BiasRandomWalkMatchesConfiguredRate) {
   std::vector<double> gyro_steps, accel_steps;
   for (std::size_t i = 1; i < samples.size(); ++i) {
     for (int axis = 0; axis < 3; ++axis) {
-      gyro_steps.push_back(samples[i].angular_velocity[axis] - samples[i - 1].angular_velocity[axis]);
-      accel_steps.push_back(samples[i].linear_acceleration[axis] - samples[i - 1].linear_acceleration[axis]);
+      gyro_steps.push_back(samples[i].angular_velocity[axis] -
+                           samples[i - 1].angular_velocity[axis]);
+      accel_steps.push_back(samples[i].linear_acceleration[axis] -
+                            samples[i - 1].linear_acceleration[axis]);
     }
   }
   EXPECT_NEAR(stddev(gyro_steps), rig.imu.gyro_bias_random_walk * std::sqrt(dt),
@@ -193,8 +199,10 @@ TEST(ImuSimulator, DropoutRemovesExactlyItsSamples) {
   const VehicleTrajectory traj = drivingTrajectory(20.0);
   ImuSimulatorParams faulty;
   faulty.faults.dropouts = {{3.0, 0.5}, {12.345, 1.0}};
-  const std::vector<ImuSample> clean = ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 4, kT0).generateAll();
-  const std::vector<ImuSample> lossy = ImuSimulator(traj, VehicleRig{}, faulty, 4, kT0).generateAll();
+  const std::vector<ImuSample> clean =
+      ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 4, kT0).generateAll();
+  const std::vector<ImuSample> lossy =
+      ImuSimulator(traj, VehicleRig{}, faulty, 4, kT0).generateAll();
   const auto dropped = [](StampNs stamp) {
     const double t = toSeconds(stamp - kT0);
     return (t >= 3.0 - 1e-9 && t < 3.5 - 1e-9) || (t >= 12.345 && t < 13.345);
@@ -215,14 +223,17 @@ TEST(ImuSimulator, JitterHasTheConfiguredSpreadAndReorders) {
   const VehicleTrajectory traj = drivingTrajectory(60.0);
   ImuSimulatorParams params;
   params.faults.stamp_jitter_sigma_s = 0.005;
-  const std::vector<ImuSample> clean = ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 6, kT0).generateAll();
-  const std::vector<ImuSample> jittered = ImuSimulator(traj, VehicleRig{}, params, 6, kT0).generateAll();
+  const std::vector<ImuSample> clean =
+      ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 6, kT0).generateAll();
+  const std::vector<ImuSample> jittered =
+      ImuSimulator(traj, VehicleRig{}, params, 6, kT0).generateAll();
   ASSERT_EQ(clean.size(), jittered.size());
   std::vector<double> errors;
   int backwards = 0;
   for (std::size_t i = 0; i < clean.size(); ++i) {
     errors.push_back(toSeconds(jittered[i].stamp - clean[i].stamp));
-    EXPECT_EQ(jittered[i].linear_acceleration, clean[i].linear_acceleration) << "only the stamp moves";
+    EXPECT_EQ(jittered[i].linear_acceleration, clean[i].linear_acceleration)
+        << "only the stamp moves";
     if (i > 0 && jittered[i].stamp <= jittered[i - 1].stamp) ++backwards;
   }
   EXPECT_NEAR(stddev(errors), 0.005, 0.0005);
@@ -230,7 +241,8 @@ TEST(ImuSimulator, JitterHasTheConfiguredSpreadAndReorders) {
 
   // A coarse driver clock turns jitter into duplicate stamps.
   params.faults.stamp_resolution_ns = 10'000'000;
-  const std::vector<ImuSample> coarse = ImuSimulator(traj, VehicleRig{}, params, 6, kT0).generateAll();
+  const std::vector<ImuSample> coarse =
+      ImuSimulator(traj, VehicleRig{}, params, 6, kT0).generateAll();
   int duplicates = 0;
   for (std::size_t i = 0; i < coarse.size(); ++i) {
     EXPECT_EQ(coarse[i].stamp % 10'000'000, 0);
@@ -241,9 +253,12 @@ TEST(ImuSimulator, JitterHasTheConfiguredSpreadAndReorders) {
 
 TEST(ImuSimulator, DeterministicForASeed) {
   const VehicleTrajectory traj = drivingTrajectory(10.0);
-  const std::vector<ImuSample> a = ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 12, kT0).generateAll();
-  const std::vector<ImuSample> b = ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 12, kT0).generateAll();
-  const std::vector<ImuSample> c = ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 13, kT0).generateAll();
+  const std::vector<ImuSample> a =
+      ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 12, kT0).generateAll();
+  const std::vector<ImuSample> b =
+      ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 12, kT0).generateAll();
+  const std::vector<ImuSample> c =
+      ImuSimulator(traj, VehicleRig{}, ImuSimulatorParams{}, 13, kT0).generateAll();
   ASSERT_EQ(a.size(), b.size());
   int differing = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {

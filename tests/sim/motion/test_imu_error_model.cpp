@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 #include <random>
-#include <cmath>
 #include <vector>
 
 #include "duloc/sim/motion/imu_error_model.hpp"
@@ -62,9 +62,11 @@ TEST(ImuErrorModel, AllanDeviationAtOneSecondIsTheWhiteNoise) {
     }
     // ADEV(tau) = N / sqrt(tau) for white noise of density N; 1800 s gives ~2 % scatter at 1 s.
     EXPECT_NEAR(allanDeviation(cumulative(gyro, dt), dt, 100), rig.imu.gyro_noise_density,
-                0.08 * rig.imu.gyro_noise_density) << axis;
+                0.08 * rig.imu.gyro_noise_density)
+        << axis;
     EXPECT_NEAR(allanDeviation(cumulative(accel, dt), dt, 100), rig.imu.accel_noise_density,
-                0.08 * rig.imu.accel_noise_density) << axis;
+                0.08 * rig.imu.accel_noise_density)
+        << axis;
   }
 }
 
@@ -83,7 +85,8 @@ TEST(ImuErrorModel, BiasInstabilityPlateauIsTheDatasheetFigure) {
     Eigen::Vector3d w = Eigen::Vector3d::Zero();
     Eigen::Vector3d f = Eigen::Vector3d::Zero();
     process.apply(w, f, 0.0);
-    for (int a = 0; a < 3; ++a) rate[a].push_back(w(a) + datasheet.gyro_noise_density / std::sqrt(dt) * normal(rng));
+    for (int a = 0; a < 3; ++a)
+      rate[a].push_back(w(a) + datasheet.gyro_noise_density / std::sqrt(dt) * normal(rng));
   }
   const double b = model.gyro.bias_instability;
   std::array<std::vector<double>, 3> theta;
@@ -122,10 +125,12 @@ TEST(ImuErrorModel, DrawnScaleMisalignmentAndTurnOnBiasHaveTheirSigma) {
     accel_on += e.accel.turn_on_bias.squaredNorm();
   }
   // 9000 (scale, biases) or 18000 (misalignment) draws: sigma within ~1 %; 5 % tolerance.
-  EXPECT_NEAR(std::sqrt(scale / (3.0 * kImus)), model.gyro.scale_sigma, 0.05 * model.gyro.scale_sigma);
+  EXPECT_NEAR(std::sqrt(scale / (3.0 * kImus)), model.gyro.scale_sigma,
+              0.05 * model.gyro.scale_sigma);
   EXPECT_NEAR(std::sqrt(misalignment / (6.0 * kImus)), model.gyro.misalignment_sigma,
               0.05 * model.gyro.misalignment_sigma);
-  EXPECT_NEAR(std::sqrt(gyro_on / (3.0 * kImus)), model.gyro.turn_on_bias_sigma, 0.05 * model.gyro.turn_on_bias_sigma);
+  EXPECT_NEAR(std::sqrt(gyro_on / (3.0 * kImus)), model.gyro.turn_on_bias_sigma,
+              0.05 * model.gyro.turn_on_bias_sigma);
   EXPECT_NEAR(std::sqrt(accel_on / (3.0 * kImus)), model.accel.turn_on_bias_sigma,
               0.05 * model.accel.turn_on_bias_sigma);
 }

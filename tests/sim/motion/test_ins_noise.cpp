@@ -29,7 +29,8 @@ ErrorSeries errors(const Trajectory& truth, const Trajectory& noisy) {
   ErrorSeries out;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     out.position.push_back(noisy.poses()[i].position - truth.poses()[i].position);
-    const Eigen::AngleAxisd d(noisy.poses()[i].orientation * truth.poses()[i].orientation.inverse());
+    const Eigen::AngleAxisd d(noisy.poses()[i].orientation *
+                              truth.poses()[i].orientation.inverse());
     out.angle.push_back(d.angle() * d.axis());
   }
   return out;
@@ -54,7 +55,8 @@ TEST(InsNoise, HasTheStatedSigmaAndZeroMeanPerAxis) {
     // An hour is ~700 correlation times: the sample sigma is good to about 10 %.
     EXPECT_NEAR(std::sqrt(sum_sq / n), 0.015, 0.3 * 0.015) << "axis " << axis;
     EXPECT_NEAR(sum / n, 0.0, 0.3 * 0.015) << "axis " << axis;
-    EXPECT_NEAR(std::sqrt(angle_sq / n), params.angle_sigma_rad, 0.3 * params.angle_sigma_rad) << "axis " << axis;
+    EXPECT_NEAR(std::sqrt(angle_sq / n), params.angle_sigma_rad, 0.3 * params.angle_sigma_rad)
+        << "axis " << axis;
     EXPECT_NEAR(angle_sum / n, 0.0, 0.3 * params.angle_sigma_rad) << "axis " << axis;
   }
 }

@@ -25,7 +25,8 @@ TEST(Route, FollowsLanesWithoutUTurns) {
     EXPECT_EQ(route.nodes.front(), 6);
     for (std::size_t i = 0; i + 1 < route.nodes.size(); ++i) {
       const auto next = graph.neighbours(route.nodes[i]);
-      EXPECT_NE(std::find(next.begin(), next.end(), route.nodes[i + 1]), next.end()) << "not a lane";
+      EXPECT_NE(std::find(next.begin(), next.end(), route.nodes[i + 1]), next.end())
+          << "not a lane";
       if (i + 2 < route.nodes.size()) {
         EXPECT_NE(route.nodes[i], route.nodes[i + 2]) << "U-turn";
       }
@@ -59,7 +60,8 @@ TEST(Route, EndsAtTheLastNodeAndStopsLieOnThePath) {
 }
 
 TEST(Route, NarrowLanesForbidTurnsAndEndInADeadEnd) {
-  // Lanes 4 m wide cannot take a 12 m radius corner; the only way on from a corner of an L is a turn.
+  // Lanes 4 m wide cannot take a 12 m radius corner; the only way on from a corner of an L is a
+  // turn.
   LaneGraph graph;
   graph.lane_width = 4.0;
   graph.nodes = {{0.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}};
@@ -91,7 +93,8 @@ TEST(Route, ShortLanesTakeSharperTransitionsAndNeverTrapTheDrive) {
   const RouteParams params;
   bool used_sharper = false;
   for (int start = 0; start < static_cast<int>(graph.nodes.size()); ++start) {
-    const Route route = planRoute(graph, limits, params, 3000.0, static_cast<std::uint64_t>(start) + 40, start);
+    const Route route =
+        planRoute(graph, limits, params, 3000.0, static_cast<std::uint64_t>(start) + 40, start);
     EXPECT_FALSE(route.dead_end) << "start " << start;
     EXPECT_GE(route.path.length(), 3000.0);
     for (const PathPiece& piece : route.path.pieces()) {
@@ -149,11 +152,14 @@ TEST(StartNodes, DistinctSeparatedAndNotExcluded) {
   for (int s : starts) EXPECT_EQ(std::find(excluded.begin(), excluded.end(), s), excluded.end());
   for (std::size_t i = 0; i < all.size(); ++i) {
     for (std::size_t j = i + 1; j < all.size(); ++j) {
-      const double d = (graph.nodes[static_cast<std::size_t>(all[i])] - graph.nodes[static_cast<std::size_t>(all[j])]).norm();
+      const double d = (graph.nodes[static_cast<std::size_t>(all[i])] -
+                        graph.nodes[static_cast<std::size_t>(all[j])])
+                           .norm();
       EXPECT_GE(d, 50.0) << all[i] << " and " << all[j];
     }
   }
-  EXPECT_NE(chooseStartNodes(graph, 10, 5, excluded, 50.0), chooseStartNodes(graph, 10, 6, excluded, 50.0));
+  EXPECT_NE(chooseStartNodes(graph, 10, 5, excluded, 50.0),
+            chooseStartNodes(graph, 10, 6, excluded, 50.0));
   EXPECT_EQ(chooseStartNodes(graph, 10, 5, excluded, 50.0), starts);
 }
 
@@ -173,7 +179,8 @@ namespace {
 std::size_t lanesDriven(const Route& route) {
   std::set<std::pair<int, int>> driven;
   for (std::size_t i = 0; i + 1 < route.nodes.size(); ++i) {
-    driven.insert({std::min(route.nodes[i], route.nodes[i + 1]), std::max(route.nodes[i], route.nodes[i + 1])});
+    driven.insert({std::min(route.nodes[i], route.nodes[i + 1]),
+                   std::max(route.nodes[i], route.nodes[i + 1])});
   }
   return driven.size();
 }
@@ -185,16 +192,20 @@ TEST(Route, CoveringDriveReachesEveryLaneSoonerThanARandomWalk) {
   covering.cover_lanes = true;
   double total_lane_length = 0.0;
   for (const auto& [a, b] : graph.edges) {
-    total_lane_length += (graph.nodes[static_cast<std::size_t>(a)] - graph.nodes[static_cast<std::size_t>(b)]).norm();
+    total_lane_length +=
+        (graph.nodes[static_cast<std::size_t>(a)] - graph.nodes[static_cast<std::size_t>(b)])
+            .norm();
   }
   std::size_t random_total = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     // Twice the lane length is ample for a walk that prefers new lanes on a grid.
     const Route cover = planRoute(graph, limits, covering, 2.0 * total_lane_length, seed, 0);
     EXPECT_EQ(lanesDriven(cover), graph.edges.size()) << "seed " << seed;
-    random_total += lanesDriven(planRoute(graph, limits, RouteParams{}, 2.0 * total_lane_length, seed, 0));
+    random_total +=
+        lanesDriven(planRoute(graph, limits, RouteParams{}, 2.0 * total_lane_length, seed, 0));
   }
-  EXPECT_LT(random_total, 5 * graph.edges.size()) << "a random walk covered as much: the test shows nothing";
+  EXPECT_LT(random_total, 5 * graph.edges.size())
+      << "a random walk covered as much: the test shows nothing";
 }
 
 }  // namespace

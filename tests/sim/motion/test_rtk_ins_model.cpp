@@ -18,7 +18,8 @@ StampedPose poseAt(double t_s) {
 }
 
 /// Errors of `model` sampled every dt_s for duration_s at a fixed structure distance.
-std::vector<Eigen::Vector3d> positionErrors(RtkIns& model, double duration_s, double dt_s, double distance_m) {
+std::vector<Eigen::Vector3d> positionErrors(RtkIns& model, double duration_s, double dt_s,
+                                            double distance_m) {
   std::vector<Eigen::Vector3d> errors;
   for (double t = 0.0; t < duration_s; t += dt_s) {
     const StampedPose truth = poseAt(t);
@@ -88,9 +89,12 @@ TEST(RtkIns, DoublesThePositionErrorAtAStructureAndIsSeeded) {
   RtkIns halfway(params);
   for (double t = 0.0; t < 600.0; t += 0.02) {
     const StampedPose truth = poseAt(t);
-    const Eigen::Vector3d e_open = open_sky.measure(truth, 25.0).position - truth.position - open_sky.datumOffset();
-    const Eigen::Vector3d e_stack = at_stack.measure(truth, 0.0).position - truth.position - at_stack.datumOffset();
-    const Eigen::Vector3d e_half = halfway.measure(truth, 5.0).position - truth.position - halfway.datumOffset();
+    const Eigen::Vector3d e_open =
+        open_sky.measure(truth, 25.0).position - truth.position - open_sky.datumOffset();
+    const Eigen::Vector3d e_stack =
+        at_stack.measure(truth, 0.0).position - truth.position - at_stack.datumOffset();
+    const Eigen::Vector3d e_half =
+        halfway.measure(truth, 5.0).position - truth.position - halfway.datumOffset();
     ASSERT_LT((e_stack - 2.0 * e_open).norm(), 1e-12);
     ASSERT_LT((e_half - 1.5 * e_open).norm(), 1e-12);
   }

@@ -25,7 +25,8 @@ TEST(SensorClocks, DrawnOffsetsAndDriftsHaveTheirSigma) {
     }
   }
   const double n = 2.0 * kVehicles;
-  EXPECT_NEAR(std::sqrt(offset / n), tolerance.head_offset_sigma_s, 0.04 * tolerance.head_offset_sigma_s);
+  EXPECT_NEAR(std::sqrt(offset / n), tolerance.head_offset_sigma_s,
+              0.04 * tolerance.head_offset_sigma_s);
   EXPECT_NEAR(std::sqrt(drift / n), tolerance.head_drift_sigma, 0.04 * tolerance.head_drift_sigma);
   EXPECT_NEAR(offset_mean / n, 0.0, 4.0 * tolerance.head_offset_sigma_s / std::sqrt(n));
 }

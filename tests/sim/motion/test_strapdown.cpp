@@ -27,7 +27,8 @@ struct NavState {
 
 // One step between two samples: trapezoidal rate with coning term, trapezoidal acceleration,
 // position exact for acceleration linear in time.
-NavState step(const NavState& x, const ImuSample& s0, const ImuSample& s1, double dt, const Eigen::Vector3d& g) {
+NavState step(const NavState& x, const ImuSample& s0, const ImuSample& s1, double dt,
+              const Eigen::Vector3d& g) {
   NavState y;
   const Eigen::Vector3d dtheta = 0.5 * (s0.angular_velocity + s1.angular_velocity) * dt +
                                  s0.angular_velocity.cross(s1.angular_velocity) * dt * dt / 12.0;
@@ -47,8 +48,8 @@ struct StrapdownError {
 
 /// Integrates the noiseless IMU over [start, start + window] from the true state at start and
 /// returns the largest deviation from the ground truth.
-StrapdownError integrateAgainstTruth(const VehicleTrajectory& traj, const VehicleRig& rig, double start_s,
-                                     double window) {
+StrapdownError integrateAgainstTruth(const VehicleTrajectory& traj, const VehicleRig& rig,
+                                     double start_s, double window) {
   const StampNs t0 = 0;
   ImuSimulator sim(traj, rig, ImuSimulatorParams{}, 1, t0);
   sim.generateUntil(start_s - 1e-6);
@@ -64,10 +65,13 @@ StrapdownError integrateAgainstTruth(const VehicleTrajectory& traj, const Vehicl
   StrapdownError error;
   for (std::size_t i = 1; i < samples.size(); ++i) {
     x = step(x, samples[i - 1], samples[i], dt, standardGravity());
-    const GroundTruthOdom truth = groundTruthAt(traj, rig.T_lidar_imu, t0, toSeconds(samples[i].stamp));
+    const GroundTruthOdom truth =
+        groundTruthAt(traj, rig.T_lidar_imu, t0, toSeconds(samples[i].stamp));
     error.position_m = std::max(error.position_m, (x.p - truth.pose.position).norm());
-    error.angle_deg = std::max(error.angle_deg,
-                               radToDeg(Eigen::AngleAxisd(truth.pose.orientation.toRotationMatrix().transpose() * x.R).angle()));
+    error.angle_deg = std::max(
+        error.angle_deg,
+        radToDeg(Eigen::AngleAxisd(truth.pose.orientation.toRotationMatrix().transpose() * x.R)
+                     .angle()));
     error.max_speed = std::max(error.max_speed, truth.v_imu.norm());
   }
   return error;
@@ -76,9 +80,9 @@ StrapdownError integrateAgainstTruth(const VehicleTrajectory& traj, const Vehicl
 VehicleRig noiselessRig() {
   VehicleRig rig;
   // A mount with a lever arm and a rotation, so both enter the check.
-  rig.T_lidar_imu.linear() =
-      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
+  rig.T_lidar_imu.linear() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()))
+                                 .toRotationMatrix();
   rig.imu.gyro_noise_density = rig.imu.accel_noise_density = 0.0;
   rig.imu.gyro_bias_random_walk = rig.imu.accel_bias_random_walk = 0.0;
   rig.imu.gyro_initial_bias_sigma = rig.imu.accel_initial_bias_sigma = 0.0;
@@ -90,7 +94,8 @@ TEST(Strapdown, NoiselessImuReproducesGroundTruth) {
   const Terrain terrain = testing::portTerrain(3);
   const VehicleRig rig = noiselessRig();
   const double duration = 200.0;
-  const VehicleTrajectory traj = planVehicleTrajectory(graph, terrain, rig, MotionLimits{}, duration, 17, 6);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(graph, terrain, rig, MotionLimits{}, duration, 17, 6);
 
   // The 20 s window with the largest heading change, so it holds turns and speed changes.
   const double window = 20.0;
@@ -106,9 +111,10 @@ TEST(Strapdown, NoiselessImuReproducesGroundTruth) {
   }
   ASSERT_GT(best_turn, M_PI / 2.0) << "the window should contain at least one corner";
   const StrapdownError error = integrateAgainstTruth(traj, rig, best_start, window);
-  std::printf("strapdown over %.0f s from t = %.0f s (turn %.0f deg, max speed %.1f m/s): position %.2e m, "
-              "attitude %.2e deg\n",
-              window, best_start, radToDeg(best_turn), error.max_speed, error.position_m, error.angle_deg);
+  std::printf(
+      "strapdown over %.0f s from t = %.0f s (turn %.0f deg, max speed %.1f m/s): position %.2e m, "
+      "attitude %.2e deg\n",
+      window, best_start, radToDeg(best_turn), error.max_speed, error.position_m, error.angle_deg);
   EXPECT_GT(error.max_speed, 3.0);
   EXPECT_LT(error.position_m, 0.03);
   EXPECT_LT(error.angle_deg, 0.1);
@@ -122,8 +128,9 @@ TEST(Strapdown, NoiselessImuReproducesGroundTruthOverRailsAndRoughPavement) {
   const VehicleRig rig = noiselessRig();
   RouteParams route;
   route.body_motion.enabled = true;
-  route.body_motion.road = RoadSurface({RoadRail{{-10.0, 30.0}, {250.0, 30.0}}, RoadRail{{-10.0, 90.0}, {250.0, 90.0}}},
-                                       PavementParams{});
+  route.body_motion.road =
+      RoadSurface({RoadRail{{-10.0, 30.0}, {250.0, 30.0}}, RoadRail{{-10.0, 90.0}, {250.0, 90.0}}},
+                  PavementParams{});
   const double duration = 200.0;
   const VehicleTrajectory traj =
       planVehicleTrajectory(graph, terrain, rig, MotionLimits{}, duration, 17, 6, route);
@@ -132,14 +139,17 @@ TEST(Strapdown, NoiselessImuReproducesGroundTruthOverRailsAndRoughPavement) {
   for (double t = 0.0; t < duration && crossing < 0.0; t += 0.01) {
     const BodyState s = traj.at(t);
     const double y = s.T_map_body.translation().y();
-    if ((std::abs(y - 30.0) < 0.05 || std::abs(y - 90.0) < 0.05) && s.v_map.norm() > 2.0) crossing = t;
+    if ((std::abs(y - 30.0) < 0.05 || std::abs(y - 90.0) < 0.05) && s.v_map.norm() > 2.0)
+      crossing = t;
   }
   ASSERT_GT(crossing, 3.0) << "the drive should cross a rail";
   const double window = 15.0;
   const double start = std::min(std::floor(crossing - 3.0), duration - window);
   const StrapdownError error = integrateAgainstTruth(traj, rig, start, window);
-  std::printf("strapdown over rails from t = %.0f s (crossing at %.2f s): position %.2e m, attitude %.2e deg\n",
-              start, crossing, error.position_m, error.angle_deg);
+  std::printf(
+      "strapdown over rails from t = %.0f s (crossing at %.2f s): position %.2e m, attitude %.2e "
+      "deg\n",
+      start, crossing, error.position_m, error.angle_deg);
   EXPECT_LT(error.position_m, 0.03);
   EXPECT_LT(error.angle_deg, 0.1);
 }

@@ -15,7 +15,8 @@ TEST(Traffic, ActorsDriveOnLanesFromDistinctNodes) {
   const Terrain terrain = testing::portTerrain();
   const std::vector<int> vehicles = {0, 13};
   const double duration = 240.0;
-  const std::vector<TrafficActor> actors = planTraffic(graph, terrain, 8, duration, 99, TrafficParams{}, vehicles);
+  const std::vector<TrafficActor> actors =
+      planTraffic(graph, terrain, 8, duration, 99, TrafficParams{}, vehicles);
   ASSERT_EQ(actors.size(), 8u);
   std::set<int> starts;
   std::set<std::string> names;
@@ -45,7 +46,8 @@ TEST(Traffic, ActorsDriveOnLanesFromDistinctNodes) {
       worst_lane = std::max(worst_lane, testing::distanceToLanes(graph, p.head<2>()));
       // The box's bottom face touches the ground below its centre (to the tilt's cosine).
       const Eigen::Vector3d bottom = p - 0.5 * actor.size.z() * T.rotation().col(2);
-      worst_height = std::max(worst_height, std::abs(bottom.z() - terrain.height(bottom.x(), bottom.y())));
+      worst_height =
+          std::max(worst_height, std::abs(bottom.z() - terrain.height(bottom.x(), bottom.y())));
       travelled += (p - previous).norm();
       previous = p;
     }

@@ -34,16 +34,20 @@ TEST(TrueRig, MountErrorsHaveTheConfiguredSigma) {
     }
   }
   // 5 % is ~7 standard errors: a wrong sigma (or a missing axis) fails, chance does not.
-  EXPECT_NEAR(pooledSigma(imu_rotation), tolerance.imu_rotation_sigma_rad, 0.05 * tolerance.imu_rotation_sigma_rad);
-  EXPECT_NEAR(pooledSigma(imu_translation), tolerance.imu_translation_sigma_m, 0.05 * tolerance.imu_translation_sigma_m);
-  EXPECT_NEAR(pooledSigma(head_rotation), tolerance.head_rotation_sigma_rad, 0.05 * tolerance.head_rotation_sigma_rad);
+  EXPECT_NEAR(pooledSigma(imu_rotation), tolerance.imu_rotation_sigma_rad,
+              0.05 * tolerance.imu_rotation_sigma_rad);
+  EXPECT_NEAR(pooledSigma(imu_translation), tolerance.imu_translation_sigma_m,
+              0.05 * tolerance.imu_translation_sigma_m);
+  EXPECT_NEAR(pooledSigma(head_rotation), tolerance.head_rotation_sigma_rad,
+              0.05 * tolerance.head_rotation_sigma_rad);
   EXPECT_NEAR(pooledSigma(head_translation), tolerance.head_translation_sigma_m,
               0.05 * tolerance.head_translation_sigma_m);
   // Each axis on its own too (no axis left out).
   for (int axis = 0; axis < 3; ++axis) {
     double sum = 0.0;
     for (const Eigen::Vector3d& v : imu_rotation) sum += v(axis) * v(axis);
-    EXPECT_NEAR(std::sqrt(sum / kVehicles), tolerance.imu_rotation_sigma_rad, 0.06 * tolerance.imu_rotation_sigma_rad);
+    EXPECT_NEAR(std::sqrt(sum / kVehicles), tolerance.imu_rotation_sigma_rad,
+                0.06 * tolerance.imu_rotation_sigma_rad);
   }
 }
 
@@ -60,8 +64,10 @@ TEST(TrueRig, PerturbAndMountErrorAreInverse) {
 TEST(TrueRig, DeterministicPerSeedAndNominalWithoutTolerance) {
   const VehicleRig nominal;
   const MountTolerance tolerance;
-  EXPECT_TRUE(drawTrueRig(nominal, tolerance, 7).T_lidar_imu.isApprox(drawTrueRig(nominal, tolerance, 7).T_lidar_imu, 0.0));
-  EXPECT_FALSE(drawTrueRig(nominal, tolerance, 7).T_lidar_imu.isApprox(drawTrueRig(nominal, tolerance, 8).T_lidar_imu));
+  EXPECT_TRUE(drawTrueRig(nominal, tolerance, 7)
+                  .T_lidar_imu.isApprox(drawTrueRig(nominal, tolerance, 7).T_lidar_imu, 0.0));
+  EXPECT_FALSE(drawTrueRig(nominal, tolerance, 7)
+                   .T_lidar_imu.isApprox(drawTrueRig(nominal, tolerance, 8).T_lidar_imu));
   const MountTolerance none{0.0, 0.0, 0.0, 0.0};
   const VehicleRig same = drawTrueRig(nominal, none, 7);
   EXPECT_TRUE(same.T_lidar_imu.isApprox(nominal.T_lidar_imu, 0.0));

@@ -60,16 +60,18 @@ Extremes measure(const VehicleTrajectory& traj) {
       const double curvature = lateral / (speed * speed);
       e.curvature = std::max(e.curvature, std::abs(curvature));
       if (previous_moving) {
-        e.curvature_change = std::max(e.curvature_change, std::abs(curvature - previous_curvature) / dt);
+        e.curvature_change =
+            std::max(e.curvature_change, std::abs(curvature - previous_curvature) / dt);
       }
       previous_curvature = curvature;
     }
     previous_moving = speed > 0.3;
   }
-  std::printf("drive of %.0f s: %.0f m, max speed %.3f m/s, accel %.3f, decel %.3f, lateral %.3f m/s^2, "
-              "curvature %.5f 1/m, its change %.4f 1/(m s), jerk %.3f m/s^3\n",
-              traj.duration(), e.distance, e.speed, e.accel, e.decel, e.lateral, e.curvature,
-              e.curvature_change, e.jerk);
+  std::printf(
+      "drive of %.0f s: %.0f m, max speed %.3f m/s, accel %.3f, decel %.3f, lateral %.3f m/s^2, "
+      "curvature %.5f 1/m, its change %.4f 1/(m s), jerk %.3f m/s^3\n",
+      traj.duration(), e.distance, e.speed, e.accel, e.decel, e.lateral, e.curvature,
+      e.curvature_change, e.jerk);
   return e;
 }
 
@@ -85,7 +87,8 @@ void expectWithinLimits(const Extremes& e, const MotionLimits& limits) {
 
 TEST(VehicleTrajectory, KinematicLimitsOverALongDrive) {
   const Drive d;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 900.0, 42, 8);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 900.0, 42, 8);
   const Extremes e = measure(traj);
   expectWithinLimits(e, d.limits);
   EXPECT_GT(e.distance, 1500.0) << "the vehicle should drive most of the time";
@@ -96,7 +99,8 @@ TEST(VehicleTrajectory, KinematicLimitsOverALongDrive) {
 TEST(VehicleTrajectory, SharpTransitionsOnShortLanesSlowTheSteering) {
   Drive d;
   d.graph = testing::ladderGraph();
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 600.0, 4, 1);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 600.0, 4, 1);
   const Extremes e = measure(traj);
   expectWithinLimits(e, d.limits);
   // With the preferred transitions d(curvature)/dt stays near 0.035 1/(m s); the connectors'
@@ -109,7 +113,8 @@ TEST(VehicleTrajectory, StaysOnLanesAndStops) {
   Drive d;
   d.route.stop_probability = 0.5;
   const double duration = 600.0;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, duration, 3, 0, d.route);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, duration, 3, 0, d.route);
   double worst = 0.0;
   for (double t = 0.0; t <= duration; t += 0.05) {
     worst = std::max(worst, distanceToLanes(d.graph, traj.poseAt(t).translation().head<2>()));
@@ -126,19 +131,22 @@ TEST(VehicleTrajectory, StaysOnLanesAndStops) {
     }
   }
   // At rest at the start for initial_rest_s.
-  for (double t = 0.0; t <= d.route.initial_rest_s; t += 0.1) EXPECT_LT(traj.at(t).v_map.norm(), 1e-12);
+  for (double t = 0.0; t <= d.route.initial_rest_s; t += 0.1)
+    EXPECT_LT(traj.at(t).v_map.norm(), 1e-12);
   EXPECT_GT(traj.at(d.route.initial_rest_s + 2.0).v_map.norm(), 0.1);
 }
 
 TEST(VehicleTrajectory, DerivativesAreThoseOfThePose) {
   const Drive d;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 200.0, 9, 12);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 200.0, 9, 12);
   const double h = 1e-4;
   for (double t = 1.0; t < 199.0; t += 0.737) {
     const BodyState s = traj.at(t);
     const BodyState before = traj.at(t - h);
     const BodyState after = traj.at(t + h);
-    const Eigen::Vector3d v_num = (after.T_map_body.translation() - before.T_map_body.translation()) / (2 * h);
+    const Eigen::Vector3d v_num =
+        (after.T_map_body.translation() - before.T_map_body.translation()) / (2 * h);
     const Eigen::Vector3d a_num = (after.v_map - before.v_map) / (2 * h);
     const Eigen::Matrix3d R = s.T_map_body.rotation();
     const Eigen::Vector3d w_num =
@@ -153,14 +161,16 @@ TEST(VehicleTrajectory, DerivativesAreThoseOfThePose) {
 }
 
 TEST(VehicleTrajectory, SitsOnTheTerrain) {
-  // On a plane z = gx x + gy y the body must tilt exactly with the plane and ride lidar_height above it.
+  // On a plane z = gx x + gy y the body must tilt exactly with the plane and ride lidar_height
+  // above it.
   TerrainParams plane;
   plane.grade_x = 0.02;
   plane.grade_y = -0.03;
   plane.undulation_amplitude = 0.0;
   Drive d;
   d.terrain = Terrain(plane, 1);
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 300.0, 5, 7);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 300.0, 5, 7);
   const Eigen::Vector3d n = Eigen::Vector3d(-plane.grade_x, -plane.grade_y, 1.0).normalized();
   for (double t = 0.0; t < 300.0; t += 1.3) {
     const Eigen::Isometry3d T = traj.poseAt(t);
@@ -178,7 +188,8 @@ TEST(VehicleTrajectory, SitsOnTheTerrain) {
 
 TEST(VehicleTrajectory, UndulationsTiltTheBodyByTheirSlope) {
   const Drive d;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 300.0, 5, 7);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 300.0, 5, 7);
   double max_tilt = 0.0;
   for (double t = 0.0; t < 300.0; t += 0.5) {
     const Eigen::Vector3d z = traj.poseAt(t).rotation().col(2);
@@ -191,13 +202,17 @@ TEST(VehicleTrajectory, UndulationsTiltTheBodyByTheirSlope) {
 
 TEST(VehicleTrajectory, DeterministicForASeed) {
   const Drive d;
-  const VehicleTrajectory a = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 77, 3);
-  const VehicleTrajectory b = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 77, 3);
-  const VehicleTrajectory c = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 78, 3);
+  const VehicleTrajectory a =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 77, 3);
+  const VehicleTrajectory b =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 77, 3);
+  const VehicleTrajectory c =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 120.0, 78, 3);
   double max_difference = 0.0;
   for (double t = 0.0; t <= 120.0; t += 0.37) {
     EXPECT_TRUE(a.poseAt(t).matrix() == b.poseAt(t).matrix()) << t;
-    max_difference = std::max(max_difference, (a.poseAt(t).translation() - c.poseAt(t).translation()).norm());
+    max_difference =
+        std::max(max_difference, (a.poseAt(t).translation() - c.poseAt(t).translation()).norm());
   }
   EXPECT_GT(max_difference, 5.0);
   EXPECT_EQ(a.routeNodes(), b.routeNodes());
@@ -205,12 +220,14 @@ TEST(VehicleTrajectory, DeterministicForASeed) {
 
 TEST(VehicleTrajectory, RangeIsChecked) {
   const Drive d;
-  const VehicleTrajectory traj = planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 10.0, 1, 0);
+  const VehicleTrajectory traj =
+      planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 10.0, 1, 0);
   EXPECT_NO_THROW(traj.at(0.0));
   EXPECT_NO_THROW(traj.at(10.0));
   EXPECT_THROW(traj.at(10.01), std::out_of_range);
   EXPECT_THROW(traj.poseAt(-0.01), std::out_of_range);
-  EXPECT_THROW(planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 0.0, 1, 0), std::invalid_argument);
+  EXPECT_THROW(planVehicleTrajectory(d.graph, d.terrain, d.rig, d.limits, 0.0, 1, 0),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ Eigen::Isometry3d poseAt(double x, double y, double z, double yaw) {
   return T;
 }
 
-/// A vehicle driving at 8 m/s and turning at 0.2 rad/s from the lane node nearest the blocks' middle.
+/// A vehicle driving at 8 m/s and turning at 0.2 rad/s from the lane node nearest the blocks'
+/// middle.
 PoseAtTime drivingInTheYard(const World& world, const VehicleRig& rig) {
   Eigen::AlignedBox2d yard;
   for (const ContainerBlock& block : world.blocks) yard.extend(block.footprint);
@@ -55,7 +56,8 @@ void sweepBenchmark(benchmark::State& state, WorldPreset preset) {
     t += 0.1;
     if (t > 2.0) t = 0.0;  // stay near the start node
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(lidar.raysPerSweep()));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(lidar.raysPerSweep()));
   state.counters["rays_per_sweep"] = static_cast<double>(lidar.raysPerSweep());
   state.counters["points_per_sweep"] = static_cast<double>(points);
   state.counters["static_triangles"] = static_cast<double>(scene.staticTriangleCount());
@@ -73,14 +75,16 @@ void BM_InstanceUpdateCommit(benchmark::State& state) {
   const auto count = static_cast<int>(state.range(0));
   std::vector<InstanceId> instances;
   for (int i = 0; i < count; ++i) {
-    instances.push_back(scene.createInstance(i % 2 == 0 ? igv : truck, world.next_object_id + static_cast<std::uint32_t>(i),
+    instances.push_back(scene.createInstance(i % 2 == 0 ? igv : truck,
+                                             world.next_object_id + static_cast<std::uint32_t>(i),
                                              poseAt(20.0 + 5.0 * i, 47.0, 1.0, 0.0)));
   }
   double t = 0.0;
   for (auto _ : state) {
     t += 0.1;
     for (int i = 0; i < count; ++i) {
-      scene.setPose(instances[static_cast<std::size_t>(i)], poseAt(20.0 + 5.0 * i + t, 47.0 + std::sin(t + i), 1.0, 0.01 * t));
+      scene.setPose(instances[static_cast<std::size_t>(i)],
+                    poseAt(20.0 + 5.0 * i + t, 47.0 + std::sin(t + i), 1.0, 0.01 * t));
     }
     scene.commit();
   }
@@ -106,7 +110,9 @@ BENCHMARK(BM_YardSweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PortSweep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InstanceUpdateCommit)->Arg(10)->Arg(50)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BuildScene, yard, WorldPreset::kYard)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BuildScene, port, WorldPreset::kPort)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_BuildScene, port, WorldPreset::kPort)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_GenerateWorld, port, WorldPreset::kPort)->Unit(benchmark::kMillisecond);
 
 }  // namespace

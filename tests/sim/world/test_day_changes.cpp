@@ -17,7 +17,9 @@ namespace {
 bool sameShapes(const std::vector<Shape>& a, const std::vector<Shape>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].type != b[i].type || a[i].centre != b[i].centre || a[i].size != b[i].size || a[i].yaw != b[i].yaw) return false;
+    if (a[i].type != b[i].type || a[i].centre != b[i].centre || a[i].size != b[i].size ||
+        a[i].yaw != b[i].yaw)
+      return false;
   }
   return true;
 }
@@ -27,7 +29,8 @@ int differingSlots(const World& before, const World& after) {
   for (std::size_t i = 0; i < before.slots.size(); ++i) {
     const ContainerSlot& a = before.slots[i];
     const ContainerSlot& b = after.slots[i];
-    count += (a.object_id != b.object_id || a.tiers != b.tiers || a.container != b.container) ? 1 : 0;
+    count +=
+        (a.object_id != b.object_id || a.tiers != b.tiers || a.container != b.container) ? 1 : 0;
   }
   return count;
 }
@@ -59,7 +62,8 @@ TEST(DayChanges, StaticStructureIsUntouched) {
     ASSERT_NE(same, nullptr) << kindName(object.kind) << " " << object.id << " vanished";
     EXPECT_EQ(same->kind, object.kind);
     EXPECT_FALSE(same->changed);
-    EXPECT_TRUE(sameShapes(same->shapes, object.shapes)) << kindName(object.kind) << " " << object.id;
+    EXPECT_TRUE(sameShapes(same->shapes, object.shapes))
+        << kindName(object.kind) << " " << object.id;
   }
   int static_after = 0;
   for (const WorldObject& object : day.objects) static_after += object.is_static ? 1 : 0;
@@ -89,7 +93,8 @@ TEST(DayChanges, CranesStandElsewhereOnTheirRails) {
   // Quay cranes keep their spacing on the shared rail.
   for (const CraneTrack& a : day.cranes) {
     for (const CraneTrack& b : day.cranes) {
-      if (&a == &b || a.kind != ObjectKind::kQuayCrane || b.kind != ObjectKind::kQuayCrane) continue;
+      if (&a == &b || a.kind != ObjectKind::kQuayCrane || b.kind != ObjectKind::kQuayCrane)
+        continue;
       EXPECT_GE(std::abs(a.position - b.position), day.layout.quay_crane_min_spacing);
     }
   }
@@ -175,7 +180,8 @@ TEST(DayChanges, PortAgeingMixesKindsInTheConfiguredShares) {
   for (const double fraction : {0.05, 0.2, 0.5}) {
     World day = survey;
     const DayChanges changes = applyDayChanges(day, fraction, 13, mix);
-    const auto count = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(survey.slots.size())));
+    const auto count =
+        static_cast<std::size_t>(std::llround(fraction * static_cast<double>(survey.slots.size())));
     std::map<std::string, std::size_t> kinds;
     std::set<std::uint32_t> distinct;
     for (const SlotChange& change : changes.slot_changes) {
@@ -198,16 +204,19 @@ TEST(DayChanges, PortAgeingMixesKindsInTheConfiguredShares) {
         EXPECT_LE(std::abs(change.shift.dot(across)), mix.max_across_m + 1e-12);
         const WorldObject* stack = day.find(after.object_id);
         ASSERT_NE(stack, nullptr);
-        const Eigen::Vector2d moved = stack->shapes.front().centre.head<2>() -
-                                      survey.find(before.object_id)->shapes.front().centre.head<2>();
+        const Eigen::Vector2d moved =
+            stack->shapes.front().centre.head<2>() -
+            survey.find(before.object_id)->shapes.front().centre.head<2>();
         EXPECT_LT((moved - change.shift).norm(), 1e-9);
         EXPECT_EQ(after.tiers, before.tiers);
       }
     }
     EXPECT_EQ(changes.slot_changes.size(), count) << fraction;
     EXPECT_EQ(distinct.size(), count) << fraction;
-    EXPECT_EQ(kinds["tier"], static_cast<std::size_t>(std::llround(mix.tier_share * static_cast<double>(count))));
-    EXPECT_EQ(kinds["shift"], static_cast<std::size_t>(std::llround(mix.shift_share * static_cast<double>(count))));
+    EXPECT_EQ(kinds["tier"],
+              static_cast<std::size_t>(std::llround(mix.tier_share * static_cast<double>(count))));
+    EXPECT_EQ(kinds["shift"],
+              static_cast<std::size_t>(std::llround(mix.shift_share * static_cast<double>(count))));
     EXPECT_EQ(kinds["stack"], count - kinds["tier"] - kinds["shift"]);
   }
 }
@@ -222,7 +231,8 @@ TEST(DayChanges, AgeingMixOffIsTheWholeStackDayOfBefore) {
   writeWorldJson(a, &plain, dir.file("a.json"));
   writeWorldJson(b, &with_off, dir.file("b.json"));
   EXPECT_EQ(test::readFile(dir.file("a.json")), test::readFile(dir.file("b.json")));
-  for (const SlotChange& change : plain.slot_changes) EXPECT_EQ(slotChangeKind(change.type), "stack");
+  for (const SlotChange& change : plain.slot_changes)
+    EXPECT_EQ(slotChangeKind(change.type), "stack");
 }
 
 }  // namespace

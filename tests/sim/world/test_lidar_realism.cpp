@@ -23,8 +23,9 @@ PoseAtTime standingAtOrigin(const VehicleRig& rig) {
 /// Flat world with a 200 m wide, 12 m tall wall whose near face is the plane x = `face_x`.
 World wallWorld(double face_x, std::uint32_t& wall_id) {
   World world = test::makeFlatWorld(150.0);
-  wall_id = world.addObject(ObjectKind::kBuilding,
-                            {boxShape(Eigen::Vector3d(face_x + 0.25, 0.0, 6.0), Eigen::Vector3d(0.5, 200.0, 12.0))});
+  wall_id = world.addObject(
+      ObjectKind::kBuilding,
+      {boxShape(Eigen::Vector3d(face_x + 0.25, 0.0, 6.0), Eigen::Vector3d(0.5, 200.0, 12.0))});
   return world;
 }
 
@@ -39,14 +40,15 @@ LidarErrorModel noiseOnly() {
 }
 
 struct WallReturn {
-  double measured = 0.0;   ///< [m] |p_head|
-  double true_range = 0.0; ///< [m] along the datasheet beam to the wall plane
+  double measured = 0.0;    ///< [m] |p_head|
+  double true_range = 0.0;  ///< [m] along the datasheet beam to the wall plane
   double cos_incidence = 0.0;
   int ring = 0;
 };
 
 /// Head 0's returns off the wall, with the true range of each beam (datasheet angles).
-std::vector<WallReturn> wallReturns(const World& world, std::uint32_t wall_id, double face_x, const LidarParams& params) {
+std::vector<WallReturn> wallReturns(const World& world, std::uint32_t wall_id, double face_x,
+                                    const LidarParams& params) {
   const PortScene scene(world);
   const VehicleRig rig;
   LidarSimulator lidar(scene, rig, params);
@@ -69,7 +71,8 @@ std::vector<WallReturn> wallReturns(const World& world, std::uint32_t wall_id, d
   return out;
 }
 
-double residualSigma(const std::vector<WallReturn>& returns, double low, double high, double& mean_range) {
+double residualSigma(const std::vector<WallReturn>& returns, double low, double high,
+                     double& mean_range) {
   double sum = 0.0, sum2 = 0.0, range = 0.0;
   int n = 0;
   for (const WallReturn& r : returns) {
@@ -94,8 +97,10 @@ TEST(LidarRealism, RangeNoiseSigmaAtTenAndSixtyMetres) {
     const double face_x = 7.2 + head_range;  // head 0 sits at x = 7.2 m
     const World world = wallWorld(face_x, wall);
     double mean_range = 0.0;
-    const double sigma = residualSigma(wallReturns(world, wall, face_x, params), head_range, 1.15 * head_range, mean_range);
-    const double expected = m.range_sigma_a_m + m.range_sigma_b * mean_range;  // Eq. L1 at cos = 1 floor
+    const double sigma = residualSigma(wallReturns(world, wall, face_x, params), head_range,
+                                       1.15 * head_range, mean_range);
+    const double expected =
+        m.range_sigma_a_m + m.range_sigma_b * mean_range;  // Eq. L1 at cos = 1 floor
     EXPECT_NEAR(sigma, expected, 0.07 * expected) << head_range << " m";
   }
 }
@@ -121,7 +126,8 @@ TEST(LidarRealism, DarkWallDropsReturnsAtTheModelledRate) {
   dark.reflectivity = ideal.reflectivity;
   const std::vector<WallReturn> all = wallReturns(world, wall, face_x, ideal);
   double expected = 0.0;
-  for (const WallReturn& r : all) expected += returnProbability(dark.realism->model, reflectivity, r.cos_incidence, r.true_range);
+  for (const WallReturn& r : all)
+    expected += returnProbability(dark.realism->model, reflectivity, r.cos_incidence, r.true_range);
   const auto kept = static_cast<double>(wallReturns(world, wall, face_x, dark).size());
   ASSERT_GT(all.size(), 1000U);
   EXPECT_LT(kept, 0.9 * static_cast<double>(all.size()));
@@ -167,7 +173,8 @@ TEST(LidarRealism, PerLaserRangeAndElevationOffsetsMoveTheReturns) {
   ASSERT_GT(tilted_n, 100);
   EXPECT_NEAR(offset_sum / offset_n, 0.05, 1e-4);
   EXPECT_NEAR(other_sum / other_n, 0.0, 1e-4);
-  // A beam tilted up by d meets a vertical wall further away: r_true / r_nominal = cos(e) / cos(e + d).
+  // A beam tilted up by d meets a vertical wall further away: r_true / r_nominal = cos(e) / cos(e +
+  // d).
   const double e = vlp16::elevation(kLaser + 2);
   const double d = degToRad(0.3);
   EXPECT_NEAR(tilted / tilted_n, std::cos(e) / std::cos(e + d) - 1.0, 2e-5);
@@ -179,7 +186,8 @@ TEST(LidarRealism, MixedPixelsFallBetweenTheTwoSurfaces) {
   const double face_x = 7.2 + 40.0;
   World world = wallWorld(face_x, wall);
   const Eigen::Vector3d head(7.2, 1.3, 0.0);
-  const std::uint32_t post = world.addObject(ObjectKind::kLampPost, {cylinderShape(head + Eigen::Vector3d(10.0, 0.0, 4.0), 0.3, 8.0)});
+  const std::uint32_t post = world.addObject(
+      ObjectKind::kLampPost, {cylinderShape(head + Eigen::Vector3d(10.0, 0.0, 4.0), 0.3, 8.0)});
   (void)post;
   LidarParams params;
   params.realism = LidarRealism{noiseOnly(), {}};
@@ -191,13 +199,15 @@ TEST(LidarRealism, MixedPixelsFallBetweenTheTwoSurfaces) {
     LidarSimulator lidar(scene, rig, p);
     int count = 0;
     const Eigen::Isometry3d T_lidar_head = vlp16::T_lidar_head(rig, 0);
-    const std::vector<LidarSweep> heads = lidar.scan(kStamp, 0.0, standingAtOrigin(rig));  // kept: points refer into it
+    const std::vector<LidarSweep> heads =
+        lidar.scan(kStamp, 0.0, standingAtOrigin(rig));  // kept: points refer into it
     for (const LidarPoint& point : heads.at(0).points) {
       const Eigen::Vector3d p_head(point.x, point.y, point.z);
       const Eigen::Vector3d p_lidar = T_lidar_head * p_head;
       const double range = p_head.norm();
       // Towards the post, above the head: neither the post (10 m) nor the wall (40 m) is there.
-      if (p_head.z() > 0.0 && range > 10.5 && range < 38.0 && std::abs(p_lidar.y() - 1.3) < 3.0) ++count;
+      if (p_head.z() > 0.0 && range > 10.5 && range < 38.0 && std::abs(p_lidar.y() - 1.3) < 3.0)
+        ++count;
     }
     return count;
   };
@@ -210,15 +220,18 @@ TEST(LidarRealism, DrawnLaserOffsetsHaveTheirSigma) {
   double elevation = 0.0, azimuth = 0.0, range = 0.0;
   constexpr int kHeads = 500;  // 8000 lasers
   for (int h = 0; h < kHeads; ++h) {
-    for (const LaserCalibration& laser : drawLaserCalibration(m, 7 + static_cast<std::uint64_t>(h))) {
+    for (const LaserCalibration& laser :
+         drawLaserCalibration(m, 7 + static_cast<std::uint64_t>(h))) {
       elevation += laser.elevation_offset_rad * laser.elevation_offset_rad;
       azimuth += laser.azimuth_offset_rad * laser.azimuth_offset_rad;
       range += laser.range_offset_m * laser.range_offset_m;
     }
   }
   const double n = kHeads * vlp16::kLasers;
-  EXPECT_NEAR(std::sqrt(elevation / n), m.elevation_offset_sigma_rad, 0.04 * m.elevation_offset_sigma_rad);
-  EXPECT_NEAR(std::sqrt(azimuth / n), m.azimuth_offset_sigma_rad, 0.04 * m.azimuth_offset_sigma_rad);
+  EXPECT_NEAR(std::sqrt(elevation / n), m.elevation_offset_sigma_rad,
+              0.04 * m.elevation_offset_sigma_rad);
+  EXPECT_NEAR(std::sqrt(azimuth / n), m.azimuth_offset_sigma_rad,
+              0.04 * m.azimuth_offset_sigma_rad);
   EXPECT_NEAR(std::sqrt(range / n), m.range_offset_sigma_m, 0.04 * m.range_offset_sigma_m);
 }
 

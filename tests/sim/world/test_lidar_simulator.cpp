@@ -27,8 +27,9 @@ PoseAtTime standing(double x, double y, const VehicleRig& rig, double ground = 0
 /// Flat world with a 60 m wide, 12 m tall wall whose near face is the plane x = `face_x`.
 World wallWorld(double face_x, std::uint32_t& wall_id) {
   World world = test::makeFlatWorld(150.0);
-  wall_id = world.addObject(ObjectKind::kBuilding,
-                            {boxShape(Eigen::Vector3d(face_x + 0.25, 0.0, 6.0), Eigen::Vector3d(0.5, 60.0, 12.0))});
+  wall_id = world.addObject(
+      ObjectKind::kBuilding,
+      {boxShape(Eigen::Vector3d(face_x + 0.25, 0.0, 6.0), Eigen::Vector3d(0.5, 60.0, 12.0))});
   return world;
 }
 
@@ -38,7 +39,8 @@ LidarSweep fusedScan(LidarSimulator& lidar, StampNs stamp, double start_s, const
 }
 
 bool samePoint(const LidarPoint& a, const LidarPoint& b) {
-  return a.x == b.x && a.y == b.y && a.z == b.z && a.intensity == b.intensity && a.ring == b.ring && a.time == b.time;
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.intensity == b.intensity && a.ring == b.ring &&
+         a.time == b.time;
 }
 
 /// Least-squares slope of y over x.
@@ -126,12 +128,15 @@ TEST_F(YardSweep, PointTimesRingsAndIntensities) {
     ++per_ring[p.ring];
     // The head's clockwise azimuth grows with time: 2 pi per sweep.
     const int head = p.ring < 16 ? 0 : 1;
-    const Eigen::Vector3d in_head = vlp16::T_lidar_head(rig_, head).inverse() * Eigen::Vector3d(p.x, p.y, p.z);
+    const Eigen::Vector3d in_head =
+        vlp16::T_lidar_head(rig_, head).inverse() * Eigen::Vector3d(p.x, p.y, p.z);
     const double azimuth = std::atan2(-in_head.y(), in_head.x());
     const double expected = vlp16::azimuthAt(toSeconds(sweep.stamp - kStamp) + p.time, 10.0);
-    ASSERT_NEAR(std::remainder(azimuth - expected, 2.0 * M_PI), 0.0, 2e-3) << "ring " << p.ring << " t " << p.time;
+    ASSERT_NEAR(std::remainder(azimuth - expected, 2.0 * M_PI), 0.0, 2e-3)
+        << "ring " << p.ring << " t " << p.time;
   }
-  for (int ring = 0; ring < 32; ++ring) EXPECT_GT(per_ring[static_cast<std::size_t>(ring)], 0) << "ring " << ring;
+  for (int ring = 0; ring < 32; ++ring)
+    EXPECT_GT(per_ring[static_cast<std::size_t>(ring)], 0) << "ring " << ring;
 }
 
 TEST_F(YardSweep, EachHeadIsItsOwnSweepInItsOwnFrame) {
@@ -147,7 +152,8 @@ TEST_F(YardSweep, EachHeadIsItsOwnSweepInItsOwnFrame) {
     EXPECT_EQ(sweep.object_ids.size(), sweep.points.size());
     EXPECT_EQ(sweep.points.front().time, 0.0F) << "the stamp is the head's own first point";
     EXPECT_GE(sweep.stamp, kStamp);
-    const Eigen::Vector3d p_lidar_head = vlp16::T_lidar_head(rig_, static_cast<int>(h)).translation();
+    const Eigen::Vector3d p_lidar_head =
+        vlp16::T_lidar_head(rig_, static_cast<int>(h)).translation();
     for (std::size_t i = 0; i < sweep.points.size(); ++i) {
       const LidarPoint& p = sweep.points[i];
       ASSERT_LT(p.ring, 16);
@@ -160,8 +166,9 @@ TEST_F(YardSweep, EachHeadIsItsOwnSweepInItsOwnFrame) {
     }
     points += sweep.points.size();
     // Every head point is a fused point, moved by T_lidar_head (the fused order keeps time).
-    const Eigen::Vector3d first = vlp16::T_lidar_head(rig_, static_cast<int>(h)) *
-                                  Eigen::Vector3d(sweep.points[0].x, sweep.points[0].y, sweep.points[0].z);
+    const Eigen::Vector3d first =
+        vlp16::T_lidar_head(rig_, static_cast<int>(h)) *
+        Eigen::Vector3d(sweep.points[0].x, sweep.points[0].y, sweep.points[0].z);
     EXPECT_GT((first - p_lidar_head).norm(), rig_.lidar.min_range - 0.1);
   }
   EXPECT_EQ(fused.points.size(), points);
@@ -181,10 +188,12 @@ TEST_F(YardSweep, SameSeedSameSweepOtherSeedOtherNoise) {
   ASSERT_EQ(sa.points.size(), sb.points.size());
   EXPECT_EQ(sa.stamp, sb.stamp);
   EXPECT_EQ(sa.object_ids, sb.object_ids);
-  for (std::size_t i = 0; i < sa.points.size(); ++i) ASSERT_TRUE(samePoint(sa.points[i], sb.points[i])) << "point " << i;
+  for (std::size_t i = 0; i < sa.points.size(); ++i)
+    ASSERT_TRUE(samePoint(sa.points[i], sb.points[i])) << "point " << i;
   // Another noise seed moves points along their rays; the next sweep of the same simulator too.
   std::size_t differing = 0;
-  for (std::size_t i = 0; i < std::min(sa.points.size(), sc.points.size()); ++i) differing += sa.points[i].x != sc.points[i].x ? 1U : 0U;
+  for (std::size_t i = 0; i < std::min(sa.points.size(), sc.points.size()); ++i)
+    differing += sa.points[i].x != sc.points[i].x ? 1U : 0U;
   EXPECT_GT(differing, sa.points.size() / 2);
   const LidarSweep next = fusedScan(a, kStamp + 100'000'000, 0.1, pose_);
   EXPECT_NE(next.points.front().x, sa.points.front().x);
@@ -200,7 +209,8 @@ TEST_F(YardSweep, DeadHeadGivesOnlyTheOtherHeadsRings) {
   for (const LidarPoint& p : sweep.points) ASSERT_LT(p.ring, 16);
   EXPECT_LT(sweep.points.size(), fusedScan(both, kStamp, 0.0, pose_).points.size() * 7 / 10);
   // The rig is point-symmetric, so each head casts half of the rays.
-  EXPECT_NEAR(static_cast<double>(lidar.raysPerSweep()) * 2.0, static_cast<double>(both.raysPerSweep()),
+  EXPECT_NEAR(static_cast<double>(lidar.raysPerSweep()) * 2.0,
+              static_cast<double>(both.raysPerSweep()),
               0.01 * static_cast<double>(both.raysPerSweep()));
 }
 
@@ -228,7 +238,8 @@ TEST(LidarSimulator, MovingInstanceShowsItsIdUntilDisabled) {
   PortScene scene(world);
   const VehicleRig rig;
   const StandardPrototypes prototypes = registerStandardPrototypes(scene, rig.body, world.layout);
-  const InstanceId other = scene.createInstance(prototypes.truck, 777, test::pose(0.0, 12.0, 2.0));  // box centre
+  const InstanceId other =
+      scene.createInstance(prototypes.truck, 777, test::pose(0.0, 12.0, 2.0));  // box centre
   scene.commit();
   LidarSimulator lidar(scene, rig);
   const PoseAtTime here = standing(0.0, 0.0, rig);
@@ -249,7 +260,8 @@ TEST(LidarSimulator, MovingInstanceShowsItsIdUntilDisabled) {
   scene.commit();
   const LidarSweep without = fusedScan(lidar, kStamp, 0.0, here);
   EXPECT_EQ(std::count(without.object_ids.begin(), without.object_ids.end(), 777U), 0);
-  EXPECT_GT(std::count(without.object_ids.begin(), without.object_ids.end(), world.groundId()), 1000);
+  EXPECT_GT(std::count(without.object_ids.begin(), without.object_ids.end(), world.groundId()),
+            1000);
 }
 
 TEST(LidarSimulator, OwnInstanceIsIgnoredWithoutACommit) {
@@ -258,9 +270,12 @@ TEST(LidarSimulator, OwnInstanceIsIgnoredWithoutACommit) {
   const VehicleRig rig;
   const StandardPrototypes prototypes = registerStandardPrototypes(scene, rig.body, world.layout);
   // Driving at 12 m/s; the scenario poses its instance once per sweep, at the sweep start.
-  const PoseAtTime here = [&](double t) { return test::pose(5.0 + 12.0 * t, -3.0, rig.body.lidar_height, 0.3); };
+  const PoseAtTime here = [&](double t) {
+    return test::pose(5.0 + 12.0 * t, -3.0, rig.body.lidar_height, 0.3);
+  };
   const InstanceId self = scene.createInstance(prototypes.igv, 900, here(0.0));
-  const InstanceId neighbour = scene.createInstance(prototypes.igv, 901, test::pose(5.0, 12.0, rig.body.lidar_height));
+  const InstanceId neighbour =
+      scene.createInstance(prototypes.igv, 901, test::pose(5.0, 12.0, rig.body.lidar_height));
   scene.commit();
   LidarSimulator lidar(scene, rig);
   const LidarSweep blind = fusedScan(lidar, kStamp, 0.0, here);
@@ -271,7 +286,8 @@ TEST(LidarSimulator, OwnInstanceIsIgnoredWithoutACommit) {
   lidar.setOwnInstance(self);
   const LidarSweep ignoring = fusedScan(lidar, kStamp, 0.0, here);
   EXPECT_EQ(std::count(ignoring.object_ids.begin(), ignoring.object_ids.end(), 900U), 0);
-  EXPECT_GT(std::count(ignoring.object_ids.begin(), ignoring.object_ids.end(), 901U), 100);  // others stay
+  EXPECT_GT(std::count(ignoring.object_ids.begin(), ignoring.object_ids.end(), 901U),
+            100);  // others stay
 
   // The same sweep as with the instance disabled and committed.
   scene.setEnabled(self, false);
@@ -280,7 +296,8 @@ TEST(LidarSimulator, OwnInstanceIsIgnoredWithoutACommit) {
   const LidarSweep disabled = fusedScan(lidar, kStamp, 0.0, here);
   ASSERT_EQ(ignoring.points.size(), disabled.points.size());
   EXPECT_EQ(ignoring.object_ids, disabled.object_ids);
-  for (std::size_t i = 0; i < disabled.points.size(); ++i) ASSERT_TRUE(samePoint(ignoring.points[i], disabled.points[i]));
+  for (std::size_t i = 0; i < disabled.points.size(); ++i)
+    ASSERT_TRUE(samePoint(ignoring.points[i], disabled.points[i]));
   (void)neighbour;
   EXPECT_THROW(lidar.setOwnInstance(InstanceId{7}), std::out_of_range);
 }
@@ -322,7 +339,9 @@ TEST(LidarSimulator, MotionDistortionBendsAWallAsTheVehicleMoves) {
   LidarSimulator lidar(scene, rig);
   constexpr double kSpeed = 10.0;  // [m/s] towards the wall
   const double start_s = 2.0;
-  const PoseAtTime driving = [&](double t) { return test::pose(kSpeed * t, 0.0, rig.body.lidar_height); };
+  const PoseAtTime driving = [&](double t) {
+    return test::pose(kSpeed * t, 0.0, rig.body.lidar_height);
+  };
   const LidarSweep sweep = fusedScan(lidar, kStamp, start_s, driving);
   std::vector<double> times;
   std::vector<double> x_body;
@@ -341,7 +360,8 @@ TEST(LidarSimulator, MotionDistortionBendsAWallAsTheVehicleMoves) {
   // In the body frame the wall comes closer during the sweep: x = 40 - v t.
   EXPECT_NEAR(slope(times, x_body), -kSpeed, 0.05 * kSpeed);
   EXPECT_LT(worst_deskewed, 4.0 * rig.lidar.range_sigma + 0.01);
-  const double spread = *std::max_element(x_body.begin(), x_body.end()) - *std::min_element(x_body.begin(), x_body.end());
+  const double spread = *std::max_element(x_body.begin(), x_body.end()) -
+                        *std::min_element(x_body.begin(), x_body.end());
   EXPECT_GT(spread, 0.5);  // about v * (time the wall is in view)
 }
 
@@ -368,7 +388,8 @@ TEST(LidarSimulator, GroundIntensityGrowsWithSteeperIncidence) {
   ASSERT_GT(n_shallow, 100);
   // -15 deg hits the ground at 75 deg incidence, -3 deg at 87 deg: cos ratio about 5.
   EXPECT_GT(steep / n_steep, 3.0 * shallow / n_shallow);
-  const float expected = 255.0F * defaultReflectivity()[0] * static_cast<float>(std::sin(degToRad(15.0)));
+  const float expected =
+      255.0F * defaultReflectivity()[0] * static_cast<float>(std::sin(degToRad(15.0)));
   EXPECT_NEAR(steep / n_steep, expected, 0.05 * expected);
 }
 

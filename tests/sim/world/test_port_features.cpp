@@ -30,17 +30,22 @@ TEST(PortFeatures, OpenBlocksHoldNeitherStacksNorCranes) {
   const World world = generateWorld(WorldPreset::kPort, 7, allFeatures());
   const PortFeatures features;
   ASSERT_EQ(world.open_areas.size(),
-            static_cast<std::size_t>(std::llround(features.open_block_share * static_cast<double>(world.blocks.size()))));
+            static_cast<std::size_t>(std::llround(features.open_block_share *
+                                                  static_cast<double>(world.blocks.size()))));
   for (const OpenArea& area : world.open_areas) {
     for (const WorldObject& object : world.objects) {
-      if (object.kind != ObjectKind::kContainerStack && object.kind != ObjectKind::kGantryCrane) continue;
+      if (object.kind != ObjectKind::kContainerStack && object.kind != ObjectKind::kGantryCrane)
+        continue;
       for (const Shape& shape : object.shapes) {
-        EXPECT_FALSE(area.footprint.contains(shape.centre.head<2>())) << "object " << object.id << " in block " << area.block;
+        EXPECT_FALSE(area.footprint.contains(shape.centre.head<2>()))
+            << "object " << object.id << " in block " << area.block;
       }
     }
     for (const ContainerSlot& slot : world.slots) EXPECT_NE(slot.block, area.block);
   }
-  EXPECT_EQ(world.slots.size() + world.open_areas.size() * static_cast<std::size_t>(world.layout.container_rows * world.layout.bays),
+  EXPECT_EQ(world.slots.size() +
+                world.open_areas.size() *
+                    static_cast<std::size_t>(world.layout.container_rows * world.layout.bays),
             ideal.slots.size());
   for (std::size_t i = 0; i < world.slots.size(); ++i) EXPECT_EQ(world.slots[i].index, i);
   EXPECT_EQ(world.cranes.size() + world.open_areas.size(), ideal.cranes.size());

@@ -13,14 +13,16 @@ namespace {
 
 TEST(Vlp16, ElevationsSpanMinus15ToPlus15EveryTwoDegrees) {
   std::vector<double> degrees;
-  for (int laser = 0; laser < vlp16::kLasers; ++laser) degrees.push_back(vlp16::elevation(laser) / kRadPerDeg);
+  for (int laser = 0; laser < vlp16::kLasers; ++laser)
+    degrees.push_back(vlp16::elevation(laser) / kRadPerDeg);
   // Firing order interleaves low and high beams.
   EXPECT_NEAR(degrees[0], -15.0, 1e-9);
   EXPECT_NEAR(degrees[1], 1.0, 1e-9);
   EXPECT_NEAR(degrees[2], -13.0, 1e-9);
   EXPECT_NEAR(degrees[15], 15.0, 1e-9);
   std::sort(degrees.begin(), degrees.end());
-  for (int i = 0; i < vlp16::kLasers; ++i) EXPECT_NEAR(degrees[static_cast<std::size_t>(i)], -15.0 + 2.0 * i, 1e-9);
+  for (int i = 0; i < vlp16::kLasers; ++i)
+    EXPECT_NEAR(degrees[static_cast<std::size_t>(i)], -15.0 + 2.0 * i, 1e-9);
 }
 
 TEST(Vlp16, RingsNumberBeamsFromBottomToTop) {
@@ -29,7 +31,8 @@ TEST(Vlp16, RingsNumberBeamsFromBottomToTop) {
     const int ring = vlp16::ringOf(laser);
     ASSERT_GE(ring, 0);
     ASSERT_LT(ring, vlp16::kLasers);
-    EXPECT_EQ(laser_of_ring[static_cast<std::size_t>(ring)], -1) << "ring " << ring << " used twice";
+    EXPECT_EQ(laser_of_ring[static_cast<std::size_t>(ring)], -1)
+        << "ring " << ring << " used twice";
     laser_of_ring[static_cast<std::size_t>(ring)] = laser;
   }
   for (int ring = 1; ring < vlp16::kLasers; ++ring) {
@@ -91,7 +94,8 @@ TEST(Vlp16, TheDrawingMountsAreTranslationAndYaw) {
   const VehicleRig rig;
   const Eigen::Isometry3d& front = rig.heads[0].T_lidar_head;
   EXPECT_TRUE(front.translation().isApprox(Eigen::Vector3d(7.2, 1.3, 1.05)));
-  EXPECT_TRUE(front.linear().isApprox(Eigen::AngleAxisd(M_PI / 4.0, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
+  EXPECT_TRUE(front.linear().isApprox(
+      Eigen::AngleAxisd(M_PI / 4.0, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
 }
 
 TEST(Vlp16, ATiltedMountTiltsTheBeams) {
@@ -99,7 +103,8 @@ TEST(Vlp16, ATiltedMountTiltsTheBeams) {
   const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY()).toRotationMatrix();
   rig.heads[0].T_lidar_head.linear() = rig.heads[0].T_lidar_head.linear() * tilt;
   const Eigen::Vector3d expected =
-      rig.heads[0].T_lidar_head.linear() * vlp16::directionInHead(vlp16::elevation(3), vlp16::azimuthAt(vlp16::fireTime(3, 100), 10.0));
+      rig.heads[0].T_lidar_head.linear() *
+      vlp16::directionInHead(vlp16::elevation(3), vlp16::azimuthAt(vlp16::fireTime(3, 100), 10.0));
   EXPECT_TRUE(vlp16::beamDirectionInLidar(rig, 0, 3, 100, 10.0).isApprox(expected, 1e-12));
 }
 

@@ -14,7 +14,9 @@ namespace {
 
 class YardActors : public ::testing::Test {
  protected:
-  YardActors() : world_(generateWorld(WorldPreset::kYard, 14)), actors_(makeWorldActors(world_, params_, 3)) {}
+  YardActors()
+      : world_(generateWorld(WorldPreset::kYard, 14)),
+        actors_(makeWorldActors(world_, params_, 3)) {}
   const ContainerBlock& blockOf(std::uint32_t crane_id) const {
     for (const ContainerBlock& block : world_.blocks) {
       if (block.gantry_crane_id == crane_id) return block;
@@ -94,10 +96,13 @@ TEST_F(YardActors, DeterministicFromTheSeed) {
   double differs = 0.0;
   for (std::size_t i = 0; i < actors_.actors.size(); ++i) {
     for (const double t : {0.0, 33.3, 250.0}) {
-      EXPECT_TRUE(again.actors[i].T_map_object_at(t).isApprox(actors_.actors[i].T_map_object_at(t)));
+      EXPECT_TRUE(
+          again.actors[i].T_map_object_at(t).isApprox(actors_.actors[i].T_map_object_at(t)));
     }
     if (other.actors[i].object_id == actors_.actors[i].object_id) {
-      differs += (other.actors[i].T_map_object_at(250.0).translation() - actors_.actors[i].T_map_object_at(250.0).translation()).norm();
+      differs += (other.actors[i].T_map_object_at(250.0).translation() -
+                  actors_.actors[i].T_map_object_at(250.0).translation())
+                     .norm();
     }
   }
   EXPECT_GT(differs + (other.replaced_static_ids != actors_.replaced_static_ids ? 1.0 : 0.0), 0.1);

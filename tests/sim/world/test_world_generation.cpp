@@ -45,7 +45,9 @@ double laneClearance(const World& world) {
         const double reach = 0.5 * shape.size.head<2>().norm() + 0.5 * (q - p).norm() + 10.0;
         if ((shape.centre.head<2>() - 0.5 * (p + q)).norm() > reach) continue;
         for (int i = 0; i <= samples; ++i) {
-          clearance = std::min(clearance, footprintDistance(shape, p + (q - p) * (static_cast<double>(i) / samples)));
+          clearance =
+              std::min(clearance,
+                       footprintDistance(shape, p + (q - p) * (static_cast<double>(i) / samples)));
         }
       }
     }
@@ -54,7 +56,8 @@ double laneClearance(const World& world) {
 }
 
 /// The first obstacle a 15 m x 3 m vehicle (0.3 m margin) would touch while turning through 90
-/// degrees on `radius` at any intersection, with up to 10 m of straight lane before and after; "" if none.
+/// degrees on `radius` at any intersection, with up to 10 m of straight lane before and after; ""
+/// if none.
 std::string firstTurnCollision(const World& world, double radius) {
   const Eigen::Vector2d half(7.5 + 0.3, 1.5 + 0.3);
   const auto& nodes = world.lanes.nodes;
@@ -63,19 +66,24 @@ std::string firstTurnCollision(const World& world, double radius) {
     std::vector<const Shape*> near;
     for (const WorldObject& object : world.objects) {
       for (const Shape& shape : object.shapes) {
-        if (isObstacle(world, object, shape) && (shape.centre.head<2>() - node).norm() < 60.0) near.push_back(&shape);
+        if (isObstacle(world, object, shape) && (shape.centre.head<2>() - node).norm() < 60.0)
+          near.push_back(&shape);
       }
     }
     const std::vector<int> neighbours = world.lanes.neighbours(static_cast<int>(n));
     for (const int from : neighbours) {
       for (const int to : neighbours) {
-        const Eigen::Vector2d u = (node - nodes[static_cast<std::size_t>(from)]).normalized();  // arriving
-        const Eigen::Vector2d w = (nodes[static_cast<std::size_t>(to)] - node).normalized();    // leaving
-        if (std::abs(u.dot(w)) > 1e-6) continue;  // only the 90 degree turns
+        const Eigen::Vector2d u =
+            (node - nodes[static_cast<std::size_t>(from)]).normalized();  // arriving
+        const Eigen::Vector2d w =
+            (nodes[static_cast<std::size_t>(to)] - node).normalized();  // leaving
+        if (std::abs(u.dot(w)) > 1e-6) continue;                        // only the 90 degree turns
         const Eigen::Vector2d centre = node - u * radius + w * radius;
         // Straight parts on the lanes themselves: a dead-end lane gives a shorter run-up.
-        const double run_in = std::min(10.0, (node - nodes[static_cast<std::size_t>(from)]).norm() - radius);
-        const double run_out = std::min(10.0, (nodes[static_cast<std::size_t>(to)] - node).norm() - radius);
+        const double run_in =
+            std::min(10.0, (node - nodes[static_cast<std::size_t>(from)]).norm() - radius);
+        const double run_out =
+            std::min(10.0, (nodes[static_cast<std::size_t>(to)] - node).norm() - radius);
         std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> poses;  // position, heading
         for (double s = -run_in; s <= 0.0; s += 0.5) poses.emplace_back(node - u * (radius - s), u);
         for (double theta = 0.0; theta <= M_PI / 2.0; theta += 0.02) {
@@ -86,20 +94,26 @@ std::string firstTurnCollision(const World& world, double radius) {
         for (const auto& [p, heading] : poses) {
           const Eigen::Vector2d side(-heading.y(), heading.x());
           for (const Shape* shape : near) {
-            if ((shape->centre.head<2>() - p).norm() > 0.5 * shape->size.head<2>().norm() + 8.5) continue;
+            if ((shape->centre.head<2>() - p).norm() > 0.5 * shape->size.head<2>().norm() + 8.5)
+              continue;
             // The vehicle's outline, sampled every 0.25 m, and the shape's centre inside it.
             const Eigen::Vector2d local = shape->centre.head<2>() - p;
-            bool touches = std::abs(local.dot(heading)) < half.x() && std::abs(local.dot(side)) < half.y();
+            bool touches =
+                std::abs(local.dot(heading)) < half.x() && std::abs(local.dot(side)) < half.y();
             for (double a = -1.0; a <= 1.0 && !touches; a += 0.25 / half.x()) {
               for (const double b : {-1.0, 1.0}) {
-                touches = touches || footprintDistance(*shape, p + heading * a * half.x() + side * b * half.y()) <= 0.0 ||
-                          footprintDistance(*shape, p + heading * b * half.x() + side * a * half.y()) <= 0.0;
+                touches = touches ||
+                          footprintDistance(
+                              *shape, p + heading * a * half.x() + side * b * half.y()) <= 0.0 ||
+                          footprintDistance(
+                              *shape, p + heading * b * half.x() + side * a * half.y()) <= 0.0;
               }
             }
             if (touches) {
               return "turn at node " + std::to_string(n) + " (" + std::to_string(node.x()) + ", " +
-                     std::to_string(node.y()) + ") hits a shape at (" + std::to_string(shape->centre.x()) + ", " +
-                     std::to_string(shape->centre.y()) + ")";
+                     std::to_string(node.y()) + ") hits a shape at (" +
+                     std::to_string(shape->centre.x()) + ", " + std::to_string(shape->centre.y()) +
+                     ")";
             }
           }
         }
@@ -128,7 +142,8 @@ TEST(WorldGeneration, YardPresetHasEveryPartOfAPort) {
   EXPECT_EQ(counts.at(ObjectKind::kCraneRail), 2);
   EXPECT_EQ(counts.at(ObjectKind::kFence), 3);
   EXPECT_EQ(counts.at(ObjectKind::kCurb), 4);
-  for (const ObjectKind kind : {ObjectKind::kContainerStack, ObjectKind::kLampPost, ObjectKind::kBuilding, ObjectKind::kBollard}) {
+  for (const ObjectKind kind : {ObjectKind::kContainerStack, ObjectKind::kLampPost,
+                                ObjectKind::kBuilding, ObjectKind::kBollard}) {
     EXPECT_GT(counts.count(kind) != 0U ? counts.at(kind) : 0, 0) << kindName(kind);
   }
   EXPECT_EQ(world.cranes.size(), 6U);
@@ -148,7 +163,8 @@ TEST(WorldGeneration, PortPresetMatchesThePaperSize) {
     for (const Shape& shape : object.shapes) {
       // Everything but the quay cranes' booms (over the water) lies inside the bounds.
       if (object.kind == ObjectKind::kQuayCrane) continue;
-      ASSERT_TRUE(world.bounds.contains(shape.centre.head<2>())) << kindName(object.kind) << " " << object.id;
+      ASSERT_TRUE(world.bounds.contains(shape.centre.head<2>()))
+          << kindName(object.kind) << " " << object.id;
     }
   }
 }
@@ -187,11 +203,14 @@ TEST(WorldGeneration, DifferentSeedsGiveDifferentWorlds) {
   const World b = generateWorld(WorldPreset::kYard, 2);
   int differing_slots = 0;
   for (std::size_t i = 0; i < a.slots.size(); ++i) {
-    differing_slots += (a.slots[i].tiers != b.slots[i].tiers || a.slots[i].container != b.slots[i].container) ? 1 : 0;
+    differing_slots +=
+        (a.slots[i].tiers != b.slots[i].tiers || a.slots[i].container != b.slots[i].container) ? 1
+                                                                                               : 0;
   }
   EXPECT_GT(differing_slots, static_cast<int>(a.slots.size() / 4));
   int moved_cranes = 0;
-  for (std::size_t i = 0; i < a.cranes.size(); ++i) moved_cranes += std::abs(a.cranes[i].position - b.cranes[i].position) > 0.5 ? 1 : 0;
+  for (std::size_t i = 0; i < a.cranes.size(); ++i)
+    moved_cranes += std::abs(a.cranes[i].position - b.cranes[i].position) > 0.5 ? 1 : 0;
   EXPECT_GT(moved_cranes, 0);
   EXPECT_NE(a.terrain.height(100.0, 100.0), b.terrain.height(100.0, 100.0));
 }
@@ -218,7 +237,8 @@ TEST(WorldGeneration, EverythingStandsOnTheTerrain) {
     double lowest_gap = 1e9;  // bottom of the lowest shape above the ground under it
     for (const Shape& shape : object.shapes) {
       const double bottom = shape.centre.z() - 0.5 * shape.size.z();
-      lowest_gap = std::min(lowest_gap, bottom - world.terrain.height(shape.centre.x(), shape.centre.y()));
+      lowest_gap =
+          std::min(lowest_gap, bottom - world.terrain.height(shape.centre.x(), shape.centre.y()));
     }
     EXPECT_LE(lowest_gap, 0.001) << kindName(object.kind) << " " << object.id << " floats";
     EXPECT_GE(lowest_gap, -1.0) << kindName(object.kind) << " " << object.id << " is buried";

@@ -1,5 +1,6 @@
 // world.json: every field the readers rely on, read back with nlohmann::json.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "duloc/sim/world/day_changes.hpp"

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -20,7 +19,8 @@ inline World makeFlatWorld(double half = 100.0) {
   flat.grade_x = 0.0;
   flat.grade_y = 0.0;
   flat.undulation_amplitude = 0.0;
-  return World(WorldPreset::kCustom, 1, WorldLayout{}, Eigen::AlignedBox2d(Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, half)),
+  return World(WorldPreset::kCustom, 1, WorldLayout{},
+               Eigen::AlignedBox2d(Eigen::Vector2d(-half, -half), Eigen::Vector2d(half, half)),
                flat, 1);
 }
 

@@ -51,14 +51,15 @@ duloc::LidarSweep makeSweep(std::uint32_t seed) {
 }
 
 std::string benchDir(const char* name) {
-  return (fs::temp_directory_path() / (std::string("duloc_bench_") + name + "_" +
-                                       std::to_string(::getpid())))
+  return (fs::temp_directory_path() /
+          (std::string("duloc_bench_") + name + "_" + std::to_string(::getpid())))
       .string();
 }
 
 void writeSweeps(benchmark::State& state, Compression compression) {
   std::vector<std::vector<std::uint8_t>> encoded;
-  for (std::uint32_t i = 0; i < 4; ++i) encoded.push_back(duloc::bag::encodeLidarSweep(makeSweep(i)));
+  for (std::uint32_t i = 0; i < 4; ++i)
+    encoded.push_back(duloc::bag::encodeLidarSweep(makeSweep(i)));
   const std::string dir = benchDir(compression == Compression::kZstd ? "zstd" : "none");
   std::uint64_t payload = 0;
   std::uint64_t stored = 0;
@@ -102,14 +103,14 @@ void BM_WriteImu(benchmark::State& state) {
     fs::remove_all(dir);
     state.ResumeTiming();
     BagWriter writer(dir);
-    const int imu = writer.addTopic(
-        duloc::bag::standardTopicInfo(duloc::bag::kImuTopic, duloc::bag::kImuType));
+    const int imu =
+        writer.addTopic(duloc::bag::standardTopicInfo(duloc::bag::kImuTopic, duloc::bag::kImuType));
     for (int i = 0; i < kSamples; ++i) writer.write(imu, i * 5'000'000LL, bytes);
     writer.close();
   }
   fs::remove_all(dir);
-  state.counters["messages_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * kSamples), benchmark::Counter::kIsRate);
+  state.counters["messages_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * kSamples), benchmark::Counter::kIsRate);
 }
 
 void BM_EncodeSweep(benchmark::State& state) {

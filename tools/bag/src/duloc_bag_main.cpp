@@ -1,7 +1,6 @@
 // duloc-bag: inspects rosbag2 sqlite3 bags. `duloc-bag info DIR` prints what `ros2 bag info`
 // prints, for any such bag (ours or recorded by ROS 2), without a ROS installation.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <string>

@@ -1,7 +1,6 @@
 // duloc-eval: scores an estimated T_map_imu trajectory against ground truth (TUM files) and
 // writes the metrics as JSON; a front end to duloc::eval::evaluate().
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <fstream>
 #include <iostream>

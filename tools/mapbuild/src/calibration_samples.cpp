@@ -10,19 +10,24 @@
 namespace duloc::mapbuild {
 
 void CalibrationSampleParams::validate() const {
-  if (points_per_head < 1) throw std::invalid_argument("CalibrationSampleParams.points_per_head must be >= 1");
+  if (points_per_head < 1)
+    throw std::invalid_argument("CalibrationSampleParams.points_per_head must be >= 1");
   if (!(min_range_m >= 0.0) || !(max_range_m > min_range_m)) {
-    throw std::invalid_argument("CalibrationSampleParams: need 0 <= min_range_m < max_range_m, got " +
-                                std::to_string(min_range_m) + " and " + std::to_string(max_range_m));
+    throw std::invalid_argument(
+        "CalibrationSampleParams: need 0 <= min_range_m < max_range_m, got " +
+        std::to_string(min_range_m) + " and " + std::to_string(max_range_m));
   }
-  if (max_pose_gap_ns <= 0) throw std::invalid_argument("CalibrationSampleParams.max_pose_gap_ns must be > 0");
+  if (max_pose_gap_ns <= 0)
+    throw std::invalid_argument("CalibrationSampleParams.max_pose_gap_ns must be > 0");
 }
 
-CalibrationSamples::CalibrationSamples(const VehicleCalibration& calibration, const Trajectory& T_map_imu,
+CalibrationSamples::CalibrationSamples(const VehicleCalibration& calibration,
+                                       const Trajectory& T_map_imu,
                                        const CalibrationSampleParams& params)
     : params_(params), T_map_imu_(T_map_imu), T_imu_base_(calibration.T_imu_base()) {
   params_.validate();
-  if (calibration.heads.empty()) throw std::invalid_argument("CalibrationSamples: the calibration has no heads");
+  if (calibration.heads.empty())
+    throw std::invalid_argument("CalibrationSamples: the calibration has no heads");
   std::uint16_t rings = 0;
   for (const LidarHeadCalibration& head : calibration.heads) {
     rings = static_cast<std::uint16_t>(rings + head.rings);
@@ -52,7 +57,8 @@ void CalibrationSamples::addSweep(const LidarSweep& sweep) {
   for (const LidarPoint& point : sweep.points) ++count[headOfRing(point.ring)];
   std::vector<std::size_t> stride(n_heads, 1);
   for (std::size_t h = 0; h < n_heads; ++h) {
-    stride[h] = std::max<std::size_t>(1, count[h] / static_cast<std::size_t>(params_.points_per_head));
+    stride[h] =
+        std::max<std::size_t>(1, count[h] / static_cast<std::size_t>(params_.points_per_head));
   }
   std::vector<PoseCache> poses;
   std::vector<Eigen::Isometry3d> T_head_base;
@@ -68,7 +74,8 @@ void CalibrationSamples::addSweep(const LidarSweep& sweep) {
     const Eigen::Vector3d p_head = T_head_base[h] * Eigen::Vector3d(point.x, point.y, point.z);
     const double range = p_head.norm();
     if (range < params_.min_range_m || range > params_.max_range_m) continue;
-    const Eigen::Isometry3d* T_map_nominal = poses[h].at(sweep.stamp + fromSeconds(static_cast<double>(point.time)));
+    const Eigen::Isometry3d* T_map_nominal =
+        poses[h].at(sweep.stamp + fromSeconds(static_cast<double>(point.time)));
     if (T_map_nominal == nullptr) continue;
     HeadSample sample;
     sample.p_head = p_head.cast<float>();

@@ -11,13 +11,15 @@ namespace {
 Eigen::Vector3d headOf(const SensorLayout& sensors, std::uint16_t ring) {
   if (sensors.p_lidar_head.empty() || sensors.rings_per_head <= 0) return Eigen::Vector3d::Zero();
   const auto head = static_cast<std::size_t>(ring / sensors.rings_per_head);
-  return head < sensors.p_lidar_head.size() ? sensors.p_lidar_head[head] : sensors.p_lidar_head.back();
+  return head < sensors.p_lidar_head.size() ? sensors.p_lidar_head[head]
+                                            : sensors.p_lidar_head.back();
 }
 
 }  // namespace
 
-DeskewedSweep deskewSweep(const LidarSweep& sweep, const Trajectory& T_map_imu, const Eigen::Isometry3d& T_imu_lidar,
-                          const DeskewParams& params, const Eigen::Isometry3d& T_correction) {
+DeskewedSweep deskewSweep(const LidarSweep& sweep, const Trajectory& T_map_imu,
+                          const Eigen::Isometry3d& T_imu_lidar, const DeskewParams& params,
+                          const Eigen::Isometry3d& T_correction) {
   DeskewedSweep out;
   out.stamp = sweep.stamp;
   const std::size_t n = sweep.points.size();
@@ -35,7 +37,8 @@ DeskewedSweep deskewSweep(const LidarSweep& sweep, const Trajectory& T_map_imu, 
       ++out.dropped_too_close;
       continue;
     }
-    const Eigen::Isometry3d* T_map_lidar = poses.at(sweep.stamp + fromSeconds(static_cast<double>(point.time)));
+    const Eigen::Isometry3d* T_map_lidar =
+        poses.at(sweep.stamp + fromSeconds(static_cast<double>(point.time)));
     if (T_map_lidar == nullptr) {
       ++out.dropped_no_pose;
       continue;

@@ -2,7 +2,6 @@
 #include "duloc/mapbuild/free_space_grid.hpp"
 
 #include <Eigen/LU>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,8 +19,9 @@ void increment(std::uint16_t& count) {
 
 void requireRange(double value, double low, double high, const char* field) {
   if (!std::isfinite(value) || value < low || value > high) {
-    throw std::invalid_argument(std::string("FreeSpaceParams.") + field + " must be in " + std::to_string(low) + ".." +
-                                std::to_string(high) + ", got " + std::to_string(value));
+    throw std::invalid_argument(std::string("FreeSpaceParams.") + field + " must be in " +
+                                std::to_string(low) + ".." + std::to_string(high) + ", got " +
+                                std::to_string(value));
   }
 }
 
@@ -34,11 +34,14 @@ void FreeSpaceParams::validate() const {
   requireRange(pass_sigmas, 0.1, 100.0, "pass_sigmas");
   requireRange(angular_sigma_rad, 0.0, 0.1, "angular_sigma_rad");
   if (ray_stride < 1) {
-    throw std::invalid_argument("FreeSpaceParams.ray_stride must be >= 1, got " + std::to_string(ray_stride));
+    throw std::invalid_argument("FreeSpaceParams.ray_stride must be >= 1, got " +
+                                std::to_string(ray_stride));
   }
 }
 
-FreeSpaceGrid::FreeSpaceGrid(const FreeSpaceParams& params) : params_(params) { params_.validate(); }
+FreeSpaceGrid::FreeSpaceGrid(const FreeSpaceParams& params) : params_(params) {
+  params_.validate();
+}
 
 VoxelKey FreeSpaceGrid::blockOf(const VoxelKey& voxel) {
   return {core::floorDiv(voxel.x, kBlockEdge), core::floorDiv(voxel.y, kBlockEdge),
@@ -50,9 +53,10 @@ VoxelKey FreeSpaceGrid::voxelOf(const Eigen::Vector3f& p_map) const {
 }
 
 std::size_t FreeSpaceGrid::localIndex(const VoxelKey& voxel, const VoxelKey& block) {
-  return static_cast<std::size_t>(((voxel.x - block.x * kBlockEdge) * kBlockEdge + (voxel.y - block.y * kBlockEdge)) *
-                                      kBlockEdge +
-                                  (voxel.z - block.z * kBlockEdge));
+  return static_cast<std::size_t>(
+      ((voxel.x - block.x * kBlockEdge) * kBlockEdge + (voxel.y - block.y * kBlockEdge)) *
+          kBlockEdge +
+      (voxel.z - block.z * kBlockEdge));
 }
 
 const FreeSpaceGrid::Cell* FreeSpaceGrid::findCell(const VoxelKey& voxel) const {
@@ -69,7 +73,8 @@ FreeSpaceGrid::Cell* FreeSpaceGrid::findCell(const VoxelKey& voxel) {
 
 FreeSpaceGrid::Cell& FreeSpaceGrid::cellForHit(const VoxelKey& voxel) {
   const VoxelKey block = blockOf(voxel);
-  const auto [it, inserted] = block_index_.try_emplace(block, static_cast<std::uint32_t>(block_index_.size()));
+  const auto [it, inserted] =
+      block_index_.try_emplace(block, static_cast<std::uint32_t>(block_index_.size()));
   if (inserted) {
     block_cells_.resize(block_cells_.size() + kBlockCells, kNoCell);
     stats_.blocks = block_index_.size();
@@ -146,7 +151,8 @@ void FreeSpaceGrid::close() {
       if (index == kNoCell) continue;
       const auto l = static_cast<std::int32_t>(local);
       const VoxelKey voxel{block.x * kBlockEdge + l / (kBlockEdge * kBlockEdge),
-                           block.y * kBlockEdge + (l / kBlockEdge) % kBlockEdge, block.z * kBlockEdge + l % kBlockEdge};
+                           block.y * kBlockEdge + (l / kBlockEdge) % kBlockEdge,
+                           block.z * kBlockEdge + l % kBlockEdge};
       closeCell(cells_[index], voxel);
     }
   }
@@ -158,21 +164,22 @@ void FreeSpaceGrid::markHits(const std::vector<Eigen::Vector3f>& p_map, int swee
   }
 }
 
-void FreeSpaceGrid::carve(const std::vector<Eigen::Vector3f>& origin_map, const std::vector<Eigen::Vector3f>& p_map,
-                          int sweep_index) {
+void FreeSpaceGrid::carve(const std::vector<Eigen::Vector3f>& origin_map,
+                          const std::vector<Eigen::Vector3f>& p_map, int sweep_index) {
   if (origin_map.size() != p_map.size()) {
-    throw std::invalid_argument("FreeSpaceGrid::carve: " + std::to_string(origin_map.size()) + " origins for " +
-                                std::to_string(p_map.size()) + " points");
+    throw std::invalid_argument("FreeSpaceGrid::carve: " + std::to_string(origin_map.size()) +
+                                " origins for " + std::to_string(p_map.size()) + " points");
   }
   if (sweep_index < 0) throw std::invalid_argument("FreeSpaceGrid::carve: negative sweep index");
   close();
   markHits(p_map, sweep_index);
   const auto stride = static_cast<std::size_t>(params_.ray_stride);
-  for (std::size_t i = 0; i < p_map.size(); i += stride) carveRay(origin_map[i], p_map[i], sweep_index);
+  for (std::size_t i = 0; i < p_map.size(); i += stride)
+    carveRay(origin_map[i], p_map[i], sweep_index);
 }
 
-bool FreeSpaceGrid::passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-                                  float stop) const {
+bool FreeSpaceGrid::passesThrough(const Cell& cell, const Eigen::Vector3f& origin,
+                                  const Eigen::Vector3f& dir, float stop) const {
   // Closest approach of the line origin + t dir to the hits' Gaussian in the Mahalanobis
   // metric S: t* = -(a'Sd)/(d'Sd), m^2 = a'Sa - (a'Sd)^2/(d'Sd), with a = origin - mean.
   const float* m = cell.moments;
@@ -180,7 +187,8 @@ bool FreeSpaceGrid::passesThrough(const Cell& cell, const Eigen::Vector3f& origi
   const Eigen::Vector3f Sd(m[3] * dir.x() + m[4] * dir.y() + m[5] * dir.z(),
                            m[4] * dir.x() + m[6] * dir.y() + m[7] * dir.z(),
                            m[5] * dir.x() + m[7] * dir.y() + m[8] * dir.z());
-  const Eigen::Vector3f Sa(m[3] * a.x() + m[4] * a.y() + m[5] * a.z(), m[4] * a.x() + m[6] * a.y() + m[7] * a.z(),
+  const Eigen::Vector3f Sa(m[3] * a.x() + m[4] * a.y() + m[5] * a.z(),
+                           m[4] * a.x() + m[6] * a.y() + m[7] * a.z(),
                            m[5] * a.x() + m[7] * a.y() + m[8] * a.z());
   const float dSd = dir.dot(Sd);
   const float aSd = a.dot(Sd);
@@ -193,7 +201,8 @@ bool FreeSpaceGrid::passesThrough(const Cell& cell, const Eigen::Vector3f& origi
   return (a.dot(Sa) - aSd * aSd / dSd) * (noise_sq + lateral * lateral) < threshold * noise_sq;
 }
 
-void FreeSpaceGrid::carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int sweep_index) {
+void FreeSpaceGrid::carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end,
+                             int sweep_index) {
   const Eigen::Vector3f d = end - origin;
   const float length = d.norm();
   const float stop = length - static_cast<float>(params_.end_margin_m);
@@ -202,9 +211,11 @@ void FreeSpaceGrid::carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3
   traverse(origin, d / length, stop, sweep_index);
 }
 
-void FreeSpaceGrid::freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop,
-                             int sweep_index) {
-  if (cell.marked_hit == sweep_index || cell.last_free == sweep_index || !passesThrough(cell, origin, dir, stop)) return;
+void FreeSpaceGrid::freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+                             float stop, int sweep_index) {
+  if (cell.marked_hit == sweep_index || cell.last_free == sweep_index ||
+      !passesThrough(cell, origin, dir, stop))
+    return;
   cell.last_free = sweep_index;
   increment(cell.free_sweeps);
   if (sweep_index < cell.first_hit) increment(cell.free_before);
@@ -212,7 +223,8 @@ void FreeSpaceGrid::freeCell(Cell& cell, const Eigen::Vector3f& origin, const Ei
   ++stats_.free_marks;
 }
 
-void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index) {
+void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop,
+                             int sweep_index) {
   const float size = static_cast<float>(params_.voxel_size_m);
   const float block_size = size * static_cast<float>(kBlockEdge);
   std::int32_t step[3];
@@ -228,12 +240,15 @@ void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3
     std::int32_t v[3] = {start.x, start.y, start.z};
     float t_max[3];
     for (int a = 0; a < 3; ++a) {
-      t_max[a] = step[a] == 0 ? std::numeric_limits<float>::infinity()
-                              : (static_cast<float>(v[a] + (step[a] > 0 ? 1 : 0)) * size - origin[a]) / dir[a];
+      t_max[a] =
+          step[a] == 0
+              ? std::numeric_limits<float>::infinity()
+              : (static_cast<float>(v[a] + (step[a] > 0 ? 1 : 0)) * size - origin[a]) / dir[a];
     }
     VoxelKey current_block = blockOf(start);
     auto it = block_index_.find(current_block);
-    const std::uint32_t* cells = it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
+    const std::uint32_t* cells =
+        it == block_index_.end() ? nullptr : &block_cells_[it->second * kBlockCells];
     bool restart = false;
     while (!restart) {
       if (cells == nullptr) {
@@ -254,7 +269,8 @@ void FreeSpaceGrid::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3
       const VoxelKey voxel{v[0], v[1], v[2]};
       const std::uint32_t index = cells[localIndex(voxel, current_block)];
       if (index != kNoCell) freeCell(cells_[index], origin, dir, stop, sweep_index);
-      const int axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+      const int axis =
+          t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
       t = t_max[axis];
       if (t >= stop) return;
       v[axis] += step[axis];

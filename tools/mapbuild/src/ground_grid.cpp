@@ -12,16 +12,20 @@ namespace duloc::mapbuild {
 
 void GroundParams::validate() const {
   if (!std::isfinite(cell_size_m) || cell_size_m <= 0.0) {
-    throw std::invalid_argument("GroundParams.cell_size_m must be > 0, got " + std::to_string(cell_size_m));
+    throw std::invalid_argument("GroundParams.cell_size_m must be > 0, got " +
+                                std::to_string(cell_size_m));
   }
   if (!std::isfinite(near_range_m) || near_range_m <= 0.0) {
-    throw std::invalid_argument("GroundParams.near_range_m must be > 0, got " + std::to_string(near_range_m));
+    throw std::invalid_argument("GroundParams.near_range_m must be > 0, got " +
+                                std::to_string(near_range_m));
   }
   if (!std::isfinite(candidate_band_m) || candidate_band_m < 0.0) {
-    throw std::invalid_argument("GroundParams.candidate_band_m must be >= 0, got " + std::to_string(candidate_band_m));
+    throw std::invalid_argument("GroundParams.candidate_band_m must be >= 0, got " +
+                                std::to_string(candidate_band_m));
   }
   if (erosion_cells < 0 || erosion_cells > 10) {
-    throw std::invalid_argument("GroundParams.erosion_cells must be in 0..10, got " + std::to_string(erosion_cells));
+    throw std::invalid_argument("GroundParams.erosion_cells must be in 0..10, got " +
+                                std::to_string(erosion_cells));
   }
 }
 
@@ -41,11 +45,13 @@ std::uint64_t GroundGrid::cellOf(float x, float y) const {
 
 void GroundGrid::requireSizes(const std::vector<Eigen::Vector3f>& p_map,
                               const std::vector<Eigen::Vector3f>& origin_map) const {
-  if (p_map.size() != origin_map.size()) throw std::invalid_argument("GroundGrid: points and origins differ in size");
+  if (p_map.size() != origin_map.size())
+    throw std::invalid_argument("GroundGrid: points and origins differ in size");
   if (finalized_) throw std::logic_error("GroundGrid: points added after finalize()");
 }
 
-void GroundGrid::addLowest(const std::vector<Eigen::Vector3f>& p_map, const std::vector<Eigen::Vector3f>& origin_map) {
+void GroundGrid::addLowest(const std::vector<Eigen::Vector3f>& p_map,
+                           const std::vector<Eigen::Vector3f>& origin_map) {
   requireSizes(p_map, origin_map);
   if (candidates_started_) throw std::logic_error("GroundGrid::addLowest after addCandidates");
   for (std::size_t i = 0; i < p_map.size(); ++i) {

@@ -3,7 +3,6 @@
 #include "duloc/mapbuild/head_calibrator.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -22,13 +21,16 @@ class DofLayout {
       for (int i = 0; i < 6; ++i) {
         if (i >= 3 && !params.estimate_translation) continue;
         index_.push_back(static_cast<Eigen::Index>(6 * h + static_cast<std::size_t>(i)));
-        sigma_.push_back(i < 3 ? params.prior_rotation_sigma_rad : params.prior_translation_sigma_m);
+        sigma_.push_back(i < 3 ? params.prior_rotation_sigma_rad
+                               : params.prior_translation_sigma_m);
       }
     }
   }
   Eigen::Index size() const { return static_cast<Eigen::Index>(index_.size()); }
   Eigen::Index full(Eigen::Index i) const { return index_[static_cast<std::size_t>(i)]; }
-  Eigen::VectorXd sigmas() const { return Eigen::Map<const Eigen::VectorXd>(sigma_.data(), size()); }
+  Eigen::VectorXd sigmas() const {
+    return Eigen::Map<const Eigen::VectorXd>(sigma_.data(), size());
+  }
 
   Eigen::VectorXd select(const Eigen::VectorXd& v) const {
     Eigen::VectorXd out(size());
@@ -52,7 +54,8 @@ class DofLayout {
   }
   /// Every correction moved by the estimated dofs' `delta`.
   void apply(const Eigen::VectorXd& delta, std::vector<MountCorrection>& corrections) const {
-    Eigen::VectorXd full_delta = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * corrections.size()));
+    Eigen::VectorXd full_delta =
+        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * corrections.size()));
     for (Eigen::Index i = 0; i < size(); ++i) full_delta(full(i)) = delta(i);
     for (std::size_t h = 0; h < corrections.size(); ++h) {
       corrections[h] = corrections[h].plus(full_delta.segment<6>(static_cast<Eigen::Index>(6 * h)));
@@ -65,9 +68,11 @@ class DofLayout {
 };
 
 /// The largest rotation and translation of a step over the estimated dofs.
-void stepSizes(const DofLayout& dofs, const Eigen::VectorXd& delta, CalibrationIteration& iteration) {
+void stepSizes(const DofLayout& dofs, const Eigen::VectorXd& delta,
+               CalibrationIteration& iteration) {
   for (Eigen::Index i = 0; i < dofs.size(); ++i) {
-    double& largest = dofs.full(i) % 6 < 3 ? iteration.max_step_rotation_rad : iteration.max_step_translation_m;
+    double& largest =
+        dofs.full(i) % 6 < 3 ? iteration.max_step_rotation_rad : iteration.max_step_translation_m;
     largest = std::max(largest, std::abs(delta(i)));
   }
 }
@@ -83,16 +88,20 @@ void HeadCalibrationParams::validate() const {
   requirePositive(converged_rotation_rad, "HeadCalibrationParams", "converged_rotation_rad");
   requirePositive(converged_translation_m, "HeadCalibrationParams", "converged_translation_m");
   if (max_iterations < 1 || jackknife_iterations < 1) {
-    throw std::invalid_argument("HeadCalibrationParams.max_iterations and jackknife_iterations must be >= 1");
+    throw std::invalid_argument(
+        "HeadCalibrationParams.max_iterations and jackknife_iterations must be >= 1");
   }
   if (jackknife_blocks == 1 || jackknife_blocks < 0) {
     throw std::invalid_argument("HeadCalibrationParams.jackknife_blocks must be 0 (off) or >= 2");
   }
 }
 
-HeadCalibrator::HeadCalibrator(const HeadCalibrationParams& params) : params_(params) { params_.validate(); }
+HeadCalibrator::HeadCalibrator(const HeadCalibrationParams& params) : params_(params) {
+  params_.validate();
+}
 
-HeadCalibrator::Solution HeadCalibrator::solve(const CalibrationSamples& samples, std::vector<MountCorrection> start,
+HeadCalibrator::Solution HeadCalibrator::solve(const CalibrationSamples& samples,
+                                               std::vector<MountCorrection> start,
                                                SweepRange left_out, int max_iterations) const {
   const DofLayout dofs(samples.headCount(), params_);
   const Eigen::VectorXd D = dofs.sigmas();  // whitening: u = x / sigma_prior
@@ -100,7 +109,8 @@ HeadCalibrator::Solution HeadCalibrator::solve(const CalibrationSamples& samples
   out.corrections = std::move(start);
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     PlaneAdjustmentParams planes = params_.planes;
-    planes.cauchy_m = std::max(planes.cauchy_m, params_.initial_cauchy_m * std::pow(0.5, iteration));
+    planes.cauchy_m =
+        std::max(planes.cauchy_m, params_.initial_cauchy_m * std::pow(0.5, iteration));
     const NormalEquations ne = linearizePlaneAdjustment(samples, out.corrections, planes, left_out);
     // Prior-whitened Gauss-Newton: cost 0.5 |data|^2 + 0.5 |u|^2, Hessian S + I, gradient D g + u.
     const Eigen::MatrixXd S = D.asDiagonal() * dofs.select(ne.H) * D.asDiagonal();
@@ -134,8 +144,10 @@ HeadCalibrator::Solution HeadCalibrator::solve(const CalibrationSamples& samples
     out.summary.history.push_back(record);
     out.summary.iterations = iteration + 1;
     out.summary.information_ratios = lambda.cwiseMax(0.0);
-    out.summary.unobserved = Eigen::MatrixXd(dofs.size(), static_cast<Eigen::Index>(unobserved.size()));
-    for (std::size_t j = 0; j < unobserved.size(); ++j) out.summary.unobserved.col(static_cast<Eigen::Index>(j)) = V.col(unobserved[j]);
+    out.summary.unobserved =
+        Eigen::MatrixXd(dofs.size(), static_cast<Eigen::Index>(unobserved.size()));
+    for (std::size_t j = 0; j < unobserved.size(); ++j)
+      out.summary.unobserved.col(static_cast<Eigen::Index>(j)) = V.col(unobserved[j]);
     out.summary.estimated_dofs = static_cast<std::size_t>(dofs.size());
     out.summary.observed_dofs = static_cast<std::size_t>(dofs.size()) - unobserved.size();
     out.covariance = D.asDiagonal() * covariance_u * D.asDiagonal();
@@ -150,7 +162,8 @@ HeadCalibrator::Solution HeadCalibrator::solve(const CalibrationSamples& samples
 
 HeadCalibrationResult HeadCalibrator::calibrate(const CalibrationSamples& samples) const {
   const DofLayout dofs(samples.headCount(), params_);
-  Solution full = solve(samples, std::vector<MountCorrection>(samples.headCount()), {}, params_.max_iterations);
+  Solution full =
+      solve(samples, std::vector<MountCorrection>(samples.headCount()), {}, params_.max_iterations);
   Eigen::MatrixXd covariance = full.covariance;
   Eigen::MatrixXd jackknife = Eigen::MatrixXd::Zero(dofs.size(), dofs.size());
   const auto blocks = static_cast<std::size_t>(params_.jackknife_blocks);
@@ -163,7 +176,8 @@ HeadCalibrationResult HeadCalibrator::calibrate(const CalibrationSamples& sample
       SweepRange left_out;
       left_out.begin = static_cast<std::uint32_t>(k * samples.sweeps() / blocks);
       left_out.end = static_cast<std::uint32_t>((k + 1) * samples.sweeps() / blocks);
-      estimates.push_back(dofs.state(solve(samples, full.corrections, left_out, params_.jackknife_iterations).corrections));
+      estimates.push_back(dofs.state(
+          solve(samples, full.corrections, left_out, params_.jackknife_iterations).corrections));
       mean += estimates.back() / static_cast<double>(blocks);
     }
     for (const Eigen::VectorXd& x : estimates) jackknife += (x - mean) * (x - mean).transpose();

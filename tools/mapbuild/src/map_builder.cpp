@@ -11,7 +11,9 @@ void MapBuilderParams::validate() const {
   free_space.validate();
   dynamic.validate();
   voxel_filter.validate();
-  if (interval < 1) throw std::invalid_argument("MapBuilderParams.interval must be >= 1, got " + std::to_string(interval));
+  if (interval < 1)
+    throw std::invalid_argument("MapBuilderParams.interval must be >= 1, got " +
+                                std::to_string(interval));
 }
 
 namespace {
@@ -26,7 +28,8 @@ MapBuilder::MapBuilder(const MapBuilderParams& params)
 
 void MapBuilder::enter(Stage stage, const char* caller) {
   if (stage < stage_ || stage_ == Stage::kDone) {
-    throw std::logic_error(std::string("MapBuilder::") + caller + " called after a later stage has begun");
+    throw std::logic_error(std::string("MapBuilder::") + caller +
+                           " called after a later stage has begun");
   }
   if (stage > stage_) sweep_index_ = 0;
   // The ground needs both of its passes (stages 1 and 2) before stage 3 asks for it.
@@ -56,7 +59,8 @@ void MapBuilder::addFreeSpace(const DeskewedSweep& sweep) {
 
 bool MapBuilder::isDynamicPoint(const Eigen::Vector3f& p_map) const {
   const std::optional<float> ground = ground_.height(p_map.x(), p_map.y());
-  const std::optional<float> height = ground ? std::optional<float>(p_map.z() - *ground) : std::nullopt;
+  const std::optional<float> height =
+      ground ? std::optional<float>(p_map.z() - *ground) : std::nullopt;
   return isDynamic(free_space_.evidence(p_map), height, params_.dynamic);
 }
 

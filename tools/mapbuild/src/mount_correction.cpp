@@ -21,7 +21,8 @@ MountCorrection MountCorrection::plus(const Vector6d& delta) const {
   return out;
 }
 
-RowVector6d mountJacobian(const Eigen::Vector3d& normal_nominal, const Eigen::Vector3d& p_head, const Eigen::Matrix3d& R) {
+RowVector6d mountJacobian(const Eigen::Vector3d& normal_nominal, const Eigen::Vector3d& p_head,
+                          const Eigen::Matrix3d& R) {
   RowVector6d J;
   J.head<3>() = p_head.cross(R.transpose() * normal_nominal).transpose();
   J.tail<3>() = normal_nominal.transpose();

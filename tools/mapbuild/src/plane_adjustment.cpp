@@ -3,7 +3,6 @@
 #include "duloc/mapbuild/plane_adjustment.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -16,7 +15,8 @@
 namespace duloc::mapbuild {
 namespace {
 
-/// One voxel: its points' moments (pass 1), then its plane and the blocks of the elimination (pass 2).
+/// One voxel: its points' moments (pass 1), then its plane and the blocks of the elimination (pass
+/// 2).
 struct Voxel {
   PlaneMoments moments;  ///< relative to the voxel's low corner
   std::uint32_t first_sweep = 0;
@@ -73,7 +73,9 @@ void fillVoxels(const CalibrationSamples& samples, const SamplePositions& positi
 std::size_t fitPlanes(const PlaneAdjustmentParams& params, std::size_t dofs, VoxelMap& voxels) {
   std::size_t planes = 0;
   for (auto& [key, voxel] : voxels) {
-    if (!voxel.many_sweeps || voxel.moments.count < static_cast<std::uint32_t>(params.min_points_per_plane)) continue;
+    if (!voxel.many_sweeps ||
+        voxel.moments.count < static_cast<std::uint32_t>(params.min_points_per_plane))
+      continue;
     const PlaneFit fit = fitPlane(voxel.moments);
     if (fit.thickness() > params.max_plane_thickness_m ||
         fit.eigenvalues(1) < params.min_planarity * fit.eigenvalues(0)) {
@@ -99,7 +101,8 @@ void PlaneAdjustmentParams::validate() const {
   requirePositive(residual_sigma_m, "PlaneAdjustmentParams", "residual_sigma_m");
   requirePositive(cauchy_m, "PlaneAdjustmentParams", "cauchy_m");
   requirePositive(max_residual_m, "PlaneAdjustmentParams", "max_residual_m");
-  if (min_points_per_plane < 4) throw std::invalid_argument("PlaneAdjustmentParams.min_points_per_plane must be >= 4");
+  if (min_points_per_plane < 4)
+    throw std::invalid_argument("PlaneAdjustmentParams.min_points_per_plane must be >= 4");
 }
 
 NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
@@ -107,7 +110,8 @@ NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
                                          const PlaneAdjustmentParams& params, SweepRange left_out) {
   if (corrections.size() != samples.headCount()) {
     throw std::invalid_argument("linearizePlaneAdjustment: " + std::to_string(corrections.size()) +
-                                " corrections for " + std::to_string(samples.headCount()) + " heads");
+                                " corrections for " + std::to_string(samples.headCount()) +
+                                " heads");
   }
   const auto dofs = static_cast<Eigen::Index>(6 * samples.headCount());
   const SamplePositions positions(corrections);
@@ -134,7 +138,8 @@ NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
       if (std::abs(r) > params.max_residual_m) continue;
       const double w_robust = 1.0 / (1.0 + r * r / c2);  // Cauchy IRLS weight
       const double w = w_robust * information;
-      const Eigen::Vector3d normal_nominal = s.q_map_nominal.cast<double>().conjugate() * voxel.normal;
+      const Eigen::Vector3d normal_nominal =
+          s.q_map_nominal.cast<double>().conjugate() * voxel.normal;
       const RowVector6d J = mountJacobian(normal_nominal, s.p_head.cast<double>(), positions.R(h));
       const Eigen::Vector3d a(1.0, d.dot(voxel.e1), d.dot(voxel.e2));
       out.H.block<6, 6>(at, at) += w * J.transpose() * J;
@@ -156,8 +161,10 @@ NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(voxel.A);
     const Eigen::Vector3d lambda = solver.eigenvalues();
     Eigen::Vector3d inverse_lambda = Eigen::Vector3d::Zero();
-    for (int i = 0; i < 3; ++i) inverse_lambda(i) = lambda(i) > 1e-9 * lambda(2) ? 1.0 / lambda(i) : 0.0;
-    const Eigen::Matrix3d A_pinv = solver.eigenvectors() * inverse_lambda.asDiagonal() * solver.eigenvectors().transpose();
+    for (int i = 0; i < 3; ++i)
+      inverse_lambda(i) = lambda(i) > 1e-9 * lambda(2) ? 1.0 / lambda(i) : 0.0;
+    const Eigen::Matrix3d A_pinv =
+        solver.eigenvectors() * inverse_lambda.asDiagonal() * solver.eigenvectors().transpose();
     const Eigen::MatrixXd A_pinv_B = A_pinv * voxel.B;
     out.H.noalias() -= voxel.B.transpose() * A_pinv_B;
     out.g.noalias() -= A_pinv_B.transpose() * voxel.b;

@@ -2,7 +2,6 @@
 #include "duloc/mapbuild/plane_moments.hpp"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 

@@ -25,9 +25,11 @@ void RefineParams::validate() const {
   requirePositive(prior_position_sigma_m, "RefineParams", "prior_position_sigma_m");
   requirePositive(prior_angle_sigma_rad, "RefineParams", "prior_angle_sigma_rad");
   requirePositive(convergence_m, "RefineParams", "convergence_m");
-  if (min_points_for_plane < 3) throw std::invalid_argument("RefineParams.min_points_for_plane must be >= 3");
+  if (min_points_for_plane < 3)
+    throw std::invalid_argument("RefineParams.min_points_for_plane must be >= 3");
   if (point_stride < 1 || max_iterations < 1 || min_correspondences < 6) {
-    throw std::invalid_argument("RefineParams: point_stride and max_iterations must be >= 1, min_correspondences >= 6");
+    throw std::invalid_argument(
+        "RefineParams: point_stride and max_iterations must be >= 1, min_correspondences >= 6");
   }
 }
 
@@ -40,7 +42,8 @@ void ScanRefiner::addToMap(const DeskewedSweep& sweep) {
   for (std::size_t i = 0; i < sweep.size(); i += stride) {
     const core::VoxelKey key = core::voxelKeyOf(sweep.p_map[i], size);
     // Relative to the corner (plane_moments.hpp).
-    voxels_[key].moments.add(sweep.p_map[i].cast<double>() - Eigen::Vector3d(key.x, key.y, key.z) * size);
+    voxels_[key].moments.add(sweep.p_map[i].cast<double>() -
+                             Eigen::Vector3d(key.x, key.y, key.z) * size);
   }
 }
 
@@ -50,7 +53,8 @@ void ScanRefiner::fitPlane(const core::VoxelKey& key, Voxel& voxel) const {
   const PlaneFit fit = mapbuild::fitPlane(voxel.moments);
   voxel.centroid = Eigen::Vector3d(key.x, key.y, key.z) * params_.map_voxel_m + fit.centroid;
   voxel.normal = fit.normal;
-  voxel.planar = fit.thickness() <= params_.max_plane_thickness_m && fit.eigenvalues(1) > 16.0 * fit.eigenvalues(0);
+  voxel.planar = fit.thickness() <= params_.max_plane_thickness_m &&
+                 fit.eigenvalues(1) > 16.0 * fit.eigenvalues(0);
 }
 
 void ScanRefiner::fitPlanes() {
@@ -77,14 +81,18 @@ RefineResult ScanRefiner::align(const DeskewedSweep& sweep) {
   centre /= static_cast<double>(sweep.size());
   std::vector<Eigen::Vector3d> q;
   const auto stride = static_cast<std::size_t>(params_.point_stride);
-  for (std::size_t i = 0; i < sweep.size(); i += stride) q.push_back(sweep.p_map[i].cast<double>() - centre);
+  for (std::size_t i = 0; i < sweep.size(); i += stride)
+    q.push_back(sweep.p_map[i].cast<double>() - centre);
 
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   Vector6d prior_information;
-  prior_information << Eigen::Vector3d::Constant(1.0 / (params_.prior_position_sigma_m * params_.prior_position_sigma_m)),
-      Eigen::Vector3d::Constant(1.0 / (params_.prior_angle_sigma_rad * params_.prior_angle_sigma_rad));
-  const double measurement_information = 1.0 / (params_.residual_sigma_m * params_.residual_sigma_m);
+  prior_information << Eigen::Vector3d::Constant(
+      1.0 / (params_.prior_position_sigma_m * params_.prior_position_sigma_m)),
+      Eigen::Vector3d::Constant(1.0 /
+                                (params_.prior_angle_sigma_rad * params_.prior_angle_sigma_rad));
+  const double measurement_information =
+      1.0 / (params_.residual_sigma_m * params_.residual_sigma_m);
   bool matched = !voxels_.empty();
   for (int iteration = 0; matched && iteration < params_.max_iterations; ++iteration) {
     Matrix6d H = prior_information.asDiagonal();
@@ -101,8 +109,10 @@ RefineResult ScanRefiner::align(const DeskewedSweep& sweep) {
       const double r = plane->normal.dot(p + centre - plane->centroid);
       if (std::abs(r) > params_.max_residual_m) continue;
       Vector6d J;
-      J << plane->normal, p.cross(plane->normal);  // d r / d (dt, dtheta) for p <- Exp(dtheta) p + dt
-      const double w = (std::abs(r) <= params_.huber_m ? 1.0 : params_.huber_m / std::abs(r)) * measurement_information;
+      J << plane->normal,
+          p.cross(plane->normal);  // d r / d (dt, dtheta) for p <- Exp(dtheta) p + dt
+      const double w = (std::abs(r) <= params_.huber_m ? 1.0 : params_.huber_m / std::abs(r)) *
+                       measurement_information;
       H += w * J * J.transpose();
       g += w * J * r;
       ++correspondences;

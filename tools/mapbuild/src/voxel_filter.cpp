@@ -38,7 +38,8 @@ ChunkKey chunkOf(const Eigen::Vector3f& p, float inverse_leaf, std::int32_t leav
 
 void VoxelFilterParams::validate() const {
   if (!std::isfinite(leaf_size_m) || leaf_size_m < 0.01 || leaf_size_m > 10.0) {
-    throw std::invalid_argument("VoxelFilterParams.leaf_size_m must be in 0.01..10 m, got " + std::to_string(leaf_size_m));
+    throw std::invalid_argument("VoxelFilterParams.leaf_size_m must be in 0.01..10 m, got " +
+                                std::to_string(leaf_size_m));
   }
   if (!std::isfinite(chunk_size_m) || chunk_size_m < leaf_size_m) {
     throw std::invalid_argument("VoxelFilterParams.chunk_size_m must be >= leaf_size_m, got " +
@@ -58,14 +59,16 @@ PointMap voxelFilter(PointMap&& input, const VoxelFilterParams& params) {
     throw std::invalid_argument("voxelFilter: intensity and points differ in size");
   }
   const float inverse_leaf = 1.0F / static_cast<float>(params.leaf_size_m);
-  const auto leaves_per_chunk =
-      std::max<std::int32_t>(1, static_cast<std::int32_t>(std::lround(params.chunk_size_m / params.leaf_size_m)));
+  const auto leaves_per_chunk = std::max<std::int32_t>(
+      1, static_cast<std::int32_t>(std::lround(params.chunk_size_m / params.leaf_size_m)));
   const std::size_t n = input.size();
   std::vector<ChunkKey> chunk(n);
-  for (std::size_t i = 0; i < n; ++i) chunk[i] = chunkOf(input.points[i], inverse_leaf, leaves_per_chunk);
+  for (std::size_t i = 0; i < n; ++i)
+    chunk[i] = chunkOf(input.points[i], inverse_leaf, leaves_per_chunk);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0U);
-  std::stable_sort(order.begin(), order.end(), [&chunk](std::uint32_t a, std::uint32_t b) { return chunk[a] < chunk[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&chunk](std::uint32_t a, std::uint32_t b) { return chunk[a] < chunk[b]; });
 
   PointMap output;
   pcl::VoxelGrid<pcl::PointXYZI> grid;
@@ -91,7 +94,8 @@ PointMap voxelFilter(PointMap&& input, const VoxelFilterParams& params) {
     }
     grid.setInputCloud(cloud);
     grid.filter(filtered);
-    for (const pcl::PointXYZI& point : filtered.points) output.push_back({point.x, point.y, point.z}, point.intensity);
+    for (const pcl::PointXYZI& point : filtered.points)
+      output.push_back({point.x, point.y, point.z}, point.intensity);
     begin = end;
   }
   input = PointMap{};

@@ -1,11 +1,11 @@
 // duloc-fleet: the whole fleet end to end over DDS on loopback, with a report.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <thread>
-#include <unistd.h>
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/stop_signals.hpp"
@@ -22,33 +22,45 @@ std::filesystem::path ownDirectory(const char* argv0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"duloc-fleet: simulate a port day for a fleet, localize every vehicle with its own duloc-agent "
-               "against duloc-mapserver, watch them with duloc-monitor, and report (DIR/report/index.html)"};
+  CLI::App app{
+      "duloc-fleet: simulate a port day for a fleet, localize every vehicle with its own "
+      "duloc-agent "
+      "against duloc-mapserver, watch them with duloc-monitor, and report (DIR/report/index.html)"};
   duloc::replay::FleetOptions o;
   app.add_option("--world", o.world, "port or yard")->capture_default_str();
-  app.add_option("--seed", o.seed, "world seed (the survey and prior map are cached per seed)")->capture_default_str();
+  app.add_option("--seed", o.seed, "world seed (the survey and prior map are cached per seed)")
+      ->capture_default_str();
   app.add_option("--realism", o.realism,
-                 "the simulated world: real (calibration, clock, sensor, vehicle, survey and port errors), ideal, or "
+                 "the simulated world: real (calibration, clock, sensor, vehicle, survey and port "
+                 "errors), ideal, or "
                  "a comma-separated list of those sources (duloc-sim --realism)")
       ->capture_default_str();
-  app.add_option("--day-seed", o.day_seed, "drive day seed; 0: derived from --seed")->capture_default_str();
+  app.add_option("--day-seed", o.day_seed, "drive day seed; 0: derived from --seed")
+      ->capture_default_str();
   app.add_option("--vehicles", o.vehicles, "IGV01..IGVnn, at most 32")->capture_default_str();
   app.add_option("--duration", o.duration_s, "[s] simulated drive")->capture_default_str();
-  app.add_option("--changed", o.changed, "share of container slots changed since the survey")->capture_default_str();
+  app.add_option("--changed", o.changed, "share of container slots changed since the survey")
+      ->capture_default_str();
   app.add_option("--dynamic", o.dynamic, "other IGVs and trucks")->capture_default_str();
   app.add_option("--faults", o.faults,
-                 "none, default, or a comma list of imu-dropout:IGVnn:START:DUR, lidar-blackout:IGVnn:START:DUR, "
+                 "none, default, or a comma list of imu-dropout:IGVnn:START:DUR, "
+                 "lidar-blackout:IGVnn:START:DUR, "
                  "drift:IGVnn, silent:IGVnn:START, server-restart:START[:DOWN]")
       ->capture_default_str();
-  app.add_option("--out", o.out_dir, "run directory (bags, per-vehicle estimates, logs, report)")->required();
+  app.add_option("--out", o.out_dir, "run directory (bags, per-vehicle estimates, logs, report)")
+      ->required();
   app.add_option("--cache", o.cache_dir, "survey/map/tile cache (default ~/.cache/duloc-fleet)");
   app.add_option("--domain", o.domain, "DDS domain; default: derived from the process id");
   app.add_option("--http", o.http_port, "dashboard port (0: any free port)")->capture_default_str();
   app.add_option("--bind", o.bind, "dashboard address")->capture_default_str();
-  app.add_option("--rate", o.rate, "replay speed (sensor seconds per wall second)")->capture_default_str();
-  app.add_option("--bin", o.bin_dir, "directory of the duloc programs (default: beside duloc-fleet)");
-  app.add_option("--source-dir", o.source_dir, "source tree (plots, dashboard, DDS profiles)")->capture_default_str();
-  app.add_option("--start-timeout", o.start_timeout_s, "[s] for each agent's start tiles")->capture_default_str();
+  app.add_option("--rate", o.rate, "replay speed (sensor seconds per wall second)")
+      ->capture_default_str();
+  app.add_option("--bin", o.bin_dir,
+                 "directory of the duloc programs (default: beside duloc-fleet)");
+  app.add_option("--source-dir", o.source_dir, "source tree (plots, dashboard, DDS profiles)")
+      ->capture_default_str();
+  app.add_option("--start-timeout", o.start_timeout_s, "[s] for each agent's start tiles")
+      ->capture_default_str();
   app.add_flag("--check", o.check, "exit 1 unless the run met its accuracy and alert checks");
   app.add_option("--log-level", o.log_level, "debug, info, warn or error")->capture_default_str();
   o.source_dir = DULOC_SOURCE_DIR;
@@ -57,7 +69,8 @@ int main(int argc, char** argv) {
 
   // Ctrl-C / SIGTERM: a waiting thread turns the signal into stop(), the run still reports.
   const sigset_t signals = duloc::blockStopSignals();
-  const duloc::Logger logger(duloc::makeStderrSink(), "duloc-fleet", duloc::parseLogLevel(o.log_level));
+  const duloc::Logger logger(duloc::makeStderrSink(), "duloc-fleet",
+                             duloc::parseLogLevel(o.log_level));
   duloc::replay::FleetReplay replay(o, logger);
   std::thread waiter([&] {
     int received = 0;

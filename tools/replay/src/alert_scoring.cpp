@@ -10,18 +10,24 @@ namespace {
 std::string expectedKind(FaultKind kind) {
   switch (kind) {
     case FaultKind::kImuDropout:
-    case FaultKind::kLidarBlackout: return "SENSOR_FAULT";
-    case FaultKind::kSilent: return "OFFLINE";
-    default: return "";
+    case FaultKind::kLidarBlackout:
+      return "SENSOR_FAULT";
+    case FaultKind::kSilent:
+      return "OFFLINE";
+    default:
+      return "";
   }
 }
 
 /// [begin, end] of sim time in which alerts on the fault's vehicle are explained by it.
 std::pair<double, double> faultWindow(const Fault& f, double end_s, const ScoringParams& p) {
   switch (f.kind) {
-    case FaultKind::kSilent: return {f.start_s - 0.5, end_s + p.grace_s};
-    case FaultKind::kDrift: return {0.0, -1.0};  // explained by the true error only
-    default: return {f.start_s - 0.5, f.start_s + f.duration_s + p.grace_s};
+    case FaultKind::kSilent:
+      return {f.start_s - 0.5, end_s + p.grace_s};
+    case FaultKind::kDrift:
+      return {0.0, -1.0};  // explained by the true error only
+    default:
+      return {f.start_s - 0.5, f.start_s + f.duration_s + p.grace_s};
   }
 }
 
@@ -36,12 +42,13 @@ double maxErrorNear(const ErrorSeries& s, double t, double margin) {
   const auto lo = std::lower_bound(s.t_s.begin(), s.t_s.end(), t - margin);
   const auto hi = std::upper_bound(s.t_s.begin(), s.t_s.end(), t + margin);
   double worst = 0.0;
-  for (auto it = lo; it != hi; ++it) worst = std::max(worst, s.error_m[static_cast<std::size_t>(it - s.t_s.begin())]);
+  for (auto it = lo; it != hi; ++it)
+    worst = std::max(worst, s.error_m[static_cast<std::size_t>(it - s.t_s.begin())]);
   return worst;
 }
 
-bool explained(const TimedAlert& a, const FaultPlan& plan, const std::vector<ErrorSeries>& errors, double end_s,
-               const ScoringParams& p) {
+bool explained(const TimedAlert& a, const FaultPlan& plan, const std::vector<ErrorSeries>& errors,
+               double end_s, const ScoringParams& p) {
   for (const Fault& f : plan.faults) {
     const bool applies = f.kind == FaultKind::kServerRestart ? false : f.vehicle == a.vehicle;
     if (!applies) continue;
@@ -50,14 +57,16 @@ bool explained(const TimedAlert& a, const FaultPlan& plan, const std::vector<Err
   }
   if (a.kind == "DRIFT") {
     const ErrorSeries* s = seriesOf(errors, a.vehicle);
-    if (s != nullptr && maxErrorNear(*s, a.raised_s, p.explain_margin_s) >= p.explained_error_m) return true;
+    if (s != nullptr && maxErrorNear(*s, a.raised_s, p.explain_margin_s) >= p.explained_error_m)
+      return true;
   }
   return false;
 }
 
 }  // namespace
 
-std::vector<double> driftCrossings(const ErrorSeries& series, double until_s, const ScoringParams& params) {
+std::vector<double> driftCrossings(const ErrorSeries& series, double until_s,
+                                   const ScoringParams& params) {
   std::vector<double> crossings;
   bool armed = true;
   double below_since = -1.0;
@@ -80,14 +89,17 @@ std::vector<double> driftCrossings(const ErrorSeries& series, double until_s, co
 }
 
 AlertScore scoreAlerts(const FaultPlan& plan, const std::vector<ErrorSeries>& errors,
-                       const std::vector<TimedAlert>& alerts, double end_s, const ScoringParams& params) {
+                       const std::vector<TimedAlert>& alerts, double end_s,
+                       const ScoringParams& params) {
   AlertScore score;
   for (const Fault& f : plan.faults) {
     FaultOutcome outcome{f, expectedKind(f.kind), false, 0.0};
     if (!outcome.expected_kind.empty()) {
       const auto [begin, end] = faultWindow(f, end_s, params);
       for (const TimedAlert& a : alerts) {
-        if (a.vehicle != f.vehicle || a.kind != outcome.expected_kind || a.raised_s < begin || a.raised_s > end) continue;
+        if (a.vehicle != f.vehicle || a.kind != outcome.expected_kind || a.raised_s < begin ||
+            a.raised_s > end)
+          continue;
         const double delay = std::max(0.0, a.raised_s - f.start_s);
         if (!outcome.detected || delay < outcome.delay_s) outcome.delay_s = delay;
         outcome.detected = true;
@@ -98,7 +110,8 @@ AlertScore scoreAlerts(const FaultPlan& plan, const std::vector<ErrorSeries>& er
   for (const ErrorSeries& s : errors) {
     double until = end_s;
     for (const Fault& f : plan.faults) {
-      if (f.kind == FaultKind::kSilent && f.vehicle == s.vehicle) until = std::min(until, f.start_s);
+      if (f.kind == FaultKind::kSilent && f.vehicle == s.vehicle)
+        until = std::min(until, f.start_s);
     }
     for (const double t : driftCrossings(s, until, params)) {
       DriftEvent event{s.vehicle, t, false, 0.0};
@@ -114,9 +127,10 @@ AlertScore scoreAlerts(const FaultPlan& plan, const std::vector<ErrorSeries>& er
     }
   }
   for (const TimedAlert& a : alerts) {
-    if (a.vehicle.empty() && !a.tile.empty()) continue;  // tile alerts: see tile staleness
+    if (a.vehicle.empty() && !a.tile.empty()) continue;       // tile alerts: see tile staleness
     if (a.raised_s >= end_s - params.end_margin_s) continue;  // the fleet stopping
-    (explained(a, plan, errors, end_s, params) ? score.explained_alerts : score.false_alerts).push_back(a);
+    (explained(a, plan, errors, end_s, params) ? score.explained_alerts : score.false_alerts)
+        .push_back(a);
   }
   return score;
 }

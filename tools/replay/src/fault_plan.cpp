@@ -1,12 +1,12 @@
 // Fault plans: parsing, the default plan, and what each fault means to the simulator and agents.
 #include "duloc/replay/fault_plan.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace duloc::replay {
 namespace {
@@ -37,8 +37,8 @@ std::string checkedVehicle(const std::string& id, int vehicles, const std::strin
   for (int v = 1; v <= vehicles; ++v) {
     if (vehicleName(v) == id) return id;
   }
-  throw std::invalid_argument(fmt::format("fault '{}': vehicle '{}' is not in the fleet IGV01..{}", item, id,
-                                          vehicleName(vehicles)));
+  throw std::invalid_argument(fmt::format("fault '{}': vehicle '{}' is not in the fleet IGV01..{}",
+                                          item, id, vehicleName(vehicles)));
 }
 
 Fault parseOne(const std::string& item, int vehicles, double duration_s) {
@@ -54,7 +54,8 @@ Fault parseOne(const std::string& item, int vehicles, double duration_s) {
     fault.vehicle = checkedVehicle(p[1], vehicles, item);
     fault.start_s = number(p[2], item);
     fault.duration_s = number(p[3], item);
-    if (fault.duration_s <= 0.0) throw std::invalid_argument("fault '" + item + "': DURATION must be > 0 s");
+    if (fault.duration_s <= 0.0)
+      throw std::invalid_argument("fault '" + item + "': DURATION must be > 0 s");
   } else if (kind == "drift") {
     need(2, "drift:IGVnn");
     fault.kind = FaultKind::kDrift;
@@ -65,16 +66,19 @@ Fault parseOne(const std::string& item, int vehicles, double duration_s) {
     fault.vehicle = checkedVehicle(p[1], vehicles, item);
     fault.start_s = number(p[2], item);
   } else if (kind == "server-restart") {
-    if (p.size() != 2 && p.size() != 3) throw std::invalid_argument("fault '" + item + "' must be server-restart:START[:DOWN]");
+    if (p.size() != 2 && p.size() != 3)
+      throw std::invalid_argument("fault '" + item + "' must be server-restart:START[:DOWN]");
     fault.kind = FaultKind::kServerRestart;
     fault.start_s = number(p[1], item);
     fault.duration_s = p.size() == 3 ? number(p[2], item) : 3.0;
   } else {
-    throw std::invalid_argument("fault '" + item +
-                                "': unknown kind (imu-dropout, lidar-blackout, drift, silent, server-restart)");
+    throw std::invalid_argument(
+        "fault '" + item +
+        "': unknown kind (imu-dropout, lidar-blackout, drift, silent, server-restart)");
   }
   if (fault.start_s >= duration_s) {
-    throw std::invalid_argument(fmt::format("fault '{}' starts at {} s, after the {} s drive", item, fault.start_s, duration_s));
+    throw std::invalid_argument(fmt::format("fault '{}' starts at {} s, after the {} s drive", item,
+                                            fault.start_s, duration_s));
   }
   return fault;
 }
@@ -83,21 +87,30 @@ Fault parseOne(const std::string& item, int vehicles, double duration_s) {
 
 const char* toString(FaultKind kind) {
   switch (kind) {
-    case FaultKind::kImuDropout: return "imu-dropout";
-    case FaultKind::kLidarBlackout: return "lidar-blackout";
-    case FaultKind::kDrift: return "drift";
-    case FaultKind::kSilent: return "silent";
-    case FaultKind::kServerRestart: return "server-restart";
+    case FaultKind::kImuDropout:
+      return "imu-dropout";
+    case FaultKind::kLidarBlackout:
+      return "lidar-blackout";
+    case FaultKind::kDrift:
+      return "drift";
+    case FaultKind::kSilent:
+      return "silent";
+    case FaultKind::kServerRestart:
+      return "server-restart";
   }
   return "?";
 }
 
 std::string Fault::label() const {
   switch (kind) {
-    case FaultKind::kDrift: return fmt::format("drift:{}", vehicle);
-    case FaultKind::kSilent: return fmt::format("silent:{}:{:g}", vehicle, start_s);
-    case FaultKind::kServerRestart: return fmt::format("server-restart:{:g}:{:g}", start_s, duration_s);
-    default: return fmt::format("{}:{}:{:g}:{:g}", toString(kind), vehicle, start_s, duration_s);
+    case FaultKind::kDrift:
+      return fmt::format("drift:{}", vehicle);
+    case FaultKind::kSilent:
+      return fmt::format("silent:{}:{:g}", vehicle, start_s);
+    case FaultKind::kServerRestart:
+      return fmt::format("server-restart:{:g}:{:g}", start_s, duration_s);
+    default:
+      return fmt::format("{}:{}:{:g}:{:g}", toString(kind), vehicle, start_s, duration_s);
   }
 }
 
@@ -129,7 +142,8 @@ std::vector<std::string> FaultPlan::simulatorArguments() const {
   for (const Fault& f : faults) {
     if (f.kind != FaultKind::kImuDropout && f.kind != FaultKind::kLidarBlackout) continue;
     args.push_back("--vehicle-fault");
-    args.push_back(fmt::format("{}:{}:{:g}:{:g}", f.vehicle, f.kind == FaultKind::kImuDropout ? "imu-dropout" : "lidar-dropout",
+    args.push_back(fmt::format("{}:{}:{:g}:{:g}", f.vehicle,
+                               f.kind == FaultKind::kImuDropout ? "imu-dropout" : "lidar-dropout",
                                f.start_s, f.duration_s));
   }
   return args;
@@ -159,7 +173,8 @@ std::vector<std::string> FaultPlan::healthyVehicles(int vehicles) const {
   std::vector<std::string> healthy;
   for (int v = 1; v <= vehicles; ++v) {
     const std::string id = vehicleName(v);
-    const bool touched = std::any_of(faults.begin(), faults.end(), [&id](const Fault& f) { return f.vehicle == id; });
+    const bool touched = std::any_of(faults.begin(), faults.end(),
+                                     [&id](const Fault& f) { return f.vehicle == id; });
     if (!touched) healthy.push_back(id);
   }
   return healthy;

@@ -24,7 +24,8 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 std::int64_t wallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -33,14 +34,19 @@ struct FleetListener::Impl : public dds::DataReaderListener {
       : rate(r), logger(l), participant({domain, "duloc-fleet", profiles, {}}, l) {
     auto* p = participant.participant();
     subscriber = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (subscriber == nullptr) throw std::runtime_error("fleet listener: cannot create the subscriber");
-    auto* pose_topic = wire::fleetTopic(p, wire::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
+    if (subscriber == nullptr)
+      throw std::runtime_error("fleet listener: cannot create the subscriber");
+    auto* pose_topic =
+        wire::fleetTopic(p, wire::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
     auto* alert_topic = wire::fleetTopic(p, wire::kAlertsTopic, new msg::FleetAlertPubSubType());
-    auto* health_topic = wire::fleetTopic(p, wire::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
+    auto* health_topic =
+        wire::fleetTopic(p, wire::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
     const auto mask = dds::StatusMask::data_available();
-    pose_reader = subscriber->create_datareader(pose_topic, wire::vehiclePoseReaderQos(true), this, mask);
+    pose_reader =
+        subscriber->create_datareader(pose_topic, wire::vehiclePoseReaderQos(true), this, mask);
     alert_reader = subscriber->create_datareader(alert_topic, wire::alertReaderQos(), this, mask);
-    health_reader = subscriber->create_datareader(health_topic, wire::vehicleHealthReaderQos(), this, mask);
+    health_reader =
+        subscriber->create_datareader(health_topic, wire::vehicleHealthReaderQos(), this, mask);
     if (pose_reader == nullptr || alert_reader == nullptr || health_reader == nullptr) {
       throw std::runtime_error("fleet listener: cannot create the pose, alert or health reader");
     }
@@ -103,9 +109,13 @@ struct FleetListener::Impl : public dds::DataReaderListener {
     dds::SampleInfo info;
     while (alert_reader->take_next_sample(&alert, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      AlertSample a{alert.alert_id(), wire::alertKindName(alert.kind()), alert.vehicle_id(), alert.tile_id(),
-                    alert.active(), alert.raised_ns(), alert.cleared_ns(), alert.value(), alert.message()};
-      logger.info("alert {} {}{}", a.active ? "raised" : "cleared", a.alert_id, a.message.empty() ? "" : ": " + a.message);
+      AlertSample a{alert.alert_id(),   wire::alertKindName(alert.kind()),
+                    alert.vehicle_id(), alert.tile_id(),
+                    alert.active(),     alert.raised_ns(),
+                    alert.cleared_ns(), alert.value(),
+                    alert.message()};
+      logger.info("alert {} {}{}", a.active ? "raised" : "cleared", a.alert_id,
+                  a.message.empty() ? "" : ": " + a.message);
       const std::lock_guard<std::mutex> lock(mutex);
       alerts.push_back(std::move(a));
     }
@@ -125,7 +135,8 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   std::map<std::string, TileEvidence> evidence;
 };
 
-FleetListener::FleetListener(int domain, const std::string& profiles, double rate, const Logger& logger)
+FleetListener::FleetListener(int domain, const std::string& profiles, double rate,
+                             const Logger& logger)
     : impl_(std::make_unique<Impl>(domain, profiles, rate, logger)) {}
 FleetListener::~FleetListener() = default;
 
@@ -157,19 +168,24 @@ int FleetListener::vehiclesUp(double window_s) const {
 namespace {
 
 /// Sensor time at `wall_ns` on one vehicle's clock samples (non-empty, increasing).
-double onClock(const std::vector<std::pair<std::int64_t, std::int64_t>>& clock, std::int64_t wall_ns, double rate) {
-  const auto after = std::lower_bound(clock.begin(), clock.end(), wall_ns,
-                                      [](const auto& sample, std::int64_t w) { return sample.first < w; });
+double onClock(const std::vector<std::pair<std::int64_t, std::int64_t>>& clock,
+               std::int64_t wall_ns, double rate) {
+  const auto after =
+      std::lower_bound(clock.begin(), clock.end(), wall_ns,
+                       [](const auto& sample, std::int64_t w) { return sample.first < w; });
   if (after == clock.begin()) {
-    return static_cast<double>(clock.front().second) - static_cast<double>(clock.front().first - wall_ns) * rate;
+    return static_cast<double>(clock.front().second) -
+           static_cast<double>(clock.front().first - wall_ns) * rate;
   }
   if (after == clock.end()) {
-    return static_cast<double>(clock.back().second) + static_cast<double>(wall_ns - clock.back().first) * rate;
+    return static_cast<double>(clock.back().second) +
+           static_cast<double>(wall_ns - clock.back().first) * rate;
   }
   const auto before = after - 1;
-  const double share =
-      static_cast<double>(wall_ns - before->first) / static_cast<double>(std::max<std::int64_t>(1, after->first - before->first));
-  return static_cast<double>(before->second) + share * static_cast<double>(after->second - before->second);
+  const double share = static_cast<double>(wall_ns - before->first) /
+                       static_cast<double>(std::max<std::int64_t>(1, after->first - before->first));
+  return static_cast<double>(before->second) +
+         share * static_cast<double>(after->second - before->second);
 }
 
 }  // namespace
@@ -185,7 +201,8 @@ std::int64_t FleetListener::sensorTimeAt(const std::string& vehicle, std::int64_
     if (!t.clock.empty()) times.push_back(onClock(t.clock, wall_ns, impl_->rate));
   }
   if (times.empty()) return 0;
-  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2),
+                   times.end());
   return static_cast<std::int64_t>(times[times.size() / 2]);
 }
 

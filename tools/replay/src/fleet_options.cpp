@@ -1,9 +1,10 @@
 // Validation of the fleet replay's settings.
 #include "duloc/replay/fleet_options.hpp"
-#include "duloc/wire/domain.hpp"
 
 #include <cmath>
 #include <stdexcept>
+
+#include "duloc/wire/domain.hpp"
 
 namespace duloc::replay {
 
@@ -12,10 +13,13 @@ void FleetOptions::validate() const {
     if (!ok) throw std::invalid_argument(what);
   };
   require(world == "port" || world == "yard", "--world must be port or yard, not '" + world + "'");
-  require(!realism.empty() && realism.find_first_not_of("abcdefghijklmnopqrstuvwxyz,") == std::string::npos,
-          "--realism must be real, ideal or a comma-separated list of sources, not '" + realism + "'");
+  require(
+      !realism.empty() &&
+          realism.find_first_not_of("abcdefghijklmnopqrstuvwxyz,") == std::string::npos,
+      "--realism must be real, ideal or a comma-separated list of sources, not '" + realism + "'");
   require(vehicles >= 1 && vehicles <= 32, "--vehicles must be within 1..32");
-  require(std::isfinite(duration_s) && duration_s >= 10.0 && duration_s <= 7200.0, "--duration must be 10..7200 s");
+  require(std::isfinite(duration_s) && duration_s >= 10.0 && duration_s <= 7200.0,
+          "--duration must be 10..7200 s");
   require(changed >= 0.0 && changed <= 1.0, "--changed must be within 0..1");
   require(dynamic >= 0 && dynamic <= 100, "--dynamic must be within 0..100");
   require(!out_dir.empty(), "--out is required");

@@ -40,14 +40,16 @@ int FleetReplay::run() {
                   fs::copy_options::overwrite_existing);
     recordDrive(o, plan, tools, logger, impl_->stop);
     FleetRunRecord record = runFleet(o, plan, tools, tiles, logger, impl_->stop);
-    // The listener's participant is gone with runFleet's scope: nothing of the run maps a segment now.
+    // The listener's participant is gone with runFleet's scope: nothing of the run maps a segment
+    // now.
     const std::size_t stale = process::removeStaleDdsFiles(record.domain, record.run_start);
     if (stale > 0) logger.info("removed {} shared-memory files the run's processes left", stale);
     const bool passed = writeReport(o, plan, tools, record, logger);
     logger.info("report: {}", (fs::path(o.out_dir) / "report" / "index.html").string());
     if (record.interrupted) return 130;
     if (o.check && !passed) {
-      logger.error("the run failed its checks (see {})", (fs::path(o.out_dir) / "report" / "summary.json").string());
+      logger.error("the run failed its checks (see {})",
+                   (fs::path(o.out_dir) / "report" / "summary.json").string());
       return 1;
     }
     return 0;

@@ -11,9 +11,9 @@
 #include "duloc/common/tum.hpp"
 #include "duloc/eval/evaluation.hpp"
 #include "duloc/eval/report.hpp"
+#include "duloc/map_tiles/tile_id.hpp"
 #include "duloc/replay/changed_tiles.hpp"
 #include "duloc/replay/report_checks.hpp"
-#include "duloc/map_tiles/tile_id.hpp"
 #include "replay_steps.hpp"
 
 namespace duloc::replay {
@@ -36,17 +36,20 @@ void writeJson(const fs::path& path, const json& j) {
 }
 
 /// One vehicle: the evaluator's keys plus `vehicle`, its error series written beside it.
-json evaluateVehicle(const FleetOptions& o, const std::string& id, std::int64_t sim_start_ns, ErrorSeries& series,
-                     std::set<std::string>& observed_tiles, double tile_size_m, const Logger& logger) {
+json evaluateVehicle(const FleetOptions& o, const std::string& id, std::int64_t sim_start_ns,
+                     ErrorSeries& series, std::set<std::string>& observed_tiles, double tile_size_m,
+                     const Logger& logger) {
   const fs::path dir = fs::path(o.out_dir) / id;
   fs::copy_file(fs::path(o.out_dir) / "sim" / id / "ground_truth.tum", dir / "ground_truth.tum",
                 fs::copy_options::overwrite_existing);
   const Trajectory gt = readTum((dir / "ground_truth.tum").string());
-  for (std::size_t i = 0; i < gt.poses().size(); i += 50) {  // tiles within LiDAR reach, once a second
+  for (std::size_t i = 0; i < gt.poses().size();
+       i += 50) {  // tiles within LiDAR reach, once a second
     const auto& p = gt.poses()[i].position;
     for (double dx = -60.0; dx <= 60.0; dx += tile_size_m / 2) {
       for (double dy = -60.0; dy <= 60.0; dy += tile_size_m / 2) {
-        observed_tiles.insert(map_tiles::tileName(map_tiles::tileIdAt(p.x() + dx, p.y() + dy, tile_size_m)));
+        observed_tiles.insert(
+            map_tiles::tileName(map_tiles::tileIdAt(p.x() + dx, p.y() + dy, tile_size_m)));
       }
     }
   }
@@ -61,8 +64,8 @@ json evaluateVehicle(const FleetOptions& o, const std::string& id, std::int64_t 
       const double t = 1e-9 * static_cast<double>(e.stamp - sim_start_ns);
       series.t_s.push_back(t);
       series.error_m.push_back(e.translation_m);
-      csv << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.3f}\n", t, e.translation_m, e.lateral_m, e.longitudinal_m,
-                         radToDeg(e.yaw_rad));
+      csv << fmt::format("{:.3f},{:.4f},{:.4f},{:.4f},{:.3f}\n", t, e.translation_m, e.lateral_m,
+                         e.longitudinal_m, radToDeg(e.yaw_rad));
     }
   } catch (const std::exception& error) {
     logger.error("{}: no evaluation: {}", id, error.what());
@@ -94,48 +97,64 @@ json fleetTotals(const json& vehicles) {
 }
 
 json alertJson(const TimedAlert& a) {
-  return {{"kind", a.kind}, {"vehicle", a.vehicle}, {"tile", a.tile}, {"raised_s", a.raised_s},
-          {"cleared_s", std::isfinite(a.cleared_s) ? json(a.cleared_s) : json(nullptr)}, {"value", a.value},
+  return {{"kind", a.kind},
+          {"vehicle", a.vehicle},
+          {"tile", a.tile},
+          {"raised_s", a.raised_s},
+          {"cleared_s", std::isfinite(a.cleared_s) ? json(a.cleared_s) : json(nullptr)},
+          {"value", a.value},
           {"message", a.message}};
 }
 
 json alertSection(const AlertScore& score, const std::vector<TimedAlert>& alerts) {
-  json all = json::array(), faults = json::array(), drift = json::array(), false_alerts = json::array();
+  json all = json::array(), faults = json::array(), drift = json::array(),
+       false_alerts = json::array();
   for (const auto& a : alerts) all.push_back(alertJson(a));
   for (const auto& f : score.faults) {
-    faults.push_back({{"fault", f.fault.label()}, {"kind", toString(f.fault.kind)}, {"vehicle", f.fault.vehicle},
-                      {"start_s", f.fault.start_s}, {"duration_s", f.fault.duration_s},
-                      {"expected_alert", f.expected_kind}, {"detected", f.detected},
+    faults.push_back({{"fault", f.fault.label()},
+                      {"kind", toString(f.fault.kind)},
+                      {"vehicle", f.fault.vehicle},
+                      {"start_s", f.fault.start_s},
+                      {"duration_s", f.fault.duration_s},
+                      {"expected_alert", f.expected_kind},
+                      {"detected", f.detected},
                       {"delay_s", f.detected ? json(f.delay_s) : json(nullptr)}});
   }
   for (const auto& e : score.drift_events) {
-    drift.push_back({{"vehicle", e.vehicle}, {"t_s", e.t_s}, {"detected", e.detected},
+    drift.push_back({{"vehicle", e.vehicle},
+                     {"t_s", e.t_s},
+                     {"detected", e.detected},
                      {"delay_s", e.detected ? json(e.delay_s) : json(nullptr)}});
   }
   for (const auto& a : score.false_alerts) false_alerts.push_back(alertJson(a));
-  return {{"alerts", all}, {"faults", faults}, {"drift_events", drift}, {"false_alerts", false_alerts}};
+  return {
+      {"alerts", all}, {"faults", faults}, {"drift_events", drift}, {"false_alerts", false_alerts}};
 }
 
 /// A tile the fleet saw well enough to judge: at least two vehicles each reported this many
-/// matched points in it over the run (the monitor's own minimum: two vehicles, 200 points a report).
+/// matched points in it over the run (the monitor's own minimum: two vehicles, 200 points a
+/// report).
 constexpr std::uint64_t kJudgedPointsPerVehicle = 200;
 
 bool judged(const std::map<std::string, TileEvidence>& evidence, const std::string& tile) {
   const auto it = evidence.find(tile);
   if (it == evidence.end()) return false;
   int vehicles = 0;
-  for (const auto& [vehicle, points] : it->second.points_by_vehicle) vehicles += points >= kJudgedPointsPerVehicle ? 1 : 0;
+  for (const auto& [vehicle, points] : it->second.points_by_vehicle)
+    vehicles += points >= kJudgedPointsPerVehicle ? 1 : 0;
   return vehicles >= 2;
 }
 
-json tileSection(const FleetOptions& o, const FleetRunRecord& record, const std::set<std::string>& observed,
-                 double tile_size_m) {
-  const auto changed = changedTiles(readJson(fs::path(o.out_dir) / "sim" / "world.json"), tile_size_m);
+json tileSection(const FleetOptions& o, const FleetRunRecord& record,
+                 const std::set<std::string>& observed, double tile_size_m) {
+  const auto changed =
+      changedTiles(readJson(fs::path(o.out_dir) / "sim" / "world.json"), tile_size_m);
   std::set<std::string> flagged;
   for (const auto& a : record.alerts) {
     if (a.kind == "MAP_STALE" && !a.tile.empty()) flagged.insert(a.tile);
   }
-  std::size_t changed_observed = 0, found = 0, changed_judged = 0, found_judged = 0, judged_tiles = 0;
+  std::size_t changed_observed = 0, found = 0, changed_judged = 0, found_judged = 0,
+              judged_tiles = 0;
   json tiles = json::array();
   for (const auto& name : observed) {
     const bool is_changed = changed.count(name) > 0;
@@ -148,25 +167,37 @@ json tileSection(const FleetOptions& o, const FleetRunRecord& record, const std:
     found_judged += is_changed && is_judged && is_flagged ? 1 : 0;
     if (is_changed || is_flagged) {
       const auto e = record.tile_evidence.find(name);
-      tiles.push_back({{"tile", name}, {"changed", is_changed}, {"changed_things", is_changed ? changed.at(name) : 0},
-                       {"flagged", is_flagged}, {"judged", is_judged},
-                       {"evidence_points", e == record.tile_evidence.end() ? 0 : e->second.points},
-                       {"evidence_unexplained", e == record.tile_evidence.end() ? 0 : e->second.unexplained}});
+      tiles.push_back(
+          {{"tile", name},
+           {"changed", is_changed},
+           {"changed_things", is_changed ? changed.at(name) : 0},
+           {"flagged", is_flagged},
+           {"judged", is_judged},
+           {"evidence_points", e == record.tile_evidence.end() ? 0 : e->second.points},
+           {"evidence_unexplained", e == record.tile_evidence.end() ? 0 : e->second.unexplained}});
     }
   }
   std::size_t true_positive = 0;
   for (const auto& name : flagged) true_positive += changed.count(name) > 0 ? 1 : 0;
-  const auto share = [](std::size_t a, std::size_t b) { return b == 0 ? json(nullptr) : json(double(a) / double(b)); };
-  return {{"changed_tiles", changed.size()}, {"observed_tiles", observed.size()},
-          {"changed_observed_tiles", changed_observed}, {"judged_tiles", judged_tiles},
-          {"changed_judged_tiles", changed_judged}, {"flagged_tiles", flagged.size()},
-          {"precision", share(true_positive, flagged.size())}, {"recall", share(found, changed_observed)},
-          {"recall_judged", share(found_judged, changed_judged)}, {"tiles", tiles}};
+  const auto share = [](std::size_t a, std::size_t b) {
+    return b == 0 ? json(nullptr) : json(double(a) / double(b));
+  };
+  return {{"changed_tiles", changed.size()},
+          {"observed_tiles", observed.size()},
+          {"changed_observed_tiles", changed_observed},
+          {"judged_tiles", judged_tiles},
+          {"changed_judged_tiles", changed_judged},
+          {"flagged_tiles", flagged.size()},
+          {"precision", share(true_positive, flagged.size())},
+          {"recall", share(found, changed_observed)},
+          {"recall_judged", share(found_judged, changed_judged)},
+          {"tiles", tiles}};
 }
 
 /// The real-time figure: every agent processes one sweep and its IMU samples per 100 ms sensor
 /// period, so the sum over agents of their estimator cost per period [ms] (sweep CPU plus IMU path)
-/// keeps up on one core when below the period, on the machine when below the period times its cores.
+/// keeps up on one core when below the period, on the machine when below the period times its
+/// cores.
 json estimatorLoad(const json& vehicles) {
   constexpr double kSensorPeriodMs = 100.0;  // 10 Hz sweeps
   double sweeps_ms = 0.0;
@@ -192,7 +223,9 @@ json processSection(const FleetRunRecord& record) {
   json processes = json::array();
   double agent_cpu = 0.0, agents = 0.0;
   for (const auto& p : record.processes) {
-    processes.push_back({{"name", p.name}, {"cpu_s", p.usage.cpu_s}, {"max_rss_mb", p.usage.max_rss_mb},
+    processes.push_back({{"name", p.name},
+                         {"cpu_s", p.usage.cpu_s},
+                         {"max_rss_mb", p.usage.max_rss_mb},
                          {"exit_code", p.usage.exit_code}});
     if (p.name.rfind("IGV", 0) == 0) {
       agent_cpu += p.usage.cpu_s;
@@ -218,8 +251,8 @@ json processSection(const FleetRunRecord& record) {
 
 }  // namespace
 
-bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools, const FleetRunRecord& record,
-                 const Logger& logger) {
+bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools,
+                 const FleetRunRecord& record, const Logger& logger) {
   const fs::path report_dir = fs::path(o.out_dir) / "report";
   fs::create_directories(report_dir);
   const json manifest = readJson(fs::path(o.out_dir) / "tiles_manifest.json");
@@ -229,13 +262,24 @@ bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& to
   std::set<std::string> observed;
   for (int v = 1; v <= o.vehicles; ++v) {
     errors.emplace_back();
-    vehicles.push_back(evaluateVehicle(o, vehicleName(v), record.sim_start_ns, errors.back(), observed, tile_size, logger));
+    vehicles.push_back(evaluateVehicle(o, vehicleName(v), record.sim_start_ns, errors.back(),
+                                       observed, tile_size, logger));
   }
   const AlertScore score = scoreAlerts(plan, errors, record.alerts, o.duration_s);
-  json summary = {{"world", o.world}, {"realism", o.realism}, {"seed", o.seed}, {"day_seed", o.day_seed}, {"vehicles_count", o.vehicles},
-                  {"duration_s", o.duration_s}, {"changed", o.changed}, {"dynamic", o.dynamic}, {"rate", o.rate},
-                  {"faults_spec", o.faults}, {"interrupted", record.interrupted}, {"dashboard", record.dashboard},
-                  {"vehicles", vehicles}, {"fleet", fleetTotals(vehicles)}};
+  json summary = {{"world", o.world},
+                  {"realism", o.realism},
+                  {"seed", o.seed},
+                  {"day_seed", o.day_seed},
+                  {"vehicles_count", o.vehicles},
+                  {"duration_s", o.duration_s},
+                  {"changed", o.changed},
+                  {"dynamic", o.dynamic},
+                  {"rate", o.rate},
+                  {"faults_spec", o.faults},
+                  {"interrupted", record.interrupted},
+                  {"dashboard", record.dashboard},
+                  {"vehicles", vehicles},
+                  {"fleet", fleetTotals(vehicles)}};
   summary.update(alertSection(score, record.alerts));
   summary["tile_staleness"] = tileSection(o, record, observed, tile_size);
   summary.update(processSection(record));
@@ -246,7 +290,8 @@ bool writeReport(const FleetOptions& o, const FaultPlan& plan, const Toolbox& to
   const std::string plot_log = (fs::path(o.out_dir) / "logs" / "report.log").string();
   const std::atomic<bool> never{false};
   try {
-    runStep("fleet_report.py", {o.python, (tools.source / "tools/plot/fleet_report.py").string(), o.out_dir}, plot_log,
+    runStep("fleet_report.py",
+            {o.python, (tools.source / "tools/plot/fleet_report.py").string(), o.out_dir}, plot_log,
             never);
   } catch (const std::exception& error) {
     logger.error("report plots: {}", error.what());

@@ -12,8 +12,8 @@
 #include <optional>
 #include <thread>
 
-#include "duloc/common/tum.hpp"
 #include "duloc/common/dds_shm_cleanup.hpp"
+#include "duloc/common/tum.hpp"
 #include "replay_steps.hpp"
 
 namespace duloc::replay {
@@ -24,7 +24,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 /// A TCP port free on loopback now (the monitor binds it a moment later).
 int freePort() {
@@ -51,26 +53,29 @@ struct Fleet {
   std::vector<ProcessRecord> ended;
 };
 
-std::unique_ptr<process::ChildProcess> startMapServer(const Toolbox& tools, const fs::path& tiles, int domain,
-                                             const fs::path& logs) {
+std::unique_ptr<process::ChildProcess> startMapServer(const Toolbox& tools, const fs::path& tiles,
+                                                      int domain, const fs::path& logs) {
   return std::make_unique<process::ChildProcess>(
       "duloc-mapserver",
-      std::vector<std::string>{tools.program("duloc-mapserver"), "--tiles", tiles.string(), "--domain",
-                               std::to_string(domain), "--profiles", tools.profiles(), "--log-level", "info"},
+      std::vector<std::string>{tools.program("duloc-mapserver"), "--tiles", tiles.string(),
+                               "--domain", std::to_string(domain), "--profiles", tools.profiles(),
+                               "--log-level", "info"},
       (logs / "duloc-mapserver.log").string());
 }
 
 /// Sim time [s] of the fleet: the median over vehicles of the newest pose's sensor time.
-double fleetSimTime(const std::map<std::string, VehicleTraffic>& traffic, std::int64_t sim_start_ns) {
+double fleetSimTime(const std::map<std::string, VehicleTraffic>& traffic,
+                    std::int64_t sim_start_ns) {
   std::vector<double> t;
-  for (const auto& [id, v] : traffic) t.push_back(1e-9 * static_cast<double>(v.last_stamp_ns - sim_start_ns));
+  for (const auto& [id, v] : traffic)
+    t.push_back(1e-9 * static_cast<double>(v.last_stamp_ns - sim_start_ns));
   if (t.empty()) return 0.0;
   std::nth_element(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(t.size() / 2), t.end());
   return t[t.size() / 2];
 }
 
-std::vector<TimedAlert> toTimedAlerts(const std::vector<AlertSample>& samples, const FleetListener& listener,
-                                      std::int64_t sim_start_ns) {
+std::vector<TimedAlert> toTimedAlerts(const std::vector<AlertSample>& samples,
+                                      const FleetListener& listener, std::int64_t sim_start_ns) {
   const auto simTime = [&](const AlertSample& a, std::int64_t wall_ns) {
     return 1e-9 * static_cast<double>(listener.sensorTimeAt(a.vehicle, wall_ns) - sim_start_ns);
   };
@@ -81,26 +86,44 @@ std::vector<TimedAlert> toTimedAlerts(const std::vector<AlertSample>& samples, c
     if (a.active) {
       if (it != open.end()) continue;  // a repeated raise of an open alert
       open[a.alert_id] = alerts.size();
-      alerts.push_back({a.kind, a.vehicle, a.tile, simTime(a, a.raised_ns), TimedAlert{}.cleared_s, a.value, a.message});
+      alerts.push_back({a.kind, a.vehicle, a.tile, simTime(a, a.raised_ns), TimedAlert{}.cleared_s,
+                        a.value, a.message});
     } else if (it != open.end()) {
       alerts[it->second].cleared_s = simTime(a, a.cleared_ns);
       open.erase(it);
     } else {  // a clear whose raise came before the replay listened: both ends from the sample
-      alerts.push_back({a.kind, a.vehicle, a.tile, simTime(a, a.raised_ns), simTime(a, a.cleared_ns), a.value, a.message});
+      alerts.push_back({a.kind, a.vehicle, a.tile, simTime(a, a.raised_ns),
+                        simTime(a, a.cleared_ns), a.value, a.message});
     }
   }
   return alerts;
 }
 
-std::vector<std::string> agentCommand(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools,
-                                      const std::string& id, int domain) {
+std::vector<std::string> agentCommand(const FleetOptions& o, const FaultPlan& plan,
+                                      const Toolbox& tools, const std::string& id, int domain) {
   const fs::path out = fs::path(o.out_dir) / id;
-  std::vector<std::string> argv = {tools.program("duloc-agent"), "live", "--vehicle", id, "--source",
-                                   "bag:" + (fs::path(o.out_dir) / "sim" / id).string(), "--map-server", "dds",
-                                   "--domain", std::to_string(domain), "--rate", fmt::format("{}", o.rate), "--out",
-                                   (out / "estimate.tum").string(), "--stats", (out / "stats.json").string(),
-                                   "--profiles", tools.profiles(), "--start-timeout",
-                                   fmt::format("{}", o.start_timeout_s), "--log-level", "info"};
+  std::vector<std::string> argv = {tools.program("duloc-agent"),
+                                   "live",
+                                   "--vehicle",
+                                   id,
+                                   "--source",
+                                   "bag:" + (fs::path(o.out_dir) / "sim" / id).string(),
+                                   "--map-server",
+                                   "dds",
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--rate",
+                                   fmt::format("{}", o.rate),
+                                   "--out",
+                                   (out / "estimate.tum").string(),
+                                   "--stats",
+                                   (out / "stats.json").string(),
+                                   "--profiles",
+                                   tools.profiles(),
+                                   "--start-timeout",
+                                   fmt::format("{}", o.start_timeout_s),
+                                   "--log-level",
+                                   "info"};
   for (const std::string& a : plan.agentArguments(id)) argv.push_back(a);
   return argv;
 }
@@ -114,11 +137,16 @@ void stopAll(Fleet& fleet) {
 
 }  // namespace
 
-FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools, const fs::path& tiles,
-                        const Logger& logger, const std::atomic<bool>& stop) {
+FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Toolbox& tools,
+                        const fs::path& tiles, const Logger& logger,
+                        const std::atomic<bool>& stop) {
   FleetRunRecord record;
   const auto run_start = std::chrono::system_clock::now();
-  record.sim_start_ns = readTum((fs::path(o.out_dir) / "sim" / "IGV01" / "ground_truth.tum").string()).poses().front().stamp;
+  record.sim_start_ns =
+      readTum((fs::path(o.out_dir) / "sim" / "IGV01" / "ground_truth.tum").string())
+          .poses()
+          .front()
+          .stamp;
   const int domain = o.domain >= 0 ? o.domain : 1 + static_cast<int>(::getpid() % 200);
   const int port = o.http_port == 0 ? freePort() : o.http_port;
   const fs::path logs = fs::path(o.out_dir) / "logs";
@@ -126,10 +154,10 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
   fleet.mapserver = startMapServer(tools, tiles, domain, logs);
   fleet.monitor = std::make_unique<process::ChildProcess>(
       "duloc-monitor",
-      std::vector<std::string>{tools.program("duloc-monitor"), "--domain", std::to_string(domain), "--http",
-                               std::to_string(port), "--bind", o.bind, "--dashboard",
-                               (tools.source / "server/dashboard").string(), "--profiles", tools.profiles(),
-                               "--log-level", "info"},
+      std::vector<std::string>{tools.program("duloc-monitor"), "--domain", std::to_string(domain),
+                               "--http", std::to_string(port), "--bind", o.bind, "--dashboard",
+                               (tools.source / "server/dashboard").string(), "--profiles",
+                               tools.profiles(), "--log-level", "info"},
       (logs / "duloc-monitor.log").string());
   record.dashboard = fmt::format("http://{}:{}/", o.bind, port);
   FleetListener listener(domain, tools.profiles(), o.rate, logger);
@@ -137,8 +165,9 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
   for (int v = 1; v <= o.vehicles; ++v) {
     const std::string id = vehicleName(v);
     fs::create_directories(fs::path(o.out_dir) / id);
-    fleet.agents.emplace_back(id, std::make_unique<process::ChildProcess>(id, agentCommand(o, plan, tools, id, domain),
-                                                                 (logs / (id + ".log")).string()));
+    fleet.agents.emplace_back(
+        id, std::make_unique<process::ChildProcess>(id, agentCommand(o, plan, tools, id, domain),
+                                                    (logs / (id + ".log")).string()));
   }
   const auto start = Clock::now();
   const std::optional<Fault> restart = plan.serverRestart();
@@ -157,13 +186,15 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
       break;
     }
     if (secondsSince(start) > timeout_s) {
-      logger.error("the agents did not finish within {:.0f} s of wall time; stopping them", timeout_s);
+      logger.error("the agents did not finish within {:.0f} s of wall time; stopping them",
+                   timeout_s);
       break;
     }
     const auto traffic = listener.traffic();
     const double sim_s = fleetSimTime(traffic, record.sim_start_ns);
     if (restart && !restarted && !server_down && sim_s >= restart->start_s) {
-      logger.info("fault: stopping the map server at sim {:.1f} s for {:.1f} s", sim_s, restart->duration_s);
+      logger.info("fault: stopping the map server at sim {:.1f} s for {:.1f} s", sim_s,
+                  restart->duration_s);
       fleet.ended.push_back({"duloc-mapserver", fleet.mapserver->stop(5.0)});
       restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(restart->duration_s / o.rate));
@@ -179,23 +210,28 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
     if (wall - last_progress >= 5.0) {
       last_progress = wall;
       const auto samples = listener.alerts();
-      const auto raised = std::count_if(samples.begin(), samples.end(), [](const AlertSample& a) { return a.active; });
-      logger.info("fleet: wall {:.0f} s, sim {:.1f} / {:.0f} s, real-time factor {:.2f}, vehicles up {}/{}, "
-                  "agents running {}, alerts raised {}",
-                  wall, sim_s, o.duration_s, wall > 0.0 ? sim_s / wall : 0.0, listener.vehiclesUp(), o.vehicles,
-                  running, raised);
+      const auto raised = std::count_if(samples.begin(), samples.end(),
+                                        [](const AlertSample& a) { return a.active; });
+      logger.info(
+          "fleet: wall {:.0f} s, sim {:.1f} / {:.0f} s, real-time factor {:.2f}, vehicles up "
+          "{}/{}, "
+          "agents running {}, alerts raised {}",
+          wall, sim_s, o.duration_s, wall > 0.0 ? sim_s / wall : 0.0, listener.vehiclesUp(),
+          o.vehicles, running, raised);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   stopAll(fleet);
   record.wall_s = secondsSince(start);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the monitor's last OFFLINE alerts
+  std::this_thread::sleep_for(
+      std::chrono::milliseconds(1500));  // the monitor's last OFFLINE alerts
   record.alert_samples = listener.alerts();
   record.traffic = listener.traffic();
   record.tile_evidence = listener.tileEvidence();
   record.sim_s = 0.0;
   for (const auto& [id, t] : record.traffic) {
-    record.sim_s = std::max(record.sim_s, 1e-9 * static_cast<double>(t.last_stamp_ns - record.sim_start_ns));
+    record.sim_s =
+        std::max(record.sim_s, 1e-9 * static_cast<double>(t.last_stamp_ns - record.sim_start_ns));
   }
   record.alerts = toTimedAlerts(record.alert_samples, listener, record.sim_start_ns);
   if (fleet.monitor) fleet.ended.push_back({"duloc-monitor", fleet.monitor->stop(5.0)});

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "duloc/common/child_process.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/replay/alert_scoring.hpp"
-#include "duloc/common/child_process.hpp"
 #include "duloc/replay/fault_plan.hpp"
 #include "duloc/replay/fleet_listener.hpp"
 #include "duloc/replay/fleet_options.hpp"
@@ -25,7 +25,8 @@ struct Interrupted : std::runtime_error {
 
 /// Paths of the programs and files a replay uses.
 struct Toolbox {
-  std::filesystem::path bin;     ///< duloc-sim, duloc-mapbuild, duloc-tiler, duloc-mapserver, duloc-monitor, duloc-agent
+  std::filesystem::path
+      bin;  ///< duloc-sim, duloc-mapbuild, duloc-tiler, duloc-mapserver, duloc-monitor, duloc-agent
   std::filesystem::path source;  ///< source tree: tools/plot, server/dashboard, deploy/fastdds
   std::string program(const char* name) const { return (bin / name).string(); }
   std::string profiles() const { return (source / "deploy/fastdds/duloc_profiles.xml").string(); }
@@ -33,33 +34,33 @@ struct Toolbox {
 
 /// Runs a program to its end (log in `log`); throws std::runtime_error naming it and its log on
 /// a non-zero exit, Interrupted when `stop` is set meanwhile.
-process::ChildUsage runStep(const std::string& name, const std::vector<std::string>& argv, const std::string& log,
-                   const std::atomic<bool>& stop);
+process::ChildUsage runStep(const std::string& name, const std::vector<std::string>& argv,
+                            const std::string& log, const std::atomic<bool>& stop);
 
 /// Stage 1: the cached survey -> prior map -> tiles of the world seed; returns the tile store.
-std::filesystem::path prepareTiles(const FleetOptions& options, const Toolbox& tools, const Logger& logger,
-                                   const std::atomic<bool>& stop);
+std::filesystem::path prepareTiles(const FleetOptions& options, const Toolbox& tools,
+                                   const Logger& logger, const std::atomic<bool>& stop);
 
 /// Stage 2: the drive day of every vehicle (DIR/sim/IGVnn bags, DIR/sim/world.json).
-void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolbox& tools, const Logger& logger,
-                 const std::atomic<bool>& stop);
+void recordDrive(const FleetOptions& options, const FaultPlan& plan, const Toolbox& tools,
+                 const Logger& logger, const std::atomic<bool>& stop);
 
 /// What stage 3 measured, for the report.
 struct ProcessRecord {
-  std::string name;    ///< "duloc-mapserver", "duloc-monitor", "IGV07"
+  std::string name;  ///< "duloc-mapserver", "duloc-monitor", "IGV07"
   process::ChildUsage usage;
 };
 
 struct FleetRunRecord {
   std::vector<ProcessRecord> processes;
-  std::vector<AlertSample> alert_samples;     ///< every transition, in arrival order
-  std::vector<TimedAlert> alerts;            ///< raised..cleared, on the vehicle's sim time
+  std::vector<AlertSample> alert_samples;  ///< every transition, in arrival order
+  std::vector<TimedAlert> alerts;          ///< raised..cleared, on the vehicle's sim time
   std::map<std::string, VehicleTraffic> traffic;
   std::map<std::string, TileEvidence> tile_evidence;  ///< what the vehicles reported per tile
-  double wall_s = 0.0;      ///< [s] from the first agent's start to the last one's end
-  double sim_s = 0.0;       ///< [s] of sensor time replayed (longest vehicle)
+  double wall_s = 0.0;  ///< [s] from the first agent's start to the last one's end
+  double sim_s = 0.0;   ///< [s] of sensor time replayed (longest vehicle)
   bool interrupted = false;
-  std::string dashboard;    ///< http://127.0.0.1:PORT/
+  std::string dashboard;          ///< http://127.0.0.1:PORT/
   std::int64_t sim_start_ns = 0;  ///< sensor stamp of sim time 0
   int domain = 0;
   std::chrono::system_clock::time_point run_start;
@@ -67,7 +68,8 @@ struct FleetRunRecord {
 
 /// Stage 3 and 4: servers, agents, faults, progress; returns when the agents are done or stop.
 FleetRunRecord runFleet(const FleetOptions& options, const FaultPlan& plan, const Toolbox& tools,
-                        const std::filesystem::path& tiles, const Logger& logger, const std::atomic<bool>& stop);
+                        const std::filesystem::path& tiles, const Logger& logger,
+                        const std::atomic<bool>& stop);
 
 /// Stage 5: DIR/report (summary.json, plots, index.html) and the checks; returns whether every
 /// check passed.

@@ -26,9 +26,11 @@ json check(const std::string& name, bool passed, const json& value, const json& 
 
 }  // namespace
 
-json runChecks(const json& summary, const FaultPlan& plan, const FleetOptions& options, const CheckBounds& b) {
+json runChecks(const json& summary, const FaultPlan& plan, const FleetOptions& options,
+               const CheckBounds& b) {
   json checks = json::array();
-  checks.push_back(check("run completed", !summary.at("interrupted").get<bool>(), !summary.at("interrupted").get<bool>(), true));
+  checks.push_back(check("run completed", !summary.at("interrupted").get<bool>(),
+                         !summary.at("interrupted").get<bool>(), true));
   const auto faulted = localizationFaulted(plan);
   for (const json& v : summary.at("vehicles")) {
     const std::string id = v.at("vehicle");
@@ -37,10 +39,12 @@ json runChecks(const json& summary, const FaultPlan& plan, const FleetOptions& o
       checks.push_back(check(id + " evaluated", false, v.at("error"), "an estimate"));
       continue;
     }
-    checks.push_back(check(id + " ATE mean [m]", v.at("ate_mean_m") <= b.ate_mean_m, v.at("ate_mean_m"), b.ate_mean_m));
-    checks.push_back(check(id + " ATE max [m]", v.at("ate_max_m") <= b.ate_max_m, v.at("ate_max_m"), b.ate_max_m));
-    checks.push_back(check(id + " availability", v.at("availability") >= b.availability, v.at("availability"),
-                           b.availability));
+    checks.push_back(check(id + " ATE mean [m]", v.at("ate_mean_m") <= b.ate_mean_m,
+                           v.at("ate_mean_m"), b.ate_mean_m));
+    checks.push_back(check(id + " ATE max [m]", v.at("ate_max_m") <= b.ate_max_m, v.at("ate_max_m"),
+                           b.ate_max_m));
+    checks.push_back(check(id + " availability", v.at("availability") >= b.availability,
+                           v.at("availability"), b.availability));
   }
   for (const json& f : summary.at("faults")) {
     if (f.at("expected_alert").get<std::string>().empty()) continue;
@@ -50,22 +54,27 @@ json runChecks(const json& summary, const FaultPlan& plan, const FleetOptions& o
   }
   const json& events = summary.at("drift_events");
   if (!events.empty()) {
-    const auto detected = std::count_if(events.begin(), events.end(), [](const json& e) { return e.at("detected").get<bool>(); });
+    const auto detected = std::count_if(events.begin(), events.end(),
+                                        [](const json& e) { return e.at("detected").get<bool>(); });
     const double share = static_cast<double>(detected) / static_cast<double>(events.size());
-    checks.push_back(check("drift past 0.5 m flagged within 2 s (share)", share >= b.drift_detected_share, share,
-                           b.drift_detected_share));
+    checks.push_back(check("drift past 0.5 m flagged within 2 s (share)",
+                           share >= b.drift_detected_share, share, b.drift_detected_share));
   }
   const std::vector<std::string> healthy = plan.healthyVehicles(options.vehicles);
   std::size_t healthy_false = 0;
   for (const json& a : summary.at("false_alerts")) {
-    healthy_false += std::find(healthy.begin(), healthy.end(), a.at("vehicle").get<std::string>()) != healthy.end() ? 1 : 0;
+    healthy_false += std::find(healthy.begin(), healthy.end(),
+                               a.at("vehicle").get<std::string>()) != healthy.end()
+                         ? 1
+                         : 0;
   }
   checks.push_back(check("false alarms on healthy vehicles", healthy_false == 0, healthy_false, 0));
   return checks;
 }
 
 bool allPassed(const json& checks) {
-  return std::all_of(checks.begin(), checks.end(), [](const json& c) { return c.at("passed").get<bool>(); });
+  return std::all_of(checks.begin(), checks.end(),
+                     [](const json& c) { return c.at("passed").get<bool>(); });
 }
 
 }  // namespace duloc::replay

@@ -14,25 +14,25 @@ namespace duloc::bag {
 
 /// One storage file of a bag (metadata version >= 5).
 struct BagFileInfo {
-  std::string path;              ///< relative to the bag directory, e.g. "IGV01_0.db3"
-  StampNs starting_time = 0;     ///< [ns] earliest receive time in the file
-  StampNs duration = 0;          ///< [ns] latest minus earliest receive time
+  std::string path;           ///< relative to the bag directory, e.g. "IGV01_0.db3"
+  StampNs starting_time = 0;  ///< [ns] earliest receive time in the file
+  StampNs duration = 0;       ///< [ns] latest minus earliest receive time
   std::uint64_t message_count = 0;
 };
 
 struct BagMetadata {
   int version = 9;
   std::string storage_identifier = "sqlite3";
-  StampNs starting_time = 0;     ///< [ns] earliest receive time of the bag
-  StampNs duration = 0;          ///< [ns]
+  StampNs starting_time = 0;  ///< [ns] earliest receive time of the bag
+  StampNs duration = 0;       ///< [ns]
   std::uint64_t message_count = 0;
   std::vector<TopicSummary> topics_with_message_count;  ///< message definitions are not in here
-  std::string compression_format;  ///< "" or "zstd"
-  std::string compression_mode;    ///< "", "MESSAGE" or "FILE"
+  std::string compression_format;                       ///< "" or "zstd"
+  std::string compression_mode;                         ///< "", "MESSAGE" or "FILE"
   std::vector<std::string> relative_file_paths;
   std::vector<BagFileInfo> files;
   std::map<std::string, std::string> custom_data;
-  std::string ros_distro;          ///< "" when the writer did not record it (before Iron)
+  std::string ros_distro;  ///< "" when the writer did not record it (before Iron)
 };
 
 /// The YAML text rosbag2 writes: the mapping under `rosbag2_bagfile_information` when

@@ -24,7 +24,7 @@ struct BagInfo {
   BagMetadata metadata;
   std::uint64_t bag_size_bytes = 0;  ///< [bytes] sum of the stored files as they lie on disk
   bool has_metadata_file = false;
-  int db_schema_version = 0;         ///< of the first file: 1-2 Foxy/Galactic, 3 Humble, 4 Iron+
+  int db_schema_version = 0;  ///< of the first file: 1-2 Foxy/Galactic, 3 Humble, 4 Iron+
 };
 
 class BagReader {

@@ -25,13 +25,13 @@ struct ByteView {
 
 /// One topic of a bag, as rosbag2 stores it in the `topics` and `message_definitions` tables.
 struct TopicInfo {
-  std::string name;                           ///< e.g. "/imu/data"
-  std::string type;                           ///< e.g. "sensor_msgs/msg/Imu"
+  std::string name;  ///< e.g. "/imu/data"
+  std::string type;  ///< e.g. "sensor_msgs/msg/Imu"
   std::string serialization_format = "cdr";
-  std::string offered_qos_profiles;           ///< YAML text of the QoS list; "" when unknown
-  std::string type_description_hash;          ///< "RIHS01_<64 hex>"; "" when unknown
-  std::string message_definition_encoding;    ///< "ros2msg", "ros2idl" or "" when unknown
-  std::string message_definition;             ///< full definition text incl. dependencies
+  std::string offered_qos_profiles;         ///< YAML text of the QoS list; "" when unknown
+  std::string type_description_hash;        ///< "RIHS01_<64 hex>"; "" when unknown
+  std::string message_definition_encoding;  ///< "ros2msg", "ros2idl" or "" when unknown
+  std::string message_definition;           ///< full definition text incl. dependencies
 };
 
 /// A topic with the number of messages stored on it.

@@ -15,10 +15,10 @@ namespace duloc::bag {
 
 struct BagWriterOptions {
   Compression compression = Compression::kNone;
-  int zstd_level = 1;                          ///< 1 (fast) .. 19; rosbag2's default is 1
-  std::string ros_distro = "jazzy";            ///< stored in the schema table and metadata
-  std::size_t messages_per_transaction = 500;  ///< commit after this many messages ...
-  std::size_t bytes_per_transaction = 64u << 20;  ///< [bytes] ... or this much stored data
+  int zstd_level = 1;                              ///< 1 (fast) .. 19; rosbag2's default is 1
+  std::string ros_distro = "jazzy";                ///< stored in the schema table and metadata
+  std::size_t messages_per_transaction = 500;      ///< commit after this many messages ...
+  std::size_t bytes_per_transaction = 64u << 20;   ///< [bytes] ... or this much stored data
   std::map<std::string, std::string> custom_data;  ///< metadata.yaml custom_data
 };
 

@@ -3,9 +3,8 @@
 // little-endian CDR). Decoders throw BagError naming the message type on malformed input.
 #pragma once
 
-#include <cstddef>
 #include <Eigen/Geometry>
-
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,8 +28,8 @@ std::vector<std::uint8_t> encodeLidarSweep(const LidarSweep& sweep);
 
 /// Any PointCloud2 layout: fields found by name (x y z required; intensity, ring, time
 /// optional, 0 when absent), any offsets, point_step and row_step, any numeric datatype,
-/// either endianness. frame_id is the header's; object_ids stays empty. Throws BagError when data is shorter than the
-/// layout needs, a field does not fit point_step or x, y or z is missing.
+/// either endianness. frame_id is the header's; object_ids stays empty. Throws BagError when data
+/// is shorter than the layout needs, a field does not fit point_step or x, y or z is missing.
 DecodedSweep decodeLidarSweep(ByteView cdr);
 
 /// sensor_msgs/msg/PointCloud2 with one UINT32 field `object_id` per point (the sweep's frame

@@ -15,17 +15,17 @@
 namespace duloc::process {
 
 struct ChildUsage {
-  double cpu_s = 0.0;     ///< [s] user + system
+  double cpu_s = 0.0;  ///< [s] user + system
   double max_rss_mb = 0.0;
-  int exit_code = -1;     ///< exit status, or 128 + signal
-  int signal = 0;         ///< the signal that ended it; 0 when it exited
+  int exit_code = -1;  ///< exit status, or 128 + signal
+  int signal = 0;      ///< the signal that ended it; 0 when it exited
 };
 
 struct ChildOptions {
   std::string stdout_path = "/dev/null";  ///< its stdout, and its stderr when stderr_path is empty
   std::string stderr_path;
-  bool append = true;                     ///< false: the files start empty
-  std::vector<std::string> environment;   ///< "NAME=value", set over this process's environment
+  bool append = true;                    ///< false: the files start empty
+  std::vector<std::string> environment;  ///< "NAME=value", set over this process's environment
   /// SIGKILL when the thread that started it ends: a test binary that crashes leaves no servers.
   bool die_with_parent = false;
 };

@@ -8,15 +8,16 @@
 namespace duloc::process {
 
 struct CommandResult {
-  int exit_code = -1;  ///< exit status, 128 + signal, or -1 when it did not end in time (then stopped)
-  std::string out;     ///< its stdout (with its stderr, interleaved, when merged)
-  std::string err;     ///< its stderr (empty when merged)
+  int exit_code =
+      -1;           ///< exit status, 128 + signal, or -1 when it did not end in time (then stopped)
+  std::string out;  ///< its stdout (with its stderr, interleaved, when merged)
+  std::string err;  ///< its stderr (empty when merged)
 };
 
 struct CommandOptions {
-  bool merge_stderr = false;              ///< stderr into `out`, as a shell's "2>&1"
-  std::vector<std::string> environment;   ///< "NAME=value", set over this process's environment
-  double timeout_s = 300.0;               ///< [s] then SIGTERM, and SIGKILL 2 s later
+  bool merge_stderr = false;             ///< stderr into `out`, as a shell's "2>&1"
+  std::vector<std::string> environment;  ///< "NAME=value", set over this process's environment
+  double timeout_s = 300.0;              ///< [s] then SIGTERM, and SIGKILL 2 s later
 };
 
 /// Runs `argv[0]` (a path) with `argv` and waits for it; the child dies with the calling thread.

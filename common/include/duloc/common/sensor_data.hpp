@@ -2,7 +2,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -27,8 +26,9 @@ struct LidarPoint {
   float y = 0.0F;          ///< [m]
   float z = 0.0F;          ///< [m]
   float intensity = 0.0F;  ///< 0..255
-  std::uint16_t ring = 0;  ///< laser of its head, bottom to top; in a fused sweep head h's rings follow head h-1's
-  float time = 0.0F;       ///< [s] after the sweep stamp, 0..0.1 at 10 Hz
+  std::uint16_t ring =
+      0;  ///< laser of its head, bottom to top; in a fused sweep head h's rings follow head h-1's
+  float time = 0.0F;  ///< [s] after the sweep stamp, 0..0.1 at 10 Hz
 };
 
 /// The frame of a fused sweep, the vehicle's `base`: the estimator takes sweeps in it only.
@@ -39,7 +39,8 @@ inline constexpr const char* kFusedLidarFrame = "lidar";
 /// `stamp` is the time of its first point.
 struct LidarSweep {
   StampNs stamp = 0;
-  std::string frame_id = kFusedLidarFrame;  ///< the frame the points are in (the PointCloud2 header's)
+  std::string frame_id =
+      kFusedLidarFrame;  ///< the frame the points are in (the PointCloud2 header's)
   std::vector<LidarPoint> points;
   /// Simulator only (empty otherwise): the world object id each point hit, parallel to points.
   std::vector<std::uint32_t> object_ids;
@@ -47,21 +48,23 @@ struct LidarSweep {
 
 /// A rough start pose, as RViz's "2D Pose Estimate" or a coarse GNSS gives it.
 struct InitialPose {
-  StampedPose pose;                                                   ///< T_map_imu
-  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();  ///< x y z roll pitch yaw
+  StampedPose pose;  ///< T_map_imu
+  Eigen::Matrix<double, 6, 6> covariance =
+      Eigen::Matrix<double, 6, 6>::Identity();  ///< x y z roll pitch yaw
 };
 
 /// Ground truth of the simulator (never read by the agent).
 struct GroundTruthOdom {
-  StampedPose pose;                                       ///< T_map_imu
-  Eigen::Vector3d v_imu = Eigen::Vector3d::Zero();        ///< linear velocity in `imu` [m/s]
-  Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();        ///< angular velocity in `imu` [rad/s]
+  StampedPose pose;                                 ///< T_map_imu
+  Eigen::Vector3d v_imu = Eigen::Vector3d::Zero();  ///< linear velocity in `imu` [m/s]
+  Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();  ///< angular velocity in `imu` [rad/s]
 };
 
 /// A survey INS solution (/ins/odom): the pose and velocity it reports, and the pose covariance
 /// it reports of itself (x y z roll pitch yaw), as an INS driver publishes nav_msgs/Odometry.
 struct InsOdom {
-  GroundTruthOdom odom;  ///< the reported T_map_imu and twist (not the truth, despite the type's name)
+  GroundTruthOdom
+      odom;  ///< the reported T_map_imu and twist (not the truth, despite the type's name)
   Eigen::Matrix<double, 6, 6> pose_covariance = Eigen::Matrix<double, 6, 6>::Zero();
 };
 

@@ -13,7 +13,8 @@ namespace duloc {
 inline double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   const double clamped = std::clamp(q, 0.0, 1.0);
-  const auto rank = static_cast<std::size_t>(clamped * static_cast<double>(values.size() - 1) + 0.5);
+  const auto rank =
+      static_cast<std::size_t>(clamped * static_cast<double>(values.size() - 1) + 0.5);
   const auto nth = values.begin() + static_cast<std::ptrdiff_t>(std::min(rank, values.size() - 1));
   std::nth_element(values.begin(), nth, values.end());
   return *nth;

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <optional>
 #include <vector>
 
@@ -13,8 +12,8 @@ namespace duloc {
 /// One pose of frame `child` in frame `parent`, e.g. T_map_imu at `stamp`.
 struct StampedPose {
   StampNs stamp = 0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                 ///< [m]
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();    ///< unit quaternion
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               ///< [m]
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< unit quaternion
 
   Eigen::Isometry3d transform() const;
   static StampedPose fromTransform(StampNs stamp, const Eigen::Isometry3d& T);

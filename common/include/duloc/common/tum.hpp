@@ -11,7 +11,8 @@ namespace duloc {
 /// non-finite values or stamps that do not increase.
 Trajectory readTum(const std::string& path);
 
-/// Writes a TUM file (nine-decimal stamps); throws std::runtime_error if the file cannot be written.
+/// Writes a TUM file (nine-decimal stamps); throws std::runtime_error if the file cannot be
+/// written.
 void writeTum(const std::string& path, const Trajectory& trajectory);
 
 /// Appends one TUM line for `pose` (no newline) to `line`.

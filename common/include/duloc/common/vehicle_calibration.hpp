@@ -6,7 +6,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <string>
 #include <vector>
 
@@ -14,11 +13,11 @@ namespace duloc {
 
 /// One spinning LiDAR head, publishing its own PointCloud2 in its own frame and clock.
 struct LidarHeadCalibration {
-  std::string name;                  ///< "front_left"
-  std::string frame_id;              ///< its PointCloud2 frame, "lidar_front_left"
-  std::string topic;                 ///< "/lidar/front_left/points"
-  std::string model = "VLP-16";      ///< informational (datasheet the noise figures come from)
-  int rings = 16;                    ///< lasers of the head (ring field 0..rings-1)
+  std::string name;              ///< "front_left"
+  std::string frame_id;          ///< its PointCloud2 frame, "lidar_front_left"
+  std::string topic;             ///< "/lidar/front_left/points"
+  std::string model = "VLP-16";  ///< informational (datasheet the noise figures come from)
+  int rings = 16;                ///< lasers of the head (ring field 0..rings-1)
   Eigen::Isometry3d T_base_head = Eigen::Isometry3d::Identity();
   /// [s] the head's stamp minus the IMU clock's time of the same instant: t_imu = t_head - offset.
   double time_offset_s = 0.0;
@@ -29,15 +28,15 @@ struct ImuCalibration {
   std::string frame_id = "imu";
   std::string topic = "/imu/data";
   Eigen::Isometry3d T_base_imu = Eigen::Isometry3d::Identity();
-  double rate_hz = 100.0;                 ///< [Hz]
-  double gyro_noise_density = 0.0;        ///< [rad/s/sqrt(Hz)]
-  double accel_noise_density = 0.0;       ///< [m/s^2/sqrt(Hz)]
-  double gyro_bias_random_walk = 0.0;     ///< [rad/s^2/sqrt(Hz)]
-  double accel_bias_random_walk = 0.0;    ///< [m/s^3/sqrt(Hz)]
+  double rate_hz = 100.0;               ///< [Hz]
+  double gyro_noise_density = 0.0;      ///< [rad/s/sqrt(Hz)]
+  double accel_noise_density = 0.0;     ///< [m/s^2/sqrt(Hz)]
+  double gyro_bias_random_walk = 0.0;   ///< [rad/s^2/sqrt(Hz)]
+  double accel_bias_random_walk = 0.0;  ///< [m/s^3/sqrt(Hz)]
 };
 
 struct VehicleCalibration {
-  std::string vehicle_id;                   ///< "IGV07"; empty: any vehicle
+  std::string vehicle_id;  ///< "IGV07"; empty: any vehicle
   std::string base_frame = "base";
   std::vector<LidarHeadCalibration> heads;  ///< in ring order of the fused sweep
   ImuCalibration imu;

@@ -12,6 +12,7 @@ inline constexpr const char* kVehicleFileName = "vehicle.yaml";
 
 /// `given` when not empty, else `data_dir`/vehicle.yaml when it exists. Throws ConfigError with
 /// what to pass when there is neither (`flag` is the program's option, e.g. "--config").
-std::string vehicleCalibrationPath(const std::string& given, const std::string& data_dir, const std::string& flag);
+std::string vehicleCalibrationPath(const std::string& given, const std::string& data_dir,
+                                   const std::string& flag);
 
 }  // namespace duloc::config

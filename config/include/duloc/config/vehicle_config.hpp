@@ -24,8 +24,8 @@ void writeVehicleCalibration(const std::string& path, const VehicleCalibration& 
 void validateVehicleCalibration(const VehicleCalibration& calibration, const std::string& source);
 
 /// The head called `name`; throws ConfigError "SOURCE: unknown head 'x' (heads: a, b)".
-const LidarHeadCalibration& headByName(const VehicleCalibration& calibration, const std::string& name,
-                                       const std::string& source);
+const LidarHeadCalibration& headByName(const VehicleCalibration& calibration,
+                                       const std::string& name, const std::string& source);
 
 /// Whether `name` is a lowercase identifier ([a-z][a-z0-9_]*), as head names must be.
 bool isLowercaseIdentifier(const std::string& name);

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -24,17 +23,17 @@ namespace duloc::core {
 /// What one sweep did to the filter: the health signals of the paper's "dual map" update.
 struct SweepReport {
   StampNs end_stamp = 0;
-  bool used = false;                 ///< false: skipped (no start pose yet, empty, out of order)
-  bool initialization = false;       ///< this sweep set the start pose
-  bool constant_velocity = false;    ///< propagated by the CV model (no IMU)
-  PreprocessedSweep input;           ///< counts of dropped points (points themselves cleared)
+  bool used = false;               ///< false: skipped (no start pose yet, empty, out of order)
+  bool initialization = false;     ///< this sweep set the start pose
+  bool constant_velocity = false;  ///< propagated by the CV model (no IMU)
+  PreprocessedSweep input;         ///< counts of dropped points (points themselves cleared)
   std::size_t points_used = 0;
-  double voxel_size = 0.0;           ///< [m] thinning edge this sweep used
+  double voxel_size = 0.0;  ///< [m] thinning edge this sweep used
   UpdateReport update;
   std::map<CellIndex, ChangeEvidence> change_evidence;  ///< per evidence cell (dual mode)
   std::size_t local_map_points = 0;
-  double lidar_gap_s = 0.0;          ///< [s] since the previous used sweep
-  bool recovery_search = false;      ///< the pose was searched on the prior map again after a LiDAR gap
+  double lidar_gap_s = 0.0;      ///< [s] since the previous used sweep
+  bool recovery_search = false;  ///< the pose was searched on the prior map again after a LiDAR gap
   /// [m] how far the pose search after a LiDAR gap moved the pose (0: no search, or none better)
   double recovery_shift_m = 0.0;
 };
@@ -44,13 +43,13 @@ struct InputCounters {
   std::uint64_t imu_used = 0;
   std::uint64_t imu_duplicate = 0;     ///< same stamp as the previous sample
   std::uint64_t imu_out_of_order = 0;  ///< older than the filter by more than the tolerance
-  std::uint64_t imu_late_used = 0;     ///< slightly older than the filter, applied at the filter time
+  std::uint64_t imu_late_used = 0;  ///< slightly older than the filter, applied at the filter time
   std::uint64_t imu_non_finite = 0;
-  std::uint64_t imu_gated = 0;         ///< rejected by the innovation gate
+  std::uint64_t imu_gated = 0;  ///< rejected by the innovation gate
   std::uint64_t sweeps_used = 0;
   std::uint64_t sweeps_skipped = 0;
-  std::uint64_t cv_sweeps = 0;         ///< sweeps reached by the CV model
-  std::uint64_t recoveries = 0;        ///< pose searches after a LiDAR gap that moved the pose
+  std::uint64_t cv_sweeps = 0;   ///< sweeps reached by the CV model
+  std::uint64_t recoveries = 0;  ///< pose searches after a LiDAR gap that moved the pose
 };
 
 class Estimator {
@@ -72,7 +71,8 @@ class Estimator {
   SweepReport processSweep(const LidarSweep& sweep);
 
   bool tracking() const { return initialized_; }
-  /// T_map_imu predicted to `stamp` (IMU model, or CV when the IMU is silent); nullopt before tracking.
+  /// T_map_imu predicted to `stamp` (IMU model, or CV when the IMU is silent); nullopt before
+  /// tracking.
   std::optional<Eigen::Isometry3d> poseAt(StampNs stamp) const;
   /// Whether a prediction to `stamp` runs on the constant-velocity model (the IMU is silent).
   bool imuSilentAt(StampNs stamp) const;
@@ -85,7 +85,9 @@ class Estimator {
   /// [rad/s, m/s^2] the std per axis the IMU measurement uses now (ImuNoiseEstimator).
   const ImuSigma& imuSigma() const { return imu_noise_.sigma(); }
   /// Each head's mount correction so far (empty without head calibration).
-  const std::vector<HeadCorrection>& headCorrections() const { return head_calibrator_.corrections(); }
+  const std::vector<HeadCorrection>& headCorrections() const {
+    return head_calibrator_.corrections();
+  }
   /// The deskewed, thinned points (`lidar` frame at the sweep end) of the last used sweep, for
   /// checks that need the sweep itself (the prior-map consistency check).
   const std::vector<TimedPoint>& lastSweepPoints() const { return last_sweep_points_; }
@@ -117,11 +119,12 @@ class Estimator {
   bool have_imu_ = false;
   bool initialized_ = false;
   std::optional<InitialPose> initial_pose_;
-  std::vector<ImuSample> startup_imu_;   ///< readings before tracking, for the static alignment
+  std::vector<ImuSample> startup_imu_;  ///< readings before tracking, for the static alignment
   StateHistory history_;
   InputCounters counters_;
   std::uint64_t frame_ = 0;
-  double voxel_size_ = 0.0;  ///< [m] thinning edge for the next sweep (point budget, see PreprocessParams)
+  double voxel_size_ =
+      0.0;  ///< [m] thinning edge for the next sweep (point budget, see PreprocessParams)
   std::vector<TimedPoint> last_sweep_points_;
 };
 

@@ -16,7 +16,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <vector>
 
@@ -34,18 +33,18 @@ struct HeadMount {
 };
 
 struct HeadCalibrationParams {
-  bool enabled = true;             ///< false: the nominal mounts are used as they are
-  int period_sweeps = 5;           ///< a calibration step every n-th sweep (2 Hz at 10 Hz)
-  double forgetting = 0.995;       ///< weight of the past per step (memory ~100 s at 2 Hz)
-  double prior_rotation = 0.005;   ///< [rad] 1 sigma per axis of the mount's build tolerance
-  double prior_translation = 0.03; ///< [m] 1 sigma per axis (when estimate_translation)
+  bool enabled = true;              ///< false: the nominal mounts are used as they are
+  int period_sweeps = 5;            ///< a calibration step every n-th sweep (2 Hz at 10 Hz)
+  double forgetting = 0.995;        ///< weight of the past per step (memory ~100 s at 2 Hz)
+  double prior_rotation = 0.005;    ///< [rad] 1 sigma per axis of the mount's build tolerance
+  double prior_translation = 0.03;  ///< [m] 1 sigma per axis (when estimate_translation)
   /// Estimate the heads' translations too. Off by default: a translation common to the heads is
   /// the pose's (unobservable against it), and what is left, a centimetre between two heads 15 m
   /// apart, distorts a sweep far less than their tilts; estimated, the common part wanders and
   /// takes the reported IMU position with it.
   bool estimate_translation = false;
-  double gate = 0.3;               ///< [m] points farther from their prior-map plane are not used
-  int min_points = 50;             ///< per head and step; fewer: the head's step is skipped
+  double gate = 0.3;    ///< [m] points farther from their prior-map plane are not used
+  int min_points = 50;  ///< per head and step; fewer: the head's step is skipped
   /// [rad], [m]: a correction beyond these is not a calibration error (a head knocked loose, a
   /// wrong map): it is not applied, and the last accepted correction is kept.
   double max_rotation = 0.035;
@@ -61,9 +60,9 @@ struct HeadCorrection {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< [m] rho_h, head frame
   /// 1 sigma of (phi, rho) from the accumulated information and the prior [rad, m]
   Eigen::Matrix<double, 6, 1> sigma = Eigen::Matrix<double, 6, 1>::Zero();
-  int points = 0;        ///< used in the last step
-  int steps = 0;         ///< steps that used this head
-  int rejected = 0;      ///< solutions beyond max_rotation / max_translation
+  int points = 0;    ///< used in the last step
+  int steps = 0;     ///< steps that used this head
+  int rejected = 0;  ///< solutions beyond max_rotation / max_translation
 };
 
 class HeadCalibrator {
@@ -79,7 +78,8 @@ class HeadCalibrator {
   void correct(std::vector<TimedPoint>& points) const;
   /// Counts a sweep; on every period_sweeps-th, one step with the (corrected, deskewed) points at
   /// the updated state x. point_sigma [m]: the prior map's point-to-plane std.
-  void observe(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior, double point_sigma);
+  void observe(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior,
+               double point_sigma);
 
   const std::vector<HeadCorrection>& corrections() const { return estimates_; }
   /// d(point in base)/d(phi_h, rho_h) at a point p_base of head h under its current correction.
@@ -90,7 +90,8 @@ class HeadCalibrator {
  private:
   using Matrix6 = Eigen::Matrix<double, 6, 6>;
   using Vector6 = Eigen::Matrix<double, 6, 1>;
-  void step(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior, double point_sigma);
+  void step(const State& x, const std::vector<TimedPoint>& points, const PriorMap& prior,
+            double point_sigma);
   void solve(std::size_t head);
 
   HeadCalibrationParams params_;

@@ -19,7 +19,8 @@ struct HeadFusionParams {
   /// [s] of sensor time (the newest sweep end seen) a partial revolution waits for its missing
   /// heads past its own end, before it is emitted without them.
   double max_wait_s = 0.15;
-  std::string fused_frame = kFusedLidarFrame;  ///< frame of the fused sweeps (and of sweeps passed through)
+  std::string fused_frame =
+      kFusedLidarFrame;  ///< frame of the fused sweeps (and of sweeps passed through)
 };
 
 class HeadFusion {

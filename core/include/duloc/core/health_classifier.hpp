@@ -20,8 +20,8 @@ struct HealthParams {
   double min_lidar_rate_hz = 7.0;      ///< [Hz] lower: DEGRADED (30 % of the sweeps lost)
   double min_imu_rate_hz = 70.0;       ///< [Hz] lower (but not silent): DEGRADED
   // The filter's own signals (dual and map mode: of the prior map; lio: of the local map).
-  int min_matches = 60;                    ///< plane matches per sweep below this: DEGRADED
-  double min_inlier_ratio = 0.5;           ///< [0, 1] inliers / matches below this: DEGRADED
+  int min_matches = 60;           ///< plane matches per sweep below this: DEGRADED
+  double min_inlier_ratio = 0.5;  ///< [0, 1] inliers / matches below this: DEGRADED
   /// [m] higher: DEGRADED. The RMS over the matches inside the 0.8 m gate: 0.13-0.19 m on a right
   /// pose on the realistic port (range noise, mixed pixels, a surveyed map), ~0.46 m for matches
   /// spread evenly over the gate (a pose that fits nothing).

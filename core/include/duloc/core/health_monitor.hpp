@@ -80,7 +80,7 @@ class HealthMonitor {
   std::vector<double> map_check_ms_;
   StampNs next_map_check_ = 0;
   StampNs last_valid_check_ = -1;  ///< sweep end of the last valid map check (or the first sweep)
-  UpdateReport last_update_;  ///< of the last used sweep
+  UpdateReport last_update_;       ///< of the last used sweep
   StampNs last_sweep_end_ = 0;
   bool have_sweep_ = false;
 };

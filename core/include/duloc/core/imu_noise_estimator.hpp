@@ -16,7 +16,7 @@
 namespace duloc::core {
 
 struct ImuNoiseEstimatorParams {
-  bool enabled = true;           ///< false: the datasheet figures alone
+  bool enabled = true;  ///< false: the datasheet figures alone
   /// [s] time constant of the running mean: the high-pass corner is ~0.8 Hz, so everything the
   /// IMU shows faster than the LiDAR's 10 Hz updates can correct counts as noise.
   double mean_time_s = 0.2;
@@ -42,7 +42,8 @@ class ImuNoiseEstimator {
   ImuSigma sigma_;
   Eigen::Matrix<double, 6, 1> mean_ = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> variance_ = Eigen::Matrix<double, 6, 1>::Zero();
-  double weight_ = 0.0;  ///< [s] of readings in the variance average (it is trusted after variance_time_s)
+  double weight_ =
+      0.0;  ///< [s] of readings in the variance average (it is trusted after variance_time_s)
   StampNs last_stamp_ = 0;
   bool started_ = false;
 };

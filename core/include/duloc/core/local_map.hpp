@@ -1,12 +1,11 @@
 // The estimator's live local map: the registered points of recent sweeps in an iVox-style voxel
-// hash (faster-lio), with exact k-nearest-neighbour queries for the local-map planes of eq. (6)-(7).
-// Each voxel holds a bounded number of points kept a minimum spacing apart, so the map stays
-// evenly dense however often a surface is seen; voxels far from the vehicle, not seen for a while
-// or beyond the capacity (least recently seen first) are dropped, so memory is bounded.
+// hash (faster-lio), with exact k-nearest-neighbour queries for the local-map planes of eq.
+// (6)-(7). Each voxel holds a bounded number of points kept a minimum spacing apart, so the map
+// stays evenly dense however often a surface is seen; voxels far from the vehicle, not seen for a
+// while or beyond the capacity (least recently seen first) are dropped, so memory is bounded.
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -20,20 +19,22 @@ namespace duloc::core {
 /// The search neighbourhood's half-width in voxels: max_search_radius <= this * voxel_size.
 constexpr int kMaxSearchRings = 8;
 
-/// Defaults chosen by measurement (tests/core/bench_local_map, a scanned street of ~2300-point sweeps):
-/// 1 m voxels answer a 5-NN query from ~6 voxels and ~3 index blocks where 0.5 m ones need ~8 and
-/// ~4, and 0.2 m spacing gives better normals than 0.1 m at half the memory.
+/// Defaults chosen by measurement (tests/core/bench_local_map, a scanned street of ~2300-point
+/// sweeps): 1 m voxels answer a 5-NN query from ~6 voxels and ~3 index blocks where 0.5 m ones need
+/// ~8 and ~4, and 0.2 m spacing gives better normals than 0.1 m at half the memory.
 struct LocalMapParams {
   double voxel_size = 1.0;                ///< edge of a hashed voxel [m]
   std::size_t max_points_per_voxel = 30;  ///< a full voxel takes no more points
-  double min_point_spacing = 0.2;         ///< a point closer than this to one of its voxel is dropped [m]
-  std::size_t max_voxels = 50000;         ///< capacity (~26 MB at the defaults); beyond it the least
-                                          ///< recently seen voxels go
-  double max_range = 100.0;               ///< voxels with the centre farther than this from the vehicle go [m]
-  double range_check_travel = 1.0;        ///< the range rule is applied again once the vehicle moved this far [m]
-  std::uint64_t max_age_frames = 0;       ///< voxels not seen in more frames than this go; 0: no age limit
-  double max_search_radius = 1.0;         ///< nearest() never reports a point farther than this [m];
-                                          ///< at most kMaxSearchRings voxel sizes
+  double min_point_spacing = 0.2;  ///< a point closer than this to one of its voxel is dropped [m]
+  std::size_t max_voxels = 50000;  ///< capacity (~26 MB at the defaults); beyond it the least
+                                   ///< recently seen voxels go
+  double max_range = 100.0;  ///< voxels with the centre farther than this from the vehicle go [m]
+  double range_check_travel =
+      1.0;  ///< the range rule is applied again once the vehicle moved this far [m]
+  std::uint64_t max_age_frames =
+      0;                           ///< voxels not seen in more frames than this go; 0: no age limit
+  double max_search_radius = 1.0;  ///< nearest() never reports a point farther than this [m];
+                                   ///< at most kMaxSearchRings voxel sizes
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -41,11 +42,12 @@ struct LocalMapParams {
 
 /// What one insert() did.
 struct LocalMapInsertStats {
-  std::size_t added = 0;              ///< points stored
-  std::size_t rejected_spacing = 0;   ///< dropped: too close to a point of their voxel
-  std::size_t rejected_full = 0;      ///< dropped: their voxel was full
-  std::size_t rejected_range = 0;     ///< dropped: farther than max_range, not finite, or off the key grid
-  std::size_t evicted_voxels = 0;     ///< voxels removed by capacity, range or age
+  std::size_t added = 0;             ///< points stored
+  std::size_t rejected_spacing = 0;  ///< dropped: too close to a point of their voxel
+  std::size_t rejected_full = 0;     ///< dropped: their voxel was full
+  std::size_t rejected_range =
+      0;  ///< dropped: farther than max_range, not finite, or off the key grid
+  std::size_t evicted_voxels = 0;  ///< voxels removed by capacity, range or age
 };
 
 /// Not thread-safe for writes; const queries may run concurrently with each other.
@@ -82,8 +84,8 @@ class LocalMap {
     if (slot >= 0) prefetchSlot(slot);
   }
 
-  std::size_t size() const { return point_count_; }          ///< points stored
-  std::size_t voxelCount() const { return index_.size(); }   ///< voxels holding points
+  std::size_t size() const { return point_count_; }         ///< points stored
+  std::size_t voxelCount() const { return index_.size(); }  ///< voxels holding points
   /// Bytes held by the map's containers (capacity, not just use) [B].
   std::size_t memoryBytes() const;
   /// Every stored point in `map` (for inspection and tests; not for the per-sweep path).
@@ -124,8 +126,8 @@ class LocalMap {
                         LocalMapInsertStats& stats);
   bool addPoint(std::int32_t slot, const Eigen::Vector3d& p_map, LocalMapInsertStats& stats);
   /// The search behind nearest(): writes up to k points (and squared distances if asked).
-  std::size_t search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance, Eigen::Vector3d* out,
-                     double* squared_distances) const;
+  std::size_t search(const Eigen::Vector3d& p_map, std::size_t k, double max_distance,
+                     Eigen::Vector3d* out, double* squared_distances) const;
   void scanVoxel(std::int32_t slot, const std::int32_t (&offset)[3], const Eigen::Vector3f& q_local,
                  Neighbourhood& hood) const;
 
@@ -141,32 +143,36 @@ class LocalMap {
   void setCount(std::int32_t slot, std::uint32_t count) {
     std::memcpy(&coords_[static_cast<std::size_t>(slot) * stride_], &count, sizeof(count));
   }
-  float* pointsOf(std::int32_t slot) { return &coords_[static_cast<std::size_t>(slot) * stride_ + 1]; }
+  float* pointsOf(std::int32_t slot) {
+    return &coords_[static_cast<std::size_t>(slot) * stride_ + 1];
+  }
   const float* pointsOf(std::int32_t slot) const {
     return &coords_[static_cast<std::size_t>(slot) * stride_ + 1];
   }
   /// Starts loading the head of a slot's block: the count and the first 10 points (the rest of a
   /// fuller voxel follows sequentially).
   void prefetchSlot(std::int32_t slot) const {
-    const char* block = reinterpret_cast<const char*>(&coords_[static_cast<std::size_t>(slot) * stride_]);
+    const char* block =
+        reinterpret_cast<const char*>(&coords_[static_cast<std::size_t>(slot) * stride_]);
     __builtin_prefetch(block);
     if (stride_ * sizeof(float) > 64) __builtin_prefetch(block + 64);
   }
 
   LocalMapParams params_;
   double inv_voxel_size_ = 2.0;
-  std::size_t stride_ = 61;            ///< floats per block: 1 + 3 * max_points_per_voxel
-  std::int32_t rings_ = 2;             ///< ceil(max_search_radius / voxel_size)
+  std::size_t stride_ = 61;  ///< floats per block: 1 + 3 * max_points_per_voxel
+  std::int32_t rings_ = 2;   ///< ceil(max_search_radius / voxel_size)
   VoxelIndex index_;
-  std::vector<Voxel> voxels_;          ///< slot pool
+  std::vector<Voxel> voxels_;                            ///< slot pool
   std::vector<float, HugePageAllocator<float>> coords_;  ///< stride_ floats per slot
   std::vector<std::int32_t> free_slots_;
-  std::int32_t lru_head_ = -1;         ///< most recently seen
-  std::int32_t lru_tail_ = -1;         ///< least recently seen
+  std::int32_t lru_head_ = -1;  ///< most recently seen
+  std::int32_t lru_tail_ = -1;  ///< least recently seen
   std::size_t point_count_ = 0;
   std::uint64_t last_frame_ = 0;
   bool has_range_origin_ = false;
-  Eigen::Vector3d range_origin_ = Eigen::Vector3d::Zero();  ///< vehicle position at the last range check
+  Eigen::Vector3d range_origin_ =
+      Eigen::Vector3d::Zero();  ///< vehicle position at the last range check
 };
 
 }  // namespace duloc::core

@@ -35,7 +35,7 @@ inline std::uint64_t packVoxelKey(const VoxelKey& c) {
 class VoxelIndex {
  public:
   static constexpr std::int32_t kNotFound = -1;
-  static constexpr int kBlockBits = 2;                    ///< 4 voxels per block edge
+  static constexpr int kBlockBits = 2;  ///< 4 voxels per block edge
   static constexpr int kBlockVoxels = 1 << (3 * kBlockBits);
 
   /// The 64 slots of a block (kNotFound where a voxel is absent); one table entry.
@@ -46,14 +46,17 @@ class VoxelIndex {
   };
 
   /// Coordinates offset to be non-negative, so shifts and masks round down for negative ones too.
-  static std::uint32_t biased(std::int32_t v) { return static_cast<std::uint32_t>(v + kVoxelCoordLimit); }
+  static std::uint32_t biased(std::int32_t v) {
+    return static_cast<std::uint32_t>(v + kVoxelCoordLimit);
+  }
   /// Key of the block with (biased) block coordinates b = biased(c) >> kBlockBits.
   static std::uint64_t packBlockKey(std::uint32_t bx, std::uint32_t by, std::uint32_t bz) {
     return (std::uint64_t{bx} << 42) | (std::uint64_t{by} << 21) | std::uint64_t{bz};
   }
   /// Key of the block holding c (coordinates inside kVoxelCoordLimit).
   static std::uint64_t blockKey(const VoxelKey& c) {
-    return packBlockKey(biased(c.x) >> kBlockBits, biased(c.y) >> kBlockBits, biased(c.z) >> kBlockBits);
+    return packBlockKey(biased(c.x) >> kBlockBits, biased(c.y) >> kBlockBits,
+                        biased(c.z) >> kBlockBits);
   }
   /// Position of c inside its block.
   static std::size_t cellOf(const VoxelKey& c) {
@@ -77,7 +80,7 @@ class VoxelIndex {
   bool erase(const VoxelKey& c);
   void clear();
 
-  std::size_t size() const { return size_; }         ///< voxels
+  std::size_t size() const { return size_; }          ///< voxels
   std::size_t blockCount() const { return blocks_; }  ///< blocks holding at least one voxel
   std::size_t memoryBytes() const { return table_.capacity() * sizeof(Block); }
 

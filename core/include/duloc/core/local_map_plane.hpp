@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -14,19 +13,20 @@
 namespace duloc::core {
 
 struct PlaneFitParams {
-  std::size_t min_points = 5;        ///< fewer neighbours give no plane (at least 3)
-  double max_point_distance = 0.1;   ///< any neighbour farther than this from the plane rejects it [m]
-  double min_spread = 0.01;          ///< std of the points along the plane's narrower in-plane axis:
-                                     ///< below it the neighbours are (nearly) on a line [m]
+  std::size_t min_points = 5;  ///< fewer neighbours give no plane (at least 3)
+  double max_point_distance =
+      0.1;                   ///< any neighbour farther than this from the plane rejects it [m]
+  double min_spread = 0.01;  ///< std of the points along the plane's narrower in-plane axis:
+                             ///< below it the neighbours are (nearly) on a line [m]
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
 };
 
 struct PlaneFit {
-  MapPlane plane;              ///< through the neighbours' centroid; normal of unit length
-  double rms = 0.0;            ///< rms distance of the neighbours to the plane [m]
-  double max_distance = 0.0;   ///< largest distance of a neighbour to the plane [m]
+  MapPlane plane;             ///< through the neighbours' centroid; normal of unit length
+  double rms = 0.0;           ///< rms distance of the neighbours to the plane [m]
+  double max_distance = 0.0;  ///< largest distance of a neighbour to the plane [m]
 };
 
 /// The plane through `neighbours` (in `map`), or nothing if there are fewer than min_points, they

@@ -22,10 +22,12 @@ double pointToPlaneDistance(const State& x, const Eigen::Vector3d& p_lidar, cons
 
 /// The 12 non-zero columns of dh/ddx, in the order (dtheta, dp, dtheta_IL, dp_IL).
 using PlaneJacobian = Eigen::Matrix<double, 1, 12>;
-PlaneJacobian pointToPlaneJacobian(const State& x, const Eigen::Vector3d& p_lidar, const MapPlane& plane);
+PlaneJacobian pointToPlaneJacobian(const State& x, const Eigen::Vector3d& p_lidar,
+                                   const MapPlane& plane);
 
 /// The error-state columns of those 12 entries (ErrorIndex offsets of each 3-block).
 constexpr int kPlaneJacobianBlocks[4] = {ErrorIndex::kRotation, ErrorIndex::kPosition,
-                                         ErrorIndex::kExtrinsicRotation, ErrorIndex::kExtrinsicTranslation};
+                                         ErrorIndex::kExtrinsicRotation,
+                                         ErrorIndex::kExtrinsicTranslation};
 
 }  // namespace duloc::core

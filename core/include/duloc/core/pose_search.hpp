@@ -13,13 +13,13 @@
 namespace duloc::core {
 
 struct PoseSearchResult {
-  State state;          ///< the best candidate (x itself if none scored higher)
-  int score = 0;        ///< its points within 0.3 m of a prior-map plane (of a ~300-point subsample)
+  State state;    ///< the best candidate (x itself if none scored higher)
+  int score = 0;  ///< its points within 0.3 m of a prior-map plane (of a ~300-point subsample)
   int start_score = 0;  ///< the same for x
 };
 
 /// The candidate around x the prior map explains best; points in the `lidar` frame at x's time.
-PoseSearchResult searchPose(const PriorMap& prior, const State& x, const std::vector<TimedPoint>& points,
-                            double radius_m, double step_m);
+PoseSearchResult searchPose(const PriorMap& prior, const State& x,
+                            const std::vector<TimedPoint>& points, double radius_m, double step_m);
 
 }  // namespace duloc::core

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
@@ -19,17 +18,18 @@ namespace duloc::core {
 struct PriorPlane {
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();  ///< [m]
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();   ///< unit
-  float thickness = 0.0f;     ///< rms distance of the voxel's points to the plane [m]
-  float planarity = 0.0f;     ///< (l2 - l3) / l1 of the voxel's covariance eigenvalues, 0..1
+  float thickness = 0.0f;  ///< rms distance of the voxel's points to the plane [m]
+  float planarity = 0.0f;  ///< (l2 - l3) / l1 of the voxel's covariance eigenvalues, 0..1
   std::uint32_t point_count = 0;
 };
 
 struct PriorMapParams {
-  double voxel_size = 1.0;        ///< [m] edge of the voxels the planes were fitted in (tile header)
-  float min_planarity = 0.3f;     ///< weaker planes are not used
-  std::uint32_t min_points = 5;   ///< planes fitted to fewer points are not used
-  float max_thickness = 0.15f;    ///< [m] thicker (rougher) planes are not used
-  double max_centroid_distance = 1.0;  ///< [m] a point farther from the plane's centroid does not match it
+  double voxel_size = 1.0;       ///< [m] edge of the voxels the planes were fitted in (tile header)
+  float min_planarity = 0.3f;    ///< weaker planes are not used
+  std::uint32_t min_points = 5;  ///< planes fitted to fewer points are not used
+  float max_thickness = 0.15f;   ///< [m] thicker (rougher) planes are not used
+  double max_centroid_distance =
+      1.0;  ///< [m] a point farther from the plane's centroid does not match it
 };
 
 /// A plane found for a point: which tile it belongs to, and its thickness (for the noise).
@@ -49,7 +49,9 @@ class PriorMap {
   bool hasTile(std::int32_t tile_tag) const { return tiles_.count(tile_tag) > 0; }
   std::size_t planeCount() const { return index_.size(); }
   /// [bytes] held by the planes and their index.
-  std::size_t memoryBytes() const { return index_.memoryBytes() + entries_.capacity() * sizeof(Entry); }
+  std::size_t memoryBytes() const {
+    return index_.memoryBytes() + entries_.capacity() * sizeof(Entry);
+  }
 
   /// The best plane near p_map: among the point's voxel and the seven voxels towards its nearest
   /// corner, the usable plane with the smallest |distance| to the point.

@@ -17,7 +17,8 @@ struct UnmodelledErrorParams {
   /// [m] 1 sigma of the prior map's absolute horizontal error: its survey reference's (an RTK-INS
   /// holds 2-3 cm; duloc-mapbuild's report gives what the survey's INS said of itself).
   double map_horizontal_m = 0.03;
-  double map_vertical_m = 0.06;  ///< [m] ... vertical (an RTK fix is about twice as loose in height)
+  double map_vertical_m =
+      0.06;  ///< [m] ... vertical (an RTK fix is about twice as loose in height)
   /// [m] 1 sigma per axis of the mount offsets no sweep can observe: the IMU's lever arm and a
   /// translation common to the heads (their build tolerance, vehicle.yaml's drawing).
   double mounts_m = 0.02;
@@ -30,7 +31,8 @@ void validate(const UnmodelledErrorParams& params);
 
 /// [m^2] The reported 3x3 position covariance in `map`: the filter's position block, plus the
 /// unmodelled errors, plus offset offset^T of a valid map check (`check` may be null).
-Eigen::Matrix3d reportedPositionCovariance(const ErrorMatrix& P, const UnmodelledErrorParams& params,
+Eigen::Matrix3d reportedPositionCovariance(const ErrorMatrix& P,
+                                           const UnmodelledErrorParams& params,
                                            const MapCheckResult* check);
 
 /// [m] sqrt of the largest eigenvalue of a position covariance: the worst direction in 3D.

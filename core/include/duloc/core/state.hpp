@@ -11,14 +11,14 @@ namespace duloc::core {
 
 /// Offsets of each block in the 29-dimensional error state.
 struct ErrorIndex {
-  static constexpr int kRotation = 0;        ///< dtheta of R_map_imu (right perturbation)
-  static constexpr int kPosition = 3;        ///< p_map_imu [m]
-  static constexpr int kVelocity = 6;        ///< v_map [m/s]
-  static constexpr int kAngularVelocity = 9; ///< w [rad/s]
-  static constexpr int kAcceleration = 12;   ///< a, specific force in imu [m/s^2]
-  static constexpr int kGyroBias = 15;       ///< b_w [rad/s]
-  static constexpr int kAccelBias = 18;      ///< b_a [m/s^2]
-  static constexpr int kGravity = 21;        ///< 2-dof tangent of g_map on its sphere
+  static constexpr int kRotation = 0;               ///< dtheta of R_map_imu (right perturbation)
+  static constexpr int kPosition = 3;               ///< p_map_imu [m]
+  static constexpr int kVelocity = 6;               ///< v_map [m/s]
+  static constexpr int kAngularVelocity = 9;        ///< w [rad/s]
+  static constexpr int kAcceleration = 12;          ///< a, specific force in imu [m/s^2]
+  static constexpr int kGyroBias = 15;              ///< b_w [rad/s]
+  static constexpr int kAccelBias = 18;             ///< b_a [m/s^2]
+  static constexpr int kGravity = 21;               ///< 2-dof tangent of g_map on its sphere
   static constexpr int kExtrinsicRotation = 23;     ///< dtheta of R_imu_lidar
   static constexpr int kExtrinsicTranslation = 26;  ///< p_imu_lidar [m]
   static constexpr int kDim = 29;
@@ -31,7 +31,7 @@ struct State {
   Eigen::Matrix3d R_map_imu = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_map_imu = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_map = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();        ///< bias-free angular velocity [rad/s]
+  Eigen::Vector3d w_imu = Eigen::Vector3d::Zero();  ///< bias-free angular velocity [rad/s]
   Eigen::Vector3d a_imu = Eigen::Vector3d(0.0, 0.0, 9.80665);  ///< bias-free specific force [m/s^2]
   Eigen::Vector3d b_w = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_a = Eigen::Vector3d::Zero();

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +20,9 @@ struct VoxelKey {
   std::int32_t y = 0;
   std::int32_t z = 0;
 
-  friend bool operator==(const VoxelKey& a, const VoxelKey& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+  friend bool operator==(const VoxelKey& a, const VoxelKey& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  }
   friend bool operator!=(const VoxelKey& a, const VoxelKey& b) { return !(a == b); }
   /// x, then y, then z: the tiles' canonical point order.
   friend bool operator<(const VoxelKey& a, const VoxelKey& b) {
@@ -46,8 +47,10 @@ inline std::int32_t cellIndex(double coordinate, double edge) {
 /// exactly, so a float point and its double copy share a voxel.
 template <typename Derived>
 VoxelKey voxelKeyOf(const Eigen::MatrixBase<Derived>& p, double edge) {
-  static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1, "p must be a 3-vector");
-  return VoxelKey{cellIndex(static_cast<double>(p.x()), edge), cellIndex(static_cast<double>(p.y()), edge),
+  static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == 1,
+                "p must be a 3-vector");
+  return VoxelKey{cellIndex(static_cast<double>(p.x()), edge),
+                  cellIndex(static_cast<double>(p.y()), edge),
                   cellIndex(static_cast<double>(p.z()), edge)};
 }
 

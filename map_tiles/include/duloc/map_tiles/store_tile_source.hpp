@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/map_tiles/tile_source.hpp"
 #include "duloc/map_tiles/manifest.hpp"
+#include "duloc/map_tiles/tile_source.hpp"
 #include "duloc/map_tiles/tile_store.hpp"
 
 namespace duloc::map_tiles {

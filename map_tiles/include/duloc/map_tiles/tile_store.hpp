@@ -41,7 +41,8 @@ struct VerifyReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// kNow (durable on return) or kDeferred (the caller makes it durable: syncFilesystem + syncDirectory).
+/// kNow (durable on return) or kDeferred (the caller makes it durable: syncFilesystem +
+/// syncDirectory).
 using FileSync = files::FileSync;
 
 /// files::writeFileAtomic (temp file in the same directory, (fsync,) rename(, fsync of the

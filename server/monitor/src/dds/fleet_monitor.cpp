@@ -12,11 +12,11 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "duloc/monitor/wire_conversions.hpp"
+#include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/fleet_topics.hpp"
-#include "duloc/wire/catalog_msgs.hpp"
-#include "duloc/monitor/wire_conversions.hpp"
 #include "fleet_log_line.hpp"
 
 namespace duloc::monitor {
@@ -103,27 +103,25 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     auto* health_topic =
         wire::fleetTopic(p, wire::kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
     auto* alert_topic = wire::fleetTopic(p, wire::kAlertsTopic, new msg::FleetAlertPubSubType());
-    auto* status_topic =
-        wire::fleetTopic(p, wire::kStatusTopic, new msg::FleetStatusPubSubType());
+    auto* status_topic = wire::fleetTopic(p, wire::kStatusTopic, new msg::FleetStatusPubSubType());
     alert_writer =
         required(publisher->create_datawriter(
                      alert_topic, wire::writerQos(wire::FleetEndpoint::kAlertWriter, *publisher)),
                  "alert writer");
-    status_writer = required(
-        publisher->create_datawriter(
-            status_topic, wire::writerQos(wire::FleetEndpoint::kStatusWriter, *publisher)),
-        "status writer");
+    status_writer =
+        required(publisher->create_datawriter(
+                     status_topic, wire::writerQos(wire::FleetEndpoint::kStatusWriter, *publisher)),
+                 "status writer");
     const auto mask = dds::StatusMask::data_available();
-    pose_reader =
-        required(subscriber->create_datareader(
-                     pose_topic, wire::readerQos(wire::FleetEndpoint::kPoseReader, *subscriber),
-                     this, mask),
-                 "pose reader");
-    health_reader = required(
+    pose_reader = required(
         subscriber->create_datareader(
-            health_topic, wire::readerQos(wire::FleetEndpoint::kHealthReader, *subscriber), this,
-            mask),
-        "health reader");
+            pose_topic, wire::readerQos(wire::FleetEndpoint::kPoseReader, *subscriber), this, mask),
+        "pose reader");
+    health_reader =
+        required(subscriber->create_datareader(
+                     health_topic, wire::readerQos(wire::FleetEndpoint::kHealthReader, *subscriber),
+                     this, mask),
+                 "health reader");
     manifest_reader = participant.createReader(wire::Endpoint::kManifestReader, this);
     logger.info("monitor {} on domain {} ({})", monitor_id, c.participant.domain_id,
                 participant.qosSource());

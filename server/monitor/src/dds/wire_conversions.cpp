@@ -58,7 +58,8 @@ HealthReport fromWire(const msg::VehicleHealth& s, std::uint64_t writer) {
   for (const auto& t : s.tiles_in_use()) r.tiles_in_use.push_back({t.tile_id(), t.version()});
   for (const auto& e : s.change_evidence()) {
     TileEvidence tile{e.tile_id(), e.points(), e.unexplained(), e.cell_m(), {}};
-    for (const auto& c : e.cells()) tile.cells.push_back({c.ix(), c.iy(), c.points(), c.unexplained()});
+    for (const auto& c : e.cells())
+      tile.cells.push_back({c.ix(), c.iy(), c.points(), c.unexplained()});
     r.change_evidence.push_back(std::move(tile));
   }
   return r;

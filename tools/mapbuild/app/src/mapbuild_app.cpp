@@ -2,6 +2,8 @@
 // against the simulator's labels, writes the map and the report.
 #include "duloc/mapbuild/mapbuild_app.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,8 +12,6 @@
 #include <optional>
 #include <stdexcept>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "duloc/config/vehicle_config.hpp"
 #include "duloc/mapbuild/pcd_io.hpp"
@@ -48,13 +48,16 @@ std::string headCalibrationSummary(const nlohmann::json& calibration) {
   for (const nlohmann::json& head : calibration.at("heads")) {
     const auto& r = head.at("rotation_rad");
     const auto& t = head.at("translation_m");
-    text += fmt::format(" {} rotation [{:+.3f} {:+.3f} {:+.3f}] deg, translation [{:+.1f} {:+.1f} {:+.1f}] mm;",
-                        head.at("name").get<std::string>(), r[0].get<double>() / kRadPerDeg,
-                        r[1].get<double>() / kRadPerDeg, r[2].get<double>() / kRadPerDeg, 1e3 * t[0].get<double>(),
-                        1e3 * t[1].get<double>(), 1e3 * t[2].get<double>());
+    text += fmt::format(
+        " {} rotation [{:+.3f} {:+.3f} {:+.3f}] deg, translation [{:+.1f} {:+.1f} {:+.1f}] mm;",
+        head.at("name").get<std::string>(), r[0].get<double>() / kRadPerDeg,
+        r[1].get<double>() / kRadPerDeg, r[2].get<double>() / kRadPerDeg, 1e3 * t[0].get<double>(),
+        1e3 * t[1].get<double>(), 1e3 * t[2].get<double>());
   }
-  return text + fmt::format(" {} of {} directions observed, {} iterations\n", calibration.at("observed_dofs").get<int>(),
-                            calibration.at("estimated_dofs").get<int>(), calibration.at("iterations").get<int>());
+  return text + fmt::format(" {} of {} directions observed, {} iterations\n",
+                            calibration.at("observed_dofs").get<int>(),
+                            calibration.at("estimated_dofs").get<int>(),
+                            calibration.at("iterations").get<int>());
 }
 
 }  // namespace
@@ -63,19 +66,21 @@ void applyCalibration(MapBuildConfig& config, const VehicleCalibration& calibrat
   config.deskew.sensors.p_lidar_head.clear();
   for (const LidarHeadCalibration& head : calibration.heads) {
     if (head.rings != calibration.heads.front().rings) {
-      throw std::invalid_argument(fmt::format("vehicle calibration: head '{}' has {} rings, '{}' {}: the fused sweep's "
-                                              "rings cannot be split by head",
-                                              head.name, head.rings, calibration.heads.front().name,
-                                              calibration.heads.front().rings));
+      throw std::invalid_argument(fmt::format(
+          "vehicle calibration: head '{}' has {} rings, '{}' {}: the fused sweep's "
+          "rings cannot be split by head",
+          head.name, head.rings, calibration.heads.front().name, calibration.heads.front().rings));
     }
     config.deskew.sensors.p_lidar_head.push_back(head.T_base_head.translation());
   }
-  if (!calibration.heads.empty()) config.deskew.sensors.rings_per_head = calibration.heads.front().rings;
+  if (!calibration.heads.empty())
+    config.deskew.sensors.rings_per_head = calibration.heads.front().rings;
   config.T_lidar_imu = calibration.imu.T_base_imu;
   config.calibration = calibration;
 }
 
-MapBuildApp::MapBuildApp(MapBuildConfig config, Logger logger) : config_(std::move(config)), logger_(std::move(logger)) {
+MapBuildApp::MapBuildApp(MapBuildConfig config, Logger logger)
+    : config_(std::move(config)), logger_(std::move(logger)) {
   config_.builder.validate();
   if (config_.head_calibration.enabled) config_.head_calibration.validate();
   if (!config_.head_calibration.enabled && !config_.calibration_out.empty()) {
@@ -90,13 +95,18 @@ nlohmann::json MapBuildApp::calibrateHeadMounts(SurveyReader& survey, nlohmann::
   if (!config_.head_calibration.enabled) return {{"enabled", false}};
   if (!survey.fusesHeads()) {
     if (!config_.calibration_out.empty()) {
-      throw std::runtime_error("survey '" + config_.survey_dir + "' has no per-head sweeps (only /lidar/points): its " +
-                               "heads cannot be calibrated, so there is no calibration for '" + config_.calibration_out + "'");
+      throw std::runtime_error("survey '" + config_.survey_dir +
+                               "' has no per-head sweeps (only /lidar/points): its " +
+                               "heads cannot be calibrated, so there is no calibration for '" +
+                               config_.calibration_out + "'");
     }
-    logger_.warn("head calibration skipped: the survey's sweeps are fused already (/lidar/points), not by head");
+    logger_.warn(
+        "head calibration skipped: the survey's sweeps are fused already (/lidar/points), not by "
+        "head");
     return {{"enabled", false}, {"skipped", "the survey has no per-head sweeps"}};
   }
-  const HeadCalibrationOutcome outcome = calibrateHeads(survey, config_.calibration, config_.head_calibration, logger_);
+  const HeadCalibrationOutcome outcome =
+      calibrateHeads(survey, config_.calibration, config_.head_calibration, logger_);
   applyCalibration(config_, outcome.calibrated);
   survey.setCalibration(config_.calibration);
   timing["head_calibration_s"] = outcome.sample_s + outcome.solve_s;
@@ -111,12 +121,15 @@ nlohmann::json MapBuildApp::calibrateHeadMounts(SurveyReader& survey, nlohmann::
 
 nlohmann::json MapBuildApp::run() {
   const auto start = std::chrono::steady_clock::now();
-  SurveyReader survey(config_.survey_dir, logger_, config_.calibration.heads.empty() ? nullptr : &config_.calibration);
-  const std::string world_json = config_.world_json.empty() ? defaultWorldJson(config_.survey_dir) : config_.world_json;
+  SurveyReader survey(config_.survey_dir, logger_,
+                      config_.calibration.heads.empty() ? nullptr : &config_.calibration);
+  const std::string world_json =
+      config_.world_json.empty() ? defaultWorldJson(config_.survey_dir) : config_.world_json;
   std::optional<WorldLabels> labels;
   if (!world_json.empty()) labels = WorldLabels::read(world_json);
   if (!labels || !survey.hasLabels()) {
-    logger_.warn("no {}: dynamic removal is not scored", labels ? "/ground_truth/point_labels in the bag" : "world.json");
+    logger_.warn("no {}: dynamic removal is not scored",
+                 labels ? "/ground_truth/point_labels in the bag" : "world.json");
   }
   const Trajectory& reference = survey.insTrajectory();
   const Eigen::Isometry3d T_imu_lidar = config_.T_lidar_imu.inverse();
@@ -142,9 +155,12 @@ nlohmann::json MapBuildApp::run() {
     timing["refine_map_s"] = mapping.finish();
     ProgressMeter progress(logger_, "refine 2/2 scan-to-map", survey.sweepCount());
     survey.forEachSweep([&](const LidarSweep& sweep) {
-      const RefineResult result = refiner.align(deskewSweep(sweep, reference, T_imu_lidar, config_.deskew));
+      const RefineResult result =
+          refiner.align(deskewSweep(sweep, reference, T_imu_lidar, config_.deskew));
       corrections.emplace_back(sweep.stamp, result.T_correction);
-      if (result.correspondences >= static_cast<std::size_t>(config_.refine_params.min_correspondences)) ++refine_matched;
+      if (result.correspondences >=
+          static_cast<std::size_t>(config_.refine_params.min_correspondences))
+        ++refine_matched;
       progress.tick();
     });
     timing["refine_align_s"] = progress.finish();
@@ -200,7 +216,8 @@ nlohmann::json MapBuildApp::run() {
         for (std::size_t i = 0; i < removed.size(); ++i) {
           if (removed[i] == 0) continue;
           removed_points.push_back(deskewed.p_map[i]);
-          removed_labels.push_back(sweep.object_ids.empty() ? 0U : sweep.object_ids[deskewed.source_index[i]]);
+          removed_labels.push_back(
+              sweep.object_ids.empty() ? 0U : sweep.object_ids[deskewed.source_index[i]]);
         }
       }
       raw_points += sweep.points.size();
@@ -213,10 +230,13 @@ nlohmann::json MapBuildApp::run() {
   }
   const auto filter_start = std::chrono::steady_clock::now();
   const PointMap map = builder.finish();
-  timing["voxel_filter_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - filter_start).count();
+  timing["voxel_filter_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - filter_start).count();
   writeMapPcd(config_.out_pcd, map);
-  if (!config_.removed_pcd.empty()) writeLabelledPcd(config_.removed_pcd, removed_points, removed_labels);
-  timing["total_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!config_.removed_pcd.empty())
+    writeLabelledPcd(config_.removed_pcd, removed_points, removed_labels);
+  timing["total_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const MapBuildStats& stats = builder.stats();
   const MapBuilderParams& p = config_.builder;
@@ -277,17 +297,22 @@ nlohmann::json MapBuildApp::run() {
 std::string formatSummary(const nlohmann::json& report) {
   std::string text = fmt::format(
       "map {} ({:.1f} MB): {} points from {} sweeps\n"
-      "points: {} in, {} accumulated, {} removed as dynamic, {} after interval sampling, {} after the voxel filter\n",
+      "points: {} in, {} accumulated, {} removed as dynamic, {} after interval sampling, {} after "
+      "the voxel filter\n",
       report.at("map_pcd").get<std::string>(), report.at("map_size_mb").get<double>(),
       report.at("points_out").get<std::size_t>(), report.at("sweeps_used").get<std::size_t>(),
       report.at("points_in").get<std::size_t>(), report.at("points_accumulated").get<std::size_t>(),
       report.at("points_removed_dynamic").get<std::size_t>(),
-      report.at("points_after_interval_sampling").get<std::size_t>(), report.at("points_out").get<std::size_t>());
+      report.at("points_after_interval_sampling").get<std::size_t>(),
+      report.at("points_out").get<std::size_t>());
   const nlohmann::json& removal = report.at("dynamic_removal");
   if (removal.is_object()) {
-    text += fmt::format("dynamic removal (accumulated points): precision {:.3f}, recall {:.3f} ({} dynamic of {} points)\n",
-                        removal.at("precision").get<double>(), removal.at("recall").get<double>(),
-                        removal.at("dynamic_points").get<std::size_t>(), removal.at("scored_points").get<std::size_t>());
+    text += fmt::format(
+        "dynamic removal (accumulated points): precision {:.3f}, recall {:.3f} ({} dynamic of {} "
+        "points)\n",
+        removal.at("precision").get<double>(), removal.at("recall").get<double>(),
+        removal.at("dynamic_points").get<std::size_t>(),
+        removal.at("scored_points").get<std::size_t>());
   } else {
     text += "dynamic removal: not scored (no labels or world.json)\n";
   }
@@ -297,7 +322,8 @@ std::string formatSummary(const nlohmann::json& report) {
                       1e3 * ins.at("reported_position_sigma_m").get<double>(),
                       ins.at("reported_angle_sigma_deg").get<double>());
   if (report.at("refine").at("enabled").get<bool>()) {
-    text += fmt::format(", refined scan-to-map ({} sweeps corrected)", report.at("refine").at("sweeps_corrected").get<std::size_t>());
+    text += fmt::format(", refined scan-to-map ({} sweeps corrected)",
+                        report.at("refine").at("sweeps_corrected").get<std::size_t>());
   }
   text += "\n" + headCalibrationSummary(report.at("head_calibration"));
   text += fmt::format("time {:.1f} s\n", report.at("timing").at("total_s").get<double>());

@@ -21,7 +21,8 @@ void saveAtomically(const std::string& path, const pcl::PointCloud<Point>& cloud
   if (target.has_parent_path()) {
     std::error_code error;
     fs::create_directories(target.parent_path(), error);
-    if (error) throw std::runtime_error("cannot create the directory of '" + path + "': " + error.message());
+    if (error)
+      throw std::runtime_error("cannot create the directory of '" + path + "': " + error.message());
   }
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
   if (pcl::io::savePCDFileBinary(temp, cloud) != 0) {
@@ -32,7 +33,8 @@ void saveAtomically(const std::string& path, const pcl::PointCloud<Point>& cloud
   fs::rename(temp, target, error);
   if (error) {
     fs::remove(temp);
-    throw std::runtime_error("cannot move the point cloud into place at '" + path + "': " + error.message());
+    throw std::runtime_error("cannot move the point cloud into place at '" + path +
+                             "': " + error.message());
   }
 }
 
@@ -56,7 +58,8 @@ void writeMapPcd(const std::string& path, const PointMap& map) {
 
 void writeLabelledPcd(const std::string& path, const std::vector<Eigen::Vector3f>& points,
                       const std::vector<std::uint32_t>& labels) {
-  if (labels.size() != points.size()) throw std::invalid_argument("writeLabelledPcd: labels and points differ in size");
+  if (labels.size() != points.size())
+    throw std::invalid_argument("writeLabelledPcd: labels and points differ in size");
   pcl::PointCloud<pcl::PointXYZL> cloud;
   cloud.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -74,10 +77,12 @@ void writeLabelledPcd(const std::string& path, const std::vector<Eigen::Vector3f
 PointMap readMapPcd(const std::string& path) {
   if (!fs::is_regular_file(path)) throw std::runtime_error("map '" + path + "' does not exist");
   pcl::PointCloud<pcl::PointXYZI> cloud;
-  if (pcl::io::loadPCDFile(path, cloud) != 0) throw std::runtime_error("cannot read the map '" + path + "'");
+  if (pcl::io::loadPCDFile(path, cloud) != 0)
+    throw std::runtime_error("cannot read the map '" + path + "'");
   PointMap map;
   map.reserve(cloud.size());
-  for (const pcl::PointXYZI& point : cloud) map.push_back({point.x, point.y, point.z}, point.intensity);
+  for (const pcl::PointXYZI& point : cloud)
+    map.push_back({point.x, point.y, point.z}, point.intensity);
   return map;
 }
 

@@ -13,7 +13,9 @@ ProgressMeter::ProgressMeter(Logger logger, std::string stage, std::size_t total
       start_(Clock::now()),
       last_(start_) {}
 
-double ProgressMeter::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+double ProgressMeter::elapsed() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
 
 void ProgressMeter::tick() {
   ++done_;
@@ -23,8 +25,8 @@ void ProgressMeter::tick() {
   const double seconds = elapsed();
   const double share = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
   const double eta = share > 0.0 ? seconds * (1.0 - std::min(share, 1.0)) / share : 0.0;
-  logger_.info("{}: {}/{} sweeps ({:.0f} %), {:.1f} s, {:.1f} sweeps/s, ETA {:.0f} s", stage_, done_, total_,
-               100.0 * share, seconds, static_cast<double>(done_) / seconds, eta);
+  logger_.info("{}: {}/{} sweeps ({:.0f} %), {:.1f} s, {:.1f} sweeps/s, ETA {:.0f} s", stage_,
+               done_, total_, 100.0 * share, seconds, static_cast<double>(done_) / seconds, eta);
 }
 
 double ProgressMeter::finish() {

@@ -5,7 +5,8 @@
 
 namespace duloc::mapbuild {
 
-void RemovalScore::add(const std::vector<std::uint32_t>& object_ids, const std::vector<std::uint32_t>& source_index,
+void RemovalScore::add(const std::vector<std::uint32_t>& object_ids,
+                       const std::vector<std::uint32_t>& source_index,
                        const std::vector<std::uint8_t>& removed) {
   if (source_index.size() != removed.size()) {
     throw std::invalid_argument("RemovalScore::add: source_index and removed differ in size");
@@ -61,17 +62,20 @@ nlohmann::json RemovalScore::toJson() const {
   for (const auto& [kind, counts] : byKind()) {
     kinds[kind] = {{"points", counts.points}, {"removed", counts.removed}};
   }
-  return {{"definition", "over every motion-compensated point of every sweep, before interval sampling and the voxel "
-                         "filter; dynamic = object id listed in world.json fleet, traffic or working_cranes_and_loads"},
-          {"scored_points", scored_},
-          {"dynamic_points", dynamicPoints()},
-          {"removed_points", true_positive_ + false_positive_},
-          {"true_positives", true_positive_},
-          {"false_positives", false_positive_},
-          {"false_negatives", false_negative_},
-          {"precision", precision()},
-          {"recall", recall()},
-          {"by_kind", kinds}};
+  return {
+      {"definition",
+       "over every motion-compensated point of every sweep, before interval sampling and the voxel "
+       "filter; dynamic = object id listed in world.json fleet, traffic or "
+       "working_cranes_and_loads"},
+      {"scored_points", scored_},
+      {"dynamic_points", dynamicPoints()},
+      {"removed_points", true_positive_ + false_positive_},
+      {"true_positives", true_positive_},
+      {"false_positives", false_positive_},
+      {"false_negatives", false_negative_},
+      {"precision", precision()},
+      {"recall", recall()},
+      {"by_kind", kinds}};
 }
 
 }  // namespace duloc::mapbuild

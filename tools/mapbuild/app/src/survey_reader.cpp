@@ -60,10 +60,12 @@ InsSolution readInsOdom(bag::BagReader& reader, const std::string& survey_dir, L
   const double n = std::max<double>(1.0, static_cast<double>(poses.size()));
   out.position_sigma_m = std::sqrt(position_var / n);
   out.angle_sigma_rad = std::sqrt(angle_var / n);
-  std::sort(poses.begin(), poses.end(), [](const StampedPose& a, const StampedPose& b) { return a.stamp < b.stamp; });
-  poses.erase(std::unique(poses.begin(), poses.end(),
-                          [](const StampedPose& a, const StampedPose& b) { return a.stamp == b.stamp; }),
-              poses.end());
+  std::sort(poses.begin(), poses.end(),
+            [](const StampedPose& a, const StampedPose& b) { return a.stamp < b.stamp; });
+  poses.erase(
+      std::unique(poses.begin(), poses.end(),
+                  [](const StampedPose& a, const StampedPose& b) { return a.stamp == b.stamp; }),
+      poses.end());
   out.poses = Trajectory(std::move(poses));
   return out;
 }
@@ -74,7 +76,8 @@ class SurveyReader::Impl {
  public:
   Impl(const std::string& survey_dir, Logger logger, const VehicleCalibration* calibration)
       : dir_(survey_dir), logger_(std::move(logger)) {
-    if (!fs::is_directory(dir_)) throw SurveyError("survey directory '" + dir_ + "' does not exist");
+    if (!fs::is_directory(dir_))
+      throw SurveyError("survey directory '" + dir_ + "' does not exist");
     try {
       reader_ = std::make_unique<bag::BagReader>(dir_, logger_);
     } catch (const bag::BagError& error) {
@@ -107,8 +110,9 @@ class SurveyReader::Impl {
       if (calibration != nullptr) {
         for (const LidarHeadCalibration& head : calibration->heads) heads += " " + head.topic;
       }
-      throw SurveyError("survey bag '" + dir_ + "' has no sweeps: none of the calibration's head topics (" +
-                        (heads.empty() ? std::string(" none") : heads) + " ) and no " + bag::kLidarTopic);
+      throw SurveyError(
+          "survey bag '" + dir_ + "' has no sweeps: none of the calibration's head topics (" +
+          (heads.empty() ? std::string(" none") : heads) + " ) and no " + bag::kLidarTopic);
     }
     has_labels_ = messageCount(*reader_, bag::kPointLabelsTopic) > 0;
   }
@@ -116,19 +120,23 @@ class SurveyReader::Impl {
   void loadIns() {
     if (messageCount(*reader_, bag::kInsOdomTopic) > 0) ins_ = readInsOdom(*reader_, dir_, logger_);
     if (ins_.poses.size() < 2) {
-      throw SurveyError("survey bag '" + dir_ + "' has no " + std::string(bag::kInsOdomTopic) +
-                        " (the survey's RTK-INS, nav_msgs/msg/Odometry; at least two poses): the map is built "
-                        "from the survey's INS poses, never from ground truth");
+      throw SurveyError(
+          "survey bag '" + dir_ + "' has no " + std::string(bag::kInsOdomTopic) +
+          " (the survey's RTK-INS, nav_msgs/msg/Odometry; at least two poses): the map is built "
+          "from the survey's INS poses, never from ground truth");
     }
     source_ = dir_ + " " + bag::kInsOdomTopic;
   }
 
   void setCalibration(const VehicleCalibration& calibration) {
-    if (!fusion_) throw std::invalid_argument("survey '" + dir_ + "': its sweeps are fused already, not by head");
+    if (!fusion_)
+      throw std::invalid_argument("survey '" + dir_ +
+                                  "': its sweeps are fused already, not by head");
     for (const std::string& topic : head_topics_) {
       const auto same = [&topic](const LidarHeadCalibration& head) { return head.topic == topic; };
       if (std::none_of(calibration.heads.begin(), calibration.heads.end(), same)) {
-        throw std::invalid_argument("survey '" + dir_ + "': the new calibration has no head on " + topic);
+        throw std::invalid_argument("survey '" + dir_ + "': the new calibration has no head on " +
+                                    topic);
       }
     }
     fusion_.emplace(calibration);
@@ -179,7 +187,7 @@ class SurveyReader::Impl {
     stats_.sweeps = 0;
     stats_.labelled_sweeps = 0;
     stats_.mismatched_labels = 0;
-    core::HeadFusion fusion = *fusion_;  // a fresh pairing state per pass
+    core::HeadFusion fusion = *fusion_;         // a fresh pairing state per pass
     std::map<std::string, LidarSweep> pending;  // by frame: the head sweep its labels may follow
     auto deliver = [&](std::vector<LidarSweep> fused) {
       for (const LidarSweep& sweep : fused) {
@@ -197,7 +205,8 @@ class SurveyReader::Impl {
     };
     while (std::optional<bag::BagMessage> message = nextMessage()) {
       try {
-        if (std::find(head_topics_.begin(), head_topics_.end(), message->topic) != head_topics_.end()) {
+        if (std::find(head_topics_.begin(), head_topics_.end(), message->topic) !=
+            head_topics_.end()) {
           LidarSweep sweep = bag::decodeLidarSweep(message->data).sweep;
           release(sweep.frame_id);
           const std::string frame = sweep.frame_id;
@@ -241,8 +250,8 @@ class SurveyReader::Impl {
 
   void attachLabels(bag::PointLabels&& labels, LidarSweep* sweep) {
     // Labels are parallel to the points only if no point was dropped while decoding.
-    if (!sweep || labels.stamp != sweep->stamp || labels.object_ids.size() != sweep->points.size() ||
-        !sweep->object_ids.empty()) {
+    if (!sweep || labels.stamp != sweep->stamp ||
+        labels.object_ids.size() != sweep->points.size() || !sweep->object_ids.empty()) {
       ++stats_.mismatched_labels;
       return;
     }
@@ -262,7 +271,8 @@ class SurveyReader::Impl {
   SurveyReadStats stats_;
 };
 
-SurveyReader::SurveyReader(const std::string& survey_dir, Logger logger, const VehicleCalibration* calibration)
+SurveyReader::SurveyReader(const std::string& survey_dir, Logger logger,
+                           const VehicleCalibration* calibration)
     : impl_(std::make_unique<Impl>(survey_dir, std::move(logger), calibration)) {}
 SurveyReader::~SurveyReader() = default;
 const Trajectory& SurveyReader::insTrajectory() const { return impl_->ins_.poses; }
@@ -272,8 +282,12 @@ double SurveyReader::insAngleSigma() const { return impl_->ins_.angle_sigma_rad;
 std::size_t SurveyReader::sweepCount() const { return impl_->sweep_count_; }
 bool SurveyReader::hasLabels() const { return impl_->has_labels_; }
 bool SurveyReader::fusesHeads() const { return impl_->fusion_.has_value(); }
-void SurveyReader::setCalibration(const VehicleCalibration& calibration) { impl_->setCalibration(calibration); }
-void SurveyReader::forEachSweep(const std::function<void(const LidarSweep&)>& visit) { impl_->forEachSweep(visit); }
+void SurveyReader::setCalibration(const VehicleCalibration& calibration) {
+  impl_->setCalibration(calibration);
+}
+void SurveyReader::forEachSweep(const std::function<void(const LidarSweep&)>& visit) {
+  impl_->forEachSweep(visit);
+}
 const SurveyReadStats& SurveyReader::stats() const { return impl_->stats_; }
 
 }  // namespace duloc::mapbuild

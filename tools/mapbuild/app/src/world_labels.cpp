@@ -2,9 +2,8 @@
 #include "duloc/mapbuild/world_labels.hpp"
 
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace duloc::mapbuild {
 namespace {
@@ -48,10 +47,12 @@ WorldLabels WorldLabels::read(const std::string& path) {
   }
   for (const char* list : {"fleet", "traffic", "working_cranes_and_loads"}) {
     if (!root.contains(list)) continue;
-    if (!root.at(list).is_array()) throw std::runtime_error(path + ": '" + list + "' is not an array");
+    if (!root.at(list).is_array())
+      throw std::runtime_error(path + ": '" + list + "' is not an array");
     for (const nlohmann::json& entry : root.at(list)) {
       const std::uint32_t id = idField(entry, "object_id", path + " " + list + "[]");
-      std::string kind = entry.value("kind", std::string(list) == "fleet" ? std::string("igv") : labels.kindOf(id));
+      std::string kind = entry.value(
+          "kind", std::string(list) == "fleet" ? std::string("igv") : labels.kindOf(id));
       labels.addObject(id, std::move(kind), true);
     }
   }

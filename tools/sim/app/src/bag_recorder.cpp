@@ -18,16 +18,23 @@ namespace duloc::sim {
 class BagRecorder::Impl {
  public:
   Impl(const std::string& directory, const BagRecorderOptions& options, Logger logger)
-      : directory_(directory), options_(options), writer_(directory, writerOptions(options), std::move(logger)) {
-    heads_.push_back(headTopics(bag::kFrontLeftLidarFrame, bag::kFrontLeftLidarTopic, bag::kFrontLeftPointLabelsTopic));
-    heads_.push_back(headTopics(bag::kRearRightLidarFrame, bag::kRearRightLidarTopic, bag::kRearRightPointLabelsTopic));
-    tf_static_ = writer_.addTopic(bag::standardTopicInfo(bag::kTfStaticTopic, bag::kTfMessageType, true));
+      : directory_(directory),
+        options_(options),
+        writer_(directory, writerOptions(options), std::move(logger)) {
+    heads_.push_back(headTopics(bag::kFrontLeftLidarFrame, bag::kFrontLeftLidarTopic,
+                                bag::kFrontLeftPointLabelsTopic));
+    heads_.push_back(headTopics(bag::kRearRightLidarFrame, bag::kRearRightLidarTopic,
+                                bag::kRearRightPointLabelsTopic));
+    tf_static_ =
+        writer_.addTopic(bag::standardTopicInfo(bag::kTfStaticTopic, bag::kTfMessageType, true));
     imu_ = writer_.addTopic(bag::standardTopicInfo(bag::kImuTopic, bag::kImuType));
-    odom_ = writer_.addTopic(bag::standardTopicInfo(bag::kGroundTruthOdomTopic, bag::kOdometryType));
+    odom_ =
+        writer_.addTopic(bag::standardTopicInfo(bag::kGroundTruthOdomTopic, bag::kOdometryType));
     // RViz offers /initialpose reliable and volatile; latched here so a late subscriber gets it.
     initial_ = writer_.addTopic(
         bag::standardTopicInfo(bag::kInitialPoseTopic, bag::kPoseWithCovarianceStampedType, true));
-    if (options.ins_odom) ins_ = writer_.addTopic(bag::standardTopicInfo(bag::kInsOdomTopic, bag::kOdometryType));
+    if (options.ins_odom)
+      ins_ = writer_.addTopic(bag::standardTopicInfo(bag::kInsOdomTopic, bag::kOdometryType));
   }
 
   void recordStaticTransforms(const std::vector<bag::StampedTransform>& transforms) {
@@ -44,8 +51,9 @@ class BagRecorder::Impl {
     std::size_t i = 0;
     std::size_t g = 0;
     while (i < period.imu.size() || g < period.ground_truth.size()) {
-      const bool take_imu = g >= period.ground_truth.size() ||
-                            (i < period.imu.size() && period.imu_arrival[i] <= period.ground_truth[g].pose.stamp);
+      const bool take_imu =
+          g >= period.ground_truth.size() ||
+          (i < period.imu.size() && period.imu_arrival[i] <= period.ground_truth[g].pose.stamp);
       if (take_imu) {
         writer_.write(imu_, period.imu_arrival[i], bag::encodeImu(period.imu[i]));
         ++i;
@@ -54,16 +62,19 @@ class BagRecorder::Impl {
         writer_.write(odom_, odom.pose.stamp, bag::encodeGroundTruthOdom(odom));
         ground_truth_.push_back(odom.pose);
         // The INS solution of the same instant (survey): /ins/odom beside the truth.
-        if (ins_ >= 0 && g <= period.ins.size()) writer_.write(ins_, odom.pose.stamp, bag::encodeInsOdom(period.ins[g - 1]));
+        if (ins_ >= 0 && g <= period.ins.size())
+          writer_.write(ins_, odom.pose.stamp, bag::encodeInsOdom(period.ins[g - 1]));
       }
     }
-    reference_rtk_.insert(reference_rtk_.end(), period.reference_rtk.begin(), period.reference_rtk.end());
+    reference_rtk_.insert(reference_rtk_.end(), period.reference_rtk.begin(),
+                          period.reference_rtk.end());
     // Each head's driver publishes when its sweep ends; the earlier arrival first.
     for (const std::size_t h : period.headsInArrivalOrder()) {
       const LidarSweep& sweep = period.head_sweeps[h];
       const HeadTopics& topics = headFor(sweep.frame_id);
       writer_.write(topics.points, period.head_arrival[h], bag::encodeLidarSweep(sweep));
-      if (topics.labels >= 0) writer_.write(topics.labels, period.head_arrival[h], bag::encodePointLabels(sweep));
+      if (topics.labels >= 0)
+        writer_.write(topics.labels, period.head_arrival[h], bag::encodePointLabels(sweep));
     }
   }
 
@@ -72,7 +83,8 @@ class BagRecorder::Impl {
     writeTum((std::filesystem::path(directory_) / "ground_truth.tum").string(),
              Trajectory(std::move(ground_truth_)));
     if (!reference_rtk_.empty()) {
-      writeTum((std::filesystem::path(directory_) / "reference_rtk.tum").string(), Trajectory(std::move(reference_rtk_)));
+      writeTum((std::filesystem::path(directory_) / "reference_rtk.tum").string(),
+               Trajectory(std::move(reference_rtk_)));
     }
     std::uint64_t bytes = 0;
     for (const auto& entry : std::filesystem::directory_iterator(directory_)) {
@@ -90,7 +102,9 @@ class BagRecorder::Impl {
   };
 
   HeadTopics headTopics(const char* frame_id, const char* points_topic, const char* labels_topic) {
-    HeadTopics topics{frame_id, writer_.addTopic(bag::standardTopicInfo(points_topic, bag::kPointCloud2Type)), -1};
+    HeadTopics topics{frame_id,
+                      writer_.addTopic(bag::standardTopicInfo(points_topic, bag::kPointCloud2Type)),
+                      -1};
     if (options_.point_labels) {
       topics.labels = writer_.addTopic(bag::standardTopicInfo(labels_topic, bag::kPointCloud2Type));
     }
@@ -125,7 +139,8 @@ class BagRecorder::Impl {
   std::vector<StampedPose> reference_rtk_;
 };
 
-BagRecorder::BagRecorder(const std::string& directory, const BagRecorderOptions& options, Logger logger)
+BagRecorder::BagRecorder(const std::string& directory, const BagRecorderOptions& options,
+                         Logger logger)
     : impl_(std::make_unique<Impl>(directory, options, std::move(logger))) {}
 BagRecorder::~BagRecorder() = default;
 void BagRecorder::recordStaticTransforms(const std::vector<bag::StampedTransform>& transforms) {

@@ -3,12 +3,12 @@
 // its LiDAR ignores its own instance (and masks rays into its own body).
 #include "duloc/sim/fleet_simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "duloc/sim/motion/ground_truth.hpp"
 #include "duloc/sim/motion/imu_simulator.hpp"
@@ -25,8 +25,8 @@
 
 namespace duloc::sim {
 namespace {
-constexpr double kSweepPeriodS = 0.1;        // 10 Hz spinning heads [s]
-constexpr double kGroundTruthPeriodS = 0.02; // 50 Hz [s]
+constexpr double kSweepPeriodS = 0.1;         // 10 Hz spinning heads [s]
+constexpr double kGroundTruthPeriodS = 0.02;  // 50 Hz [s]
 std::size_t headOfFrame(const std::string& frame_id) {
   for (std::size_t h = 0; h < kHeadFrames.size(); ++h) {
     if (frame_id == kHeadFrames[h]) return h;
@@ -42,8 +42,9 @@ struct FleetVehicle {
   std::vector<TimeWindow> lidar_dropouts;  ///< this vehicle's own, besides the fleet-wide ones
   std::unique_ptr<ImuSimulator> imu;
   std::unique_ptr<LidarSimulator> lidar;
-  std::unique_ptr<InsErrorModel> ins;      ///< survey only: what /ins/odom reports
-  std::unique_ptr<RtkIns> reference_rtk;   ///< reference_rtk.tum: RTK with its own seed and fix losses
+  std::unique_ptr<InsErrorModel> ins;  ///< survey only: what /ins/odom reports
+  std::unique_ptr<RtkIns>
+      reference_rtk;  ///< reference_rtk.tum: RTK with its own seed and fix losses
   InstanceId instance = 0;
   InitialPose initial_pose;
 };
@@ -56,8 +57,10 @@ class FleetSimulation::Impl {
         logger_(std::move(logger)),
         setup_(buildScenario(config, rig, logger_)) {
     periods_ = static_cast<int>(std::floor(setup_.duration_s / kSweepPeriodS + 1e-9));
-    proximity_ = std::make_unique<StructureProximity>(setup_.world, RtkInsParams{}.structure_range_m);
-    scene_ = std::make_unique<PortScene>(setup_.world, SceneParams{}, setup_.actors.replaced_static_ids);
+    proximity_ =
+        std::make_unique<StructureProximity>(setup_.world, RtkInsParams{}.structure_range_m);
+    scene_ =
+        std::make_unique<PortScene>(setup_.world, SceneParams{}, setup_.actors.replaced_static_ids);
     animated_ = addActorsToScene(*scene_, setup_.actors);
     addTraffic();
     addFleet();
@@ -71,8 +74,12 @@ class FleetSimulation::Impl {
   int periodCount() const { return periods_; }
   int currentPeriod() const { return period_; }
   const SimulationStats& stats() const { return stats_; }
-  const InitialPose& initialPose(int vehicle) const { return fleet_.at(checked(vehicle)).initial_pose; }
-  const VehicleSensorTruth& sensorTruth(int vehicle) const { return fleet_.at(checked(vehicle)).truth; }
+  const InitialPose& initialPose(int vehicle) const {
+    return fleet_.at(checked(vehicle)).initial_pose;
+  }
+  const VehicleSensorTruth& sensorTruth(int vehicle) const {
+    return fleet_.at(checked(vehicle)).truth;
+  }
 
   std::vector<VehiclePeriod> simulatePeriod(const std::vector<int>& vehicles) {
     std::vector<VehiclePeriod> result;
@@ -92,7 +99,8 @@ class FleetSimulation::Impl {
  private:
   std::size_t checked(int vehicle) const {
     if (vehicle < 0 || vehicle >= vehicleCount()) {
-      throw std::out_of_range(fmt::format("vehicle index {} outside 0..{}", vehicle, vehicleCount() - 1));
+      throw std::out_of_range(
+          fmt::format("vehicle index {} outside 0..{}", vehicle, vehicleCount() - 1));
     }
     return static_cast<std::size_t>(vehicle);
   }
@@ -120,8 +128,10 @@ class FleetSimulation::Impl {
     const std::uint64_t day_seed = config_.effectiveDaySeed();
     VehicleSensorTruth truth;
     truth.rig = rig_;
-    if (config_.realism.calibration) truth.rig = drawTrueRig(rig_, MountTolerance{}, day_seed + 4000 * (i + 1));
-    if (config_.realism.clocks) truth.clocks = drawVehicleClocks(ClockTolerance{}, day_seed + 5000 * (i + 1));
+    if (config_.realism.calibration)
+      truth.rig = drawTrueRig(rig_, MountTolerance{}, day_seed + 4000 * (i + 1));
+    if (config_.realism.clocks)
+      truth.clocks = drawVehicleClocks(ClockTolerance{}, day_seed + 5000 * (i + 1));
     if (config_.realism.lidar) {
       const LidarErrorModel model;
       truth.lasers = {{drawLaserCalibration(model, day_seed + 6000 * (i + 1)),
@@ -152,14 +162,15 @@ class FleetSimulation::Impl {
         }
       }
       // Independent Gaussian errors: the driver fault's jitter and the clock's add in variance.
-      imu_params.faults.stamp_jitter_sigma_s = std::hypot(config_.faults.imu_jitter_sigma_s,
-                                                          vehicle.truth.clocks.imu_jitter_sigma_s);
+      imu_params.faults.stamp_jitter_sigma_s =
+          std::hypot(config_.faults.imu_jitter_sigma_s, vehicle.truth.clocks.imu_jitter_sigma_s);
       if (config_.realism.imu) imu_params.errors = adis16470ErrorModel();
       vehicle.imu = std::make_unique<ImuSimulator>(vehicle.trajectory, true_rig, imu_params,
                                                    day_seed + 1000 * (i + 1), config_.start_stamp);
       if (const ImuDrawnErrors* drawn = vehicle.imu->drawnErrors()) vehicle.truth.imu = *drawn;
       LidarParams lidar_params;
-      if (vehicle.truth.lasers) lidar_params.realism = LidarRealism{LidarErrorModel{}, *vehicle.truth.lasers};
+      if (vehicle.truth.lasers)
+        lidar_params.realism = LidarRealism{LidarErrorModel{}, *vehicle.truth.lasers};
       lidar_params.noise_seed = day_seed + 2000 * (i + 1);
       if (config_.faults.dead_lidar_head >= 0) {
         lidar_params.head_enabled[static_cast<std::size_t>(config_.faults.dead_lidar_head)] = false;
@@ -169,8 +180,9 @@ class FleetSimulation::Impl {
                                                 vehicle.trajectory.poseAt(0.0));
       vehicle.lidar->setOwnInstance(vehicle.instance);  // rays skip its own body, no re-commit
       addReferences(vehicle, day_seed, i);
-      vehicle.initial_pose = makeInitialPose(vehicle.trajectory, true_rig.T_lidar_imu, config_.start_stamp,
-                                             InitialPoseNoise{}, day_seed + 3000 * (i + 1));
+      vehicle.initial_pose =
+          makeInitialPose(vehicle.trajectory, true_rig.T_lidar_imu, config_.start_stamp,
+                          InitialPoseNoise{}, day_seed + 3000 * (i + 1));
     }
     setup_.fleet_trajectories.clear();
   }
@@ -178,7 +190,8 @@ class FleetSimulation::Impl {
   /// The survey's INS (the RTK-INS when the `survey` realism source is on, else the ideal one
   /// of 1.5 cm / 0.05 deg) and every vehicle's RTK reference, each with its own seed.
   void addReferences(FleetVehicle& vehicle, std::uint64_t day_seed, std::size_t index) {
-    const std::uint64_t ins_seed = day_seed + 7000 * (index + 1);  // apart from the rig, clock and laser seeds
+    const std::uint64_t ins_seed =
+        day_seed + 7000 * (index + 1);  // apart from the rig, clock and laser seeds
     if (config_.day == SimDay::kSurvey) {
       if (config_.realism.survey) {
         RtkInsParams params;
@@ -190,10 +203,12 @@ class FleetSimulation::Impl {
         vehicle.ins = std::make_unique<IdealIns>(params);
       }
     }
-    vehicle.reference_rtk = std::make_unique<RtkIns>(rtkReferenceParams(day_seed + 8000 * (index + 1)));
+    vehicle.reference_rtk =
+        std::make_unique<RtkIns>(rtkReferenceParams(day_seed + 8000 * (index + 1)));
   }
 
-  void addReferenceSamples(FleetVehicle& vehicle, const GroundTruthOdom& truth, VehiclePeriod& out) const {
+  void addReferenceSamples(FleetVehicle& vehicle, const GroundTruthOdom& truth,
+                           VehiclePeriod& out) const {
     const double distance_m = proximity_->distance(truth.pose.position.head<2>());
     const StampedPose rtk = vehicle.reference_rtk->measure(truth.pose, distance_m);
     if (vehicle.reference_rtk->hasFix()) out.reference_rtk.push_back(rtk);
@@ -201,7 +216,9 @@ class FleetSimulation::Impl {
     InsOdom ins{truth, Eigen::Matrix<double, 6, 6>::Zero()};
     ins.odom.pose = vehicle.ins->measure(truth.pose, distance_m);
     const std::array<double, 6> sigma = vehicle.ins->reportedSigma();
-    for (int k = 0; k < 6; ++k) ins.pose_covariance(k, k) = sigma[static_cast<std::size_t>(k)] * sigma[static_cast<std::size_t>(k)];
+    for (int k = 0; k < 6; ++k)
+      ins.pose_covariance(k, k) =
+          sigma[static_cast<std::size_t>(k)] * sigma[static_cast<std::size_t>(k)];
     out.ins.push_back(ins);
   }
 
@@ -209,7 +226,8 @@ class FleetSimulation::Impl {
     const double t_mid = periodStart() + 0.5 * kSweepPeriodS;
     updateAnimatedInstances(*scene_, animated_, t_mid);
     for (FleetVehicle& vehicle : fleet_) {
-      scene_->setPose(vehicle.instance, vehicle.trajectory.poseAt(std::min(t_mid, vehicle.trajectory.duration())));
+      scene_->setPose(vehicle.instance,
+                      vehicle.trajectory.poseAt(std::min(t_mid, vehicle.trajectory.duration())));
     }
   }
 
@@ -222,7 +240,8 @@ class FleetSimulation::Impl {
       if (window.contains(t)) return false;
     }
     if (config_.day == SimDay::kSurvey) {
-      const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config_.survey_sweep_rate_hz * kSweepPeriodS))));
+      const int keep_every = std::max(
+          1, static_cast<int>(std::lround(1.0 / (config_.survey_sweep_rate_hz * kSweepPeriodS))));
       return period_ % keep_every == 0;
     }
     return true;
@@ -235,7 +254,8 @@ class FleetSimulation::Impl {
     out.imu = vehicle.imu->generateUntil(t1);
     const double imu_period = 1.0 / rig_.imu.rate_hz;
     for (const ImuSample& sample : out.imu) {
-      // Nominal sample time on the IMU's grid: the arrival order a driver gives, whatever the jitter.
+      // Nominal sample time on the IMU's grid: the arrival order a driver gives, whatever the
+      // jitter.
       const double t = toSeconds(sample.stamp - config_.start_stamp);
       out.imu_arrival.push_back(stampAt(std::round(t / imu_period) * imu_period));
     }
@@ -251,13 +271,17 @@ class FleetSimulation::Impl {
     if (!scene_->committed()) scene_->commit();
     const auto start = std::chrono::steady_clock::now();
     const VehicleTrajectory& trajectory = vehicle.trajectory;
-    out.head_sweeps = vehicle.lidar->scan(stampAt(t0), t0, [&trajectory](double t) { return trajectory.poseAt(std::min(t, trajectory.duration())); });
-    stats_.raycast_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.head_sweeps = vehicle.lidar->scan(stampAt(t0), t0, [&trajectory](double t) {
+      return trajectory.poseAt(std::min(t, trajectory.duration()));
+    });
+    stats_.raycast_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats_.rays_cast += vehicle.lidar->raysPerSweep();
     stats_.sweeps += 1;
     for (LidarSweep& sweep : out.head_sweeps) {
       // Each head stamps in its own clock (Eq. C1); the host receives it at the period's end.
-      sweep.stamp = vehicle.truth.clocks.heads[headOfFrame(sweep.frame_id)].stamp(sweep.stamp, config_.start_stamp);
+      sweep.stamp = vehicle.truth.clocks.heads[headOfFrame(sweep.frame_id)].stamp(
+          sweep.stamp, config_.start_stamp);
       out.head_arrival.push_back(stampAt(t1));
       stats_.points += sweep.points.size();
     }
@@ -289,8 +313,12 @@ const DayChanges* FleetSimulation::changes() const {
 const ScenarioSetup& FleetSimulation::setup() const { return impl_->setup(); }
 const VehicleRig& FleetSimulation::rig() const { return impl_->rig(); }
 const VehicleRig& FleetSimulation::nominalRig() const { return impl_->rig(); }
-const VehicleRig& FleetSimulation::trueRig(int vehicle) const { return impl_->sensorTruth(vehicle).rig; }
-const VehicleSensorTruth& FleetSimulation::sensorTruth(int vehicle) const { return impl_->sensorTruth(vehicle); }
+const VehicleRig& FleetSimulation::trueRig(int vehicle) const {
+  return impl_->sensorTruth(vehicle).rig;
+}
+const VehicleSensorTruth& FleetSimulation::sensorTruth(int vehicle) const {
+  return impl_->sensorTruth(vehicle);
+}
 int FleetSimulation::vehicleCount() const { return impl_->vehicleCount(); }
 int FleetSimulation::periodCount() const { return impl_->periodCount(); }
 int FleetSimulation::currentPeriod() const { return impl_->currentPeriod(); }
@@ -305,7 +333,9 @@ const SimulationStats& FleetSimulation::stats() const { return impl_->stats(); }
 std::vector<std::size_t> VehiclePeriod::headsInArrivalOrder() const {
   std::vector<std::size_t> order(head_sweeps.size());
   for (std::size_t h = 0; h < order.size(); ++h) order[h] = h;
-  std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) { return head_arrival[a] < head_arrival[b]; });
+  std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
+    return head_arrival[a] < head_arrival[b];
+  });
   return order;
 }
 

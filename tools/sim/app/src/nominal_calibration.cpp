@@ -5,7 +5,8 @@
 
 namespace duloc::sim {
 
-VehicleCalibration nominalCalibration(const VehicleRig& nominal_rig, const std::string& vehicle_id) {
+VehicleCalibration nominalCalibration(const VehicleRig& nominal_rig,
+                                      const std::string& vehicle_id) {
   VehicleCalibration calibration;
   calibration.vehicle_id = vehicle_id;
   calibration.base_frame = "base";  // the simulator's `lidar` (body) frame

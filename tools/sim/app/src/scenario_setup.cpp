@@ -1,9 +1,9 @@
 // Builds a simulated day from the run configuration.
 #include "duloc/sim/scenario_setup.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "duloc/sim/motion/route.hpp"
 #include "duloc/sim/motion/traffic.hpp"
@@ -34,7 +34,8 @@ BodyMotionParams fleetBodyMotion(const World& world, const SimConfig& config) {
   if (!motion.enabled) return motion;
   constexpr double kTyreEnvelope = 0.3;  // a ~1 m tyre spreads a rail head over this much more [m]
   std::vector<RoadRail> rails;
-  for (const RailLine& rail : world.rails) rails.push_back({rail.start, rail.end, rail.height, rail.width + kTyreEnvelope});
+  for (const RailLine& rail : world.rails)
+    rails.push_back({rail.start, rail.end, rail.height, rail.width + kTyreEnvelope});
   PavementParams pavement;
   pavement.seed = config.seed * 0x9E3779B97F4A7C15ULL + 0x5A7E;
   motion.road = RoadSurface(std::move(rails), pavement);
@@ -50,7 +51,8 @@ std::vector<TrafficVehicle> makeTraffic(const World& world, const SimConfig& con
   const std::vector<TrafficActor> actors =
       planTraffic(world.lanes, world.terrain, count, config.duration_s,
                   config.effectiveDaySeed() + 17, TrafficParams{}, fleet_nodes, logger);
-  VehicleBody traffic_body;  // the box frame is at mid-height, as igvShapes' frame is for 1.7 m / 0.85 m
+  VehicleBody
+      traffic_body;  // the box frame is at mid-height, as igvShapes' frame is for 1.7 m / 0.85 m
   std::uint32_t id = first_id;
   for (const TrafficActor& actor : actors) {
     TrafficVehicle vehicle;
@@ -59,7 +61,8 @@ std::vector<TrafficVehicle> makeTraffic(const World& world, const SimConfig& con
     if (actor.kind == ActorKind::kTruck) {
       vehicle.kind = ObjectKind::kTruck;
       // truckShapes() stand on the ground; the actor's frame is at mid-height of its box.
-      vehicle.shapes_in_object = placeShapes(truckShapes(), Eigen::Vector3d(0.0, 0.0, -0.5 * actor.size.z()), 0.0);
+      vehicle.shapes_in_object =
+          placeShapes(truckShapes(), Eigen::Vector3d(0.0, 0.0, -0.5 * actor.size.z()), 0.0);
     } else {
       vehicle.kind = ObjectKind::kIgv;
       traffic_body.height = actor.size.z();
@@ -84,7 +87,8 @@ std::vector<double> laneFirstDriven(const LaneGraph& lanes, const VehicleTraject
     for (std::size_t e = 0; e < lanes.edges.size(); ++e) {
       if (first[e] >= 0.0) continue;
       const auto [a, b] = lanes.edges[e];
-      const Eigen::Vector2d mid = 0.5 * (lanes.nodes[static_cast<std::size_t>(a)] + lanes.nodes[static_cast<std::size_t>(b)]);
+      const Eigen::Vector2d mid = 0.5 * (lanes.nodes[static_cast<std::size_t>(a)] +
+                                         lanes.nodes[static_cast<std::size_t>(b)]);
       if ((p - mid).norm() < 0.5 * lanes.lane_width) first[e] = t;
     }
   }
@@ -99,7 +103,8 @@ void measureCoverage(ScenarioSetup& setup, bool trim_to_coverage, const Logger& 
       if (mine[e] >= 0.0 && (first[e] < 0.0 || mine[e] < first[e])) first[e] = mine[e];
     }
   }
-  const auto driven = static_cast<double>(std::count_if(first.begin(), first.end(), [](double t) { return t >= 0.0; }));
+  const auto driven = static_cast<double>(
+      std::count_if(first.begin(), first.end(), [](double t) { return t >= 0.0; }));
   setup.lane_coverage = first.empty() ? 0.0 : driven / static_cast<double>(first.size());
   if (!trim_to_coverage) return;
   if (setup.lane_coverage < 1.0) {
@@ -126,15 +131,22 @@ PortFeatures portFeatures(const RealismSources& realism) {
 ScenarioSetup buildScenario(const SimConfig& config, const VehicleRig& rig, const Logger& logger) {
   config.validate();
   const WorldPreset preset = parsePreset(config.world);
-  ScenarioSetup setup{generateWorld(preset, config.seed, portFeatures(config.realism)), std::nullopt, {}, {}, {}, {}, {}};
+  ScenarioSetup setup{generateWorld(preset, config.seed, portFeatures(config.realism)),
+                      std::nullopt,
+                      {},
+                      {},
+                      {},
+                      {},
+                      {}};
   const std::uint64_t day_seed = config.effectiveDaySeed();
   if (config.day == SimDay::kDrive) {
     AgeingMix mix;
     mix.enabled = config.realism.port;
     setup.changes = applyDayChanges(setup.world, config.changed_fraction, day_seed, mix);
-    logger.info("drive day: {} of {} container slots changed ({:.0f} %), {} objects flagged changed",
-                setup.changes->slot_changes.size(), setup.world.slots.size(),
-                100.0 * config.changed_fraction, setup.changes->changed_ids.size());
+    logger.info(
+        "drive day: {} of {} container slots changed ({:.0f} %), {} objects flagged changed",
+        setup.changes->slot_changes.size(), setup.world.slots.size(),
+        100.0 * config.changed_fraction, setup.changes->changed_ids.size());
   }
   ActorParams actor_params;
   if (config.day == SimDay::kSurvey) actor_params.moving_crane_share = 0.0;  // a quiet survey day
@@ -145,25 +157,27 @@ ScenarioSetup buildScenario(const SimConfig& config, const VehicleRig& rig, cons
   std::uint32_t next_id = std::max(setup.actors.next_free_id, setup.world.next_object_id);
   RouteParams route;
   if (config.day == SimDay::kSurvey) {
-    route.cover_lanes = true;      // drive every lane once before repeating any
-    route.stop_probability = 0.05; // a survey vehicle rarely waits
+    route.cover_lanes = true;       // drive every lane once before repeating any
+    route.stop_probability = 0.05;  // a survey vehicle rarely waits
   }
   route.body_motion = fleetBodyMotion(setup.world, config);
   setup.body_motion = route.body_motion;
   for (int i = 0; i < vehicles; ++i) {
-    setup.fleet_trajectories.push_back(planVehicleTrajectory(
-        setup.world.lanes, setup.world.terrain, rig, MotionLimits{}, config.duration_s,
-        day_seed + 101 * static_cast<std::uint64_t>(i + 1), start_nodes[static_cast<std::size_t>(i)],
-        route, logger));
+    setup.fleet_trajectories.push_back(
+        planVehicleTrajectory(setup.world.lanes, setup.world.terrain, rig, MotionLimits{},
+                              config.duration_s, day_seed + 101 * static_cast<std::uint64_t>(i + 1),
+                              start_nodes[static_cast<std::size_t>(i)], route, logger));
     setup.fleet_object_ids.push_back(next_id++);
   }
   setup.duration_s = config.duration_s;
   measureCoverage(setup, config.day == SimDay::kSurvey, logger);
   setup.fleet_shapes = igvShapes(rig.body);
   setup.traffic = makeTraffic(setup.world, config, start_nodes, next_id, logger);
-  logger.info("world '{}' seed {}: {} objects, {} lanes, {} working cranes, {} traffic vehicles, {} fleet vehicles",
-              config.world, config.seed, setup.world.objects.size(), setup.world.lanes.edges.size(),
-              setup.actors.actors.size(), setup.traffic.size(), vehicles);
+  logger.info(
+      "world '{}' seed {}: {} objects, {} lanes, {} working cranes, {} traffic vehicles, {} fleet "
+      "vehicles",
+      config.world, config.seed, setup.world.objects.size(), setup.world.lanes.edges.size(),
+      setup.actors.actors.size(), setup.traffic.size(), vehicles);
   return setup;
 }
 

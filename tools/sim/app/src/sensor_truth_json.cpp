@@ -9,7 +9,9 @@
 namespace duloc::sim {
 namespace {
 
-nlohmann::json vectorJson(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json vectorJson(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 nlohmann::json mountJson(const Eigen::Isometry3d& T_nominal, const Eigen::Isometry3d& T_true) {
   const Eigen::Quaterniond q(T_true.rotation());
@@ -23,8 +25,9 @@ nlohmann::json mountJson(const Eigen::Isometry3d& T_nominal, const Eigen::Isomet
 nlohmann::json triadJson(const ImuTriadErrors& triad, const char* bias_key) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) {
-    rows.push_back(nlohmann::json::array(
-        {triad.scale_misalignment(r, 0), triad.scale_misalignment(r, 1), triad.scale_misalignment(r, 2)}));
+    rows.push_back(
+        nlohmann::json::array({triad.scale_misalignment(r, 0), triad.scale_misalignment(r, 1),
+                               triad.scale_misalignment(r, 2)}));
   }
   return {{"scale_misalignment", rows}, {bias_key, vectorJson(triad.turn_on_bias)}};
 }
@@ -48,10 +51,11 @@ nlohmann::json sensorTruthJson(const VehicleSensorTruth& truth, const VehicleRig
                                const RealismSources& realism) {
   nlohmann::json heads = nlohmann::json::array();
   for (std::size_t h = 0; h < truth.rig.heads.size(); ++h) {
-    nlohmann::json head = {{"frame_id", kHeadFrames[h]},
-                           {"T_lidar_head", mountJson(nominal.heads[h].T_lidar_head, truth.rig.heads[h].T_lidar_head)},
-                           {"clock_offset_s", truth.clocks.heads[h].offset_s},
-                           {"clock_drift_ppm", truth.clocks.heads[h].drift * 1e6}};
+    nlohmann::json head = {
+        {"frame_id", kHeadFrames[h]},
+        {"T_lidar_head", mountJson(nominal.heads[h].T_lidar_head, truth.rig.heads[h].T_lidar_head)},
+        {"clock_offset_s", truth.clocks.heads[h].offset_s},
+        {"clock_drift_ppm", truth.clocks.heads[h].drift * 1e6}};
     if (truth.lasers) head["lasers"] = lasersJson((*truth.lasers)[h]);
     heads.push_back(head);
   }

@@ -1,14 +1,13 @@
 // Validation and parsing of the simulator's run configuration.
 #include "duloc/sim/sim_config.hpp"
 
-#include <array>
-#include <utility>
+#include <fmt/format.h>
 
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
+#include <utility>
 
 namespace duloc::sim {
 
@@ -37,15 +36,17 @@ TimeWindow parseTimeWindow(const std::string& text) {
 }
 
 VehicleFault parseVehicleFault(const std::string& text) {
-  const std::string usage = "vehicle fault '" + text +
-                            "' must be IGVnn:imu-dropout:START:DURATION or IGVnn:lidar-dropout:START:DURATION";
+  const std::string usage =
+      "vehicle fault '" + text +
+      "' must be IGVnn:imu-dropout:START:DURATION or IGVnn:lidar-dropout:START:DURATION";
   const auto first = text.find(':');
   const auto second = first == std::string::npos ? first : text.find(':', first + 1);
   if (second == std::string::npos) throw std::invalid_argument(usage);
   const std::string id = text.substr(0, first);
   const std::string kind = text.substr(first + 1, second - first - 1);
   VehicleFault fault;
-  if (id.size() != 5 || id.rfind("IGV", 0) != 0 || !std::isdigit(static_cast<unsigned char>(id[3])) ||
+  if (id.size() != 5 || id.rfind("IGV", 0) != 0 ||
+      !std::isdigit(static_cast<unsigned char>(id[3])) ||
       !std::isdigit(static_cast<unsigned char>(id[4])) || std::stoi(id.substr(3)) < 1) {
     throw std::invalid_argument(usage);
   }
@@ -63,7 +64,8 @@ VehicleFault parseVehicleFault(const std::string& text) {
 
 RealismSources RealismSources::ideal() {
   RealismSources none;
-  none.calibration = none.clocks = none.lidar = none.imu = none.vehicle = none.survey = none.port = false;
+  none.calibration = none.clocks = none.lidar = none.imu = none.vehicle = none.survey = none.port =
+      false;
   return none;
 }
 
@@ -113,9 +115,10 @@ RealismSources parseRealism(const std::string& text) {
       }
     }
     if (!known) {
-      throw std::invalid_argument("realism '" + text + "': unknown source '" + name +
-                                  "' (expected real, ideal or a list of calibration, clocks, lidar, imu, vehicle, "
-                                  "survey, port)");
+      throw std::invalid_argument(
+          "realism '" + text + "': unknown source '" + name +
+          "' (expected real, ideal or a list of calibration, clocks, lidar, imu, vehicle, "
+          "survey, port)");
     }
     begin = end + 1;
   }
@@ -131,15 +134,17 @@ void SimConfig::validate() const {
   }
   for (const VehicleFault& fault : vehicle_faults) {
     if (fault.vehicle < 0 || fault.vehicle >= vehicles) {
-      throw std::invalid_argument(fmt::format("a fault names {}, but the fleet is IGV01..{}", vehicleId(fault.vehicle + 1),
-                                              vehicleId(vehicles)));
+      throw std::invalid_argument(fmt::format("a fault names {}, but the fleet is IGV01..{}",
+                                              vehicleId(fault.vehicle + 1), vehicleId(vehicles)));
     }
   }
   if (!(duration_s > 0.0) || duration_s > 24.0 * 3600.0) {
-    throw std::invalid_argument(fmt::format("duration = {} s must be within (0, 86400]", duration_s));
+    throw std::invalid_argument(
+        fmt::format("duration = {} s must be within (0, 86400]", duration_s));
   }
   if (!(changed_fraction >= 0.0 && changed_fraction <= 1.0)) {
-    throw std::invalid_argument(fmt::format("changed = {} must be within [0, 1]", changed_fraction));
+    throw std::invalid_argument(
+        fmt::format("changed = {} must be within [0, 1]", changed_fraction));
   }
   if (dynamic_objects < 0 || dynamic_objects > 500) {
     throw std::invalid_argument(fmt::format("dynamic = {} must be within 0..500", dynamic_objects));
@@ -149,8 +154,8 @@ void SimConfig::validate() const {
         fmt::format("survey sweep rate = {} Hz must be within (0, 10]", survey_sweep_rate_hz));
   }
   if (faults.dead_lidar_head < -1 || faults.dead_lidar_head > 1) {
-    throw std::invalid_argument(
-        fmt::format("dead LiDAR head = {} must be 0 (front left) or 1 (rear right)", faults.dead_lidar_head));
+    throw std::invalid_argument(fmt::format(
+        "dead LiDAR head = {} must be 0 (front left) or 1 (rear right)", faults.dead_lidar_head));
   }
   if (!(faults.imu_jitter_sigma_s >= 0.0 && faults.imu_jitter_sigma_s < 0.05)) {
     throw std::invalid_argument(

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-
 namespace duloc::sim {
 
-SimSensorSource::SimSensorSource(std::shared_ptr<FleetSimulation> simulation, int vehicle, bool with_ground_truth)
+SimSensorSource::SimSensorSource(std::shared_ptr<FleetSimulation> simulation, int vehicle,
+                                 bool with_ground_truth)
     : simulation_(std::move(simulation)), vehicle_(vehicle), with_ground_truth_(with_ground_truth) {
   if (!simulation_) throw std::invalid_argument("SimSensorSource needs a simulation");
   if (vehicle < 0 || vehicle >= simulation_->vehicleCount()) {
@@ -44,7 +44,8 @@ void SimSensorSource::fillNextPeriod() {
     }
     pending_.emplace_back(period.imu[i]);
   }
-  while (with_ground_truth_ && g < period.ground_truth.size()) pending_.emplace_back(period.ground_truth[g++]);
+  while (with_ground_truth_ && g < period.ground_truth.size())
+    pending_.emplace_back(period.ground_truth[g++]);
   // Each head's sweep as its driver publishes it (own frame and clock), the earlier end first: the
   // agent fuses them with the calibration it was given, as on a real vehicle.
   for (const std::size_t h : period.headsInArrivalOrder()) {

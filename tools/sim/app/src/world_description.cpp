@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "duloc/common/angles.hpp"
@@ -26,14 +25,16 @@ nlohmann::json vehicleMotionJson(const BodyMotionParams& motion) {
                      {"bump_length_m", rail.bump_length}});
   }
   return {{"enabled", motion.enabled},
-          {"suspension", {{"pitch_gain_deg_per_mps2", s.pitch_gain * kDegPerRad},
-                          {"roll_gain_deg_per_mps2", s.roll_gain * kDegPerRad},
-                          {"natural_frequency_hz", s.natural_frequency_hz},
-                          {"damping_ratio", s.damping_ratio}}},
-          {"pavement", {{"seed", p.seed},
-                        {"rms_m", motion.enabled ? p.rms : 0.0},
-                        {"correlation_length_m", p.correlation_length},
-                        {"waves", p.waves}}},
+          {"suspension",
+           {{"pitch_gain_deg_per_mps2", s.pitch_gain * kDegPerRad},
+            {"roll_gain_deg_per_mps2", s.roll_gain * kDegPerRad},
+            {"natural_frequency_hz", s.natural_frequency_hz},
+            {"damping_ratio", s.damping_ratio}}},
+          {"pavement",
+           {{"seed", p.seed},
+            {"rms_m", motion.enabled ? p.rms : 0.0},
+            {"correlation_length_m", p.correlation_length},
+            {"waves", p.waves}}},
           {"rail_bumps", rails}};
 }
 
@@ -52,11 +53,13 @@ void writeWorldDescription(const FleetSimulation& sim, const std::string& path) 
   json["day_seed"] = config.effectiveDaySeed();
   nlohmann::json fleet = nlohmann::json::array();
   for (std::size_t i = 0; i < setup.fleet_object_ids.size(); ++i) {
-    fleet.push_back({{"vehicle", config.day == SimDay::kSurvey ? std::string("survey")
-                                                               : vehicleId(static_cast<int>(i) + 1)},
-                     {"object_id", setup.fleet_object_ids[i]},
-                     {"static", false},
-                     {"sensors", sensorTruthJson(sim.sensorTruth(static_cast<int>(i)), sim.nominalRig(), config.realism)}});
+    fleet.push_back(
+        {{"vehicle", config.day == SimDay::kSurvey ? std::string("survey")
+                                                   : vehicleId(static_cast<int>(i) + 1)},
+         {"object_id", setup.fleet_object_ids[i]},
+         {"static", false},
+         {"sensors", sensorTruthJson(sim.sensorTruth(static_cast<int>(i)), sim.nominalRig(),
+                                     config.realism)}});
   }
   json["fleet"] = fleet;
   nlohmann::json traffic = nlohmann::json::array();

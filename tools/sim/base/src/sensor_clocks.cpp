@@ -1,12 +1,12 @@
 // Head clock offsets and drifts drawn per vehicle (Eq. C1 in the header).
 #include "duloc/sim/sensor_clocks.hpp"
 
-#include "duloc/sim/require_finite.hpp"
-
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
+
+#include "duloc/sim/require_finite.hpp"
 
 namespace duloc::sim {
 

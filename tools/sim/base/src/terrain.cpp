@@ -22,7 +22,8 @@ Terrain::Terrain(const TerrainParams& params, std::uint64_t seed) : params_(para
 
 double Terrain::height(double x, double y) const {
   double z = params_.grade_x * x + params_.grade_y * y;
-  for (const Wave& wave : waves_) z += wave.amplitude * std::sin(wave.k.x() * x + wave.k.y() * y + wave.phase);
+  for (const Wave& wave : waves_)
+    z += wave.amplitude * std::sin(wave.k.x() * x + wave.k.y() * y + wave.phase);
   return z;
 }
 

@@ -1,16 +1,15 @@
 // Mount errors of a real build drawn per vehicle.
 #include "duloc/sim/true_rig.hpp"
 
-#include "duloc/sim/require_finite.hpp"
-
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
 
+#include "duloc/sim/require_finite.hpp"
+
 namespace duloc::sim {
 namespace {
-
 
 Eigen::Vector3d gaussian3(std::mt19937_64& rng, double sigma) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -20,8 +19,8 @@ Eigen::Vector3d gaussian3(std::mt19937_64& rng, double sigma) {
   return sigma * Eigen::Vector3d(x, y, z);
 }
 
-Eigen::Isometry3d drawMount(const Eigen::Isometry3d& T_nominal, double rotation_sigma, double translation_sigma,
-                            std::mt19937_64& rng) {
+Eigen::Isometry3d drawMount(const Eigen::Isometry3d& T_nominal, double rotation_sigma,
+                            double translation_sigma, std::mt19937_64& rng) {
   const Eigen::Vector3d dtheta = gaussian3(rng, rotation_sigma);
   const Eigen::Vector3d dp = gaussian3(rng, translation_sigma);
   return perturbMount(T_nominal, dtheta, dp);
@@ -54,7 +53,8 @@ MountError mountError(const Eigen::Isometry3d& T_nominal, const Eigen::Isometry3
   return error;
 }
 
-VehicleRig drawTrueRig(const VehicleRig& nominal, const MountTolerance& tolerance, std::uint64_t seed) {
+VehicleRig drawTrueRig(const VehicleRig& nominal, const MountTolerance& tolerance,
+                       std::uint64_t seed) {
   tolerance.validate();
   std::mt19937_64 rng(seed ^ 0xca11b4a7e0ULL);
   VehicleRig rig = nominal;

@@ -9,8 +9,13 @@
 namespace duloc::sim {
 
 nlohmann::json MapScore::toJson() const {
-  return {{"points", points}, {"mean_m", mean_m},         {"p50_m", p50_m},          {"p95_m", p95_m},
-          {"p99_m", p99_m},   {"within_5cm", within_5cm}, {"within_10cm", within_10cm}};
+  return {{"points", points},
+          {"mean_m", mean_m},
+          {"p50_m", p50_m},
+          {"p95_m", p95_m},
+          {"p99_m", p99_m},
+          {"within_5cm", within_5cm},
+          {"within_10cm", within_10cm}};
 }
 
 MapScore scoreMap(const std::vector<Eigen::Vector3d>& p_map, const SurfaceDistance& surfaces) {
@@ -19,7 +24,8 @@ MapScore scoreMap(const std::vector<Eigen::Vector3d>& p_map, const SurfaceDistan
   distance.reserve(p_map.size());
   for (const Eigen::Vector3d& p : p_map) distance.push_back(surfaces.distance(p));
   const auto share = [&](double limit_m) {
-    const auto n = std::count_if(distance.begin(), distance.end(), [&](double d) { return d <= limit_m; });
+    const auto n =
+        std::count_if(distance.begin(), distance.end(), [&](double d) { return d <= limit_m; });
     return static_cast<double>(n) / static_cast<double>(distance.size());
   };
   MapScore score;

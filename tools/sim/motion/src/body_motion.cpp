@@ -60,7 +60,8 @@ struct Excitation {
     h[2] = wheel(-a, b, dh[2]);   // rear left
     h[3] = wheel(-a, -b, dh[3]);  // rear right
     const auto combine = [&](const std::array<double, 4>& x) {
-      return Vec{0.25 * (x[0] + x[1] + x[2] + x[3]), -(x[0] + x[1] - x[2] - x[3]) / (2.0 * wheel_base),
+      return Vec{0.25 * (x[0] + x[1] + x[2] + x[3]),
+                 -(x[0] + x[1] - x[2] - x[3]) / (2.0 * wheel_base),
                  (x[0] + x[2] - x[1] - x[3]) / (2.0 * track)};
     };
     const Vec road = combine(h);
@@ -115,7 +116,8 @@ State rk4(const State& s, const Inputs& i0, const Inputs& ih, const Inputs& i1, 
 
 void validate(const SuspensionParams& p) {
   const auto fail = [](const char* field, double value) {
-    throw std::invalid_argument(fmt::format("SuspensionParams: {} = {} is out of range", field, value));
+    throw std::invalid_argument(
+        fmt::format("SuspensionParams: {} = {} is out of range", field, value));
   };
   if (!(p.pitch_gain >= 0.0)) fail("pitch_gain", p.pitch_gain);
   if (!(p.roll_gain >= 0.0)) fail("roll_gain", p.roll_gain);
@@ -139,7 +141,7 @@ void addBodyMotion(TrajectoryChannels& samples, double rate_hz, double wheel_bas
   Inputs in = excitation.at(0.0);
   state.x = in.spring;  // at rest in equilibrium
   constexpr std::array<int, kBody> kChannel = {VehicleTrajectory::kZ, VehicleTrajectory::kPitch,
-                                                VehicleTrajectory::kRoll};
+                                               VehicleTrajectory::kRoll};
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Vec a = accel(state, in, wn, zeta);
     for (int c = 0; c < kBody; ++c) {

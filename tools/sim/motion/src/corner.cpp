@@ -14,7 +14,8 @@ namespace {
 constexpr double kStraightAngle = 1e-6;  // [rad]
 constexpr int kOffsetSamples = 64;
 
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double span = ab.squaredNorm();
   const double t = span > 0.0 ? std::clamp((p - a).dot(ab) / span, 0.0, 1.0) : 0.0;

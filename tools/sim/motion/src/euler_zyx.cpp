@@ -17,12 +17,12 @@ Eigen::Vector3d bodyRateZyx(const EulerZyx& angles, const EulerZyx& rates) {
   const double cp = std::cos(angles.pitch);
   const double sr = std::sin(angles.roll);
   const double cr = std::cos(angles.roll);
-  return Eigen::Vector3d(rates.roll - rates.yaw * sp,
-                         rates.pitch * cr + rates.yaw * cp * sr,
+  return Eigen::Vector3d(rates.roll - rates.yaw * sp, rates.pitch * cr + rates.yaw * cp * sr,
                          -rates.pitch * sr + rates.yaw * cp * cr);
 }
 
-Eigen::Vector3d bodyAccelZyx(const EulerZyx& angles, const EulerZyx& rates, const EulerZyx& accels) {
+Eigen::Vector3d bodyAccelZyx(const EulerZyx& angles, const EulerZyx& rates,
+                             const EulerZyx& accels) {
   const double sp = std::sin(angles.pitch);
   const double cp = std::cos(angles.pitch);
   const double sr = std::sin(angles.roll);
@@ -30,10 +30,11 @@ Eigen::Vector3d bodyAccelZyx(const EulerZyx& angles, const EulerZyx& rates, cons
   const double dr = rates.roll;
   const double dp = rates.pitch;
   const double dy = rates.yaw;
-  return Eigen::Vector3d(
-      accels.roll - accels.yaw * sp - dy * dp * cp,
-      accels.pitch * cr - dp * dr * sr + accels.yaw * cp * sr - dy * dp * sp * sr + dy * dr * cp * cr,
-      -accels.pitch * sr - dp * dr * cr + accels.yaw * cp * cr - dy * dp * sp * cr - dy * dr * cp * sr);
+  return Eigen::Vector3d(accels.roll - accels.yaw * sp - dy * dp * cp,
+                         accels.pitch * cr - dp * dr * sr + accels.yaw * cp * sr -
+                             dy * dp * sp * sr + dy * dr * cp * cr,
+                         -accels.pitch * sr - dp * dr * cr + accels.yaw * cp * cr -
+                             dy * dp * sp * cr - dy * dr * cp * sr);
 }
 
 }  // namespace duloc::sim

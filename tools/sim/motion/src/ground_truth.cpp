@@ -9,8 +9,8 @@
 
 namespace duloc::sim {
 
-GroundTruthOdom groundTruthAt(const VehicleTrajectory& trajectory, const Eigen::Isometry3d& T_lidar_imu,
-                              StampNs t0_ns, double t_s) {
+GroundTruthOdom groundTruthAt(const VehicleTrajectory& trajectory,
+                              const Eigen::Isometry3d& T_lidar_imu, StampNs t0_ns, double t_s) {
   const BodyState body = trajectory.at(t_s);
   const Eigen::Isometry3d T_map_imu = body.T_map_body * T_lidar_imu;
   const Eigen::Matrix3d R_lidar_imu = T_lidar_imu.rotation();
@@ -27,13 +27,15 @@ std::vector<GroundTruthOdom> sampleGroundTruth(const VehicleTrajectory& trajecto
                                                const Eigen::Isometry3d& T_lidar_imu, StampNs t0_ns,
                                                double rate_hz) {
   if (!(rate_hz > 0.0)) {
-    throw std::invalid_argument(fmt::format("sampleGroundTruth: rate_hz must be > 0, got {}", rate_hz));
+    throw std::invalid_argument(
+        fmt::format("sampleGroundTruth: rate_hz must be > 0, got {}", rate_hz));
   }
   std::vector<GroundTruthOdom> out;
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate_hz;
     if (t > trajectory.duration() + 1e-9) break;
-    out.push_back(groundTruthAt(trajectory, T_lidar_imu, t0_ns, std::min(t, trajectory.duration())));
+    out.push_back(
+        groundTruthAt(trajectory, T_lidar_imu, t0_ns, std::min(t, trajectory.duration())));
   }
   return out;
 }
@@ -45,11 +47,12 @@ Trajectory toTrajectory(const std::vector<GroundTruthOdom>& odometry) {
   return Trajectory(std::move(poses));
 }
 
-InitialPose makeInitialPose(const VehicleTrajectory& trajectory, const Eigen::Isometry3d& T_lidar_imu,
-                            StampNs t0_ns, const InitialPoseNoise& noise, std::uint64_t seed) {
+InitialPose makeInitialPose(const VehicleTrajectory& trajectory,
+                            const Eigen::Isometry3d& T_lidar_imu, StampNs t0_ns,
+                            const InitialPoseNoise& noise, std::uint64_t seed) {
   const Eigen::Matrix<double, 6, 1> sigma =
-      (Eigen::Matrix<double, 6, 1>() << noise.sigma_x, noise.sigma_y, noise.sigma_z, noise.sigma_roll,
-       noise.sigma_pitch, noise.sigma_yaw)
+      (Eigen::Matrix<double, 6, 1>() << noise.sigma_x, noise.sigma_y, noise.sigma_z,
+       noise.sigma_roll, noise.sigma_pitch, noise.sigma_yaw)
           .finished();
   if (!((sigma.array() >= 0.0).all() && sigma.allFinite())) {
     throw std::invalid_argument("InitialPoseNoise: every sigma must be >= 0 and finite");
@@ -63,7 +66,8 @@ InitialPose makeInitialPose(const VehicleTrajectory& trajectory, const Eigen::Is
   const Eigen::Vector3d rotation = error.tail<3>();
   const double angle = rotation.norm();
   const Eigen::Matrix3d R_error =
-      angle > 0.0 ? Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+      angle > 0.0 ? Eigen::AngleAxisd(angle, rotation / angle).toRotationMatrix()
+                  : Eigen::Matrix3d::Identity();
   T.linear() = R_error * T_true.rotation();
   T.translation() = T_true.translation() + error.head<3>();
   InitialPose pose;

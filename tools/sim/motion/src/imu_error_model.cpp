@@ -3,20 +3,19 @@
 
 #include <fmt/format.h>
 
-#include "duloc/common/angles.hpp"
-#include "duloc/sim/require_finite.hpp"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "duloc/common/angles.hpp"
+#include "duloc/sim/require_finite.hpp"
 
 namespace duloc::sim {
 namespace {
 
 constexpr double kDeg = kRadPerDeg;
-constexpr double kG = 9.80665;                  // [m/s^2]
+constexpr double kG = 9.80665;                    // [m/s^2]
 constexpr double kGaussMarkovAllanPeak = 0.6164;  // max over T of ADEV / sigma of a GM process
-
 
 void validateTriad(const ImuTriadErrorModel& m, const std::string& name) {
   requireNonNegative(m.bias_instability, "ImuErrorModel." + name + ".bias_instability");
@@ -24,10 +23,12 @@ void validateTriad(const ImuTriadErrorModel& m, const std::string& name) {
   requireNonNegative(m.turn_on_bias_sigma, "ImuErrorModel." + name + ".turn_on_bias_sigma");
   requireNonNegative(m.scale_sigma, "ImuErrorModel." + name + ".scale_sigma");
   requireNonNegative(m.misalignment_sigma, "ImuErrorModel." + name + ".misalignment_sigma");
-  requireNonNegative(m.vibration_rms_per_speed, "ImuErrorModel." + name + ".vibration_rms_per_speed");
+  requireNonNegative(m.vibration_rms_per_speed,
+                     "ImuErrorModel." + name + ".vibration_rms_per_speed");
   if (!(m.bias_correlation_time_s > 0.0) || !std::isfinite(m.bias_correlation_time_s)) {
-    throw std::invalid_argument(fmt::format("ImuErrorModel.{}.bias_correlation_time_s must be > 0, got {}", name,
-                                            m.bias_correlation_time_s));
+    throw std::invalid_argument(
+        fmt::format("ImuErrorModel.{}.bias_correlation_time_s must be > 0, got {}", name,
+                    m.bias_correlation_time_s));
   }
 }
 
@@ -41,10 +42,12 @@ double ar2Variance(double a1, double a2) {
 void ImuErrorModel::validate(double rate_hz) const {
   validateTriad(gyro, "gyro");
   validateTriad(accel, "accel");
-  if (!(vibration_centre_hz > 0.0) || !(vibration_centre_hz < 0.5 * rate_hz) || !(vibration_bandwidth_hz > 0.0)) {
-    throw std::invalid_argument(fmt::format(
-        "ImuErrorModel: the vibration band (centre {} Hz, width {} Hz) must lie in (0, {} Hz), the IMU's Nyquist band",
-        vibration_centre_hz, vibration_bandwidth_hz, 0.5 * rate_hz));
+  if (!(vibration_centre_hz > 0.0) || !(vibration_centre_hz < 0.5 * rate_hz) ||
+      !(vibration_bandwidth_hz > 0.0)) {
+    throw std::invalid_argument(
+        fmt::format("ImuErrorModel: the vibration band (centre {} Hz, width {} Hz) must lie in (0, "
+                    "{} Hz), the IMU's Nyquist band",
+                    vibration_centre_hz, vibration_bandwidth_hz, 0.5 * rate_hz));
   }
 }
 
@@ -53,7 +56,8 @@ ImuErrorModel adis16470ErrorModel() {
   // Datasheet (ADIS16470 Rev. C, features and Table 1): in-run bias stability 8 deg/h, 13 ug.
   m.gyro.bias_instability = 8.0 / 3600.0 * kDeg;
   m.accel.bias_instability = 13e-6 * kG;
-  // Rate random walk: reaches half the bias stability in the Allan deviation at 1 h (T / 3 = 1200 s).
+  // Rate random walk: reaches half the bias stability in the Allan deviation at 1 h (T / 3 = 1200
+  // s).
   m.gyro.bias_random_walk = 0.5 * m.gyro.bias_instability / std::sqrt(1200.0);
   m.accel.bias_random_walk = 0.5 * m.accel.bias_instability / std::sqrt(1200.0);
   // Assumed residuals of the factory calibration (REALISM.md): turn-on bias, scale, misalignment.
@@ -71,8 +75,8 @@ ImuErrorModel adis16470ErrorModel() {
 ImuNoise adis16470Datasheet(double rate_hz) {
   const ImuErrorModel m = adis16470ErrorModel();
   ImuNoise n;
-  n.gyro_noise_density = 0.008 * kDeg;         // rate noise density 0.008 deg/s/sqrt(Hz)
-  n.accel_noise_density = 0.037 / 60.0;        // velocity random walk 0.037 m/s/sqrt(h)
+  n.gyro_noise_density = 0.008 * kDeg;   // rate noise density 0.008 deg/s/sqrt(Hz)
+  n.accel_noise_density = 0.037 / 60.0;  // velocity random walk 0.037 m/s/sqrt(h)
   // A user's bias random walk: the in-run stability reached within ~100 s.
   n.gyro_bias_random_walk = m.gyro.bias_instability / std::sqrt(100.0);
   n.accel_bias_random_walk = m.accel.bias_instability / std::sqrt(100.0);
@@ -86,7 +90,9 @@ ImuNoise adis16470Datasheet(double rate_hz) {
 
 ImuErrorProcess::ImuErrorProcess(const ImuErrorModel& model, double rate_hz, std::uint64_t seed)
     : model_(model), period_s_(1.0 / rate_hz), rng_(seed ^ 0xad1516470ULL) {
-  if (!(rate_hz > 0.0)) throw std::invalid_argument(fmt::format("ImuErrorProcess: rate_hz must be > 0, got {}", rate_hz));
+  if (!(rate_hz > 0.0))
+    throw std::invalid_argument(
+        fmt::format("ImuErrorProcess: rate_hz must be > 0, got {}", rate_hz));
   model_.validate(rate_hz);
   phi_gyro_ = std::exp(-period_s_ / model_.gyro.bias_correlation_time_s);
   phi_accel_ = std::exp(-period_s_ / model_.accel.bias_correlation_time_s);
@@ -105,7 +111,8 @@ Eigen::Vector3d ImuErrorProcess::gaussian3(double sigma) {
   return sigma * Eigen::Vector3d(x, y, z);
 }
 
-void ImuErrorProcess::initTriad(const ImuTriadErrorModel& model, ImuTriadErrors& drawn, Triad& state) {
+void ImuErrorProcess::initTriad(const ImuTriadErrorModel& model, ImuTriadErrors& drawn,
+                                Triad& state) {
   const Eigen::Vector3d scale = gaussian3(model.scale_sigma);
   drawn.scale_misalignment = Eigen::Matrix3d::Identity();
   drawn.scale_misalignment.diagonal() += scale;
@@ -115,9 +122,11 @@ void ImuErrorProcess::initTriad(const ImuTriadErrorModel& model, ImuTriadErrors&
     }
   }
   drawn.turn_on_bias = gaussian3(model.turn_on_bias_sigma);
-  state.gauss_markov = gaussian3(model.bias_instability / kGaussMarkovAllanPeak);  // stationary start
+  state.gauss_markov =
+      gaussian3(model.bias_instability / kGaussMarkovAllanPeak);  // stationary start
   // Start the resonators in their stationary state: run them for 20 band time constants.
-  const int warm_up = static_cast<int>(std::ceil(20.0 / (M_PI * model_.vibration_bandwidth_hz * period_s_)));
+  const int warm_up =
+      static_cast<int>(std::ceil(20.0 / (M_PI * model_.vibration_bandwidth_hz * period_s_)));
   for (int k = 0; k < warm_up; ++k) vibration(state);
 }
 
@@ -149,10 +158,13 @@ Eigen::Vector3d ImuErrorProcess::accelBias() const {
 
 void ImuErrorProcess::apply(Eigen::Vector3d& angular_velocity, Eigen::Vector3d& linear_acceleration,
                             double speed_mps) {
-  const Eigen::Vector3d w_vibration = model_.gyro.vibration_rms_per_speed * speed_mps * vibration(gyro_);
-  const Eigen::Vector3d a_vibration = model_.accel.vibration_rms_per_speed * speed_mps * vibration(accel_);
+  const Eigen::Vector3d w_vibration =
+      model_.gyro.vibration_rms_per_speed * speed_mps * vibration(gyro_);
+  const Eigen::Vector3d a_vibration =
+      model_.accel.vibration_rms_per_speed * speed_mps * vibration(accel_);
   angular_velocity = drawn_.gyro.scale_misalignment * (angular_velocity + w_vibration) + gyroBias();
-  linear_acceleration = drawn_.accel.scale_misalignment * (linear_acceleration + a_vibration) + accelBias();
+  linear_acceleration =
+      drawn_.accel.scale_misalignment * (linear_acceleration + a_vibration) + accelBias();
   stepBias(model_.gyro, gyro_);
   stepBias(model_.accel, accel_);
 }

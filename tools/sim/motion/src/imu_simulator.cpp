@@ -29,20 +29,22 @@ void validateNoise(const ImuNoise& noise) {
   requireNonNegative(noise.gyro_initial_bias_sigma, "ImuNoise.gyro_initial_bias_sigma");
   requireNonNegative(noise.accel_initial_bias_sigma, "ImuNoise.accel_initial_bias_sigma");
   if (!(noise.gyro_range > 0.0) || !(noise.accel_range > 0.0)) {
-    throw std::invalid_argument(fmt::format("ImuNoise.gyro_range and accel_range must be > 0, got {}, {}",
-                                            noise.gyro_range, noise.accel_range));
+    throw std::invalid_argument(
+        fmt::format("ImuNoise.gyro_range and accel_range must be > 0, got {}, {}", noise.gyro_range,
+                    noise.accel_range));
   }
 }
 
 void validateFaults(const ImuFaults& faults) {
   requireNonNegative(faults.stamp_jitter_sigma_s, "ImuFaults.stamp_jitter_sigma_s");
   if (faults.stamp_resolution_ns < 1) {
-    throw std::invalid_argument(
-        fmt::format("ImuFaults.stamp_resolution_ns must be >= 1, got {}", faults.stamp_resolution_ns));
+    throw std::invalid_argument(fmt::format("ImuFaults.stamp_resolution_ns must be >= 1, got {}",
+                                            faults.stamp_resolution_ns));
   }
   for (std::size_t i = 0; i < faults.dropouts.size(); ++i) {
     if (!(faults.dropouts[i].duration_s >= 0.0) || !std::isfinite(faults.dropouts[i].start_s)) {
-      throw std::invalid_argument(fmt::format("ImuFaults.dropouts[{}] needs a finite start and duration >= 0", i));
+      throw std::invalid_argument(
+          fmt::format("ImuFaults.dropouts[{}] needs a finite start and duration >= 0", i));
     }
   }
 }
@@ -86,8 +88,9 @@ Eigen::Vector3d ImuSimulator::gaussian3(std::mt19937_64& rng, double sigma) {
 }
 
 bool ImuSimulator::droppedOut(double t) const {
-  return std::any_of(params_.faults.dropouts.begin(), params_.faults.dropouts.end(),
-                     [t](const ImuDropout& d) { return t >= d.start_s && t < d.start_s + d.duration_s; });
+  return std::any_of(
+      params_.faults.dropouts.begin(), params_.faults.dropouts.end(),
+      [t](const ImuDropout& d) { return t >= d.start_s && t < d.start_s + d.duration_s; });
 }
 
 StampNs ImuSimulator::stampOf(double t) {
@@ -108,8 +111,10 @@ ImuSample ImuSimulator::reading(double t) {
     sample.linear_acceleration += gaussian3(noise_rng_, noise_.accel_noise_density / sqrt_dt);
     return sample;
   }
-  sample.angular_velocity += gyro_bias_ + gaussian3(noise_rng_, noise_.gyro_noise_density / sqrt_dt);
-  sample.linear_acceleration += accel_bias_ + gaussian3(noise_rng_, noise_.accel_noise_density / sqrt_dt);
+  sample.angular_velocity +=
+      gyro_bias_ + gaussian3(noise_rng_, noise_.gyro_noise_density / sqrt_dt);
+  sample.linear_acceleration +=
+      accel_bias_ + gaussian3(noise_rng_, noise_.accel_noise_density / sqrt_dt);
   gyro_bias_ += gaussian3(bias_rng_, noise_.gyro_bias_random_walk * sqrt_dt);
   accel_bias_ += gaussian3(bias_rng_, noise_.accel_bias_random_walk * sqrt_dt);
   return sample;

@@ -13,8 +13,8 @@ namespace {
 
 void requireNonNegative(double value, const char* field) {
   if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("InsNoiseParams.") + field + " must be finite and >= 0, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("InsNoiseParams.") + field +
+                                " must be finite and >= 0, got " + std::to_string(value));
   }
 }
 
@@ -67,7 +67,8 @@ IdealIns::IdealIns(const InsNoiseParams& params) : params_(params) {
   params_.validate();
   const double p = params_.position_sigma_m;
   const double r = params_.angle_sigma_rad;
-  process_ = std::make_unique<Process>(std::array<double, 6>{p, p, p, r, r, r}, params_.correlation_time_s, params_.seed);
+  process_ = std::make_unique<Process>(std::array<double, 6>{p, p, p, r, r, r},
+                                       params_.correlation_time_s, params_.seed);
 }
 
 IdealIns::~IdealIns() = default;

@@ -11,7 +11,8 @@ namespace {
 
 void requirePositive(double value, const char* field) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw std::invalid_argument(fmt::format("{} must be positive and finite, got {}", field, value));
+    throw std::invalid_argument(
+        fmt::format("{} must be positive and finite, got {}", field, value));
   }
 }
 
@@ -32,7 +33,8 @@ void validate(const MotionLimits& limits) {
   requirePositive(limits.max_lateral_accel, "MotionLimits.max_lateral_accel");
   requirePositive(limits.min_turn_radius, "MotionLimits.min_turn_radius");
   requirePositive(limits.curvature_rate, "MotionLimits.curvature_rate");
-  requireRange(limits.max_curvature_rate, limits.curvature_rate, 1e3, "MotionLimits.max_curvature_rate");
+  requireRange(limits.max_curvature_rate, limits.curvature_rate, 1e3,
+               "MotionLimits.max_curvature_rate");
   requirePositive(limits.max_curvature_change, "MotionLimits.max_curvature_change");
 }
 

@@ -16,14 +16,12 @@ namespace {
 constexpr double kChunkLength = 4.0;  // [m] quadrature chunk
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr std::array<double, 8> kGaussNodes = {-0.9602898564975363, -0.7966664774136267,
-                                               -0.5255324099163290, -0.1834346424956498,
-                                               0.1834346424956498,  0.5255324099163290,
-                                               0.7966664774136267,  0.9602898564975363};
-constexpr std::array<double, 8> kGaussWeights = {0.1012285362903763, 0.2223810344533745,
-                                                 0.3137066458778873, 0.3626837833783620,
-                                                 0.3626837833783620, 0.3137066458778873,
-                                                 0.2223810344533745, 0.1012285362903763};
+constexpr std::array<double, 8> kGaussNodes = {
+    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+    0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+constexpr std::array<double, 8> kGaussWeights = {
+    0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+    0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
 
 double headingAt(const PathPiece& piece, double u) {
   return piece.heading0 + piece.curvature0 * u + 0.5 * piece.sharpness * u * u;
@@ -89,9 +87,9 @@ void Path::appendClothoid(double length, double curvature0, double sharpness) {
 
 PathPoint Path::at(double s) const {
   if (pieces_.empty()) return end_;
-  const auto after = std::upper_bound(
-      pieces_.begin(), pieces_.end(), s,
-      [](double value, const PathPiece& piece) { return value < piece.s_begin; });
+  const auto after =
+      std::upper_bound(pieces_.begin(), pieces_.end(), s,
+                       [](double value, const PathPiece& piece) { return value < piece.s_begin; });
   const PathPiece& piece = after == pieces_.begin() ? pieces_.front() : *std::prev(after);
   return piece.at(s - piece.s_begin);
 }

@@ -45,7 +45,8 @@ struct Drive {
       return Jet{h, (a - b) / (2.0 * kDiffStep), (a - 2.0 * h + b) / (kDiffStep * kDiffStep)};
     };
     out[VehicleTrajectory::kZ] = jet(before.z, here.z, after.z);
-    out[VehicleTrajectory::kPitch] = jet(before.angles.pitch, here.angles.pitch, after.angles.pitch);
+    out[VehicleTrajectory::kPitch] =
+        jet(before.angles.pitch, here.angles.pitch, after.angles.pitch);
     out[VehicleTrajectory::kRoll] = jet(before.angles.roll, here.angles.roll, after.angles.roll);
     return out;
   }
@@ -83,7 +84,8 @@ VehicleTrajectory planBodyTrajectory(const LaneGraph& graph, const Terrain& terr
   validate(limits);
   validate(params);
   if (!(duration_s > 0.0) || !std::isfinite(duration_s)) {
-    throw std::invalid_argument(fmt::format("planVehicleTrajectory: duration_s must be > 0, got {}", duration_s));
+    throw std::invalid_argument(
+        fmt::format("planVehicleTrajectory: duration_s must be > 0, got {}", duration_s));
   }
   // The drive cannot cover more than max_speed * duration, so this route outlasts the duration.
   const Route route = planRoute(graph, limits, params, limits.max_speed * duration_s + kRouteSlack,
@@ -92,14 +94,18 @@ VehicleTrajectory planBodyTrajectory(const LaneGraph& graph, const Terrain& terr
   const TerrainContact contact{params.footprint_length_ratio * body.length,
                                params.footprint_width_ratio * body.width, body.lidar_height};
   const Drive drive{route.path, profile, terrain, contact};
-  const auto count = static_cast<std::size_t>(std::ceil(duration_s * params.grid_rate_hz - 1e-9)) + 1;
+  const auto count =
+      static_cast<std::size_t>(std::ceil(duration_s * params.grid_rate_hz - 1e-9)) + 1;
   std::vector<VehicleTrajectory::Sample> samples(count);
   for (std::size_t i = 0; i < count; ++i) {
     samples[i] = drive.sample(static_cast<double>(i) / params.grid_rate_hz);
   }
-  addBodyMotion(samples, params.grid_rate_hz, contact.wheel_base, contact.track, params.body_motion);
+  addBodyMotion(samples, params.grid_rate_hz, contact.wheel_base, contact.track,
+                params.body_motion);
   VehicleTrajectory trajectory(std::move(samples), params.grid_rate_hz, duration_s);
-  trajectory.setRouteInfo(route.nodes, timedStops(profile, route, duration_s, 1.0 / params.grid_rate_hz), route.path.length());
+  trajectory.setRouteInfo(route.nodes,
+                          timedStops(profile, route, duration_s, 1.0 / params.grid_rate_hz),
+                          route.path.length());
   logger.debug("planned {:.0f} s from node {}: {} nodes, {:.0f} m of route, {} stops", duration_s,
                start_node, route.nodes.size(), route.path.length(), trajectory.stops().size());
   return trajectory;

@@ -14,7 +14,8 @@ namespace duloc::sim {
 namespace {
 
 /// Signed distance across the rail and whether p lies within its length.
-bool acrossRail(const RoadRail& rail, const Eigen::Vector2d& p, double& across, Eigen::Vector2d& normal) {
+bool acrossRail(const RoadRail& rail, const Eigen::Vector2d& p, double& across,
+                Eigen::Vector2d& normal) {
   const Eigen::Vector2d delta = rail.end - rail.start;
   const double length = delta.norm();
   if (length <= 0.0) return false;
@@ -32,13 +33,14 @@ RoadSurface::RoadSurface(std::vector<RoadRail> rails, const PavementParams& pave
     : rails_(std::move(rails)), pavement_(pavement) {
   if (!(pavement.rms >= 0.0) || !(pavement.correlation_length > 0.0) || pavement.waves < 1) {
     throw std::invalid_argument(fmt::format(
-        "PavementParams: rms {} m must be >= 0, correlation_length {} m > 0 and waves {} >= 1", pavement.rms,
-        pavement.correlation_length, pavement.waves));
+        "PavementParams: rms {} m must be >= 0, correlation_length {} m > 0 and waves {} >= 1",
+        pavement.rms, pavement.correlation_length, pavement.waves));
   }
   for (const RoadRail& rail : rails_) {
     if (!(rail.bump_length > 0.0) || !(rail.height >= 0.0)) {
-      throw std::invalid_argument(fmt::format("RoadRail: bump_length {} m must be > 0 and height {} m >= 0",
-                                              rail.bump_length, rail.height));
+      throw std::invalid_argument(
+          fmt::format("RoadRail: bump_length {} m must be > 0 and height {} m >= 0",
+                      rail.bump_length, rail.height));
     }
   }
   std::mt19937_64 rng(pavement.seed ^ 0x9a7e3e47ULL);
@@ -60,7 +62,8 @@ double RoadSurface::height(const Eigen::Vector2d& p) const {
   for (const RoadRail& rail : rails_) {
     double across = 0.0;
     Eigen::Vector2d normal;
-    if (acrossRail(rail, p, across, normal)) h += 0.5 * rail.height * (1.0 + std::cos(2.0 * M_PI * across / rail.bump_length));
+    if (acrossRail(rail, p, across, normal))
+      h += 0.5 * rail.height * (1.0 + std::cos(2.0 * M_PI * across / rail.bump_length));
   }
   return h;
 }

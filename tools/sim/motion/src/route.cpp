@@ -5,11 +5,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <map>
-#include <utility>
 #include <cmath>
+#include <map>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "duloc/sim/motion/corner.hpp"
 #include "turn_options.hpp"
@@ -94,7 +94,8 @@ void validateLaneGraph(const LaneGraph& graph) {
     }
   }
   if (!(graph.lane_width > 0.0)) {
-    throw std::invalid_argument(fmt::format("LaneGraph.lane_width must be > 0, got {}", graph.lane_width));
+    throw std::invalid_argument(
+        fmt::format("LaneGraph.lane_width must be > 0, got {}", graph.lane_width));
   }
 }
 
@@ -104,8 +105,9 @@ Route planRoute(const LaneGraph& graph, const MotionLimits& limits, const RouteP
   validate(limits);
   validate(params);
   if (start_node < 0 || start_node >= static_cast<int>(graph.nodes.size())) {
-    throw std::invalid_argument(fmt::format("planRoute: start node {} is not in the lane graph ({} nodes)",
-                                            start_node, graph.nodes.size()));
+    throw std::invalid_argument(
+        fmt::format("planRoute: start node {} is not in the lane graph ({} nodes)", start_node,
+                    graph.nodes.size()));
   }
   const std::vector<int> first = graph.neighbours(start_node);
   if (first.empty()) {
@@ -178,8 +180,8 @@ std::vector<int> chooseStartNodes(const LaneGraph& graph, int count, std::uint64
   const auto farEnough = [&](int n) {
     return std::all_of(taken.begin(), taken.end(), [&](int t) {
       if (t < 0 || t >= static_cast<int>(graph.nodes.size())) return true;
-      return (graph.nodes[static_cast<std::size_t>(n)] - graph.nodes[static_cast<std::size_t>(t)]).norm() >=
-             min_separation_m;
+      return (graph.nodes[static_cast<std::size_t>(n)] - graph.nodes[static_cast<std::size_t>(t)])
+                 .norm() >= min_separation_m;
     });
   };
   for (int pass = 0; pass < 2 && static_cast<int>(chosen.size()) < count; ++pass) {

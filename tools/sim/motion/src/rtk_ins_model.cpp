@@ -13,8 +13,8 @@ namespace {
 
 void require(bool ok, const char* field, double value, const char* rule) {
   if (!ok || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("RtkInsParams.") + field + " must be " + rule + ", got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("RtkInsParams.") + field + " must be " + rule +
+                                ", got " + std::to_string(value));
   }
 }
 
@@ -28,7 +28,8 @@ class RtkIns::Process {
     const double h = p.horizontal_sigma_m;
     const double a = p.attitude_sigma_rad;
     sigma_ = {h, h, p.vertical_sigma_m, a, a, a};
-    datum_ = {p.datum_horizontal_sigma_m * normal_(random_), p.datum_horizontal_sigma_m * normal_(random_),
+    datum_ = {p.datum_horizontal_sigma_m * normal_(random_),
+              p.datum_horizontal_sigma_m * normal_(random_),
               p.datum_vertical_sigma_m * normal_(random_)};
     for (std::size_t i = 0; i < 6; ++i) state_[i] = sigma_[i] * normal_(random_);
   }
@@ -36,7 +37,8 @@ class RtkIns::Process {
   void advance(double dt_s, double tau_s) {  // x_k+1 = a x_k + sqrt(1 - a^2) sigma w
     const double a = std::exp(-dt_s / tau_s);
     const double b = std::sqrt(1.0 - a * a);
-    for (std::size_t i = 0; i < 6; ++i) state_[i] = a * state_[i] + b * sigma_[i] * normal_(random_);
+    for (std::size_t i = 0; i < 6; ++i)
+      state_[i] = a * state_[i] + b * sigma_[i] * normal_(random_);
   }
 
   Eigen::Vector3d position() const { return {state_[0], state_[1], state_[2]}; }
@@ -64,7 +66,8 @@ void RtkInsParams::validate() const {
   require(correlation_time_s > 0.0, "correlation_time_s", correlation_time_s, "> 0");
   require(structure_range_m > 0.0, "structure_range_m", structure_range_m, "> 0");
   require(structure_factor >= 1.0, "structure_factor", structure_factor, ">= 1");
-  require(datum_horizontal_sigma_m >= 0.0, "datum_horizontal_sigma_m", datum_horizontal_sigma_m, ">= 0");
+  require(datum_horizontal_sigma_m >= 0.0, "datum_horizontal_sigma_m", datum_horizontal_sigma_m,
+          ">= 0");
   require(datum_vertical_sigma_m >= 0.0, "datum_vertical_sigma_m", datum_vertical_sigma_m, ">= 0");
   require(outage_rate_hz >= 0.0, "outage_rate_hz", outage_rate_hz, ">= 0");
   require(outage_min_s > 0.0, "outage_min_s", outage_min_s, "> 0");
@@ -86,7 +89,8 @@ RtkIns::RtkIns(const RtkInsParams& params) : params_(params) {
 RtkIns::~RtkIns() = default;
 
 double RtkIns::structureScale(double structure_distance_m) const {
-  const double closeness = std::clamp(1.0 - structure_distance_m / params_.structure_range_m, 0.0, 1.0);
+  const double closeness =
+      std::clamp(1.0 - structure_distance_m / params_.structure_range_m, 0.0, 1.0);
   return 1.0 + (params_.structure_factor - 1.0) * closeness;
 }
 
@@ -100,7 +104,8 @@ StampedPose RtkIns::measure(const StampedPose& T_map_imu_true, double structure_
   // Both draws every step, wherever the vehicle is: the error sequence of a seed then does not
   // depend on the route's proximity to structures (only its scale does).
   const double outage_draw = p.uniform();
-  const double length_s = params_.outage_min_s + (params_.outage_max_s - params_.outage_min_s) * p.uniform();
+  const double length_s =
+      params_.outage_min_s + (params_.outage_max_s - params_.outage_min_s) * p.uniform();
   if (T_map_imu_true.stamp >= p.outage_end && near && outage_draw < params_.outage_rate_hz * dt_s) {
     p.outage_end = T_map_imu_true.stamp + fromSeconds(length_s);
   }

@@ -44,10 +44,14 @@ std::vector<double> speedCaps(const Path& path, const MotionLimits& limits, doub
                               std::size_t cells, double cell) {
   std::vector<double> caps(cells + 1, limits.max_speed);
   for (const Zone& zone : curvedZones(path)) {
-    double cap = std::min(limits.max_speed, std::sqrt(limits.max_lateral_accel / zone.peak_curvature));
-    if (zone.peak_sharpness > 0.0) cap = std::min(cap, limits.max_curvature_change / zone.peak_sharpness);
-    const auto first = static_cast<std::size_t>(std::max(0.0, std::floor((zone.s_begin - margin) / cell)));
-    const auto last = std::min(cells, static_cast<std::size_t>(std::ceil((zone.s_end + margin) / cell)));
+    double cap =
+        std::min(limits.max_speed, std::sqrt(limits.max_lateral_accel / zone.peak_curvature));
+    if (zone.peak_sharpness > 0.0)
+      cap = std::min(cap, limits.max_curvature_change / zone.peak_sharpness);
+    const auto first =
+        static_cast<std::size_t>(std::max(0.0, std::floor((zone.s_begin - margin) / cell)));
+    const auto last =
+        std::min(cells, static_cast<std::size_t>(std::ceil((zone.s_end + margin) / cell)));
     for (std::size_t i = first; i <= last; ++i) caps[i] = std::min(caps[i], cap);
   }
   caps.front() = 0.0;
@@ -72,10 +76,12 @@ SpeedProfile::SpeedProfile(const Path& path, const std::vector<RouteStop>& stops
     dwell[i] += stop.dwell_s;
   }
   for (std::size_t i = 0; i < cells; ++i) {
-    speeds[i + 1] = std::min(speeds[i + 1], std::sqrt(speeds[i] * speeds[i] + 2.0 * limits.max_accel * cell));
+    speeds[i + 1] =
+        std::min(speeds[i + 1], std::sqrt(speeds[i] * speeds[i] + 2.0 * limits.max_accel * cell));
   }
   for (std::size_t i = cells; i > 0; --i) {
-    speeds[i - 1] = std::min(speeds[i - 1], std::sqrt(speeds[i] * speeds[i] + 2.0 * limits.max_decel * cell));
+    speeds[i - 1] =
+        std::min(speeds[i - 1], std::sqrt(speeds[i] * speeds[i] + 2.0 * limits.max_decel * cell));
   }
   buildSegments(speeds, cell, dwell, initial_rest_s);
 }
@@ -84,7 +90,8 @@ void SpeedProfile::push(double duration, double s0, double v0, double a) {
   Segment segment{end_time_, s0, v0, a, end_integral_};
   segments_.push_back(segment);
   const long double dt = duration;
-  end_integral_ += static_cast<long double>(s0) * dt + 0.5L * v0 * dt * dt + a * dt * dt * dt / 6.0L;
+  end_integral_ +=
+      static_cast<long double>(s0) * dt + 0.5L * v0 * dt * dt + a * dt * dt * dt / 6.0L;
   end_time_ += duration;
 }
 
@@ -97,7 +104,8 @@ void SpeedProfile::buildSegments(const std::vector<double>& speeds, double cell,
     const double s = static_cast<double>(i) * cell;
     if (dwell_at_point[i] > 0.0) {
       if (dwell_at_point[i] > window_) {
-        rests_.push_back({end_time_ + 0.5 * window_, end_time_ + dwell_at_point[i] - 0.5 * window_, s});
+        rests_.push_back(
+            {end_time_ + 0.5 * window_, end_time_ + dwell_at_point[i] - 0.5 * window_, s});
       }
       push(dwell_at_point[i], s, 0.0, 0.0);
     }
@@ -113,8 +121,9 @@ SpeedProfile::Raw SpeedProfile::raw(double t) const {
   if (t >= end_time_) {
     return {end_s_, 0.0, 0.0, end_integral_ + static_cast<long double>(end_s_) * (t - end_time_)};
   }
-  const auto after = std::upper_bound(segments_.begin(), segments_.end(), t,
-                                      [](double value, const Segment& seg) { return value < seg.t0; });
+  const auto after =
+      std::upper_bound(segments_.begin(), segments_.end(), t,
+                       [](double value, const Segment& seg) { return value < seg.t0; });
   const Segment& seg = *std::prev(after);
   const double dt = t - seg.t0;
   const long double ldt = dt;
@@ -132,7 +141,8 @@ SpeedProfile::State SpeedProfile::at(double t) const {
   const Raw before = raw(t - half);
   const Raw after = raw(t + half);
   State state;
-  state.s = static_cast<double>((after.integral - before.integral) / static_cast<long double>(window_));
+  state.s =
+      static_cast<double>((after.integral - before.integral) / static_cast<long double>(window_));
   state.v = (after.s - before.s) / window_;
   state.a = (after.v - before.v) / window_;
   state.j = (after.a - before.a) / window_;

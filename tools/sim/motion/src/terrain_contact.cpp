@@ -21,7 +21,8 @@ GroundPose groundPose(const Terrain& terrain, const TerrainContact& contact,
     const double rear_left = h(position - half_base + half_track);
     const double rear_right = h(position - half_base - half_track);
     centre_height = 0.25 * (front_left + front_right + rear_left + rear_right);
-    slope_forward = (front_left + front_right - rear_left - rear_right) / (2.0 * contact.wheel_base);
+    slope_forward =
+        (front_left + front_right - rear_left - rear_right) / (2.0 * contact.wheel_base);
     slope_left = (front_left + rear_left - front_right - rear_right) / (2.0 * contact.track);
   } else {
     const Eigen::Vector2d gradient = terrain.gradient(position.x(), position.y());

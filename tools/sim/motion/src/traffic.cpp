@@ -15,10 +15,11 @@ const char* actorKindName(ActorKind kind) { return kind == ActorKind::kTruck ? "
 std::vector<TrafficActor> planTraffic(const LaneGraph& graph, const Terrain& terrain, int count,
                                       double duration_s, std::uint64_t seed,
                                       const TrafficParams& params,
-                                      const std::vector<int>& excluded_nodes, const Logger& logger) {
+                                      const std::vector<int>& excluded_nodes,
+                                      const Logger& logger) {
   if (!(params.truck_fraction >= 0.0 && params.truck_fraction <= 1.0)) {
-    throw std::invalid_argument(
-        fmt::format("TrafficParams.truck_fraction must lie in [0, 1], got {}", params.truck_fraction));
+    throw std::invalid_argument(fmt::format(
+        "TrafficParams.truck_fraction must lie in [0, 1], got {}", params.truck_fraction));
   }
   const std::vector<int> starts = chooseStartNodes(graph, count, seed ^ 0x7aff1cULL, excluded_nodes,
                                                    params.min_start_separation_m);
@@ -40,9 +41,9 @@ std::vector<TrafficActor> planTraffic(const LaneGraph& graph, const Terrain& ter
     body.height = actor.size.z();
     body.lidar_height = 0.5 * actor.size.z();  // the box frame sits at mid-height
     const std::uint64_t actor_seed = seed * 0x9e3779b97f4a7c15ULL + i + 1;
-    actor.trajectory = planBodyTrajectory(graph, terrain, body, truck ? params.truck_limits : params.igv_limits,
-                                          duration_s, actor_seed, actor.start_node, params.route,
-                                          logger.child(actor.name));
+    actor.trajectory = planBodyTrajectory(
+        graph, terrain, body, truck ? params.truck_limits : params.igv_limits, duration_s,
+        actor_seed, actor.start_node, params.route, logger.child(actor.name));
     actors.push_back(std::move(actor));
   }
   logger.debug("planned {} traffic actors ({} IGVs, {} trucks)", actors.size(), igvs, trucks);

@@ -8,13 +8,14 @@
 namespace duloc::sim {
 namespace {
 
-constexpr int kLookahead = 3;              // nodes searched beyond the candidate
-constexpr double kSharpnessStep = 1.5;     // ratio between successive sharpness levels
+constexpr int kLookahead = 3;           // nodes searched beyond the candidate
+constexpr double kSharpnessStep = 1.5;  // ratio between successive sharpness levels
 constexpr double kUTurnAngle = M_PI - 1e-3;
 
 }  // namespace
 
-TurnOptions::TurnOptions(const LaneGraph& graph, const MotionLimits& limits, const RouteParams& params)
+TurnOptions::TurnOptions(const LaneGraph& graph, const MotionLimits& limits,
+                         const RouteParams& params)
     : graph_(graph), limits_(limits), max_offset_(0.5 * graph.lane_width - params.lane_margin) {
   for (double c = limits.curvature_rate; c < limits.max_curvature_rate; c *= kSharpnessStep) {
     sharpness_levels_.push_back(c);
@@ -28,11 +29,13 @@ TurnOptions::TurnOptions(const LaneGraph& graph, const MotionLimits& limits, con
 }
 
 double TurnOptions::edgeLength(int a, int b) const {
-  return (graph_.nodes[static_cast<std::size_t>(b)] - graph_.nodes[static_cast<std::size_t>(a)]).norm();
+  return (graph_.nodes[static_cast<std::size_t>(b)] - graph_.nodes[static_cast<std::size_t>(a)])
+      .norm();
 }
 
 double TurnOptions::heading(int a, int b) const {
-  const Eigen::Vector2d d = graph_.nodes[static_cast<std::size_t>(b)] - graph_.nodes[static_cast<std::size_t>(a)];
+  const Eigen::Vector2d d =
+      graph_.nodes[static_cast<std::size_t>(b)] - graph_.nodes[static_cast<std::size_t>(a)];
   return std::atan2(d.y(), d.x());
 }
 
@@ -41,12 +44,16 @@ const CornerShape& TurnOptions::design(int from, int at, int next, std::size_t l
   auto found = designs_.find(key);
   if (found == designs_.end()) {
     const double turn = std::remainder(heading(at, next) - heading(from, at), 2.0 * M_PI);
-    found = designs_.emplace(key, designCorner(turn, limits_.min_turn_radius, sharpness_levels_[level])).first;
+    found =
+        designs_.emplace(key, designCorner(turn, limits_.min_turn_radius, sharpness_levels_[level]))
+            .first;
   }
   return found->second;
 }
 
-bool TurnOptions::inLane(const CornerShape& corner) const { return corner.lane_offset <= max_offset_; }
+bool TurnOptions::inLane(const CornerShape& corner) const {
+  return corner.lane_offset <= max_offset_;
+}
 
 bool TurnOptions::viable(int from, int at, double used, int depth) {
   if (depth == 0) return true;
@@ -72,7 +79,8 @@ std::vector<TurnOption> TurnOptions::at(int from, int at, double used) {
     if (std::abs(turn) > kUTurnAngle) continue;
     TurnOption option;
     option.next = next;
-    option.corner = design(from, at, next, sharpness_levels_.size() - 1);  // sharpest: reported if nothing fits
+    option.corner =
+        design(from, at, next, sharpness_levels_.size() - 1);  // sharpest: reported if nothing fits
     for (std::size_t level = 0; level < sharpness_levels_.size() && !option.viable; ++level) {
       const CornerShape& corner = design(from, at, next, level);
       const bool fits = used + corner.tangent_length <= edgeLength(from, at) &&

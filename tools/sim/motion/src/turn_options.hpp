@@ -15,7 +15,8 @@ namespace duloc::sim {
 
 struct TurnOption {
   int next = -1;
-  CornerShape corner;    // the mildest fitting corner that keeps the drive going (else the mildest fitting)
+  CornerShape
+      corner;  // the mildest fitting corner that keeps the drive going (else the mildest fitting)
   bool fits = false;     // tangent lengths fit both edges
   bool in_lane = false;  // lane offset within lane_width / 2 - lane_margin
   bool viable = false;   // fits, in lane, and a way on exists for a few more nodes

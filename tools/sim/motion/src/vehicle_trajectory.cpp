@@ -14,9 +14,10 @@ namespace duloc::sim {
 VehicleTrajectory::VehicleTrajectory(std::vector<Sample> samples, double rate_hz, double duration_s)
     : samples_(std::move(samples)), rate_hz_(rate_hz), step_(1.0 / rate_hz), duration_(duration_s) {
   if (!(rate_hz > 0.0) || samples_.size() < 2 || !(duration_s >= 0.0)) {
-    throw std::invalid_argument(fmt::format(
-        "VehicleTrajectory needs >= 2 samples, rate > 0 and duration >= 0; got {} samples, {} Hz, {} s",
-        samples_.size(), rate_hz, duration_s));
+    throw std::invalid_argument(
+        fmt::format("VehicleTrajectory needs >= 2 samples, rate > 0 and duration >= 0; got {} "
+                    "samples, {} Hz, {} s",
+                    samples_.size(), rate_hz, duration_s));
   }
   const double covered = static_cast<double>(samples_.size() - 1) * step_;
   if (covered < duration_s - 1e-9) {
@@ -25,7 +26,8 @@ VehicleTrajectory::VehicleTrajectory(std::vector<Sample> samples, double rate_hz
   }
 }
 
-void VehicleTrajectory::setRouteInfo(std::vector<int> nodes, std::vector<TimedStop> stops, double length) {
+void VehicleTrajectory::setRouteInfo(std::vector<int> nodes, std::vector<TimedStop> stops,
+                                     double length) {
   route_nodes_ = std::move(nodes);
   stops_ = std::move(stops);
   route_length_ = length;

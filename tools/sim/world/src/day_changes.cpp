@@ -16,8 +16,9 @@
 namespace duloc::sim {
 namespace {
 
-constexpr double kMoveShare = 0.4;          ///< share of operations that move a stack (when possible)
-constexpr double kMinCraneDisplacement = 5.0;  ///< a crane moved for the day stands at least this far away [m]
+constexpr double kMoveShare = 0.4;  ///< share of operations that move a stack (when possible)
+constexpr double kMinCraneDisplacement =
+    5.0;  ///< a crane moved for the day stands at least this far away [m]
 
 /// Slots not yet changed today, split by whether they hold a stack; drawn from in random order.
 struct SlotPools {
@@ -33,8 +34,8 @@ struct SlotPools {
   }
 };
 
-void placeStack(World& world, ContainerSlot& slot, ContainerType type, int tiers, std::uint32_t object_id,
-                std::uint64_t seed) {
+void placeStack(World& world, ContainerSlot& slot, ContainerType type, int tiers,
+                std::uint32_t object_id, std::uint64_t seed) {
   slot.container = type;
   slot.tiers = tiers;
   slot.object_id = object_id;
@@ -50,12 +51,14 @@ void clearSlot(ContainerSlot& slot) {
 
 void addStack(World& world, ContainerSlot& slot, detail::Random& random, DayChanges& changes) {
   const WorldLayout& layout = world.layout;
-  const ContainerType type = random.chance(layout.share_40ft) ? ContainerType::k40ft : ContainerType::k20ft;
+  const ContainerType type =
+      random.chance(layout.share_40ft) ? ContainerType::k40ft : ContainerType::k20ft;
   const int tiers = random.uniformInt(1, layout.max_tiers);
   const std::uint32_t id = world.addObject(ObjectKind::kContainerStack, {});
   placeStack(world, slot, type, tiers, id, detail::mixSeeds(changes.day_seed, slot.index));
   changes.added_ids.push_back(id);
-  changes.slot_changes.push_back({slot.index, SlotChangeType::kAdded, id, 0, Eigen::Vector2d::Zero()});
+  changes.slot_changes.push_back(
+      {slot.index, SlotChangeType::kAdded, id, 0, Eigen::Vector2d::Zero()});
 }
 
 void removeStack(World& world, ContainerSlot& slot, DayChanges& changes) {
@@ -64,17 +67,21 @@ void removeStack(World& world, ContainerSlot& slot, DayChanges& changes) {
   world.removeObject(id);
   clearSlot(slot);
   changes.removed_ids.push_back(id);
-  changes.slot_changes.push_back({slot.index, SlotChangeType::kRemoved, id, tiers, Eigen::Vector2d::Zero()});
+  changes.slot_changes.push_back(
+      {slot.index, SlotChangeType::kRemoved, id, tiers, Eigen::Vector2d::Zero()});
 }
 
 void moveStack(World& world, ContainerSlot& from, ContainerSlot& to, DayChanges& changes) {
   const std::uint32_t id = from.object_id;
   const int tiers = from.tiers;
-  placeStack(world, to, from.container, from.tiers, id, detail::mixSeeds(changes.day_seed, to.index));
+  placeStack(world, to, from.container, from.tiers, id,
+             detail::mixSeeds(changes.day_seed, to.index));
   clearSlot(from);
   changes.moved_ids.push_back(id);
-  changes.slot_changes.push_back({from.index, SlotChangeType::kMovedOut, id, tiers, Eigen::Vector2d::Zero()});
-  changes.slot_changes.push_back({to.index, SlotChangeType::kMovedIn, id, 0, Eigen::Vector2d::Zero()});
+  changes.slot_changes.push_back(
+      {from.index, SlotChangeType::kMovedOut, id, tiers, Eigen::Vector2d::Zero()});
+  changes.slot_changes.push_back(
+      {to.index, SlotChangeType::kMovedIn, id, 0, Eigen::Vector2d::Zero()});
 }
 
 /// The top container set on (below max_tiers, and always on a single one) or lifted off.
@@ -83,37 +90,44 @@ void changeTier(World& world, ContainerSlot& slot, detail::Random& random, DayCh
   const bool add = before == 1 || (before < world.layout.max_tiers && random.chance(0.5));
   placeStack(world, slot, slot.container, before + (add ? 1 : -1), slot.object_id,
              detail::mixSeeds(changes.day_seed, slot.index));
-  changes.slot_changes.push_back(
-      {slot.index, add ? SlotChangeType::kTierAdded : SlotChangeType::kTierRemoved, slot.object_id, before, Eigen::Vector2d::Zero()});
+  changes.slot_changes.push_back({slot.index,
+                                  add ? SlotChangeType::kTierAdded : SlotChangeType::kTierRemoved,
+                                  slot.object_id, before, Eigen::Vector2d::Zero()});
 }
 
 /// The stack moved by min..max_shift_m along the slot (either way) and up to max_across_m across.
-void shiftStack(World& world, const ContainerSlot& slot, const AgeingMix& mix, detail::Random& random,
-                DayChanges& changes) {
+void shiftStack(World& world, const ContainerSlot& slot, const AgeingMix& mix,
+                detail::Random& random, DayChanges& changes) {
   const Eigen::Vector2d along(std::cos(slot.yaw), std::sin(slot.yaw));
   const Eigen::Vector2d across(-along.y(), along.x());
   const double across_m = random.uniform(-mix.max_across_m, mix.max_across_m);
-  const double size = random.uniform(std::max(mix.min_shift_m, std::abs(across_m)), mix.max_shift_m);
-  const double along_m = (random.chance(0.5) ? 1.0 : -1.0) * std::sqrt(size * size - across_m * across_m);
+  const double size =
+      random.uniform(std::max(mix.min_shift_m, std::abs(across_m)), mix.max_shift_m);
+  const double along_m =
+      (random.chance(0.5) ? 1.0 : -1.0) * std::sqrt(size * size - across_m * across_m);
   const Eigen::Vector2d shift = along_m * along + across_m * across;
   // The same containers, set down elsewhere (the grade changes their height by a few mm at most).
   WorldObject* object = world.find(slot.object_id);
   for (Shape& shape : object->shapes) shape.centre.head<2>() += shift;
   object->changed = true;
-  changes.slot_changes.push_back({slot.index, SlotChangeType::kShifted, slot.object_id, slot.tiers, shift});
+  changes.slot_changes.push_back(
+      {slot.index, SlotChangeType::kShifted, slot.object_id, slot.tiers, shift});
 }
 
 SlotPools slotPools(const World& world) {
   SlotPools pools;
-  for (const ContainerSlot& slot : world.slots) (slot.object_id != 0 ? pools.occupied : pools.empty).push_back(slot.index);
+  for (const ContainerSlot& slot : world.slots)
+    (slot.object_id != 0 ? pools.occupied : pools.empty).push_back(slot.index);
   return pools;
 }
 
 /// Tier changes and shifts on stacks not yet changed today; returns how many slots it changed.
 std::size_t ageStacks(World& world, std::size_t count, const AgeingMix& mix, SlotPools& pools,
                       detail::Random& random, DayChanges& changes) {
-  const auto tiers = static_cast<std::size_t>(std::llround(mix.tier_share * static_cast<double>(count)));
-  const auto shifts = static_cast<std::size_t>(std::llround(mix.shift_share * static_cast<double>(count)));
+  const auto tiers =
+      static_cast<std::size_t>(std::llround(mix.tier_share * static_cast<double>(count)));
+  const auto shifts =
+      static_cast<std::size_t>(std::llround(mix.shift_share * static_cast<double>(count)));
   std::size_t done = 0;
   for (std::size_t i = 0; i < tiers + shifts && !pools.occupied.empty(); ++i, ++done) {
     ContainerSlot& slot = world.slots[SlotPools::take(pools.occupied, random)];
@@ -126,7 +140,8 @@ std::size_t ageStacks(World& world, std::size_t count, const AgeingMix& mix, Slo
   return done;
 }
 
-void changeSlots(World& world, std::size_t count, SlotPools& pools, detail::Random& random, DayChanges& changes) {
+void changeSlots(World& world, std::size_t count, SlotPools& pools, detail::Random& random,
+                 DayChanges& changes) {
   std::size_t remaining = count;
   while (remaining > 0) {
     const bool can_move = remaining >= 2 && !pools.occupied.empty() && !pools.empty.empty();
@@ -184,7 +199,8 @@ void turnOverShips(World& world, double turnover, detail::Random& random, DayCha
       berth.ship = Ship{};
     } else {
       berth.ship = detail::drawShip(world, berth, random);
-      berth.ship.object_id = world.addObject(ObjectKind::kShip, detail::shipShapes(world, berth.ship));
+      berth.ship.object_id =
+          world.addObject(ObjectKind::kShip, detail::shipShapes(world, berth.ship));
       world.find(berth.ship.object_id)->changed = true;
       change.arrived = true;
       change.object_id = berth.ship.object_id;
@@ -216,17 +232,21 @@ std::string_view slotChangeKind(SlotChangeType type) {
   }
 }
 
-DayChanges applyDayChanges(World& world, double changed_fraction, std::uint64_t day_seed, const AgeingMix& mix) {
+DayChanges applyDayChanges(World& world, double changed_fraction, std::uint64_t day_seed,
+                           const AgeingMix& mix) {
   if (!(changed_fraction >= 0.0 && changed_fraction <= 1.0)) {
-    throw std::invalid_argument("applyDayChanges: changed_fraction " + std::to_string(changed_fraction) +
-                                " is outside [0, 1]");
+    throw std::invalid_argument("applyDayChanges: changed_fraction " +
+                                std::to_string(changed_fraction) + " is outside [0, 1]");
   }
-  if (mix.enabled && !(mix.tier_share >= 0.0 && mix.shift_share >= 0.0 && mix.tier_share + mix.shift_share <= 1.0 &&
-                       mix.min_shift_m >= 0.0 && mix.max_shift_m >= mix.min_shift_m && mix.max_across_m >= 0.0 &&
-                       mix.max_across_m <= mix.max_shift_m && mix.ship_turnover >= 0.0 && mix.ship_turnover <= 1.0)) {
-    throw std::invalid_argument("applyDayChanges: AgeingMix tier_share " + std::to_string(mix.tier_share) +
-                                " + shift_share " + std::to_string(mix.shift_share) +
-                                " must lie in [0, 1] and 0 <= min_shift_m <= max_shift_m, max_across_m <= max_shift_m");
+  if (mix.enabled && !(mix.tier_share >= 0.0 && mix.shift_share >= 0.0 &&
+                       mix.tier_share + mix.shift_share <= 1.0 && mix.min_shift_m >= 0.0 &&
+                       mix.max_shift_m >= mix.min_shift_m && mix.max_across_m >= 0.0 &&
+                       mix.max_across_m <= mix.max_shift_m && mix.ship_turnover >= 0.0 &&
+                       mix.ship_turnover <= 1.0)) {
+    throw std::invalid_argument(
+        "applyDayChanges: AgeingMix tier_share " + std::to_string(mix.tier_share) +
+        " + shift_share " + std::to_string(mix.shift_share) +
+        " must lie in [0, 1] and 0 <= min_shift_m <= max_shift_m, max_across_m <= max_shift_m");
   }
   DayChanges changes;
   changes.changed_fraction = changed_fraction;
@@ -234,7 +254,8 @@ DayChanges applyDayChanges(World& world, double changed_fraction, std::uint64_t 
   changes.mix = mix;
   for (WorldObject& object : world.objects) object.changed = false;
   detail::Random random(detail::mixSeeds(world.seed, day_seed));
-  const auto count = static_cast<std::size_t>(std::llround(changed_fraction * static_cast<double>(world.slots.size())));
+  const auto count = static_cast<std::size_t>(
+      std::llround(changed_fraction * static_cast<double>(world.slots.size())));
   SlotPools pools = slotPools(world);
   const std::size_t aged = mix.enabled ? ageStacks(world, count, mix, pools, random, changes) : 0;
   changeSlots(world, count - aged, pools, random, changes);

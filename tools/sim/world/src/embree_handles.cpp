@@ -35,8 +35,8 @@ std::string_view errorName(RTCError error) {
 Device makeDevice(const std::string& config, ErrorLog& log) {
   Device device(rtcNewDevice(config.c_str()));
   if (!device) {
-    throw std::runtime_error("PortScene: rtcNewDevice(\"" + config + "\") failed: " +
-                             std::string(errorName(rtcGetDeviceError(nullptr))));
+    throw std::runtime_error("PortScene: rtcNewDevice(\"" + config +
+                             "\") failed: " + std::string(errorName(rtcGetDeviceError(nullptr))));
   }
   rtcSetDeviceErrorFunction(device.get(), recordError, &log);
   return device;
@@ -45,7 +45,8 @@ Device makeDevice(const std::string& config, ErrorLog& log) {
 void check(RTCDevice device, const ErrorLog& log, std::string_view what) {
   const RTCError error = rtcGetDeviceError(device);
   if (error == RTC_ERROR_NONE) return;
-  throw std::runtime_error("PortScene: " + std::string(what) + " failed: " + std::string(errorName(error)) +
+  throw std::runtime_error("PortScene: " + std::string(what) +
+                           " failed: " + std::string(errorName(error)) +
                            (log.last_message.empty() ? std::string() : ": " + log.last_message));
 }
 

@@ -50,8 +50,9 @@ LidarSweep fuseHeadSweeps(const std::vector<LidarSweep>& head_sweeps, const Vehi
   // Stable: at one instant head 0's point stays before head 1's, as the fused drivers gave them.
   std::vector<std::size_t> order(fused.points.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&fused](std::size_t a, std::size_t b) { return fused.points[a].time < fused.points[b].time; });
+  std::stable_sort(order.begin(), order.end(), [&fused](std::size_t a, std::size_t b) {
+    return fused.points[a].time < fused.points[b].time;
+  });
   LidarSweep sorted;
   sorted.stamp = fused.stamp;
   sorted.frame_id = fused.frame_id;

@@ -10,7 +10,8 @@ namespace duloc::sim::detail {
 namespace {
 
 bool nearAny(double value, const std::vector<double>& others, double clearance) {
-  return std::any_of(others.begin(), others.end(), [&](double o) { return std::abs(o - value) < clearance; });
+  return std::any_of(others.begin(), others.end(),
+                     [&](double o) { return std::abs(o - value) < clearance; });
 }
 
 void addPost(World& world, double x, double y) {
@@ -21,7 +22,8 @@ void addPost(World& world, double x, double y) {
                   {boxShape(Eigen::Vector3d(x, y, ground + 0.5 * (0.6 - kFoundationDepth)),
                             Eigen::Vector3d(0.8, 0.8, 0.6 + kFoundationDepth)),  // plinth
                    cylinderShape(Eigen::Vector3d(x, y, ground + 0.5 * h), layout.lamp_diameter, h),
-                   boxShape(Eigen::Vector3d(x, y, ground + h + 0.3), Eigen::Vector3d(2.0, 1.0, 0.6))});  // lamp head
+                   boxShape(Eigen::Vector3d(x, y, ground + h + 0.3),
+                            Eigen::Vector3d(2.0, 1.0, 0.6))});  // lamp head
 }
 
 }  // namespace
@@ -35,7 +37,8 @@ void addLampPosts(World& world, const YardGrid& grid) {
   // Along every yard x lane, on the inland side.
   for (const double lane_y : grid.yard_lane_y) {
     for (double x = std::ceil(x_first / spacing) * spacing; x <= x_last; x += spacing) {
-      if (!nearAny(x, grid.cross_lane_x, clearance)) addPost(world, x, lane_y + layout.lamp_aisle_offset);
+      if (!nearAny(x, grid.cross_lane_x, clearance))
+        addPost(world, x, lane_y + layout.lamp_aisle_offset);
     }
   }
   // Along every cross lane, between the behind-quay lane and the land lane.

@@ -43,12 +43,14 @@ HeadLaserCalibration drawLaserCalibration(const LidarErrorModel& model, std::uin
   return lasers;
 }
 
-double returnProbability(const LidarErrorModel& m, double reflectivity, double cos_incidence, double range) {
+double returnProbability(const LidarErrorModel& m, double reflectivity, double cos_incidence,
+                         double range) {
   if (cos_incidence < m.grazing_cos_min) return 0.0;
   if (m.signal_min <= 0.0) return 1.0;
   constexpr double kReferenceRange = 100.0;  // [m] the datasheet's range
   const double r = std::max(range, 1e-3);
-  const double signal = reflectivity * cos_incidence * (kReferenceRange / r) * (kReferenceRange / r);
+  const double signal =
+      reflectivity * cos_incidence * (kReferenceRange / r) * (kReferenceRange / r);
   const double w = m.signal_soft_width;
   return std::clamp((signal / m.signal_min - (1.0 - w)) / (2.0 * w), 0.0, 1.0);
 }

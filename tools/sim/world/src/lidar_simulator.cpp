@@ -103,12 +103,15 @@ struct OwnInstanceContext {
 void ignoreOwnInstance(const RTCFilterFunctionNArguments* args) {
   const auto* own = reinterpret_cast<const OwnInstanceContext*>(args->context);
   for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != 0 && RTCHitN_instID(args->hit, args->N, i, 0) == own->own_instance) args->valid[i] = 0;
+    if (args->valid[i] != 0 && RTCHitN_instID(args->hit, args->N, i, 0) == own->own_instance)
+      args->valid[i] = 0;
   }
 }
 
 /// Uniform in [0, 1) from the SplitMix64 stream `state`.
-double uniform01(std::uint64_t& state) { return static_cast<double>(detail::splitMix64(state) >> 11) * 0x1.0p-53; }
+double uniform01(std::uint64_t& state) {
+  return static_cast<double>(detail::splitMix64(state) >> 11) * 0x1.0p-53;
+}
 
 /// Time [s] after the sweep start of output slot `index` (slots run firing, laser, head).
 double slotTime(std::size_t index) {
@@ -119,14 +122,17 @@ double slotTime(std::size_t index) {
 
 }  // namespace
 
-LidarSimulator::LidarSimulator(const PortScene& scene, const VehicleRig& rig, const LidarParams& params)
+LidarSimulator::LidarSimulator(const PortScene& scene, const VehicleRig& rig,
+                               const LidarParams& params)
     : scene_(scene), rig_(rig), params_(params) {
-  if (!(params.rate_hz > 0.0)) throw std::invalid_argument("LidarSimulator: rate_hz must be positive");
+  if (!(params.rate_hz > 0.0))
+    throw std::invalid_argument("LidarSimulator: rate_hz must be positive");
   firings_ = vlp16::firingsPerSweep(params.rate_hz);
   padded_firings_ = (static_cast<std::size_t>(firings_) + kPacket - 1) / kPacket * kPacket;
   const VehicleBody& body = rig.body;
   const Eigen::Vector3d body_lo(-0.5 * body.length, -0.5 * body.width, -body.lidar_height);
-  const Eigen::Vector3d body_hi(0.5 * body.length, 0.5 * body.width, body.height - body.lidar_height);
+  const Eigen::Vector3d body_hi(0.5 * body.length, 0.5 * body.width,
+                                body.height - body.lidar_height);
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(params.self_mask_margin);
   const std::size_t table = 2U * vlp16::kLasers * padded_firings_;
   d_lidar_.resize(table);
@@ -135,7 +141,8 @@ LidarSimulator::LidarSimulator(const PortScene& scene, const VehicleRig& rig, co
   for (int head = 0; head < 2; ++head) {
     const Eigen::Vector3d p_head = vlp16::T_lidar_head(rig, head).translation();
     if ((p_head.array() > body_lo.array()).all() && (p_head.array() < body_hi.array()).all()) {
-      throw std::invalid_argument("LidarSimulator: head " + std::to_string(head) + " lies inside the body box");
+      throw std::invalid_argument("LidarSimulator: head " + std::to_string(head) +
+                                  " lies inside the body box");
     }
     p_lidar_head_[static_cast<std::size_t>(head)] = p_head.cast<float>();
     fillDirections(head, vlp16::T_lidar_head(rig, head));
@@ -165,10 +172,13 @@ void LidarSimulator::fillDirections(int head, const Eigen::Isometry3d& T_lidar_h
       Eigen::Vector3f d_head = (R_head_lidar * d).cast<float>();
       if (params_.realism) {
         // Cast along the laser's true angles; the driver reports the datasheet's.
-        const LaserCalibration& cal = params_.realism->lasers[static_cast<std::size_t>(head)][static_cast<std::size_t>(laser)];
+        const LaserCalibration& cal =
+            params_.realism
+                ->lasers[static_cast<std::size_t>(head)][static_cast<std::size_t>(laser)];
         const double azimuth = vlp16::azimuthAt(vlp16::fireTime(laser, k), params_.rate_hz);
-        d = T_lidar_head.linear() * vlp16::directionInHead(vlp16::elevation(laser) + cal.elevation_offset_rad,
-                                                           azimuth + cal.azimuth_offset_rad);
+        d = T_lidar_head.linear() *
+            vlp16::directionInHead(vlp16::elevation(laser) + cal.elevation_offset_rad,
+                                   azimuth + cal.azimuth_offset_rad);
         d_head = vlp16::directionInHead(vlp16::elevation(laser), azimuth).cast<float>();
       }
       d_lidar_.x[i] = static_cast<float>(d.x());
@@ -181,8 +191,9 @@ void LidarSimulator::fillDirections(int head, const Eigen::Isometry3d& T_lidar_h
   }
 }
 
-float LidarSimulator::realisticRange(const float* ranges, int i, float cos_incidence, float reflectivity,
-                                     const LaserCalibration& laser, std::uint64_t& state) const {
+float LidarSimulator::realisticRange(const float* ranges, int i, float cos_incidence,
+                                     float reflectivity, const LaserCalibration& laser,
+                                     std::uint64_t& state) const {
   const LidarErrorModel& m = params_.realism->model;
   const double range = ranges[i];
   if (uniform01(state) >= returnProbability(m, reflectivity, cos_incidence, range)) return -1.0F;
@@ -203,14 +214,16 @@ float LidarSimulator::realisticRange(const float* ranges, int i, float cos_incid
 }
 
 void LidarSimulator::setOwnInstance(std::optional<InstanceId> instance) {
-  own_instance_ = instance.has_value() ? scene_.embreeInstanceId(*instance) : RTC_INVALID_GEOMETRY_ID;
+  own_instance_ =
+      instance.has_value() ? scene_.embreeInstanceId(*instance) : RTC_INVALID_GEOMETRY_ID;
 }
 
 std::size_t LidarSimulator::selfMaskedRays() const {
   std::size_t masked = 0;
   for (int head = 0; head < 2; ++head) {
     for (int laser = 0; laser < vlp16::kLasers; ++laser) {
-      for (int k = 0; k < firings_; ++k) masked += valid_template_[tableIndex(head, laser, k)] == 0 ? 1U : 0U;
+      for (int k = 0; k < firings_; ++k)
+        masked += valid_template_[tableIndex(head, laser, k)] == 0 ? 1U : 0U;
     }
   }
   return masked;
@@ -221,7 +234,8 @@ std::size_t LidarSimulator::raysPerSweep() const {
   for (int head = 0; head < 2; ++head) {
     if (!params_.head_enabled[static_cast<std::size_t>(head)]) continue;
     for (int laser = 0; laser < vlp16::kLasers; ++laser) {
-      for (int k = 0; k < firings_; ++k) rays += valid_template_[tableIndex(head, laser, k)] != 0 ? 1U : 0U;
+      for (int k = 0; k < firings_; ++k)
+        rays += valid_template_[tableIndex(head, laser, k)] != 0 ? 1U : 0U;
     }
   }
   return rays;
@@ -232,7 +246,8 @@ std::vector<LidarSweep> LidarSimulator::scan(StampNs sweep_stamp, double sweep_s
   const DenormalGuard denormal_guard;
   posesForSweep(sweep_start_s, T_map_body_at);
   std::fill(slot_valid_.begin(), slot_valid_.end(), std::uint8_t{0});
-  const std::uint64_t sweep_seed = detail::mixSeeds(params_.noise_seed, static_cast<std::uint64_t>(sweep_stamp));
+  const std::uint64_t sweep_seed =
+      detail::mixSeeds(params_.noise_seed, static_cast<std::uint64_t>(sweep_stamp));
   std::vector<LidarSweep> sweeps;
   for (int head = 0; head < 2; ++head) {
     if (params_.head_enabled[static_cast<std::size_t>(head)]) {
@@ -269,7 +284,8 @@ LidarSweep LidarSimulator::compact(int head, StampNs sweep_stamp) const {
   sweep.frame_id = kHeadFrames[static_cast<std::size_t>(head)];
   std::size_t begin = static_cast<std::size_t>(head);
   std::size_t count = 0;
-  for (std::size_t i = static_cast<std::size_t>(head); i < slot_valid_.size(); i += 2) count += slot_valid_[i];
+  for (std::size_t i = static_cast<std::size_t>(head); i < slot_valid_.size(); i += 2)
+    count += slot_valid_[i];
   if (count == 0) return sweep;
   while (slot_valid_[begin] == 0U) begin += 2;
   const double t0 = slotTime(begin);
@@ -334,16 +350,16 @@ void LidarSimulator::traceHead(int head, std::uint64_t sweep_seed) {
         if (range < min_range) continue;
         const unsigned inst = packet.hit.instID[0][i];
         const HitLabel label = scene_.label(inst, packet.hit.geomID[i], packet.hit.primID[i]);
-        const Eigen::Vector3f n =
-            scene_.normalToMap(inst, Eigen::Vector3f(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]));
+        const Eigen::Vector3f n = scene_.normalToMap(
+            inst, Eigen::Vector3f(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]));
         const Eigen::Vector3f d_map(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
         const float n_norm = n.norm();
         const float cos_incidence = n_norm > 0.0F ? std::abs(n.dot(d_map)) / n_norm : 0.0F;
         const float reflectivity = params_.reflectivity[static_cast<std::size_t>(label.kind)];
         const float noisy =
             lasers != nullptr
-                ? realisticRange(ranges, i, cos_incidence, reflectivity, (*lasers)[static_cast<std::size_t>(laser)],
-                                 realism_state)
+                ? realisticRange(ranges, i, cos_incidence, reflectivity,
+                                 (*lasers)[static_cast<std::size_t>(laser)], realism_state)
                 : range + sigma * normal.sample(detail::splitMix64(noise_state));
         if (noisy <= 0.0F) continue;
         const float intensity = 255.0F * reflectivity * cos_incidence;

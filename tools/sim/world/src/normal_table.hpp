@@ -31,10 +31,12 @@ class NormalTable {
   NormalTable() {
     std::array<double, kCells + 1> x{};
     for (int j = 0; j <= kCells; ++j) {
-      const double u = std::clamp(static_cast<double>(j) / kCells, 0.25 / kCells, 1.0 - 0.25 / kCells);
+      const double u =
+          std::clamp(static_cast<double>(j) / kCells, 0.25 / kCells, 1.0 - 0.25 / kCells);
       x[static_cast<std::size_t>(j)] = inverseCdf(u);
     }
-    // Each cell is uniform between its ends with probability 1/kCells: E[x^2] = (a^2 + ab + b^2) / 3.
+    // Each cell is uniform between its ends with probability 1/kCells: E[x^2] = (a^2 + ab + b^2)
+    // / 3.
     double second_moment = 0.0;
     for (std::size_t j = 0; j < static_cast<std::size_t>(kCells); ++j) {
       const double a = x[j];

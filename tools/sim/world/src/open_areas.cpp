@@ -16,9 +16,10 @@ void emptyBlock(World& world, ContainerBlock& block) {
   if (block.gantry_crane_id != 0) {
     world.removeObject(block.gantry_crane_id);
     const std::uint32_t id = block.gantry_crane_id;
-    world.cranes.erase(std::remove_if(world.cranes.begin(), world.cranes.end(),
-                                      [id](const CraneTrack& track) { return track.object_id == id; }),
-                       world.cranes.end());
+    world.cranes.erase(
+        std::remove_if(world.cranes.begin(), world.cranes.end(),
+                       [id](const CraneTrack& track) { return track.object_id == id; }),
+        world.cranes.end());
     block.gantry_crane_id = 0;
   }
   world.open_areas.push_back({block.index, block.footprint});
@@ -40,10 +41,12 @@ void openBlocks(World& world, double share, Random& random) {
     if (has_right && chosen.size() < wanted) chosen.insert(block + 1);
   }
   for (const int index : chosen) emptyBlock(world, world.blocks[static_cast<std::size_t>(index)]);
-  world.slots.erase(std::remove_if(world.slots.begin(), world.slots.end(),
-                                   [&chosen](const ContainerSlot& slot) { return chosen.count(slot.block) > 0; }),
-                    world.slots.end());
-  for (std::size_t i = 0; i < world.slots.size(); ++i) world.slots[i].index = static_cast<std::uint32_t>(i);
+  world.slots.erase(
+      std::remove_if(world.slots.begin(), world.slots.end(),
+                     [&chosen](const ContainerSlot& slot) { return chosen.count(slot.block) > 0; }),
+      world.slots.end());
+  for (std::size_t i = 0; i < world.slots.size(); ++i)
+    world.slots[i].index = static_cast<std::uint32_t>(i);
 }
 
 }  // namespace duloc::sim::detail

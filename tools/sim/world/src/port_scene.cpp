@@ -13,13 +13,16 @@ namespace duloc::sim {
 namespace {
 
 /// A committed triangle geometry holding `mesh` (copied into Embree-owned buffers).
-embree::Geometry makeTriangleGeometry(RTCDevice device, const detail::TriangleMesh& mesh, RTCBuildQuality quality) {
+embree::Geometry makeTriangleGeometry(RTCDevice device, const detail::TriangleMesh& mesh,
+                                      RTCBuildQuality quality) {
   embree::Geometry geometry(rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE));
   if (!geometry) return geometry;
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), mesh.vertexCount()));
-  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.triangleCount()));
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                              3 * sizeof(float), mesh.vertexCount()));
+  auto* indices = static_cast<std::uint32_t*>(
+      rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(std::uint32_t), mesh.triangleCount()));
   if (vertices == nullptr || indices == nullptr) return embree::Geometry();
   std::memcpy(vertices, mesh.vertices.data(), mesh.vertices.size() * sizeof(float));
   std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
@@ -32,7 +35,8 @@ embree::Geometry makeTriangleGeometry(RTCDevice device, const detail::TriangleMe
 std::array<float, 12> toEmbree(const Eigen::Isometry3d& T) {
   std::array<float, 12> m{};
   for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 3; ++r) m[static_cast<std::size_t>(c * 3 + r)] = static_cast<float>(T.matrix()(r, c));
+    for (int r = 0; r < 3; ++r)
+      m[static_cast<std::size_t>(c * 3 + r)] = static_cast<float>(T.matrix()(r, c));
   }
   return m;
 }
@@ -43,7 +47,8 @@ std::string deviceConfig(const SceneParams& params) {
 
 }  // namespace
 
-PortScene::PortScene(const World& world, const SceneParams& params, const std::vector<std::uint32_t>& excluded_object_ids)
+PortScene::PortScene(const World& world, const SceneParams& params,
+                     const std::vector<std::uint32_t>& excluded_object_ids)
     : params_(params), error_log_(std::make_unique<embree::ErrorLog>()) {
   device_ = embree::makeDevice(deviceConfig(params), *error_log_);
   buildStatic(world, excluded_object_ids);
@@ -56,7 +61,8 @@ PortScene::PortScene(const World& world, const SceneParams& params, const std::v
   embree::check(device_.get(), *error_log_, "rtcNewGeometry(static instance)");
   rtcSetGeometryInstancedScene(static_instance_.get(), static_scene_.get());
   const std::array<float, 12> identity = toEmbree(Eigen::Isometry3d::Identity());
-  rtcSetGeometryTransform(static_instance_.get(), 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity.data());
+  rtcSetGeometryTransform(static_instance_.get(), 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR,
+                          identity.data());
   rtcCommitGeometry(static_instance_.get());
   rtcAttachGeometryByID(top_scene_.get(), static_instance_.get(), kStaticInstance);
   embree::check(device_.get(), *error_log_, "attaching the static instance");
@@ -66,15 +72,17 @@ PortScene::PortScene(const World& world, const SceneParams& params, const std::v
 // Members go in reverse order: instances and scenes before the device, the error log last.
 PortScene::~PortScene() = default;
 
-void PortScene::buildStatic(const World& world, const std::vector<std::uint32_t>& excluded_object_ids) {
+void PortScene::buildStatic(const World& world,
+                            const std::vector<std::uint32_t>& excluded_object_ids) {
   static_scene_.reset(rtcNewScene(device_.get()));
   embree::check(device_.get(), *error_log_, "rtcNewScene(static)");
-  const RTCBuildQuality quality = params_.high_quality_static ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+  const RTCBuildQuality quality =
+      params_.high_quality_static ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
   rtcSetSceneBuildQuality(static_scene_.get(), quality);
 
   ground_id_ = world.groundId();
-  const detail::TriangleMesh terrain = detail::terrainMesh(world.terrain, world.bounds.min(), world.bounds.max(),
-                                                           params_.terrain_cell);
+  const detail::TriangleMesh terrain = detail::terrainMesh(
+      world.terrain, world.bounds.min(), world.bounds.max(), params_.terrain_cell);
   const embree::Geometry terrain_geometry = makeTriangleGeometry(device_.get(), terrain, quality);
   embree::check(device_.get(), *error_log_, "terrain geometry");
   rtcAttachGeometryByID(static_scene_.get(), terrain_geometry.get(), kTerrainGeometry);
@@ -102,8 +110,10 @@ void PortScene::buildStatic(const World& world, const std::vector<std::uint32_t>
   embree::check(device_.get(), *error_log_, "rtcCommitScene(static)");
 }
 
-PrototypeId PortScene::registerPrototype(const std::vector<Shape>& shapes_in_object, ObjectKind kind) {
-  if (shapes_in_object.empty()) throw std::invalid_argument("PortScene::registerPrototype: no shapes");
+PrototypeId PortScene::registerPrototype(const std::vector<Shape>& shapes_in_object,
+                                         ObjectKind kind) {
+  if (shapes_in_object.empty())
+    throw std::invalid_argument("PortScene::registerPrototype: no shapes");
   detail::TriangleMesh mesh;
   for (const Shape& shape : shapes_in_object) detail::appendShape(shape, mesh);
   Prototype prototype;
@@ -111,7 +121,8 @@ PrototypeId PortScene::registerPrototype(const std::vector<Shape>& shapes_in_obj
   prototype.scene.reset(rtcNewScene(device_.get()));
   // Lets a LiDAR ignore its own vehicle's instance through the context filter, with no commit.
   rtcSetSceneFlags(prototype.scene.get(), RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-  const embree::Geometry geometry = makeTriangleGeometry(device_.get(), mesh, RTC_BUILD_QUALITY_HIGH);
+  const embree::Geometry geometry =
+      makeTriangleGeometry(device_.get(), mesh, RTC_BUILD_QUALITY_HIGH);
   embree::check(device_.get(), *error_log_, "prototype geometry");
   rtcAttachGeometryByID(prototype.scene.get(), geometry.get(), 0);
   rtcCommitScene(prototype.scene.get());
@@ -120,15 +131,19 @@ PrototypeId PortScene::registerPrototype(const std::vector<Shape>& shapes_in_obj
   return static_cast<PrototypeId>(prototypes_.size() - 1);
 }
 
-InstanceId PortScene::createInstance(PrototypeId prototype, std::uint32_t object_id, const Eigen::Isometry3d& T_map_object) {
+InstanceId PortScene::createInstance(PrototypeId prototype, std::uint32_t object_id,
+                                     const Eigen::Isometry3d& T_map_object) {
   if (prototype >= prototypes_.size()) {
-    throw std::invalid_argument("PortScene::createInstance: unknown prototype " + std::to_string(prototype));
+    throw std::invalid_argument("PortScene::createInstance: unknown prototype " +
+                                std::to_string(prototype));
   }
   const bool used = std::binary_search(used_ids_.begin(), used_ids_.end(), object_id) ||
-                    std::any_of(instances_.begin(), instances_.end(),
-                                [&](const Instance& other) { return other.object_id == object_id; });
+                    std::any_of(instances_.begin(), instances_.end(), [&](const Instance& other) {
+                      return other.object_id == object_id;
+                    });
   if (object_id == 0 || used) {
-    throw std::invalid_argument("PortScene::createInstance: object id " + std::to_string(object_id) +
+    throw std::invalid_argument("PortScene::createInstance: object id " +
+                                std::to_string(object_id) +
                                 (object_id == 0 ? " is reserved" : " is already used"));
   }
   Instance instance;
@@ -147,7 +162,8 @@ InstanceId PortScene::createInstance(PrototypeId prototype, std::uint32_t object
 
 PortScene::Instance& PortScene::instanceAt(InstanceId instance, const char* what) {
   if (instance >= instances_.size()) {
-    throw std::out_of_range(std::string("PortScene::") + what + ": no instance " + std::to_string(instance));
+    throw std::out_of_range(std::string("PortScene::") + what + ": no instance " +
+                            std::to_string(instance));
   }
   return instances_[instance];
 }
@@ -180,7 +196,8 @@ void PortScene::commit() {
 }
 
 RTCScene PortScene::rtcScene() const {
-  if (!committed_) throw std::logic_error("PortScene: instances changed; call commit() before casting rays");
+  if (!committed_)
+    throw std::logic_error("PortScene: instances changed; call commit() before casting rays");
   return top_scene_.get();
 }
 
@@ -198,7 +215,8 @@ unsigned PortScene::embreeInstanceId(InstanceId instance) const {
   return instance + 1;
 }
 
-std::optional<RayHit> PortScene::castRay(const Eigen::Vector3d& origin_map, const Eigen::Vector3d& direction_map,
+std::optional<RayHit> PortScene::castRay(const Eigen::Vector3d& origin_map,
+                                         const Eigen::Vector3d& direction_map,
                                          double max_range) const {
   const Eigen::Vector3d d = direction_map.normalized();
   RTCIntersectContext context;
@@ -219,8 +237,8 @@ std::optional<RayHit> PortScene::castRay(const Eigen::Vector3d& origin_map, cons
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   RayHit hit;
   hit.range = rayhit.ray.tfar;
-  const Eigen::Vector3f normal =
-      normalToMap(rayhit.hit.instID[0], Eigen::Vector3f(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z));
+  const Eigen::Vector3f normal = normalToMap(
+      rayhit.hit.instID[0], Eigen::Vector3f(rayhit.hit.Ng_x, rayhit.hit.Ng_y, rayhit.hit.Ng_z));
   hit.normal_map = normal.cast<double>().normalized();
   hit.label = label(rayhit.hit.instID[0], rayhit.hit.geomID, rayhit.hit.primID);
   return hit;

@@ -1,4 +1,5 @@
-// The quay: crane rails along the edge, bollards, and the ship-to-shore cranes standing on the rails.
+// The quay: crane rails along the edge, bollards, and the ship-to-shore cranes standing on the
+// rails.
 #include <stdexcept>
 #include <string>
 
@@ -20,20 +21,22 @@ void addRails(World& world) {
     constexpr double kHeight = 0.05;
     const Eigen::Vector2d start(x_start, y);
     const Eigen::Vector2d end(x_end, y);
-    const std::uint32_t id = world.addObject(ObjectKind::kCraneRail,
-                                             segmentedLine(world.terrain, start, end, 4.0, kWidth, kHeight, 0.2));
+    const std::uint32_t id =
+        world.addObject(ObjectKind::kCraneRail,
+                        segmentedLine(world.terrain, start, end, 4.0, kWidth, kHeight, 0.2));
     world.rails.push_back({id, start, end, kWidth, kHeight});
   }
 }
 
 void addBollards(World& world) {
   const WorldLayout& layout = world.layout;
-  for (double x = layout.fence_inset + 10.0; x < layout.size_x - layout.fence_inset - 5.0; x += layout.bollard_spacing) {
+  for (double x = layout.fence_inset + 10.0; x < layout.size_x - layout.fence_inset - 5.0;
+       x += layout.bollard_spacing) {
     const double y = 1.2;
     const double ground = world.terrain.height(x, y);
     world.addObject(ObjectKind::kBollard,
-                    {cylinderShape(Eigen::Vector3d(x, y, ground + 0.5 * (0.7 - kFoundationDepth)), 0.5,
-                                   0.7 + kFoundationDepth)});
+                    {cylinderShape(Eigen::Vector3d(x, y, ground + 0.5 * (0.7 - kFoundationDepth)),
+                                   0.5, 0.7 + kFoundationDepth)});
   }
 }
 
@@ -55,8 +58,9 @@ void addQuayCranes(World& world, Random& random) {
       }
     }
     if (!found) {
-      throw std::invalid_argument("world layout: quay_cranes " + std::to_string(layout.quay_cranes) +
-                                  " do not fit on a " + std::to_string(track.length()) + " m rail");
+      throw std::invalid_argument("world layout: quay_cranes " +
+                                  std::to_string(layout.quay_cranes) + " do not fit on a " +
+                                  std::to_string(track.length()) + " m rail");
     }
   }
   for (const double s : placed) {

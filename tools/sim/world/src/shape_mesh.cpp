@@ -24,7 +24,8 @@ void addTriangle(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint
 }
 
 /// A prism from a counter-clockwise polygon (seen from above) between two heights.
-std::size_t appendPrism(const std::vector<Eigen::Vector2d>& polygon, double bottom, double top, TriangleMesh& mesh) {
+std::size_t appendPrism(const std::vector<Eigen::Vector2d>& polygon, double bottom, double top,
+                        TriangleMesh& mesh) {
   const auto n = static_cast<std::uint32_t>(polygon.size());
   const auto first = static_cast<std::uint32_t>(mesh.vertexCount());
   for (const Eigen::Vector2d& p : polygon) addVertex(mesh, Eigen::Vector3d(p.x(), p.y(), bottom));
@@ -53,7 +54,8 @@ std::size_t appendShape(const Shape& shape, TriangleMesh& mesh) {
   if (shape.type == ShapeType::kBox) {
     const Eigen::Rotation2Dd rotation(shape.yaw);
     const Eigen::Vector2d half = 0.5 * shape.size.head<2>();
-    for (const auto& [sx, sy] : std::array<std::pair<double, double>, 4>{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}) {
+    for (const auto& [sx, sy] :
+         std::array<std::pair<double, double>, 4>{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}) {
       polygon.push_back(c + rotation * Eigen::Vector2d(sx * half.x(), sy * half.y()));
     }
   } else {
@@ -67,7 +69,8 @@ std::size_t appendShape(const Shape& shape, TriangleMesh& mesh) {
   return appendPrism(polygon, shape.centre.z() - half_height, shape.centre.z() + half_height, mesh);
 }
 
-TriangleMesh terrainMesh(const Terrain& terrain, const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell) {
+TriangleMesh terrainMesh(const Terrain& terrain, const Eigen::Vector2d& min,
+                         const Eigen::Vector2d& max, double cell) {
   if (!(cell > 0.0) || !(max.array() > min.array()).all()) {
     throw std::invalid_argument("terrain mesh: needs a positive cell and non-empty bounds");
   }

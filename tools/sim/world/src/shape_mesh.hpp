@@ -10,8 +10,8 @@
 namespace duloc::sim::detail {
 
 struct TriangleMesh {
-  std::vector<float> vertices;          ///< x y z per vertex
-  std::vector<std::uint32_t> indices;   ///< three per triangle, counter-clockwise seen from outside
+  std::vector<float> vertices;         ///< x y z per vertex
+  std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
 
   std::size_t vertexCount() const { return vertices.size() / 3; }
   std::size_t triangleCount() const { return indices.size() / 3; }
@@ -22,6 +22,7 @@ struct TriangleMesh {
 std::size_t appendShape(const Shape& shape, TriangleMesh& mesh);
 
 /// The terrain sampled on a grid of `cell` metres covering [min, max] (cells shrink to fit).
-TriangleMesh terrainMesh(const Terrain& terrain, const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell);
+TriangleMesh terrainMesh(const Terrain& terrain, const Eigen::Vector2d& min,
+                         const Eigen::Vector2d& max, double cell);
 
 }  // namespace duloc::sim::detail

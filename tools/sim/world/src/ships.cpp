@@ -10,11 +10,11 @@
 namespace duloc::sim::detail {
 namespace {
 
-constexpr double kFenderGap = 2.5;     ///< hull side to the quay edge [m]
-constexpr double kDraughtBelow = 12.0; ///< hull modelled this far below the quay's ground [m]
-constexpr double kTierHeight = 2.6;    ///< one container tier [m]
-constexpr double kHouseLength = 14.0;  ///< deckhouse along the ship [m]
-constexpr double kQuayEndMargin = 6.0; ///< berths stop this far inside the fences [m]
+constexpr double kFenderGap = 2.5;      ///< hull side to the quay edge [m]
+constexpr double kDraughtBelow = 12.0;  ///< hull modelled this far below the quay's ground [m]
+constexpr double kTierHeight = 2.6;     ///< one container tier [m]
+constexpr double kHouseLength = 14.0;   ///< deckhouse along the ship [m]
+constexpr double kQuayEndMargin = 6.0;  ///< berths stop this far inside the fences [m]
 
 }  // namespace
 
@@ -42,16 +42,17 @@ std::vector<Shape> shipShapes(const World& world, const Ship& ship) {
   const double hull_height = ship.hull_top + kDraughtBelow;
   shapes.push_back(boxShape(Eigen::Vector3d(centre.x(), centre.y(), deck - 0.5 * hull_height),
                             Eigen::Vector3d(ship.length, ship.beam, hull_height)));
-  const double house_x = ship.house_at_start ? ship.x_start + 0.12 * ship.length
-                                             : ship.x_start + 0.88 * ship.length;
+  const double house_x =
+      ship.house_at_start ? ship.x_start + 0.12 * ship.length : ship.x_start + 0.88 * ship.length;
   shapes.push_back(boxShape(Eigen::Vector3d(house_x, centre.y(), deck + 0.5 * ship.house_height),
                             Eigen::Vector3d(kHouseLength, 0.8 * ship.beam, ship.house_height)));
   if (ship.deck_load > 0.0) {
     // Containers on deck between the forecastle and the deckhouse.
     const double from = ship.x_start + (ship.house_at_start ? 0.2 : 0.08) * ship.length;
     const double to = ship.x_start + (ship.house_at_start ? 0.92 : 0.8) * ship.length;
-    shapes.push_back(boxShape(Eigen::Vector3d(0.5 * (from + to), centre.y(), deck + 0.5 * ship.deck_load),
-                              Eigen::Vector3d(to - from, 0.9 * ship.beam, ship.deck_load)));
+    shapes.push_back(
+        boxShape(Eigen::Vector3d(0.5 * (from + to), centre.y(), deck + 0.5 * ship.deck_load),
+                 Eigen::Vector3d(to - from, 0.9 * ship.beam, ship.deck_load)));
   }
   return shapes;
 }

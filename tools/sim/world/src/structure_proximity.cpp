@@ -8,7 +8,8 @@ namespace duloc::sim {
 namespace {
 
 bool isStructure(ObjectKind kind) {
-  return kind == ObjectKind::kContainerStack || kind == ObjectKind::kQuayCrane || kind == ObjectKind::kGantryCrane;
+  return kind == ObjectKind::kContainerStack || kind == ObjectKind::kQuayCrane ||
+         kind == ObjectKind::kGantryCrane;
 }
 
 }  // namespace
@@ -20,13 +21,16 @@ StructureProximity::StructureProximity(const World& world, double range_m) : ran
       Footprint f;
       f.centre = shape.centre.head<2>();
       f.round = shape.type == ShapeType::kCylinder;
-      f.half_size = f.round ? Eigen::Vector2d(0.5 * shape.size.x(), 0.0) : Eigen::Vector2d(0.5 * shape.size.head<2>());
+      f.half_size = f.round ? Eigen::Vector2d(0.5 * shape.size.x(), 0.0)
+                            : Eigen::Vector2d(0.5 * shape.size.head<2>());
       f.yaw = shape.yaw;
       const double reach = f.half_size.norm() + range_m_;
       const Eigen::Array2d lo = (f.centre.array() - reach) / range_m_;
       const Eigen::Array2d hi = (f.centre.array() + reach) / range_m_;
-      for (auto ix = static_cast<long long>(std::floor(lo.x())); ix <= static_cast<long long>(std::floor(hi.x())); ++ix) {
-        for (auto iy = static_cast<long long>(std::floor(lo.y())); iy <= static_cast<long long>(std::floor(hi.y())); ++iy) {
+      for (auto ix = static_cast<long long>(std::floor(lo.x()));
+           ix <= static_cast<long long>(std::floor(hi.x())); ++ix) {
+        for (auto iy = static_cast<long long>(std::floor(lo.y()));
+             iy <= static_cast<long long>(std::floor(hi.y())); ++iy) {
           cells_[cellKey(ix, iy)].push_back(footprints_.size());
         }
       }

@@ -10,9 +10,9 @@
 namespace duloc::sim::vlp16 {
 namespace {
 
-
 void checkLaser(int laser_id) {
-  if (laser_id < 0 || laser_id >= kLasers) throw std::out_of_range("vlp16: laser id " + std::to_string(laser_id) + " outside 0..15");
+  if (laser_id < 0 || laser_id >= kLasers)
+    throw std::out_of_range("vlp16: laser id " + std::to_string(laser_id) + " outside 0..15");
 }
 
 }  // namespace
@@ -41,15 +41,18 @@ double azimuthAt(double t_s, double rate_hz) { return 2.0 * M_PI * rate_hz * t_s
 Eigen::Vector3d directionInHead(double elevation_rad, double azimuth_rad) {
   const double c = std::cos(elevation_rad);
   // Clockwise azimuth: positive angles turn from x towards -y.
-  return Eigen::Vector3d(c * std::cos(azimuth_rad), -c * std::sin(azimuth_rad), std::sin(elevation_rad));
+  return Eigen::Vector3d(c * std::cos(azimuth_rad), -c * std::sin(azimuth_rad),
+                         std::sin(elevation_rad));
 }
 
 Eigen::Isometry3d T_lidar_head(const VehicleRig& rig, int head) {
-  if (head < 0 || head > 1) throw std::out_of_range("vlp16: head " + std::to_string(head) + " is not 0 or 1");
+  if (head < 0 || head > 1)
+    throw std::out_of_range("vlp16: head " + std::to_string(head) + " is not 0 or 1");
   return rig.heads[static_cast<std::size_t>(head)].T_lidar_head;
 }
 
-Eigen::Vector3d beamDirectionInLidar(const VehicleRig& rig, int head, int laser_id, int firing, double rate_hz) {
+Eigen::Vector3d beamDirectionInLidar(const VehicleRig& rig, int head, int laser_id, int firing,
+                                     double rate_hz) {
   const double azimuth = azimuthAt(fireTime(laser_id, firing), rate_hz);
   return T_lidar_head(rig, head).linear() * directionInHead(elevation(laser_id), azimuth);
 }

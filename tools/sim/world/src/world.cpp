@@ -13,7 +13,9 @@ double CraneTrack::yaw() const {
   return std::atan2(d.y(), d.x());
 }
 
-Eigen::Vector2d CraneTrack::pointAt(double s) const { return start + (end - start).normalized() * s; }
+Eigen::Vector2d CraneTrack::pointAt(double s) const {
+  return start + (end - start).normalized() * s;
+}
 
 World::World(WorldPreset preset_in, std::uint64_t seed_in, const WorldLayout& layout_in,
              const Eigen::AlignedBox2d& bounds_in, const TerrainParams& terrain_params_in,
@@ -29,8 +31,9 @@ World::World(WorldPreset preset_in, std::uint64_t seed_in, const WorldLayout& la
 }
 
 const WorldObject* World::find(std::uint32_t id) const {
-  const auto it = std::lower_bound(objects.begin(), objects.end(), id,
-                                   [](const WorldObject& object, std::uint32_t key) { return object.id < key; });
+  const auto it = std::lower_bound(
+      objects.begin(), objects.end(), id,
+      [](const WorldObject& object, std::uint32_t key) { return object.id < key; });
   return it != objects.end() && it->id == id ? &*it : nullptr;
 }
 
@@ -50,8 +53,10 @@ std::uint32_t World::addObject(ObjectKind kind, std::vector<Shape> shapes) {
 
 void World::removeObject(std::uint32_t id) {
   const WorldObject* object = find(id);
-  if (object == nullptr) throw std::invalid_argument("World::removeObject: no object with id " + std::to_string(id));
-  if (object->kind == ObjectKind::kGround) throw std::invalid_argument("World::removeObject: the ground stays");
+  if (object == nullptr)
+    throw std::invalid_argument("World::removeObject: no object with id " + std::to_string(id));
+  if (object->kind == ObjectKind::kGround)
+    throw std::invalid_argument("World::removeObject: the ground stays");
   objects.erase(objects.begin() + (object - objects.data()));
 }
 

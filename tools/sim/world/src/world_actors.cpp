@@ -60,7 +60,8 @@ void validate(const ActorParams& p) {
     throw std::invalid_argument("ActorParams: travel_time_s and hoist_time_s must be positive");
   }
   if (!(p.travel_window >= 0.0) || !(p.hoist_high > p.hoist_low) || p.hoist_low < 0.0) {
-    throw std::invalid_argument("ActorParams: needs travel_window >= 0 and 0 <= hoist_low < hoist_high");
+    throw std::invalid_argument(
+        "ActorParams: needs travel_window >= 0 and 0 <= hoist_low < hoist_high");
   }
 }
 
@@ -73,8 +74,10 @@ WorldActors makeWorldActors(const World& world, const ActorParams& params, std::
     if (world.cranes[i].kind == ObjectKind::kGantryCrane) gantries.push_back(i);
   }
   detail::Random random(detail::mixSeeds(seed, 0xAC7025ULL));
-  for (std::size_t i = gantries.size(); i > 1; --i) std::swap(gantries[i - 1], gantries[random.index(i)]);
-  const auto working = static_cast<std::size_t>(std::llround(params.moving_crane_share * static_cast<double>(gantries.size())));
+  for (std::size_t i = gantries.size(); i > 1; --i)
+    std::swap(gantries[i - 1], gantries[random.index(i)]);
+  const auto working = static_cast<std::size_t>(
+      std::llround(params.moving_crane_share * static_cast<double>(gantries.size())));
   gantries.resize(working);
   std::sort(gantries.begin(), gantries.end());
 
@@ -83,15 +86,19 @@ WorldActors makeWorldActors(const World& world, const ActorParams& params, std::
   const GantryCraneSpec spec = detail::gantryCraneSpec(world.layout);
   for (const std::size_t index : gantries) {
     const CraneTrack& track = world.cranes[index];
-    const CraneSchedule schedule{track, world.terrain, params, detail::mixSeeds(seed, track.object_id), track.position};
-    result.actors.push_back({track.object_id, ObjectKind::kGantryCrane, gantryCraneShapes(spec),
-                             [schedule](double t_s) { return schedule.cranePose(schedule.state(t_s).first); }});
-    const ContainerType type = random.chance(world.layout.share_40ft) ? ContainerType::k40ft : ContainerType::k20ft;
+    const CraneSchedule schedule{track, world.terrain, params,
+                                 detail::mixSeeds(seed, track.object_id), track.position};
+    result.actors.push_back(
+        {track.object_id, ObjectKind::kGantryCrane, gantryCraneShapes(spec),
+         [schedule](double t_s) { return schedule.cranePose(schedule.state(t_s).first); }});
+    const ContainerType type =
+        random.chance(world.layout.share_40ft) ? ContainerType::k40ft : ContainerType::k20ft;
     const double trolley_y = spec.trolley_y;
     result.actors.push_back({result.next_free_id++, ObjectKind::kContainer, containerShapes(type),
                              [schedule, trolley_y](double t_s) {
                                const auto [s, height] = schedule.state(t_s);
-                               return schedule.cranePose(s) * Eigen::Translation3d(0.0, trolley_y, height);
+                               return schedule.cranePose(s) *
+                                      Eigen::Translation3d(0.0, trolley_y, height);
                              }});
     result.replaced_static_ids.push_back(track.object_id);
   }
@@ -103,14 +110,17 @@ std::vector<AnimatedInstance> addActorsToScene(PortScene& scene, const WorldActo
   animated.reserve(actors.actors.size());
   for (const WorldActor& actor : actors.actors) {
     const PrototypeId prototype = scene.registerPrototype(actor.shapes_in_object, actor.kind);
-    const InstanceId instance = scene.createInstance(prototype, actor.object_id, actor.T_map_object_at(0.0));
+    const InstanceId instance =
+        scene.createInstance(prototype, actor.object_id, actor.T_map_object_at(0.0));
     animated.push_back({instance, actor.T_map_object_at});
   }
   return animated;
 }
 
-void updateAnimatedInstances(PortScene& scene, const std::vector<AnimatedInstance>& animated, double t_s) {
-  for (const AnimatedInstance& item : animated) scene.setPose(item.instance, item.T_map_object_at(t_s));
+void updateAnimatedInstances(PortScene& scene, const std::vector<AnimatedInstance>& animated,
+                             double t_s) {
+  for (const AnimatedInstance& item : animated)
+    scene.setPose(item.instance, item.T_map_object_at(t_s));
 }
 
 }  // namespace duloc::sim

@@ -14,8 +14,8 @@ namespace duloc::sim::detail {
 struct YardGrid {
   std::vector<double> cross_lane_x;
   std::vector<double> lane_y;
-  std::vector<double> yard_lane_y;   ///< behind-quay lane, aisles, land lane (lamp posts line them)
-  double yard_start_y = 0.0;         ///< first block row's footprint edge
+  std::vector<double> yard_lane_y;  ///< behind-quay lane, aisles, land lane (lamp posts line them)
+  double yard_start_y = 0.0;        ///< first block row's footprint edge
   double land_lane_y = 0.0;
 };
 
@@ -23,8 +23,9 @@ struct YardGrid {
 YardGrid makeYardGrid(const WorldLayout& layout);
 LaneGraph makeLanes(const YardGrid& grid);
 
-void addQuay(World& world, Random& random);                          // rails, bollards, quay cranes
-void addYard(World& world, const YardGrid& grid, Random& random);    // blocks, stacks, curbs, gantry cranes
+void addQuay(World& world, Random& random);  // rails, bollards, quay cranes
+void addYard(World& world, const YardGrid& grid,
+             Random& random);  // blocks, stacks, curbs, gantry cranes
 void addLampPosts(World& world, const YardGrid& grid);
 void addLandSide(World& world, const YardGrid& grid, Random& random);  // buildings and fences
 
@@ -41,7 +42,8 @@ std::vector<Shape> shipShapes(const World& world, const Ship& ship);
 /// Boxes of `length` along a straight line from `a` to `b`, each standing on the ground under
 /// its own centre (long structures follow the terrain): `width` across, `height` above the
 /// ground and `depth` below it [m].
-std::vector<Shape> segmentedLine(const Terrain& terrain, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                 double segment_length, double width, double height, double depth);
+std::vector<Shape> segmentedLine(const Terrain& terrain, const Eigen::Vector2d& a,
+                                 const Eigen::Vector2d& b, double segment_length, double width,
+                                 double height, double depth);
 
 }  // namespace duloc::sim::detail

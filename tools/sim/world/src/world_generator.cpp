@@ -5,7 +5,9 @@
 
 namespace duloc::sim {
 
-World generateWorld(WorldPreset preset, std::uint64_t seed) { return generateWorld(presetLayout(preset), preset, seed); }
+World generateWorld(WorldPreset preset, std::uint64_t seed) {
+  return generateWorld(presetLayout(preset), preset, seed);
+}
 
 World generateWorld(WorldPreset preset, std::uint64_t seed, const PortFeatures& features) {
   World world = generateWorld(presetLayout(preset), preset, seed);
@@ -23,7 +25,8 @@ World generateWorld(WorldPreset preset, std::uint64_t seed, const PortFeatures& 
 
 World generateWorld(const WorldLayout& layout, WorldPreset preset, std::uint64_t seed) {
   const detail::YardGrid grid = detail::makeYardGrid(layout);
-  const Eigen::AlignedBox2d bounds(Eigen::Vector2d::Zero(), Eigen::Vector2d(layout.size_x, layout.size_y));
+  const Eigen::AlignedBox2d bounds(Eigen::Vector2d::Zero(),
+                                   Eigen::Vector2d(layout.size_x, layout.size_y));
   World world(preset, seed, layout, bounds, TerrainParams{}, detail::mixSeeds(seed, 0x7E44A1));
   world.lanes = detail::makeLanes(grid);
   // One stream per part: changing how one part draws leaves the others as they were.

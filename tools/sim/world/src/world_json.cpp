@@ -1,10 +1,9 @@
 // world.json writer (nlohmann::ordered_json, so keys keep a fixed, readable order).
 #include "duloc/sim/world/world_json.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace duloc::sim {
@@ -16,7 +15,9 @@ using Json = nlohmann::ordered_json;
 double rounded(double value) { return std::round(value * 1e4) / 1e4; }
 
 Json vec(const Eigen::Vector2d& v) { return Json::array({rounded(v.x()), rounded(v.y())}); }
-Json vec(const Eigen::Vector3d& v) { return Json::array({rounded(v.x()), rounded(v.y()), rounded(v.z())}); }
+Json vec(const Eigen::Vector3d& v) {
+  return Json::array({rounded(v.x()), rounded(v.y()), rounded(v.z())});
+}
 
 Json shapeJson(const Shape& shape) {
   Json j;
@@ -54,21 +55,24 @@ Json lanesJson(const LaneGraph& lanes) {
   for (const Eigen::Vector2d& node : lanes.nodes) nodes.push_back(vec(node));
   Json edges = Json::array();
   for (const auto& [a, b] : lanes.edges) edges.push_back(Json::array({a, b}));
-  return Json{{"lane_width_m", lanes.lane_width}, {"nodes_m", std::move(nodes)}, {"edges", std::move(edges)}};
+  return Json{{"lane_width_m", lanes.lane_width},
+              {"nodes_m", std::move(nodes)},
+              {"edges", std::move(edges)}};
 }
 
 Json slotsJson(const World& world) {
   Json slots = Json::array();
   for (const ContainerSlot& slot : world.slots) {
-    slots.push_back(Json{{"index", slot.index},
-                         {"block", slot.block},
-                         {"row", slot.row},
-                         {"bay", slot.bay},
-                         {"centre_m", vec(slot.centre)},
-                         {"yaw_rad", rounded(slot.yaw)},
-                         {"object_id", slot.object_id},
-                         {"container", slot.object_id != 0 ? Json(containerTypeName(slot.container)) : Json()},
-                         {"tiers", slot.tiers}});
+    slots.push_back(
+        Json{{"index", slot.index},
+             {"block", slot.block},
+             {"row", slot.row},
+             {"bay", slot.bay},
+             {"centre_m", vec(slot.centre)},
+             {"yaw_rad", rounded(slot.yaw)},
+             {"object_id", slot.object_id},
+             {"container", slot.object_id != 0 ? Json(containerTypeName(slot.container)) : Json()},
+             {"tiers", slot.tiers}});
   }
   return slots;
 }
@@ -105,7 +109,9 @@ Json railsJson(const World& world) {
   return rails;
 }
 
-Json box(const Eigen::AlignedBox2d& b) { return Json{{"min_m", vec(b.min())}, {"max_m", vec(b.max())}}; }
+Json box(const Eigen::AlignedBox2d& b) {
+  return Json{{"min_m", vec(b.min())}, {"max_m", vec(b.max())}};
+}
 
 /// Berths with their ships (null when empty) and the open areas: the port features.
 void portFeaturesJson(const World& world, Json& root) {
@@ -115,17 +121,23 @@ void portFeaturesJson(const World& world, Json& root) {
     Json ship;
     if (berth.ship.object_id != 0) {
       const Ship& s = berth.ship;
-      ship = Json{{"object_id", s.object_id},     {"length_m", rounded(s.length)},
-                  {"beam_m", rounded(s.beam)},     {"hull_top_m", rounded(s.hull_top)},
-                  {"deck_load_m", rounded(s.deck_load)}, {"house_height_m", rounded(s.house_height)},
+      ship = Json{{"object_id", s.object_id},
+                  {"length_m", rounded(s.length)},
+                  {"beam_m", rounded(s.beam)},
+                  {"hull_top_m", rounded(s.hull_top)},
+                  {"deck_load_m", rounded(s.deck_load)},
+                  {"house_height_m", rounded(s.house_height)},
                   {"footprint", box(s.footprint)}};
     }
-    berths.push_back(Json{{"index", i}, {"x_start_m", rounded(berth.x_start)}, {"x_end_m", rounded(berth.x_end)},
+    berths.push_back(Json{{"index", i},
+                          {"x_start_m", rounded(berth.x_start)},
+                          {"x_end_m", rounded(berth.x_end)},
                           {"ship", std::move(ship)}});
   }
   root["berths"] = std::move(berths);
   Json open = Json::array();
-  for (const OpenArea& area : world.open_areas) open.push_back(Json{{"block", area.block}, {"footprint", box(area.footprint)}});
+  for (const OpenArea& area : world.open_areas)
+    open.push_back(Json{{"block", area.block}, {"footprint", box(area.footprint)}});
   root["open_areas"] = std::move(open);
 }
 

@@ -22,7 +22,8 @@ WorldPreset parsePreset(std::string_view name) {
   if (name == "port") return WorldPreset::kPort;
   if (name == "yard") return WorldPreset::kYard;
   if (name == "custom") return WorldPreset::kCustom;
-  throw std::invalid_argument("unknown world preset '" + std::string(name) + "' (expected port or yard)");
+  throw std::invalid_argument("unknown world preset '" + std::string(name) +
+                              "' (expected port or yard)");
 }
 
 WorldLayout presetLayout(WorldPreset preset) {

@@ -9,9 +9,9 @@ namespace duloc::sim {
 namespace {
 
 constexpr std::array<std::string_view, kObjectKindCount> kKindNames = {
-    "ground", "container_stack", "quay_crane", "gantry_crane", "crane_rail", "lamp_post", "building",
-    "fence",  "curb",            "bollard",    "igv",          "truck",      "container",
-    "ship"};
+    "ground",    "container_stack", "quay_crane", "gantry_crane", "crane_rail",
+    "lamp_post", "building",        "fence",      "curb",         "bollard",
+    "igv",       "truck",           "container",  "ship"};
 
 }  // namespace
 
@@ -66,8 +66,8 @@ Shape cylinderShape(const Eigen::Vector3d& centre, double diameter, double heigh
   return Shape{ShapeType::kCylinder, centre, Eigen::Vector3d(diameter, diameter, height), 0.0};
 }
 
-std::vector<Shape> placeShapes(const std::vector<Shape>& shapes_in_object, const Eigen::Vector3d& position,
-                               double yaw) {
+std::vector<Shape> placeShapes(const std::vector<Shape>& shapes_in_object,
+                               const Eigen::Vector3d& position, double yaw) {
   const Eigen::Rotation2Dd rotation(yaw);
   std::vector<Shape> placed;
   placed.reserve(shapes_in_object.size());
@@ -82,9 +82,12 @@ std::vector<Shape> placeShapes(const std::vector<Shape>& shapes_in_object, const
 }
 
 Eigen::Vector3d containerSize(ContainerType type) {
-  return type == ContainerType::k20ft ? Eigen::Vector3d(6.06, 2.44, 2.59) : Eigen::Vector3d(12.19, 2.44, 2.59);
+  return type == ContainerType::k20ft ? Eigen::Vector3d(6.06, 2.44, 2.59)
+                                      : Eigen::Vector3d(12.19, 2.44, 2.59);
 }
 
-std::string_view containerTypeName(ContainerType type) { return type == ContainerType::k20ft ? "20ft" : "40ft"; }
+std::string_view containerTypeName(ContainerType type) {
+  return type == ContainerType::k20ft ? "20ft" : "40ft";
+}
 
 }  // namespace duloc::sim

@@ -18,25 +18,28 @@ GantryCraneSpec gantryCraneSpec(const WorldLayout& layout) {
   GantryCraneSpec spec;
   spec.span = layout.block_width - 2.0;
   // The truck lane lies between the last container row and the legs on the +y side.
-  const double rows_end = -0.5 * layout.block_width + layout.row_offset + layout.container_rows * layout.slot_width;
+  const double rows_end =
+      -0.5 * layout.block_width + layout.row_offset + layout.container_rows * layout.slot_width;
   spec.trolley_y = 0.5 * (rows_end + 0.5 * spec.span - 0.5 * spec.leg_size);
   return spec;
 }
 
-double groundUnder(const Terrain& terrain, const Eigen::Vector2d& centre, const Eigen::Vector2d& size, double yaw) {
+double groundUnder(const Terrain& terrain, const Eigen::Vector2d& centre,
+                   const Eigen::Vector2d& size, double yaw) {
   const Eigen::Rotation2Dd rotation(yaw);
   double lowest = terrain.height(centre.x(), centre.y());
   for (const double sx : {-0.5, 0.5}) {
     for (const double sy : {-0.5, 0.5}) {
-      const Eigen::Vector2d corner = centre + rotation * Eigen::Vector2d(sx * size.x(), sy * size.y());
+      const Eigen::Vector2d corner =
+          centre + rotation * Eigen::Vector2d(sx * size.x(), sy * size.y());
       lowest = std::min(lowest, terrain.height(corner.x(), corner.y()));
     }
   }
   return lowest;
 }
 
-std::vector<Shape> stackShapes(const Terrain& terrain, const ContainerSlot& slot, ContainerType type, int tiers,
-                               std::uint64_t seed) {
+std::vector<Shape> stackShapes(const Terrain& terrain, const ContainerSlot& slot,
+                               ContainerType type, int tiers, std::uint64_t seed) {
   Random random(seed);
   const Eigen::Vector3d size = containerSize(type);
   double bottom = groundUnder(terrain, slot.centre, size.head<2>(), slot.yaw);
@@ -58,8 +61,9 @@ Eigen::Vector3d craneGroundPoint(const Terrain& terrain, const CraneTrack& track
 }
 
 std::vector<Shape> craneShapes(const World& world, const CraneTrack& track) {
-  const std::vector<Shape> local = track.kind == ObjectKind::kQuayCrane ? quayCraneShapes(quayCraneSpec(world.layout))
-                                                                        : gantryCraneShapes(gantryCraneSpec(world.layout));
+  const std::vector<Shape> local = track.kind == ObjectKind::kQuayCrane
+                                       ? quayCraneShapes(quayCraneSpec(world.layout))
+                                       : gantryCraneShapes(gantryCraneSpec(world.layout));
   return placeShapes(local, craneGroundPoint(world.terrain, track, track.position), track.yaw());
 }
 
@@ -72,11 +76,14 @@ std::vector<double> crossLaneXs(const World& world) {
     if (std::abs(p.x() - q.x()) < 1e-6) xs.push_back(p.x());
   }
   std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }), xs.end());
+  xs.erase(
+      std::unique(xs.begin(), xs.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+      xs.end());
   return xs;
 }
 
-bool quayCranePositionValid(const World& world, const CraneTrack& track, double s, const std::vector<double>& others) {
+bool quayCranePositionValid(const World& world, const CraneTrack& track, double s,
+                            const std::vector<double>& others) {
   const WorldLayout& layout = world.layout;
   const double half_extent = 0.5 * quayCraneSpec(layout).leg_spacing + 3.0;  // legs and bogies
   if (s < half_extent || s > track.length() - half_extent) return false;
@@ -84,8 +91,9 @@ bool quayCranePositionValid(const World& world, const CraneTrack& track, double 
   for (const double lane_x : crossLaneXs(world)) {
     if (std::abs(x - lane_x) < layout.quay_crane_lane_clearance) return false;
   }
-  return std::all_of(others.begin(), others.end(),
-                     [&](double other) { return std::abs(other - s) >= layout.quay_crane_min_spacing; });
+  return std::all_of(others.begin(), others.end(), [&](double other) {
+    return std::abs(other - s) >= layout.quay_crane_min_spacing;
+  });
 }
 
 }  // namespace duloc::sim::detail

@@ -6,8 +6,9 @@
 // Topics (QoS in fleet_qos.hpp; the table in docs/ARCHITECTURE.md):
 //   duloc/fleet/vehicle_pose    VehiclePose     RELIABLE, VOLATILE, KEEP_LAST 4 (readers may be
 //                                               BEST_EFFORT); 20 Hz per vehicle
-//   duloc/fleet/vehicle_health  VehicleHealth   RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle; 1 Hz
-//   duloc/fleet/alerts          FleetAlert      RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per alert_id
+//   duloc/fleet/vehicle_health  VehicleHealth   RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle;
+//   1 Hz duloc/fleet/alerts          FleetAlert      RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per
+//   alert_id
 //                                               (the monitor writes)
 //   duloc/fleet/status          FleetStatus     RELIABLE, VOLATILE, KEEP_LAST 1 (the monitor, 1 Hz)
 //   rt/duloc/<vehicle>/odom     nav_msgs::msg::dds_::Odometry_  ROS 2 default: RELIABLE, VOLATILE,

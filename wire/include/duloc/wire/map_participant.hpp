@@ -17,8 +17,8 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/wire/dds_qos.hpp"
-#include "duloc/wire/reply_filter.hpp"
 #include "duloc/wire/domain.hpp"
+#include "duloc/wire/reply_filter.hpp"
 
 namespace duloc::wire {
 
@@ -29,7 +29,8 @@ struct MapParticipantConfig {
   BuiltinTransportParams builtin;  ///< used only without a profiles file
 };
 
-/// Throws std::invalid_argument naming the field for a domain outside 0..kMaxDomainId or an empty name.
+/// Throws std::invalid_argument naming the field for a domain outside 0..kMaxDomainId or an empty
+/// name.
 void validate(const MapParticipantConfig& config);
 
 class MapParticipant {

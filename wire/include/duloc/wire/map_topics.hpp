@@ -24,5 +24,4 @@ constexpr const char* kReplyWriter = "duloc_tile_reply_writer";
 constexpr const char* kReplyReader = "duloc_tile_reply_reader";
 }  // namespace profile
 
-
 }  // namespace duloc::wire

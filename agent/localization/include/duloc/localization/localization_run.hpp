@@ -26,21 +26,22 @@ struct RunOptions {
 struct PoseHealth {
   StampNs stamp = 0;  ///< the pose's
   core::HealthState state = core::HealthState::kInitializing;
-  double sigma_h_m = 0.0;  ///< [m] one standard deviation of the horizontal position error (worst direction)
+  double sigma_h_m =
+      0.0;  ///< [m] one standard deviation of the horizontal position error (worst direction)
   double sigma_v_m = 0.0;  ///< [m] ... of the vertical position error
 };
 
 struct RunSummary {
-  std::vector<StampedPose> poses;           ///< T_map_imu at output_rate_hz from the start of tracking
-  std::vector<double> sweep_ms;             ///< processing time per used sweep, wall clock [ms]
-  std::vector<double> sweep_cpu_ms;         ///< the same in CPU time of the thread [ms] (load-independent)
-  double imu_ms_total = 0.0;                ///< wall time in the IMU update and propagation, all samples [ms]
-  std::size_t imu_samples = 0;              ///< IMU samples given to the estimator
-  std::vector<core::SweepReport> reports;   ///< per used sweep (points cleared)
-  std::size_t cv_poses = 0;                 ///< poses predicted by the constant-velocity model
+  std::vector<StampedPose> poses;    ///< T_map_imu at output_rate_hz from the start of tracking
+  std::vector<double> sweep_ms;      ///< processing time per used sweep, wall clock [ms]
+  std::vector<double> sweep_cpu_ms;  ///< the same in CPU time of the thread [ms] (load-independent)
+  double imu_ms_total = 0.0;    ///< wall time in the IMU update and propagation, all samples [ms]
+  std::size_t imu_samples = 0;  ///< IMU samples given to the estimator
+  std::vector<core::SweepReport> reports;  ///< per used sweep (points cleared)
+  std::size_t cv_poses = 0;                ///< poses predicted by the constant-velocity model
   std::size_t non_finite_points = 0;
   std::size_t empty_sweeps = 0;
-  std::vector<PoseHealth> pose_health;      ///< one per pose, in step (with RunOptions::health only)
+  std::vector<PoseHealth> pose_health;  ///< one per pose, in step (with RunOptions::health only)
 };
 
 /// The estimator's cost per 10 Hz sensor period [ms]: its mean CPU per used sweep plus the wall
@@ -58,7 +59,9 @@ class LocalizationRun {
   LocalizationRun& operator=(const LocalizationRun&) = delete;
 
   /// Where the prior map holds points, for the map-change evidence (see core::Estimator).
-  void setMapOccupancy(const core::MapOccupancy* occupancy) { estimator_.setMapOccupancy(occupancy); }
+  void setMapOccupancy(const core::MapOccupancy* occupancy) {
+    estimator_.setMapOccupancy(occupancy);
+  }
 
   /// Consumes the source to its end.
   void run(SensorSource& source);

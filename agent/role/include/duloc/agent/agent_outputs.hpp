@@ -9,6 +9,7 @@ namespace duloc::agent {
 
 /// Writes config.out when set, then hands `end` to `on_end` when set; throws std::runtime_error
 /// naming the file when it cannot be written.
-void writeOutputs(const AgentConfig& config, const RunEnd& end, const RunEndSink& on_end, const Logger& logger);
+void writeOutputs(const AgentConfig& config, const RunEnd& end, const RunEndSink& on_end,
+                  const Logger& logger);
 
 }  // namespace duloc::agent

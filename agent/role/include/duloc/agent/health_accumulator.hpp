@@ -21,7 +21,8 @@
 namespace duloc::agent {
 
 struct HealthAccumulatorParams {
-  double evidence_cell_m = 10.0;  ///< [m] grid of core::SweepReport::change_evidence (EstimatorParams::evidence_cell)
+  double evidence_cell_m =
+      10.0;  ///< [m] grid of core::SweepReport::change_evidence (EstimatorParams::evidence_cell)
 };
 
 /// What one used sweep contributes (besides the core report).

@@ -4,8 +4,8 @@
 
 #include <functional>
 
-#include "duloc/localization/localization_run.hpp"
 #include "duloc/agent/vehicle_reporter.hpp"
+#include "duloc/localization/localization_run.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 
 namespace duloc::agent {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/wire/map_participant.hpp"
 #include "duloc/tile_client/tile_transport.hpp"
+#include "duloc/wire/map_participant.hpp"
 
 namespace duloc::tile_client {
 

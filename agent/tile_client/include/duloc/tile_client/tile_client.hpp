@@ -35,7 +35,8 @@ struct TileClientConfig {
   std::string fallback_dir;       ///< local tile store for tiles the server cannot deliver
   /// [s] without any manifest by then, the fallback directory's manifest is used (if configured).
   double manifest_timeout_s = 5.0;
-  double tick_s = 0.05;  ///< [s] worker period (timeouts are checked at this rate; arrivals wake it at once)
+  double tick_s =
+      0.05;  ///< [s] worker period (timeouts are checked at this rate; arrivals wake it at once)
 };
 
 /// Throws std::invalid_argument naming the field at fault.

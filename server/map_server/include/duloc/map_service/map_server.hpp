@@ -9,13 +9,13 @@
 #include <string>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/wire/map_participant.hpp"
 #include "duloc/map_tiles/tile_source.hpp"
+#include "duloc/wire/map_participant.hpp"
 
 namespace duloc::map_service {
 
 struct MapServerConfig {
-  wire::MapParticipantConfig participant;          ///< domain, participant name, profiles file
+  wire::MapParticipantConfig participant;    ///< domain, participant name, profiles file
   std::string server_id;                     ///< empty: "<participant name>-<pid>-<start ms>"
   double poll_interval_s = 1.0;              ///< [s] how often the store is checked for changes
   std::uint64_t cache_bytes = 256ull << 20;  ///< [bytes] verified tile files kept in memory

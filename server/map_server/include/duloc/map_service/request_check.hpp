@@ -21,7 +21,7 @@ std::string malformedReason(const msg::TileRequest& request);
 struct RequestVerdict {
   msg::TileStatus status = msg::TILE_OK;
   const map_tiles::TileCatalogEntry* entry = nullptr;  ///< the listed tile when status is OK
-  std::string message;                      ///< why, otherwise
+  std::string message;                                 ///< why, otherwise
 };
 
 /// Answers a well-formed request: another map id -> BAD_REQUEST; an unlisted tile, or a version

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "duloc/common/logger.hpp"
-#include "duloc/wire/map_participant.hpp"
 #include "duloc/monitor/fleet_model.hpp"
+#include "duloc/wire/map_participant.hpp"
 
 namespace duloc::monitor {
 

@@ -58,7 +58,8 @@ struct ModelCounters {
   std::uint64_t malformed = 0;
   std::uint64_t duplicate_samples = 0;
   std::uint64_t nonconforming_ids = 0;  ///< accepted ids outside the IGVnn convention
-  std::uint64_t stalls = 0;             ///< ticks after the monitor itself did not run (OfflineParams::stall_gap_s)
+  std::uint64_t stalls =
+      0;  ///< ticks after the monitor itself did not run (OfflineParams::stall_gap_s)
   std::map<std::string, std::uint64_t> malformed_by_reason;
 };
 

@@ -30,16 +30,16 @@ struct MapStaleParams {
   std::uint64_t cell_min_points = 40;       ///< points a sub-cell report needs to count
   std::uint64_t cell_min_unexplained = 20;  ///< unexplained points of a stale sub-cell report
   double share_raise = 0.40;                ///< [0, 1] unexplained share of a stale sub-cell report
-  double min_stale_ratio = 0.20;            ///< [0, 1] of a sub-cell's counted reports in the window
-  int min_vehicles = 2;                     ///< distinct vehicles with stale evidence that raise
-  int one_vehicle_reports = 5;              ///< or stale reports of one vehicle ...
-  double one_vehicle_span_s = 4.0;          ///< [s] ... from first to last at least this long
-  double window_s = 600.0;                  ///< [s] evidence older than this is forgotten
-  std::uint64_t min_points = 200;           ///< tile points a report needs to explain the tile
-  double share_clear = 0.10;                ///< [0, 1] tile share below: the report explains it
-  int clear_reports = 3;                    ///< explaining reports (from min_vehicles) that clear
-  double clear_quiet_s = 300.0;             ///< [s] without stale evidence before it may clear
-  double min_active_s = 10.0;               ///< [s]
+  double min_stale_ratio = 0.20;    ///< [0, 1] of a sub-cell's counted reports in the window
+  int min_vehicles = 2;             ///< distinct vehicles with stale evidence that raise
+  int one_vehicle_reports = 5;      ///< or stale reports of one vehicle ...
+  double one_vehicle_span_s = 4.0;  ///< [s] ... from first to last at least this long
+  double window_s = 600.0;          ///< [s] evidence older than this is forgotten
+  std::uint64_t min_points = 200;   ///< tile points a report needs to explain the tile
+  double share_clear = 0.10;        ///< [0, 1] tile share below: the report explains it
+  int clear_reports = 3;            ///< explaining reports (from min_vehicles) that clear
+  double clear_quiet_s = 300.0;     ///< [s] without stale evidence before it may clear
+  double min_active_s = 10.0;       ///< [s]
 };
 
 void validate(const MapStaleParams& params);
@@ -81,7 +81,8 @@ class TileStaleRule {
   void forget(StampNs now_ns);
   /// Whether the sub-cell's reports in the window raise the tile.
   bool enough(const std::deque<CellReport>& reports) const;
-  /// Counts the report's sub-cells; returns the stale one that raises, if any, and whether any is stale.
+  /// Counts the report's sub-cells; returns the stale one that raises, if any, and whether any is
+  /// stale.
   std::pair<bool, const std::deque<CellReport>*> count(const std::string& vehicle_id,
                                                        const TileEvidence& e, StampNs now_ns);
   RuleOutcome onExplaining(const std::string& vehicle_id, const TileEvidence& e, StampNs now_ns);

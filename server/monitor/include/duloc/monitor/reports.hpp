@@ -57,8 +57,8 @@ struct CellEvidence {
 struct TileEvidence {
   std::string tile_id;
   std::uint64_t points = 0;  ///< points of the vehicle's sweeps in the tile since its last report
-  std::uint64_t unexplained = 0;  ///< of those, not explained by the prior map
-  double cell_m = 0.0;             ///< [m] edge of the sub-cells (0: none)
+  std::uint64_t unexplained = 0;    ///< of those, not explained by the prior map
+  double cell_m = 0.0;              ///< [m] edge of the sub-cells (0: none)
   std::vector<CellEvidence> cells;  ///< the sub-cells with points
 };
 

@@ -1,5 +1,5 @@
-// Between the fleet's wire types (wire/idl/duloc/fleet.idl, the map manifest) and the monitor core's
-// reports and alerts. Enum values cross as they are (the core checks them).
+// Between the fleet's wire types (wire/idl/duloc/fleet.idl, the map manifest) and the monitor
+// core's reports and alerts. Enum values cross as they are (the core checks them).
 #pragma once
 
 #include <duloc/wire/gen/fleet.h>

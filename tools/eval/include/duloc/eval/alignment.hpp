@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <vector>
 
 #include "duloc/eval/association.hpp"

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,10 +16,13 @@
 namespace duloc::mapbuild {
 
 struct CalibrationSampleParams {
-  int points_per_head = 1000;                ///< points kept per head and sweep, evenly by index [points]
-  double min_range_m = 2.0;                  ///< closer points (the vehicle's own body, self-returns) are left out [m]
-  double max_range_m = 60.0;                 ///< farther ones too: range noise, and few voxels hold a plane there [m]
-  StampNs max_pose_gap_ns = 100'000'000;     ///< longest gap between reference poses to interpolate over [ns]
+  int points_per_head = 1000;  ///< points kept per head and sweep, evenly by index [points]
+  double min_range_m =
+      2.0;  ///< closer points (the vehicle's own body, self-returns) are left out [m]
+  double max_range_m =
+      60.0;  ///< farther ones too: range noise, and few voxels hold a plane there [m]
+  StampNs max_pose_gap_ns =
+      100'000'000;  ///< longest gap between reference poses to interpolate over [ns]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;
@@ -29,10 +31,12 @@ struct CalibrationSampleParams {
 /// One point of one head: p_map = T_map_nominal * (correction * p_head), relative to the
 /// samples' origin (floats keep 0.1 mm within a few kilometres of it).
 struct HeadSample {
-  Eigen::Vector3f p_head = Eigen::Vector3f::Zero();                 ///< in the head's frame [m]
-  Eigen::Quaternionf q_map_nominal = Eigen::Quaternionf::Identity();  ///< the nominal mount's attitude in `map`
-  Eigen::Vector3f t_map_nominal = Eigen::Vector3f::Zero();          ///< its position, relative to origin() [m]
-  std::uint32_t sweep = 0;                                          ///< index of the sampled sweep
+  Eigen::Vector3f p_head = Eigen::Vector3f::Zero();  ///< in the head's frame [m]
+  Eigen::Quaternionf q_map_nominal =
+      Eigen::Quaternionf::Identity();  ///< the nominal mount's attitude in `map`
+  Eigen::Vector3f t_map_nominal =
+      Eigen::Vector3f::Zero();  ///< its position, relative to origin() [m]
+  std::uint32_t sweep = 0;      ///< index of the sampled sweep
 };
 
 class CalibrationSamples {

@@ -11,11 +11,13 @@
 namespace duloc::mapbuild {
 
 struct DynamicFilterParams {
-  int min_free_sweeps = 2;         ///< free space from fewer sweeps than this never removes a point [sweeps]
+  int min_free_sweeps =
+      2;  ///< free space from fewer sweeps than this never removes a point [sweeps]
   double free_to_hit_ratio = 1.0;  ///< dynamic when free sweeps >= ratio x hit sweeps [-]
-  int min_free_outside = 8;        ///< ... or when free before the first / after the last hit in this many sweeps [sweeps]
+  int min_free_outside =
+      8;  ///< ... or when free before the first / after the last hit in this many sweeps [sweeps]
   double outside_to_hit_ratio = 0.25;  ///< ... and at least this many of them per hit sweep [-]
-  double ground_band_m = 0.2;      ///< points up to this height above the ground are kept [m]
+  double ground_band_m = 0.2;          ///< points up to this height above the ground are kept [m]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;

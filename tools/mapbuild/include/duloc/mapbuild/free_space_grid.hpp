@@ -14,7 +14,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -26,10 +25,13 @@ namespace duloc::mapbuild {
 
 struct FreeSpaceParams {
   double voxel_size_m = 0.5;  ///< edge of the evidence voxels [m]
-  double end_margin_m = 1.0;  ///< a ray frees nothing within this distance before its end (range noise, grazing) [m]
-  int ray_stride = 1;         ///< carve with every n-th ray of a sweep [rays]
-  double noise_sigma_m = 0.05;  ///< added to the hits' spread in every direction: range and pose noise [m]
-  double pass_sigmas = 2.5;     ///< a ray frees a voxel if it passes within this Mahalanobis distance of its hits [-]
+  double end_margin_m =
+      1.0;  ///< a ray frees nothing within this distance before its end (range noise, grazing) [m]
+  int ray_stride = 1;  ///< carve with every n-th ray of a sweep [rays]
+  double noise_sigma_m =
+      0.05;  ///< added to the hits' spread in every direction: range and pose noise [m]
+  double pass_sigmas =
+      2.5;  ///< a ray frees a voxel if it passes within this Mahalanobis distance of its hits [-]
   /// The squared Mahalanobis distance is scaled by (noise^2 + (t * this)^2) / noise^2 at a
   /// distance t along the ray: far rays must pass closer [rad] (0.086 deg).
   double angular_sigma_rad = 0.0015;
@@ -51,9 +53,9 @@ struct FreeSpaceStats {
   std::size_t blocks = 0;           ///< allocated blocks of 8^3 voxels
   std::size_t occupied_voxels = 0;  ///< voxels with at least one hit
   std::size_t rays_carved = 0;
-  std::size_t voxel_steps = 0;      ///< voxels visited in allocated blocks
-  std::size_t block_skips = 0;      ///< blocks without hits crossed in one step
-  std::size_t free_marks = 0;       ///< (voxel, sweep) free observations recorded
+  std::size_t voxel_steps = 0;  ///< voxels visited in allocated blocks
+  std::size_t block_skips = 0;  ///< blocks without hits crossed in one step
+  std::size_t free_marks = 0;   ///< (voxel, sweep) free observations recorded
 };
 
 /// Voxels live in blocks of 8 x 8 x 8 allocated by hits only, and only hit voxels carry
@@ -69,8 +71,8 @@ class FreeSpaceGrid {
   /// Carves the rays origin -> point of one sweep: every crossed voxel that this sweep did not
   /// hit, and whose hits the ray passes through, counts one free sweep. The first call closes
   /// addHits. Each sweep once, with the index it had in addHits.
-  void carve(const std::vector<Eigen::Vector3f>& origin_map, const std::vector<Eigen::Vector3f>& p_map,
-             int sweep_index);
+  void carve(const std::vector<Eigen::Vector3f>& origin_map,
+             const std::vector<Eigen::Vector3f>& p_map, int sweep_index);
 
   VoxelEvidence evidence(const Eigen::Vector3f& p_map) const;
   const FreeSpaceStats& stats() const { return stats_; }
@@ -82,7 +84,7 @@ class FreeSpaceGrid {
     std::uint32_t points = 0;
     std::int32_t first_hit = -1;
     std::int32_t final_hit = -1;
-    std::int32_t marked_hit = -1;   ///< carve(): the sweep being carved hits this voxel
+    std::int32_t marked_hit = -1;  ///< carve(): the sweep being carved hits this voxel
     std::int32_t last_free = -1;
     std::uint16_t free_before = 0;
     std::uint16_t free_after = 0;
@@ -105,12 +107,15 @@ class FreeSpaceGrid {
   void close();
   void closeCell(Cell& cell, const core::VoxelKey& voxel) const;
   void markHits(const std::vector<Eigen::Vector3f>& p_map, int sweep_index);
-  bool passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop) const;
+  bool passesThrough(const Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+                     float stop) const;
   void carveRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int sweep_index);
   /// Amanatides & Woo voxel walk from `origin` along unit `dir` up to `stop` [m]; blocks
   /// without hits are crossed in one step.
-  void traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index);
-  void freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop, int sweep_index);
+  void traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop,
+                int sweep_index);
+  void freeCell(Cell& cell, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float stop,
+                int sweep_index);
 
   FreeSpaceParams params_;
   std::unordered_map<core::VoxelKey, std::uint32_t, core::VoxelKeyHash> block_index_;

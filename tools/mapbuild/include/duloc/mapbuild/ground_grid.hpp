@@ -8,7 +8,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -18,10 +17,12 @@
 namespace duloc::mapbuild {
 
 struct GroundParams {
-  double cell_size_m = 1.0;        ///< edge of the square cells [m]
-  double near_range_m = 25.0;      ///< where a cell has points seen from closer than this, only they count [m]
-  double candidate_band_m = 0.15;  ///< points up to this far above a cell's lowest point make its ground [m]
-  int erosion_cells = 1;           ///< the ground is the lowest cell ground within this many cells [cells]
+  double cell_size_m = 1.0;  ///< edge of the square cells [m]
+  double near_range_m =
+      25.0;  ///< where a cell has points seen from closer than this, only they count [m]
+  double candidate_band_m =
+      0.15;               ///< points up to this far above a cell's lowest point make its ground [m]
+  int erosion_cells = 1;  ///< the ground is the lowest cell ground within this many cells [cells]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;
@@ -32,9 +33,11 @@ class GroundGrid {
   explicit GroundGrid(const GroundParams& params = {});
 
   /// Pass 1: lowest points. `origin_map` holds each point's sensor position (for its range).
-  void addLowest(const std::vector<Eigen::Vector3f>& p_map, const std::vector<Eigen::Vector3f>& origin_map);
+  void addLowest(const std::vector<Eigen::Vector3f>& p_map,
+                 const std::vector<Eigen::Vector3f>& origin_map);
   /// Pass 2 (after every addLowest): the points just above the lowest, averaged per cell.
-  void addCandidates(const std::vector<Eigen::Vector3f>& p_map, const std::vector<Eigen::Vector3f>& origin_map);
+  void addCandidates(const std::vector<Eigen::Vector3f>& p_map,
+                     const std::vector<Eigen::Vector3f>& origin_map);
   /// Applies the erosion; call once after the last addCandidates (later calls are ignored).
   void finalize();
   bool finalized() const { return finalized_; }
@@ -55,7 +58,8 @@ class GroundGrid {
   /// The key of the cell holding (x, y): core::cellIndex() per axis.
   std::uint64_t cellOf(float x, float y) const;
   float cellGround(const Cell& cell) const;
-  void requireSizes(const std::vector<Eigen::Vector3f>& p_map, const std::vector<Eigen::Vector3f>& origin_map) const;
+  void requireSizes(const std::vector<Eigen::Vector3f>& p_map,
+                    const std::vector<Eigen::Vector3f>& origin_map) const;
 
   GroundParams params_;
   float near_range_sq_ = 625.0F;

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <vector>
 
@@ -35,7 +34,7 @@ struct HeadCalibrationParams {
   double initial_cauchy_m = 0.2;
   /// Iterations of each jackknife solve; it starts from the full survey's solution [-].
   int jackknife_iterations = 4;
-  double converged_rotation_rad = 5e-5;  ///< stop once no rotation moves more (0.003 deg) [rad]
+  double converged_rotation_rad = 5e-5;   ///< stop once no rotation moves more (0.003 deg) [rad]
   double converged_translation_m = 3e-4;  ///< and no translation [m]
   /// The sigmas: the spread of the estimates that leave out one of this many contiguous blocks of
   /// the survey (delete-one jackknife), which sees the INS's slow errors that the formal
@@ -50,12 +49,13 @@ struct HeadMountEstimate {
   MountCorrection correction;
   Eigen::Vector3d rotation_sigma_rad = Eigen::Vector3d::Zero();   ///< [rad]
   Eigen::Vector3d translation_sigma_m = Eigen::Vector3d::Zero();  ///< [m]
-  Eigen::Vector3d formal_rotation_sigma_rad = Eigen::Vector3d::Zero();   ///< from the information matrix [rad]
+  Eigen::Vector3d formal_rotation_sigma_rad =
+      Eigen::Vector3d::Zero();  ///< from the information matrix [rad]
   Eigen::Vector3d formal_translation_sigma_m = Eigen::Vector3d::Zero();  ///< [m]
 };
 
 struct CalibrationIteration {
-  double rms_residual_m = 0.0;   ///< before the step
+  double rms_residual_m = 0.0;  ///< before the step
   std::size_t planes = 0;
   std::size_t points = 0;
   double max_step_rotation_rad = 0.0;
@@ -68,8 +68,8 @@ struct HeadCalibrationResult {
   std::vector<CalibrationIteration> history;
   int iterations = 0;
   bool converged = false;
-  std::size_t estimated_dofs = 0;     ///< 6 or 3 per head
-  std::size_t observed_dofs = 0;      ///< of those, observed (the rest stays nominal)
+  std::size_t estimated_dofs = 0;  ///< 6 or 3 per head
+  std::size_t observed_dofs = 0;   ///< of those, observed (the rest stays nominal)
   /// The unobserved directions (columns, over the estimated dofs in the order head 0 rotation,
   /// [translation], head 1 ...), unit length.
   Eigen::MatrixXd unobserved;
@@ -89,8 +89,8 @@ class HeadCalibrator {
     Eigen::MatrixXd covariance;  ///< over the estimated dofs
     HeadCalibrationResult summary;
   };
-  Solution solve(const CalibrationSamples& samples, std::vector<MountCorrection> start, SweepRange left_out,
-                 int max_iterations) const;
+  Solution solve(const CalibrationSamples& samples, std::vector<MountCorrection> start,
+                 SweepRange left_out, int max_iterations) const;
 
   HeadCalibrationParams params_;
 };

@@ -21,7 +21,8 @@ struct MapBuilderParams {
   GroundParams ground;
   FreeSpaceParams free_space;
   DynamicFilterParams dynamic;
-  int interval = 2;  ///< interval sampling: keep every k-th point of a sweep, after the dynamic filter [points]
+  int interval = 2;  ///< interval sampling: keep every k-th point of a sweep, after the dynamic
+                     ///< filter [points]
   VoxelFilterParams voxel_filter;
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
@@ -29,13 +30,13 @@ struct MapBuilderParams {
 };
 
 struct MapBuildStats {
-  std::size_t sweeps_occupancy = 0;  ///< sweeps seen by stage 1
-  std::size_t sweeps_carved = 0;     ///< stage 2
+  std::size_t sweeps_occupancy = 0;    ///< sweeps seen by stage 1
+  std::size_t sweeps_carved = 0;       ///< stage 2
   std::size_t sweeps_accumulated = 0;  ///< stage 3
-  std::size_t points_in = 0;         ///< deskewed points of stage 3 (the accumulated points)
-  std::size_t points_dynamic = 0;    ///< removed as dynamic
-  std::size_t points_sampled = 0;    ///< static points left after interval sampling
-  std::size_t points_out = 0;        ///< after the voxel filter
+  std::size_t points_in = 0;           ///< deskewed points of stage 3 (the accumulated points)
+  std::size_t points_dynamic = 0;      ///< removed as dynamic
+  std::size_t points_sampled = 0;      ///< static points left after interval sampling
+  std::size_t points_out = 0;          ///< after the voxel filter
   std::size_t ground_cells = 0;
   FreeSpaceStats free_space;
 };
@@ -61,7 +62,9 @@ class MapBuilder {
   const MapBuildStats& stats() const { return stats_; }
   /// The free-space evidence and the ground height at `p_map`, for inspection.
   VoxelEvidence evidence(const Eigen::Vector3f& p_map) const { return free_space_.evidence(p_map); }
-  std::optional<float> groundHeight(const Eigen::Vector3f& p_map) const { return ground_.height(p_map.x(), p_map.y()); }
+  std::optional<float> groundHeight(const Eigen::Vector3f& p_map) const {
+    return ground_.height(p_map.x(), p_map.y());
+  }
 
  private:
   enum class Stage { kOccupancy, kFreeSpace, kAccumulate, kDone };

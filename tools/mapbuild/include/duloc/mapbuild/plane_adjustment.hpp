@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -20,24 +19,25 @@
 namespace duloc::mapbuild {
 
 struct PlaneAdjustmentParams {
-  double voxel_m = 1.0;                  ///< edge of the voxels that hold one local plane each [m]
-  int min_points_per_plane = 10;         ///< [points]
+  double voxel_m = 1.0;           ///< edge of the voxels that hold one local plane each [m]
+  int min_points_per_plane = 10;  ///< [points]
   /// rms distance to its plane of a usable voxel [m]; loose, because the uncalibrated map is warped
   /// (a head tilted 0.3 deg puts a point 16 cm off at 30 m).
   double max_plane_thickness_m = 0.15;
-  double min_planarity = 16.0;           ///< the second eigenvalue over the smallest, at least [-]
-  double residual_sigma_m = 0.03;        ///< point-to-plane noise of one point [m]
-  double cauchy_m = 0.05;                ///< Cauchy kernel width (traffic, edges, clutter) [m]
-  double max_residual_m = 0.5;           ///< farther points are left out [m]
+  double min_planarity = 16.0;     ///< the second eigenvalue over the smallest, at least [-]
+  double residual_sigma_m = 0.03;  ///< point-to-plane noise of one point [m]
+  double cauchy_m = 0.05;          ///< Cauchy kernel width (traffic, edges, clutter) [m]
+  double max_residual_m = 0.5;     ///< farther points are left out [m]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;
 };
 
 /// 0.5 x^T H x + g^T x approximates the change of the robust cost for corrections moved by x
-/// (MountCorrection::plus per head, 6 values per head: rotation then translation), planes eliminated.
+/// (MountCorrection::plus per head, 6 values per head: rotation then translation), planes
+/// eliminated.
 struct NormalEquations {
-  Eigen::MatrixXd H;            ///< (6 heads) x (6 heads) [1/rad^2, 1/(rad m), 1/m^2]
+  Eigen::MatrixXd H;  ///< (6 heads) x (6 heads) [1/rad^2, 1/(rad m), 1/m^2]
   Eigen::VectorXd g;
   double cost = 0.0;            ///< 0.5 sum of rho(r) / sigma^2 before the step
   std::size_t planes = 0;       ///< voxels used
@@ -56,6 +56,7 @@ struct SweepRange {
 /// the sweeps in `left_out`.
 NormalEquations linearizePlaneAdjustment(const CalibrationSamples& samples,
                                          const std::vector<MountCorrection>& corrections,
-                                         const PlaneAdjustmentParams& params, SweepRange left_out = {});
+                                         const PlaneAdjustmentParams& params,
+                                         SweepRange left_out = {});
 
 }  // namespace duloc::mapbuild

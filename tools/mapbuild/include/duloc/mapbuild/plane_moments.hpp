@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 
 namespace duloc::mapbuild {
@@ -23,8 +22,8 @@ struct PlaneMoments {
 };
 
 struct PlaneFit {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();     ///< relative to the moments' reference [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();      ///< unit, the direction of least variance
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< relative to the moments' reference [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit, the direction of least variance
   Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< of the covariance, ascending [m^2]
 
   /// rms distance of the points to the plane [m].

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <optional>
 
 #include "duloc/common/trajectory.hpp"
@@ -16,7 +15,10 @@ class PoseCache {
   /// Poses T_left * T_map_imu(t) * T_imu_frame; `T_map_imu` must outlive the cache.
   PoseCache(const Trajectory& T_map_imu, const Eigen::Isometry3d& T_imu_frame, StampNs max_gap_ns,
             const Eigen::Isometry3d& T_left = Eigen::Isometry3d::Identity())
-      : T_map_imu_(T_map_imu), T_imu_frame_(T_imu_frame), T_left_(T_left), max_gap_ns_(max_gap_ns) {}
+      : T_map_imu_(T_map_imu),
+        T_imu_frame_(T_imu_frame),
+        T_left_(T_left),
+        max_gap_ns_(max_gap_ns) {}
 
   /// The pose at `stamp`, or nullptr where the reference poses do not cover it (a gap over
   /// max_gap_ns, or outside them). Valid until the next call.

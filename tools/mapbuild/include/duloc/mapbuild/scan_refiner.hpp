@@ -10,7 +10,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstddef>
 #include <cstdint>
 #include <unordered_map>
@@ -24,18 +23,18 @@
 namespace duloc::mapbuild {
 
 struct RefineParams {
-  double map_voxel_m = 1.0;                       ///< edge of the voxels that hold one local plane each [m]
-  int min_points_for_plane = 10;                  ///< [points]
-  double max_plane_thickness_m = 0.04;            ///< rms point-to-plane distance of a usable plane [m]
-  double max_residual_m = 0.3;                    ///< correspondences farther from their plane are ignored [m]
-  double residual_sigma_m = 0.03;                 ///< point-to-plane measurement noise [m]
-  double huber_m = 0.05;                          ///< Huber kernel width [m]
-  int point_stride = 8;                           ///< match and map every n-th point of a sweep [points]
+  double map_voxel_m = 1.0;             ///< edge of the voxels that hold one local plane each [m]
+  int min_points_for_plane = 10;        ///< [points]
+  double max_plane_thickness_m = 0.04;  ///< rms point-to-plane distance of a usable plane [m]
+  double max_residual_m = 0.3;     ///< correspondences farther from their plane are ignored [m]
+  double residual_sigma_m = 0.03;  ///< point-to-plane measurement noise [m]
+  double huber_m = 0.05;           ///< Huber kernel width [m]
+  int point_stride = 8;            ///< match and map every n-th point of a sweep [points]
   int max_iterations = 10;
-  int min_correspondences = 100;                  ///< fewer: keep the INS pose [points]
-  double prior_position_sigma_m = 0.015;          ///< INS position prior [m]
+  int min_correspondences = 100;                     ///< fewer: keep the INS pose [points]
+  double prior_position_sigma_m = 0.015;             ///< INS position prior [m]
   double prior_angle_sigma_rad = 0.05 * kRadPerDeg;  ///< INS attitude prior [rad]
-  double convergence_m = 1e-4;                    ///< stop once an update moves a point 10 m away less [m]
+  double convergence_m = 1e-4;  ///< stop once an update moves a point 10 m away less [m]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.
   void validate() const;

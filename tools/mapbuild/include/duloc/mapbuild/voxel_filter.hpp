@@ -8,8 +8,9 @@
 namespace duloc::mapbuild {
 
 struct VoxelFilterParams {
-  double leaf_size_m = 0.2;           ///< voxel edge [m]
-  double chunk_size_m = 64.0;         ///< square chunks filtered one at a time, rounded to whole leaves [m]
+  double leaf_size_m = 0.2;  ///< voxel edge [m]
+  double chunk_size_m =
+      64.0;  ///< square chunks filtered one at a time, rounded to whole leaves [m]
   unsigned min_points_per_voxel = 1;  ///< voxels with fewer points are dropped [points]
 
   /// Throws std::invalid_argument naming the field if a value is out of range.

@@ -21,10 +21,10 @@
 namespace duloc::replay {
 
 struct TimedAlert {
-  std::string kind;      ///< "DRIFT", "MAP_STALE", "OFFLINE", "SENSOR_FAULT", "OUT_OF_MAP"
-  std::string vehicle;   ///< "" for tile alerts
-  std::string tile;      ///< "" for vehicle alerts
-  double raised_s = 0.0; ///< [s] sim time
+  std::string kind;       ///< "DRIFT", "MAP_STALE", "OFFLINE", "SENSOR_FAULT", "OUT_OF_MAP"
+  std::string vehicle;    ///< "" for tile alerts
+  std::string tile;       ///< "" for vehicle alerts
+  double raised_s = 0.0;  ///< [s] sim time
   double cleared_s = std::numeric_limits<double>::infinity();  ///< [s] sim time; inf while active
   double value = 0.0;
   std::string message;
@@ -37,28 +37,29 @@ struct ErrorSeries {
 };
 
 struct ScoringParams {
-  double grace_s = 5.0;            ///< [s] after a fault's end its alert still counts
-  double drift_error_m = 0.5;      ///< [m] true error that must raise DRIFT
-  double drift_deadline_s = 2.0;   ///< [s] ... within this
-  double rearm_error_m = 0.3;      ///< [m]
-  double rearm_s = 5.0;            ///< [s]
-  double explained_error_m = 0.25; ///< [m] a DRIFT alert near such an error is not false
-  double explain_margin_s = 3.0;   ///< [s]
-  double end_margin_s = 1.0;       ///< [s] alerts raised this close to the end (the fleet stopping) are not scored
+  double grace_s = 5.0;             ///< [s] after a fault's end its alert still counts
+  double drift_error_m = 0.5;       ///< [m] true error that must raise DRIFT
+  double drift_deadline_s = 2.0;    ///< [s] ... within this
+  double rearm_error_m = 0.3;       ///< [m]
+  double rearm_s = 5.0;             ///< [s]
+  double explained_error_m = 0.25;  ///< [m] a DRIFT alert near such an error is not false
+  double explain_margin_s = 3.0;    ///< [s]
+  double end_margin_s =
+      1.0;  ///< [s] alerts raised this close to the end (the fleet stopping) are not scored
 };
 
 struct FaultOutcome {
   Fault fault;
   std::string expected_kind;  ///< "" when no alert is expected (server-restart, drift: see events)
   bool detected = false;
-  double delay_s = 0.0;       ///< [s] raise - fault start, when detected
+  double delay_s = 0.0;  ///< [s] raise - fault start, when detected
 };
 
 struct DriftEvent {
   std::string vehicle;
-  double t_s = 0.0;          ///< [s] the true error passed drift_error_m
+  double t_s = 0.0;  ///< [s] the true error passed drift_error_m
   bool detected = false;
-  double delay_s = 0.0;      ///< [s] 0 when DRIFT was already active
+  double delay_s = 0.0;  ///< [s] 0 when DRIFT was already active
 };
 
 struct AlertScore {
@@ -70,9 +71,11 @@ struct AlertScore {
 
 /// `end_s`: the end of the drive [s]; vehicles go silent until then.
 AlertScore scoreAlerts(const FaultPlan& plan, const std::vector<ErrorSeries>& errors,
-                       const std::vector<TimedAlert>& alerts, double end_s, const ScoringParams& params = {});
+                       const std::vector<TimedAlert>& alerts, double end_s,
+                       const ScoringParams& params = {});
 
 /// Moments the error passes params.drift_error_m (see the file comment), before `until_s`.
-std::vector<double> driftCrossings(const ErrorSeries& series, double until_s, const ScoringParams& params);
+std::vector<double> driftCrossings(const ErrorSeries& series, double until_s,
+                                   const ScoringParams& params);
 
 }  // namespace duloc::replay

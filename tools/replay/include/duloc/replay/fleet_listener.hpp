@@ -29,10 +29,10 @@ struct AlertSample {
 
 struct VehicleTraffic {
   std::uint64_t poses = 0;
-  std::uint64_t pose_bytes = 0;         ///< serialized payload
-  std::int64_t first_arrival_ns = 0;    ///< wall clock
+  std::uint64_t pose_bytes = 0;       ///< serialized payload
+  std::int64_t first_arrival_ns = 0;  ///< wall clock
   std::int64_t last_arrival_ns = 0;
-  std::int64_t last_stamp_ns = 0;       ///< sensor clock of the newest pose
+  std::int64_t last_stamp_ns = 0;  ///< sensor clock of the newest pose
   /// (arrival wall ns, sensor stamp ns) of every 5th pose: the vehicle's clock mapping, which
   /// follows the replay as it is (an agent that falls behind included).
   std::vector<std::pair<std::int64_t, std::int64_t>> clock;

@@ -8,28 +8,28 @@
 namespace duloc::replay {
 
 struct FleetOptions {
-  std::string world = "port";     ///< simulator preset: port or yard
-  std::uint64_t seed = 1;         ///< world seed (the survey and its map are cached per seed)
-  /// duloc-sim --realism of the survey and the drive day: real (every error a real port has), ideal, or
-  /// a list of sources. The map is cached per realism too.
+  std::string world = "port";  ///< simulator preset: port or yard
+  std::uint64_t seed = 1;      ///< world seed (the survey and its map are cached per seed)
+  /// duloc-sim --realism of the survey and the drive day: real (every error a real port has),
+  /// ideal, or a list of sources. The map is cached per realism too.
   std::string realism = "real";
-  std::uint64_t day_seed = 0;     ///< drive day seed; 0: derived from seed
-  int vehicles = 32;              ///< IGV01..IGVnn
-  double duration_s = 600.0;      ///< [s] of simulated drive
-  double changed = 0.3;           ///< share of container slots changed since the survey
-  int dynamic = 20;               ///< other IGVs and trucks
-  std::string faults = "default"; ///< see fault_plan.hpp
-  std::string out_dir;            ///< run directory (required)
-  std::string cache_dir;          ///< survey / map / tiles cache; empty: $HOME/.cache/duloc-fleet
-  int domain = -1;                ///< DDS domain; < 0: derived from the process id (1..200)
-  int http_port = 8080;           ///< dashboard port of the monitor (0: any free port)
-  std::string bind = "127.0.0.1"; ///< dashboard address
-  double rate = 1.0;              ///< replay speed: sensor seconds per wall second (> 0)
-  std::string bin_dir;            ///< where duloc-sim, duloc-agent, ... are; empty: beside duloc-fleet
-  std::string source_dir;         ///< the source tree (plots, dashboard, profiles); empty: built-in path
+  std::uint64_t day_seed = 0;      ///< drive day seed; 0: derived from seed
+  int vehicles = 32;               ///< IGV01..IGVnn
+  double duration_s = 600.0;       ///< [s] of simulated drive
+  double changed = 0.3;            ///< share of container slots changed since the survey
+  int dynamic = 20;                ///< other IGVs and trucks
+  std::string faults = "default";  ///< see fault_plan.hpp
+  std::string out_dir;             ///< run directory (required)
+  std::string cache_dir;           ///< survey / map / tiles cache; empty: $HOME/.cache/duloc-fleet
+  int domain = -1;                 ///< DDS domain; < 0: derived from the process id (1..200)
+  int http_port = 8080;            ///< dashboard port of the monitor (0: any free port)
+  std::string bind = "127.0.0.1";  ///< dashboard address
+  double rate = 1.0;               ///< replay speed: sensor seconds per wall second (> 0)
+  std::string bin_dir;     ///< where duloc-sim, duloc-agent, ... are; empty: beside duloc-fleet
+  std::string source_dir;  ///< the source tree (plots, dashboard, profiles); empty: built-in path
   std::string python = "/usr/bin/python3";  ///< runs the report plots
-  double start_timeout_s = 60.0;  ///< [s] for the agents' manifest and start tiles
-  bool check = false;             ///< exit code reflects the run's accuracy and alert checks
+  double start_timeout_s = 60.0;            ///< [s] for the agents' manifest and start tiles
+  bool check = false;  ///< exit code reflects the run's accuracy and alert checks
   std::string log_level = "info";
 
   /// Throws std::invalid_argument naming the field.

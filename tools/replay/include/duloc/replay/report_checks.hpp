@@ -11,15 +11,15 @@
 namespace duloc::replay {
 
 struct CheckBounds {
-  double ate_mean_m = 0.10;          ///< [m] per vehicle without a localization fault
-  double ate_max_m = 0.50;           ///< [m]
-  double availability = 0.95;        ///< share of time within 0.2 m
+  double ate_mean_m = 0.10;    ///< [m] per vehicle without a localization fault
+  double ate_max_m = 0.50;     ///< [m]
+  double availability = 0.95;  ///< share of time within 0.2 m
   double drift_detected_share = 0.95;
 };
 
 /// [{name, passed, value, bound}, ...]
-nlohmann::json runChecks(const nlohmann::json& summary, const FaultPlan& plan, const FleetOptions& options,
-                         const CheckBounds& bounds = {});
+nlohmann::json runChecks(const nlohmann::json& summary, const FaultPlan& plan,
+                         const FleetOptions& options, const CheckBounds& bounds = {});
 bool allPassed(const nlohmann::json& checks);
 
 }  // namespace duloc::replay

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-
 #include <nlohmann/json.hpp>
 
 #include "duloc/common/logger.hpp"
@@ -38,11 +37,13 @@ struct HeadCalibrationOutcome {
 
 /// One pass over `survey` (fused with `nominal`, as it was constructed) and the calibration.
 HeadCalibrationOutcome calibrateHeads(SurveyReader& survey, const VehicleCalibration& nominal,
-                                      const HeadCalibrationStageParams& params, const Logger& logger);
+                                      const HeadCalibrationStageParams& params,
+                                      const Logger& logger);
 
 /// The report's `head_calibration`: per head the correction (rotation [rad], translation [m] in
 /// the head frame, T_base_head = T_nominal * (Exp(rotation), translation)), its sigmas, and the
 /// solver's iterations, observability and timing.
-nlohmann::json toJson(const HeadCalibrationOutcome& outcome, const HeadCalibrationStageParams& params);
+nlohmann::json toJson(const HeadCalibrationOutcome& outcome,
+                      const HeadCalibrationStageParams& params);
 
 }  // namespace duloc::mapbuild

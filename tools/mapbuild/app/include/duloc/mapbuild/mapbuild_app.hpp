@@ -3,10 +3,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "duloc/common/angles.hpp"
 #include "duloc/common/logger.hpp"
@@ -27,12 +25,16 @@ struct MapBuildConfig {
   std::string removed_pcd;  ///< "" : none; else the removed points with their object id as `label`
   bool refine = false;      ///< scan-to-map refinement of every sweep before mapping
   RefineParams refine_params;  ///< the priors are replaced by the INS's reported sigmas
-  DeskewParams deskew;      ///< head positions: the calibration's (applyCalibration)
-  Eigen::Isometry3d T_lidar_imu = Eigen::Isometry3d::Identity();  ///< the IMU in the fused `lidar` (base) frame
+  DeskewParams deskew;         ///< head positions: the calibration's (applyCalibration)
+  Eigen::Isometry3d T_lidar_imu =
+      Eigen::Isometry3d::Identity();  ///< the IMU in the fused `lidar` (base) frame
   MapBuilderParams builder;
-  VehicleCalibration calibration;  ///< the survey vehicle's (applyCalibration): its heads' topics are fused
-  HeadCalibrationStageParams head_calibration;  ///< the heads' mounts calibrated from the survey first (enabled)
-  std::string calibration_out;  ///< "" : none; else the calibration with the calibrated T_base_head (vehicle.yaml)
+  VehicleCalibration
+      calibration;  ///< the survey vehicle's (applyCalibration): its heads' topics are fused
+  HeadCalibrationStageParams
+      head_calibration;         ///< the heads' mounts calibrated from the survey first (enabled)
+  std::string calibration_out;  ///< "" : none; else the calibration with the calibrated T_base_head
+                                ///< (vehicle.yaml)
 };
 
 /// The survey vehicle's calibration (vehicle.yaml) into `config`: head positions from T_base_head

@@ -6,11 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "duloc/mapbuild/world_labels.hpp"
 
@@ -27,7 +26,8 @@ class RemovalScore {
 
   /// One deskewed sweep: `object_ids` of the input sweep, `source_index` of each deskewed point
   /// into it, `removed` per deskewed point (1 = removed as dynamic).
-  void add(const std::vector<std::uint32_t>& object_ids, const std::vector<std::uint32_t>& source_index,
+  void add(const std::vector<std::uint32_t>& object_ids,
+           const std::vector<std::uint32_t>& source_index,
            const std::vector<std::uint8_t>& removed);
 
   std::size_t truePositives() const { return true_positive_; }

@@ -23,10 +23,11 @@ class SurveyError : public std::runtime_error {
 };
 
 struct SurveyReadStats {
-  std::size_t sweeps = 0;              ///< sweeps delivered by the last pass
-  std::size_t labelled_sweeps = 0;     ///< of which carried matching labels
-  std::size_t skipped_messages = 0;    ///< undecodable messages left out (all passes)
-  std::size_t mismatched_labels = 0;   ///< label messages of the last pass that matched no sweep (stamp, size)
+  std::size_t sweeps = 0;            ///< sweeps delivered by the last pass
+  std::size_t labelled_sweeps = 0;   ///< of which carried matching labels
+  std::size_t skipped_messages = 0;  ///< undecodable messages left out (all passes)
+  std::size_t mismatched_labels =
+      0;  ///< label messages of the last pass that matched no sweep (stamp, size)
 };
 
 class SurveyReader {
@@ -43,13 +44,14 @@ class SurveyReader {
   SurveyReader(const SurveyReader&) = delete;
   SurveyReader& operator=(const SurveyReader&) = delete;
 
-  const Trajectory& insTrajectory() const;        ///< T_map_imu as the INS reports it
-  const std::string& insSource() const;           ///< "<survey_dir> /ins/odom"
-  /// The INS's own mean reported 1 sigma over the survey: position per axis [m], attitude per axis [rad].
+  const Trajectory& insTrajectory() const;  ///< T_map_imu as the INS reports it
+  const std::string& insSource() const;     ///< "<survey_dir> /ins/odom"
+  /// The INS's own mean reported 1 sigma over the survey: position per axis [m], attitude per axis
+  /// [rad].
   double insPositionSigma() const;
   double insAngleSigma() const;
-  std::size_t sweepCount() const;                 ///< sweeps of the busiest head topic (or /lidar/points)
-  bool hasLabels() const;                         ///< the bag has the sweeps' /ground_truth/.../point_labels
+  std::size_t sweepCount() const;  ///< sweeps of the busiest head topic (or /lidar/points)
+  bool hasLabels() const;          ///< the bag has the sweeps' /ground_truth/.../point_labels
   /// Whether the sweeps are each head's own topic, fused here (else the bag's fused /lidar/points).
   bool fusesHeads() const;
   /// Fuses the later passes with `calibration`'s mounts and clock offsets (the heads' frames and

@@ -1,5 +1,6 @@
 // Records one vehicle's simulated sensor data as a rosbag2 directory (CDR messages in sqlite3,
-// zstd per message) plus its ground_truth.tum and reference_rtk.tum, in the order a ROS 2 recorder would receive them.
+// zstd per message) plus its ground_truth.tum and reference_rtk.tum, in the order a ROS 2 recorder
+// would receive them.
 #pragma once
 
 #include <memory>
@@ -7,19 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "duloc/bag/ros_codecs.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/sensor_data.hpp"
 #include "duloc/sim/fleet_simulation.hpp"
-#include "duloc/bag/ros_codecs.hpp"
 #include "duloc/sim/vehicle_rig.hpp"
 
 namespace duloc::sim {
 
 struct BagRecorderOptions {
-  bool compress = true;       ///< zstd MESSAGE mode
-  bool point_labels = true;   ///< also /ground_truth/<head>/point_labels
-  bool ins_odom = false;      ///< also /ins/odom (the survey's RTK-INS, VehiclePeriod::ins)
-  std::string vehicle_id;     ///< stored in metadata.yaml custom_data
+  bool compress = true;      ///< zstd MESSAGE mode
+  bool point_labels = true;  ///< also /ground_truth/<head>/point_labels
+  bool ins_odom = false;     ///< also /ins/odom (the survey's RTK-INS, VehiclePeriod::ins)
+  std::string vehicle_id;    ///< stored in metadata.yaml custom_data
 };
 
 class BagRecorder {
@@ -38,7 +39,8 @@ class BagRecorder {
   /// One sweep period: IMU and ground truth at their arrival times, then each head's sweep (and
   /// labels) on its own topic at its arrival.
   void recordPeriod(const VehiclePeriod& period);
-  /// Closes the bag (metadata.yaml) and writes ground_truth.tum and reference_rtk.tum; returns the bag size [bytes].
+  /// Closes the bag (metadata.yaml) and writes ground_truth.tum and reference_rtk.tum; returns the
+  /// bag size [bytes].
   std::uint64_t close();
 
  private:

@@ -25,15 +25,16 @@ struct ScenarioSetup;
 
 /// A vehicle's sensor data of one sweep period [t_k, t_k + 0.1 s).
 struct VehiclePeriod {
-  std::vector<ImuSample> imu;                ///< header stamps (jitter included), by nominal time
-  std::vector<StampNs> imu_arrival;          ///< when each sample arrives (nominal time)
-  std::vector<GroundTruthOdom> ground_truth; ///< 50 Hz T_map_imu
-  std::vector<InsOdom> ins;                  ///< survey: the RTK-INS solution at 50 Hz (/ins/odom)
-  std::vector<StampedPose> reference_rtk;    ///< 50 Hz RTK reference T_map_imu, none while it has no fix
+  std::vector<ImuSample> imu;                 ///< header stamps (jitter included), by nominal time
+  std::vector<StampNs> imu_arrival;           ///< when each sample arrives (nominal time)
+  std::vector<GroundTruthOdom> ground_truth;  ///< 50 Hz T_map_imu
+  std::vector<InsOdom> ins;                   ///< survey: the RTK-INS solution at 50 Hz (/ins/odom)
+  std::vector<StampedPose>
+      reference_rtk;  ///< 50 Hz RTK reference T_map_imu, none while it has no fix
   /// One sweep per live head, each in its own frame and clock (LidarSweep::frame_id), in head
   /// order; empty in a LiDAR dropout or a skipped survey sweep.
   std::vector<LidarSweep> head_sweeps;
-  std::vector<StampNs> head_arrival;         ///< per head sweep: its end, when its driver publishes it
+  std::vector<StampNs> head_arrival;  ///< per head sweep: its end, when its driver publishes it
 
   /// Indices into head_sweeps in the order their drivers publish them (the earlier end first).
   std::vector<std::size_t> headsInArrivalOrder() const;
@@ -42,8 +43,8 @@ struct VehiclePeriod {
 /// What one vehicle's sensors really are (truth, for world.json and scoring; never for the
 /// product). Each part is the nominal/ideal value when its realism source is off.
 struct VehicleSensorTruth {
-  VehicleRig rig;                     ///< true mounts (calibration), the nominal ones otherwise
-  VehicleClocks clocks;               ///< head offsets and drifts, IMU jitter (clocks); zero otherwise
+  VehicleRig rig;        ///< true mounts (calibration), the nominal ones otherwise
+  VehicleClocks clocks;  ///< head offsets and drifts, IMU jitter (clocks); zero otherwise
   std::optional<ImuDrawnErrors> imu;  ///< scale, misalignment, turn-on biases (imu)
   std::optional<std::array<HeadLaserCalibration, 2>> lasers;  ///< per-laser offsets (lidar)
 };
@@ -79,9 +80,9 @@ class FleetSimulation {
   /// Every drawn sensor error of `vehicle`.
   const VehicleSensorTruth& sensorTruth(int vehicle) const;
   int vehicleCount() const;
-  int periodCount() const;            ///< sweep periods in the run
-  int currentPeriod() const;          ///< the next period simulate() works on
-  double periodSeconds() const;       ///< 0.1 s at 10 Hz
+  int periodCount() const;       ///< sweep periods in the run
+  int currentPeriod() const;     ///< the next period simulate() works on
+  double periodSeconds() const;  ///< 0.1 s at 10 Hz
 
   /// The perturbed start pose an operator would give (0.5 m, 2 deg class), per vehicle.
   InitialPose initialPose(int vehicle) const;

@@ -14,7 +14,8 @@ class SimSensorSource : public SensorSource {
  public:
   /// Streams vehicle `vehicle` (index from 0) of `simulation`, which it advances; the simulation
   /// must not be stepped by anyone else meanwhile.
-  SimSensorSource(std::shared_ptr<FleetSimulation> simulation, int vehicle, bool with_ground_truth = false);
+  SimSensorSource(std::shared_ptr<FleetSimulation> simulation, int vehicle,
+                  bool with_ground_truth = false);
 
   std::optional<SensorFrame> next() override;
 

@@ -3,16 +3,15 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <utility>
 #include <vector>
 
 namespace duloc::sim {
 
 struct LaneGraph {
-  std::vector<Eigen::Vector2d> nodes;            ///< intersections and lane ends [m]
-  std::vector<std::pair<int, int>> edges;        ///< straight lanes between two nodes
-  double lane_width = 8.0;                       ///< [m], free width around each edge
+  std::vector<Eigen::Vector2d> nodes;      ///< intersections and lane ends [m]
+  std::vector<std::pair<int, int>> edges;  ///< straight lanes between two nodes
+  double lane_width = 8.0;                 ///< [m], free width around each edge
 
   /// Indices of the nodes joined to `node` by an edge.
   std::vector<int> neighbours(int node) const {

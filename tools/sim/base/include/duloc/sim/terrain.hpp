@@ -4,18 +4,17 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 
 namespace duloc::sim {
 
 struct TerrainParams {
-  double grade_x = 0.002;            ///< mean slope along x [m/m]
-  double grade_y = -0.004;           ///< mean slope along y (towards the quay at y = 0) [m/m]
+  double grade_x = 0.002;              ///< mean slope along x [m/m]
+  double grade_y = -0.004;             ///< mean slope along y (towards the quay at y = 0) [m/m]
   double undulation_amplitude = 0.04;  ///< amplitude of each of the undulation waves [m]
-  double min_wavelength = 25.0;      ///< [m]
-  double max_wavelength = 90.0;      ///< [m]
+  double min_wavelength = 25.0;        ///< [m]
+  double max_wavelength = 90.0;        ///< [m]
 };
 
 class Terrain {
@@ -23,9 +22,9 @@ class Terrain {
   /// Deterministic for a seed: the same seed gives the same ground for survey and drive.
   Terrain(const TerrainParams& params, std::uint64_t seed);
 
-  double height(double x, double y) const;               ///< [m]
-  Eigen::Vector2d gradient(double x, double y) const;    ///< [m/m]
-  Eigen::Matrix2d hessian(double x, double y) const;     ///< [1/m]
+  double height(double x, double y) const;             ///< [m]
+  Eigen::Vector2d gradient(double x, double y) const;  ///< [m/m]
+  Eigen::Matrix2d hessian(double x, double y) const;   ///< [1/m]
   /// Unit up-normal of the ground.
   Eigen::Vector3d normal(double x, double y) const;
 

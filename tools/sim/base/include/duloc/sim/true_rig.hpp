@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 
 #include "duloc/common/angles.hpp"
@@ -20,10 +19,10 @@ namespace duloc::sim {
 /// 1-sigma mount tolerances per axis. Defaults: a rig mounted from drawings and checked with a
 /// tape and a level, the figures of issue 12 (a vehicle build, not a calibration).
 struct MountTolerance {
-  double imu_rotation_sigma_rad = degToRad(0.3);        ///< [rad] per axis, IMU in the body
-  double imu_translation_sigma_m = 0.02;                ///< [m] per axis
-  double head_rotation_sigma_rad = degToRad(0.15);      ///< [rad] per axis, each head
-  double head_translation_sigma_m = 0.015;              ///< [m] per axis
+  double imu_rotation_sigma_rad = degToRad(0.3);    ///< [rad] per axis, IMU in the body
+  double imu_translation_sigma_m = 0.02;            ///< [m] per axis
+  double head_rotation_sigma_rad = degToRad(0.15);  ///< [rad] per axis, each head
+  double head_translation_sigma_m = 0.015;          ///< [m] per axis
 
   /// Throws std::invalid_argument naming the field for a negative or non-finite sigma.
   void validate() const;
@@ -43,6 +42,7 @@ MountError mountError(const Eigen::Isometry3d& T_nominal, const Eigen::Isometry3
 
 /// The nominal rig with its IMU and both head mounts perturbed by Gaussian errors of `tolerance`,
 /// deterministic for `seed` (body, noise and LiDAR figures are copied unchanged).
-VehicleRig drawTrueRig(const VehicleRig& nominal, const MountTolerance& tolerance, std::uint64_t seed);
+VehicleRig drawTrueRig(const VehicleRig& nominal, const MountTolerance& tolerance,
+                       std::uint64_t seed);
 
 }  // namespace duloc::sim

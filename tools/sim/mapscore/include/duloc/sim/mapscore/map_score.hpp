@@ -3,11 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstddef>
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "duloc/sim/mapscore/surface_distance.hpp"
 

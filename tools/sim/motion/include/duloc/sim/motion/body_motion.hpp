@@ -23,17 +23,17 @@ namespace duloc::sim {
 
 /// A heavy port vehicle (loaded IGV, ~60-90 t on air or hydro-pneumatic suspension).
 struct SuspensionParams {
-  double pitch_gain = degToRad(0.4);       ///< steady pitch per longitudinal acceleration [rad/(m/s^2)]
-  double roll_gain = degToRad(0.5);        ///< steady roll per lateral acceleration [rad/(m/s^2)]
-  double natural_frequency_hz = 1.8;       ///< body mode (heave, pitch, roll alike) [Hz]
-  double damping_ratio = 0.35;             ///< [-]
-  int substeps = 4;                        ///< RK4 steps per trajectory grid step
+  double pitch_gain = degToRad(0.4);  ///< steady pitch per longitudinal acceleration [rad/(m/s^2)]
+  double roll_gain = degToRad(0.5);   ///< steady roll per lateral acceleration [rad/(m/s^2)]
+  double natural_frequency_hz = 1.8;  ///< body mode (heave, pitch, roll alike) [Hz]
+  double damping_ratio = 0.35;        ///< [-]
+  int substeps = 4;                   ///< RK4 steps per trajectory grid step
 };
 
 struct BodyMotionParams {
   bool enabled = false;  ///< false: the rigid ground contact only (the ideal world)
   SuspensionParams suspension;
-  RoadSurface road;      ///< rails and pavement the wheels roll over
+  RoadSurface road;  ///< rails and pavement the wheels roll over
 };
 
 /// Throws std::invalid_argument naming the first field out of range.

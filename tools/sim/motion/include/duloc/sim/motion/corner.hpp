@@ -12,8 +12,8 @@ struct CornerShape {
   double arc_length = 0.0;       ///< constant-curvature middle part (0 for gentle turns) [m]
   double peak_curvature = 0.0;   ///< signed [1/m]; |.| <= 1 / radius
   double sharpness = 0.0;        ///< |d(curvature)/ds| of the transitions [1/m^2]
-  double tangent_length = 0.0;   ///< from the node back to the curve's start (and on to its end) [m]
-  double lane_offset = 0.0;      ///< largest distance of the curve from the two lane lines [m]
+  double tangent_length = 0.0;  ///< from the node back to the curve's start (and on to its end) [m]
+  double lane_offset = 0.0;     ///< largest distance of the curve from the two lane lines [m]
 
   bool straight() const { return clothoid_length == 0.0; }
   double length() const { return 2.0 * clothoid_length + arc_length; }

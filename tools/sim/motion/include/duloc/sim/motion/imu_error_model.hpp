@@ -7,15 +7,14 @@
 //   y = M (x + v(speed)) + b_on + b_gm + b_rw          (white noise is added by ImuSimulator)
 //   M = I + diag(s) + N,  s ~ N(0, scale_sigma^2),  N off-diagonal ~ N(0, misalignment_sigma^2)
 //   b_on ~ N(0, turn_on_sigma^2)                        constant for the run
-//   b_gm(k+1) = phi b_gm(k) + sigma_gm sqrt(1 - phi^2) w,  phi = exp(-dt / tau), b_gm(0) ~ N(0, sigma_gm^2)
-//   b_rw(k+1) = b_rw(k) + random_walk sqrt(dt) w,  b_rw(0) = 0
-//   v: band-limited (2nd-order resonator on white noise), rms = rms_per_speed * |v_map|
+//   b_gm(k+1) = phi b_gm(k) + sigma_gm sqrt(1 - phi^2) w,  phi = exp(-dt / tau), b_gm(0) ~ N(0,
+//   sigma_gm^2) b_rw(k+1) = b_rw(k) + random_walk sqrt(dt) w,  b_rw(0) = 0 v: band-limited
+//   (2nd-order resonator on white noise), rms = rms_per_speed * |v_map|
 // sigma_gm = bias_instability / 0.6164: the Allan deviation of a Gauss-Markov process peaks at
 // 0.6164 sigma_gm near 1.89 tau, so the plateau sits at the datasheet's in-run bias stability.
 #pragma once
 
 #include <Eigen/Core>
-
 #include <array>
 #include <cstdint>
 #include <random>
@@ -26,13 +25,15 @@ namespace duloc::sim {
 
 /// One triad's error figures (1 sigma per axis unless noted).
 struct ImuTriadErrorModel {
-  double bias_instability = 0.0;         ///< datasheet in-run bias stability (Allan minimum) [rad/s] or [m/s^2]
+  double bias_instability =
+      0.0;  ///< datasheet in-run bias stability (Allan minimum) [rad/s] or [m/s^2]
   double bias_correlation_time_s = 300.0;  ///< Gauss-Markov time constant tau [s]
-  double bias_random_walk = 0.0;         ///< [rad/s^2/sqrt(Hz)] or [m/s^3/sqrt(Hz)]
-  double turn_on_bias_sigma = 0.0;       ///< [rad/s] or [m/s^2]
-  double scale_sigma = 0.0;              ///< scale factor error [-]
-  double misalignment_sigma = 0.0;       ///< each off-diagonal element of M [rad]
-  double vibration_rms_per_speed = 0.0;  ///< vibration rms per speed [rad/s / (m/s)] or [m/s^2 / (m/s)]
+  double bias_random_walk = 0.0;           ///< [rad/s^2/sqrt(Hz)] or [m/s^3/sqrt(Hz)]
+  double turn_on_bias_sigma = 0.0;         ///< [rad/s] or [m/s^2]
+  double scale_sigma = 0.0;                ///< scale factor error [-]
+  double misalignment_sigma = 0.0;         ///< each off-diagonal element of M [rad]
+  double vibration_rms_per_speed =
+      0.0;  ///< vibration rms per speed [rad/s / (m/s)] or [m/s^2 / (m/s)]
 };
 
 struct ImuErrorModel {
@@ -71,7 +72,8 @@ class ImuErrorProcess {
   const ImuDrawnErrors& drawn() const { return drawn_; }
   /// The reading of this sample from the true one (white noise excluded) at `speed_mps`; then
   /// advances the biases and the vibration by one sample.
-  void apply(Eigen::Vector3d& angular_velocity, Eigen::Vector3d& linear_acceleration, double speed_mps);
+  void apply(Eigen::Vector3d& angular_velocity, Eigen::Vector3d& linear_acceleration,
+             double speed_mps);
   /// The bias of the next sample: b_on + b_gm + b_rw [rad/s], [m/s^2].
   Eigen::Vector3d gyroBias() const;
   Eigen::Vector3d accelBias() const;

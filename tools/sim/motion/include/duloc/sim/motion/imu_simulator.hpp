@@ -17,7 +17,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -48,7 +47,8 @@ struct ImuFaults {
 struct ImuSimulatorParams {
   Eigen::Vector3d gravity_map = Eigen::Vector3d(0.0, 0.0, -9.80665);  ///< [m/s^2]
   ImuFaults faults;
-  std::optional<ImuErrorModel> errors;  ///< nullopt: white noise, bias random walk, initial bias only
+  std::optional<ImuErrorModel>
+      errors;  ///< nullopt: white noise, bias random walk, initial bias only
 };
 
 class ImuSimulator {

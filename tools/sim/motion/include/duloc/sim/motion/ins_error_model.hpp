@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <array>
 
 #include "duloc/common/angles.hpp"
@@ -15,7 +14,8 @@ namespace duloc::sim {
 /// Exp of a small attitude error (a rotation vector [rad]) as a quaternion.
 inline Eigen::Quaterniond attitudeError(const Eigen::Vector3d& dtheta) {
   const double angle = dtheta.norm();
-  return angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle)) : Eigen::Quaterniond::Identity();
+  return angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, dtheta / angle))
+                     : Eigen::Quaterniond::Identity();
 }
 
 class InsErrorModel {
@@ -26,7 +26,8 @@ class InsErrorModel {
   virtual StampedPose measure(const StampedPose& T_map_imu_true, double structure_distance_m) = 0;
   /// False while the receiver has no RTK fix (after the last measure()); an INS bridges it.
   virtual bool hasFix() const { return true; }
-  /// What the device says of itself, 1 sigma: x y z [m], roll pitch yaw [rad] (nominal, not the truth).
+  /// What the device says of itself, 1 sigma: x y z [m], roll pitch yaw [rad] (nominal, not the
+  /// truth).
   virtual std::array<double, 6> reportedSigma() const = 0;
 };
 

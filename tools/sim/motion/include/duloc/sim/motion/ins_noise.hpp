@@ -28,7 +28,8 @@ class IdealIns final : public InsErrorModel {
  public:
   explicit IdealIns(const InsNoiseParams& params);
   ~IdealIns() override;
-  StampedPose measure(const StampedPose& T_map_imu_true, double structure_distance_m = 0.0) override;
+  StampedPose measure(const StampedPose& T_map_imu_true,
+                      double structure_distance_m = 0.0) override;
   std::array<double, 6> reportedSigma() const override;
 
  private:

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace duloc::sim {
@@ -19,12 +18,12 @@ struct PathPoint {
 
 /// One clothoid piece: curvature(u) = curvature0 + sharpness * u for u in [0, length].
 struct PathPiece {
-  double s_begin = 0.0;    ///< arc length of the piece's start on the path [m]
-  double length = 0.0;     ///< [m]
+  double s_begin = 0.0;  ///< arc length of the piece's start on the path [m]
+  double length = 0.0;   ///< [m]
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
-  double heading0 = 0.0;   ///< [rad]
-  double curvature0 = 0.0; ///< [1/m]
-  double sharpness = 0.0;  ///< [1/m^2]
+  double heading0 = 0.0;                            ///< [rad]
+  double curvature0 = 0.0;                          ///< [1/m]
+  double sharpness = 0.0;                           ///< [1/m^2]
 
   /// Geometry at u metres into the piece (u is clamped to [0, length]).
   PathPoint at(double u) const;

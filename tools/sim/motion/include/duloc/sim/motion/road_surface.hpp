@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <vector>
 
@@ -15,17 +14,17 @@ namespace duloc::sim {
 struct RoadRail {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d end = Eigen::Vector2d::Zero();    ///< [m]
-  double height = 0.05;  ///< head above the concrete [m]
+  double height = 0.05;                             ///< head above the concrete [m]
   /// Length of the bump a tyre rolls over: rail head plus the tyre's envelope of it [m].
   double bump_length = 0.6;
 };
 
 /// Pavement roughness: a Gaussian random field with covariance rms^2 exp(-(r / correlation)^2).
 struct PavementParams {
-  double rms = 0.005;              ///< height rms [m]
-  double correlation_length = 3.0; ///< distance at which the correlation falls to 1/e [m]
+  double rms = 0.005;               ///< height rms [m]
+  double correlation_length = 3.0;  ///< distance at which the correlation falls to 1/e [m]
   std::uint64_t seed = 1;
-  int waves = 32;                  ///< cosines of the spectral sum (more: closer to Gaussian)
+  int waves = 32;  ///< cosines of the spectral sum (more: closer to Gaussian)
 };
 
 class RoadSurface {

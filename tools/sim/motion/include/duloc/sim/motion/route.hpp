@@ -21,9 +21,9 @@ struct RouteStop {
 
 struct Route {
   Path path;
-  std::vector<int> nodes;         ///< visited nodes in order, starting with the start node
-  std::vector<RouteStop> stops;   ///< sorted by s
-  bool dead_end = false;          ///< true if the graph ended the route before min_length
+  std::vector<int> nodes;        ///< visited nodes in order, starting with the start node
+  std::vector<RouteStop> stops;  ///< sorted by s
+  bool dead_end = false;         ///< true if the graph ended the route before min_length
 };
 
 /// Plans a route of at least min_length metres from start_node: at each node a uniformly

@@ -1,6 +1,6 @@
 // Arc length over time along a route: speed up to the limit, slower through corners so that the
-// lateral acceleration and the steering speed d(curvature)/dt stay bounded, dwells at the stops, bounded acceleration, deceleration
-// and jerk. Built in two steps:
+// lateral acceleration and the steering speed d(curvature)/dt stay bounded, dwells at the stops,
+// bounded acceleration, deceleration and jerk. Built in two steps:
 //  1. an acceleration-limited profile s0(t) (forward/backward pass over speed caps on a 0.1 m
 //     grid; piecewise constant acceleration in time), and
 //  2. its moving average over a window T = 1.05 * (max_accel + max_decel) / max_jerk:
@@ -54,7 +54,8 @@ class SpeedProfile {
     double s0 = 0.0;
     double v0 = 0.0;
     double a = 0.0;
-    long double integral0 = 0.0L;  // integral of s0 from 0 to t0 [m s]; long double as it grows large
+    long double integral0 =
+        0.0L;  // integral of s0 from 0 to t0 [m s]; long double as it grows large
   };
   struct Raw {
     double s = 0.0;

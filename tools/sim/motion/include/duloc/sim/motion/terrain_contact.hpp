@@ -11,8 +11,9 @@
 namespace duloc::sim {
 
 struct TerrainContact {
-  double wheel_base = 9.0;  ///< distance between front and rear contacts [m]; 0: ground at the centre
-  double track = 2.55;      ///< distance between left and right contacts [m]; 0: ground at the centre
+  double wheel_base =
+      9.0;              ///< distance between front and rear contacts [m]; 0: ground at the centre
+  double track = 2.55;  ///< distance between left and right contacts [m]; 0: ground at the centre
   double origin_height = 0.85;  ///< body origin above the ground contact, along body z [m]
 };
 

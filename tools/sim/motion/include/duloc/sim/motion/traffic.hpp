@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,10 +22,10 @@ const char* actorKindName(ActorKind kind);
 
 struct TrafficActor {
   ActorKind kind = ActorKind::kIgv;
-  std::string name;                                   ///< "igv03", "truck01": kind and index
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();     ///< length, width, height [m]
+  std::string name;                                ///< "igv03", "truck01": kind and index
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< length, width, height [m]
   int start_node = -1;
-  VehicleTrajectory trajectory;                       ///< of the `box` frame
+  VehicleTrajectory trajectory;  ///< of the `box` frame
 
   /// Pose of the box centre; t in [0, duration] (std::out_of_range outside).
   Eigen::Isometry3d T_map_box(double t_s) const { return trajectory.poseAt(t_s); }
@@ -34,12 +33,13 @@ struct TrafficActor {
 
 struct TrafficParams {
   double truck_fraction = 0.4;  ///< share of trucks among the actors [0..1]
-  Eigen::Vector3d igv_size = Eigen::Vector3d(15.0, 3.0, 1.7);      ///< [m]
-  Eigen::Vector3d truck_size = Eigen::Vector3d(16.5, 2.5, 4.0);    ///< tractor + trailer as one box [m]
+  Eigen::Vector3d igv_size = Eigen::Vector3d(15.0, 3.0, 1.7);  ///< [m]
+  Eigen::Vector3d truck_size =
+      Eigen::Vector3d(16.5, 2.5, 4.0);  ///< tractor + trailer as one box [m]
   MotionLimits igv_limits;
   MotionLimits truck_limits;
-  RouteParams route;                    ///< stops and sampling of every actor
-  double min_start_separation_m = 25.0; ///< between start nodes where the graph allows [m]
+  RouteParams route;                     ///< stops and sampling of every actor
+  double min_start_separation_m = 25.0;  ///< between start nodes where the graph allows [m]
 };
 
 /// `count` actors on distinct start nodes, none in excluded_nodes (e.g. the simulated vehicles'

@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -29,9 +28,10 @@ namespace duloc::sim {
 /// Kinematic state of the body frame at one time.
 struct BodyState {
   Eigen::Isometry3d T_map_body = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d v_map = Eigen::Vector3d::Zero();       ///< velocity of the body origin in map [m/s]
-  Eigen::Vector3d a_map = Eigen::Vector3d::Zero();       ///< its acceleration in map, no gravity [m/s^2]
-  Eigen::Vector3d w_body = Eigen::Vector3d::Zero();      ///< angular velocity w.r.t. map, in body [rad/s]
+  Eigen::Vector3d v_map = Eigen::Vector3d::Zero();  ///< velocity of the body origin in map [m/s]
+  Eigen::Vector3d a_map = Eigen::Vector3d::Zero();  ///< its acceleration in map, no gravity [m/s^2]
+  Eigen::Vector3d w_body =
+      Eigen::Vector3d::Zero();  ///< angular velocity w.r.t. map, in body [rad/s]
   Eigen::Vector3d alpha_body = Eigen::Vector3d::Zero();  ///< d(w_body)/dt, in body [rad/s^2]
 };
 

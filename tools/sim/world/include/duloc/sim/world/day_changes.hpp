@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -14,7 +13,15 @@
 
 namespace duloc::sim {
 
-enum class SlotChangeType : std::uint8_t { kAdded, kRemoved, kMovedOut, kMovedIn, kTierAdded, kTierRemoved, kShifted };
+enum class SlotChangeType : std::uint8_t {
+  kAdded,
+  kRemoved,
+  kMovedOut,
+  kMovedIn,
+  kTierAdded,
+  kTierRemoved,
+  kShifted
+};
 std::string_view slotChangeName(SlotChangeType type);
 /// "stack" (added, removed, moved out or in), "tier" (tier added or removed) or "shift".
 std::string_view slotChangeKind(SlotChangeType type);
@@ -24,18 +31,20 @@ struct SlotChange {
   SlotChangeType type = SlotChangeType::kAdded;
   std::uint32_t object_id = 0;  ///< the stack added, removed, moved, re-tiered or shifted
   int tiers_before = 0;         ///< containers in the slot before the change
-  Eigen::Vector2d shift = Eigen::Vector2d::Zero();  ///< kShifted: the stack's displacement in `map` [m]
+  Eigen::Vector2d shift =
+      Eigen::Vector2d::Zero();  ///< kShifted: the stack's displacement in `map` [m]
 };
 
 /// How a port ages its yard between survey and drive day: shares of the changed slots by kind.
 /// Off (the ideal world): every changed slot is a whole stack added, removed or moved.
 struct AgeingMix {
   bool enabled = false;
-  double tier_share = 0.3;    ///< slots whose stack gets a top container more or less [0..1]
-  double shift_share = 0.2;   ///< slots whose stack is shifted [0..1]; the rest: whole stacks
-  double min_shift_m = 0.1;   ///< [m]
-  double max_shift_m = 0.5;   ///< [m]
-  double max_across_m = 0.1;  ///< across the slot, |shift| at most this (neighbours stand 0.4 m off) [m]
+  double tier_share = 0.3;   ///< slots whose stack gets a top container more or less [0..1]
+  double shift_share = 0.2;  ///< slots whose stack is shifted [0..1]; the rest: whole stacks
+  double min_shift_m = 0.1;  ///< [m]
+  double max_shift_m = 0.5;  ///< [m]
+  double max_across_m =
+      0.1;  ///< across the slot, |shift| at most this (neighbours stand 0.4 m off) [m]
   /// Chance per berth that its ship has sailed, or that a ship has arrived at an empty one [0..1].
   double ship_turnover = 0.4;
 };
@@ -43,21 +52,21 @@ struct AgeingMix {
 /// A ship that sailed from or arrived at its berth since the survey: a large map change.
 struct ShipChange {
   int berth = 0;
-  bool arrived = false;          ///< false: sailed
-  std::uint32_t object_id = 0;   ///< the ship
-  Eigen::AlignedBox2d footprint; ///< its hull [m]
+  bool arrived = false;           ///< false: sailed
+  std::uint32_t object_id = 0;    ///< the ship
+  Eigen::AlignedBox2d footprint;  ///< its hull [m]
 };
 
 struct DayChanges {
   double changed_fraction = 0.0;
   std::uint64_t day_seed = 0;
-  AgeingMix mix;                                ///< as applied
-  std::vector<SlotChange> slot_changes;         ///< one per changed slot (a move changes two)
-  std::vector<ShipChange> ship_changes;         ///< with mix.enabled and berths in the world
-  std::vector<std::uint32_t> added_ids;         ///< new stacks
-  std::vector<std::uint32_t> removed_ids;       ///< stacks gone from the world
-  std::vector<std::uint32_t> moved_ids;         ///< stacks in another slot, cranes elsewhere on their rail
-  std::vector<std::uint32_t> changed_ids;       ///< every object now flagged `changed` (sorted)
+  AgeingMix mix;                           ///< as applied
+  std::vector<SlotChange> slot_changes;    ///< one per changed slot (a move changes two)
+  std::vector<ShipChange> ship_changes;    ///< with mix.enabled and berths in the world
+  std::vector<std::uint32_t> added_ids;    ///< new stacks
+  std::vector<std::uint32_t> removed_ids;  ///< stacks gone from the world
+  std::vector<std::uint32_t> moved_ids;  ///< stacks in another slot, cranes elsewhere on their rail
+  std::vector<std::uint32_t> changed_ids;  ///< every object now flagged `changed` (sorted)
 };
 
 /// Changes exactly round(changed_fraction * slots) slots (a move counts its two slots) and moves

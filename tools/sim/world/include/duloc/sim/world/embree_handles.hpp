@@ -37,7 +37,8 @@ std::string_view errorName(RTCError error);
 /// outlive the device. Throws std::runtime_error if Embree cannot create it.
 Device makeDevice(const std::string& config, ErrorLog& log);
 
-/// Throws std::runtime_error "PortScene: <what>: <error name>: <message>" if the device has an error.
+/// Throws std::runtime_error "PortScene: <what>: <error name>: <message>" if the device has an
+/// error.
 void check(RTCDevice device, const ErrorLog& log, std::string_view what);
 
 }  // namespace duloc::sim::embree

@@ -22,17 +22,17 @@
 namespace duloc::sim {
 
 struct LidarErrorModel {
-  double elevation_offset_sigma_rad = degToRad(0.15);       ///< [rad] per laser, 1 sigma
-  double azimuth_offset_sigma_rad = degToRad(0.10);         ///< [rad] per laser, 1 sigma
-  double range_offset_sigma_m = 0.015;                      ///< [m] per laser, 1 sigma
-  double range_sigma_a_m = 0.012;                           ///< a of Eq. L1 [m]
-  double range_sigma_b = 2.0e-4;                            ///< b of Eq. L1 [m/m]
-  double min_cos_incidence = 0.25;                          ///< c of Eq. L1 [-]
-  double beam_divergence_rad = 3.0e-3;                      ///< full horizontal divergence [rad]
-  double mixed_pixel_threshold_m = 0.3;                     ///< depth step that mixes [m]
-  double signal_min = 0.05;                                 ///< s_min of Eq. L2 [-]
-  double signal_soft_width = 0.5;                           ///< w: relative width of the detection edge [-]
-  double grazing_cos_min = 0.035;                           ///< no return beyond ~88 deg incidence [-]
+  double elevation_offset_sigma_rad = degToRad(0.15);  ///< [rad] per laser, 1 sigma
+  double azimuth_offset_sigma_rad = degToRad(0.10);    ///< [rad] per laser, 1 sigma
+  double range_offset_sigma_m = 0.015;                 ///< [m] per laser, 1 sigma
+  double range_sigma_a_m = 0.012;                      ///< a of Eq. L1 [m]
+  double range_sigma_b = 2.0e-4;                       ///< b of Eq. L1 [m/m]
+  double min_cos_incidence = 0.25;                     ///< c of Eq. L1 [-]
+  double beam_divergence_rad = 3.0e-3;                 ///< full horizontal divergence [rad]
+  double mixed_pixel_threshold_m = 0.3;                ///< depth step that mixes [m]
+  double signal_min = 0.05;                            ///< s_min of Eq. L2 [-]
+  double signal_soft_width = 0.5;  ///< w: relative width of the detection edge [-]
+  double grazing_cos_min = 0.035;  ///< no return beyond ~88 deg incidence [-]
 
   /// Throws std::invalid_argument naming the field for a value out of range.
   void validate() const;
@@ -44,7 +44,8 @@ struct LaserCalibration {
   double azimuth_offset_rad = 0.0;    ///< [rad] true azimuth - reported azimuth (clockwise)
   double range_offset_m = 0.0;        ///< [m] reported range - true range (before noise)
 };
-using HeadLaserCalibration = std::array<LaserCalibration, vlp16::kLasers>;  ///< by laser id (firing order)
+using HeadLaserCalibration =
+    std::array<LaserCalibration, vlp16::kLasers>;  ///< by laser id (firing order)
 
 /// Per-laser offsets of one head, deterministic for `seed`.
 HeadLaserCalibration drawLaserCalibration(const LidarErrorModel& model, std::uint64_t seed);
@@ -56,7 +57,8 @@ inline double rangeSigma(const LidarErrorModel& m, double range, double cos_inci
 }
 
 /// Probability of a return (Eq. L2) for a surface of `reflectivity` (0..1).
-double returnProbability(const LidarErrorModel& m, double reflectivity, double cos_incidence, double range);
+double returnProbability(const LidarErrorModel& m, double reflectivity, double cos_incidence,
+                         double range);
 
 /// Probability that a depth edge between two neighbouring firings lies within the beam's
 /// footprint (Eq. L3), for firings `spacing_rad` apart.

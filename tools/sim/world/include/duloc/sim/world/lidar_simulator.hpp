@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -33,10 +32,10 @@ struct LidarRealism {
 };
 
 struct LidarParams {
-  double rate_hz = 10.0;                            ///< rotation rate, one sweep per turn [Hz]
-  std::array<bool, 2> head_enabled{{true, true}};   ///< false: that head is dead (no points)
-  std::uint64_t noise_seed = 1;                     ///< range noise, mixed with each sweep stamp
-  double self_mask_margin = 0.05;                   ///< body box inflation for the self-hit mask [m]
+  double rate_hz = 10.0;                           ///< rotation rate, one sweep per turn [Hz]
+  std::array<bool, 2> head_enabled{{true, true}};  ///< false: that head is dead (no points)
+  std::uint64_t noise_seed = 1;                    ///< range noise, mixed with each sweep stamp
+  double self_mask_margin = 0.05;                  ///< body box inflation for the self-hit mask [m]
   Reflectivity reflectivity = defaultReflectivity();  ///< per ObjectKind, 0..1
   /// nullopt: the ideal VLP-16 (datasheet angles, Gaussian range noise rig.lidar.range_sigma).
   /// Set: rays leave at the true per-laser angles while points use the datasheet's, ranges carry
@@ -58,7 +57,8 @@ class LidarSimulator {
   /// relative to it, in [0, 1/rate)); an empty sweep keeps `sweep_stamp`. Points are in time
   /// order. The heads' clocks are ideal (the caller's). Not thread-safe (reuses buffers); the
   /// scene must be committed.
-  std::vector<LidarSweep> scan(StampNs sweep_stamp, double sweep_start_s, const PoseAtTime& T_map_body_at);
+  std::vector<LidarSweep> scan(StampNs sweep_stamp, double sweep_start_s,
+                               const PoseAtTime& T_map_body_at);
 
   /// The instance of the vehicle carrying this LiDAR (when fleet vehicles are instances too): its
   /// hits are ignored, so it need not be disabled and committed around each scan. nullopt: none.
@@ -82,12 +82,14 @@ class LidarSimulator {
   };
   /// Per-firing table index of (head, laser, firing); firings padded to whole packets.
   std::size_t tableIndex(int head, int laser, int firing) const {
-    return (static_cast<std::size_t>(head) * vlp16::kLasers + static_cast<std::size_t>(laser)) * padded_firings_ +
+    return (static_cast<std::size_t>(head) * vlp16::kLasers + static_cast<std::size_t>(laser)) *
+               padded_firings_ +
            static_cast<std::size_t>(firing);
   }
   /// Output slot of a ray, in time order (firing, laser, head).
   std::size_t slotIndex(int head, int laser, int firing) const {
-    return (static_cast<std::size_t>(firing) * vlp16::kLasers + static_cast<std::size_t>(laser)) * 2 +
+    return (static_cast<std::size_t>(firing) * vlp16::kLasers + static_cast<std::size_t>(laser)) *
+               2 +
            static_cast<std::size_t>(head);
   }
   void posesForSweep(double sweep_start_s, const PoseAtTime& T_map_body_at);
@@ -106,9 +108,10 @@ class LidarSimulator {
   std::size_t padded_firings_ = 0;
   unsigned own_instance_ = RTC_INVALID_GEOMETRY_ID;  ///< Embree instID of the own vehicle
   std::array<Eigen::Vector3f, 2> p_lidar_head_{};
-  Vectors d_lidar_;                  ///< per (head, laser, firing): unit beam direction in `lidar`
-  Vectors d_head_;                   ///< the same in its head's frame
-  std::vector<int> valid_template_;  ///< per (head, laser, firing): -1 cast, 0 self-masked or padding
+  Vectors d_lidar_;  ///< per (head, laser, firing): unit beam direction in `lidar`
+  Vectors d_head_;   ///< the same in its head's frame
+  std::vector<int>
+      valid_template_;  ///< per (head, laser, firing): -1 cast, 0 self-masked or padding
   // Per-sweep scratch, reused between sweeps.
   std::array<std::vector<float>, 9> R_map_body_;  ///< per firing, row-major entries of R_map_body
   std::array<Vectors, 2> origin_map_;             ///< per head and firing: ray origin in `map`

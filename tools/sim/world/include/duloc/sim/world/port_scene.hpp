@@ -3,9 +3,9 @@
 // map back to world object ids, so every LiDAR point can carry the id of what it hit.
 #pragma once
 
-#include <Eigen/Geometry>
 #include <embree3/rtcore.h>
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -16,9 +16,10 @@
 namespace duloc::sim {
 
 struct SceneParams {
-  double terrain_cell = 2.0;        ///< terrain mesh cell [m]
-  int threads = 0;                  ///< Embree build threads, 0: Embree's default (all cores)
-  bool high_quality_static = true;  ///< RTC_BUILD_QUALITY_HIGH for the static BVH: slower build, faster rays
+  double terrain_cell = 2.0;  ///< terrain mesh cell [m]
+  int threads = 0;            ///< Embree build threads, 0: Embree's default (all cores)
+  bool high_quality_static =
+      true;  ///< RTC_BUILD_QUALITY_HIGH for the static BVH: slower build, faster rays
 };
 
 using PrototypeId = std::uint32_t;
@@ -31,7 +32,7 @@ struct HitLabel {
 };
 
 struct RayHit {
-  double range = 0.0;                                   ///< [m] along the unit direction
+  double range = 0.0;                                     ///< [m] along the unit direction
   Eigen::Vector3d normal_map = Eigen::Vector3d::UnitZ();  ///< unit geometric normal in `map`
   HitLabel label;
 };
@@ -50,7 +51,8 @@ class PortScene {
   PrototypeId registerPrototype(const std::vector<Shape>& shapes_in_object, ObjectKind kind);
   /// An enabled instance at `T_map_object`; `object_id` must be non-zero and used by no world
   /// object or other instance (std::invalid_argument otherwise). Visible after commit().
-  InstanceId createInstance(PrototypeId prototype, std::uint32_t object_id, const Eigen::Isometry3d& T_map_object);
+  InstanceId createInstance(PrototypeId prototype, std::uint32_t object_id,
+                            const Eigen::Isometry3d& T_map_object);
   void setPose(InstanceId instance, const Eigen::Isometry3d& T_map_object);
   void setEnabled(InstanceId instance, bool enabled);
   /// Rebuilds the top level over the instances; cheap (the static BVH is not touched).
@@ -60,8 +62,8 @@ class PortScene {
   /// The committed top-level scene for ray queries; std::logic_error if changes wait for commit().
   RTCScene rtcScene() const;
   /// The first hit within max_range [m] of a ray from `origin_map` along `direction_map`.
-  std::optional<RayHit> castRay(const Eigen::Vector3d& origin_map, const Eigen::Vector3d& direction_map,
-                                double max_range) const;
+  std::optional<RayHit> castRay(const Eigen::Vector3d& origin_map,
+                                const Eigen::Vector3d& direction_map, double max_range) const;
 
   /// Label of an Embree hit (instID[0], geomID, primID as Embree returns them).
   HitLabel label(unsigned inst_id, unsigned geom_id, unsigned prim_id) const {
@@ -112,7 +114,7 @@ class PortScene {
   std::vector<Instance> instances_;
   std::vector<std::uint32_t> prim_object_ids_;  ///< per static object triangle
   std::vector<ObjectKind> prim_kinds_;
-  std::vector<std::uint32_t> used_ids_;         ///< sorted ids of world objects
+  std::vector<std::uint32_t> used_ids_;  ///< sorted ids of world objects
   std::uint32_t ground_id_ = 0;
   std::size_t static_triangles_ = 0;
   bool committed_ = false;

@@ -18,6 +18,7 @@ struct StandardPrototypes {
   PrototypeId gantry_crane = 0;
 };
 
-StandardPrototypes registerStandardPrototypes(PortScene& scene, const VehicleBody& body, const WorldLayout& layout);
+StandardPrototypes registerStandardPrototypes(PortScene& scene, const VehicleBody& body,
+                                              const WorldLayout& layout);
 
 }  // namespace duloc::sim

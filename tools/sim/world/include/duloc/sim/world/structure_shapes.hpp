@@ -39,7 +39,8 @@ std::vector<Shape> quayCraneShapes(const QuayCraneSpec& spec);
 std::vector<Shape> gantryCraneShapes(const GantryCraneSpec& spec);
 /// One container, origin at the middle of its bottom face.
 std::vector<Shape> containerShapes(ContainerType type);
-/// The IGV body box in the body (`lidar`) frame: centred, z from -lidar_height to height - lidar_height.
+/// The IGV body box in the body (`lidar`) frame: centred, z from -lidar_height to height -
+/// lidar_height.
 std::vector<Shape> igvShapes(const VehicleBody& body);
 /// A 16.5 m x 2.5 m x 4 m tractor, trailer and 40 ft container. Origin on the ground under the
 /// footprint centre, x forward (registerStandardPrototypes lifts it to the box centre).

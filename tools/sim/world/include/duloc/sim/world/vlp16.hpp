@@ -30,8 +30,11 @@ Eigen::Vector3d directionInHead(double elevation_rad, double azimuth_rad);
 /// Pose of head `head` (0: front left, 1: rear right) in the `lidar` (body) frame.
 Eigen::Isometry3d T_lidar_head(const VehicleRig& rig, int head);
 /// Unit direction in the `lidar` frame of laser `laser_id` of `head` in firing cycle `firing`.
-Eigen::Vector3d beamDirectionInLidar(const VehicleRig& rig, int head, int laser_id, int firing, double rate_hz);
+Eigen::Vector3d beamDirectionInLidar(const VehicleRig& rig, int head, int laser_id, int firing,
+                                     double rate_hz);
 /// [s] after the sweep start at which laser `laser_id` fires in firing cycle `firing`.
-inline double fireTime(int laser_id, int firing) { return firing * kFiringCycle + laserOffset(laser_id); }
+inline double fireTime(int laser_id, int firing) {
+  return firing * kFiringCycle + laserOffset(laser_id);
+}
 
 }  // namespace duloc::sim::vlp16

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <vector>
 
@@ -16,15 +15,15 @@ namespace duloc::sim {
 
 /// One ground position of a yard block that holds a stack of containers or nothing.
 struct ContainerSlot {
-  std::uint32_t index = 0;   ///< position in World::slots
+  std::uint32_t index = 0;  ///< position in World::slots
   int block = 0;
-  int row = 0;               ///< across the block
-  int bay = 0;               ///< along the block
+  int row = 0;                                       ///< across the block
+  int bay = 0;                                       ///< along the block
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< [m]
-  double yaw = 0.0;          ///< [rad] of the slot's long axis
-  std::uint32_t object_id = 0;  ///< the stack standing in it, 0 when empty
+  double yaw = 0.0;                                  ///< [rad] of the slot's long axis
+  std::uint32_t object_id = 0;                       ///< the stack standing in it, 0 when empty
   ContainerType container = ContainerType::k40ft;
-  int tiers = 0;             ///< containers in the stack, 0 when empty
+  int tiers = 0;  ///< containers in the stack, 0 when empty
 };
 
 /// The footprint of a yard block (containers, its gantry crane and truck lane), axis-aligned.
@@ -53,20 +52,20 @@ struct RailLine {
   std::uint32_t object_id = 0;
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d end = Eigen::Vector2d::Zero();    ///< [m]
-  double width = 0.0;   ///< [m]
-  double height = 0.0;  ///< above the ground [m]
+  double width = 0.0;                               ///< [m]
+  double height = 0.0;                              ///< above the ground [m]
 };
 
 /// A ship moored along the quay edge (y = 0), its hull seaward of it: hull, deck load, deckhouse.
 struct Ship {
   std::uint32_t object_id = 0;
-  double x_start = 0.0;       ///< bow or stern end along the quay [m]
-  double length = 0.0;        ///< [m]
-  double beam = 0.0;          ///< [m]
-  double hull_top = 0.0;      ///< deck above the quay's ground [m]
-  double deck_load = 0.0;     ///< containers on deck, height above the deck [m]
-  double house_height = 0.0;  ///< deckhouse above the deck [m]
-  bool house_at_start = false;  ///< deckhouse near x_start (else near the other end)
+  double x_start = 0.0;           ///< bow or stern end along the quay [m]
+  double length = 0.0;            ///< [m]
+  double beam = 0.0;              ///< [m]
+  double hull_top = 0.0;          ///< deck above the quay's ground [m]
+  double deck_load = 0.0;         ///< containers on deck, height above the deck [m]
+  double house_height = 0.0;      ///< deckhouse above the deck [m]
+  bool house_at_start = false;    ///< deckhouse near x_start (else near the other end)
   Eigen::AlignedBox2d footprint;  ///< [m]
 };
 
@@ -85,13 +84,14 @@ struct OpenArea {
 
 struct World {
   /// An empty world (only the ground object): generateWorld fills it; tests build their own.
-  World(WorldPreset preset, std::uint64_t seed, const WorldLayout& layout, const Eigen::AlignedBox2d& bounds,
-        const TerrainParams& terrain_params, std::uint64_t terrain_seed);
+  World(WorldPreset preset, std::uint64_t seed, const WorldLayout& layout,
+        const Eigen::AlignedBox2d& bounds, const TerrainParams& terrain_params,
+        std::uint64_t terrain_seed);
 
   WorldPreset preset;
   std::uint64_t seed;
   WorldLayout layout;
-  Eigen::AlignedBox2d bounds;    ///< [m] in `map`
+  Eigen::AlignedBox2d bounds;  ///< [m] in `map`
   TerrainParams terrain_params;
   std::uint64_t terrain_seed;
   Terrain terrain;

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -54,6 +53,7 @@ struct AnimatedInstance {
 std::vector<AnimatedInstance> addActorsToScene(PortScene& scene, const WorldActors& actors);
 
 /// Poses every instance at `t_s`; the caller commits the scene afterwards.
-void updateAnimatedInstances(PortScene& scene, const std::vector<AnimatedInstance>& animated, double t_s);
+void updateAnimatedInstances(PortScene& scene, const std::vector<AnimatedInstance>& animated,
+                             double t_s);
 
 }  // namespace duloc::sim

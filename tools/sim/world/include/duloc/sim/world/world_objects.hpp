@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -22,10 +21,10 @@ enum class ObjectKind : std::uint8_t {
   kFence,
   kCurb,
   kBollard,
-  kIgv,             ///< another vehicle of the fleet (instanced, moving)
-  kTruck,           ///< external truck with a container (instanced, moving)
-  kContainer,       ///< one container hanging from a crane (instanced, moving)
-  kShip,            ///< a ship moored at the quay (may sail or arrive between days)
+  kIgv,        ///< another vehicle of the fleet (instanced, moving)
+  kTruck,      ///< external truck with a container (instanced, moving)
+  kContainer,  ///< one container hanging from a crane (instanced, moving)
+  kShip,       ///< a ship moored at the quay (may sail or arrive between days)
 };
 inline constexpr std::size_t kObjectKindCount = 14;
 
@@ -47,8 +46,9 @@ enum class ShapeType : std::uint8_t { kBox, kCylinder };
 struct Shape {
   ShapeType type = ShapeType::kBox;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< [m]
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();    ///< box: length x, width y, height z; cylinder: diameter, diameter, height [m]
-  double yaw = 0.0;                                  ///< [rad] about z (boxes)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: length x, width y, height z; cylinder:
+                                                   ///< diameter, diameter, height [m]
+  double yaw = 0.0;                                ///< [rad] about z (boxes)
 };
 
 Shape boxShape(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double yaw = 0.0);
@@ -64,11 +64,11 @@ Eigen::Vector3d containerSize(ContainerType type);
 std::string_view containerTypeName(ContainerType type);
 
 struct WorldObject {
-  std::uint32_t id = 0;            ///< unique, 0 is "no object"
+  std::uint32_t id = 0;  ///< unique, 0 is "no object"
   ObjectKind kind = ObjectKind::kGround;
-  bool is_static = true;           ///< static structure: survives days
-  bool changed = false;            ///< set by the last applyDayChanges
-  std::vector<Shape> shapes;       ///< in `map` (empty for the ground: the terrain is its shape)
+  bool is_static = true;      ///< static structure: survives days
+  bool changed = false;       ///< set by the last applyDayChanges
+  std::vector<Shape> shapes;  ///< in `map` (empty for the ground: the terrain is its shape)
 };
 
 }  // namespace duloc::sim
