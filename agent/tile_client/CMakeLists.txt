@@ -4,10 +4,12 @@
 add_library(duloc_tile_client
   src/dds_tile_transport.cpp
   src/dir_tile_transport.cpp
+  src/fetch_scheduler.cpp
+  src/fetch_scheduler_tick.cpp
   src/reply_status.cpp
   src/retry_policy.cpp
   src/tile_client.cpp
-  src/tile_client_fetch.cpp
+  src/tile_client_worker.cpp
   src/tile_lru.cpp
   src/tile_selection.cpp
   src/tile_verify.cpp)

@@ -1,7 +1,8 @@
-// The tile client's public, thread-safe API and its worker thread (see tile_client.hpp).
+// The tile client's public, thread-safe API (see tile_client.hpp); the worker is in
+// tile_client_worker.cpp, the decisions in fetch_scheduler.cpp.
 #include "duloc/tile_client/tile_client.hpp"
 
-#include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <utility>
 
@@ -31,23 +32,16 @@ TileClient::TileClient(const TileClientConfig& config, std::unique_ptr<TileTrans
   s.config = config;
   s.logger = logger;
   s.transport = std::move(transport);
-  s.rng = std::hash<std::string>{}(config.client_id) ^
-          static_cast<std::uint64_t>(Clock::now().time_since_epoch().count());
   if (!config.fallback_dir.empty()) {
     s.fallback = std::make_unique<DirTileTransport>(config.fallback_dir, 1.0, logger);
   }
+  const auto now = SchedulerClock::now();
+  const std::uint64_t seed = std::hash<std::string>{}(config.client_id) ^
+                             static_cast<std::uint64_t>(now.time_since_epoch().count());
+  s.scheduler.emplace(config, s.fallback != nullptr, seed, now, s.transport->describe(), logger);
   s.transport->start([&s](map_tiles::TileCatalog c) { s.onCatalog(std::move(c)); },
                      [&s](TileResponse r) { s.onResponse(std::move(r)); });
-  s.worker = std::thread([&s] {
-    std::unique_lock<std::mutex> lock(s.mutex);
-    while (!s.stopping) {
-      lock.unlock();
-      s.tick();
-      lock.lock();
-      s.cv.wait_for(lock, seconds(s.config.tick_s), [&s] { return s.stopping || s.kick; });
-      s.kick = false;
-    }
-  });
+  s.worker = std::thread([&s] { s.run(); });
 }
 
 TileClient::~TileClient() {
@@ -62,85 +56,70 @@ TileClient::~TileClient() {
 
 void TileClient::update(const Eigen::Vector3d& p_map, const Eigen::Vector3d& v_map) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->p_map = p_map;
-  impl_->v_map = v_map;
-  impl_->have_position = true;
-  impl_->wanted_dirty = true;
+  impl_->scheduler->setPosition(p_map, v_map);
   impl_->kick = true;
   impl_->cv.notify_all();
 }
 
 void TileClient::want(const std::vector<std::string>& names) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->explicit_wanted = names;
-  impl_->wanted_dirty = true;
+  impl_->scheduler->want(names);
   impl_->kick = true;
   impl_->cv.notify_all();
 }
 
 std::shared_ptr<const HeldTile> TileClient::tile(const std::string& name) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->held.get(name);
+  return impl_->scheduler->tile(name);
 }
 
 std::vector<HeldTileInfo> TileClient::heldVersions() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  std::vector<HeldTileInfo> out;
-  for (const auto& tile : impl_->held.all()) {
-    out.push_back({tile->name, tile->version, tile->sha256, tile->source,
-                   impl_->outdated.count(tile->name) > 0});
-  }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  return out;
+  return impl_->scheduler->heldVersions();
 }
 
 std::optional<map_tiles::TileCatalog> TileClient::catalog() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->catalog;
+  return impl_->scheduler->catalog();
 }
 
 std::vector<std::string> TileClient::missingTiles() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  std::vector<std::string> out;
-  for (const auto& name : impl_->wanted) {
-    if (impl_->needsLoadLocked(name)) out.push_back(name);
-  }
-  return out;
+  return impl_->scheduler->missingTiles();
 }
 
 TileClientStats TileClient::stats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  TileClientStats out = impl_->stats;
-  out.held_tiles = impl_->held.size();
-  out.held_bytes = impl_->held.bytes();
-  return out;
+  return impl_->scheduler->stats();
 }
 
 std::vector<double> TileClient::fetchLatenciesMs() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->latencies_ms;
+  return impl_->scheduler->fetchLatenciesMs();
 }
 
 std::vector<double> TileClient::readyLatenciesMs() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->ready_latencies_ms;
+  return impl_->scheduler->readyLatenciesMs();
 }
 
 bool TileClient::waitForManifest(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(impl_->mutex);
-  return impl_->cv.wait_for(lock, timeout, [this] { return impl_->catalog.has_value(); });
+  return impl_->cv.wait_for(lock, timeout,
+                            [this] { return impl_->scheduler->catalog().has_value(); });
 }
 
 bool TileClient::waitUntilLoaded(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(impl_->mutex);
-  return impl_->cv.wait_for(lock, timeout, [this] { return impl_->allLoadedLocked(); });
+  return impl_->cv.wait_for(lock, timeout, [this] { return impl_->scheduler->allLoaded(); });
 }
 
 bool TileClient::waitForManifestVersion(std::uint64_t version,
                                         std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(impl_->mutex);
   return impl_->cv.wait_for(lock, timeout, [this, version] {
-    return impl_->catalog && impl_->catalog->manifest_version >= version;
+    const auto& catalog = impl_->scheduler->catalog();
+    return catalog && catalog->manifest_version >= version;
   });
 }
 
