@@ -1,19 +1,35 @@
-# GoogleTest suites, one executable per module; ctest runs them all.
+# GoogleTest suites, one executable per module; ctest runs them all. Every test carries labels
+# (unit, dds, process, e2e, fuzz, lint; tests/README.md), checked by the test `labels`.
 
-# duloc_add_test(<name> SOURCES <files>... LIBS <targets>...)
+# duloc_add_test(<name> SOURCES <files>... LIBS <targets>... LABELS <labels>...)
 function(duloc_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    message(FATAL_ERROR "duloc_add_test(${name}): no LABELS")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   duloc_target_defaults(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # One "LABELS <label>" pair per label: gtest_discover_tests flattens a list value, and ctest
+  # appends repeated LABELS.
+  set(label_properties "")
+  foreach(label IN LISTS ARG_LABELS)
+    list(APPEND label_properties LABELS ${label})
+  endforeach()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ${label_properties})
 endfunction()
 
-# The layering, in its two forms (links: the configure step; includes: this test).
+# The layering, in its two forms (links: the configure step; includes: this test), and the labels
+# of every test.
 find_program(DULOC_LAYERS_PYTHON NAMES python3)
 if(DULOC_LAYERS_PYTHON)
   add_test(NAME layering COMMAND ${DULOC_LAYERS_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
                                  ${PROJECT_SOURCE_DIR})
+  add_test(NAME labels
+           COMMAND ${DULOC_LAYERS_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_test_labels.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layering labels PROPERTIES LABELS lint)
 endif()
 
 add_subdirectory(common)

@@ -12,16 +12,19 @@ set_tests_properties(localization_e2e_yard_real PROPERTIES TIMEOUT 900 LABELS e2
 
 duloc_add_test(test_agent SOURCES test_estimator_input.cpp test_head_fusion.cpp test_fusing_bag_source.cpp
                test_localization_health.cpp test_health_csv.cpp test_prior_map_tiles.cpp
-               LIBS duloc_localization duloc_agent_app duloc_sim_app)
+               LIBS duloc_localization duloc_agent_app duloc_sim_app
+               LABELS unit)
 
 # The agent's role in the fleet: health accumulator, source specs, vehicle reporter, paced source.
 duloc_add_test(test_agent_role SOURCES test_health_accumulator.cpp test_source_spec.cpp test_vehicle_reporter.cpp
                test_paced_source.cpp
-               LIBS duloc_agent)
+               LIBS duloc_agent
+               LABELS unit)
 
 # duloc-agent as a process: the subcommands' options and errors, the deprecated flag-only call
 # (on the yard fixture of tests/wire, made once by its script).
-duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp LIBS duloc_map_service_test_support)
+duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp LIBS duloc_map_service_test_support
+               LABELS process)
 target_compile_definitions(test_agent_cli PRIVATE
   DULOC_AGENT_CLI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   DULOC_AGENT_CLI_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"

@@ -4,7 +4,8 @@ duloc_add_test(test_core SOURCES test_so3.cpp test_state.cpp test_process_model.
                test_health_monitor.cpp test_imu_noise_estimator.cpp test_head_calibrator.cpp
                test_extrinsic_uncertainty.cpp test_map_check.cpp test_health_classifier.cpp test_voxel_key.cpp
                test_enum_names.cpp
-               LIBS duloc_core)
+               LIBS duloc_core
+               LABELS unit)
 
 # bench_local_map, bench_prior_map: not tests; run by hand. bench_local_map needs nanoflann (Debian
 # libnanoflann-dev) for the baseline.

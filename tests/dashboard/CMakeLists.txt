@@ -20,13 +20,15 @@ if(DULOC_NODE AND DULOC_NPM)
   add_test(NAME dashboard_npm_ci
            COMMAND ${DULOC_NPM} ci --no-audit --no-fund --loglevel=error
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(dashboard_npm_ci PROPERTIES FIXTURES_SETUP dashboard_node TIMEOUT 300)
+  set_tests_properties(dashboard_npm_ci PROPERTIES FIXTURES_SETUP dashboard_node TIMEOUT 300
+                       LABELS process)
   add_test(NAME test_dashboard_browser COMMAND test_dashboard_browser
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(test_dashboard_browser PROPERTIES
     FIXTURES_REQUIRED dashboard_node
     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
-    TIMEOUT 240)
+    TIMEOUT 240
+    LABELS process)
 else()
   message(WARNING "node or npm not found: test_dashboard_browser is not registered")
 endif()

@@ -2,10 +2,12 @@
 # a comparison with an independent implementation of evo's definitions, and the plot script.
 duloc_add_test(test_eval
   SOURCES test_association.cpp test_metrics.cpp test_alignment.cpp test_availability.cpp
-  LIBS duloc_eval)
+  LIBS duloc_eval
+  LABELS unit)
 
 duloc_add_test(test_eval_cli SOURCES test_eval_cli.cpp
-               LIBS duloc_trajectory_io duloc_process nlohmann_json::nlohmann_json)
+               LIBS duloc_trajectory_io duloc_process nlohmann_json::nlohmann_json
+               LABELS process)
 target_include_directories(test_eval_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_eval_cli PRIVATE DULOC_EVAL_BIN="$<TARGET_FILE:duloc-eval>")
 add_dependencies(test_eval_cli duloc-eval)
@@ -35,4 +37,5 @@ add_test(NAME eval_matches_evo_reference
 add_test(NAME plot_trajectory_writes_png
          COMMAND ${duloc_eval_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_trajectory.py
                  --script ${PROJECT_SOURCE_DIR}/tools/plot/plot_trajectory.py)
-set_tests_properties(eval_matches_evo_reference plot_trajectory_writes_png PROPERTIES TIMEOUT 300)
+set_tests_properties(eval_matches_evo_reference plot_trajectory_writes_png PROPERTIES TIMEOUT 300
+                     LABELS process)

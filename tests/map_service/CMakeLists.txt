@@ -18,16 +18,19 @@ endif()
 
 duloc_add_test(test_map_service_unit
   SOURCES test_catalog_and_requests.cpp test_client_parts.cpp test_dir_client.cpp
-  LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)
+  LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support
+  LABELS unit)
 
 duloc_add_test(test_map_service_dds
   SOURCES test_map_service_dds.cpp test_dds_qos.cpp
-  LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support)
+  LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support
+  LABELS dds)
 target_compile_definitions(test_map_service_dds PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 duloc_add_test(test_map_service_processes
   SOURCES test_map_service_processes.cpp
-  LIBS duloc_map_service_test_support nlohmann_json::nlohmann_json)
+  LIBS duloc_map_service_test_support nlohmann_json::nlohmann_json
+  LABELS process)
 target_compile_definitions(test_map_service_processes PRIVATE
   DULOC_MAPSERVER_BIN="$<TARGET_FILE:duloc-mapserver>"
   DULOC_TILEFETCH_BIN="$<TARGET_FILE:duloc-tilefetch>")

@@ -4,12 +4,14 @@
 duloc_add_test(test_map_tiles
   SOURCES test_tile_id.cpp test_tile_codec.cpp test_plane_fit.cpp test_manifest.cpp
     test_tile_store.cpp test_store_crash.cpp test_tiler.cpp test_tile_change.cpp
-  LIBS duloc_map_tiles duloc_process PkgConfig::ZSTD nlohmann_json::nlohmann_json Eigen3::Eigen)
+  LIBS duloc_map_tiles duloc_process PkgConfig::ZSTD nlohmann_json::nlohmann_json Eigen3::Eigen
+  LABELS process)
 target_include_directories(test_map_tiles PRIVATE ${PROJECT_SOURCE_DIR}/map_tiles/src)
 
 duloc_add_test(test_map_tiles_cli
   SOURCES test_tiler_cli.cpp
-  LIBS duloc_map_tiles duloc_process nlohmann_json::nlohmann_json Eigen3::Eigen)
+  LIBS duloc_map_tiles duloc_process nlohmann_json::nlohmann_json Eigen3::Eigen
+  LABELS process)
 target_compile_definitions(test_map_tiles_cli PRIVATE DULOC_TILER_EXE="$<TARGET_FILE:duloc-tiler>")
 add_dependencies(test_map_tiles_cli duloc-tiler)
 
@@ -18,7 +20,8 @@ add_dependencies(test_map_tiles_cli duloc-tiler)
 if(TARGET fuzz_tile_decoder AND TARGET fuzz_manifest)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME map_tiles_fuzz_seed_corpus COMMAND make_seed_corpus ${corpus})
-  set_tests_properties(map_tiles_fuzz_seed_corpus PROPERTIES FIXTURES_SETUP map_tiles_corpus)
+  set_tests_properties(map_tiles_fuzz_seed_corpus PROPERTIES FIXTURES_SETUP map_tiles_corpus
+                       LABELS fuzz)
   get_target_property(fuzz_decoder_exe fuzz_tile_decoder DULOC_EXECUTABLE)
   get_target_property(fuzz_manifest_exe fuzz_manifest DULOC_EXECUTABLE)
   add_test(NAME map_tiles_fuzz_tile_decoder

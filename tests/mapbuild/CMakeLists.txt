@@ -5,11 +5,13 @@ duloc_add_test(test_mapbuild
   SOURCES synthetic_scene.cpp synthetic_survey.cpp test_deskew.cpp test_free_space_grid.cpp
           test_ground_grid.cpp test_voxel_filter.cpp test_map_builder.cpp test_scan_refiner.cpp
           test_head_calibrator.cpp
-  LIBS duloc_mapbuild)
+  LIBS duloc_mapbuild
+  LABELS unit)
 
 duloc_add_test(test_mapbuild_app
   SOURCES test_survey_reader.cpp test_mapbuild_yard.cpp test_mapbuild_calibration.cpp
-  LIBS duloc_mapbuild_app duloc_bag duloc_config duloc_core duloc_trajectory_io nlohmann_json::nlohmann_json)
+  LIBS duloc_mapbuild_app duloc_bag duloc_config duloc_core duloc_trajectory_io nlohmann_json::nlohmann_json
+  LABELS process)
 target_compile_definitions(test_mapbuild_app PRIVATE DULOC_SIM_BIN="$<TARGET_FILE:duloc-sim>"
                                                      DULOC_MAPBUILD_BIN="$<TARGET_FILE:duloc-mapbuild>"
                                                      DULOC_MAPSCORE_BIN="$<TARGET_FILE:duloc-mapscore>")

@@ -3,11 +3,12 @@
 duloc_add_test(test_monitor_core
   SOURCES test_alert_latch.cpp test_drift_rule.cpp test_map_stale_rule.cpp test_vehicle_rules.cpp
           test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp
-  LIBS duloc_fleet_monitor_core)
+  LIBS duloc_fleet_monitor_core
+  LABELS unit)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The monitor's DDS adapter: the wire types to the core's reports and alerts.
-duloc_add_test(test_monitor_wire SOURCES test_monitor_wire.cpp LIBS duloc_fleet_monitor)
+duloc_add_test(test_monitor_wire SOURCES test_monitor_wire.cpp LIBS duloc_fleet_monitor LABELS unit)
 
 # The scripted fleet (a test program) and the multi-process tests with real processes.
 add_executable(monitor_fleet_script monitor_fleet_script.cpp fleet_script_events.cpp
@@ -29,7 +30,8 @@ duloc_target_defaults(duloc_monitor_test_processes)
 
 duloc_add_test(test_monitor_processes
   SOURCES test_monitor_processes.cpp
-  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json
+  LABELS process)
 add_dependencies(test_monitor_processes duloc-mapserver duloc-monitor monitor_fleet_script)
 
 if(DULOC_BUILD_BENCHMARKS)
@@ -44,13 +46,15 @@ endif()
 # The dashboard's HTTP server in-process.
 duloc_add_test(test_dashboard_server
   SOURCES test_dashboard_server.cpp
-  LIBS duloc_fleet_monitor PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+  LIBS duloc_fleet_monitor PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json
+  LABELS unit)
 target_include_directories(test_dashboard_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The monitor with real agents on the yard fixture (made once, by tests/wire's script).
 duloc_add_test(test_monitor_agents
   SOURCES test_monitor_agents.cpp
-  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json)
+  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json
+  LABELS process)
 target_compile_definitions(test_monitor_agents PRIVATE
   DULOC_MONITOR_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   DULOC_MONITOR_YARD_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"

@@ -20,7 +20,8 @@ target_compile_features(wire_contract_subscriber PRIVATE cxx_std_11)
 target_compile_options(wire_contract_subscriber PRIVATE -w)
 
 duloc_add_test(test_wire_contract SOURCES test_wire_contract.cpp
-               LIBS duloc_map_service_test_support)
+               LIBS duloc_map_service_test_support
+               LABELS process)
 target_compile_definitions(test_wire_contract PRIVATE
   WIRE_CONTRACT_SUBSCRIBER_BIN="$<TARGET_FILE:wire_contract_subscriber>"
   DULOC_AGENT_DDS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
