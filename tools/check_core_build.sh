@@ -3,9 +3,20 @@
 # hidden from CMake, builds them and their tests, runs the tests, and checks (from ninja's record of
 # each object's headers) that nothing outside the project, Eigen, fmt, GoogleTest and the C/C++
 # standard library was read.
-#   tools/check_core_build.sh [BUILD_DIR]     (default: a fresh temporary folder, removed after)
+#   tools/check_core_build.sh [--sanitize] [BUILD_DIR]   (default: a fresh temporary folder, removed
+#                                                          after)
+# --sanitize builds with AddressSanitizer and UndefinedBehaviorSanitizer and runs the tests under
+# them (a finding fails).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+sanitize=()
+if [[ "${1:-}" == --sanitize ]]; then
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  # GCC 12 warns falsely inside std::regex with the sanitizers on: that one warning stays a warning.
+  sanitize=(-DCMAKE_CXX_FLAGS="$flags -Wno-error=maybe-uninitialized" -DCMAKE_EXE_LINKER_FLAGS="$flags")
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/ubsan.supp"
+  shift
+fi
 build=${1:-}
 if [[ -z "$build" ]]; then
   build=$(mktemp -d /tmp/duloc-core-build.XXXXXX)
@@ -21,9 +32,9 @@ command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cca
 echo "check_core_build: configuring in $build" >&2
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDULOC_BUILD_BENCHMARKS=OFF \
   -DDULOC_BUILD_SIM=OFF -DDULOC_BUILD_AGENT=OFF -DDULOC_BUILD_SERVER=OFF -DDULOC_BUILD_TOOLS=OFF \
-  "${hidden[@]}" "${launcher[@]}" >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+  "${hidden[@]}" "${launcher[@]}" "${sanitize[@]}" >"$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "${DULOC_JOBS:-$(nproc)}"
-(cd "$build" && ctest --output-on-failure -j "${DULOC_JOBS:-$(nproc)}" -E '^layering$')
+(cd "$build" && ctest --output-on-failure -j "${DULOC_JOBS:-$(nproc)}" -LE lint)
 
 # Every header any object read, outside the project and the build folder, that is neither the C
 # library's (the files of Debian's libc6-dev and linux-libc-dev) nor Eigen's, fmt's, GoogleTest's
@@ -40,4 +51,4 @@ if [[ -n "$foreign" ]]; then
   exit 1
 fi
 targets=$(cd "$build" && ninja -t targets all | grep -c '\.o:' || true)
-echo "check_core_build: ${targets} objects, headers only from the project, Eigen, fmt, GoogleTest and the standard library"
+echo "check_core_build: ${targets} objects, headers only from the project, Eigen, fmt, GoogleTest and the standard library${sanitize:+; tests clean under ASan and UBSan}"

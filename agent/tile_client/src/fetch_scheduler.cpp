@@ -137,6 +137,7 @@ void FetchScheduler::checked(const std::string& name, VerifyResult result, Sched
 
 void FetchScheduler::fallbackRead(const std::string& name, std::optional<VerifyResult> result,
                                   SchedulerTime now) {
+  at_fallback_.erase(name);
   if (result && result->failure == VerifyFailure::kNone) {
     stats_.fallback_loads++;
     logger_.info("tile {} v{} from the fallback directory", name, result->tile->version);

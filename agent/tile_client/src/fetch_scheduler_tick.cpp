@@ -24,6 +24,7 @@ FetchWork FetchScheduler::tick(SchedulerTime now, bool transport_ready) {
     TileCheck check;
     check.listed = listed(name);
     check.map_id = mapId();
+    at_fallback_.insert(name);
     check.response.name = std::move(name);
     work.fallback.push_back(std::move(check));
   }
@@ -68,7 +69,7 @@ void FetchScheduler::dropUnwanted() {
 
 void FetchScheduler::startWanted(SchedulerTime now) {
   for (const auto& name : wanted_) {
-    if (!needsLoad(name) || fetches_.count(name) > 0) continue;
+    if (!needsLoad(name) || fetches_.count(name) > 0 || at_fallback_.count(name) > 0) continue;
     if (const auto rest = resting_.find(name); rest != resting_.end()) {
       if (now < rest->second) continue;
       resting_.erase(rest);

@@ -55,7 +55,8 @@ struct TileCheck {
 struct FetchWork {
   bool read_fallback_catalog = false;  ///< no manifest in time: call useFallbackCatalog()
   std::vector<TileRequest> requests;   ///< send each, then report with sent()
-  std::vector<TileCheck> fallback;     ///< read from the directory, then fallbackRead()
+  /// read from the directory, then fallbackRead(); till then not asked of the server again
+  std::vector<TileCheck> fallback;
 };
 
 class FetchScheduler {
@@ -152,6 +153,7 @@ class FetchScheduler {
   std::unordered_map<std::uint64_t, std::string> request_tile_;
   std::map<std::string, SchedulerTime> resting_;  ///< failed tiles and when to try again
   std::vector<std::string> fallback_queue_;
+  std::unordered_set<std::string> at_fallback_;  ///< handed out to be read from the directory
   TileLru held_;
   std::unordered_set<std::string> outdated_;
   TileClientStats stats_;
