@@ -2,6 +2,7 @@
 # types and the ROS 2 messages, and a SensorSource over a vehicle bag. An adapter at the edge:
 # the estimator core never links it.
 duloc_add_library(duloc_bag SOURCES
+  src/bag_damage.cpp
   src/bag_files.cpp
   src/bag_info_format.cpp
   src/bag_metadata.cpp
@@ -15,6 +16,8 @@ duloc_add_library(duloc_bag SOURCES
   src/pointcloud_codec.cpp
   src/pointcloud_view.cpp
   src/pose_codecs.cpp
+  src/salvage_cursor.cpp
+  src/salvage_scan.cpp
   src/sqlite_db.cpp
   src/sqlite_header.cpp
   src/stamp_codec.cpp
@@ -24,3 +27,7 @@ duloc_add_library(duloc_bag SOURCES
   PUBLIC duloc_common
   PRIVATE duloc_files duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
 
+
+# duloc_bag_json: a bag's damage as JSON, for the programs' reports (keeps JSON out of duloc_bag).
+duloc_add_library(duloc_bag_json SOURCES src/bag_damage_json.cpp
+  PUBLIC duloc_bag nlohmann_json::nlohmann_json)

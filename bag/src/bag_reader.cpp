@@ -39,7 +39,7 @@ class BagReader::Impl {
   Impl(const std::string& path, Logger logger) : logger_(std::move(logger)) {
     detail::locateBagFiles(path, logger_, files_);
     for (const auto& database : files_.databases) {
-      databases_.push_back(std::make_unique<detail::DbFileReader>(database.string()));
+      databases_.push_back(std::make_unique<detail::DbFileReader>(database.string(), logger_));
     }
     mode_ = blobMode(files_);
     buildInfo();
@@ -98,7 +98,31 @@ class BagReader::Impl {
     return message;
   }
 
+  BagDamage damage() const {
+    BagDamage damage;
+    for (std::size_t i = 0; i < databases_.size(); ++i) {
+      if (!databases_[i]->damaged()) continue;
+      FileDamage file = databases_[i]->damage();
+      file.file = files_.relative_paths[i];
+      completeLostEnd(file);
+      damage.files.push_back(std::move(file));
+    }
+    return damage;
+  }
+
  private:
+  /// A file cut short loses its last ids; metadata.yaml, written when the file was whole, says
+  /// how many there were (rosbag2 numbers a file's messages from 1).
+  void completeLostEnd(FileDamage& file) const {
+    if (!files_.metadata || file.ranges.empty() || !file.ranges.back().to_end) return;
+    DamagedRange& range = file.ranges.back();
+    for (const BagFileInfo& listed : files_.metadata->files) {
+      if (fs::path(listed.path).filename() != fs::path(file.file).filename()) continue;
+      const auto count = static_cast<std::int64_t>(listed.message_count);
+      if (!range.last_id && count >= range.first_id) range.last_id = count;
+    }
+  }
+
   void startIteration() {
     row_source_ = nullptr;
     for (auto& database : databases_) database->startIteration(filter_);
@@ -143,9 +167,12 @@ class BagReader::Impl {
       const auto size = fs::file_size(stored, error);
       if (!error) info_.bag_size_bytes += size;
     }
+    const bool damaged = std::any_of(databases_.begin(), databases_.end(),
+                                     [](const auto& database) { return database->damaged(); });
     if (files_.metadata && listed_count != metadata.message_count) {
-      logger_.warn("{}: metadata.yaml lists {} messages but the database holds {}", info_.directory,
-                   listed_count, metadata.message_count);
+      logger_.warn("{}: metadata.yaml lists {} messages but the database holds {}{}",
+                   info_.directory, listed_count, metadata.message_count,
+                   damaged ? " readable ones" : "");
     }
   }
 
@@ -214,5 +241,6 @@ void BagReader::setTopicFilter(std::vector<std::string> topics) {
 }
 std::optional<BagMessage> BagReader::next() { return impl().next(); }
 std::optional<BagMessageView> BagReader::nextView() { return impl().nextView(); }
+BagDamage BagReader::damage() const { return impl().damage(); }
 
 }  // namespace duloc::bag

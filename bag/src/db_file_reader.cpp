@@ -4,9 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "duloc/bag/bag_error.hpp"
-#include "sqlite_header.hpp"
 
 namespace duloc::bag::detail {
 namespace {
@@ -15,23 +15,47 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-SqliteDb openChecked(const std::string& path) {
-  checkSqliteFile(path);
-  return SqliteDb(path, SqliteDb::Mode::kReadOnly);
-}
-
 }  // namespace
 
-DbFileReader::DbFileReader(std::string path) : path_(std::move(path)), db_(openChecked(path_)) {
-  // The first query is where SQLite notices a file that is not a database.
-  if (!db_.tableExists("topics") || !db_.tableExists("messages")) {
-    throw BagError(
-        fmt::format("{}: not a rosbag2 database: no 'topics' or 'messages' table", path_));
+DbFileReader::DbFileReader(std::string path, Logger logger)
+    : path_(std::move(path)),
+      logger_(std::move(logger)),
+      header_(checkSqliteFile(path_)),
+      db_(path_, SqliteDb::Mode::kReadOnly) {
+  if (header_.missingBytes() > 0) {
+    // SQLite refuses a file shorter than its header says; with writable_schema (harmless on a
+    // read-only connection) it reads the pages there are and reports the missing ones as corrupt.
+    db_.exec("PRAGMA writable_schema=ON;");
+    damage_.missing_bytes = header_.missingBytes();
+    noteDamage(fmt::format("truncated: the header declares {} bytes, the file has {}",
+                           header_.declared_bytes, header_.file_bytes));
   }
-  readSchema();
-  readTopics();
-  readDefinitions();
+  readTables();
   readCounts();
+}
+
+void DbFileReader::readTables() {
+  try {
+    // The first query is where SQLite notices a file that is not a database.
+    if (!db_.tableExists("topics") || !db_.tableExists("messages")) {
+      throw BagError(fmt::format("{}: not a rosbag2 database: no 'topics' or 'messages' table{}",
+                                 path_, damaged() ? " (" + damage_.reason + ")" : ""));
+    }
+    readSchema();
+    readTopics();
+  } catch (const SqliteError& error) {
+    // Without its tables a file cannot be read around: there is nothing to read it by.
+    if (!error.isDamage() || !damaged()) throw;
+    throw BagError(fmt::format("{}: the bag's tables cannot be read ({}): {}", path_,
+                               damage_.reason, error.what()));
+  }
+  try {
+    readDefinitions();
+  } catch (const SqliteError& error) {
+    // The definitions only describe the types: the messages can be read without them.
+    if (!error.isDamage()) throw;
+    noteDamage(error.reason());
+  }
 }
 
 void DbFileReader::readSchema() {
@@ -87,57 +111,137 @@ void DbFileReader::readDefinitions() {
 }
 
 void DbFileReader::readCounts() {
+  if (!damaged()) {
+    try {
+      countTable();
+      return;
+    } catch (const SqliteError& error) {
+      if (!error.isDamage()) throw;
+      noteDamage(error.reason());
+    }
+  }
+  salvage();  // the counts of the rows it can read
+}
+
+void DbFileReader::countTable() {
   auto statement = db_.prepare(
       "SELECT topic_id, COUNT(*), MIN(timestamp), MAX(timestamp) FROM messages "
       "GROUP BY topic_id;",
       "count messages");
   while (statement.step()) {
     const std::int64_t id = statement.columnInt64(0);
-    auto it = std::find_if(topics_.begin(), topics_.end(),
-                           [id](const DbTopic& topic) { return topic.id == id; });
-    if (it == topics_.end()) {
-      throw BagError(
-          fmt::format("{}: messages refer to topic id {} which the topics table "
-                      "does not list",
-                      path_, id));
+    DbTopic* topic = topicById(id);
+    if (!topic) {
+      throw BagError(fmt::format(
+          "{}: messages refer to topic id {} which the topics table does not list", path_, id));
     }
-    it->count = static_cast<std::uint64_t>(statement.columnInt64(1));
-    it->first_stamp = statement.columnInt64(2);
-    it->last_stamp = statement.columnInt64(3);
+    topic->count = static_cast<std::uint64_t>(statement.columnInt64(1));
+    topic->first_stamp = statement.columnInt64(2);
+    topic->last_stamp = statement.columnInt64(3);
   }
 }
 
+void DbFileReader::countRows(const std::vector<RowKey>& rows) {
+  for (DbTopic& topic : topics_) topic.count = 0;
+  for (const RowKey& row : rows) {
+    DbTopic& topic = *topicById(row.topic_id);
+    topic.first_stamp = topic.count == 0 ? row.stamp : std::min(topic.first_stamp, row.stamp);
+    topic.last_stamp = topic.count == 0 ? row.stamp : std::max(topic.last_stamp, row.stamp);
+    ++topic.count;
+  }
+}
+
+void DbFileReader::noteDamage(const std::string& reason) {
+  if (damaged()) return;
+  damage_.reason = reason;
+  logger_.warn("{}: damaged ({}); reading around the damage", path_, reason);
+}
+
+void DbFileReader::salvage() {
+  if (salvaged_) return;
+  db_.exec("PRAGMA cell_size_check=ON;");  // garbage cells are found as damage, not read
+  salvaged_ = salvageRows(db_, [this](std::int64_t id) { return topicById(id) != nullptr; });
+  damage_.ranges = salvaged_->ranges;
+  countRows(salvaged_->rows);
+  logger_.warn("{}: {} readable messages; {} unreadable{} in {} damaged range(s)", path_,
+               salvaged_->rows.size(), damage_.lostMessages(),
+               damage_.lossKnown() ? "" : " or more", damage_.ranges.size());
+}
+
 void DbFileReader::startIteration(const std::vector<std::string>& topic_names) {
-  std::vector<std::int64_t> ids;
+  topic_ids_.clear();
   for (const auto& topic : topics_) {
-    if (topic_names.empty() || contains(topic_names, topic.info.name)) ids.push_back(topic.id);
+    if (topic_names.empty() || contains(topic_names, topic.info.name))
+      topic_ids_.push_back(topic.id);
   }
   cursor_.reset();
+  salvage_cursor_.reset();
+  last_played_.reset();
   has_row_ = false;
-  if (ids.empty()) return;
+  if (topic_ids_.empty()) return;
+  if (topic_names.empty()) topic_ids_.clear();  // no WHERE clause: every message
+  if (salvaged_) {
+    startSalvage(std::nullopt);
+    return;
+  }
   std::string where;
-  if (!topic_names.empty()) {
+  if (!topic_ids_.empty()) {
     where = " WHERE topic_id IN (?";
-    for (std::size_t i = 1; i < ids.size(); ++i) where += ", ?";
+    for (std::size_t i = 1; i < topic_ids_.size(); ++i) where += ", ?";
     where += ")";
   }
   cursor_.emplace(db_.prepare(
       "SELECT id, timestamp, topic_id, data FROM messages" + where + " ORDER BY timestamp, id;",
       "read messages"));
-  if (!topic_names.empty()) {
-    for (std::size_t i = 0; i < ids.size(); ++i)
-      cursor_->bindInt64(static_cast<int>(i + 1), ids[i]);
-  }
-  advance();
+  for (std::size_t i = 0; i < topic_ids_.size(); ++i)
+    cursor_->bindInt64(static_cast<int>(i + 1), topic_ids_[i]);
+  stepFast();
 }
 
-StampNs DbFileReader::rowStamp() const { return cursor_->columnInt64(1); }
-std::int64_t DbFileReader::rowId() const { return cursor_->columnInt64(0); }
+void DbFileReader::startSalvage(std::optional<SalvageCursor::Position> after) {
+  cursor_.reset();
+  salvage_cursor_.emplace(
+      db_, salvaged_->rows, topic_ids_, after,
+      [this](const RowKey& row, const std::string& reason) { noteUnreadable(row, reason); });
+  has_row_ = salvage_cursor_->hasRow();
+  row_topic_ = has_row_ ? topicById(salvage_cursor_->row().topic_id) : nullptr;
+}
+
+StampNs DbFileReader::rowStamp() const {
+  return salvage_cursor_ ? salvage_cursor_->row().stamp : cursor_->columnInt64(1);
+}
+std::int64_t DbFileReader::rowId() const {
+  return salvage_cursor_ ? salvage_cursor_->row().id : cursor_->columnInt64(0);
+}
 const DbTopic& DbFileReader::rowTopic() const { return *row_topic_; }
-ByteView DbFileReader::rowData() const { return cursor_->columnBlob(3); }
+ByteView DbFileReader::rowData() const {
+  return salvage_cursor_ ? salvage_cursor_->data() : cursor_->columnBlob(3);
+}
 
 void DbFileReader::advance() {
-  has_row_ = cursor_ && cursor_->step();
+  if (salvage_cursor_) {
+    salvage_cursor_->advance();
+    has_row_ = salvage_cursor_->hasRow();
+    row_topic_ = has_row_ ? topicById(salvage_cursor_->row().topic_id) : nullptr;
+    return;
+  }
+  if (has_row_) last_played_ = SalvageCursor::Position{rowStamp(), rowId()};
+  stepFast();
+}
+
+/// One step of the fast cursor; at the first damage, the salvage cursor takes over after the
+/// last message played.
+void DbFileReader::stepFast() {
+  try {
+    has_row_ = cursor_ && cursor_->step();
+  } catch (const SqliteError& error) {
+    has_row_ = false;
+    if (!error.isDamage()) throw;
+    noteDamage(error.reason());
+    salvage();
+    startSalvage(last_played_);
+    return;
+  }
   if (!has_row_) return;
   row_topic_ = topicById(cursor_->columnInt64(2));
   if (!row_topic_) {
@@ -145,6 +249,20 @@ void DbFileReader::advance() {
     throw BagError(fmt::format("{}: message id {} refers to unknown topic id {}", path_, rowId(),
                                cursor_->columnInt64(2)));
   }
+}
+
+void DbFileReader::noteUnreadable(const RowKey& row, const std::string& reason) {
+  if (!unreadable_ids_.insert(row.id).second) return;  // met before, on an earlier pass
+  const std::string& topic = topicById(row.topic_id)->info.name;
+  damage_.unreadable_data.push_back(UnreadableMessage{row.id, row.stamp, topic});
+  std::sort(damage_.unreadable_data.begin(), damage_.unreadable_data.end(),
+            [](const UnreadableMessage& a, const UnreadableMessage& b) { return a.id < b.id; });
+  logger_.warn("{}: skipping message id {} on '{}' recorded at {}: its data cannot be read ({})",
+               path_, row.id, topic, formatSeconds(row.stamp), reason);
+}
+
+DbTopic* DbFileReader::topicById(std::int64_t id) {
+  return const_cast<DbTopic*>(std::as_const(*this).topicById(id));
 }
 
 const DbTopic* DbFileReader::topicById(std::int64_t id) const {

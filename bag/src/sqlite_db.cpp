@@ -29,6 +29,13 @@ const char* hint(int code) {
 
 }  // namespace
 
+bool SqliteError::isDamage() const {
+  const int primary = code_ & 0xFF;
+  // SQLITE_TOOBIG on reading: a garbage record header that claims a huge value.
+  return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB || primary == SQLITE_TOOBIG ||
+         code_ == SQLITE_IOERR_SHORT_READ;
+}
+
 SqliteStatement::SqliteStatement(sqlite3* db, const std::string& sql, std::string file,
                                  std::string context)
     : db_(db), file_(std::move(file)), context_(std::move(context)) {
@@ -57,8 +64,10 @@ SqliteStatement& SqliteStatement::operator=(SqliteStatement&& other) noexcept {
 }
 
 void SqliteStatement::fail(int code, const std::string& what) const {
-  throw BagError(fmt::format("{}: cannot {} ({}): {}{} [sqlite code {}]", file_, context_, what,
-                             db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code), hint(code), code));
+  const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(code);
+  throw SqliteError(fmt::format("{}: cannot {} ({}): {}{} [sqlite code {}]", file_, context_, what,
+                                message, hint(code), code),
+                    code, fmt::format("{}: {}", context_, message));
 }
 
 void SqliteStatement::bindInt64(int index, std::int64_t value) {
@@ -131,8 +140,9 @@ void SqliteDb::exec(const std::string& sql) {
   if (rc != SQLITE_OK) {
     const std::string message = error ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw BagError(
-        fmt::format("{}: '{}' failed: {}{} [sqlite code {}]", path_, sql, message, hint(rc), rc));
+    throw SqliteError(
+        fmt::format("{}: '{}' failed: {}{} [sqlite code {}]", path_, sql, message, hint(rc), rc),
+        rc, fmt::format("'{}': {}", sql, message));
   }
 }
 

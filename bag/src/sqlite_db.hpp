@@ -6,11 +6,33 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "duloc/bag/bag_error.hpp"
 #include "duloc/bag/bag_types.hpp"
 
 namespace duloc::bag::detail {
+
+/// A failed SQLite call: the BagError text plus SQLite's extended result code, so that a caller
+/// can tell damage inside the file (isDamage) from every other failure.
+class SqliteError : public BagError {
+ public:
+  /// `reason`: what failed in SQLite's words, without the file ("count messages: database disk
+  /// image is malformed"), for reports that name the file already.
+  SqliteError(const std::string& message, int code, std::string reason)
+      : BagError(message), code_(code), reason_(std::move(reason)) {}
+  int code() const { return code_; }
+  const std::string& reason() const { return reason_; }
+  /// SQLITE_CORRUPT or SQLITE_NOTADB on a page, SQLITE_TOOBIG from a garbage record, or a
+  /// short read of a truncated file: the database is damaged where this statement looked, and
+  /// may be readable elsewhere.
+  bool isDamage() const;
+
+ private:
+  int code_;
+  std::string reason_;
+};
 
 /// A prepared statement; move-only, finalized on destruction.
 class SqliteStatement {

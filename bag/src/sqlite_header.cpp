@@ -24,7 +24,7 @@ std::uint32_t bigEndian32(const std::uint8_t* bytes) {
 
 }  // namespace
 
-void checkSqliteFile(const std::string& path) {
+SqliteFileHeader checkSqliteFile(const std::string& path) {
   std::error_code error;
   const auto file_size = std::filesystem::file_size(path, error);
   if (error) throw BagError(fmt::format("{}: cannot read file size: {}", path, error.message()));
@@ -54,12 +54,11 @@ void checkSqliteFile(const std::string& path) {
   if (page_size < 512 || (page_size & (page_size - 1)) != 0) {
     throw BagError(fmt::format("{}: corrupt SQLite header: invalid page size {}", path, page_size));
   }
-  if (count_valid && file_size < page_size * page_count) {
-    throw BagError(
-        fmt::format("{}: truncated database: the header declares {} pages of {} bytes "
-                    "({} bytes) but the file has {} bytes",
-                    path, page_count, page_size, page_size * page_count, file_size));
-  }
+  SqliteFileHeader out;
+  out.page_size = page_size;
+  out.declared_bytes = count_valid ? page_size * page_count : 0;
+  out.file_bytes = file_size;
+  return out;
 }
 
 }  // namespace duloc::bag::detail

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "duloc/bag/bag_error.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/sensor_data.hpp"
 
@@ -53,6 +54,21 @@ inline void execSql(const std::string& path, const std::string& sql) {
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK) << path;
   EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
   sqlite3_close(db);
+}
+
+/// The message of the BagError that `action` throws ("" and a test failure if none).
+template <typename Action>
+std::string bagErrorOf(Action action) {
+  try {
+    action();
+  } catch (const BagError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a BagError: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "no exception";
+  return {};
 }
 
 /// A Logger that keeps every line, for asserting on warnings.

@@ -1,10 +1,12 @@
 // Broken bags fail with BagError naming the file and the problem, never a crash: missing
-// pieces, garbage headers, truncated databases, damaged pages, bad zstd blobs, bad metadata.
+// pieces, garbage headers, databases cut before their tables, damaged schema pages, bad zstd
+// blobs, bad metadata. (Damage to the messages is read around: test_bag_damage.cpp.)
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "bag_test_support.hpp"
+#include "damage_bag_file.hpp"
 #include "duloc/bag/bag_error.hpp"
 #include "duloc/bag/bag_reader.hpp"
 #include "duloc/bag/bag_writer.hpp"
@@ -14,6 +16,7 @@
 namespace duloc::bag {
 namespace {
 
+using test::bagErrorOf;
 using test::TempDir;
 
 /// Writes a bag of `count` IMU samples and `sweeps` sweeps of 2000 points.
@@ -29,21 +32,6 @@ void writeBag(const std::string& dir, int count, int sweeps, Compression compres
     writer.write(lidar, count + i,
                  encodeLidarSweep(test::makeSweep(i, 2000, static_cast<std::uint32_t>(i))));
   }
-}
-
-/// The message of the BagError that `action` throws ("" and a test failure if none).
-template <typename Action>
-std::string bagErrorOf(Action action) {
-  try {
-    action();
-  } catch (const BagError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a BagError: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
 }
 
 /// Opens and reads every message.
@@ -83,12 +71,12 @@ TEST(CorruptBag, GarbageDatabaseHeader) {
   EXPECT_NE(message.find("not an SQLite database"), std::string::npos) << message;
 }
 
-TEST(CorruptBag, TruncatedDatabaseAtAnyLength) {
+// Cut before its tables, a file cannot be read around (test_bag_damage.cpp: cut later, it is).
+TEST(CorruptBag, TruncatedBeforeItsTables) {
   TempDir temp;
   writeBag(temp.sub("source"), 200, 5, Compression::kNone);
-  const auto full = std::filesystem::file_size(temp.sub("source/source_0.db3"));
-  for (const std::uintmax_t length : {std::uintmax_t{0}, std::uintmax_t{50}, std::uintmax_t{100},
-                                      std::uintmax_t{4096}, full / 3, full / 2, full - 1}) {
+  for (const std::uintmax_t length :
+       {std::uintmax_t{0}, std::uintmax_t{50}, std::uintmax_t{100}, std::uintmax_t{4096}}) {
     SCOPED_TRACE(length);
     const std::string dir = temp.sub("cut" + std::to_string(length));
     std::filesystem::create_directories(dir);
@@ -103,21 +91,23 @@ TEST(CorruptBag, TruncatedDatabaseAtAnyLength) {
   }
 }
 
-TEST(CorruptBag, DamagedTablePage) {
+// A file is read by its schema (page 2, the first table created) and topics (page 4): damaged,
+// they are a clear error naming the file, not something to read around.
+TEST(CorruptBag, DamagedSchemaOrTopicsPage) {
   TempDir temp;
-  writeBag(temp.sub("bag"), 10, 0, Compression::kNone);
-  // Page 2 is the root of the first table created (schema); fill it with garbage. The page size
-  // is in the file header (bytes 16-17, big-endian; 1 means 65536).
-  std::ifstream db(temp.sub("bag/bag_0.db3"), std::ios::binary);
-  unsigned char header[18] = {};
-  db.read(reinterpret_cast<char*>(header), sizeof(header));
-  const unsigned raw = (static_cast<unsigned>(header[16]) << 8) | header[17];
-  const std::size_t page = raw == 1 ? 65536 : raw;
-  ASSERT_GE(page, 512u);
-  overwrite(temp.sub("bag/bag_0.db3"), page, std::string(page, '\xFF'));
-  const std::string message = bagErrorOf([&] { readAll(temp.sub("bag")); });
-  EXPECT_NE(message.find("bag_0.db3"), std::string::npos) << message;
-  EXPECT_NE(message.find("malformed"), std::string::npos) << message;
+  for (const std::size_t page_number : {std::size_t{2}, std::size_t{4}}) {
+    SCOPED_TRACE(page_number);
+    const std::string name = "bag" + std::to_string(page_number);
+    writeBag(temp.sub(name), 10, 0, Compression::kNone);
+    const std::string db = temp.sub(name + "/" + name + "_0.db3");
+    const std::size_t page = test::sqlitePageSize(db);
+    overwrite(db, (page_number - 1) * page, std::string(page, '\xFF'));
+    const std::string message = bagErrorOf([&] { readAll(temp.sub(name)); });
+    EXPECT_NE(message.find(name + "_0.db3"), std::string::npos) << message;
+    EXPECT_NE(message.find(page_number == 2 ? "read schema" : "read topics"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("malformed"), std::string::npos) << message;
+  }
 }
 
 TEST(CorruptBag, BlobThatFailsZstdIsReportedAndSkippable) {

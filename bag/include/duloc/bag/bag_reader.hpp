@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "duloc/bag/bag_damage.hpp"
 #include "duloc/bag/bag_metadata.hpp"
 #include "duloc/bag/bag_types.hpp"
 #include "duloc/common/logger.hpp"
@@ -30,8 +31,10 @@ struct BagInfo {
 class BagReader {
  public:
   /// `path` is a bag directory, its metadata.yaml or a single .db3 file. Throws BagError
-  /// naming the file at fault when the bag cannot be read. A missing metadata.yaml next to
-  /// valid .db3 files is only a warning through `logger`.
+  /// naming the file at fault when the bag cannot be read: not a bag, or a file whose schema or
+  /// topics are unreadable. Damage to the messages (corrupt pages, a file cut short) is read
+  /// around: every readable message is played and damage() says what was not. A missing
+  /// metadata.yaml next to valid .db3 files is only a warning through `logger`.
   explicit BagReader(const std::string& path, Logger logger = {});
   ~BagReader();
   BagReader(BagReader&&) noexcept;
@@ -47,12 +50,18 @@ class BagReader {
   void setTopicFilter(std::vector<std::string> topics);
 
   /// The next message in (receive time, file, id) order, decompressed; nullopt at the end.
-  /// Throws CorruptMessageError for a blob that fails to decompress (the reader has moved
-  /// past it, so the caller may go on) and BagError when a file itself is damaged.
+  /// Messages on damaged pages are passed over (see damage()). Throws CorruptMessageError for
+  /// a blob that fails to decompress (the reader has moved past it, so the caller may go on)
+  /// and BagError when a file cannot be read at all.
   std::optional<BagMessage> next();
   /// As next(), but the message is seen where it lies (the database row, or the reader's
   /// decompression buffer) instead of copied out: for replaying large messages such as sweeps.
   std::optional<BagMessageView> nextView();
+
+  /// What could not be read; empty for an intact bag. Truncation and unreadable rows are known
+  /// from the start (info() counts the readable messages); a message whose data alone is
+  /// unreadable is added when next() or nextView() reaches it.
+  BagDamage damage() const;
 
  private:
   class Impl;
