@@ -45,6 +45,16 @@ ImuSample decodeImu(ByteView cdr) {
   if (!sample.angular_velocity.allFinite() || !sample.linear_acceleration.allFinite()) {
     throw BagError(fmt::format("{}: non-finite angular velocity or linear acceleration", kWhat));
   }
+  // Beyond any IMU's range (gyros stop near 70 rad/s, accelerometers near 4000 m/s^2): garbage.
+  constexpr double kMaxRateRadS = 1.0e3;
+  constexpr double kMaxAccelerationMS2 = 1.0e4;
+  if (sample.angular_velocity.cwiseAbs().maxCoeff() > kMaxRateRadS ||
+      sample.linear_acceleration.cwiseAbs().maxCoeff() > kMaxAccelerationMS2) {
+    throw BagError(
+        fmt::format("{}: angular velocity or linear acceleration beyond any IMU's range "
+                    "({} rad/s, {} m/s^2): not a measurement",
+                    kWhat, kMaxRateRadS, kMaxAccelerationMS2));
+  }
   return sample;
 }
 

@@ -59,6 +59,16 @@ bool isFinite(const LidarPoint& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.time);
 }
 
+// What no LiDAR measures: garbage (a damaged page of a bag) that would pass for data.
+constexpr float kMaxCoordinateM = 1.0e4F;  ///< [m] 10 km
+constexpr float kMaxPointTimeS = 1.0F;     ///< [s] from the stamp; a sweep lasts 0.1 s at 10 Hz
+
+/// Finite, and within what a LiDAR measures.
+bool isMeasurable(const LidarPoint& p) {
+  return isFinite(p) && std::abs(p.x) <= kMaxCoordinateM && std::abs(p.y) <= kMaxCoordinateM &&
+         std::abs(p.z) <= kMaxCoordinateM && std::abs(p.time) <= kMaxPointTimeS;
+}
+
 std::uint16_t toRing(double value) {
   if (!(value >= 0.0)) return 0;  // also NaN
   return static_cast<std::uint16_t>(std::min(value, 65535.0));
@@ -88,14 +98,14 @@ bool holdsLidarPoints(const SweepFields& f) {
          f.time->isPlain(offsetof(LidarPoint, time), kFloat32);
 }
 
-/// Every finite point of `cloud` into `out`, whole; holdsLidarPoints() must hold.
+/// Every measurable point of `cloud` into `out`, whole; holdsLidarPoints() must hold.
 void copyPoints(const detail::CloudView& cloud, DecodedSweep& out) {
   for (std::uint32_t row = 0; row < cloud.height; ++row) {
     const std::uint8_t* point = pointAt(cloud, row, 0);
     for (std::uint32_t column = 0; column < cloud.width; ++column, point += cloud.point_step) {
       LidarPoint p;
       std::memcpy(&p, point, sizeof(p));
-      if (isFinite(p)) {
+      if (isMeasurable(p)) {
         out.sweep.points.push_back(p);
       } else {
         ++out.dropped_points;
@@ -104,7 +114,7 @@ void copyPoints(const detail::CloudView& cloud, DecodedSweep& out) {
   }
 }
 
-/// Every finite point of `cloud` into `out`, field by field in any layout.
+/// Every measurable point of `cloud` into `out`, field by field in any layout.
 void convertPoints(const detail::CloudView& cloud, const SweepFields& f, DecodedSweep& out) {
   for (std::uint32_t row = 0; row < cloud.height; ++row) {
     for (std::uint32_t column = 0; column < cloud.width; ++column) {
@@ -114,7 +124,7 @@ void convertPoints(const detail::CloudView& cloud, const SweepFields& f, Decoded
       p.y = static_cast<float>(f.y.read(point));
       p.z = static_cast<float>(f.z.read(point));
       p.time = f.time ? static_cast<float>(f.time->read(point)) : 0.0F;
-      if (!isFinite(p)) {
+      if (!isMeasurable(p)) {
         ++out.dropped_points;
         continue;
       }

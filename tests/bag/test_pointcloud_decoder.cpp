@@ -97,6 +97,32 @@ TEST(PointCloudDecoder, CountsNanAndInfPointsAsDropped) {
   }
 }
 
+// Garbage from a damaged bag page can be finite: points no LiDAR measures are dropped too.
+TEST(PointCloudDecoder, DropsPointsNoLidarMeasures) {
+  LidarSweep sweep = test::makeSweep(5, 100, 3);
+  sweep.points[10].x = 3.0e30F;
+  sweep.points[20].y = -2.0e4F;
+  sweep.points[30].time = 5.0e12F;  // would push the sweep's end past any clock
+  sweep.points[40].time = -1.5F;
+  sweep.points[50].z = 9.0e3F;     // kept: under 10 km
+  sweep.points[60].time = -0.05F;  // kept: drivers that stamp the end use negative times
+  const DecodedSweep decoded = decodeLidarSweep(encodeLidarSweep(sweep));
+  EXPECT_EQ(decoded.dropped_points, 4U);
+  EXPECT_EQ(decoded.sweep.points.size(), 96U);
+}
+
+TEST(ImuDecoder, RefusesValuesNoImuMeasures) {
+  ImuSample imu = test::makeImu(7, 1.0);
+  imu.linear_acceleration.y() = 3.5e200;
+  EXPECT_THROW(decodeImu(encodeImu(imu)), BagError);
+  imu = test::makeImu(7, 1.0);
+  imu.angular_velocity.z() = -2.0e3;
+  EXPECT_THROW(decodeImu(encodeImu(imu)), BagError);
+  imu = test::makeImu(7, 1.0);
+  imu.linear_acceleration.z() = 400.0;  // a hard knock, still a measurement
+  EXPECT_EQ(decodeImu(encodeImu(imu)).linear_acceleration.z(), 400.0);
+}
+
 TEST(PointCloudDecoder, OurEncoderWritesTheDocumentedLayoutByteForByte) {
   LidarSweep sweep = test::makeSweep(2'000'000'123LL, 3, 4);
   sweep.points[1].y = std::numeric_limits<float>::quiet_NaN();  // makes the cloud not dense

@@ -32,7 +32,7 @@ struct BagSensorSourceOptions {
 struct BagSensorSourceStats {
   std::size_t frames = 0;            ///< frames returned so far
   std::size_t skipped_messages = 0;  ///< undecodable or corrupt messages left out
-  std::size_t dropped_points = 0;    ///< NaN/Inf points left out of the sweeps
+  std::size_t dropped_points = 0;    ///< non-finite or unmeasurable points left out of sweeps
 };
 
 class BagSensorSource : public SensorSource {

@@ -17,7 +17,7 @@ namespace duloc::bag {
 /// A decoded sweep and the points left out because x, y, z or time was NaN or infinite.
 struct DecodedSweep {
   LidarSweep sweep;
-  std::size_t dropped_points = 0;
+  std::size_t dropped_points = 0;  ///< points left out: non-finite, or beyond what a LiDAR measures
 };
 
 /// sensor_msgs/msg/PointCloud2 in the sweep's frame_id, height 1, fields x y z intensity (FLOAT32),
@@ -28,8 +28,10 @@ std::vector<std::uint8_t> encodeLidarSweep(const LidarSweep& sweep);
 
 /// Any PointCloud2 layout: fields found by name (x y z required; intensity, ring, time
 /// optional, 0 when absent), any offsets, point_step and row_step, any numeric datatype,
-/// either endianness. frame_id is the header's; object_ids stays empty. Throws BagError when data
-/// is shorter than the layout needs, a field does not fit point_step or x, y or z is missing.
+/// either endianness. frame_id is the header's; object_ids stays empty. Points no LiDAR measures
+/// (non-finite, a coordinate over 10 km, a time over 1 s from the stamp: garbage from a damaged
+/// bag) are dropped and counted. Throws BagError when data is shorter than the layout needs, a
+/// field does not fit point_step or x, y or z is missing.
 DecodedSweep decodeLidarSweep(ByteView cdr);
 
 /// sensor_msgs/msg/PointCloud2 with one UINT32 field `object_id` per point (the sweep's frame
@@ -46,7 +48,8 @@ PointLabels decodePointLabels(ByteView cdr);
 
 /// sensor_msgs/msg/Imu, frame "imu", orientation_covariance[0] = -1 ("no orientation").
 std::vector<std::uint8_t> encodeImu(const ImuSample& sample);
-/// Ignores orientation; throws BagError on non-finite rates or accelerations.
+/// Ignores orientation; throws BagError on rates or accelerations no IMU measures (non-finite,
+/// over 1000 rad/s or 10^4 m/s^2: garbage from a damaged bag).
 ImuSample decodeImu(ByteView cdr);
 
 /// nav_msgs/msg/Odometry, frame "map", child "imu"; the twist is expressed in "imu".
