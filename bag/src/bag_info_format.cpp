@@ -118,4 +118,12 @@ std::string formatBagInfo(const BagInfo& info) {
   return out;
 }
 
+std::string formatBagDamageInfo(const BagDamage& damage, StampNs start) {
+  if (damage.empty()) return {};
+  std::string out = label("Damage:") + "read around: " + summarizeBagDamage(damage) + "\n";
+  const std::string indent(kIndent, ' ');
+  for (const std::string& line : describeBagDamage(damage, start)) out += indent + line + "\n";
+  return out;
+}
+
 }  // namespace duloc::bag

@@ -1,5 +1,5 @@
 // `duloc-bag info` run as a separate process: the ros2 bag info layout with the right counts,
-// and a non-zero exit with a clear message on a bad bag.
+// a non-zero exit with a clear message on a bad bag, and what is damaged in a damaged one.
 #include <gtest/gtest.h>
 
 #include <ctime>
@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "bag_test_support.hpp"
+#include "damage_bag_file.hpp"
+#include "drive_bag.hpp"
 #include "duloc/bag/bag_info_format.hpp"
 #include "duloc/bag/bag_writer.hpp"
 #include "duloc/bag/message_definitions.hpp"
@@ -86,6 +88,49 @@ TEST(DulocBagInfo, FailsClearlyOnABadBag) {
   const ProcessResult missing = runDulocBag({"info", temp.sub("missing")});
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.out.find("does not exist"), std::string::npos) << missing.out;
+}
+
+TEST(DulocBagInfo, SaysWhatIsDamagedAndExits3) {
+  TempDir temp;
+  const std::size_t written = test::writeDriveBag(temp.sub("IGV07")).size();
+  const std::string db = temp.sub("IGV07/IGV07_0.db3");
+  test::overwriteWithGarbage(db, test::middleLeafPage(db), test::sqlitePageSize(db));
+  const ProcessResult result = runDulocBag({"info", temp.sub("IGV07")});
+  EXPECT_EQ(result.exit_code, 3) << result.out;
+  const std::string& out = result.out;
+  EXPECT_NE(out.find("Storage id:        sqlite3\n"), std::string::npos) << out;
+  EXPECT_EQ(out.find("Messages:          " + std::to_string(written) + "\n"), std::string::npos)
+      << "counts only the readable messages\n"
+      << out;
+  EXPECT_NE(out.find("Damage:            read around: "), std::string::npos) << out;
+  EXPECT_NE(out.find("in 1 range(s) covering "), std::string::npos) << out;
+  EXPECT_NE(out.find("                   IGV07_0.db3: "), std::string::npos) << out;
+  EXPECT_NE(out.find("                     ids "), std::string::npos) << out;
+  EXPECT_NE(out.find(" unreadable, between +"), std::string::npos) << out;
+}
+
+TEST(DulocBagInfo, SaysWhenTheEndOfAFileIsCutOff) {
+  TempDir temp;
+  test::writeDriveBag(temp.sub("IGV07"));
+  const std::string db = temp.sub("IGV07/IGV07_0.db3");
+  const std::size_t page = test::sqlitePageSize(db);
+  test::truncateTo(db, std::filesystem::file_size(db) - 4 * page);
+  const ProcessResult result = runDulocBag({"info", temp.sub("IGV07")});
+  EXPECT_EQ(result.exit_code, 3) << result.out;
+  EXPECT_NE(result.out.find("cut short: " + std::to_string(4 * page) + " bytes missing"),
+            std::string::npos)
+      << result.out;
+  EXPECT_NE(result.out.find("the end of the file is lost"), std::string::npos) << result.out;
+  const ProcessResult quick = runDulocBag({"info", "--quick", temp.sub("IGV07")});
+  EXPECT_EQ(quick.exit_code, 3) << "a cut file is known without reading the data\n" << quick.out;
+}
+
+TEST(DulocBagInfo, AnIntactBagHasNoDamageSection) {
+  TempDir temp;
+  writeBag(temp.sub("IGV07"));
+  const ProcessResult result = runDulocBag({"info", temp.sub("IGV07")});
+  EXPECT_EQ(result.exit_code, 0) << result.out;
+  EXPECT_EQ(result.out.find("Damage:"), std::string::npos) << result.out;
 }
 
 TEST(DulocBagInfo, HelpAndUsageErrors) {

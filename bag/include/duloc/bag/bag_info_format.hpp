@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "duloc/bag/bag_damage.hpp"
 #include "duloc/bag/bag_reader.hpp"
 
 namespace duloc::bag {
@@ -13,6 +14,11 @@ namespace duloc::bag {
 /// lines (sorted by name; service event topics listed as services, as Jazzy does), values
 /// aligned at column 19, dates in local time.
 std::string formatBagInfo(const BagInfo& info);
+
+/// What `duloc-bag info` adds after the summary for a damaged bag: a "Damage:" line (messages
+/// unreadable, ranges, time covered) and describeBagDamage's lines, aligned as the summary is;
+/// `start` [ns] is the bag's first receive time. "" when intact.
+std::string formatBagDamageInfo(const BagDamage& damage, StampNs start);
 
 /// "512 B", "1.5 KiB", "3.2 GiB" as rosbag2 rounds them.
 std::string formatFileSize(std::uint64_t bytes);
