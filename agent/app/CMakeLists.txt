@@ -2,7 +2,8 @@
 # statistics of both subcommands), a library of their own so that tests read what they write.
 add_library(duloc_agent_app evidence_csv.cpp health_csv.cpp run_stats_json.cpp)
 target_include_directories(duloc_agent_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(duloc_agent_app PUBLIC duloc_localization PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(duloc_agent_app PUBLIC duloc_localization duloc_bag
+                      PRIVATE duloc_bag_json fmt::fmt nlohmann_json::nlohmann_json)
 duloc_target_defaults(duloc_agent_app)
 
 # duloc-agent: the vehicle's localization program (`replay` offline on a bag, `live` on the fleet

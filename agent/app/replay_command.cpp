@@ -71,14 +71,15 @@ void loadPriorMap(const std::string& tiles, core::PriorMap& prior,
 }
 
 void writeOutputs(const ReplayOptions& options, const localization::LocalizationRun& localization,
-                  const localization::RunOptions& run_options, const Logger& logger) {
+                  const localization::RunOptions& run_options, ReplayStats stats,
+                  const Logger& logger) {
   const auto& summary = localization.summary();
   writeTum(options.shared.out, Trajectory(summary.poses));
   logger.info("wrote {} poses to {}; {} sweeps, median {:.2f} ms per sweep", summary.poses.size(),
               options.shared.out, summary.reports.size(), percentile(summary.sweep_ms, 0.5));
   if (!options.shared.stats.empty()) {
-    writeRunStats(options.shared.stats, localization,
-                  ReplayStats{core::toString(run_options.estimator.mode)});
+    stats.mode = core::toString(run_options.estimator.mode);
+    writeRunStats(options.shared.stats, localization, stats);
   }
   if (!options.evidence_out.empty()) {
     writeEvidenceCsv(options.evidence_out, summary.reports, run_options.estimator.evidence_cell);
@@ -116,11 +117,17 @@ int run(const ReplayOptions& options) {
   localization::LocalizationRun localization(run_options, &prior, logger);
   if (occupancy) localization.setMapOccupancy(&*occupancy);
   localization.run(source);
+  // A damaged bag is read around: every readable message was localized, the rest is reported.
+  ReplayStats stats;
+  stats.bag_damage = bag_source.damage();
+  stats.bag_undecodable = bag_source.stats().skipped_messages;
+  bag::logBagDamage(logger, options.bag, stats.bag_damage,
+                    bag_source.info().metadata.starting_time);
   if (localization.summary().poses.empty()) {
     throw std::runtime_error(
         "no pose was estimated (no start pose, or no usable sweep in the bag)");
   }
-  writeOutputs(options, localization, run_options, logger);
+  writeOutputs(options, localization, run_options, std::move(stats), logger);
   return 0;
 }
 
@@ -128,7 +135,9 @@ int run(const ReplayOptions& options) {
 
 void addReplayOptions(CLI::App& command, ReplayOptions& options) {
   command.add_option("--bag", options.bag,
-                     "rosbag2 directory with /lidar/points, /imu/data, /initialpose");
+                     "rosbag2 directory with the heads' points, /imu/data, /initialpose; a damaged "
+                     "bag is read around (every readable message used, what was skipped in the "
+                     "log and --stats' bag_damage; exit 0)");
   command.add_option("--tiles", options.tiles, "prior-map tile store directory");
   command.add_option("--initial-pose", options.initial_pose,
                      "start pose x,y,z,yaw (m, m, m, deg); default: the bag's /initialpose");

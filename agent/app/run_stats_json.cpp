@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "duloc/bag/bag_damage_json.hpp"
 #include "duloc/common/statistics.hpp"
 #include "health_csv.hpp"
 
@@ -96,6 +97,8 @@ void addReplayStats(nlohmann::json& json, const localization::LocalizationRun& r
   json["imu_late_used"] = counters.imu_late_used;
   json["cv_sweeps"] = counters.cv_sweeps;
   json["head_calibration"] = headCalibration(run.estimator());
+  json["bag_damage"] = bag::bagDamageJson(replay.bag_damage);
+  json["bag_messages_undecodable"] = replay.bag_undecodable;
 }
 
 void addLiveStats(nlohmann::json& json, const LiveStats& live) {

@@ -6,13 +6,16 @@
 #include <string>
 #include <variant>
 
+#include "duloc/bag/bag_damage.hpp"
 #include "duloc/localization/localization_run.hpp"
 
 namespace duloc::agent_app {
 
 /// What only `duloc-agent replay` adds beside the run (the rest it reads from the run and /proc).
 struct ReplayStats {
-  std::string mode;  ///< the matcher's: dual, lio or map
+  std::string mode;                 ///< the matcher's: dual, lio or map
+  bag::BagDamage bag_damage;        ///< what of the bag could not be read (empty when intact)
+  std::size_t bag_undecodable = 0;  ///< messages read but not decodable, skipped
 };
 
 /// What only `duloc-agent live` adds: the run as a member of the fleet.
@@ -41,7 +44,8 @@ using CommandStats = std::variant<ReplayStats, LiveStats>;
 ///   sweeps_skipped;
 /// - replay only: mode, frame_ms_p99, frame_ms_max, frame_cpu_ms_p99, rss_mb, pose_states,
 ///   points_mean, voxel_size_mean_m, prior_matches_mean, local_matches_mean, non_finite_points,
-///   imu_late_used, cv_sweeps, head_calibration;
+///   imu_late_used, cv_sweeps, head_calibration, bag_damage (bag::bagDamageJson: what of the bag
+///   was unreadable and skipped, count and time span), bag_messages_undecodable;
 /// - live only: vehicle_id, poses_published, health_published, suppressed_by_fault, map_checks,
 ///   map_check_ms_median, final_state, final_reason, manifest_version, tiles_loaded, tile_requests.
 void writeRunStats(const std::string& path, const localization::LocalizationRun& run,

@@ -21,12 +21,15 @@ duloc_add_test(test_agent_role SOURCES test_health_accumulator.cpp test_source_s
                LIBS duloc_agent
                LABELS unit)
 
-# duloc-agent as a process: the subcommands' options and errors, the deprecated flag-only call
-# (on the yard fixture of tests/wire, made once by its script).
-duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp LIBS duloc_map_service_test_support
+# duloc-agent as a process: the subcommands' options and errors, the deprecated flag-only call,
+# replay and duloc-bag info on a damaged drive bag (on the yard fixture of tests/wire, made once by
+# its script).
+duloc_add_test(test_agent_cli SOURCES test_agent_cli.cpp test_agent_damaged_bag.cpp
+               LIBS duloc_map_service_test_support duloc_trajectory_io nlohmann_json::nlohmann_json
                LABELS process)
+target_include_directories(test_agent_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/bag)
 target_compile_definitions(test_agent_cli PRIVATE
   DULOC_AGENT_CLI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   DULOC_AGENT_CLI_FIXTURE="${CMAKE_CURRENT_BINARY_DIR}/yard_fixture"
   DULOC_AGENT_CLI_FIXTURE_SCRIPT="${PROJECT_SOURCE_DIR}/tests/wire/make_yard_fixture.sh")
-add_dependencies(test_agent_cli duloc-agent duloc-sim duloc-mapbuild duloc-tiler)
+add_dependencies(test_agent_cli duloc-agent duloc-bag duloc-sim duloc-mapbuild duloc-tiler)

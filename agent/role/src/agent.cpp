@@ -288,6 +288,9 @@ void Agent::run() {
     throw;
   }
   attachPaced(nullptr);
+  if (bag)
+    bag::logBagDamage(logger_, config_.source.bag_dir, bag->damage(),
+                      bag->info().metadata.starting_time);
   logger_.info("{}: {} after {} sweeps; {} poses, {} published at 20 Hz, {} health reports{}",
                config_.vehicle_id, paced.stopped() ? "stopped" : "source ended",
                localization.summary().reports.size(), localization.summary().poses.size(),

@@ -42,12 +42,15 @@ class BagSensorSource : public SensorSource {
   explicit BagSensorSource(const std::string& bag_path, BagSensorSourceOptions options = {},
                            Logger logger = {});
 
-  /// The next frame; undecodable messages are counted, logged and skipped. Throws BagError
-  /// only when the bag file itself is damaged.
+  /// The next frame; undecodable messages are counted, logged and skipped, damaged pages read
+  /// around (damage()). Throws BagError only when a bag file cannot be read at all.
   std::optional<SensorFrame> next() override;
 
   const BagSensorSourceStats& stats() const { return stats_; }
   const BagInfo& info() const { return reader_.info(); }
+  /// What of the bag could not be read (empty when intact): the reader plays every readable
+  /// message and passes over the damage; the frames read so far have met what it found.
+  BagDamage damage() const { return reader_.damage(); }
   /// The calibration given, or the one of the bag's /tf_static (no heads without one).
   const VehicleCalibration& calibration() const { return calibration_; }
 
