@@ -31,8 +31,8 @@ add_library(duloc_mapbuild_app
   app/src/world_labels.cpp)
 target_include_directories(duloc_mapbuild_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_link_libraries(duloc_mapbuild_app
-  PUBLIC duloc_mapbuild duloc_common nlohmann_json::nlohmann_json
-  PRIVATE duloc_bag duloc_config duloc_core duloc_trajectory_io pcl_common pcl_io fmt::fmt)
+  PUBLIC duloc_mapbuild duloc_common duloc_bag nlohmann_json::nlohmann_json
+  PRIVATE duloc_bag_json duloc_config duloc_core duloc_trajectory_io pcl_common pcl_io fmt::fmt)
 duloc_target_defaults(duloc_mapbuild_app)
 
 add_executable(duloc-mapbuild app/src/main.cpp)

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "duloc/bag/bag_damage_json.hpp"
 #include "duloc/config/vehicle_config.hpp"
 #include "duloc/mapbuild/pcd_io.hpp"
 #include "duloc/mapbuild/progress.hpp"
@@ -238,6 +239,9 @@ nlohmann::json MapBuildApp::run() {
   timing["total_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  // A damaged survey is read around: the map is built from what is readable.
+  const bag::BagDamage damage = survey.damage();
+  bag::logBagDamage(logger_, config_.survey_dir, damage, survey.bagStart());
   const MapBuildStats& stats = builder.stats();
   const MapBuilderParams& p = config_.builder;
   nlohmann::json report = {
@@ -248,6 +252,7 @@ nlohmann::json MapBuildApp::run() {
       {"sweeps_in_bag", survey.sweepCount()},
       {"sweeps_used", sweeps_used},
       {"skipped_messages", survey.stats().skipped_messages},
+      {"bag_damage", bag::bagDamageJson(damage)},
       {"points_in", raw_points},
       {"points_dropped_no_pose", dropped_no_pose},
       {"points_dropped_too_close", dropped_too_close},
@@ -326,6 +331,15 @@ std::string formatSummary(const nlohmann::json& report) {
                         report.at("refine").at("sweeps_corrected").get<std::size_t>());
   }
   text += "\n" + headCalibrationSummary(report.at("head_calibration"));
+  const nlohmann::json& damage = report.at("bag_damage");
+  if (damage.at("damaged").get<bool>()) {
+    text += fmt::format(
+        "survey bag damaged: {}{} messages unreadable in {} range(s), {:.3f} s; "
+        "the map is built from the rest\n",
+        damage.at("messages_unreadable").get<std::uint64_t>(),
+        damage.at("loss_known").get<bool>() ? "" : " or more",
+        damage.at("damaged_ranges").get<std::size_t>(), damage.at("damaged_span_s").get<double>());
+  }
   text += fmt::format("time {:.1f} s\n", report.at("timing").at("total_s").get<double>());
   return text;
 }

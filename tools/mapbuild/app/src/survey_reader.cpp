@@ -289,5 +289,7 @@ void SurveyReader::forEachSweep(const std::function<void(const LidarSweep&)>& vi
   impl_->forEachSweep(visit);
 }
 const SurveyReadStats& SurveyReader::stats() const { return impl_->stats_; }
+bag::BagDamage SurveyReader::damage() const { return impl_->reader_->damage(); }
+StampNs SurveyReader::bagStart() const { return impl_->reader_->info().metadata.starting_time; }
 
 }  // namespace duloc::mapbuild

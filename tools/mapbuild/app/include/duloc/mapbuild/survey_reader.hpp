@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "duloc/bag/bag_damage.hpp"
 #include "duloc/common/logger.hpp"
 #include "duloc/common/sensor_data.hpp"
 #include "duloc/common/trajectory.hpp"
@@ -63,6 +64,11 @@ class SurveyReader {
   /// with the sweep's stamp and point count exists, else empty.
   void forEachSweep(const std::function<void(const LidarSweep&)>& visit);
   const SurveyReadStats& stats() const;
+  /// What of the survey bag could not be read (empty when intact): a damaged bag is read around,
+  /// and the passes so far have met what it found.
+  bag::BagDamage damage() const;
+  /// [ns] the bag's first receive time (the damage report's times are seconds after it).
+  StampNs bagStart() const;
 
  private:
   class Impl;
