@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string_view>
 
 namespace duloc {
 
@@ -21,6 +23,15 @@ constexpr const char* enumName(Enum value, const std::array<const char*, N>& nam
                                const char* unknown) {
   const auto index = static_cast<std::size_t>(value);
   return index < N ? names[index] : unknown;
+}
+
+/// The enumerator named `name` in `names` (the inverse of enumName), nullopt for any other text.
+template <typename Enum, std::size_t N>
+std::optional<Enum> enumFromName(std::string_view name, const std::array<const char*, N>& names) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (name == names[i]) return static_cast<Enum>(i);
+  }
+  return std::nullopt;
 }
 
 /// Whether two enumerators of different enums have the same value: one static_assert per

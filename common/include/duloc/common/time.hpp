@@ -17,6 +17,9 @@ inline StampNs fromSeconds(double seconds) {
   return static_cast<StampNs>(std::llround(seconds * 1e9));
 }
 
+/// The wall clock (system_clock) now, ns since the Unix epoch.
+StampNs wallClockNs();
+
 /// "1700000000.123456789": exact nine-decimal text of a stamp, as TUM files carry it.
 std::string formatSeconds(StampNs stamp);
 
