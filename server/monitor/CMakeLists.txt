@@ -13,12 +13,17 @@ add_library(duloc_fleet_monitor_core
   src/coverage_area.cpp
   src/drift_rule.cpp
   src/fleet_model.cpp
+  src/fleet_record.cpp
+  src/fleet_recorder.cpp
+  src/history_api.cpp
   src/map_stale_rule.cpp
+  src/monitor_store.cpp
   src/offline_rule.cpp
   src/out_of_map_rule.cpp
   src/outdated_tile_rule.cpp
   src/report_check.cpp
   src/reports.cpp
+  src/restored_alerts.cpp
   src/sensor_fault_rule.cpp
   src/snapshot_json.cpp)
 target_include_directories(duloc_fleet_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -2,7 +2,8 @@
 # injected clock.
 duloc_add_test(test_monitor_core
   SOURCES test_alert_latch.cpp test_drift_rule.cpp test_map_stale_rule.cpp test_vehicle_rules.cpp
-          test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp
+          test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp test_model_record.cpp
+          test_history_api.cpp
   LIBS duloc_fleet_monitor_core
   LABELS unit)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,10 +1,11 @@
-// Builders of healthy reports and a manual clock for the monitor core's unit tests.
+// Builders of healthy reports and alerts and a manual clock for the monitor's unit tests.
 #pragma once
 
 #include <fmt/format.h>
 
 #include <string>
 
+#include "duloc/monitor/alert.hpp"
 #include "duloc/monitor/reports.hpp"
 
 namespace duloc::monitor::testing {
@@ -44,6 +45,20 @@ inline HealthReport healthyHealth(const std::string& id, StampNs stamp_ns) {
   h.imu_rate_hz = 100.0;
   h.lidar_rate_hz = 10.0;
   return h;
+}
+
+/// An active alert of a vehicle, raised at `raised_ns`.
+inline Alert activeAlert(AlertKind kind, const std::string& vehicle_id, StampNs raised_ns,
+                         std::string message = "raised") {
+  Alert a;
+  a.kind = kind;
+  a.vehicle_id = vehicle_id;
+  a.alert_id = alertId(kind, vehicle_id);
+  a.active = true;
+  a.raised_ns = raised_ns;
+  a.value = 1.5;
+  a.message = std::move(message);
+  return a;
 }
 
 /// A square tile of `size_m` at grid cell (ix, iy).

@@ -19,6 +19,10 @@ static_assert(kNames.size() == enumCount(AlertKind::kOutOfMap));
 
 const char* toString(AlertKind kind) { return enumName(kind, kNames, "UNKNOWN"); }
 
+std::optional<AlertKind> alertKindFromName(const std::string& name) {
+  return enumFromName<AlertKind>(name, kNames);
+}
+
 std::string alertId(AlertKind kind, const std::string& subject) {
   return std::string(toString(kind)) + "/" + subject;
 }

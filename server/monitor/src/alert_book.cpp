@@ -10,6 +10,11 @@ std::optional<Alert> AlertBook::apply(AlertKind kind, const std::string& vehicle
                                       StampNs now_ns) {
   const std::string id = alertId(kind, vehicle_id.empty() ? tile_id : vehicle_id);
   auto it = active_.find(id);
+  if (outcome.event == LatchEvent::kRaised && it != active_.end() && it->second.restored) {
+    it->second.restored = false;
+    it->second.value = outcome.value;
+    return std::nullopt;
+  }
   if (outcome.event == LatchEvent::kRaised && it == active_.end()) {
     Alert alert;
     alert.alert_id = id;
@@ -28,6 +33,7 @@ std::optional<Alert> AlertBook::apply(AlertKind kind, const std::string& vehicle
     Alert alert = it->second;
     active_.erase(it);
     alert.active = false;
+    alert.restored = false;
     alert.cleared_ns = now_ns;
     alert.message = outcome.message.empty() ? alert.message : outcome.message;
     recent_.push_front(alert);
@@ -35,6 +41,23 @@ std::optional<Alert> AlertBook::apply(AlertKind kind, const std::string& vehicle
     return alert;
   }
   return std::nullopt;
+}
+
+void AlertBook::restore(const AlertHistory& history) {
+  active_.clear();
+  for (Alert alert : history.active) {
+    alert.active = true;
+    alert.restored = true;
+    alert.cleared_ns = 0;
+    active_[alert.alert_id] = std::move(alert);
+  }
+  recent_.assign(history.cleared.begin(), history.cleared.end());
+  while (recent_.size() > recent_capacity_) recent_.pop_back();
+}
+
+bool AlertBook::isRestored(const std::string& alert_id) const {
+  const auto it = active_.find(alert_id);
+  return it != active_.end() && it->second.restored;
 }
 
 std::vector<Alert> AlertBook::active() const {

@@ -5,7 +5,9 @@
 #include <algorithm>
 
 #include "duloc/monitor/report_check.hpp"
+#include "fleet_recorder.hpp"
 #include "param_check.hpp"
+#include "restored_alerts.hpp"
 #include "vehicle_track.hpp"
 
 namespace duloc::monitor {
@@ -22,6 +24,8 @@ void validate(const FleetModelParams& p) {
   detail::requireNonNegative(p.history_s, "history_s");
   detail::requireNonNegative(p.forget_after_s, "forget_after_s");
   detail::requireNonNegative(p.log_every_s, "log_every_s");
+  detail::requireNonNegative(p.pose_interval_s, "pose_interval_s");
+  detail::requireNonNegative(p.restored_confirm_s, "restored_confirm_s");
 }
 
 struct FleetModel::Impl {
@@ -32,12 +36,19 @@ struct FleetModel::Impl {
   CoverageArea coverage;
   std::map<std::string, TileStaleRule> tile_rules;
   AlertBook book;
+  detail::FleetRecorder recorder;
+  detail::RestoredAlerts restored;
   ModelCounters counters;
   std::map<std::string, StampNs> last_logged;
   StampNs last_tick_ns = 0;
   StampNs offline_hold_until_ns = 0;  ///< after a stall of the monitor itself
 
-  Impl(const FleetModelParams& p, const Logger& l) : params(p), logger(l), book(p.recent_cleared) {}
+  Impl(const FleetModelParams& p, const Logger& l)
+      : params(p),
+        logger(l),
+        book(p.recent_cleared),
+        recorder(p.record, p.pose_interval_s),
+        restored({p.restored_confirm_s, p.map_stale.window_s, p.forget_after_s}) {}
 
   /// Logs at most once per `key` every log_every_s.
   bool shouldLog(const std::string& key, StampNs now_ns) {
@@ -60,7 +71,7 @@ struct FleetModel::Impl {
     }
   }
 
-  VehicleTrack& trackOf(const std::string& id) {
+  VehicleTrack& trackOf(const std::string& id, StampNs now_ns) {
     auto it = vehicles.find(id);
     if (it != vehicles.end()) return it->second;
     if (!isConventionalId(id)) {
@@ -68,6 +79,7 @@ struct FleetModel::Impl {
       logger.info("vehicle id '{}' is not of the IGVnn form: accepted", id);
     }
     logger.info("vehicle {} seen", id);
+    recorder.event(FleetEventKind::kSeen, id, "first report", now_ns);
     return vehicles.try_emplace(id, id, params).first->second;
   }
 
@@ -93,22 +105,40 @@ struct FleetModel::Impl {
       malformed(kind, bad, id, now_ns);
       return nullptr;
     }
-    auto& track = trackOf(id);
+    auto& track = trackOf(id, now_ns);
     return accept(track, writer, now_ns) ? &track : nullptr;
   }
 
-  void emit(std::vector<Alert>& out, AlertKind kind, const std::string& vehicle_id,
+  /// True when the outcome raised or cleared an alert.
+  bool emit(std::vector<Alert>& out, AlertKind kind, const std::string& vehicle_id,
             const std::string& tile_id, const RuleOutcome& outcome, StampNs now_ns) {
-    if (outcome.event == LatchEvent::kNone) return;
+    if (outcome.event == LatchEvent::kNone) return false;
     auto alert = book.apply(kind, vehicle_id, tile_id, outcome, now_ns);
-    if (!alert) return;
+    if (!alert) return false;
     if (alert->active) {
       logger.warn("raised {}: {} (value {:.3f})", alert->alert_id, alert->message, alert->value);
     } else {
       logger.info("cleared {} after {:.1f} s: {}", alert->alert_id,
                   toSeconds(alert->cleared_ns - alert->raised_ns), alert->message);
     }
+    recorder.alert(*alert);
     out.push_back(std::move(*alert));
+    return true;
+  }
+
+  /// A report of the track's vehicle: OFFLINE cleared (an ONLINE event), restored alerts settled.
+  void onReport(std::vector<Alert>& out, VehicleTrack& track, StampNs now_ns) {
+    const auto outcome = track.offline.onReport(now_ns);
+    if (emit(out, AlertKind::kOffline, track.id, "", outcome, now_ns)) {
+      recorder.event(FleetEventKind::kOnline, track.id, outcome.message, now_ns);
+    }
+    if (restored.empty()) return;
+    for (const auto& c : restored.onReport(track.id, now_ns)) {
+      if (emit(out, c.kind, c.vehicle_id, c.tile_id, c.outcome, now_ns) &&
+          c.kind == AlertKind::kOffline) {
+        recorder.event(FleetEventKind::kOnline, track.id, c.outcome.message, now_ns);
+      }
+    }
   }
 
   void onEvidence(std::vector<Alert>& out, const std::string& vehicle_id,
@@ -135,6 +165,7 @@ struct FleetModel::Impl {
       emit(out, kind, id, "", gone, now_ns);
     }
     logger.info("vehicle {} forgotten (silent for {:.0f} s)", id, params.forget_after_s);
+    recorder.event(FleetEventKind::kForgotten, id, "silent for a long time", now_ns);
     vehicles.erase(id);
   }
 
@@ -155,10 +186,12 @@ std::vector<Alert> FleetModel::onPose(const PoseReport& pose, StampNs now_ns) {
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->emit(out, AlertKind::kOffline, id, "", track.offline.onReport(now_ns), now_ns);
+  impl_->onReport(out, track, now_ns);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onPose(pose, now_ns), now_ns);
   impl_->emit(out, AlertKind::kOutOfMap, id, "",
               track.out_of_map.onPose(pose, impl_->coverage, now_ns), now_ns);
+  impl_->recorder.state(track, pose.state, now_ns);
+  impl_->recorder.pose(track, pose, now_ns);
   track.pose = pose;
   track.last_pose_ns = now_ns;
   ++track.poses;
@@ -173,7 +206,7 @@ std::vector<Alert> FleetModel::onHealth(const HealthReport& health, StampNs now_
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->emit(out, AlertKind::kOffline, id, "", track.offline.onReport(now_ns), now_ns);
+  impl_->onReport(out, track, now_ns);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onHealth(health, now_ns), now_ns);
   impl_->emit(out, AlertKind::kSensorFault, id, "", track.sensor_fault.onHealth(health, now_ns),
               now_ns);
@@ -183,6 +216,7 @@ std::vector<Alert> FleetModel::onHealth(const HealthReport& health, StampNs now_
     if (!checkVehicleId(evidence.tile_id).empty()) continue;
     impl_->onEvidence(out, id, evidence, now_ns);
   }
+  if (track.poses == 0) impl_->recorder.state(track, health.state, now_ns);
   impl_->pushHistory(track, health, now_ns);
   track.health = health;
   track.last_health_ns = now_ns;
@@ -235,14 +269,29 @@ std::vector<Alert> FleetModel::tick(StampNs now_ns) {
   std::vector<std::string> forgotten;
   const bool hold = impl_->holdOffline(now_ns);
   for (auto& [id, track] : impl_->vehicles) {
-    if (!hold) impl_->emit(out, AlertKind::kOffline, id, "", track.offline.tick(now_ns), now_ns);
+    const auto offline = hold ? RuleOutcome{} : track.offline.tick(now_ns);
+    if (impl_->emit(out, AlertKind::kOffline, id, "", offline, now_ns)) {
+      impl_->recorder.event(FleetEventKind::kOffline, id, offline.message, now_ns);
+    }
     if (now_ns - track.offline.lastReportNs() > fromSeconds(impl_->params.forget_after_s)) {
       forgotten.push_back(id);
     }
   }
   for (const auto& id : forgotten) impl_->forgetVehicle(out, id, now_ns);
+  if (!impl_->restored.empty()) {
+    for (const auto& c : impl_->restored.tick(impl_->book, now_ns)) {
+      impl_->emit(out, c.kind, c.vehicle_id, c.tile_id, c.outcome, now_ns);
+    }
+  }
   return out;
 }
+
+void FleetModel::restoreAlerts(const AlertHistory& history, StampNs now_ns) {
+  impl_->book.restore(history);
+  impl_->restored.restore(impl_->book.active(), now_ns);
+}
+
+FleetRecord FleetModel::takeRecord() { return impl_->recorder.take(); }
 
 const ModelCounters& FleetModel::counters() const { return impl_->counters; }
 const CoverageArea& FleetModel::coverage() const { return impl_->coverage; }

@@ -90,7 +90,8 @@ json alertJson(const Alert& a) {
           {"raised_ms", a.raised_ns / 1'000'000},
           {"cleared_ms", a.cleared_ns / 1'000'000},
           {"value", a.value},
-          {"message", a.message}};
+          {"message", a.message},
+          {"restored", a.restored}};
 }
 
 json fleetJson(const FleetSnapshot& s) {

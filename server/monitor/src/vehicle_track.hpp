@@ -47,6 +47,8 @@ struct VehicleTrack {
   OutOfMapRule out_of_map;
   OutdatedTileRule outdated_tile;
   std::deque<HealthPoint> history;
+  std::optional<int> recorded_state;  ///< the last state the recorder saw (FleetRecorder)
+  StampNs sampled_ns = 0;             ///< monitor clock of the last recorded pose sample
 };
 
 }  // namespace duloc::monitor::detail

@@ -2,6 +2,7 @@
 // the outcome a rule hands back after each observation.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "duloc/common/time.hpp"
@@ -19,6 +20,8 @@ enum class AlertKind : int {
 
 /// "DRIFT", "MAP_STALE", "OFFLINE", "SENSOR_FAULT", "OUT_OF_MAP".
 const char* toString(AlertKind kind);
+/// The kind named `name` (toString's names), nullopt for any other text.
+std::optional<AlertKind> alertKindFromName(const std::string& name);
 
 /// "<KIND>/<vehicle or tile>", e.g. "DRIFT/IGV07".
 std::string alertId(AlertKind kind, const std::string& subject);
@@ -33,6 +36,9 @@ struct Alert {
   StampNs cleared_ns = 0;  ///< 0 while active
   double value = 0.0;      ///< the signal that raised it (m, s, Hz, share)
   std::string message;
+  /// Active at the monitor's last stop and restored from its store: no rule has raised it in
+  /// this run yet (FleetModel::restoreAlerts says how such an alert is confirmed or cleared).
+  bool restored = false;
 };
 
 /// What one observation did to a rule's alert.

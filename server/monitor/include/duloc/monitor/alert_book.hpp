@@ -13,17 +13,29 @@
 
 namespace duloc::monitor {
 
+/// The alerts as the book holds them, as a store keeps them between runs.
+struct AlertHistory {
+  std::vector<Alert> active;   ///< not cleared, oldest raise first
+  std::vector<Alert> cleared;  ///< newest clear first
+};
+
 class AlertBook {
  public:
   explicit AlertBook(std::size_t recent_capacity = 100) : recent_capacity_(recent_capacity) {}
 
   /// The alert record of a raise or clear (nullopt for kNone, a raise of an active alert or a
-  /// clear of an inactive one).
+  /// clear of an inactive one). A raise of a restored alert confirms it: it stays up with its
+  /// first raise time and loses its `restored` mark (nullopt: no transition).
   std::optional<Alert> apply(AlertKind kind, const std::string& vehicle_id,
                              const std::string& tile_id, const RuleOutcome& outcome,
                              StampNs now_ns);
 
+  /// Puts back what a store kept: `active` as restored alerts, `cleared` (newest first) as the
+  /// recently cleared ones. Replaces what the book held.
+  void restore(const AlertHistory& history);
+
   bool isActive(const std::string& alert_id) const { return active_.count(alert_id) > 0; }
+  bool isRestored(const std::string& alert_id) const;
   /// Sorted by raise time.
   std::vector<Alert> active() const;
   /// Newest first.

@@ -13,6 +13,7 @@
 #include "duloc/monitor/alert_book.hpp"
 #include "duloc/monitor/coverage_area.hpp"
 #include "duloc/monitor/drift_rule.hpp"
+#include "duloc/monitor/fleet_record.hpp"
 #include "duloc/monitor/fleet_snapshot.hpp"
 #include "duloc/monitor/map_stale_rule.hpp"
 #include "duloc/monitor/offline_rule.hpp"
@@ -33,6 +34,11 @@ struct FleetModelParams {
   double history_s = 300.0;          ///< [s] health plot length per vehicle
   double forget_after_s = 3600.0;    ///< [s] a vehicle silent this long is dropped (alerts cleared)
   double log_every_s = 10.0;         ///< [s] at most one log line per reason and vehicle this often
+  bool record = false;               ///< collect a FleetRecord for takeRecord() (off: keep nothing)
+  double pose_interval_s = 1.0;  ///< [s] recorded track: one pose per vehicle this often at most
+  /// [s] a restored vehicle alert its rule has not raised again after this much reporting from
+  /// the vehicle is cleared (restoreAlerts())
+  double restored_confirm_s = 60.0;
 };
 
 /// Throws std::invalid_argument naming the field at fault.
@@ -48,8 +54,18 @@ class FleetModel {
   std::vector<Alert> onPose(const PoseReport& pose, StampNs now_ns);
   std::vector<Alert> onHealth(const HealthReport& health, StampNs now_ns);
   std::vector<Alert> onManifest(const MapTiles& tiles, StampNs now_ns);
-  /// Time-driven rules (OFFLINE) and forgetting; call at 10 Hz or more.
+  /// Time-driven rules (OFFLINE), forgetting, restored alerts; call at 10 Hz or more.
   std::vector<Alert> tick(StampNs now_ns);
+
+  /// Puts back the alerts a store kept from an earlier run, before any input: the active ones
+  /// stay up marked `restored` until their rule raises them again (confirmed) or they are
+  /// cleared: OFFLINE when its vehicle reports, another vehicle alert after restored_confirm_s
+  /// of reports without a new raise, a tile alert without a new raise within the MAP_STALE
+  /// window, and any alert of a vehicle silent for forget_after_s.
+  void restoreAlerts(const AlertHistory& history, StampNs now_ns);
+  /// Every alert transition, fleet event and pose sample since the last call, oldest first
+  /// (empty unless params.record).
+  FleetRecord takeRecord();
 
   FleetSnapshot snapshot(StampNs now_ns) const;
   const ModelCounters& counters() const;
