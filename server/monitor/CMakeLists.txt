@@ -1,5 +1,6 @@
 # The fleet monitor.
 #   duloc_fleet_monitor_core: the FleetModel and its rules (no DDS, no HTTP; clock injected).
+#   duloc_monitor_store: the SQLite store of alerts, fleet events and pose tracks.
 #   duloc_fleet_monitor: the FleetMonitor role over DDS and the dashboard's HTTP server.
 #   duloc-monitor: the program.
 find_package(CGAL REQUIRED)
@@ -31,6 +32,15 @@ target_link_libraries(duloc_fleet_monitor_core
   PUBLIC duloc_common nlohmann_json::nlohmann_json
   PRIVATE duloc_core CGAL::CGAL)
 duloc_target_defaults(duloc_fleet_monitor_core)
+
+# duloc_monitor_store: the MonitorStore in SQLite (src/store/); the core stays free of it.
+add_library(duloc_monitor_store
+  src/store/sqlite_connection.cpp
+  src/store/sqlite_monitor_store.cpp
+  src/store/sqlite_retention.cpp
+  src/store/sqlite_schema.cpp)
+target_link_libraries(duloc_monitor_store PUBLIC duloc_fleet_monitor_core PRIVATE SQLite::SQLite3)
+duloc_target_defaults(duloc_monitor_store)
 
 add_library(duloc_fleet_monitor
   src/dds/fleet_log_line.cpp

@@ -8,6 +8,13 @@ duloc_add_test(test_monitor_core
   LABELS unit)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The SQLite store on real files.
+duloc_add_test(test_monitor_store
+  SOURCES test_sqlite_store.cpp
+  LIBS duloc_monitor_store duloc_map_service_test_support SQLite::SQLite3
+  LABELS unit)
+target_include_directories(test_monitor_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The monitor's DDS adapter: the wire types to the core's reports and alerts.
 duloc_add_test(test_monitor_wire SOURCES test_monitor_wire.cpp LIBS duloc_fleet_monitor LABELS unit)
 
