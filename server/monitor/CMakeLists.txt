@@ -1,7 +1,8 @@
 # The fleet monitor.
 #   duloc_fleet_monitor_core: the FleetModel and its rules (no DDS, no HTTP; clock injected).
 #   duloc_monitor_store: the SQLite store of alerts, fleet events and pose tracks.
-#   duloc_fleet_monitor: the FleetMonitor role over DDS and the dashboard's HTTP server.
+#   duloc_fleet_monitor: the FleetMonitor role over DDS, its store writer and the dashboard's
+#   HTTP server.
 #   duloc-monitor: the program.
 find_package(CGAL REQUIRED)
 # Debian builds cpp-httplib as a library (the header alone only declares much of it).
@@ -46,13 +47,15 @@ add_library(duloc_fleet_monitor
   src/dds/fleet_log_line.cpp
   src/dds/fleet_monitor.cpp
   src/dds/wire_conversions.cpp
-  src/http/dashboard_server.cpp)
+  src/http/dashboard_server.cpp
+  src/writer/store_writer.cpp)
 target_link_libraries(duloc_fleet_monitor PUBLIC duloc_fleet_monitor_core duloc_wire
                                           PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 duloc_target_defaults(duloc_fleet_monitor)
 
 add_executable(duloc-monitor app/duloc_monitor_main.cpp)
-target_link_libraries(duloc-monitor PRIVATE duloc_fleet_monitor duloc_process CLI11::CLI11)
+target_link_libraries(duloc-monitor PRIVATE duloc_fleet_monitor duloc_monitor_store duloc_process
+                                            CLI11::CLI11)
 target_compile_definitions(duloc-monitor PRIVATE
   DULOC_DASHBOARD_DIR="${PROJECT_SOURCE_DIR}/server/dashboard")
 duloc_target_defaults(duloc-monitor)

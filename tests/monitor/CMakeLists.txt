@@ -8,10 +8,10 @@ duloc_add_test(test_monitor_core
   LABELS unit)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The SQLite store on real files.
+# The SQLite store on real files, and the store writer.
 duloc_add_test(test_monitor_store
-  SOURCES test_sqlite_store.cpp
-  LIBS duloc_monitor_store duloc_map_service_test_support SQLite::SQLite3
+  SOURCES test_sqlite_store.cpp test_store_writer.cpp
+  LIBS duloc_monitor_store duloc_fleet_monitor duloc_map_service_test_support SQLite::SQLite3
   LABELS unit)
 target_include_directories(test_monitor_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -37,8 +37,9 @@ target_compile_definitions(duloc_monitor_test_processes PUBLIC
 duloc_target_defaults(duloc_monitor_test_processes)
 
 duloc_add_test(test_monitor_processes
-  SOURCES test_monitor_processes.cpp
-  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json
+  SOURCES test_monitor_processes.cpp test_monitor_restart.cpp
+  LIBS duloc_monitor_test_processes duloc_monitor_store PkgConfig::MONITOR_TEST_HTTPLIB
+       nlohmann_json::nlohmann_json
   LABELS process)
 add_dependencies(test_monitor_processes duloc-mapserver duloc-monitor monitor_fleet_script)
 

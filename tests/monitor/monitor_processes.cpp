@@ -1,6 +1,7 @@
 // The monitor test processes (see monitor_processes.hpp).
 #include "monitor_processes.hpp"
 
+#include <algorithm>
 #include <regex>
 #include <thread>
 
@@ -27,10 +28,18 @@ process::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::
   return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", store.string()});
 }
 
-process::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra) {
+std::vector<std::string> MonitorProcessSet::monitorArgv(const std::vector<std::string>& extra) {
   std::vector<std::string> argv{DULOC_MONITOR_BIN, "--http", "0", "--log-interval", "2"};
+  // A test's monitor keeps no database unless the test gives one: never the user's.
+  if (std::find(extra.begin(), extra.end(), "--db") == extra.end()) argv.push_back("--no-db");
   argv.insert(argv.end(), extra.begin(), extra.end());
-  return spawn("monitor", argv);
+  return argv;
+}
+
+process::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::string>& extra,
+                                                       const std::string& name) {
+  monitor_ = &spawn(name, monitorArgv(extra));
+  return *monitor_;
 }
 
 process::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
@@ -44,7 +53,7 @@ process::ChildProcess& MonitorProcessSet::startScript(int vehicles, double durat
 int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monitor_args,
                                           const std::filesystem::path& tiles) {
   startMapServer(tiles);
-  monitor_ = &startMonitor(monitor_args);
+  startMonitor(monitor_args);
   const int port = waitForHttpPort(*monitor_);
   if (port <= 0 || !waitForLog(*monitor_, "coverage", milliseconds(30000))) return -1;
   return port;

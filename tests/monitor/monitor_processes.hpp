@@ -29,7 +29,10 @@ class MonitorProcessSet {
   process::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
   /// Serves `tiles` (default: the synthetic store).
   process::ChildProcess& startMapServer(const std::filesystem::path& tiles = {});
-  process::ChildProcess& startMonitor(const std::vector<std::string>& extra);
+  /// duloc-monitor with --http 0 and `extra` (--no-db unless `extra` has --db); it becomes
+  /// monitor(). `name` names its output files (a restarted monitor takes another).
+  process::ChildProcess& startMonitor(const std::vector<std::string>& extra,
+                                      const std::string& name = "monitor");
   process::ChildProcess& startScript(int vehicles, double duration_s,
                                      const std::vector<std::string>& events);
 
@@ -49,6 +52,8 @@ class MonitorProcessSet {
   const std::filesystem::path& dir() const { return dir_.path(); }
 
  private:
+  static std::vector<std::string> monitorArgv(const std::vector<std::string>& extra);
+
   mst::TempDir dir_{"monitor_processes"};
   int domain_ = 0;
   mst::DomainProcesses processes_;

@@ -1,5 +1,6 @@
 // The dashboard's HTTP server in-process, on a free port, over a real FleetModel: the JSON
-// endpoints, the SSE stream's first event, the static page, and bad configuration.
+// endpoints, the SSE stream's first event, the static page, /api/history with and without a
+// store, and bad configuration.
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -113,6 +114,52 @@ TEST_F(DashboardServerTest, ServesTheStaticPageAndNotFoundElsewhere) {
   const auto missing = client.Get("/nothing.js");
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);
+}
+
+TEST_F(DashboardServerTest, HistoryIsUnavailableWithoutAStore) {
+  httplib::Client client("127.0.0.1", port_);
+  const auto reply = client.Get("/api/history?vehicle=IGV01");
+  ASSERT_TRUE(reply);
+  EXPECT_EQ(reply->status, 503);
+  EXPECT_NE(nlohmann::json::parse(reply->body)["error"].get<std::string>().find("--no-db"),
+            std::string::npos);
+}
+
+TEST(DashboardHistoryTest, ServesTheStoresHistoryAndRejectsBadQueriesWith400) {
+  HistoryQuery asked;
+  std::mutex mutex;
+  DashboardConfig config;
+  config.port = 0;
+  DashboardServer server(
+      config, [] { return FleetSnapshot{}; }, {},
+      [&](const HistoryQuery& q) {
+        std::lock_guard<std::mutex> lock(mutex);
+        asked = q;
+        VehicleHistory h;
+        h.events.push_back({5'000'000, q.vehicle_id, FleetEventKind::kSeen, "first report"});
+        return h;
+      });
+  const int port = server.bind();
+  std::thread thread([&server] { server.run(); });
+  httplib::Client client("127.0.0.1", port);
+  const auto ok = client.Get("/api/history?vehicle=IGV05&from=2024-05-01T00:00:00Z&to=" +
+                             std::to_string(1714600000LL * kNsPerSecond) + "&limit=20");
+  const auto bad = client.Get("/api/history?vehicle=IGV05&from=noon");
+  const auto missing = client.Get("/api/history");
+  server.stop();
+  thread.join();
+  ASSERT_TRUE(ok && bad && missing);
+  EXPECT_EQ(ok->status, 200);
+  const auto body = nlohmann::json::parse(ok->body);
+  EXPECT_EQ(body["events"][0]["kind"], "SEEN");
+  EXPECT_EQ(asked.vehicle_id, "IGV05");
+  EXPECT_EQ(asked.from_ns, 1714521600LL * kNsPerSecond);
+  EXPECT_EQ(asked.to_ns, 1714600000LL * kNsPerSecond);
+  EXPECT_EQ(asked.limit, 20u);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(nlohmann::json::parse(bad->body)["error"].get<std::string>().find("from"),
+            std::string::npos);
+  EXPECT_EQ(missing->status, 400);
 }
 
 TEST(DashboardConfigTest, BadConfigurationIsRejectedByName) {

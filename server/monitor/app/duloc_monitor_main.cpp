@@ -1,18 +1,23 @@
 // duloc-monitor: the fleet monitor and its dashboard.
 //   duloc-monitor [--domain N] [--http PORT] [--bind ADDR] [--dashboard DIR] [--profiles XML]
+//                 [--db FILE | --no-db] [--retention-days D] [--db-max-mb MB]
 // --http 0 picks a free port (logged as "http port N"). SIGINT / SIGTERM stop it cleanly.
 #include <pthread.h>
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "duloc/common/logger.hpp"
 #include "duloc/common/stop_signals.hpp"
 #include "duloc/monitor/dashboard_server.hpp"
 #include "duloc/monitor/fleet_monitor.hpp"
+#include "duloc/monitor/sqlite_monitor_store.hpp"
 #include "duloc/wire/dds_qos.hpp"
 #include "duloc/wire/domain.hpp"
 
@@ -33,6 +38,59 @@ void addRuleOptions(CLI::App& app, duloc::monitor::FleetModelParams& p) {
       ->capture_default_str();
   app.add_option("--lidar-rate", p.sensor_fault.lidar_nominal_hz, "[Hz] nominal LiDAR rate")
       ->capture_default_str();
+}
+
+/// $XDG_STATE_HOME/duloc-fleet/monitor.db, else ~/.local/state/duloc-fleet/monitor.db; empty
+/// when neither variable is set.
+std::string defaultDbPath() {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  const char* home = std::getenv("HOME");
+  std::filesystem::path dir;
+  if (state != nullptr && state[0] == '/') {
+    dir = state;
+  } else if (home != nullptr && home[0] != '\0') {
+    dir = std::filesystem::path(home) / ".local" / "state";
+  } else {
+    return {};
+  }
+  return (dir / "duloc-fleet" / "monitor.db").string();
+}
+
+struct StoreOptions {
+  std::string db = defaultDbPath();
+  bool no_db = false;
+  double max_mb = 1024.0;  ///< [MB]
+};
+
+void addStoreOptions(CLI::App& app, StoreOptions& o, duloc::monitor::FleetMonitorConfig& c) {
+  app.add_option("--db", o.db,
+                 "SQLite file of the alerts, fleet events and pose tracks, restored at start "
+                 "(its folder is created; '': memory only)")
+      ->capture_default_str();
+  app.add_flag("--no-db", o.no_db, "keep everything in memory only (as --db '')");
+  app.add_option("--retention-days", c.store.retention.retention_days,
+                 "[d] older rows are deleted at start and every hour")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--db-max-mb", o.max_mb,
+                 "[MB] database pages in use above this: the oldest pose samples are deleted "
+                 "first (0: no limit)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--pose-interval", c.model.pose_interval_s,
+                 "[s] recorded pose track: one sample per vehicle this often at most")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+/// The store the options ask for (nullptr: memory only); throws naming the file.
+std::shared_ptr<duloc::monitor::MonitorStore> openStore(const StoreOptions& o,
+                                                        duloc::monitor::FleetMonitorConfig& c) {
+  if (o.no_db || o.db.empty()) return nullptr;
+  c.store.retention.max_bytes = static_cast<std::uint64_t>(o.max_mb * 1048576.0);
+  const auto dir = std::filesystem::path(o.db).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  return duloc::monitor::openSqliteStore(o.db);
 }
 
 }  // namespace
@@ -64,14 +122,25 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--log-level", level, "debug, info, warn, error")->capture_default_str();
   addRuleOptions(app, config.model);
+  StoreOptions store_options;
+  addStoreOptions(app, store_options, config);
   CLI11_PARSE(app, argc, argv);
 
   try {
     const duloc::Logger logger(duloc::makeStderrSink(), "duloc-monitor",
                                duloc::parseLogLevel(level));
-    duloc::monitor::FleetMonitor monitor(config, logger);
+    if (!store_options.no_db && store_options.db.empty() && defaultDbPath().empty()) {
+      logger.warn("no --db and neither XDG_STATE_HOME nor HOME is set: memory only");
+    }
+    duloc::monitor::FleetMonitor monitor(config, logger, openStore(store_options, config));
+    duloc::monitor::HistorySource history;
+    if (monitor.hasStore()) {
+      history = [&monitor](const duloc::monitor::HistoryQuery& q) { return monitor.history(q); };
+    } else {
+      logger.info("no database (--no-db): alerts and history are kept in memory only");
+    }
     duloc::monitor::DashboardServer dashboard(
-        http, [&monitor] { return monitor.snapshot(); }, logger.child("dashboard"));
+        http, [&monitor] { return monitor.snapshot(); }, logger.child("dashboard"), history);
     dashboard.bind();
     std::thread http_thread([&dashboard] { dashboard.run(); });
     std::thread watcher([&monitor, &logger, stop_signals] {

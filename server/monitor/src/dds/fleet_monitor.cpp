@@ -26,12 +26,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-StampNs wallNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 template <typename T>
 T* required(T* entity, const std::string& what) {
   if (entity == nullptr) throw std::runtime_error("fleet monitor: cannot create " + what);
@@ -74,6 +68,8 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
   std::string monitor_id;
   mutable std::mutex model_mutex;
   FleetModel model;
+  std::shared_ptr<MonitorStore> store;
+  std::unique_ptr<StoreWriter> store_writer;
   wire::MapParticipant participant;
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
@@ -88,13 +84,15 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
   std::condition_variable stop_cv;
   bool stopping = false;
 
-  Impl(const FleetMonitorConfig& c, const Logger& l)
+  Impl(const FleetMonitorConfig& c, const Logger& l, std::shared_ptr<MonitorStore> s)
       : config(c),
         logger(l),
         monitor_id(c.monitor_id.empty() ? c.participant.name + "-" + std::to_string(::getpid())
                                         : c.monitor_id),
-        model(c.model, l),
+        model(withRecord(c.model, s != nullptr), l),
+        store(std::move(s)),
         participant(c.participant, l) {
+    if (store) restore();
     auto* p = participant.participant();
     publisher = required(p->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
     subscriber = required(p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
@@ -125,6 +123,36 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     manifest_reader = participant.createReader(wire::Endpoint::kManifestReader, this);
     logger.info("monitor {} on domain {} ({})", monitor_id, c.participant.domain_id,
                 participant.qosSource());
+  }
+
+  static FleetModelParams withRecord(FleetModelParams params, bool record) {
+    params.record = record;
+    return params;
+  }
+
+  /// Trims the store, then puts its alerts back into the model (before any DDS input).
+  void restore() {
+    store_writer = std::make_unique<StoreWriter>(*store, config.store, logger.child("store"));
+    const auto state = store->load(config.model.recent_cleared);
+    model.restoreAlerts(state.alerts, wallClockNs());
+    const auto& n = state.counts;
+    logger.info(
+        "restored {} alerts from {} ({} active, marked restored; {} recently cleared); it holds {} "
+        "alerts, {} fleet events and {} pose samples of {} vehicles, {:.1f} MB",
+        state.alerts.active.size() + state.alerts.cleared.size(), store->describe(),
+        state.alerts.active.size(), state.alerts.cleared.size(), n.alerts, n.events, n.poses,
+        n.vehicles, static_cast<double>(n.bytes) / 1048576.0);
+  }
+
+  /// Hands what the model recorded to the writer (cheap: a move under the model's lock).
+  void record() {
+    if (!store_writer) return;
+    FleetRecord taken;
+    {
+      std::lock_guard<std::mutex> lock(model_mutex);
+      taken = model.takeRecord();
+    }
+    store_writer->submit(std::move(taken));
   }
 
   ~Impl() override {
@@ -167,7 +195,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     std::vector<Alert> alerts;
     {
       std::lock_guard<std::mutex> lock(model_mutex);
-      alerts = update(wallNowNs());
+      alerts = update(wallClockNs());
     }
     publish(alerts);
   }
@@ -190,14 +218,16 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
 
   FleetSnapshot snapshot() const {
     std::lock_guard<std::mutex> lock(model_mutex);
-    return model.snapshot(wallNowNs());
+    return model.snapshot(wallClockNs());
   }
 };
 #pragma GCC diagnostic pop
 
-FleetMonitor::FleetMonitor(const FleetMonitorConfig& config, const Logger& logger) {
+FleetMonitor::FleetMonitor(const FleetMonitorConfig& config, const Logger& logger,
+                           std::shared_ptr<MonitorStore> store) {
   validate(config);
-  impl_ = std::make_unique<Impl>(config, logger);
+  if (store) validate(config.store);
+  impl_ = std::make_unique<Impl>(config, logger, std::move(store));
 }
 
 FleetMonitor::~FleetMonitor() = default;
@@ -213,6 +243,7 @@ void FleetMonitor::run() {
   std::unique_lock<std::mutex> lock(impl_->stop_mutex);
   while (!impl_->stopping) {
     impl_->feed([this](StampNs now) { return impl_->model.tick(now); });
+    impl_->record();
     const auto now = Clock::now();
     if (now >= next_status) {
       impl_->publishStatus(impl_->snapshot());
@@ -236,6 +267,14 @@ void FleetMonitor::run() {
   const auto s = stats();
   impl_->logger.info("stopped: {} alert samples and {} status samples written, {} write failures",
                      s.alerts_written, s.status_written, s.write_failures);
+  if (impl_->store_writer) {
+    impl_->record();
+    impl_->store_writer->stop();
+    const auto w = impl_->store_writer->stats();
+    impl_->logger.info("{}: {} rows written in {} transactions, {} failed writes, {} rows dropped",
+                       impl_->store->describe(), w.rows_written, w.flushes, w.failures,
+                       w.rows_dropped);
+  }
 }
 
 void FleetMonitor::stop() {
@@ -247,6 +286,13 @@ void FleetMonitor::stop() {
 }
 
 FleetSnapshot FleetMonitor::snapshot() const { return impl_->snapshot(); }
+
+VehicleHistory FleetMonitor::history(const HistoryQuery& query) const {
+  if (!impl_->store) throw std::logic_error("fleet monitor: no store");
+  return impl_->store->history(query);
+}
+
+bool FleetMonitor::hasStore() const { return impl_->store != nullptr; }
 
 FleetMonitorStats FleetMonitor::stats() const {
   std::lock_guard<std::mutex> lock(impl_->stats_mutex);

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "duloc/monitor/history_api.hpp"
 #include "duloc/monitor/snapshot_json.hpp"
 
 namespace duloc::monitor {
@@ -28,6 +29,7 @@ void validate(const DashboardConfig& config) {
 struct DashboardServer::Impl {
   DashboardConfig config;
   SnapshotSource source;
+  HistorySource history;
   Logger logger;
   httplib::Server server;
   int port = -1;
@@ -38,6 +40,24 @@ struct DashboardServer::Impl {
   void sendJson(httplib::Response& res, const nlohmann::json& body) {
     res.set_header("Cache-Control", "no-store");
     res.set_content(body.dump(), "application/json");
+  }
+
+  /// GET /api/history: 400 with {"error": ...} for a bad query, 503 without a store.
+  void serveHistory(const httplib::Request& req, httplib::Response& res) {
+    if (!history) {
+      res.status = 503;
+      sendJson(res, {{"error", "no history: this monitor runs without a database (--no-db)"}});
+      return;
+    }
+    HistoryQuery query;
+    try {
+      query = parseHistoryQuery({req.params.begin(), req.params.end()}, wallClockNs());
+    } catch (const std::invalid_argument& e) {
+      res.status = 400;
+      sendJson(res, {{"error", e.what()}});
+      return;
+    }
+    sendJson(res, historyJson(query, history(query)));
   }
 
   /// One SSE event per stream period until the client leaves or the server stops.
@@ -65,6 +85,9 @@ struct DashboardServer::Impl {
     server.Get("/api/tiles", [this](const httplib::Request&, httplib::Response& res) {
       sendJson(res, tilesJson(source()));
     });
+    server.Get("/api/history", [this](const httplib::Request& req, httplib::Response& res) {
+      serveHistory(req, res);
+    });
     server.Get("/api/stream",
                [this](const httplib::Request&, httplib::Response& res) { stream(res); });
     if (!config.static_dir.empty()) {
@@ -79,6 +102,7 @@ struct DashboardServer::Impl {
             std::rethrow_exception(e);
           } catch (const std::exception& error) {
             logger.error("{} {}: {}", req.method, req.path, error.what());
+            res.set_content(nlohmann::json({{"error", error.what()}}).dump(), "application/json");
           }
           res.status = 500;
         });
@@ -86,11 +110,12 @@ struct DashboardServer::Impl {
 };
 
 DashboardServer::DashboardServer(const DashboardConfig& config, SnapshotSource source,
-                                 const Logger& logger)
+                                 const Logger& logger, HistorySource history)
     : impl_(std::make_unique<Impl>()) {
   validate(config);
   impl_->config = config;
   impl_->source = std::move(source);
+  impl_->history = std::move(history);
   impl_->logger = logger;
   impl_->routes();
 }

@@ -1,7 +1,8 @@
 // The dashboard's HTTP server (cpp-httplib): the JSON feed (GET /api/fleet, /api/alerts,
-// /api/tiles), a Server-Sent Events stream of the same (GET /api/stream, ~2 Hz) and the static
-// page of server/dashboard/. It only reads snapshots through the callback it is given; bind()
-// then run() (blocking, on its own thread) until stop().
+// /api/tiles), a Server-Sent Events stream of the same (GET /api/stream, ~2 Hz), a vehicle's
+// recorded history (GET /api/history, when given a HistorySource) and the static page of
+// server/dashboard/. It only reads through the callbacks it is given; bind() then run()
+// (blocking, on its own thread) until stop().
 #pragma once
 
 #include <functional>
@@ -10,6 +11,7 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/monitor/fleet_snapshot.hpp"
+#include "duloc/monitor/monitor_store.hpp"
 
 namespace duloc::monitor {
 
@@ -24,10 +26,14 @@ struct DashboardConfig {
 void validate(const DashboardConfig& config);
 
 using SnapshotSource = std::function<FleetSnapshot()>;
+/// A vehicle's record from the monitor's store; may throw (the server answers 500 and logs it).
+using HistorySource = std::function<VehicleHistory(const HistoryQuery&)>;
 
 class DashboardServer {
  public:
-  DashboardServer(const DashboardConfig& config, SnapshotSource source, const Logger& logger = {});
+  /// Without `history`, GET /api/history answers 503 (the monitor keeps no store).
+  DashboardServer(const DashboardConfig& config, SnapshotSource source, const Logger& logger = {},
+                  HistorySource history = {});
   ~DashboardServer();
   DashboardServer(const DashboardServer&) = delete;
   DashboardServer& operator=(const DashboardServer&) = delete;

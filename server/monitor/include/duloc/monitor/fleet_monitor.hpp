@@ -1,8 +1,10 @@
 // The fleet-monitor role (duloc-monitor): reads every vehicle's VehiclePose and VehicleHealth
 // and the map manifest over DDS, feeds the FleetModel (stamped with the wall clock), writes a
 // FleetAlert per alert id on every raise and clear and a FleetStatus at 1 Hz, and logs the
-// fleet's state every ~10 s. run() blocks until stop(); snapshot() may be called from any thread
-// (the dashboard's HTTP server does).
+// fleet's state every ~10 s. Given a MonitorStore, it restores the alerts kept there at start
+// and records alerts, fleet events and pose tracks to it through a StoreWriter. run() blocks
+// until stop(); snapshot() and history() may be called from any thread (the dashboard's HTTP
+// server does).
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,8 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/monitor/fleet_model.hpp"
+#include "duloc/monitor/monitor_store.hpp"
+#include "duloc/monitor/store_writer.hpp"
 #include "duloc/wire/map_participant.hpp"
 
 namespace duloc::monitor {
@@ -22,6 +26,7 @@ struct FleetMonitorConfig {
   double tick_hz = 20.0;         ///< [Hz] OFFLINE checks (1 s limit: raised within 50 ms of it)
   double status_hz = 1.0;        ///< [Hz] FleetStatus rate
   double log_interval_s = 10.0;  ///< [s] fleet state log line; 0: never
+  StoreWriterParams store;       ///< with a store: flush and retention
 };
 
 /// Throws std::invalid_argument naming the field at fault.
@@ -36,8 +41,11 @@ struct FleetMonitorStats {
 
 class FleetMonitor {
  public:
-  /// Creates the participant and endpoints; throws naming the DDS entity at fault.
-  explicit FleetMonitor(const FleetMonitorConfig& config, const Logger& logger = {});
+  /// Creates the participant and endpoints; throws naming the DDS entity at fault. With a
+  /// `store`: applies its retention, restores its alerts (FleetModel::restoreAlerts) and
+  /// records to it from then on; throws naming the store when it cannot be read.
+  explicit FleetMonitor(const FleetMonitorConfig& config, const Logger& logger = {},
+                        std::shared_ptr<MonitorStore> store = nullptr);
   ~FleetMonitor();
   FleetMonitor(const FleetMonitor&) = delete;
   FleetMonitor& operator=(const FleetMonitor&) = delete;
@@ -48,6 +56,9 @@ class FleetMonitor {
   void stop();
 
   FleetSnapshot snapshot() const;
+  /// The store's record of one vehicle; throws std::logic_error without a store.
+  VehicleHistory history(const HistoryQuery& query) const;
+  bool hasStore() const;
   FleetMonitorStats stats() const;
   const std::string& monitorId() const;
 
