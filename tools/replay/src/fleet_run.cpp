@@ -28,6 +28,14 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// The monitor's database of this run, `logs`/monitor.db, removed first: a run's record starts
+/// empty (an earlier run in the same folder would otherwise restore its alerts).
+fs::path freshMonitorDb(const fs::path& logs) {
+  const fs::path db = logs / "monitor.db";
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(db.string() + suffix);
+  return db;
+}
+
 /// A TCP port free on loopback now (the monitor binds it a moment later).
 int freePort() {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -157,7 +165,8 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
       std::vector<std::string>{tools.program("duloc-monitor"), "--domain", std::to_string(domain),
                                "--http", std::to_string(port), "--bind", o.bind, "--dashboard",
                                (tools.source / "server/dashboard").string(), "--profiles",
-                               tools.profiles(), "--log-level", "info"},
+                               tools.profiles(), "--log-level", "info", "--db",
+                               freshMonitorDb(logs).string()},
       (logs / "duloc-monitor.log").string());
   record.dashboard = fmt::format("http://{}:{}/", o.bind, port);
   FleetListener listener(domain, tools.profiles(), o.rate, logger);
