@@ -1,6 +1,8 @@
 // The store's writer thread (see store_writer.hpp).
 #include "duloc/monitor/store_writer.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -35,12 +37,15 @@ struct StoreWriter::Impl {
 
   void retain() {
     const auto r = store.applyRetention(wallClockNs(), params.retention);
+    const auto mb = [](std::uint64_t bytes) { return static_cast<double>(bytes) / 1048576.0; };
     logger.info(
-        "{}: retention ({:g} days, {} MB at most) deleted {} alerts, {} fleet events and {} pose "
-        "samples; {:.1f} MB in use (was {:.1f} MB)",
-        store.describe(), params.retention.retention_days, params.retention.max_bytes >> 20,
-        r.alerts, r.events, r.poses, static_cast<double>(r.bytes_after) / 1048576.0,
-        static_cast<double>(r.bytes_before) / 1048576.0);
+        "{}: retention ({:g} days, {}) deleted {} alerts, {} fleet events and {} pose samples; "
+        "{:.1f} MB in use (was {:.1f} MB)",
+        store.describe(), params.retention.retention_days,
+        params.retention.max_bytes == 0
+            ? std::string("no size limit")
+            : fmt::format("{:.0f} MB at most", mb(params.retention.max_bytes)),
+        r.alerts, r.events, r.poses, mb(r.bytes_after), mb(r.bytes_before));
     std::lock_guard<std::mutex> lock(mutex);
     ++stats.retention_runs;
   }
