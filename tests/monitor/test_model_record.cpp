@@ -153,12 +153,18 @@ TEST_F(RestoredAlertsTest, AVehicleAlertClearsAfterReportsWithoutANewRaise) {
 }
 
 TEST_F(RestoredAlertsTest, ARaiseByItsRuleConfirmsIt) {
+  std::vector<Alert> raised;
   for (int i = 0; i < 3; ++i) {
     auto h = healthyHealth("IGV04", clock_.now_ns);
     h.imu_rate_hz = 40.0;
-    model_.onHealth(h, clock_.advance(1.0));
+    const auto got = model_.onHealth(h, clock_.advance(1.0));
+    raised.insert(raised.end(), got.begin(), got.end());
     model_.tick(clock_.now_ns);
   }
+  // Written again as raised in this run (on DDS and to the store), with its first raise time.
+  ASSERT_EQ(raised.size(), 1u);
+  EXPECT_EQ(raised[0].alert_id, "SENSOR_FAULT/IGV04");
+  EXPECT_EQ(raised[0].raised_ns, 3);
   const auto a = active();
   const auto it = std::find_if(a.begin(), a.end(),
                                [](const Alert& x) { return x.alert_id == "SENSOR_FAULT/IGV04"; });

@@ -13,7 +13,7 @@ std::optional<Alert> AlertBook::apply(AlertKind kind, const std::string& vehicle
   if (outcome.event == LatchEvent::kRaised && it != active_.end() && it->second.restored) {
     it->second.restored = false;
     it->second.value = outcome.value;
-    return std::nullopt;
+    return it->second;
   }
   if (outcome.event == LatchEvent::kRaised && it == active_.end()) {
     Alert alert;

@@ -25,7 +25,7 @@ class AlertBook {
 
   /// The alert record of a raise or clear (nullopt for kNone, a raise of an active alert or a
   /// clear of an inactive one). A raise of a restored alert confirms it: it stays up with its
-  /// first raise time and loses its `restored` mark (nullopt: no transition).
+  /// first raise time, loses its `restored` mark and is returned as raised in this run.
   std::optional<Alert> apply(AlertKind kind, const std::string& vehicle_id,
                              const std::string& tile_id, const RuleOutcome& outcome,
                              StampNs now_ns);

@@ -58,10 +58,10 @@ class FleetModel {
   std::vector<Alert> tick(StampNs now_ns);
 
   /// Puts back the alerts a store kept from an earlier run, before any input: the active ones
-  /// stay up marked `restored` until their rule raises them again (confirmed) or they are
-  /// cleared: OFFLINE when its vehicle reports, another vehicle alert after restored_confirm_s
-  /// of reports without a new raise, a tile alert without a new raise within the MAP_STALE
-  /// window, and any alert of a vehicle silent for forget_after_s.
+  /// stay up marked `restored` until their rule raises them again (confirmed, and returned as
+  /// raised by that call) or they are cleared: OFFLINE when its vehicle reports, another vehicle
+  /// alert after restored_confirm_s of reports without a new raise, a tile alert without a new
+  /// raise within the MAP_STALE window, and any alert of a vehicle silent for forget_after_s.
   void restoreAlerts(const AlertHistory& history, StampNs now_ns);
   /// Every alert transition, fleet event and pose sample since the last call, oldest first
   /// (empty unless params.record).
