@@ -232,6 +232,23 @@ TEST_F(SqliteStoreTest, AnotherProgramsDatabaseIsAClearError) {
   expectOpenFails(path_, "another program");
 }
 
+TEST_F(SqliteStoreTest, ARowOfAnUnknownKindIsAClearError) {
+  auto store = openSqliteStore(path_);
+  FleetRecord r;
+  r.events = {{kT0, "IGV01", FleetEventKind::kSeen, "first report"}};
+  store->append(r);
+  runSql(path_, "UPDATE fleet_events SET kind = 'TELEPORTED'");
+  try {
+    store->history({"IGV01", 0, kT0, 10});
+    ADD_FAILURE() << "read an unknown kind";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown fleet event kind 'TELEPORTED'"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SqliteStoreTest, AnUnwritableFolderIsAClearError) {
   expectOpenFails((dir_.path() / "missing" / "monitor.db").string(), "cannot open");
 }

@@ -35,6 +35,7 @@ class Statement {
   std::int64_t integer(int column) const;
   double real(int column) const;
   std::string text(int column) const;
+  const Connection& connection() const { return *connection_; }
 
  private:
   const Connection* connection_;

@@ -2,8 +2,11 @@
 // append statements prepared once.
 #include "duloc/monitor/sqlite_monitor_store.hpp"
 
+#include <fmt/format.h>
+
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 
 #include "sqlite_connection.hpp"
 #include "sqlite_retention.hpp"
@@ -20,12 +23,20 @@ constexpr const char* kAlertColumns =
     "alert_id, raised_ns, kind, vehicle_id, tile_id, active, cleared_ns, value, raise_message, "
     "clear_message";
 
+/// The enumerator named in `column`; a name this program does not know (a damaged file) throws.
+template <typename Enum>
+Enum known(std::optional<Enum> value, const Statement& row, int column, const char* what) {
+  if (value) return *value;
+  throw std::runtime_error(fmt::format("monitor database {}: unknown {} '{}' (damaged file?)",
+                                       row.connection().path(), what, row.text(column)));
+}
+
 /// A row of kAlertColumns as the AlertBook holds it (the clear's message once cleared).
 Alert alertFromRow(const Statement& row) {
   Alert a;
   a.alert_id = row.text(0);
   a.raised_ns = row.integer(1);
-  a.kind = alertKindFromName(row.text(2)).value_or(AlertKind::kDrift);
+  a.kind = known(alertKindFromName(row.text(2)), row, 2, "alert kind");
   a.vehicle_id = row.text(3);
   a.tile_id = row.text(4);
   a.active = row.integer(5) != 0;
@@ -40,16 +51,16 @@ FleetEvent eventFromRow(const Statement& row, const std::string& vehicle_id) {
   FleetEvent e;
   e.at_ns = row.integer(0);
   e.vehicle_id = vehicle_id;
-  e.kind = fleetEventKindFromName(row.text(1)).value_or(FleetEventKind::kSeen);
+  e.kind = known(fleetEventKindFromName(row.text(1)), row, 1, "fleet event kind");
   e.detail = row.text(2);
   return e;
 }
 
-VehicleState stateFromName(const std::string& name) {
+std::optional<VehicleState> stateFromName(const std::string& name) {
   for (int s = 0; s < kVehicleStateCount; ++s) {
     if (name == toString(static_cast<VehicleState>(s))) return static_cast<VehicleState>(s);
   }
-  return VehicleState::kInitializing;
+  return std::nullopt;
 }
 
 PoseSample poseFromRow(const Statement& row, const std::string& vehicle_id) {
@@ -62,7 +73,7 @@ PoseSample poseFromRow(const Statement& row, const std::string& vehicle_id) {
   p.z_m = row.real(4);
   p.yaw_rad = row.real(5);
   p.speed_mps = row.real(6);
-  p.state = stateFromName(row.text(7));
+  p.state = known(stateFromName(row.text(7)), row, 7, "vehicle state");
   return p;
 }
 
