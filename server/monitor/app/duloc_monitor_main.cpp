@@ -84,10 +84,8 @@ void addStoreOptions(CLI::App& app, StoreOptions& o, duloc::monitor::FleetMonito
 }
 
 /// The store the options ask for (nullptr: memory only); throws naming the file.
-std::shared_ptr<duloc::monitor::MonitorStore> openStore(const StoreOptions& o,
-                                                        duloc::monitor::FleetMonitorConfig& c) {
+std::shared_ptr<duloc::monitor::MonitorStore> openStore(const StoreOptions& o) {
   if (o.no_db || o.db.empty()) return nullptr;
-  c.store.retention.max_bytes = static_cast<std::uint64_t>(o.max_mb * 1048576.0);
   const auto dir = std::filesystem::path(o.db).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
   return duloc::monitor::openSqliteStore(o.db);
@@ -125,6 +123,7 @@ int main(int argc, char** argv) {
   StoreOptions store_options;
   addStoreOptions(app, store_options, config);
   CLI11_PARSE(app, argc, argv);
+  config.store.retention.max_bytes = static_cast<std::uint64_t>(store_options.max_mb * 1048576.0);
 
   try {
     const duloc::Logger logger(duloc::makeStderrSink(), "duloc-monitor",
@@ -132,7 +131,7 @@ int main(int argc, char** argv) {
     if (!store_options.no_db && store_options.db.empty() && defaultDbPath().empty()) {
       logger.warn("no --db and neither XDG_STATE_HOME nor HOME is set: memory only");
     }
-    duloc::monitor::FleetMonitor monitor(config, logger, openStore(store_options, config));
+    duloc::monitor::FleetMonitor monitor(config, logger, openStore(store_options));
     duloc::monitor::HistorySource history;
     if (monitor.hasStore()) {
       history = [&monitor](const duloc::monitor::HistoryQuery& q) { return monitor.history(q); };
