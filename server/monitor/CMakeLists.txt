@@ -1,6 +1,8 @@
 # The fleet monitor.
 #   duloc_fleet_monitor_core: the FleetModel and its rules (no DDS, no HTTP; clock injected).
-#   duloc_fleet_monitor: the FleetMonitor role over DDS and the dashboard's HTTP server.
+#   duloc_monitor_store: the SQLite store of alerts, fleet events and pose tracks.
+#   duloc_fleet_monitor: the FleetMonitor role over DDS, its store writer and the dashboard's
+#   HTTP server.
 #   duloc-monitor: the program.
 find_package(CGAL REQUIRED)
 # Debian builds cpp-httplib as a library (the header alone only declares much of it).
@@ -13,12 +15,17 @@ add_library(duloc_fleet_monitor_core
   src/coverage_area.cpp
   src/drift_rule.cpp
   src/fleet_model.cpp
+  src/fleet_record.cpp
+  src/fleet_recorder.cpp
+  src/history_api.cpp
   src/map_stale_rule.cpp
+  src/monitor_store.cpp
   src/offline_rule.cpp
   src/out_of_map_rule.cpp
   src/outdated_tile_rule.cpp
   src/report_check.cpp
   src/reports.cpp
+  src/restored_alerts.cpp
   src/sensor_fault_rule.cpp
   src/snapshot_json.cpp)
 target_include_directories(duloc_fleet_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -27,17 +34,28 @@ target_link_libraries(duloc_fleet_monitor_core
   PRIVATE duloc_core CGAL::CGAL)
 duloc_target_defaults(duloc_fleet_monitor_core)
 
+# duloc_monitor_store: the MonitorStore in SQLite (src/store/); the core stays free of it.
+add_library(duloc_monitor_store
+  src/store/sqlite_connection.cpp
+  src/store/sqlite_monitor_store.cpp
+  src/store/sqlite_retention.cpp
+  src/store/sqlite_schema.cpp)
+target_link_libraries(duloc_monitor_store PUBLIC duloc_fleet_monitor_core PRIVATE SQLite::SQLite3)
+duloc_target_defaults(duloc_monitor_store)
+
 add_library(duloc_fleet_monitor
   src/dds/fleet_log_line.cpp
   src/dds/fleet_monitor.cpp
   src/dds/wire_conversions.cpp
-  src/http/dashboard_server.cpp)
+  src/http/dashboard_server.cpp
+  src/writer/store_writer.cpp)
 target_link_libraries(duloc_fleet_monitor PUBLIC duloc_fleet_monitor_core duloc_wire
                                           PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 duloc_target_defaults(duloc_fleet_monitor)
 
 add_executable(duloc-monitor app/duloc_monitor_main.cpp)
-target_link_libraries(duloc-monitor PRIVATE duloc_fleet_monitor duloc_process CLI11::CLI11)
+target_link_libraries(duloc-monitor PRIVATE duloc_fleet_monitor duloc_monitor_store duloc_process
+                                            CLI11::CLI11)
 target_compile_definitions(duloc-monitor PRIVATE
   DULOC_DASHBOARD_DIR="${PROJECT_SOURCE_DIR}/server/dashboard")
 duloc_target_defaults(duloc-monitor)

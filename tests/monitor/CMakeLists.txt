@@ -2,10 +2,18 @@
 # injected clock.
 duloc_add_test(test_monitor_core
   SOURCES test_alert_latch.cpp test_drift_rule.cpp test_map_stale_rule.cpp test_vehicle_rules.cpp
-          test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp
+          test_coverage_area.cpp test_fleet_model.cpp test_snapshot_json.cpp test_model_record.cpp
+          test_history_api.cpp
   LIBS duloc_fleet_monitor_core
   LABELS unit)
 target_include_directories(test_monitor_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The SQLite store on real files, and the store writer.
+duloc_add_test(test_monitor_store
+  SOURCES test_sqlite_store.cpp test_store_writer.cpp
+  LIBS duloc_monitor_store duloc_fleet_monitor duloc_map_service_test_support SQLite::SQLite3
+  LABELS unit)
+target_include_directories(test_monitor_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The monitor's DDS adapter: the wire types to the core's reports and alerts.
 duloc_add_test(test_monitor_wire SOURCES test_monitor_wire.cpp LIBS duloc_fleet_monitor LABELS unit)
@@ -29,8 +37,9 @@ target_compile_definitions(duloc_monitor_test_processes PUBLIC
 duloc_target_defaults(duloc_monitor_test_processes)
 
 duloc_add_test(test_monitor_processes
-  SOURCES test_monitor_processes.cpp
-  LIBS duloc_monitor_test_processes PkgConfig::MONITOR_TEST_HTTPLIB nlohmann_json::nlohmann_json
+  SOURCES test_monitor_processes.cpp test_monitor_restart.cpp
+  LIBS duloc_monitor_test_processes duloc_monitor_store PkgConfig::MONITOR_TEST_HTTPLIB
+       nlohmann_json::nlohmann_json
   LABELS process)
 add_dependencies(test_monitor_processes duloc-mapserver duloc-monitor monitor_fleet_script)
 
