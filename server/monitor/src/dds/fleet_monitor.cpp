@@ -17,6 +17,7 @@
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/map_topics.hpp"
 #include "fleet_log_line.hpp"
 
 namespace duloc::monitor {
@@ -169,15 +170,18 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
 
   void on_data_available(dds::DataReader* reader) override {
     std::uint64_t taken = 0;
-    if (reader == pose_reader) {
+    // By topic, not by reader pointer: a reader's first samples (the durable manifest) can arrive
+    // inside create_datareader, before the pointer is assigned on the constructing thread.
+    const std::string& topic = reader->get_topicdescription()->get_name();
+    if (topic == wire::kVehiclePoseTopic) {
       taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, std::uint64_t writer) {
         feed([&](StampNs now) { return model.onPose(fromWire(sample, writer), now); });
       });
-    } else if (reader == health_reader) {
+    } else if (topic == wire::kVehicleHealthTopic) {
       taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, std::uint64_t writer) {
         feed([&](StampNs now) { return model.onHealth(fromWire(sample, writer), now); });
       });
-    } else if (reader == manifest_reader) {
+    } else if (topic == wire::kManifestTopic) {
       taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, std::uint64_t) {
         const auto catalog = wire::fromMsg(sample);
         feed([&](StampNs now) { return model.onManifest(fromCatalog(catalog), now); });
