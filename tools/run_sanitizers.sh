@@ -3,8 +3,8 @@
 #   address  AddressSanitizer + UndefinedBehaviorSanitizer on the in-process suites (the `unit` and
 #            `dds` labels, and the core, common, config and tile-store suites), build-asan/
 #   thread   ThreadSanitizer on the tile client, the map server and the monitor (their in-process
-#            suites and the multi-process map-service suite, whose programs are built with it too),
-#            build-tsan/
+#            suites and the multi-process map-service and monitor suites, whose programs are built
+#            with it too), build-tsan/
 # Usage: tools/run_sanitizers.sh [address|thread|all] (default: all). A finding fails the run.
 # DULOC_JOBS sets the build parallelism (default: the number of cores).
 set -euo pipefail
@@ -19,10 +19,11 @@ esac
 
 address_suites=(test_common test_core test_config test_bag test_eval test_agent test_agent_role
                 test_map_tiles test_map_service_unit test_map_service_dds test_mapbuild
-                test_monitor_core test_monitor_wire test_dashboard_server test_replay
+                test_monitor_core test_monitor_store test_monitor_wire test_dashboard_server test_replay
                 test_sim_world test_sim_motion test_sim_mapscore test_wire)
 thread_suites=(test_map_service_unit test_map_service_dds test_map_service_processes
-               test_monitor_core test_monitor_wire test_dashboard_server)
+               test_monitor_core test_monitor_store test_monitor_wire test_dashboard_server
+               test_monitor_processes)
 
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -66,13 +66,13 @@ class MapServiceProcesses : public ::testing::Test {
 
   void expectIntact(const nlohmann::json& r, const map_tiles::Manifest& manifest) const {
     ASSERT_TRUE(r.contains("tiles")) << r.dump();
-    EXPECT_EQ(r["tiles"].size(), manifest.tiles.size());
-    for (const auto& t : r["tiles"]) {
-      EXPECT_TRUE(t["intact"].get<bool>()) << t.dump();
-      const auto* entry = manifest.find(t["name"].get<std::string>());
+    EXPECT_EQ(r.at("tiles").size(), manifest.tiles.size());
+    for (const auto& t : r.at("tiles")) {
+      EXPECT_TRUE(t.at("intact").get<bool>()) << t.dump();
+      const auto* entry = manifest.find(t.at("name").get<std::string>());
       ASSERT_NE(entry, nullptr);
-      EXPECT_EQ(t["version"].get<std::uint64_t>(), entry->version) << t.dump();
-      EXPECT_EQ(t["points"].get<std::size_t>(), params_.points_per_tile);
+      EXPECT_EQ(t.at("version").get<std::uint64_t>(), entry->version) << t.dump();
+      EXPECT_EQ(t.at("points").get<std::size_t>(), params_.points_per_tile);
     }
   }
 
@@ -91,8 +91,8 @@ TEST_F(MapServiceProcesses, SeveralClientsFetchConcurrentlyAndEveryTileArrivesIn
     EXPECT_EQ(c->waitForExit(60.0), 0) << c->errors();
     const auto r = report(*c);
     expectIntact(r, manifest_);
-    EXPECT_EQ(r["stats"]["hash_mismatches"], 0);
-    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size());
+    EXPECT_EQ(r.at("stats").at("hash_mismatches"), 0);
+    EXPECT_EQ(r.at("stats").at("tiles_loaded"), manifest_.tiles.size());
   }
   ASSERT_TRUE(server.running()) << server.errors();
   server.signal(SIGTERM);
@@ -105,8 +105,8 @@ TEST_F(MapServiceProcesses, UnknownTileGetsNotFoundAndServerSurvives) {
   auto& bad = startClient("IGV05", {"--tiles", "t_+0999_+0999"}, "5");
   EXPECT_EQ(bad.waitForExit(30.0), 2);  // missing, not a crash or a hang
   const auto r = report(bad);
-  EXPECT_EQ(r["stats"]["not_found"], 1) << r.dump();
-  EXPECT_FALSE(r["tiles"][0]["held"].get<bool>());
+  EXPECT_EQ(r.at("stats").at("not_found"), 1) << r.dump();
+  EXPECT_FALSE(r.at("tiles").at(0).at("held").get<bool>());
   auto& good = startClient("IGV06", {"--tiles", "all"});
   EXPECT_EQ(good.waitForExit(30.0), 0) << good.errors();
   EXPECT_TRUE(server.running());
@@ -128,10 +128,10 @@ TEST_F(MapServiceProcesses, HotReloadRaisesTheVersionAtTheClients) {
   for (auto* c : clients) {
     EXPECT_EQ(c->waitForExit(30.0), 0) << c->errors();
     const auto r = report(*c);
-    EXPECT_TRUE(r["saw_version"].get<bool>());
-    EXPECT_EQ(r["stats"]["manifest_version"], next);
-    EXPECT_EQ(r["stats"]["outdated_seen"], changed.size());
-    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size() + changed.size());
+    EXPECT_TRUE(r.at("saw_version").get<bool>());
+    EXPECT_EQ(r.at("stats").at("manifest_version"), next);
+    EXPECT_EQ(r.at("stats").at("outdated_seen"), changed.size());
+    EXPECT_EQ(r.at("stats").at("tiles_loaded"), manifest_.tiles.size() + changed.size());
     expectIntact(r, after);
     for (const auto& name : changed) {
       EXPECT_GT(after.find(name)->version, manifest_.find(name)->version);
@@ -160,10 +160,11 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
     EXPECT_EQ(c->waitForExit(60.0), 0) << c->errors();
     const auto r = report(*c);
     expectIntact(r, manifest_);
-    ASSERT_EQ(r["server_ids"].size(), 2u);
-    EXPECT_NE(r["server_ids"][0], r["server_ids"][1]);  // the second half came from server B
+    ASSERT_EQ(r.at("server_ids").size(), 2u);
+    EXPECT_NE(r.at("server_ids").at(0),
+              r.at("server_ids").at(1));  // the second half came from server B
     // The first half was kept across the restart, not fetched again.
-    EXPECT_EQ(r["stats"]["tiles_loaded"], manifest_.tiles.size());
+    EXPECT_EQ(r.at("stats").at("tiles_loaded"), manifest_.tiles.size());
   }
   EXPECT_TRUE(server->running());
 }
