@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,7 @@ void expectReadAround(const std::vector<Written>& written, const std::vector<Bag
                       const FileDamage& damage, bool all_topics = true) {
   std::map<StampNs, const Written*> by_time;
   for (const Written& message : written) by_time[message.recv_time] = &message;
-  std::vector<bool> was_played(written.size() + 1, false);
+  std::set<std::int64_t> played_ids;  // ids are the file's: a topic subset has gaps
   StampNs previous = 0;
   int garbled = 0;
   for (const BagMessage& message : played) {
@@ -80,12 +81,12 @@ void expectReadAround(const std::vector<Written>& written, const std::vector<Bag
       EXPECT_TRUE(differsByOneGarbageStretch(message.data, original.data)) << original.id;
     }
     EXPECT_FALSE(lostByDamage(damage, original.id)) << "id " << original.id << " reported lost";
-    was_played[static_cast<std::size_t>(original.id)] = true;
+    played_ids.insert(original.id);
   }
   EXPECT_LE(garbled, 2) << "messages whose data differs";
   std::uint64_t lost = 0;
   for (const Written& message : written) {
-    if (was_played[static_cast<std::size_t>(message.id)]) continue;
+    if (played_ids.count(message.id) > 0) continue;
     ++lost;
     EXPECT_TRUE(lostByDamage(damage, message.id)) << "id " << message.id << " lost unreported";
     for (const DamagedRange& range : damage.ranges) {
