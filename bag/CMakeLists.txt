@@ -25,7 +25,7 @@ duloc_add_library(duloc_bag SOURCES
   src/tf_calibration.cpp
   src/zstd_codec.cpp
   PUBLIC duloc_common
-  PRIVATE duloc_files duloc_ros2_msgs fastcdr SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+  PRIVATE duloc_files duloc_sqlite duloc_ros2_msgs fastcdr PkgConfig::ZSTD yaml-cpp)
 
 
 # duloc_bag_json: a bag's damage as JSON, for the programs' reports (keeps JSON out of duloc_bag).

@@ -23,3 +23,12 @@ duloc_target_defaults(duloc_files)
 add_library(duloc_trajectory_io src/tum.cpp)
 target_link_libraries(duloc_trajectory_io PUBLIC duloc_common)
 duloc_target_defaults(duloc_trajectory_io)
+
+# duloc_sqlite: the one RAII layer over SQLite (connections, statements, transactions, errors that
+# name the file), for the bag and the monitor's store; only in builds with the edges (SQLite).
+if(TARGET SQLite::SQLite3)
+  add_library(duloc_sqlite src/sqlite.cpp)
+  target_include_directories(duloc_sqlite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(duloc_sqlite PUBLIC SQLite::SQLite3 PRIVATE fmt::fmt)
+  duloc_target_defaults(duloc_sqlite)
+endif()

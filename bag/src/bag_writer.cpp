@@ -155,7 +155,7 @@ class BagWriter::Impl {
     }
     insert_message_->bindInt64(1, recv_time);
     insert_message_->bindInt64(2, state.db_id);
-    insert_message_->bindBlobNoCopy(3, stored);
+    insert_message_->bindBlobNoCopy(3, stored.data, stored.size);
     insert_message_->step();
     insert_message_->reset();
     ++state.count;

@@ -215,7 +215,7 @@ std::int64_t DbFileReader::rowId() const {
 }
 const DbTopic& DbFileReader::rowTopic() const { return *row_topic_; }
 ByteView DbFileReader::rowData() const {
-  return salvage_cursor_ ? salvage_cursor_->data() : cursor_->columnBlob(3);
+  return salvage_cursor_ ? salvage_cursor_->data() : byteView(cursor_->columnBlob(3));
 }
 
 void DbFileReader::advance() {

@@ -31,7 +31,7 @@ class SalvageCursor {
   bool hasRow() const { return current_ != nullptr; }
   const RowKey& row() const { return *current_; }
   /// Valid until advance().
-  ByteView data() const { return blob_.columnBlob(0); }
+  ByteView data() const { return byteView(blob_.columnBlob(0)); }
   void advance();
 
  private:

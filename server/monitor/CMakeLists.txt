@@ -36,11 +36,10 @@ duloc_target_defaults(duloc_fleet_monitor_core)
 
 # duloc_monitor_store: the MonitorStore in SQLite (src/store/); the core stays free of it.
 add_library(duloc_monitor_store
-  src/store/sqlite_connection.cpp
   src/store/sqlite_monitor_store.cpp
   src/store/sqlite_retention.cpp
   src/store/sqlite_schema.cpp)
-target_link_libraries(duloc_monitor_store PUBLIC duloc_fleet_monitor_core PRIVATE SQLite::SQLite3)
+target_link_libraries(duloc_monitor_store PUBLIC duloc_fleet_monitor_core PRIVATE duloc_sqlite)
 duloc_target_defaults(duloc_monitor_store)
 
 add_library(duloc_fleet_monitor

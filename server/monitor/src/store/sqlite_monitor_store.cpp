@@ -28,31 +28,31 @@ template <typename Enum>
 Enum known(std::optional<Enum> value, const Statement& row, int column, const char* what) {
   if (value) return *value;
   throw std::runtime_error(fmt::format("monitor database {}: unknown {} '{}' (damaged file?)",
-                                       row.connection().path(), what, row.text(column)));
+                                       row.database().path(), what, row.columnText(column)));
 }
 
 /// A row of kAlertColumns as the AlertBook holds it (the clear's message once cleared).
 Alert alertFromRow(const Statement& row) {
   Alert a;
-  a.alert_id = row.text(0);
-  a.raised_ns = row.integer(1);
-  a.kind = known(alertKindFromName(row.text(2)), row, 2, "alert kind");
-  a.vehicle_id = row.text(3);
-  a.tile_id = row.text(4);
-  a.active = row.integer(5) != 0;
-  a.cleared_ns = row.integer(6);
-  a.value = row.real(7);
-  const std::string clear_message = row.text(9);
-  a.message = a.active || clear_message.empty() ? row.text(8) : clear_message;
+  a.alert_id = row.columnText(0);
+  a.raised_ns = row.columnInt64(1);
+  a.kind = known(alertKindFromName(row.columnText(2)), row, 2, "alert kind");
+  a.vehicle_id = row.columnText(3);
+  a.tile_id = row.columnText(4);
+  a.active = row.columnInt64(5) != 0;
+  a.cleared_ns = row.columnInt64(6);
+  a.value = row.columnReal(7);
+  const std::string clear_message = row.columnText(9);
+  a.message = a.active || clear_message.empty() ? row.columnText(8) : clear_message;
   return a;
 }
 
 FleetEvent eventFromRow(const Statement& row, const std::string& vehicle_id) {
   FleetEvent e;
-  e.at_ns = row.integer(0);
+  e.at_ns = row.columnInt64(0);
   e.vehicle_id = vehicle_id;
-  e.kind = known(fleetEventKindFromName(row.text(1)), row, 1, "fleet event kind");
-  e.detail = row.text(2);
+  e.kind = known(fleetEventKindFromName(row.columnText(1)), row, 1, "fleet event kind");
+  e.detail = row.columnText(2);
   return e;
 }
 
@@ -65,15 +65,15 @@ std::optional<VehicleState> stateFromName(const std::string& name) {
 
 PoseSample poseFromRow(const Statement& row, const std::string& vehicle_id) {
   PoseSample p;
-  p.at_ns = row.integer(0);
+  p.at_ns = row.columnInt64(0);
   p.vehicle_id = vehicle_id;
-  p.stamp_ns = row.integer(1);
-  p.x_m = row.real(2);
-  p.y_m = row.real(3);
-  p.z_m = row.real(4);
-  p.yaw_rad = row.real(5);
-  p.speed_mps = row.real(6);
-  p.state = known(stateFromName(row.text(7)), row, 7, "vehicle state");
+  p.stamp_ns = row.columnInt64(1);
+  p.x_m = row.columnReal(2);
+  p.y_m = row.columnReal(3);
+  p.z_m = row.columnReal(4);
+  p.yaw_rad = row.columnReal(5);
+  p.speed_mps = row.columnReal(6);
+  p.state = known(stateFromName(row.columnText(7)), row, 7, "vehicle state");
   return p;
 }
 
@@ -81,8 +81,8 @@ PoseSample poseFromRow(const Statement& row, const std::string& vehicle_id) {
 /// true when there were more than `limit`.
 template <typename T, typename Read>
 bool readLimited(Statement query, const HistoryQuery& q, std::vector<T>& out, Read&& read) {
-  query.bindText(1, q.vehicle_id).bindInt(2, q.from_ns).bindInt(3, q.to_ns);
-  query.bindInt(4, static_cast<std::int64_t>(q.limit) + 1);
+  query.bindText(1, q.vehicle_id).bindInt64(2, q.from_ns).bindInt64(3, q.to_ns);
+  query.bindInt64(4, static_cast<std::int64_t>(q.limit) + 1);
   while (query.step()) {
     if (out.size() == q.limit) return true;
     out.push_back(read(query));
@@ -92,7 +92,8 @@ bool readLimited(Statement query, const HistoryQuery& q, std::vector<T>& out, Re
 
 class SqliteMonitorStore final : public MonitorStore {
  public:
-  explicit SqliteMonitorStore(const std::string& path) : db_(path) {
+  explicit SqliteMonitorStore(const std::string& path)
+      : db_(path, Connection::Mode::kCreate, store::connectionOptions()) {
     store::prepareDatabase(db_);
     insert_alert_.emplace(db_,
                           "INSERT INTO alerts (alert_id, raised_ns, kind, vehicle_id, tile_id, "
@@ -114,11 +115,11 @@ class SqliteMonitorStore final : public MonitorStore {
     store::Transaction transaction(db_);
     for (const auto& a : record.alerts) writeAlert(a);
     for (const auto& e : record.events) {
-      insert_event_->bindInt(1, e.at_ns).bindText(2, e.vehicle_id).bindText(3, toString(e.kind));
+      insert_event_->bindInt64(1, e.at_ns).bindText(2, e.vehicle_id).bindText(3, toString(e.kind));
       insert_event_->bindText(4, e.detail).run();
     }
     for (const auto& p : record.poses) {
-      insert_pose_->bindInt(1, p.at_ns).bindText(2, p.vehicle_id).bindInt(3, p.stamp_ns);
+      insert_pose_->bindInt64(1, p.at_ns).bindText(2, p.vehicle_id).bindInt64(3, p.stamp_ns);
       insert_pose_->bindReal(4, p.x_m).bindReal(5, p.y_m).bindReal(6, p.z_m);
       insert_pose_->bindReal(7, p.yaw_rad).bindReal(8, p.speed_mps).bindText(9, toString(p.state));
       insert_pose_->run();
@@ -136,7 +137,7 @@ class SqliteMonitorStore final : public MonitorStore {
     Statement cleared(db_, (std::string("SELECT ") + kAlertColumns +
                             " FROM alerts WHERE active = 0 ORDER BY cleared_ns DESC LIMIT ?1")
                                .c_str());
-    cleared.bindInt(1, static_cast<std::int64_t>(cleared_limit));
+    cleared.bindInt64(1, static_cast<std::int64_t>(cleared_limit));
     while (cleared.step()) state.alerts.cleared.push_back(alertFromRow(cleared));
     state.counts = counts();
     return state;
@@ -176,9 +177,9 @@ class SqliteMonitorStore final : public MonitorStore {
 
  private:
   void writeAlert(const Alert& a) {
-    insert_alert_->bindText(1, a.alert_id).bindInt(2, a.raised_ns).bindText(3, toString(a.kind));
-    insert_alert_->bindText(4, a.vehicle_id).bindText(5, a.tile_id).bindInt(6, a.active ? 1 : 0);
-    insert_alert_->bindInt(7, a.cleared_ns).bindReal(8, a.value);
+    insert_alert_->bindText(1, a.alert_id).bindInt64(2, a.raised_ns).bindText(3, toString(a.kind));
+    insert_alert_->bindText(4, a.vehicle_id).bindText(5, a.tile_id).bindInt64(6, a.active ? 1 : 0);
+    insert_alert_->bindInt64(7, a.cleared_ns).bindReal(8, a.value);
     insert_alert_->bindText(9, a.active ? a.message : "").bindText(10, a.active ? "" : a.message);
     insert_alert_->run();
   }

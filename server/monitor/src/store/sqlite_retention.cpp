@@ -12,12 +12,12 @@ namespace {
 /// Deletes rows older than `cutoff_ns`; never an active alert.
 void deleteOlderThan(Connection& db, StampNs cutoff_ns, RetentionResult& result) {
   Transaction transaction(db);
-  Statement(db, "DELETE FROM pose_samples WHERE at_ns < ?1").bindInt(1, cutoff_ns).run();
+  Statement(db, "DELETE FROM pose_samples WHERE at_ns < ?1").bindInt64(1, cutoff_ns).run();
   result.poses += static_cast<std::uint64_t>(db.changes());
-  Statement(db, "DELETE FROM fleet_events WHERE at_ns < ?1").bindInt(1, cutoff_ns).run();
+  Statement(db, "DELETE FROM fleet_events WHERE at_ns < ?1").bindInt64(1, cutoff_ns).run();
   result.events += static_cast<std::uint64_t>(db.changes());
   Statement(db, "DELETE FROM alerts WHERE active = 0 AND cleared_ns < ?1")
-      .bindInt(1, cutoff_ns)
+      .bindInt64(1, cutoff_ns)
       .run();
   result.alerts += static_cast<std::uint64_t>(db.changes());
   transaction.commit();
@@ -56,7 +56,7 @@ void deleteUntilFits(Connection& db, std::uint64_t max_bytes, RetentionResult& r
       const double excess = static_cast<double>(used - max_bytes) / static_cast<double>(used);
       const auto chunk = std::clamp<std::uint64_t>(
           static_cast<std::uint64_t>(excess * 1.1 * static_cast<double>(rows)) + 64, 1, rows);
-      Statement(db, table.delete_sql).bindInt(1, static_cast<std::int64_t>(chunk)).run();
+      Statement(db, table.delete_sql).bindInt64(1, static_cast<std::int64_t>(chunk)).run();
       result.*table.deleted += static_cast<std::uint64_t>(db.changes());
       used = bytesInUse(db);
     }
