@@ -84,6 +84,7 @@ LiveStats liveStats(const std::string& vehicle_id, const agent::RunEnd& end) {
   stats.manifest_version = end.tiles.manifest_version;
   stats.tiles_loaded = end.tiles.tiles_loaded;
   stats.tile_requests = end.tiles.requests_sent;
+  stats.bag_damage = end.bag_damage;
   return stats;
 }
 

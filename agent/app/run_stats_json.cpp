@@ -113,6 +113,7 @@ void addLiveStats(nlohmann::json& json, const LiveStats& live) {
   json["manifest_version"] = live.manifest_version;
   json["tiles_loaded"] = live.tiles_loaded;
   json["tile_requests"] = live.tile_requests;
+  if (live.bag_damage) json["bag_damage"] = bag::bagDamageJson(*live.bag_damage);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -31,6 +32,7 @@ struct LiveStats {
   std::uint64_t manifest_version = 0;  ///< of the tile manifest in force at the end
   std::uint64_t tiles_loaded = 0;
   std::uint64_t tile_requests = 0;
+  std::optional<bag::BagDamage> bag_damage;  ///< a bag source only: what could not be read
 };
 
 /// The part of the statistics that depends on the subcommand.
@@ -47,7 +49,8 @@ using CommandStats = std::variant<ReplayStats, LiveStats>;
 ///   imu_late_used, cv_sweeps, head_calibration, bag_damage (bag::bagDamageJson: what of the bag
 ///   was unreadable and skipped, count and time span), bag_messages_undecodable;
 /// - live only: vehicle_id, poses_published, health_published, suppressed_by_fault, map_checks,
-///   map_check_ms_median, final_state, final_reason, manifest_version, tiles_loaded, tile_requests.
+///   map_check_ms_median, final_state, final_reason, manifest_version, tiles_loaded, tile_requests,
+///   bag_damage (with a bag source: as replay's).
 void writeRunStats(const std::string& path, const localization::LocalizationRun& run,
                    const CommandStats& command);
 

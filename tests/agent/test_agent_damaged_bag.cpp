@@ -136,6 +136,24 @@ TEST_F(AgentDamagedBag, ReplayKeepsEverythingBeforeACutOffEnd) {
   EXPECT_LE(largestGap(estimate).second - largestGap(estimate).first, 2 * kPosePeriod);
 }
 
+TEST_F(AgentDamagedBag, LiveFromADamagedBagReportsTheDamageInItsStats) {
+  bag::test::overwriteWithGarbage(db_, bag::test::middleLeafPage(db_),
+                                  bag::test::sqlitePageSize(db_));
+  const fs::path stats_path = dir_.path() / "live.json";
+  const process::CommandResult live = run(
+      {kBinDir + "/duloc-agent", "live", "--vehicle", "IGV01", "--source", "bag:" + bag_.string(),
+       "--map-server", "dir:" + (kFixture / "tiles").string(), "--domain",
+       std::to_string(mst::testDomain()), "--rate", "0", "--out",
+       (dir_.path() / "live.tum").string(), "--stats", stats_path.string(), "--log-level", "warn"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  EXPECT_NE(live.err.find("damaged; read around it"), std::string::npos) << live.err;
+  const nlohmann::json damage = stats("live").at("bag_damage");
+  EXPECT_TRUE(damage.at("damaged").get<bool>()) << damage.dump(1);
+  EXPECT_GT(damage.at("messages_unreadable").get<int>(), 0);
+  EXPECT_EQ(damage.at("damaged_ranges").get<int>(), 1) << damage.dump(1);
+  EXPECT_GT(trajectory("live").size(), 0u);
+}
+
 TEST_F(AgentDamagedBag, BagInfoListsTheDamage) {
   bag::test::overwriteWithGarbage(db_, bag::test::middleLeafPage(db_),
                                   bag::test::sqlitePageSize(db_));

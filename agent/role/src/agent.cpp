@@ -37,6 +37,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// What of a bag source could not be read; nothing for another source.
+std::optional<bag::BagDamage> bagDamage(const bag::BagSensorSource* bag) {
+  if (bag == nullptr) return std::nullopt;
+  return bag->damage();
+}
+
 /// Frames read ahead (up to the start pose) first, then the source's.
 class PrefixedSource final : public SensorSource {
  public:
@@ -284,7 +290,8 @@ void Agent::run() {
     // A damaged bag mid-run: keep what was estimated up to there.
     logger_.error("{}: {}; writing the outputs so far", config_.vehicle_id, error.what());
     attachPaced(nullptr);
-    writeOutputs(config_, {localization, reporter, s.tiles.stats()}, on_end_, logger_);
+    writeOutputs(config_, {localization, reporter, s.tiles.stats(), bagDamage(bag)}, on_end_,
+                 logger_);
     throw;
   }
   attachPaced(nullptr);
@@ -296,7 +303,8 @@ void Agent::run() {
                localization.summary().reports.size(), localization.summary().poses.size(),
                reporter.counters().poses_published, reporter.counters().health_published,
                reporter.counters().suppressed > 0 ? " (silent-after fault active)" : "");
-  writeOutputs(config_, {localization, reporter, s.tiles.stats()}, on_end_, logger_);
+  writeOutputs(config_, {localization, reporter, s.tiles.stats(), bagDamage(bag)}, on_end_,
+               logger_);
 }
 
 }  // namespace duloc::agent

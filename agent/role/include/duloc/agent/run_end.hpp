@@ -3,8 +3,10 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 
 #include "duloc/agent/vehicle_reporter.hpp"
+#include "duloc/bag/bag_damage.hpp"
 #include "duloc/localization/localization_run.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 
@@ -14,6 +16,8 @@ struct RunEnd {
   const localization::LocalizationRun& run;
   const VehicleReporter& reporter;
   tile_client::TileClientStats tiles;
+  /// What of the bag could not be read (a bag source only; empty when intact).
+  std::optional<bag::BagDamage> bag_damage;
 };
 
 /// Called once when a run that tracked ends: at the end of its source, on stop(), and after a
