@@ -12,6 +12,7 @@ duloc_fastddsgen(duloc_fleet_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/duloc/flee
 add_library(duloc_wire
   src/catalog_msgs.cpp
   src/dds_qos.cpp
+  src/dds_transport.cpp
   src/fleet_enums.cpp
   src/fleet_qos.cpp
   src/fleet_topic.cpp

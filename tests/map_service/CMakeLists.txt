@@ -23,7 +23,7 @@ duloc_add_test(test_map_service_unit
   LABELS unit)
 
 duloc_add_test(test_map_service_dds
-  SOURCES test_map_service_dds.cpp test_dds_qos.cpp
+  SOURCES test_map_service_dds.cpp test_dds_qos.cpp test_dds_transport.cpp
   LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support
   LABELS dds)
 target_compile_definitions(test_map_service_dds PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "duloc/common/run_command.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
 #include "map_service_support.hpp"
 
@@ -167,6 +168,17 @@ TEST_F(MapServiceProcesses, ServerKilledAndRestartedWhileClientsRunLosesNoClient
     EXPECT_EQ(r.at("stats").at("tiles_loaded"), manifest_.tiles.size());
   }
   EXPECT_TRUE(server->running());
+}
+
+TEST_F(MapServiceProcesses, AnUnknownTransportInTheEnvironmentIsRefusedNamingTheVariable) {
+  process::CommandOptions options;
+  options.environment = {"DULOC_DDS_TRANSPORT=tcp"};
+  options.timeout_s = 30.0;
+  const auto result = process::runCommand(
+      {DULOC_TILEFETCH_BIN, "--domain", std::to_string(mst::testDomain()), "--timeout", "1"},
+      options);
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_NE(result.err.find("$DULOC_DDS_TRANSPORT is 'tcp'"), std::string::npos) << result.err;
 }
 
 TEST_F(MapServiceProcesses, ClientsStartedBeforeTheServerGetTheirTiles) {

@@ -62,6 +62,9 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
         config.profiles_file.empty() ? "none given" : config.profiles_file,
         builtin_.shm_segment_bytes / 1048576.0, builtin_.udp_buffer_bytes / 1048576.0);
   }
+  transport_ = config.transport ? *config.transport : transportFromEnvironment();
+  applyTransport(qos, transport_, builtin_.udp_buffer_bytes);
+  if (transport_ == DdsTransport::kUdp) logger_.info("DDS transport: UDPv4 only, no shared memory");
   participant_ = required(factory->create_participant(config.domain_id, qos),
                           "participant on domain " + std::to_string(config.domain_id));
   try {
@@ -87,7 +90,8 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
     factory->delete_participant(participant_);
     throw;
   }
-  logger_.debug("participant '{}' on domain {} ({})", config.name, config.domain_id, qos_source_);
+  logger_.debug("participant '{}' on domain {} ({}, transport {})", config.name, config.domain_id,
+                qos_source_, toString(transport_));
 }
 
 MapParticipant::~MapParticipant() {

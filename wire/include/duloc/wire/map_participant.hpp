@@ -13,10 +13,12 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <optional>
 #include <string>
 
 #include "duloc/common/logger.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_transport.hpp"
 #include "duloc/wire/domain.hpp"
 #include "duloc/wire/reply_filter.hpp"
 
@@ -27,6 +29,8 @@ struct MapParticipantConfig {
   std::string name;                ///< participant name (e.g. "duloc-mapserver", "IGV07")
   std::string profiles_file;       ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
   BuiltinTransportParams builtin;  ///< used only without a profiles file
+  /// Applied over the profile or the built-in QoS; empty: $DULOC_DDS_TRANSPORT (dds_transport.hpp).
+  std::optional<DdsTransport> transport;
 };
 
 /// Throws std::invalid_argument naming the field for a domain outside 0..kMaxDomainId or an empty
@@ -52,12 +56,14 @@ class MapParticipant {
   eprosima::fastrtps::rtps::GuidPrefix_t guidPrefix() const;
   /// "deploy/fastdds/duloc_profiles.xml" or "built-in QoS".
   const std::string& qosSource() const { return qos_source_; }
+  DdsTransport transport() const { return transport_; }
 
  private:
   eprosima::fastdds::dds::Topic* topicOf(Endpoint endpoint) const;
 
   BuiltinTransportParams builtin_;
   bool from_xml_ = false;
+  DdsTransport transport_ = DdsTransport::kSharedMemoryAndUdp;
   std::string qos_source_;
   ReplyRoutingFilterFactory filter_factory_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
