@@ -6,6 +6,7 @@ add_library(duloc_tile_client
   src/dir_tile_transport.cpp
   src/fetch_scheduler.cpp
   src/fetch_scheduler_tick.cpp
+  src/reply_assembler.cpp
   src/reply_status.cpp
   src/retry_policy.cpp
   src/tile_client.cpp

@@ -104,6 +104,7 @@ nlohmann::json statsJson(const duloc::tile_client::TileClientStats& s) {
           {"bad_request", s.bad_request},
           {"unavailable", s.unavailable},
           {"stale_replies", s.stale_replies},
+          {"incomplete_replies", s.incomplete_replies},
           {"failed_fetches", s.failed_fetches},
           {"fallback_loads", s.fallback_loads},
           {"evictions", s.evictions},

@@ -7,14 +7,12 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <map>
 #include <mutex>
-#include <optional>
 #include <utility>
 
+#include "duloc/tile_client/reply_assembler.hpp"
 #include "duloc/wire/catalog_msgs.hpp"
 #include "duloc/wire/map_topics.hpp"
-#include "reply_status.hpp"
 
 namespace duloc::tile_client {
 
@@ -63,13 +61,17 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
 
   std::atomic<int> reply_writers_matched{0};
   std::atomic<int> request_readers_matched{0};
+  std::atomic<std::uint64_t> incomplete_replies{0};
 
  private:
   void takeManifests(dds::DataReader* reader) {
     msg::TileManifest manifest;
     dds::SampleInfo info;
     while (reader->take_next_sample(&manifest, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && on_catalog_) on_catalog_(wire::fromMsg(manifest));
+      if (!info.valid_data || !on_catalog_) continue;
+      assembler_.onManifestFrom(info.sample_identity.writer_guid().guidPrefix);
+      incomplete_replies = assembler_.dropped();
+      on_catalog_(wire::fromMsg(manifest));
     }
   }
 
@@ -79,58 +81,16 @@ class Listener final : public dds::DataReaderListener, public dds::DataWriterLis
     while (reader->take_next_sample(&reply, &info) == ReturnCode_t::RETCODE_OK) {
       // Routing already filtered by participant; the client id guards against a mis-set filter.
       if (!info.valid_data || reply.client_id() != client_id_ || !on_response_) continue;
-      if (auto complete = reassemble(reply)) on_response_(std::move(*complete));
+      auto complete = assembler_.add(reply, info.sample_identity.writer_guid().guidPrefix);
+      incomplete_replies = assembler_.dropped();
+      if (complete) on_response_(std::move(*complete));
     }
   }
-
-  /// Collects a reply's chunks (in order, from one writer); returns the response once whole.
-  /// An incomplete run (a chunk lost to a full writer history) is dropped when the next run for
-  /// that request starts or when too many are open; the client's attempt then times out.
-  std::optional<TileResponse> reassemble(msg::TileReply& reply) {
-    constexpr std::size_t kMaxOpen = 64;
-    constexpr std::uint64_t kMaxTileBytes = 1ull << 30;
-    const std::uint64_t id = reply.request_id();
-    if (reply.chunk_index() == 0) {
-      if (reply.total_bytes() > kMaxTileBytes || reply.chunk_count() == 0) return std::nullopt;
-      TileResponse response;
-      response.request_id = id;
-      response.status = fromMsg(reply.status());
-      response.map_id = reply.map_id();
-      response.name = reply.tile_id();
-      response.version = reply.version();
-      response.sha256 = reply.sha256();
-      response.message = reply.message();
-      response.source = "dds";
-      response.data.reserve(static_cast<std::size_t>(reply.total_bytes()));
-      if (open_.size() >= kMaxOpen) open_.erase(open_.begin());
-      open_[id] = Partial{std::move(response), 0, reply.chunk_count(), reply.total_bytes()};
-    }
-    const auto it = open_.find(id);
-    if (it == open_.end() || it->second.next_chunk != reply.chunk_index()) {
-      if (it != open_.end()) open_.erase(it);
-      return std::nullopt;
-    }
-    Partial& partial = it->second;
-    partial.response.data.insert(partial.response.data.end(), reply.data().begin(),
-                                 reply.data().end());
-    if (++partial.next_chunk < partial.chunk_count) return std::nullopt;
-    std::optional<TileResponse> done;
-    if (partial.response.data.size() == partial.total_bytes) done = std::move(partial.response);
-    open_.erase(it);
-    return done;
-  }
-
-  struct Partial {
-    TileResponse response;
-    std::uint32_t next_chunk = 0;
-    std::uint32_t chunk_count = 0;
-    std::uint64_t total_bytes = 0;
-  };
-  std::map<std::uint64_t, Partial> open_;  ///< by request id; ids grow, so begin() is the oldest
 
   std::string client_id_;
   Logger logger_;
   std::mutex mutex_;  ///< handlers are (re)set and called under it, so stop() can fence them
+  ReplyAssembler assembler_{logger_};  ///< under mutex_
   CatalogHandler on_catalog_;
   ResponseHandler on_response_;
 };
@@ -216,5 +176,9 @@ bool DdsTileTransport::send(std::uint64_t request_id, const std::string& map_id,
 }
 
 std::string DdsTileTransport::describe() const { return impl_->describe; }
+
+std::uint64_t DdsTileTransport::incompleteReplies() const {
+  return impl_->listener.incomplete_replies;
+}
 
 }  // namespace duloc::tile_client

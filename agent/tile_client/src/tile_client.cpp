@@ -90,7 +90,9 @@ std::vector<std::string> TileClient::missingTiles() const {
 
 TileClientStats TileClient::stats() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->scheduler->stats();
+  TileClientStats stats = impl_->scheduler->stats();
+  stats.incomplete_replies = impl_->transport->incompleteReplies();
+  return stats;
 }
 
 std::vector<double> TileClient::fetchLatenciesMs() const {

@@ -31,6 +31,7 @@ class DdsTileTransport final : public TileTransport {
   bool send(std::uint64_t request_id, const std::string& map_id, const std::string& name,
             std::uint64_t version) override;
   std::string describe() const override;
+  std::uint64_t incompleteReplies() const override;
 
  private:
   struct Impl;

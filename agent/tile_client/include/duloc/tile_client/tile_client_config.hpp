@@ -42,9 +42,10 @@ struct TileClientStats {
   std::uint64_t not_found = 0;
   std::uint64_t bad_request = 0;
   std::uint64_t unavailable = 0;
-  std::uint64_t stale_replies = 0;   ///< replies to no request in flight (duplicates, late)
-  std::uint64_t failed_fetches = 0;  ///< fetches that ran out of attempts
-  std::uint64_t fallback_loads = 0;  ///< tiles read from the fallback directory
+  std::uint64_t stale_replies = 0;       ///< replies to no request in flight (duplicates, late)
+  std::uint64_t incomplete_replies = 0;  ///< dropped half received (TileTransport)
+  std::uint64_t failed_fetches = 0;      ///< fetches that ran out of attempts
+  std::uint64_t fallback_loads = 0;      ///< tiles read from the fallback directory
   std::uint64_t evictions = 0;
   std::uint64_t outdated_seen = 0;  ///< held tiles a new manifest made outdated
   std::size_t held_tiles = 0;

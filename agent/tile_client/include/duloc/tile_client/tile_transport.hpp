@@ -46,6 +46,9 @@ class TileTransport {
   virtual bool send(std::uint64_t request_id, const std::string& map_id, const std::string& name,
                     std::uint64_t version) = 0;
   virtual std::string describe() const = 0;
+  /// Replies dropped half received, never handed on (a server gone mid-reply, a lost chunk);
+  /// 0 for a transport whose replies always arrive whole.
+  virtual std::uint64_t incompleteReplies() const { return 0; }
 };
 
 }  // namespace duloc::tile_client
