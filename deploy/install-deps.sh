@@ -13,6 +13,7 @@ packages=(
   clang libclang-rt-dev clang-tidy clang-format
   python3 python3-matplotlib python3-numpy python3-yaml
   chromium nodejs
+  iproute2 nftables
 )
 # The dashboard's browser test: npm from Debian unless a node install already brings its own (a
 # nodejs build that bundles npm conflicts with the Debian npm package).

@@ -3,14 +3,15 @@
 
 A GoogleTest executable (duloc_add_test) states them with LABELS; a test of add_test gets them from
 set_tests_properties(... PROPERTIES LABELS ...). The labels are those of tests/README.md; `unit`
-excludes `dds` and `process`. gtest_discover_tests is called by duloc_add_test only. Prints each
-test without labels, each unknown label and each such call, and exits 1.
+excludes `dds`, `process` and `netns`; `netns` goes with `process`. gtest_discover_tests is called
+by duloc_add_test only. Prints each test without labels, each unknown label and each such call, and
+exits 1.
 """
 import argparse
 import pathlib
 import sys
 
-KNOWN = {'unit', 'dds', 'process', 'e2e', 'fuzz', 'lint'}
+KNOWN = {'unit', 'dds', 'process', 'netns', 'e2e', 'fuzz', 'lint'}
 DULOC_ADD_TEST_KEYWORDS = {'SOURCES', 'LIBS', 'LABELS'}
 GTEST_COMMANDS = ('gtest_discover_tests', 'gtest_add_tests')
 
@@ -126,8 +127,10 @@ def main():
         for label in sorted(set(labels) - KNOWN):
             problems.append(f'{where}: {test}: unknown label "{label}" (known: '
                             f'{", ".join(sorted(KNOWN))})')
-        if 'unit' in labels and {'dds', 'process'} & set(labels):
-            problems.append(f'{where}: {test}: unit with dds or process')
+        if 'unit' in labels and {'dds', 'process', 'netns'} & set(labels):
+            problems.append(f'{where}: {test}: unit with dds, process or netns')
+        if 'netns' in labels and 'process' not in labels:
+            problems.append(f'{where}: {test}: netns without process')
     for problem in problems:
         print(problem)
     print(f'check_test_labels: {len(files)} files, {len(tests)} tests and GoogleTest executables, '

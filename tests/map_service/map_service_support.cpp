@@ -73,8 +73,8 @@ map_tiles::Manifest changeTiles(const fs::path& dir, const std::vector<std::stri
 
 int testDomain() { return 10 + static_cast<int>(::getpid() % 220); }
 
-DomainProcesses::DomainProcesses(int domain, fs::path dir)
-    : domain_(domain), dir_(std::move(dir)) {}
+DomainProcesses::DomainProcesses(int domain, fs::path dir, std::vector<std::string> environment)
+    : domain_(domain), dir_(std::move(dir)), environment_(std::move(environment)) {}
 
 DomainProcesses::~DomainProcesses() {
   stopAll();
@@ -88,6 +88,7 @@ process::ChildProcess& DomainProcesses::spawn(const std::string& name,
   options.stdout_path = (dir_ / (name + ".out")).string();
   options.stderr_path = (dir_ / (name + ".err")).string();
   options.append = false;
+  options.environment = environment_;
   options.die_with_parent = true;  // a test binary that crashes must not leave its servers running
   children_.push_back(std::make_unique<process::ChildProcess>(name, argv, options));
   return *children_.back();

@@ -53,13 +53,14 @@ map_tiles::Manifest changeTiles(const std::filesystem::path& dir,
 /// A DDS domain id of this process's own (derived from the pid), 10..229.
 int testDomain();
 
-/// The child processes of one test on its DDS domain: each started with "--domain N" appended,
-/// its stdout and stderr in DIR/<name>.out and .err, killed if this process dies. The destructor
+/// The child processes of one test on its DDS domain: each started with "--domain N" appended
+/// and `environment` ("NAME=value") set over this process's, its stdout and stderr in
+/// DIR/<name>.out and .err, killed if this process dies. The destructor
 /// (or stopAll(), then removeShmFiles()) stops what still runs and removes the Fast DDS files
 /// they mapped and the port files of the domain.
 class DomainProcesses {
  public:
-  DomainProcesses(int domain, std::filesystem::path dir);
+  DomainProcesses(int domain, std::filesystem::path dir, std::vector<std::string> environment = {});
   ~DomainProcesses();
   DomainProcesses(const DomainProcesses&) = delete;
   DomainProcesses& operator=(const DomainProcesses&) = delete;
@@ -78,6 +79,7 @@ class DomainProcesses {
  private:
   int domain_;
   std::filesystem::path dir_;
+  std::vector<std::string> environment_;
   std::vector<std::unique_ptr<process::ChildProcess>> children_;
   std::set<std::string> shm_files_;
 };
