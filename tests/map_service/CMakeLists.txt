@@ -18,7 +18,7 @@ endif()
 
 duloc_add_test(test_map_service_unit
   SOURCES test_catalog_and_requests.cpp test_client_parts.cpp test_dir_client.cpp
-          test_fetch_scheduler.cpp test_reply_assembler.cpp
+          test_fetch_scheduler.cpp test_reply_assembler.cpp test_test_domain.cpp
   LIBS duloc_map_service duloc_tile_client duloc_map_service_test_support
   LABELS unit)
 

@@ -1,11 +1,15 @@
 // Test support of the map-service tests (see map_service_support.hpp).
 #include "map_service_support.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "duloc/common/dds_shm_cleanup.hpp"
 #include "duloc/map_tiles/tile_id.hpp"
@@ -71,7 +75,26 @@ map_tiles::Manifest changeTiles(const fs::path& dir, const std::vector<std::stri
   return store.manifest();
 }
 
-int testDomain() { return 10 + static_cast<int>(::getpid() % 220); }
+int reserveTestDomain() {
+  constexpr int kFirst = 10;
+  constexpr int kCount = 220;
+  const int start = static_cast<int>(::getpid() % kCount);
+  for (int i = 0; i < kCount; ++i) {
+    const int domain = kFirst + (start + i) % kCount;
+    const std::string path = "/tmp/duloc-test-domain-" + std::to_string(domain) + ".lock";
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the reservation
+    ::close(fd);
+  }
+  throw std::runtime_error(
+      "no free DDS test domain in 10..229 (every /tmp/duloc-test-domain-N.lock held)");
+}
+
+int testDomain() {
+  static const int domain = reserveTestDomain();
+  return domain;
+}
 
 DomainProcesses::DomainProcesses(int domain, fs::path dir, std::vector<std::string> environment)
     : domain_(domain), dir_(std::move(dir)), environment_(std::move(environment)) {}

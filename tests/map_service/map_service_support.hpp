@@ -50,8 +50,14 @@ map_tiles::Manifest changeTiles(const std::filesystem::path& dir,
                                 const std::vector<std::string>& names,
                                 const SyntheticStoreParams& params, std::uint32_t seed);
 
-/// A DDS domain id of this process's own (derived from the pid), 10..229.
+/// A DDS domain id of this process's own, 10..229: reserved by a lock file in /tmp for the life of
+/// the process, so that no other test process on the machine (of this run or another) uses it.
 int testDomain();
+
+/// Reserves another domain: an exclusive lock on /tmp/duloc-test-domain-N.lock, held (its
+/// descriptor left open) until the process ends. The search starts at a place given by the pid and
+/// wraps around 10..229; throws when every domain is held.
+int reserveTestDomain();
 
 /// The child processes of one test on its DDS domain: each started with "--domain N" appended
 /// and `environment` ("NAME=value") set over this process's, its stdout and stderr in

@@ -9,7 +9,16 @@ set -euo pipefail
 bin=$1
 cache=$2
 work=$(mktemp -d "${TMPDIR:-/tmp}/duloc_fleet_XXXXXX")
-domain=$(( 150 + $$ % 80 ))
+# A DDS domain of this run's own: the first of 10..229, from a place given by the pid, whose lock
+# file no other test process holds (the same reservation as the C++ tests' testDomain()).
+domain=
+for i in $(seq 0 219); do
+  d=$(( 10 + ($$ + i) % 220 ))
+  exec {domain_lock}>"/tmp/duloc-test-domain-$d.lock"
+  if flock -n "$domain_lock"; then domain=$d; break; fi
+  exec {domain_lock}>&-
+done
+[ -n "$domain" ] || { echo "no free DDS test domain in 10..229"; exit 1; }
 cleanup() {
   pkill -KILL -f -- "$work" 2>/dev/null || true
   rm -rf "$work"

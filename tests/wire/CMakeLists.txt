@@ -2,7 +2,7 @@
 # duloc-agent on DDS across processes with a real duloc-mapserver (the yard fixture is built once,
 # as tests/agent/e2e_yard.sh builds it).
 duloc_add_test(test_wire SOURCES test_fleet_conversions.cpp test_fleet_profiles.cpp
-               LIBS duloc_wire
+               LIBS duloc_wire duloc_map_service_test_support
                LABELS dds)
 target_compile_definitions(test_wire PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

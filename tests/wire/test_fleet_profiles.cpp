@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "duloc/wire/fleet_qos.hpp"
+#include "map_service_support.hpp"
 
 namespace duloc::wire {
 namespace {
@@ -41,7 +42,7 @@ TEST(FleetProfiles, XmlEqualsBuiltIn) {
   qos.transport().user_transports.push_back(
       std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   dds::DomainParticipant* participant =
-      factory->create_participant(10 + static_cast<int>(::getpid() % 220), qos);
+      factory->create_participant(map_service::testing::testDomain(), qos);
   ASSERT_NE(participant, nullptr);
   dds::Publisher* publisher = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   dds::Subscriber* subscriber = participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
