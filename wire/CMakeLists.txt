@@ -5,6 +5,7 @@
 #   duloc_wire: topic names, QoS (XML profiles or built-in), participants, reply routing, and the
 #     conversions between the wire types and the core's (tile manifest, pose estimate, health and
 #     mode enums).
+find_package(OpenSSL REQUIRED)
 duloc_fastddsgen(duloc_ros2_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/ros2/ros2_msgs.idl)
 duloc_fastddsgen(duloc_map_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/duloc/map_service.idl)
 duloc_fastddsgen(duloc_fleet_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/duloc/fleet.idl)
@@ -12,16 +13,20 @@ duloc_fastddsgen(duloc_fleet_msgs IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/duloc/flee
 add_library(duloc_wire
   src/catalog_msgs.cpp
   src/dds_qos.cpp
+  src/dds_security.cpp
   src/fleet_enums.cpp
   src/fleet_qos.cpp
   src/fleet_topic.cpp
   src/map_participant.cpp
   src/pose_conversions.cpp
   src/reply_filter.cpp
-  src/vehicle_publisher.cpp)
+  src/security_check.cpp
+  src/vehicle_publisher.cpp
+  src/writer_partitions.cpp)
 target_include_directories(duloc_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(duloc_wire
   PUBLIC duloc_common duloc_core duloc_map_tiles duloc_map_msgs duloc_fleet_msgs duloc_ros2_msgs Eigen3::Eigen fmt::fmt
-         fastrtps fastcdr)
+         fastrtps fastcdr
+  PRIVATE OpenSSL::Crypto)
 target_compile_definitions(duloc_wire PRIVATE DULOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 duloc_target_defaults(duloc_wire)

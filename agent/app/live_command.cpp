@@ -15,6 +15,7 @@
 #include "duloc/common/statistics.hpp"
 #include "duloc/config/estimator_config.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/domain.hpp"
 #include "run_stats_json.hpp"
 
@@ -64,6 +65,7 @@ agent::AgentConfig toConfig(const LiveOptions& options, const Logger& logger) {
   config.mode = mode.empty() ? config.estimator.mode : duloc::core::parseMatchMode(mode);
   config.out = options.shared.out;
   config.profiles_file = options.profiles.empty() ? wire::defaultProfilesFile() : options.profiles;
+  config.security = options.security;
   config.start_timeout_s = options.start_timeout_s;
   for (const std::string& fault : options.faults) applyFault(fault, config);
   return config;
@@ -110,6 +112,7 @@ void addLiveOptions(CLI::App& command, LiveOptions& options) {
       .add_option("--rate", options.rate,
                   "replay speed (2: twice real time, 0: as fast as possible)")
       ->capture_default_str();
+  wire::addSecurityOptions(command, options.security, "");
   command.add_option("--profiles", options.profiles,
                      "Fast DDS XML profiles (default: deploy/fastdds/duloc_profiles.xml)");
   command.add_option("--fault", options.faults, "extrinsic-yaw:DEG or silent-after:S (repeatable)");

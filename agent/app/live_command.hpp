@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "duloc/wire/dds_security.hpp"
 #include "shared_options.hpp"
 
 namespace duloc::agent_app {
@@ -18,6 +19,7 @@ struct LiveOptions {
   int domain = 0;
   double rate = 1.0;
   std::string profiles;             ///< Fast DDS XML; empty: deploy/fastdds/duloc_profiles.xml
+  wire::SecurityConfig security;    ///< DDS-Security; identity empty: the vehicle id
   std::vector<std::string> faults;  ///< extrinsic-yaw:DEG, silent-after:S
   double start_timeout_s = 30.0;
 };

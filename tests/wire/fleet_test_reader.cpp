@@ -51,7 +51,7 @@ FleetTestReader::FleetTestReader(int domain, const std::string& vehicle_id)
   participant_ =
       factory->create_participant(domain, wire::builtinParticipantQos("fleet-test-reader"));
   if (participant_ == nullptr) throw std::runtime_error("test reader: no participant");
-  dds::Subscriber* subscriber = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  dds::Subscriber* subscriber = participant_->create_subscriber(wire::anyVehicleSubscriberQos());
   auto reader = [&](dds::Topic* topic, const dds::DataReaderQos& qos) {
     if (subscriber->create_datareader(topic, qos, &listener_) == nullptr) {
       throw std::runtime_error("test reader: no reader on " + topic->get_name());

@@ -109,7 +109,10 @@ int main(int argc, char** argv) {
   type.register_type(participant);
   fdds::Topic* topic = participant->create_topic("duloc/fleet/vehicle_pose", type.get_type_name(),
                                                  fdds::TOPIC_QOS_DEFAULT);
-  fdds::Subscriber* subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  // A vehicle writes its pose in the partition named by its id.
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  subscriber_qos.partition().push_back(args.vehicle.c_str());
+  fdds::Subscriber* subscriber = participant->create_subscriber(subscriber_qos);
   Listener listener(args.vehicle);
   fdds::DataReader* reader =
       subscriber->create_datareader(topic, fdds::DATAREADER_QOS_DEFAULT, &listener);

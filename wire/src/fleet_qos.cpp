@@ -149,4 +149,16 @@ dds::DataReaderQos readerQos(FleetEndpoint endpoint, const dds::Subscriber &subs
   return qos;
 }
 
+dds::PublisherQos vehiclePublisherQos(const std::string &vehicle_id) {
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  qos.partition().push_back(vehiclePartition(vehicle_id).c_str());
+  return qos;
+}
+
+dds::SubscriberQos anyVehicleSubscriberQos() {
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  qos.partition().push_back(kAnyVehiclePartition);
+  return qos;
+}
+
 }  // namespace duloc::wire

@@ -62,8 +62,16 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
         config.profiles_file.empty() ? "none given" : config.profiles_file,
         builtin_.shm_segment_bytes / 1048576.0, builtin_.udp_buffer_bytes / 1048576.0);
   }
-  participant_ = required(factory->create_participant(config.domain_id, qos),
-                          "participant on domain " + std::to_string(config.domain_id));
+  SecurityConfig security = config.security;
+  if (security.identity.empty()) security.identity = config.name;
+  applySecurity(security, qos, logger_);
+  participant_ =
+      required(factory->create_participant(config.domain_id, qos, &writer_partitions_,
+                                           dds::StatusMask::none()),
+               "participant on domain " + std::to_string(config.domain_id) +
+                   (security.dir.empty() ? std::string()
+                                         : " with the DDS-Security identity '" + security.identity +
+                                               "' of " + security.dir + " (Fast DDS refused it)"));
   try {
     if (participant_->register_content_filter_factory(kReplyFilterClass, &filter_factory_) !=
         ReturnCode_t::RETCODE_OK) {
@@ -87,7 +95,8 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
     factory->delete_participant(participant_);
     throw;
   }
-  logger_.debug("participant '{}' on domain {} ({})", config.name, config.domain_id, qos_source_);
+  logger_.debug("participant '{}' on domain {} ({}{})", config.name, config.domain_id, qos_source_,
+                security.dir.empty() ? ", no DDS-Security" : ", DDS-Security");
 }
 
 MapParticipant::~MapParticipant() {

@@ -43,38 +43,51 @@ VehiclePublisher::VehiclePublisher(dds::DomainParticipant* participant,
     : config_(config), logger_(logger), participant_(participant) {
   validate(config_);
   if (participant_ == nullptr) throw std::invalid_argument("vehicle publisher: no participant");
-  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  if (publisher_ == nullptr) throw std::runtime_error("fleet: cannot create publisher");
+  publisher_ = participant_->create_publisher(vehiclePublisherQos(config_.vehicle_id));
+  if (publisher_ == nullptr) {
+    throw std::runtime_error("fleet: cannot create the publisher in partition " +
+                             vehiclePartition(config_.vehicle_id));
+  }
   try {
-    pose_writer_ =
-        createWriter(fleetTopic(participant_, kVehiclePoseTopic, new msg::VehiclePosePubSubType()),
-                     FleetEndpoint::kPoseWriter);
+    pose_writer_ = createWriter(
+        publisher_, fleetTopic(participant_, kVehiclePoseTopic, new msg::VehiclePosePubSubType()),
+        FleetEndpoint::kPoseWriter);
     health_writer_ = createWriter(
+        publisher_,
         fleetTopic(participant_, kVehicleHealthTopic, new msg::VehicleHealthPubSubType()),
         FleetEndpoint::kHealthWriter);
     if (config_.odometry) {
-      odom_writer_ = createWriter(fleetTopic(participant_, odomTopic(config_.vehicle_id),
+      odom_publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+      if (odom_publisher_ == nullptr) throw std::runtime_error("fleet: cannot create publisher");
+      odom_writer_ = createWriter(odom_publisher_,
+                                  fleetTopic(participant_, odomTopic(config_.vehicle_id),
                                              new nav_msgs::msg::OdometryPubSubType()),
                                   FleetEndpoint::kOdomWriter);
     }
   } catch (...) {
-    publisher_->delete_contained_entities();
-    participant_->delete_publisher(publisher_);
+    deletePublishers();
     throw;
   }
 }
 
-VehiclePublisher::~VehiclePublisher() {
-  publisher_->delete_contained_entities();
-  participant_->delete_publisher(publisher_);
+VehiclePublisher::~VehiclePublisher() { deletePublishers(); }
+
+void VehiclePublisher::deletePublishers() {
+  for (auto* publisher : {publisher_, odom_publisher_}) {
+    if (publisher == nullptr) continue;
+    publisher->delete_contained_entities();
+    participant_->delete_publisher(publisher);
+  }
 }
 
-dds::DataWriter* VehiclePublisher::createWriter(dds::Topic* topic, FleetEndpoint endpoint) {
+dds::DataWriter* VehiclePublisher::createWriter(dds::Publisher* publisher, dds::Topic* topic,
+                                                FleetEndpoint endpoint) {
   bool from_xml = false;
-  const dds::DataWriterQos qos = writerQos(endpoint, *publisher_, &from_xml);
-  dds::DataWriter* writer = publisher_->create_datawriter(topic, qos, &listener_);
+  const dds::DataWriterQos qos = writerQos(endpoint, *publisher, &from_xml);
+  dds::DataWriter* writer = publisher->create_datawriter(topic, qos, &listener_);
   if (writer == nullptr) {
-    throw std::runtime_error("fleet: cannot create writer on " + topic->get_name());
+    throw std::runtime_error("fleet: cannot create writer on " + topic->get_name() +
+                             " (with DDS-Security: not granted to this identity)");
   }
   logger_.debug("writer on {} ({})", topic->get_name(), from_xml ? "XML profile" : "built-in QoS");
   return writer;

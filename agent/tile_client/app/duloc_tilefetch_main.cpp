@@ -23,6 +23,7 @@
 #include "duloc/tile_client/dir_tile_transport.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/domain.hpp"
 
 namespace {
@@ -201,6 +202,7 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", options.participant.profiles_file, "Fast DDS XML profiles")
       ->capture_default_str();
   app.add_option("--client-id", options.client.client_id, "vehicle id")->capture_default_str();
+  duloc::wire::addSecurityOptions(app, options.participant.security, "");
   app.add_option("--map-id", options.client.map_id, "expected map id (empty: any)");
   app.add_option("--tiles", options.tiles, "all, first:N, or comma-separated tile names")
       ->capture_default_str();

@@ -16,6 +16,7 @@
 #include "duloc/map_service/map_server.hpp"
 #include "duloc/map_tiles/store_tile_source.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/domain.hpp"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
                  "Fast DDS XML profiles (missing: built-in QoS)")
       ->capture_default_str();
   app.add_option("--name", config.participant.name, "participant name")->capture_default_str();
+  duloc::wire::addSecurityOptions(app, config.participant.security, "mapserver");
   app.add_option("--poll-interval", config.poll_interval_s, "[s] store change check period")
       ->capture_default_str();
   app.add_option("--cache-mb", cache_mb, "[MB] verified tile files kept in memory")

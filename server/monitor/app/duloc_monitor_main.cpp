@@ -19,6 +19,7 @@
 #include "duloc/monitor/fleet_monitor.hpp"
 #include "duloc/monitor/sqlite_monitor_store.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/domain.hpp"
 
 namespace {
@@ -116,6 +117,7 @@ int main(int argc, char** argv) {
                  "Fast DDS XML profiles (missing: built-in QoS)")
       ->capture_default_str();
   app.add_option("--name", config.participant.name, "participant name")->capture_default_str();
+  duloc::wire::addSecurityOptions(app, config.participant.security, "monitor");
   app.add_option("--log-interval", config.log_interval_s, "[s] fleet state log period (0: off)")
       ->capture_default_str();
   app.add_option("--log-level", level, "debug, info, warn, error")->capture_default_str();

@@ -31,7 +31,7 @@ std::int64_t wallNowNs() {
 
 struct FleetListener::Impl : public dds::DataReaderListener {
   Impl(int domain, const std::string& profiles, double r, const Logger& l)
-      : rate(r), logger(l), participant({domain, "duloc-fleet", profiles, {}}, l) {
+      : rate(r), logger(l), participant({domain, "duloc-fleet", profiles, {}, {}}, l) {
     auto* p = participant.participant();
     subscriber = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (subscriber == nullptr)

@@ -33,7 +33,7 @@ T* required(T* entity, const std::string& what) {
   return entity;
 }
 
-/// Takes every available sample of `reader`; `handle(sample, writer_id)` for the valid ones.
+/// Takes every available sample of `reader`; `handle(sample, info)` for the valid ones.
 template <typename Sample, typename Handle>
 std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
   Sample sample;
@@ -41,10 +41,14 @@ std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
   std::uint64_t taken = 0;
   while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    handle(sample, writerId(info.sample_identity.writer_guid().guidPrefix.value));
+    handle(sample, info);
     ++taken;
   }
   return taken;
+}
+
+std::uint64_t writerOf(const dds::SampleInfo& info) {
+  return writerId(info.sample_identity.writer_guid().guidPrefix.value);
 }
 
 }  // namespace
@@ -96,7 +100,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     if (store) restore();
     auto* p = participant.participant();
     publisher = required(p->create_publisher(dds::PUBLISHER_QOS_DEFAULT), "publisher");
-    subscriber = required(p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT), "subscriber");
+    subscriber = required(p->create_subscriber(wire::anyVehicleSubscriberQos()), "subscriber");
     auto* pose_topic =
         wire::fleetTopic(p, wire::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
     auto* health_topic =
@@ -174,15 +178,17 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     // inside create_datareader, before the pointer is assigned on the constructing thread.
     const std::string& topic = reader->get_topicdescription()->get_name();
     if (topic == wire::kVehiclePoseTopic) {
-      taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, std::uint64_t writer) {
-        feed([&](StampNs now) { return model.onPose(fromWire(sample, writer), now); });
+      taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, const auto& info) {
+        if (!ownPartition(sample.vehicle_id(), info)) return;
+        feed([&](StampNs now) { return model.onPose(fromWire(sample, writerOf(info)), now); });
       });
     } else if (topic == wire::kVehicleHealthTopic) {
-      taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, std::uint64_t writer) {
-        feed([&](StampNs now) { return model.onHealth(fromWire(sample, writer), now); });
+      taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, const auto& info) {
+        if (!ownPartition(sample.vehicle_id(), info)) return;
+        feed([&](StampNs now) { return model.onHealth(fromWire(sample, writerOf(info)), now); });
       });
     } else if (topic == wire::kManifestTopic) {
-      taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, std::uint64_t) {
+      taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, const auto&) {
         const auto catalog = wire::fromMsg(sample);
         feed([&](StampNs now) { return model.onManifest(fromCatalog(catalog), now); });
       });
@@ -191,6 +197,27 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
       std::lock_guard<std::mutex> lock(stats_mutex);
       ++stats.empty_callbacks;
     }
+  }
+
+  /// False (counted, logged now and then) for a sample whose vehicle id is not the partition its
+  /// writer writes in: a vehicle writing for another.
+  bool ownPartition(const std::string& vehicle_id, const dds::SampleInfo& info) {
+    const auto& writer = info.sample_identity.writer_guid();
+    if (participant.writerPartitions().writesIn(writer, wire::vehiclePartition(vehicle_id))) {
+      return true;
+    }
+    std::uint64_t count = 0;
+    {
+      std::lock_guard<std::mutex> lock(stats_mutex);
+      count = ++stats.foreign_samples;
+    }
+    if (count == 1 || count % 100 == 0) {
+      logger.warn(
+          "dropped a sample for {} from writer {:016x}, which does not write in {}'s "
+          "partition ({} dropped so far)",
+          vehicle_id, writerOf(info), vehicle_id, count);
+    }
+    return false;
   }
 
   /// Runs one model update under the lock, then writes the alerts it returned.
@@ -269,8 +296,10 @@ void FleetMonitor::run() {
         100.0 * tile.max_share, tile.stale ? ", MAP_STALE" : "");
   }
   const auto s = stats();
-  impl_->logger.info("stopped: {} alert samples and {} status samples written, {} write failures",
-                     s.alerts_written, s.status_written, s.write_failures);
+  impl_->logger.info(
+      "stopped: {} alert samples and {} status samples written, {} write failures, {} samples "
+      "dropped as written for another vehicle",
+      s.alerts_written, s.status_written, s.write_failures, s.foreign_samples);
   if (impl_->store_writer) {
     impl_->record();
     impl_->store_writer->stop();

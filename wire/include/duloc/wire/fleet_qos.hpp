@@ -11,8 +11,10 @@
 
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 
 namespace duloc::wire {
 
@@ -56,6 +58,11 @@ eprosima::fastdds::dds::DataReaderQos odomReaderQos();
 /// to builtinWriterQos (and the reverse).
 eprosima::fastdds::dds::DataWriterQos builtinWriterQos(FleetEndpoint endpoint);
 eprosima::fastdds::dds::DataReaderQos builtinReaderQos(FleetEndpoint endpoint);
+
+/// The publisher of one vehicle's pose and health: in the partition vehiclePartition(id).
+eprosima::fastdds::dds::PublisherQos vehiclePublisherQos(const std::string &vehicle_id);
+/// A subscriber that reads the pose and health of every vehicle (kAnyVehiclePartition).
+eprosima::fastdds::dds::SubscriberQos anyVehicleSubscriberQos();
 
 /// The QoS of `endpoint`: its XML profile when `publisher` (subscriber) finds
 /// one in the loaded profiles, else the built-in value. `from_xml` tells which

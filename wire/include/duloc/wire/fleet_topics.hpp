@@ -13,6 +13,7 @@
 //   duloc/fleet/status          FleetStatus     RELIABLE, VOLATILE, KEEP_LAST 1 (the monitor, 1 Hz)
 //   rt/duloc/<vehicle>/odom     nav_msgs::msg::dds_::Odometry_  ROS 2 default: RELIABLE, VOLATILE,
 //                                               KEEP_LAST 10; 20 Hz
+// Pose and health are written in the partition of their vehicle (vehiclePartition()).
 #pragma once
 
 #include <string>
@@ -36,6 +37,14 @@ constexpr const char *kOdomTypeName = "nav_msgs::msg::dds_::Odometry_";
 inline std::string odomTopic(const std::string &vehicle_id) {
   return kOdomTopicPrefix + vehicle_id + kOdomTopicSuffix;
 }
+
+/// The partition a vehicle writes its pose and health in: its own id. Access control grants a
+/// vehicle's certificate only this partition (deploy/security/README.md), and a reader drops a
+/// sample whose vehicle id is not its writer's partition (writer_partitions.hpp). The odometry
+/// stays in the default partition (ROS 2 readers use no partition): its topic name holds the id.
+inline std::string vehiclePartition(const std::string &vehicle_id) { return vehicle_id; }
+/// The partition expression of a reader of every vehicle's pose and health.
+constexpr const char *kAnyVehiclePartition = "*";
 
 /// Publication rates of the agent [Hz] (of sensor time).
 constexpr double kPoseRateHz = 20.0;

@@ -17,8 +17,10 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/domain.hpp"
 #include "duloc/wire/reply_filter.hpp"
+#include "duloc/wire/writer_partitions.hpp"
 
 namespace duloc::wire {
 
@@ -27,6 +29,7 @@ struct MapParticipantConfig {
   std::string name;                ///< participant name (e.g. "duloc-mapserver", "IGV07")
   std::string profiles_file;       ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
   BuiltinTransportParams builtin;  ///< used only without a profiles file
+  SecurityConfig security;         ///< dir empty: no DDS-Security; identity empty: `name`
 };
 
 /// Throws std::invalid_argument naming the field for a domain outside 0..kMaxDomainId or an empty
@@ -35,7 +38,8 @@ void validate(const MapParticipantConfig& config);
 
 class MapParticipant {
  public:
-  /// Throws std::runtime_error naming the DDS entity it failed to create.
+  /// Throws std::runtime_error naming the DDS entity it failed to create, or the security file
+  /// that is missing, expired or does not fit (dds_security.hpp).
   MapParticipant(const MapParticipantConfig& config, const Logger& logger = {});
   ~MapParticipant();
   MapParticipant(const MapParticipant&) = delete;
@@ -50,6 +54,8 @@ class MapParticipant {
 
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
   eprosima::fastrtps::rtps::GuidPrefix_t guidPrefix() const;
+  /// The partitions of the remote writers this participant discovered.
+  const WriterPartitions& writerPartitions() const { return writer_partitions_; }
   /// "deploy/fastdds/duloc_profiles.xml" or "built-in QoS".
   const std::string& qosSource() const { return qos_source_; }
 
@@ -60,6 +66,7 @@ class MapParticipant {
   bool from_xml_ = false;
   std::string qos_source_;
   ReplyRoutingFilterFactory filter_factory_;
+  WriterPartitions writer_partitions_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

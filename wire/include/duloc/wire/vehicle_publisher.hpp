@@ -1,6 +1,8 @@
 // The writers of one vehicle on the fleet topics: VehiclePose, VehicleHealth and the ROS 2
 // odometry on rt/duloc/<vehicle_id>/odom, on a participant the caller owns (the agent shares its
-// map-service participant). Deletes its entities, never the participant, in its destructor.
+// map-service participant). Pose and health are written in the vehicle's partition
+// (vehiclePartition()), the odometry in the default partition. Deletes its entities, never the
+// participant, in its destructor.
 #pragma once
 
 #include <duloc/wire/gen/fleet.h>
@@ -59,14 +61,17 @@ class VehiclePublisher {
     std::atomic<int> odom_readers{0};
   };
 #pragma GCC diagnostic pop
-  eprosima::fastdds::dds::DataWriter* createWriter(eprosima::fastdds::dds::Topic* topic,
+  eprosima::fastdds::dds::DataWriter* createWriter(eprosima::fastdds::dds::Publisher* publisher,
+                                                   eprosima::fastdds::dds::Topic* topic,
                                                    FleetEndpoint endpoint);
+  void deletePublishers();
 
   VehiclePublisherConfig config_;
   Logger logger_;
   Listener listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;       ///< pose, health: own partition
+  eprosima::fastdds::dds::Publisher* odom_publisher_ = nullptr;  ///< default partition (ROS 2)
   eprosima::fastdds::dds::DataWriter* pose_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* health_writer_ = nullptr;
   eprosima::fastdds::dds::DataWriter* odom_writer_ = nullptr;

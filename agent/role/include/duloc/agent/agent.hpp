@@ -19,6 +19,7 @@
 #include "duloc/core/estimator_params.hpp"
 #include "duloc/tile_client/tile_client.hpp"
 #include "duloc/tile_client/tile_selection.hpp"
+#include "duloc/wire/dds_security.hpp"
 
 namespace duloc::bag {
 class BagSensorSource;
@@ -40,6 +41,7 @@ struct AgentConfig {
   std::optional<VehicleCalibration> calibration;
   std::string out;                       ///< TUM of the 100 Hz T_map_imu; empty: none
   std::string profiles_file;             ///< Fast DDS XML; empty: built-in QoS
+  wire::SecurityConfig security;         ///< DDS-Security; identity empty: the vehicle id
   double extrinsic_yaw_fault_deg = 0.0;  ///< [deg] configured T_imu_lidar rotated about z (fault)
   double silent_after_s = -1.0;          ///< [s] of sensor time: stop publishing (fault); < 0 never
   double start_timeout_s = 30.0;         ///< [s] for the manifest and the start tiles

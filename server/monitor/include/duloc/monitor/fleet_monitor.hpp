@@ -37,6 +37,10 @@ struct FleetMonitorStats {
   std::uint64_t status_written = 0;
   std::uint64_t write_failures = 0;
   std::uint64_t empty_callbacks = 0;  ///< data-available callbacks with nothing to take
+  /// Pose and health samples dropped because their vehicle id is not their writer's partition:
+  /// one vehicle writing for another (wire::vehiclePartition(); with DDS-Security a vehicle may
+  /// write only in its own partition).
+  std::uint64_t foreign_samples = 0;
 };
 
 class FleetMonitor {
