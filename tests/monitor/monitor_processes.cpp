@@ -23,9 +23,12 @@ process::ChildProcess& MonitorProcessSet::spawn(const std::string& name,
   return processes_.spawn(name, std::move(argv));
 }
 
-process::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::path& tiles) {
+process::ChildProcess& MonitorProcessSet::startMapServer(const std::filesystem::path& tiles,
+                                                         const std::vector<std::string>& extra) {
   const auto store = tiles.empty() ? dir_.path() / "tiles" : tiles;
-  return spawn("mapserver", {DULOC_MAPSERVER_BIN, "--tiles", store.string()});
+  std::vector<std::string> argv{DULOC_MAPSERVER_BIN, "--tiles", store.string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return spawn("mapserver", argv);
 }
 
 std::vector<std::string> MonitorProcessSet::monitorArgv(const std::vector<std::string>& extra) {
@@ -51,8 +54,9 @@ process::ChildProcess& MonitorProcessSet::startScript(int vehicles, double durat
 }
 
 int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monitor_args,
-                                          const std::filesystem::path& tiles) {
-  startMapServer(tiles);
+                                          const std::filesystem::path& tiles,
+                                          const std::vector<std::string>& mapserver_args) {
+  startMapServer(tiles, mapserver_args);
   startMonitor(monitor_args);
   const int port = waitForHttpPort(*monitor_);
   if (port <= 0 || !waitForLog(*monitor_, "coverage", milliseconds(30000))) return -1;

@@ -27,8 +27,9 @@ class MonitorProcessSet {
 
   /// Appends "--domain N" to argv; output goes to <dir>/<name>.out and .err.
   process::ChildProcess& spawn(const std::string& name, std::vector<std::string> argv);
-  /// Serves `tiles` (default: the synthetic store).
-  process::ChildProcess& startMapServer(const std::filesystem::path& tiles = {});
+  /// Serves `tiles` (default: the synthetic store), with `extra` arguments.
+  process::ChildProcess& startMapServer(const std::filesystem::path& tiles = {},
+                                        const std::vector<std::string>& extra = {});
   /// duloc-monitor with --http 0 and `extra` (--no-db unless `extra` has --db); it becomes
   /// monitor(). `name` names its output files (a restarted monitor takes another).
   process::ChildProcess& startMonitor(const std::vector<std::string>& extra,
@@ -40,7 +41,8 @@ class MonitorProcessSet {
   /// until the monitor serves HTTP and holds the manifest; returns the port, -1 on timeout
   /// (the monitor's log then says why: monitor()->errors()).
   int startMapAndMonitor(const std::vector<std::string>& monitor_args,
-                         const std::filesystem::path& tiles = {});
+                         const std::filesystem::path& tiles = {},
+                         const std::vector<std::string>& mapserver_args = {});
   process::ChildProcess* monitor() const { return monitor_; }
 
   /// The port the monitor logged ("http port N"), -1 when it did not within 30 s.
