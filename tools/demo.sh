@@ -3,13 +3,14 @@
 # embedded defaults: a simulated port (seed 7; the survey, prior map and tiles are made once and
 # cached), 8 IGVs for 120 s with changed containers, traffic and the default faults, a local tile
 # store served by duloc-mapserver, duloc-monitor with its live dashboard, one duloc-agent per
-# vehicle, DDS on loopback. Prints the dashboard's address while it runs and the report's at the
+# vehicle, DDS on loopback secured with DDS-Security (the fleet's CA and identities made once in the
+# cache: deploy/security/README.md). Prints the dashboard's address while it runs and the report's at the
 # end; exits 0 only if the run met its accuracy and alert checks.
 # Environment: DULOC_DEMO_OUT (run directory, default out/demo in the repo), DULOC_BUILD_DIR,
 # DULOC_JOBS, DULOC_DEMO_VEHICLES (8), DULOC_DEMO_DURATION (120 s), DULOC_DEMO_HTTP (8080),
 # DULOC_DEMO_REALISM (ideal: exact calibration and sensors, where the run's accuracy checks hold; real:
 # the realistic port, whose figures docs/BENCHMARKS.md records; there one vehicle of eight still fails its
-# accuracy check).
+# accuracy check), DULOC_DEMO_SECURITY (on; off: the fleet unsecured, duloc-fleet --no-security).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -39,11 +40,18 @@ rm -rf "$out"
 mkdir -p "$out"
 code=0
 realism=${DULOC_DEMO_REALISM:-ideal}
+security=()
+if [ "${DULOC_DEMO_SECURITY:-on}" = off ]; then
+  security=(--no-security)
+  echo "demo: DDS-Security off (DULOC_DEMO_SECURITY=off)"
+else
+  echo "demo: DDS-Security on: every process authenticated, its topics encrypted and access-controlled"
+fi
 echo "demo: a port day for ${DULOC_DEMO_VEHICLES:-8} IGVs, ${DULOC_DEMO_DURATION:-120} s, the $realism world (first run: the port survey"
 echo "demo: and its prior map take a few minutes more and are cached in ~/.cache/duloc-fleet)"
 "$build/bin/duloc-fleet" --world port --seed 7 --realism "$realism" --vehicles "${DULOC_DEMO_VEHICLES:-8}" \
   --duration "${DULOC_DEMO_DURATION:-120}" --changed 0.3 --dynamic 20 --faults default \
-  --http "${DULOC_DEMO_HTTP:-8080}" --out "$out" --check || code=$?
+  --http "${DULOC_DEMO_HTTP:-8080}" --out "$out" --check "${security[@]}" || code=$?
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
 "$python" - "$out/report/summary.json" <<'PY'

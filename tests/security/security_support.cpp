@@ -22,10 +22,10 @@ namespace dds = eprosima::fastdds::dds;
 
 std::string makeFleetSecurity(const std::filesystem::path& dir, const std::string& vehicles,
                               const std::vector<std::string>& extra) {
-  std::vector<std::string> argv{"/bin/bash",
-                                std::string(DULOC_SOURCE_DIR) +
-                                    "/deploy/security/make-fleet-security.sh",
-                                "--out", dir.string(), "--vehicles", vehicles};
+  std::vector<std::string> argv{
+      "/bin/bash",  std::string(DULOC_SOURCE_DIR) + "/deploy/security/make-fleet-security.sh",
+      "--out",      dir.string(),
+      "--vehicles", vehicles};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const ProgramRun run = runProgram(argv);
   if (run.exit_code != 0) {
@@ -70,8 +70,7 @@ struct PoseCounter::Listener final : public dds::DataReaderListener {
 };
 #pragma GCC diagnostic pop
 
-PoseCounter::PoseCounter(int domain, const std::string& name,
-                         const wire::SecurityConfig& security)
+PoseCounter::PoseCounter(int domain, const std::string& name, const wire::SecurityConfig& security)
     : listener_(std::make_unique<Listener>(*this)),
       participant_(participantConfig(domain, name, security)) {
   auto* p = participant_.participant();

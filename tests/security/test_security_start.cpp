@@ -102,10 +102,11 @@ TEST_F(SecurityStart, AnExpiredGrantIsAClearErrorAtStart) {
                             "<not_after>2021-06-30T00:00:00</not_after>");
   std::ofstream(xml) << text;
   const fs::path ca = material() / "ca";
-  const ProgramRun sign = runProgram({"/usr/bin/openssl", "smime", "-sign", "-in", xml.string(), "-text",
-                               "-out", (identity("mapserver") / "permissions.p7s").string(),
-                               "-signer", (ca / "permissions_ca.cert.pem").string(), "-inkey",
-                               (ca / "permissions_ca.key.pem").string()});
+  const ProgramRun sign =
+      runProgram({"/usr/bin/openssl", "smime", "-sign", "-in", xml.string(), "-text", "-out",
+                  (identity("mapserver") / "permissions.p7s").string(), "-signer",
+                  (ca / "permissions_ca.cert.pem").string(), "-inkey",
+                  (ca / "permissions_ca.key.pem").string()});
   ASSERT_EQ(sign.exit_code, 0) << sign.output;
 
   const ProgramRun run = startMapServer(material());

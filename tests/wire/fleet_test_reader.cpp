@@ -51,17 +51,21 @@ FleetTestReader::FleetTestReader(int domain, const std::string& vehicle_id)
   participant_ =
       factory->create_participant(domain, wire::builtinParticipantQos("fleet-test-reader"));
   if (participant_ == nullptr) throw std::runtime_error("test reader: no participant");
-  dds::Subscriber* subscriber = participant_->create_subscriber(wire::anyVehicleSubscriberQos());
-  auto reader = [&](dds::Topic* topic, const dds::DataReaderQos& qos) {
+  // Pose and health in every vehicle's partition; the odometry in the default one, which "*"
+  // does not match.
+  dds::Subscriber* vehicles = participant_->create_subscriber(wire::anyVehicleSubscriberQos());
+  dds::Subscriber* odometry = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  auto reader = [&](dds::Subscriber* subscriber, dds::Topic* topic, const dds::DataReaderQos& qos) {
     if (subscriber->create_datareader(topic, qos, &listener_) == nullptr) {
       throw std::runtime_error("test reader: no reader on " + topic->get_name());
     }
   };
-  reader(fleetTopic(participant_, kVehiclePoseTopic, new msg::VehiclePosePubSubType()),
+  reader(vehicles, fleetTopic(participant_, kVehiclePoseTopic, new msg::VehiclePosePubSubType()),
          vehiclePoseReaderQos());
-  reader(fleetTopic(participant_, kVehicleHealthTopic, new msg::VehicleHealthPubSubType()),
+  reader(vehicles,
+         fleetTopic(participant_, kVehicleHealthTopic, new msg::VehicleHealthPubSubType()),
          vehicleHealthReaderQos());
-  reader(fleetTopic(participant_, odom_topic_, new nav_msgs::msg::OdometryPubSubType()),
+  reader(odometry, fleetTopic(participant_, odom_topic_, new nav_msgs::msg::OdometryPubSubType()),
          odomReaderQos());
 }
 

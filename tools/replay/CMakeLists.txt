@@ -9,6 +9,7 @@ add_library(duloc_replay
   src/fleet_replay.cpp
   src/fleet_report.cpp
   src/fleet_run.cpp
+  src/fleet_security.cpp
   src/map_cache.cpp
   src/report_checks.cpp)
 target_include_directories(duloc_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -62,9 +62,14 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout", o.start_timeout_s, "[s] for each agent's start tiles")
       ->capture_default_str();
   app.add_flag("--check", o.check, "exit 1 unless the run met its accuracy and alert checks");
+  bool no_security = false;
+  app.add_flag("--no-security", no_security, "run the fleet without DDS-Security");
+  app.add_option("--security", o.security_dir,
+                 "DDS-Security material to use (default: made once in the cache)");
   app.add_option("--log-level", o.log_level, "debug, info, warn or error")->capture_default_str();
   o.source_dir = DULOC_SOURCE_DIR;
   CLI11_PARSE(app, argc, argv);
+  o.security = !no_security;
   if (o.bin_dir.empty()) o.bin_dir = ownDirectory(argv[0]).string();
 
   // Ctrl-C / SIGTERM: a waiting thread turns the signal into stop(), the run still reports.

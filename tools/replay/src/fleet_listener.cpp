@@ -30,12 +30,18 @@ std::int64_t wallNowNs() {
 }
 
 struct FleetListener::Impl : public dds::DataReaderListener {
-  Impl(int domain, const std::string& profiles, double r, const Logger& l)
-      : rate(r), logger(l), participant({domain, "duloc-fleet", profiles, {}, {}}, l) {
+  Impl(int domain, const std::string& profiles, const std::string& security_dir, double r,
+       const Logger& l)
+      : rate(r),
+        logger(l),
+        participant({domain, "duloc-fleet", profiles, {}, {security_dir, "observer"}}, l) {
     auto* p = participant.participant();
-    subscriber = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (subscriber == nullptr)
-      throw std::runtime_error("fleet listener: cannot create the subscriber");
+    // Every vehicle's partition for pose and health; the alerts are in the default partition,
+    // which the partition expression "*" does not match.
+    subscriber = p->create_subscriber(wire::anyVehicleSubscriberQos());
+    alert_subscriber = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (subscriber == nullptr || alert_subscriber == nullptr)
+      throw std::runtime_error("fleet listener: cannot create the subscribers");
     auto* pose_topic =
         wire::fleetTopic(p, wire::kVehiclePoseTopic, new msg::VehiclePosePubSubType());
     auto* alert_topic = wire::fleetTopic(p, wire::kAlertsTopic, new msg::FleetAlertPubSubType());
@@ -44,7 +50,8 @@ struct FleetListener::Impl : public dds::DataReaderListener {
     const auto mask = dds::StatusMask::data_available();
     pose_reader =
         subscriber->create_datareader(pose_topic, wire::vehiclePoseReaderQos(true), this, mask);
-    alert_reader = subscriber->create_datareader(alert_topic, wire::alertReaderQos(), this, mask);
+    alert_reader =
+        alert_subscriber->create_datareader(alert_topic, wire::alertReaderQos(), this, mask);
     health_reader =
         subscriber->create_datareader(health_topic, wire::vehicleHealthReaderQos(), this, mask);
     if (pose_reader == nullptr || alert_reader == nullptr || health_reader == nullptr) {
@@ -53,10 +60,12 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   }
 
   ~Impl() override {
-    for (auto* reader : {pose_reader, alert_reader, health_reader}) {
+    if (alert_reader != nullptr) alert_subscriber->delete_datareader(alert_reader);
+    for (auto* reader : {pose_reader, health_reader}) {
       if (reader != nullptr) subscriber->delete_datareader(reader);
     }
     participant.participant()->delete_subscriber(subscriber);
+    participant.participant()->delete_subscriber(alert_subscriber);
   }
 
   void on_data_available(dds::DataReader* reader) override {
@@ -124,7 +133,8 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   double rate;
   Logger logger;
   wire::MapParticipant participant;
-  dds::Subscriber* subscriber = nullptr;
+  dds::Subscriber* subscriber = nullptr;        ///< pose and health, every vehicle's partition
+  dds::Subscriber* alert_subscriber = nullptr;  ///< alerts, the default partition
   dds::DataReader* pose_reader = nullptr;
   dds::DataReader* alert_reader = nullptr;
   dds::DataReader* health_reader = nullptr;
@@ -135,9 +145,9 @@ struct FleetListener::Impl : public dds::DataReaderListener {
   std::map<std::string, TileEvidence> evidence;
 };
 
-FleetListener::FleetListener(int domain, const std::string& profiles, double rate,
-                             const Logger& logger)
-    : impl_(std::make_unique<Impl>(domain, profiles, rate, logger)) {}
+FleetListener::FleetListener(int domain, const std::string& profiles,
+                             const std::string& security_dir, double rate, const Logger& logger)
+    : impl_(std::make_unique<Impl>(domain, profiles, security_dir, rate, logger)) {}
 FleetListener::~FleetListener() = default;
 
 std::vector<AlertSample> FleetListener::alerts() const {

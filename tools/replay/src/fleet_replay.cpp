@@ -33,8 +33,9 @@ int FleetReplay::run() {
     o.validate();
     const FaultPlan plan = FaultPlan::parse(o.faults, o.vehicles, o.duration_s);
     for (const Fault& f : plan.faults) logger.info("scheduled fault {}", f.label());
-    Toolbox tools{o.bin_dir, o.source_dir};
+    Toolbox tools{o.bin_dir, o.source_dir, {}};
     fs::create_directories(fs::path(o.out_dir) / "logs");
+    tools.security = prepareSecurity(o, tools, logger, impl_->stop);
     const fs::path tiles = prepareTiles(o, tools, logger, impl_->stop);
     fs::copy_file(tiles / "manifest.json", fs::path(o.out_dir) / "tiles_manifest.json",
                   fs::copy_options::overwrite_existing);

@@ -24,6 +24,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::vector<std::string> operator+(std::vector<std::string> argv,
+                                   const std::vector<std::string>& more) {
+  argv.insert(argv.end(), more.begin(), more.end());
+  return argv;
+}
+
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -67,7 +73,8 @@ std::unique_ptr<process::ChildProcess> startMapServer(const Toolbox& tools, cons
       "duloc-mapserver",
       std::vector<std::string>{tools.program("duloc-mapserver"), "--tiles", tiles.string(),
                                "--domain", std::to_string(domain), "--profiles", tools.profiles(),
-                               "--log-level", "info"},
+                               "--log-level", "info"} +
+          tools.securityArguments("mapserver"),
       (logs / "duloc-mapserver.log").string());
 }
 
@@ -133,6 +140,7 @@ std::vector<std::string> agentCommand(const FleetOptions& o, const FaultPlan& pl
                                    "--log-level",
                                    "info"};
   for (const std::string& a : plan.agentArguments(id)) argv.push_back(a);
+  for (const std::string& a : tools.securityArguments(id)) argv.push_back(a);
   return argv;
 }
 
@@ -166,10 +174,11 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
                                "--http", std::to_string(port), "--bind", o.bind, "--dashboard",
                                (tools.source / "server/dashboard").string(), "--profiles",
                                tools.profiles(), "--log-level", "info", "--db",
-                               freshMonitorDb(logs).string()},
+                               freshMonitorDb(logs).string()} +
+          tools.securityArguments("monitor"),
       (logs / "duloc-monitor.log").string());
   record.dashboard = fmt::format("http://{}:{}/", o.bind, port);
-  FleetListener listener(domain, tools.profiles(), o.rate, logger);
+  FleetListener listener(domain, tools.profiles(), tools.security, o.rate, logger);
   logger.info("DDS domain {}; live dashboard: {}", domain, record.dashboard);
   for (int v = 1; v <= o.vehicles; ++v) {
     const std::string id = vehicleName(v);

@@ -31,13 +31,13 @@ process::ChildUsage runStep(const std::string& name, const std::vector<std::stri
   }
 }
 
-namespace {
-
 fs::path cacheRoot(const FleetOptions& options) {
   if (!options.cache_dir.empty()) return options.cache_dir;
   const char* home = std::getenv("HOME");
   return fs::path(home != nullptr ? home : "/tmp") / ".cache" / "duloc-fleet";
 }
+
+namespace {
 
 /// A realism list as a file name: "lidar,imu" -> "lidar+imu".
 std::string cacheName(std::string realism) {

@@ -30,12 +30,27 @@ struct Toolbox {
   std::filesystem::path source;  ///< source tree: tools/plot, server/dashboard, deploy/fastdds
   std::string program(const char* name) const { return (bin / name).string(); }
   std::string profiles() const { return (source / "deploy/fastdds/duloc_profiles.xml").string(); }
+  std::string security;  ///< DDS-Security material; empty: unsecured
+  /// --security DIR --identity NAME for a program of the fleet (nothing when unsecured).
+  std::vector<std::string> securityArguments(const std::string& identity) const {
+    if (security.empty()) return {};
+    return {"--security", security, "--identity", identity};
+  }
 };
+
+/// The fleet's DDS-Security material: options.security_dir, or made (and kept) in the cache by
+/// deploy/security/make-fleet-security.sh for IGV01..IGVnn; empty with --no-security.
+std::string prepareSecurity(const FleetOptions& options, const Toolbox& tools, const Logger& logger,
+                            const std::atomic<bool>& stop);
 
 /// Runs a program to its end (log in `log`); throws std::runtime_error naming it and its log on
 /// a non-zero exit, Interrupted when `stop` is set meanwhile.
 process::ChildUsage runStep(const std::string& name, const std::vector<std::string>& argv,
                             const std::string& log, const std::atomic<bool>& stop);
+
+/// The cache of surveys, maps, tiles and security material: options.cache_dir or
+/// $HOME/.cache/duloc-fleet.
+std::filesystem::path cacheRoot(const FleetOptions& options);
 
 /// Stage 1: the cached survey -> prior map -> tiles of the world seed; returns the tile store.
 std::filesystem::path prepareTiles(const FleetOptions& options, const Toolbox& tools,

@@ -47,9 +47,11 @@ struct TileEvidence {
 
 class FleetListener {
  public:
-  /// `rate`: the replay speed (sensor seconds per wall second). Throws std::runtime_error naming
-  /// the DDS entity it cannot create.
-  FleetListener(int domain, const std::string& profiles, double rate, const Logger& logger = {});
+  /// `rate`: the replay speed (sensor seconds per wall second); `security_dir`: the fleet's
+  /// DDS-Security material (the listener is its read-only `observer`), empty: unsecured. Throws
+  /// std::runtime_error naming the DDS entity it cannot create.
+  FleetListener(int domain, const std::string& profiles, const std::string& security_dir,
+                double rate, const Logger& logger = {});
   ~FleetListener();
   FleetListener(const FleetListener&) = delete;
   FleetListener& operator=(const FleetListener&) = delete;

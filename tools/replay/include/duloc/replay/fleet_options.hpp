@@ -30,6 +30,11 @@ struct FleetOptions {
   std::string python = "/usr/bin/python3";  ///< runs the report plots
   double start_timeout_s = 60.0;            ///< [s] for the agents' manifest and start tiles
   bool check = false;  ///< exit code reflects the run's accuracy and alert checks
+  /// DDS-Security on every process (deploy/security/README.md); off: the fleet runs unsecured.
+  bool security = true;
+  /// Existing material (make-fleet-security.sh) with every vehicle; empty: made once in the cache
+  /// (CACHE/security) and kept.
+  std::string security_dir;
   std::string log_level = "info";
 
   /// Throws std::invalid_argument naming the field.
