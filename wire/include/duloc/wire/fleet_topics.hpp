@@ -43,9 +43,9 @@ inline std::string odomTopic(const std::string &vehicle_id) {
 /// sample whose vehicle id is not its writer's partition (writer_partitions.hpp). The odometry
 /// stays in the default partition (ROS 2 readers use no partition): its topic name holds the id.
 inline std::string vehiclePartition(const std::string &vehicle_id) { return vehicle_id; }
-/// The partition expression of a reader of every vehicle's pose and health. A subscriber with it
-/// is not relied on for the default partition (alerts, status, odometry, the map topics): read
-/// those through a subscriber of their own.
+/// The partition expression of a reader of every vehicle's pose and health. On Fast DDS 2.9 it does
+/// not match the default partition (alerts, status, odometry, the map topics): read those through a
+/// subscriber of their own.
 constexpr const char *kAnyVehiclePartition = "*";
 
 /// Publication rates of the agent [Hz] (of sensor time).
