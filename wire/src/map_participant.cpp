@@ -65,8 +65,16 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
   transport_ = config.transport ? *config.transport : transportFromEnvironment();
   applyTransport(qos, transport_, builtin_.udp_buffer_bytes);
   if (transport_ == DdsTransport::kUdp) logger_.info("DDS transport: UDPv4 only, no shared memory");
-  participant_ = required(factory->create_participant(config.domain_id, qos),
-                          "participant on domain " + std::to_string(config.domain_id));
+  SecurityConfig security = config.security;
+  if (security.identity.empty()) security.identity = config.name;
+  applySecurity(security, qos, logger_);
+  participant_ =
+      required(factory->create_participant(config.domain_id, qos, &writer_partitions_,
+                                           dds::StatusMask::none()),
+               "participant on domain " + std::to_string(config.domain_id) +
+                   (security.dir.empty() ? std::string()
+                                         : " with the DDS-Security identity '" + security.identity +
+                                               "' of " + security.dir + " (Fast DDS refused it)"));
   try {
     if (participant_->register_content_filter_factory(kReplyFilterClass, &filter_factory_) !=
         ReturnCode_t::RETCODE_OK) {
@@ -90,8 +98,9 @@ MapParticipant::MapParticipant(const MapParticipantConfig& config, const Logger&
     factory->delete_participant(participant_);
     throw;
   }
-  logger_.debug("participant '{}' on domain {} ({}, transport {})", config.name, config.domain_id,
-                qos_source_, toString(transport_));
+  logger_.debug("participant '{}' on domain {} ({}, transport {}{})", config.name, config.domain_id,
+                qos_source_, toString(transport_),
+                security.dir.empty() ? ", no DDS-Security" : ", DDS-Security");
 }
 
 MapParticipant::~MapParticipant() {

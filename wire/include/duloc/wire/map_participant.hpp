@@ -18,9 +18,11 @@
 
 #include "duloc/common/logger.hpp"
 #include "duloc/wire/dds_qos.hpp"
+#include "duloc/wire/dds_security.hpp"
 #include "duloc/wire/dds_transport.hpp"
 #include "duloc/wire/domain.hpp"
 #include "duloc/wire/reply_filter.hpp"
+#include "duloc/wire/writer_partitions.hpp"
 
 namespace duloc::wire {
 
@@ -29,6 +31,7 @@ struct MapParticipantConfig {
   std::string name;                ///< participant name (e.g. "duloc-mapserver", "IGV07")
   std::string profiles_file;       ///< Fast DDS XML; empty or missing: built-in QoS (and a warning)
   BuiltinTransportParams builtin;  ///< used only without a profiles file
+  SecurityConfig security;         ///< dir empty: no DDS-Security; identity empty: `name`
   /// Applied over the profile or the built-in QoS; empty: $DULOC_DDS_TRANSPORT (dds_transport.hpp).
   std::optional<DdsTransport> transport;
 };
@@ -39,7 +42,8 @@ void validate(const MapParticipantConfig& config);
 
 class MapParticipant {
  public:
-  /// Throws std::runtime_error naming the DDS entity it failed to create.
+  /// Throws std::runtime_error naming the DDS entity it failed to create, or the security file
+  /// that is missing, expired or does not fit (dds_security.hpp).
   MapParticipant(const MapParticipantConfig& config, const Logger& logger = {});
   ~MapParticipant();
   MapParticipant(const MapParticipant&) = delete;
@@ -54,6 +58,8 @@ class MapParticipant {
 
   eprosima::fastdds::dds::DomainParticipant* participant() const { return participant_; }
   eprosima::fastrtps::rtps::GuidPrefix_t guidPrefix() const;
+  /// The partitions of the remote writers this participant discovered.
+  const WriterPartitions& writerPartitions() const { return writer_partitions_; }
   /// "deploy/fastdds/duloc_profiles.xml" or "built-in QoS".
   const std::string& qosSource() const { return qos_source_; }
   DdsTransport transport() const { return transport_; }
@@ -66,6 +72,7 @@ class MapParticipant {
   DdsTransport transport_ = DdsTransport::kSharedMemoryAndUdp;
   std::string qos_source_;
   ReplyRoutingFilterFactory filter_factory_;
+  WriterPartitions writer_partitions_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
