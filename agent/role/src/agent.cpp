@@ -133,7 +133,7 @@ struct Agent::Session {
   Session(const AgentConfig& config, const Logger& logger)
       : participant(std::make_shared<wire::MapParticipant>(
             wire::MapParticipantConfig{
-                config.domain_id, config.vehicle_id, config.profiles_file, {}, config.security},
+                config.domain_id, config.vehicle_id, config.profiles_file, {}, config.security, {}},
             logger)),
         tiles(clientConfig(config), makeTransport(config, participant, logger), logger),
         publisher(participant->participant(), {config.vehicle_id, true}, logger) {}

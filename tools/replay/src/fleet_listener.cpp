@@ -34,7 +34,7 @@ struct FleetListener::Impl : public dds::DataReaderListener {
        const Logger& l)
       : rate(r),
         logger(l),
-        participant({domain, "duloc-fleet", profiles, {}, {security_dir, "observer"}}, l) {
+        participant({domain, "duloc-fleet", profiles, {}, {security_dir, "observer"}, {}}, l) {
     auto* p = participant.participant();
     // Every vehicle's partition for pose and health; the alerts are in the default partition,
     // which the partition expression "*" does not match.
