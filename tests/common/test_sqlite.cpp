@@ -85,8 +85,7 @@ TEST_F(SqliteTest, AFailureNamesTheFileWhatWasDoneAndSqlitesWords) {
 }
 
 TEST_F(SqliteTest, AMissingFileOpenedReadOnlyFailsWithAHint) {
-  const std::string message =
-      messageOf([&] { Database db(path(), Database::Mode::kReadOnly); });
+  const std::string message = messageOf([&] { Database db(path(), Database::Mode::kReadOnly); });
   EXPECT_NE(message.find(path() + ": cannot open the database"), std::string::npos) << message;
   EXPECT_NE(message.find("missing, or no access"), std::string::npos) << message;
 }

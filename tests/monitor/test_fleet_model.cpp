@@ -171,9 +171,9 @@ TEST_F(FleetModelTest, ASecondWriterOfTheSameIdIsCountedNotMixedIn) {
   EXPECT_EQ(s.counters.duplicate_samples, 2u);
   EXPECT_EQ(s.vehicles.at(0).duplicate_samples, 2u);
   EXPECT_LT(s.vehicles.at(0).x_m, 100.0);  // still the first writer's pose
-  // Once the first writer is silent (the monitor ticking at 20 Hz meanwhile), the second takes
-  // over.
-  for (int i = 0; i < 30; ++i) {
+  // Once the first writer is silent (the monitor ticking at 20 Hz meanwhile; the only vehicle, so
+  // OFFLINE waits the fleet hold too), the second takes over.
+  for (int i = 0; i < 70; ++i) {
     clock_.advance(0.05);
     model_.tick(clock_.now_ns);
   }

@@ -58,7 +58,7 @@ TEST_F(ModelRecordTest, RecordsTheFleetEventsAndEveryAlertTransition) {
   FleetModel model(recording());
   drive(model, "IGV01", 2.0);
   drive(model, "IGV01", 1.0, VehicleState::kDegraded);
-  silence(model, 2.0);         // OFFLINE raised
+  silence(model, 3.5);         // OFFLINE raised (alone: after the fleet hold)
   drive(model, "IGV01", 1.0);  // ONLINE, back to TRACKING
   silence(model, 40.0);        // OFFLINE, then forgotten
   const auto r = model.takeRecord();

@@ -27,7 +27,7 @@ TEST(SnapshotJson, CarriesVehiclesAlertsAndTilesWithUnits) {
   model.onPose(pose, clock.advance(0.05));
   model.onPose(healthyPose("IGV08", 1, 60.0, 10.0), clock.now_ns);
   model.onHealth(healthyHealth("IGV07", 1), clock.now_ns);
-  model.tick(clock.advance(1.5));                                         // both offline
+  model.tick(clock.advance(3.5));  // both offline (both silent: past after_s + fleet_hold_s)
   model.onPose(healthyPose("IGV08", 2, 60.0, 10.0), clock.advance(0.1));  // IGV08 back
 
   const auto s = model.snapshot(clock.now_ns);
@@ -48,7 +48,7 @@ TEST(SnapshotJson, CarriesVehiclesAlertsAndTilesWithUnits) {
   const auto alerts = alertsJson(s);
   ASSERT_EQ(alerts["active"].size(), 1u);
   EXPECT_EQ(alerts["active"][0]["alert_id"], "OFFLINE/IGV07");
-  EXPECT_EQ(alerts["active"][0]["raised_ms"], (1000 * kNsPerSecond + fromSeconds(1.55)) / 1000000);
+  EXPECT_EQ(alerts["active"][0]["raised_ms"], (1000 * kNsPerSecond + fromSeconds(3.55)) / 1000000);
   ASSERT_EQ(alerts["recent_cleared"].size(), 1u);
   EXPECT_EQ(alerts["recent_cleared"][0]["alert_id"], "OFFLINE/IGV08");
   EXPECT_GT(alerts["recent_cleared"][0]["cleared_ms"], alerts["recent_cleared"][0]["raised_ms"]);

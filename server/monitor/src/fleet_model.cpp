@@ -61,6 +61,13 @@ struct FleetModel::Impl {
   /// Whether OFFLINE is held at this tick: the monitor itself stalled within after_s.
   bool holdOffline(StampNs now_ns);
 
+  /// The fleet's sensor time: the newest stamp of the vehicles' last reports.
+  StampNs fleetStamp() const {
+    StampNs newest = 0;
+    for (const auto& [id, track] : vehicles) newest = std::max(newest, track.offline.lastStampNs());
+    return newest;
+  }
+
   void malformed(const std::string& kind, const std::string& reason, const std::string& id,
                  StampNs now_ns) {
     ++counters.malformed;
@@ -126,9 +133,11 @@ struct FleetModel::Impl {
     return true;
   }
 
-  /// A report of the track's vehicle: OFFLINE cleared (an ONLINE event), restored alerts settled.
-  void onReport(std::vector<Alert>& out, VehicleTrack& track, StampNs now_ns) {
-    const auto outcome = track.offline.onReport(now_ns);
+  /// A report of the track's vehicle (a pose or a health, stamped `stamp_ns`): OFFLINE cleared (an
+  /// ONLINE event), restored alerts settled.
+  void onReport(std::vector<Alert>& out, VehicleTrack& track, StampNs now_ns, StampNs stamp_ns,
+                bool is_pose) {
+    const auto outcome = track.offline.onReport(now_ns, stamp_ns, is_pose);
     if (emit(out, AlertKind::kOffline, track.id, "", outcome, now_ns)) {
       recorder.event(FleetEventKind::kOnline, track.id, outcome.message, now_ns);
     }
@@ -169,7 +178,7 @@ struct FleetModel::Impl {
     vehicles.erase(id);
   }
 
-  VehicleView view(const VehicleTrack& t, StampNs now_ns) const;
+  VehicleView view(const VehicleTrack& t) const;
 };
 
 FleetModel::FleetModel(const FleetModelParams& params, const Logger& logger)
@@ -186,7 +195,7 @@ std::vector<Alert> FleetModel::onPose(const PoseReport& pose, StampNs now_ns) {
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->onReport(out, track, now_ns);
+  impl_->onReport(out, track, now_ns, pose.stamp_ns, true);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onPose(pose, now_ns), now_ns);
   impl_->emit(out, AlertKind::kOutOfMap, id, "",
               track.out_of_map.onPose(pose, impl_->coverage, now_ns), now_ns);
@@ -206,7 +215,7 @@ std::vector<Alert> FleetModel::onHealth(const HealthReport& health, StampNs now_
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->onReport(out, track, now_ns);
+  impl_->onReport(out, track, now_ns, health.stamp_ns, false);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onHealth(health, now_ns), now_ns);
   impl_->emit(out, AlertKind::kSensorFault, id, "", track.sensor_fault.onHealth(health, now_ns),
               now_ns);
@@ -268,8 +277,9 @@ std::vector<Alert> FleetModel::tick(StampNs now_ns) {
   std::vector<Alert> out;
   std::vector<std::string> forgotten;
   const bool hold = impl_->holdOffline(now_ns);
+  const StampNs fleet_stamp_ns = impl_->fleetStamp();
   for (auto& [id, track] : impl_->vehicles) {
-    const auto offline = hold ? RuleOutcome{} : track.offline.tick(now_ns);
+    const auto offline = hold ? RuleOutcome{} : track.offline.tick(now_ns, fleet_stamp_ns);
     if (impl_->emit(out, AlertKind::kOffline, id, "", offline, now_ns)) {
       impl_->recorder.event(FleetEventKind::kOffline, id, offline.message, now_ns);
     }
@@ -297,10 +307,10 @@ const ModelCounters& FleetModel::counters() const { return impl_->counters; }
 const CoverageArea& FleetModel::coverage() const { return impl_->coverage; }
 const AlertBook& FleetModel::alerts() const { return impl_->book; }
 
-VehicleView FleetModel::Impl::view(const VehicleTrack& t, StampNs now_ns) const {
+VehicleView FleetModel::Impl::view(const VehicleTrack& t) const {
   VehicleView v;
   v.vehicle_id = t.id;
-  v.online = t.offline.online(now_ns);
+  v.online = t.offline.online();
   v.last_pose_ns = t.last_pose_ns;
   v.last_health_ns = t.last_health_ns;
   v.last_report_ns = t.offline.lastReportNs();
@@ -339,7 +349,7 @@ FleetSnapshot FleetModel::snapshot(StampNs now_ns) const {
   s.counters = impl_->counters;
   std::map<std::string, int> outdated_users;
   for (const auto& [id, track] : impl_->vehicles) {
-    VehicleView v = impl_->view(track, now_ns);
+    VehicleView v = impl_->view(track);
     for (const auto& alert : s.active_alerts) {
       if (alert.vehicle_id == id) v.alerts.push_back(alert.kind);
       if (alert.vehicle_id == id && alert.kind == AlertKind::kMapStale) {
