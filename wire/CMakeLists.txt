@@ -15,6 +15,7 @@ add_library(duloc_wire
   src/fleet_enums.cpp
   src/fleet_qos.cpp
   src/fleet_topic.cpp
+  src/liveliness_heartbeat.cpp
   src/map_participant.cpp
   src/pose_conversions.cpp
   src/reply_filter.cpp

@@ -183,6 +183,15 @@
       active alert at once. max_instances holds 256 vehicles / 4096 alerts (the Fast DDS default
       of 10 instances would drop vehicles of a 32-vehicle fleet). Heartbeats every 100 ms repair
       a lost 1 Hz health report well before the monitor's 1 s offline limit.
+      The pose and health writers offer MANUAL_BY_TOPIC liveliness with a 1 s lease, asserted by
+      every sample and by the agent's heartbeat thread every 250 ms apart from its estimator: the
+      monitor tells a vehicle that is busy from one that is gone. Readers that request no
+      liveliness (the default: AUTOMATIC, infinite lease) match these writers unchanged. The
+      monitor's liveliness reader (MANUAL_BY_TOPIC, 1 s lease, on vehicle_health) is built in code
+      (wire::vehicleLivelinessReaderQos): Fast DDS 2.9 reports liveliness only to a reader that
+      requests a finite lease (judging each writer by the reader's kind: AUTOMATIC would let one
+      vehicle's assertions keep all alive), and such a reader does not match a writer offering
+      less, which the monitor's plain health reader still reads.
     -->
 
     <data_writer profile_name="duloc_fleet_pose_writer">
@@ -198,6 +207,10 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -237,6 +250,10 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>1</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>

@@ -56,6 +56,9 @@ TEST(FleetProfiles, XmlEqualsBuiltIn) {
     EXPECT_EQ(xml.publish_mode().kind, builtin.publish_mode().kind);
     EXPECT_EQ(xml.reliable_writer_qos().times.heartbeatPeriod,
               builtin.reliable_writer_qos().times.heartbeatPeriod);
+    EXPECT_EQ(xml.liveliness().kind, builtin.liveliness().kind) << profileName(endpoint);
+    EXPECT_EQ(xml.liveliness().lease_duration, builtin.liveliness().lease_duration)
+        << profileName(endpoint);
   }
   for (FleetEndpoint endpoint :
        {FleetEndpoint::kPoseReader, FleetEndpoint::kHealthReader, FleetEndpoint::kAlertReader,

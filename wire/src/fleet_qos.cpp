@@ -40,13 +40,15 @@ struct TopicQos {
   int depth;      ///< KEEP_LAST depth per instance
   int instances;  ///< keys the endpoint holds
   dds::DurabilityQosPolicyKind durability;
+  bool vehicle_liveliness;  ///< writers offer MANUAL_BY_TOPIC liveliness (kVehicleLeaseS)
 };
 
-constexpr TopicQos kPose{4, kMaxVehicles, dds::VOLATILE_DURABILITY_QOS};
-constexpr TopicQos kHealth{1, kMaxVehicles, dds::TRANSIENT_LOCAL_DURABILITY_QOS};
-constexpr TopicQos kAlert{1, kMaxAlerts, dds::TRANSIENT_LOCAL_DURABILITY_QOS};
-constexpr TopicQos kStatus{1, 1, dds::VOLATILE_DURABILITY_QOS};
-constexpr TopicQos kOdom{10, 1, dds::VOLATILE_DURABILITY_QOS};  // rmw's default history depth
+constexpr TopicQos kPose{4, kMaxVehicles, dds::VOLATILE_DURABILITY_QOS, true};
+constexpr TopicQos kHealth{1, kMaxVehicles, dds::TRANSIENT_LOCAL_DURABILITY_QOS, true};
+constexpr TopicQos kAlert{1, kMaxAlerts, dds::TRANSIENT_LOCAL_DURABILITY_QOS, false};
+constexpr TopicQos kStatus{1, 1, dds::VOLATILE_DURABILITY_QOS, false};
+// rmw's default history depth; ROS 2's default liveliness (AUTOMATIC), as any ROS 2 node offers.
+constexpr TopicQos kOdom{10, 1, dds::VOLATILE_DURABILITY_QOS, false};
 
 /// In the order of FleetEndpoint, which lists each topic's writer, then its reader.
 constexpr std::array<TopicQos, 5> kTopics = {kPose, kHealth, kAlert, kStatus, kOdom};
@@ -65,6 +67,12 @@ dds::DataWriterQos writer(const TopicQos &topic) {
   qos.data_sharing().off();
   keepLast(qos.resource_limits(), qos.history(), topic.depth, topic.instances);
   fastHeartbeats(qos);
+  if (topic.vehicle_liveliness) {
+    // Asserted by every write and by the agent's heartbeat (LivelinessHeartbeat); readers that
+    // request no liveliness (AUTOMATIC, infinite lease: the default) match it unchanged.
+    qos.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = Duration_t(kVehicleLeaseS);
+  }
   return qos;
 }
 
@@ -106,6 +114,14 @@ dds::DataReaderQos vehiclePoseReaderQos(bool best_effort) {
 }
 
 dds::DataWriterQos vehicleHealthWriterQos() { return writer(kHealth); }
+
+dds::DataReaderQos vehicleLivelinessReaderQos(double lease_s) {
+  dds::DataReaderQos qos = reader(kHealth);
+  qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;  // the writers' liveliness, no history
+  qos.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = Duration_t(lease_s);
+  return qos;
+}
 
 dds::DataReaderQos vehicleHealthReaderQos() { return reader(kHealth); }
 

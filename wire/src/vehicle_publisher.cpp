@@ -13,6 +13,7 @@
 namespace duloc::wire {
 
 namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
 
 void validate(const VehiclePublisherConfig& config) {
   if (config.vehicle_id.empty()) throw std::invalid_argument("vehicle publisher: empty vehicle id");
@@ -88,6 +89,12 @@ bool VehiclePublisher::publish(msg::VehicleHealth& health) {
 
 bool VehiclePublisher::publish(nav_msgs::msg::Odometry& odometry) {
   return odom_writer_ != nullptr && odom_writer_->write(&odometry);
+}
+
+bool VehiclePublisher::assertLiveliness() {
+  const bool pose = pose_writer_->assert_liveliness() == ReturnCode_t::RETCODE_OK;
+  const bool health = health_writer_->assert_liveliness() == ReturnCode_t::RETCODE_OK;
+  return pose && health;
 }
 
 }  // namespace duloc::wire

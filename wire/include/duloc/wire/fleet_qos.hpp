@@ -20,6 +20,12 @@ namespace duloc::wire {
 constexpr int kMaxVehicles = 256;
 constexpr int kMaxAlerts = 4096;
 
+/// [s] lease of the liveliness the vehicles' pose and health writers offer (MANUAL_BY_TOPIC):
+/// asserted by each sample and by the agent's heartbeat apart from its estimator
+/// (liveliness_heartbeat.hpp), so a reader that requests it tells a busy vehicle from a dead one
+/// within a lease.
+constexpr double kVehicleLeaseS = 1.0;
+
 /// Each topic's writer, then its reader (the built-in QoS are tables in this order).
 enum class FleetEndpoint {
   kPoseWriter,
@@ -45,6 +51,15 @@ eprosima::fastdds::dds::DataWriterQos vehiclePoseWriterQos();
 eprosima::fastdds::dds::DataReaderQos vehiclePoseReaderQos(bool best_effort = false);
 eprosima::fastdds::dds::DataWriterQos vehicleHealthWriterQos();
 eprosima::fastdds::dds::DataReaderQos vehicleHealthReaderQos();
+/// The monitor's reader of the vehicles' liveliness on the health topic: the health reader's QoS,
+/// VOLATILE, requesting MANUAL_BY_TOPIC liveliness with `lease_s` (>= kVehicleLeaseS to match the
+/// vehicles' writers). Fast DDS 2.9 tells only a reader that requests a finite lease of its
+/// writers' liveliness, judges every writer by the kind and lease that reader requests, and for
+/// the AUTOMATIC kind counts one writer's assertion for all (one live vehicle kept a stopped one
+/// alive): MANUAL_BY_TOPIC judges each writer by its own. A writer offering a weaker kind, or a
+/// longer lease, does not match such a reader, so the monitor reads the samples with the plain
+/// health reader and keeps this one for liveliness only.
+eprosima::fastdds::dds::DataReaderQos vehicleLivelinessReaderQos(double lease_s = kVehicleLeaseS);
 eprosima::fastdds::dds::DataWriterQos alertWriterQos();
 eprosima::fastdds::dds::DataReaderQos alertReaderQos();
 eprosima::fastdds::dds::DataWriterQos statusWriterQos();

@@ -1,6 +1,7 @@
-// The writers of one vehicle on the fleet topics: VehiclePose, VehicleHealth and the ROS 2
-// odometry on rt/duloc/<vehicle_id>/odom, on a participant the caller owns (the agent shares its
-// map-service participant). Deletes its entities, never the participant, in its destructor.
+// The writers of one vehicle on the fleet topics: VehiclePose, VehicleHealth (both offering
+// MANUAL_BY_TOPIC liveliness, fleet_qos.hpp) and the ROS 2 odometry on rt/duloc/<vehicle_id>/odom,
+// on a participant the caller owns (the agent shares its map-service participant). Deletes its
+// entities, never the participant, in its destructor.
 #pragma once
 
 #include <duloc/wire/gen/fleet.h>
@@ -40,6 +41,9 @@ class VehiclePublisher {
   bool publish(msg::VehiclePose& pose);
   bool publish(msg::VehicleHealth& health);
   bool publish(nav_msgs::msg::Odometry& odometry);
+  /// Asserts the pose and health writers' liveliness without a sample (thread-safe beside
+  /// publish()); false when DDS refused it.
+  bool assertLiveliness();
 
   /// Readers currently matched per topic.
   int poseReaders() const { return listener_.pose_readers; }
