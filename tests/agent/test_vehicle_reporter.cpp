@@ -1,5 +1,6 @@
 // What the reporter publishes: every 5th pose, health once per second of sensor time, nothing
-// after the silent-after fault; how often it checks the pose against the prior map.
+// after the silent-after fault (and says so once); how often it checks the pose against the prior
+// map.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -16,7 +17,8 @@ struct Published {
   ReporterSink sink() {
     return {[this](msg::VehiclePose& p) { poses.push_back(p); },
             [this](nav_msgs::msg::Odometry& o) { odometry.push_back(o); },
-            [this](msg::VehicleHealth& h) { health.push_back(h); }};
+            [this](msg::VehicleHealth& h) { health.push_back(h); },
+            {}};
   }
 };
 
@@ -59,12 +61,22 @@ TEST(VehicleReporter, SilentAfterFaultHoldsEverythingBack) {
   Published out;
   ReporterParams params;
   params.silent_after_s = 1.5;
-  VehicleReporter reporter(params, estimator, nullptr, out.sink());
+  ReporterSink sink = out.sink();
+  int silenced = 0;
+  StampNs last_pose_when_silenced = -1;
+  sink.silenced = [&] {
+    ++silenced;
+    last_pose_when_silenced = out.poses.empty() ? 0 : out.poses.back().stamp_ns();
+  };
+  VehicleReporter reporter(params, estimator, nullptr, sink);
   drive(reporter, 4.0);
   ASSERT_FALSE(out.poses.empty());
   EXPECT_LE(out.poses.back().stamp_ns(), fromSeconds(1.5));
   EXPECT_EQ(out.health.size(), 1u);
   EXPECT_GT(reporter.counters().suppressed, 40u);
+  // Told once, when it began (the agent's heartbeat stops there), after the last pose went out.
+  EXPECT_EQ(silenced, 1);
+  EXPECT_EQ(last_pose_when_silenced, out.poses.back().stamp_ns());
 }
 
 /// A prior map of one ground plane under the vehicle.

@@ -27,6 +27,7 @@
 #include "duloc/tile_client/tile_client.hpp"
 #include "duloc/wire/domain.hpp"
 #include "duloc/wire/fleet_enums.hpp"
+#include "duloc/wire/liveliness_heartbeat.hpp"
 #include "duloc/wire/map_participant.hpp"
 #include "duloc/wire/map_topics.hpp"
 #include "duloc/wire/vehicle_publisher.hpp"
@@ -130,7 +131,8 @@ struct Agent::Session {
                 config.domain_id, config.vehicle_id, config.profiles_file, {}},
             logger)),
         tiles(clientConfig(config), makeTransport(config, participant, logger), logger),
-        publisher(participant->participant(), {config.vehicle_id, true}, logger) {}
+        publisher(participant->participant(), {config.vehicle_id, true}, logger),
+        heartbeat(publisher) {}
 
   static tile_client::TileClientConfig clientConfig(const AgentConfig& config) {
     tile_client::TileClientConfig c;
@@ -142,6 +144,9 @@ struct Agent::Session {
   std::shared_ptr<wire::MapParticipant> participant;
   tile_client::TileClient tiles;
   wire::VehiclePublisher publisher;
+  /// The writers' liveliness, asserted apart from the estimator's thread: a vehicle whose
+  /// estimator is starved of CPU stays alive on DDS (the monitor holds OFFLINE for it).
+  wire::LivelinessHeartbeat heartbeat;
   core::PriorMap prior;
   std::shared_ptr<sim::FleetSimulation> simulation;
   std::unique_ptr<SensorSource> raw_source;  ///< the bag or the simulator
@@ -270,6 +275,11 @@ void Agent::run() {
   sink.health = [&s, this](msg::VehicleHealth& h) {
     logHealth(logger_, h);
     s.publisher.publish(h);
+  };
+  sink.silenced = [&s, this] {
+    s.heartbeat.stop();
+    logger_.info("{}: silent-after fault: no more poses, health or DDS liveliness",
+                 config_.vehicle_id);
   };
 
   VehicleReporter reporter(config_.reporter, localization.estimator(), &s.prior, sink);

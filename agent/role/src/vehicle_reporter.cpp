@@ -45,7 +45,11 @@ VehicleReporter::VehicleReporter(const ReporterParams& params, const core::Estim
 
 bool VehicleReporter::silenced(StampNs now) {
   if (first_stamp_ < 0) first_stamp_ = now;
-  return params_.silent_after_s >= 0.0 && toSeconds(now - first_stamp_) > params_.silent_after_s;
+  const bool silent =
+      params_.silent_after_s >= 0.0 && toSeconds(now - first_stamp_) > params_.silent_after_s;
+  if (silent && !silent_ && sink_.silenced) sink_.silenced();
+  silent_ = silent_ || silent;
+  return silent;
 }
 
 void VehicleReporter::onImu(StampNs arrival) {

@@ -35,6 +35,9 @@ struct ReporterSink {
   std::function<void(msg::VehiclePose&)> pose;
   std::function<void(nav_msgs::msg::Odometry&)> odometry;
   std::function<void(msg::VehicleHealth&)> health;
+  /// Once, when the silent-after fault begins: the vehicle's radio is dead from then on (the
+  /// agent stops its liveliness heartbeat too).
+  std::function<void()> silenced;
 };
 
 struct ReporterCounters {
@@ -79,6 +82,7 @@ class VehicleReporter {
   std::uint64_t poses_seen_ = 0;
   std::uint64_t pose_seq_ = 0;
   StampNs first_stamp_ = -1;  ///< of the first pose (silent-after fault)
+  bool silent_ = false;       ///< the silent-after fault began
   StampNs next_health_ = 0;
 };
 
