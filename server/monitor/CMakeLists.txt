@@ -18,6 +18,7 @@ add_library(duloc_fleet_monitor_core
   src/fleet_record.cpp
   src/fleet_recorder.cpp
   src/history_api.cpp
+  src/liveliness_book.cpp
   src/map_stale_rule.cpp
   src/monitor_store.cpp
   src/offline_rule.cpp

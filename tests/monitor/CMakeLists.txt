@@ -37,7 +37,7 @@ target_compile_definitions(duloc_monitor_test_processes PUBLIC
 duloc_target_defaults(duloc_monitor_test_processes)
 
 duloc_add_test(test_monitor_processes
-  SOURCES test_monitor_processes.cpp test_monitor_restart.cpp
+  SOURCES test_monitor_processes.cpp test_monitor_restart.cpp test_monitor_liveliness.cpp
   LIBS duloc_monitor_test_processes duloc_monitor_store PkgConfig::MONITOR_TEST_HTTPLIB
        nlohmann_json::nlohmann_json
   LABELS process)

@@ -17,6 +17,7 @@ constexpr KindName kKinds[] = {
     {EventKind::kStep, "step"},         {EventKind::kEvidence, "evidence"},
     {EventKind::kLeave, "leave"},       {EventKind::kImu, "imu"},
     {EventKind::kOutdated, "outdated"}, {EventKind::kDuplicate, "duplicate"},
+    {EventKind::kMute, "mute"},
 };
 
 std::vector<std::string> split(const std::string& text, char separator) {
@@ -68,6 +69,7 @@ ScriptEvent parseEvent(const std::string& text) {
 std::string expectedAlertId(const ScriptEvent& event, const std::string& vehicle) {
   switch (event.kind) {
     case EventKind::kStop:
+    case EventKind::kMute:
       return "OFFLINE/" + vehicle;
     case EventKind::kDrift:
     case EventKind::kStep:

@@ -8,7 +8,9 @@
 namespace duloc::monitor::testing {
 
 enum class EventKind {
-  kStop,       ///< the vehicles stop publishing              -> OFFLINE/<vehicle>
+  kStop,       ///< the vehicles stop publishing, their DDS liveliness too -> OFFLINE/<vehicle>
+  kMute,       ///< no samples for ARG s, the DDS writers kept alive (a stuck estimator)
+               ///<   -> OFFLINE/<vehicle> only when ARG exceeds the monitor's alive hold
   kDrift,      ///< map_check_offset_m ramps up at ARG m/s     -> DRIFT/<vehicle>
   kStep,       ///< map_check_offset_m jumps to ARG m          -> DRIFT/<vehicle>
   kEvidence,   ///< unexplained change evidence on tile ARG    -> MAP_STALE/<tile>

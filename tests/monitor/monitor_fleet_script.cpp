@@ -1,8 +1,9 @@
 // monitor_fleet_script: a scripted fleet for the monitor's multi-process tests and benchmark.
 // N vehicles publish VehiclePose at 20 Hz and VehicleHealth at 1 Hz (healthy, driving east at
-// 1 m/s on a grid inside the map) until --duration; --event changes what some of them report
-// (see fleet_script_events.hpp). It also reads the monitor's FleetAlert samples and prints, as
-// JSON on stdout, each event's reference time, the alert it caused and the latency between them.
+// 1 m/s on a grid inside the map) until --duration, each with the agent's liveliness heartbeat;
+// --event changes what some of them report (see fleet_script_events.hpp). It also reads the
+// monitor's FleetAlert samples and prints, as JSON on stdout, each event's reference time, the
+// alert it caused and the latency between them.
 #include <duloc/wire/gen/fleetPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/fleet_topic.hpp"
 #include "duloc/wire/fleet_topics.hpp"
+#include "duloc/wire/liveliness_heartbeat.hpp"
 #include "duloc/wire/map_participant.hpp"
 #include "duloc/wire/pose_conversions.hpp"
 #include "duloc/wire/vehicle_publisher.hpp"
@@ -38,17 +40,20 @@ struct Vehicle {
   double health_phase_s = 0.0;  ///< [s] within each second
   double next_health_s = 0.0;
   bool stopped = false;
-  StampNs last_write_ns = 0;  ///< wall clock of the last pose or health written
+  double muted_until_s = -1.0;  ///< [s] no samples before then (mute)
+  StampNs last_write_ns = 0;    ///< wall clock of the last pose or health written
   double drift_rate = 0.0, drift_start_s = 0.0, step_offset = 0.0;
   double imu_hz = 100.0;
   std::string evidence_tile, outdated_tile;
   std::unique_ptr<wire::VehiclePublisher> publisher;
+  std::unique_ptr<wire::LivelinessHeartbeat> heartbeat;  ///< as the agent's, apart from the loop
   std::unique_ptr<wire::VehiclePublisher> duplicate;
 };
 
 struct Options {
   int domain = 0;
   int vehicles = 4;
+  int first = 1;  ///< the first vehicle is IGV<first>
   double duration_s = 15.0;
   double wait_s = 20.0;  ///< [s] for the monitor to match every writer
   double tile_size_m = 50.0;
@@ -137,14 +142,16 @@ class FleetScript {
     for (int i = 0; i < o.vehicles; ++i) {
       Vehicle v;
       char id[16];
-      std::snprintf(id, sizeof(id), "IGV%02d", i + 1);
+      const int n = o.first - 1 + i;
+      std::snprintf(id, sizeof(id), "IGV%02d", n + 1);
       v.id = id;
-      v.x = 15.0 + 20.0 * (i % 8);
-      v.y = 20.0 + 20.0 * (i / 8 % 4);
+      v.x = 15.0 + 20.0 * (n % 8);
+      v.y = 20.0 + 20.0 * (n / 8 % 4);
       v.health_phase_s = static_cast<double>(i) / o.vehicles;
       v.next_health_s = v.health_phase_s;
       v.publisher = std::make_unique<wire::VehiclePublisher>(
           participant_.participant(), wire::VehiclePublisherConfig{v.id, false});
+      v.heartbeat = std::make_unique<wire::LivelinessHeartbeat>(*v.publisher);
       vehicles_.push_back(std::move(v));
     }
     auto* p = participant_.participant();
@@ -163,7 +170,7 @@ class FleetScript {
   ~FleetScript() {
     subscriber_->delete_datareader(reader_);
     subscriber_->delete_datareader(status_reader_);
-    for (auto& v : vehicles_) v.publisher.reset(), v.duplicate.reset();
+    for (auto& v : vehicles_) v.heartbeat.reset(), v.publisher.reset(), v.duplicate.reset();
   }
 
   /// False when the monitor did not match every writer in time.
@@ -261,8 +268,9 @@ class FleetScript {
         Vehicle& v = *find(id);
         apply(event, v, t);
         const StampNs now = wallNowNs();
-        const bool stop = event.kind == mt::EventKind::kStop;
-        triggered_.push_back({event, id, now, stop ? v.last_write_ns : now});
+        const bool silence =
+            event.kind == mt::EventKind::kStop || event.kind == mt::EventKind::kMute;
+        triggered_.push_back({event, id, now, silence ? v.last_write_ns : now});
       }
       event.at_s = -1.0;  // applied
     }
@@ -272,6 +280,10 @@ class FleetScript {
     switch (event.kind) {
       case mt::EventKind::kStop:
         v.stopped = true;
+        v.heartbeat->stop();  // gone: no liveliness either
+        break;
+      case mt::EventKind::kMute:
+        v.muted_until_s = t + std::stod(event.arg);
         break;
       case mt::EventKind::kDrift:
         v.drift_rate = std::stod(event.arg), v.drift_start_s = t;
@@ -305,7 +317,7 @@ class FleetScript {
   void count(bool ok, std::uint64_t& written) { ++(ok ? written : write_failures_); }
 
   void stepVehicle(Vehicle& v, double t, double dt) {
-    if (v.stopped) return;
+    if (v.stopped || t < v.muted_until_s) return;
     v.x += v.vx * dt + 0.5 * v.ax * dt * dt;
     v.vx = std::min(v.vx + v.ax * dt, 12.0);
     // The sensor clock: steps of exactly dt, whatever the scheduling delay of this loop.
@@ -356,7 +368,9 @@ int main(int argc, char** argv) {
   CLI::App app{"monitor_fleet_script: a scripted fleet on DDS for the monitor's tests"};
   Options o;
   app.add_option("--domain", o.domain, "DDS domain id")->required();
-  app.add_option("--vehicles", o.vehicles, "IGV01..IGVnn")->capture_default_str();
+  app.add_option("--vehicles", o.vehicles, "how many vehicles")->capture_default_str();
+  app.add_option("--first", o.first, "the first vehicle's number (IGV<first>, ...)")
+      ->capture_default_str();
   app.add_option("--duration", o.duration_s, "[s] of publishing")->capture_default_str();
   app.add_option("--wait", o.wait_s, "[s] for the monitor's readers to match")
       ->capture_default_str();

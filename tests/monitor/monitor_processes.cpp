@@ -43,11 +43,14 @@ process::ChildProcess& MonitorProcessSet::startMonitor(const std::vector<std::st
 }
 
 process::ChildProcess& MonitorProcessSet::startScript(int vehicles, double duration_s,
-                                                      const std::vector<std::string>& events) {
+                                                      const std::vector<std::string>& events,
+                                                      const std::vector<std::string>& extra,
+                                                      const std::string& name) {
   std::vector<std::string> argv{DULOC_FLEET_SCRIPT_BIN, "--vehicles", std::to_string(vehicles),
                                 "--duration", std::to_string(duration_s)};
   for (const auto& e : events) argv.insert(argv.end(), {"--event", e});
-  return spawn("script", argv);
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return spawn(name, argv);
 }
 
 int MonitorProcessSet::startMapAndMonitor(const std::vector<std::string>& monitor_args,

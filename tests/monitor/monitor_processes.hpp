@@ -33,8 +33,13 @@ class MonitorProcessSet {
   /// monitor(). `name` names its output files (a restarted monitor takes another).
   process::ChildProcess& startMonitor(const std::vector<std::string>& extra,
                                       const std::string& name = "monitor");
+  /// The scripted fleet; `extra` options (--first N) and a `name` of its own for a second one.
   process::ChildProcess& startScript(int vehicles, double duration_s,
-                                     const std::vector<std::string>& events);
+                                     const std::vector<std::string>& events,
+                                     const std::vector<std::string>& extra = {},
+                                     const std::string& name = "script");
+  /// Notes the Fast DDS files `child` maps now, for removal at the end: before a SIGKILL.
+  void noteShmFiles(const process::ChildProcess& child) { processes_.noteShmFiles(child); }
 
   /// Starts the map server (on `tiles`, default the synthetic store) and the monitor, and waits
   /// until the monitor serves HTTP and holds the manifest; returns the port, -1 on timeout

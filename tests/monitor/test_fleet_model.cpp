@@ -1,9 +1,10 @@
-// The FleetModel wired: alerts from the reports of several vehicles, vehicles that come and go,
-// duplicate ids, malformed reports (counted with their reason, never reaching the rules), the
-// manifest's coverage and versions.
+// The FleetModel wired: alerts from the reports of several vehicles, their DDS liveliness, vehicles
+// that come and go, duplicate ids, malformed reports (counted with their reason, never reaching the
+// rules), the manifest's coverage and versions.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "duloc/monitor/fleet_model.hpp"
@@ -44,12 +45,14 @@ class FleetModelTest : public ::testing::Test {
       clock_.advance(0.05);
       stamp_ += kNsPerSecond / 20;
       for (std::size_t v = 0; v < ids.size(); ++v) {
-        auto got = model_.onPose(
-            healthyPose(ids[v], stamp_, 10.0 + 0.1 * i, 10.0 + 5.0 * static_cast<double>(v), 2.0),
-            clock_.now_ns);
+        auto pose =
+            healthyPose(ids[v], stamp_, 10.0 + 0.1 * i, 10.0 + 5.0 * static_cast<double>(v), 2.0);
+        pose.endpoint = endpointOf(ids[v]);
+        auto got = model_.onPose(pose, clock_.now_ns);
         all.insert(all.end(), got.begin(), got.end());
         if (i % 20 == 0) {
           auto h = healthyHealth(ids[v], stamp_);
+          h.endpoint = endpointOf(ids[v]) + 1;
           h.map_check_offset_m = offset_m;
           got = model_.onHealth(h, clock_.now_ns);
           all.insert(all.end(), got.begin(), got.end());
@@ -59,6 +62,19 @@ class FleetModelTest : public ::testing::Test {
       all.insert(all.end(), got.begin(), got.end());
     }
     return all;
+  }
+
+  /// The DDS writer of a vehicle's poses (its health writer: the next id).
+  static std::uint64_t endpointOf(const std::string& id) {
+    return 1000 + 2 * std::hash<std::string>{}(id) % 1000;
+  }
+
+  VehicleView view(const std::string& id) const {
+    for (const auto& v : model_.snapshot(clock_.now_ns).vehicles) {
+      if (v.vehicle_id == id) return v;
+    }
+    ADD_FAILURE() << id << " not in the snapshot";
+    return {};
   }
 
   ManualClock clock_;
@@ -115,6 +131,74 @@ TEST_F(FleetModelTest, AMonitorThatDidNotRunRaisesNoOfflineUntilTheQueuedSamples
   }
   ASSERT_NE(raised, 0);
   EXPECT_LE(toSeconds(raised - resumed), 1.2);
+}
+
+TEST_F(FleetModelTest, ClocksOffsetBetweenVehiclesAreNoSilenceAndHideNone) {
+  // IGV01's clock leads IGV02's by 2 s (it started 2 s earlier: a staggered replay).
+  const auto step = [&](bool igv01, bool igv02) {
+    clock_.advance(0.05);
+    stamp_ += kNsPerSecond / 20;
+    std::vector<Alert> out;
+    if (igv01)
+      out = model_.onPose(healthyPose("IGV01", stamp_ + 2 * kNsPerSecond, 10, 10), clock_.now_ns);
+    if (igv02) {
+      const auto got = model_.onPose(healthyPose("IGV02", stamp_, 10, 20), clock_.now_ns);
+      out.insert(out.end(), got.begin(), got.end());
+    }
+    const auto got = model_.tick(clock_.now_ns);
+    out.insert(out.end(), got.begin(), got.end());
+    return out;
+  };
+  for (int i = 0; i < 60; ++i) step(true, true);
+  // Both late for 1.5 s (their host, not the monitor): the 2 s offset is not taken for silence.
+  for (int i = 0; i < 30; ++i) EXPECT_TRUE(step(false, false).empty());
+  for (int i = 0; i < 20; ++i) EXPECT_TRUE(step(true, true).empty());
+  // The leader falls silent: flagged once the other's own stamps moved 1 s, not after it caught
+  // up with the leader's.
+  StampNs raised = 0;
+  const StampNs stopped = clock_.now_ns;
+  for (int i = 0; i < 60 && raised == 0; ++i) {
+    if (has(step(false, true), "OFFLINE/IGV01", true)) raised = clock_.now_ns;
+  }
+  ASSERT_NE(raised, 0);
+  EXPECT_LE(toSeconds(raised - stopped), 1.1);
+}
+
+TEST_F(FleetModelTest, AVehicleWhoseWriterIsAliveStaysOnlineThroughAStallOfItsEstimator) {
+  // Its health writer's liveliness comes before its first sample (at match).
+  model_.onLiveliness({endpointOf("IGV02") + 1, true}, clock_.now_ns);
+  drive({"IGV01", "IGV02"}, 3.0);
+  EXPECT_EQ(view("IGV02").liveliness, WriterLiveliness::kAlive);
+  EXPECT_EQ(view("IGV01").liveliness, WriterLiveliness::kUnknown);
+  // IGV02's estimator gets no CPU for 4 s while IGV01 drives on; its heartbeat keeps the writer
+  // alive.
+  for (const auto& a : drive({"IGV01"}, 4.0)) EXPECT_NE(a.alert_id, "OFFLINE/IGV02") << a.message;
+  EXPECT_TRUE(view("IGV02").online);
+  // Then its process dies: the lease runs out and the next tick raises OFFLINE.
+  model_.onLiveliness({endpointOf("IGV02") + 1, false}, clock_.now_ns);
+  EXPECT_EQ(view("IGV02").liveliness, WriterLiveliness::kLost);
+  const auto alerts = drive({"IGV01"}, 0.05);
+  ASSERT_TRUE(has(alerts, "OFFLINE/IGV02", true));
+  EXPECT_NE(alerts.front().message.find("DDS liveliness lost"), std::string::npos);
+}
+
+TEST_F(FleetModelTest, AnAliveVehicleThatDoesNotPublishIsOfflineAfterTheAliveHold) {
+  model_.onLiveliness({endpointOf("IGV02"), true}, clock_.now_ns);
+  drive({"IGV01", "IGV02"}, 2.0);
+  StampNs raised = 0;
+  const StampNs stopped = clock_.now_ns;
+  for (int i = 0; i < 200 && raised == 0; ++i) {
+    if (has(drive({"IGV01"}, 0.05), "OFFLINE/IGV02", true)) raised = clock_.now_ns;
+  }
+  ASSERT_NE(raised, 0);
+  EXPECT_NEAR(toSeconds(raised - stopped), 5.05, 0.051);  // alive_hold_s, at the 20 Hz tick
+}
+
+TEST_F(FleetModelTest, TheLivelinessOfAWriterNoVehicleUsesKeepsNoneOnline) {
+  drive({"IGV01", "IGV02"}, 2.0);
+  model_.onLiveliness({777, true}, clock_.now_ns);  // a writer that sent nothing accepted
+  EXPECT_TRUE(has(drive({"IGV01"}, 1.2), "OFFLINE/IGV02", true));
+  EXPECT_EQ(view("IGV02").liveliness, WriterLiveliness::kUnknown);
 }
 
 TEST_F(FleetModelTest, DriftIsRaisedForTheDriftingVehicleOnly) {

@@ -1,5 +1,5 @@
 // The monitor's reports and alerts against the wire's types: enum values cross unchanged and the
-// monitor core names them as the wire does.
+// monitor core names them as the wire does; writers are told apart by participant and by GUID.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -43,6 +43,20 @@ TEST(MonitorWire, ValuesOutsideTheEnumsReadAsUnknown) {
   EXPECT_STREQ(wire::stateName(health.state()), "UNKNOWN");
   EXPECT_STREQ(modeName(report.mode), "unknown");
   EXPECT_STREQ(wire::modeName(health.mode()), "unknown");
+}
+
+TEST(MonitorWire, AParticipantsWritersShareAWriterIdButNotAnEndpointId) {
+  eprosima::fastrtps::rtps::GUID_t pose;
+  for (std::uint8_t i = 0; i < 12; ++i) pose.guidPrefix.value[i] = static_cast<std::uint8_t>(i + 1);
+  pose.entityId = eprosima::fastrtps::rtps::EntityId_t(0x103);
+  eprosima::fastrtps::rtps::GUID_t health = pose;
+  health.entityId = eprosima::fastrtps::rtps::EntityId_t(0x203);
+  EXPECT_EQ(writerId(pose.guidPrefix.value), writerId(health.guidPrefix.value));
+  EXPECT_NE(endpointId(pose), endpointId(health));
+  EXPECT_NE(endpointId(pose), 0u);
+  const PoseReport report = fromWire(msg::VehiclePose{}, 5, endpointId(pose));
+  EXPECT_EQ(report.writer, 5u);
+  EXPECT_EQ(report.endpoint, endpointId(pose));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// OFFLINE, SENSOR_FAULT and OUT_OF_MAP with an injected clock.
+// OFFLINE (with and without the vehicle's DDS liveliness), SENSOR_FAULT and OUT_OF_MAP with an
+// injected clock.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,19 +21,27 @@ using testing::tileAt;
 /// Stamps of a vehicle's sensor clock, `t_s` seconds after its start.
 StampNs sensorAt(double t_s) { return fromSeconds(1000.0 + t_s); }
 
+constexpr auto kUnknown = WriterLiveliness::kUnknown;
+constexpr auto kAlive = WriterLiveliness::kAlive;
+constexpr auto kLost = WriterLiveliness::kLost;
+
+// Without liveliness (a writer that offers none): the silence in wall and in sensor time. `lag_s`
+// is how far the other vehicles' sensor time moved since this one's last report.
 TEST(OfflineRule, RaisesAfterOneSecondOfSilenceWhileTheFleetMovesOnAndClearsOnTheNextReport) {
   ManualClock clock;
   OfflineRule rule{OfflineParams{}};
-  EXPECT_EQ(rule.tick(clock.now_ns, 0).event, LatchEvent::kNone);  // never seen: not offline
+  EXPECT_EQ(rule.tick(clock.now_ns, 0.0, kUnknown).event, LatchEvent::kNone);  // never seen
   rule.onReport(clock.now_ns, sensorAt(0.0), true);
-  EXPECT_EQ(rule.tick(clock.advance(0.9), sensorAt(0.9)).event, LatchEvent::kNone);
+  EXPECT_EQ(rule.tick(clock.advance(0.9), 0.9, kUnknown).event, LatchEvent::kNone);
   EXPECT_TRUE(rule.online());
-  const auto out = rule.tick(clock.advance(0.2), sensorAt(1.1));  // the others' samples at 1.1 s
+  const auto out = rule.tick(clock.advance(0.2), 1.1, kUnknown);
   EXPECT_EQ(out.event, LatchEvent::kRaised);
   EXPECT_NEAR(out.value, 1.1, 1e-9);
-  EXPECT_NE(out.message.find("sensor time is 1.10 s past"), std::string::npos) << out.message;
+  EXPECT_NE(out.message.find("sensor time moved 1.10 s since its last sample; no DDS liveliness"),
+            std::string::npos)
+      << out.message;
   EXPECT_FALSE(rule.online());
-  EXPECT_EQ(rule.tick(clock.advance(1.0), sensorAt(2.1)).event, LatchEvent::kNone);  // once
+  EXPECT_EQ(rule.tick(clock.advance(1.0), 2.1, kUnknown).event, LatchEvent::kNone);  // once
   EXPECT_EQ(rule.onReport(clock.advance(0.1), sensorAt(2.2), true).event, LatchEvent::kCleared);
   EXPECT_TRUE(rule.online());
 }
@@ -41,43 +50,84 @@ TEST(OfflineRule, WhenNoVehiclesSamplesMoveOnItWaitsTheFleetHoldInWallTime) {
   ManualClock clock;
   OfflineRule rule{OfflineParams{}};
   rule.onReport(clock.now_ns, sensorAt(0.0), true);
-  // The host is late: no sample of anyone arrives, the fleet's sensor time stays at 0 s.
-  EXPECT_EQ(rule.tick(clock.advance(1.5), sensorAt(0.0)).event, LatchEvent::kNone);
-  EXPECT_EQ(rule.tick(clock.advance(1.4), sensorAt(0.0)).event, LatchEvent::kNone);  // 2.9 s
+  // The host is late: no sample of anyone arrives, the others' sensor time stands still.
+  EXPECT_EQ(rule.tick(clock.advance(1.5), 0.0, kUnknown).event, LatchEvent::kNone);
+  EXPECT_EQ(rule.tick(clock.advance(1.4), 0.0, kUnknown).event, LatchEvent::kNone);  // 2.9 s
   // The late samples arrive in a burst: still online, nothing to clear.
   EXPECT_EQ(rule.onReport(clock.advance(0.05), sensorAt(0.05), true).event, LatchEvent::kNone);
   EXPECT_TRUE(rule.online());
   // A silence that lasts past after_s + fleet_hold_s is OFFLINE, whatever the others do.
-  EXPECT_EQ(rule.tick(clock.advance(2.9), sensorAt(0.05)).event, LatchEvent::kNone);
-  const auto out = rule.tick(clock.advance(0.2), sensorAt(0.05));
+  EXPECT_EQ(rule.tick(clock.advance(2.9), 0.0, kUnknown).event, LatchEvent::kNone);
+  const auto out = rule.tick(clock.advance(0.2), 0.0, kUnknown);
   EXPECT_EQ(out.event, LatchEvent::kRaised);
   EXPECT_NE(out.message.find("held 2.00 s more"), std::string::npos) << out.message;
+}
+
+TEST(OfflineRule, TellsHowFarItsOwnStampsMovedSinceAMomentOfTheMonitorsClock) {
+  ManualClock clock;
+  OfflineRule rule{OfflineParams{}};
+  EXPECT_EQ(rule.advanceSince(clock.now_ns), 0.0);  // no report yet
+  const StampNs start = clock.now_ns;
+  for (int i = 0; i < 40; ++i) rule.onReport(clock.advance(0.05), sensorAt(0.05 * i), true);
+  EXPECT_NEAR(rule.advanceSince(start + fromSeconds(1.0)), 1.0, 1e-9);  // its stamps from 0.95 s
+  EXPECT_NEAR(rule.advanceSince(clock.now_ns), 0.0, 1e-9);
+  // Older than the kept reports: from the first one kept.
+  for (int i = 40; i < 120; ++i) rule.onReport(clock.advance(0.05), sensorAt(0.05 * i), true);
+  EXPECT_NEAR(rule.advanceSince(start), 4.0, 1e-9);  // after_s + fleet_hold_s + 1 s kept
+  // A restarted vehicle's clock starts over: it moved back, which is no progress.
+  rule.onReport(clock.advance(0.05), sensorAt(0.0), true);
+  EXPECT_EQ(rule.lastStampNs(), sensorAt(0.0));
+  EXPECT_LT(rule.advanceSince(clock.now_ns - fromSeconds(0.5)), 0.0);
 }
 
 TEST(OfflineRule, AVehicleWithoutAPoseYetIsGivenTheStartupGrace) {
   ManualClock clock;
   OfflineRule rule{OfflineParams{}};
   rule.onReport(clock.now_ns, sensorAt(0.0), false);  // health while its estimator starts
-  EXPECT_EQ(rule.tick(clock.advance(10.0), sensorAt(10.0)).event, LatchEvent::kNone);
-  EXPECT_EQ(rule.tick(clock.advance(19.9), sensorAt(29.9)).event, LatchEvent::kNone);
+  EXPECT_EQ(rule.tick(clock.advance(10.0), 10.0, kLost).event, LatchEvent::kNone);
+  EXPECT_EQ(rule.tick(clock.advance(19.9), 29.9, kLost).event, LatchEvent::kNone);
   EXPECT_TRUE(rule.starting());
-  const auto out = rule.tick(clock.advance(0.2), sensorAt(30.1));
+  const auto out = rule.tick(clock.advance(0.2), 30.1, kLost);
   EXPECT_EQ(out.event, LatchEvent::kRaised);
   EXPECT_NE(out.message.find("no pose 30.1 s after its first report"), std::string::npos)
       << out.message;
   // Once it has posed, the grace is over: a second of silence counts.
   rule.onReport(clock.advance(0.1), sensorAt(30.2), true);
   EXPECT_FALSE(rule.starting());
-  EXPECT_EQ(rule.tick(clock.advance(1.1), sensorAt(31.3)).event, LatchEvent::kRaised);
+  EXPECT_EQ(rule.tick(clock.advance(1.1), 1.1, kLost).event, LatchEvent::kRaised);
 }
 
-TEST(OfflineRule, ARestartedVehicleIsMeasuredFromItsNewStamps) {
+// With liveliness: the agent's heartbeat asserts it apart from the estimator.
+TEST(OfflineRule, AVehicleAliveOnDdsIsOfflineOnlyAfterTheAliveHold) {
   ManualClock clock;
   OfflineRule rule{OfflineParams{}};
-  rule.onReport(clock.now_ns, sensorAt(500.0), true);
-  rule.onReport(clock.advance(0.05), sensorAt(0.0), true);  // its clock started over
-  EXPECT_EQ(rule.lastStampNs(), sensorAt(0.0));
-  EXPECT_EQ(rule.tick(clock.advance(0.5), sensorAt(0.5)).event, LatchEvent::kNone);
+  rule.onReport(clock.now_ns, sensorAt(0.0), true);
+  // Its estimator starved of CPU for 3 s while the fleet moves on: alive, not OFFLINE.
+  EXPECT_EQ(rule.tick(clock.advance(3.0), 3.0, kAlive).event, LatchEvent::kNone);
+  EXPECT_EQ(rule.tick(clock.advance(1.9), 4.9, kAlive).event, LatchEvent::kNone);
+  EXPECT_TRUE(rule.online());
+  // Alive but silent past alive_hold_s: stuck, flagged with its own reason.
+  const auto out = rule.tick(clock.advance(0.2), 5.1, kAlive);
+  EXPECT_EQ(out.event, LatchEvent::kRaised);
+  EXPECT_NE(out.message.find("no pose or health for 5.10 s while its DDS writer is alive"),
+            std::string::npos)
+      << out.message;
+}
+
+TEST(OfflineRule, LostLivelinessFallsBackToTheSilenceInSensorTime) {
+  ManualClock clock;
+  OfflineRule rule{OfflineParams{}};
+  rule.onReport(clock.now_ns, sensorAt(0.0), true);
+  EXPECT_EQ(rule.tick(clock.advance(1.05), 1.05, kAlive).event, LatchEvent::kNone);
+  // The process died (or its radio): its lease ran out, the fleet moved on.
+  const auto out = rule.tick(clock.advance(0.05), 1.1, kLost);
+  EXPECT_EQ(out.event, LatchEvent::kRaised);
+  EXPECT_NE(out.message.find("DDS liveliness lost"), std::string::npos) << out.message;
+  // Lost while the whole fleet is late: the fleet hold still applies.
+  OfflineRule late{OfflineParams{}};
+  late.onReport(clock.now_ns, sensorAt(10.0), true);
+  EXPECT_EQ(late.tick(clock.advance(2.9), 0.0, kLost).event, LatchEvent::kNone);
+  EXPECT_EQ(late.tick(clock.advance(0.2), 0.0, kLost).event, LatchEvent::kRaised);
 }
 
 TEST(OfflineRule, InvalidParametersAreRejectedWithTheirName) {
@@ -86,6 +136,9 @@ TEST(OfflineRule, InvalidParametersAreRejectedWithTheirName) {
   EXPECT_THROW(validate(p), std::invalid_argument);
   p = OfflineParams{};
   p.startup_grace_s = std::nan("");
+  EXPECT_THROW(validate(p), std::invalid_argument);
+  p = OfflineParams{};
+  p.alive_hold_s = 0.5;  // below after_s: an alive vehicle would be flagged sooner than a dead one
   EXPECT_THROW(validate(p), std::invalid_argument);
 }
 

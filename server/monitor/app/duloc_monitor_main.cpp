@@ -26,6 +26,9 @@ namespace {
 void addRuleOptions(CLI::App& app, duloc::monitor::FleetModelParams& p) {
   app.add_option("--offline-after", p.offline.after_s, "[s] silence that raises OFFLINE")
       ->capture_default_str();
+  app.add_option("--offline-alive-hold", p.offline.alive_hold_s,
+                 "[s] silence that raises OFFLINE while the vehicle's DDS writer is alive")
+      ->capture_default_str();
   app.add_option("--drift-offset", p.drift.offset_raise_m, "[m] map check offset raising DRIFT")
       ->capture_default_str();
   app.add_option("--outdated-grace", p.outdated_tile.grace_s,

@@ -6,6 +6,7 @@
 
 #include "duloc/monitor/report_check.hpp"
 #include "fleet_recorder.hpp"
+#include "liveliness_book.hpp"
 #include "param_check.hpp"
 #include "restored_alerts.hpp"
 #include "vehicle_track.hpp"
@@ -38,6 +39,7 @@ struct FleetModel::Impl {
   AlertBook book;
   detail::FleetRecorder recorder;
   detail::RestoredAlerts restored;
+  detail::LivelinessBook liveliness;
   ModelCounters counters;
   std::map<std::string, StampNs> last_logged;
   StampNs last_tick_ns = 0;
@@ -61,11 +63,16 @@ struct FleetModel::Impl {
   /// Whether OFFLINE is held at this tick: the monitor itself stalled within after_s.
   bool holdOffline(StampNs now_ns);
 
-  /// The fleet's sensor time: the newest stamp of the vehicles' last reports.
-  StampNs fleetStamp() const {
-    StampNs newest = 0;
-    for (const auto& [id, track] : vehicles) newest = std::max(newest, track.offline.lastStampNs());
-    return newest;
+  /// [s] how far the other vehicles' sensor time moved since `track`'s last report: the most any
+  /// of them moved by its own stamps (their clocks may be offset: started apart, replayed behind).
+  /// Only asked of a vehicle silent for after_s.
+  double fleetLag(const VehicleTrack& track) const {
+    double lag_s = 0.0;
+    for (const auto& [id, other] : vehicles) {
+      if (&other == &track) continue;
+      lag_s = std::max(lag_s, other.offline.advanceSince(track.offline.lastReportNs()));
+    }
+    return lag_s;
   }
 
   void malformed(const std::string& kind, const std::string& reason, const std::string& id,
@@ -175,6 +182,8 @@ struct FleetModel::Impl {
     }
     logger.info("vehicle {} forgotten (silent for {:.0f} s)", id, params.forget_after_s);
     recorder.event(FleetEventKind::kForgotten, id, "silent for a long time", now_ns);
+    const auto it = vehicles.find(id);
+    if (it != vehicles.end()) liveliness.forget(it->second);
     vehicles.erase(id);
   }
 
@@ -195,6 +204,7 @@ std::vector<Alert> FleetModel::onPose(const PoseReport& pose, StampNs now_ns) {
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
+  impl_->liveliness.link(track.pose_endpoint, pose.endpoint);
   impl_->onReport(out, track, now_ns, pose.stamp_ns, true);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onPose(pose, now_ns), now_ns);
   impl_->emit(out, AlertKind::kOutOfMap, id, "",
@@ -215,6 +225,7 @@ std::vector<Alert> FleetModel::onHealth(const HealthReport& health, StampNs now_
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
+  impl_->liveliness.link(track.health_endpoint, health.endpoint);
   impl_->onReport(out, track, now_ns, health.stamp_ns, false);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onHealth(health, now_ns), now_ns);
   impl_->emit(out, AlertKind::kSensorFault, id, "", track.sensor_fault.onHealth(health, now_ns),
@@ -259,6 +270,15 @@ std::vector<Alert> FleetModel::onManifest(const MapTiles& manifest, StampNs now_
   return out;
 }
 
+std::vector<Alert> FleetModel::onLiveliness(const LivelinessReport& change, StampNs) {
+  // No alert here: the rule reads the new liveliness at the next tick.
+  if (const auto moved = impl_->liveliness.onChange(change, impl_->vehicles)) {
+    impl_->logger.info("vehicle {}: DDS liveliness {}", moved->vehicle_id,
+                       toString(moved->liveliness));
+  }
+  return {};
+}
+
 bool FleetModel::Impl::holdOffline(StampNs now_ns) {
   const StampNs gap = last_tick_ns == 0 ? 0 : now_ns - last_tick_ns;
   last_tick_ns = now_ns;
@@ -277,9 +297,11 @@ std::vector<Alert> FleetModel::tick(StampNs now_ns) {
   std::vector<Alert> out;
   std::vector<std::string> forgotten;
   const bool hold = impl_->holdOffline(now_ns);
-  const StampNs fleet_stamp_ns = impl_->fleetStamp();
+  const double after_s = impl_->params.offline.after_s;
   for (auto& [id, track] : impl_->vehicles) {
-    const auto offline = hold ? RuleOutcome{} : track.offline.tick(now_ns, fleet_stamp_ns);
+    const double lag_s = track.offline.silentS(now_ns) > after_s ? impl_->fleetLag(track) : 0.0;
+    const auto offline =
+        hold ? RuleOutcome{} : track.offline.tick(now_ns, lag_s, impl_->liveliness.of(track));
     if (impl_->emit(out, AlertKind::kOffline, id, "", offline, now_ns)) {
       impl_->recorder.event(FleetEventKind::kOffline, id, offline.message, now_ns);
     }
@@ -311,6 +333,7 @@ VehicleView FleetModel::Impl::view(const VehicleTrack& t) const {
   VehicleView v;
   v.vehicle_id = t.id;
   v.online = t.offline.online();
+  v.liveliness = liveliness.of(t);
   v.last_pose_ns = t.last_pose_ns;
   v.last_health_ns = t.last_health_ns;
   v.last_report_ns = t.offline.lastReportNs();

@@ -1,7 +1,8 @@
-// Names of the report enums (the core's: the reports' states and modes mirror its enums) and the
-// yaw of a pose.
+// Names of the report enums (the core's: the reports' states and modes mirror its enums; a writer's
+// liveliness) and the yaw of a pose.
 #include "duloc/monitor/reports.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "duloc/common/enum_names.hpp"
@@ -23,6 +24,11 @@ const char* toString(VehicleState state) {
 }
 
 const char* modeName(int mode) { return core::toString(static_cast<core::MatchMode>(mode)); }
+
+const char* toString(WriterLiveliness liveliness) {
+  constexpr std::array<const char*, 3> kNames = {"unknown", "alive", "lost"};
+  return enumName(liveliness, kNames, "unknown");
+}
 
 double yawOf(const std::array<double, 4>& q) {
   const double x = q[0], y = q[1], z = q[2], w = q[3];

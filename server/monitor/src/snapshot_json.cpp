@@ -49,6 +49,7 @@ json vehicleJson(const VehicleView& v) {
   for (auto kind : v.alerts) alerts.push_back(toString(kind));
   json out = {{"vehicle_id", v.vehicle_id},
               {"online", v.online},
+              {"liveliness", toString(v.liveliness)},
               {"state", toString(v.state)},
               {"mode", modeName(v.mode)},
               {"has_pose", v.has_pose},

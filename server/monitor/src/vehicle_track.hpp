@@ -1,5 +1,6 @@
-// What the model keeps per vehicle: the accepted writer (to tell duplicate ids apart), the last
-// pose and health, the per-vehicle rules and the health history (internal to the monitor core).
+// What the model keeps per vehicle: the accepted writer (to tell duplicate ids apart) and its DDS
+// endpoints (for their liveliness), the last pose and health, the per-vehicle rules and the health
+// history (internal to the monitor core).
 #pragma once
 
 #include <deque>
@@ -34,6 +35,8 @@ struct VehicleTrack {
   std::string id;
   std::uint64_t writer = 0;
   StampNs writer_seen_ns = 0;
+  std::uint64_t pose_endpoint = 0;    ///< the DDS writer of its accepted poses (0: unknown)
+  std::uint64_t health_endpoint = 0;  ///< the DDS writer of its accepted health reports
   std::uint64_t duplicate_samples = 0;
   std::optional<PoseReport> pose;
   StampNs last_pose_ns = 0;

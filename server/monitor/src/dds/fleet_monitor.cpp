@@ -4,6 +4,7 @@
 
 #include <duloc/wire/gen/fleetPubSubTypes.h>
 #include <duloc/wire/gen/map_servicePubSubTypes.h>
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -33,7 +34,8 @@ T* required(T* entity, const std::string& what) {
   return entity;
 }
 
-/// Takes every available sample of `reader`; `handle(sample, writer_id)` for the valid ones.
+/// Takes every available sample of `reader`; `handle(sample, writer_id, endpoint_id)` for the
+/// valid ones.
 template <typename Sample, typename Handle>
 std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
   Sample sample;
@@ -41,7 +43,8 @@ std::uint64_t takeAll(dds::DataReader* reader, Handle&& handle) {
   std::uint64_t taken = 0;
   while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    handle(sample, writerId(info.sample_identity.writer_guid().guidPrefix.value));
+    const auto& guid = info.sample_identity.writer_guid();
+    handle(sample, writerId(guid.guidPrefix.value), endpointId(guid));
     ++taken;
   }
   return taken;
@@ -53,6 +56,10 @@ void validate(const FleetMonitorConfig& config) {
   wire::validate(config.participant);
   validate(config.model);
   if (!(config.tick_hz > 0.0)) throw std::invalid_argument("fleet monitor: tick_hz must be > 0");
+  if (!(config.liveliness_lease_s >= wire::kVehicleLeaseS)) {
+    throw std::invalid_argument("fleet monitor: liveliness_lease_s must be >= the vehicles' " +
+                                std::to_string(wire::kVehicleLeaseS) + " s lease");
+  }
   if (!(config.status_hz > 0.0)) {
     throw std::invalid_argument("fleet monitor: status_hz must be > 0");
   }
@@ -76,6 +83,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
   dds::Subscriber* subscriber = nullptr;
   dds::DataReader* pose_reader = nullptr;
   dds::DataReader* health_reader = nullptr;
+  dds::DataReader* liveliness_reader = nullptr;  ///< of the health writers: liveliness only
   dds::DataReader* manifest_reader = nullptr;
   dds::DataWriter* alert_writer = nullptr;
   dds::DataWriter* status_writer = nullptr;
@@ -121,6 +129,13 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
                      health_topic, wire::readerQos(wire::FleetEndpoint::kHealthReader, *subscriber),
                      this, mask),
                  "health reader");
+    // Liveliness has a reader of its own: a reader that requests it does not match writers that
+    // offer none, which the plain readers above still read (wire::vehicleLivelinessReaderQos).
+    liveliness_reader = required(
+        subscriber->create_datareader(
+            health_topic, wire::vehicleLivelinessReaderQos(c.liveliness_lease_s), this,
+            dds::StatusMask::liveliness_changed() << dds::StatusMask::requested_incompatible_qos()),
+        "liveliness reader");
     manifest_reader = participant.createReader(wire::Endpoint::kManifestReader, this);
     logger.info("monitor {} on domain {} ({})", monitor_id, c.participant.domain_id,
                 participant.qosSource());
@@ -158,7 +173,7 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
 
   ~Impl() override {
     // Readers first: no callback may run into a half-destroyed object.
-    for (auto* reader : {pose_reader, health_reader}) {
+    for (auto* reader : {pose_reader, health_reader, liveliness_reader}) {
       if (reader != nullptr) subscriber->delete_datareader(reader);
     }
     if (manifest_reader != nullptr) {
@@ -174,15 +189,15 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
     // inside create_datareader, before the pointer is assigned on the constructing thread.
     const std::string& topic = reader->get_topicdescription()->get_name();
     if (topic == wire::kVehiclePoseTopic) {
-      taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, std::uint64_t writer) {
-        feed([&](StampNs now) { return model.onPose(fromWire(sample, writer), now); });
+      taken = takeAll<msg::VehiclePose>(reader, [this](const auto& sample, auto writer, auto id) {
+        feed([&](StampNs now) { return model.onPose(fromWire(sample, writer, id), now); });
       });
     } else if (topic == wire::kVehicleHealthTopic) {
-      taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, std::uint64_t writer) {
-        feed([&](StampNs now) { return model.onHealth(fromWire(sample, writer), now); });
+      taken = takeAll<msg::VehicleHealth>(reader, [this](const auto& sample, auto writer, auto id) {
+        feed([&](StampNs now) { return model.onHealth(fromWire(sample, writer, id), now); });
       });
     } else if (topic == wire::kManifestTopic) {
-      taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, std::uint64_t) {
+      taken = takeAll<msg::TileManifest>(reader, [this](const auto& sample, auto, auto) {
         const auto catalog = wire::fromMsg(sample);
         feed([&](StampNs now) { return model.onManifest(fromCatalog(catalog), now); });
       });
@@ -191,6 +206,24 @@ struct FleetMonitor::Impl final : public dds::DataReaderListener {
       std::lock_guard<std::mutex> lock(stats_mutex);
       ++stats.empty_callbacks;
     }
+  }
+
+  /// A health writer's lease was asserted again, or ran out (or the writer left).
+  void on_liveliness_changed(dds::DataReader*,
+                             const dds::LivelinessChangedStatus& status) override {
+    const LivelinessReport change{
+        endpointId(eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle)),
+        status.alive_count_change > 0};
+    feed([&](StampNs now) { return model.onLiveliness(change, now); });
+  }
+
+  /// Only the liveliness reader asks for more than any writer offers.
+  void on_requested_incompatible_qos(dds::DataReader*,
+                                     const dds::RequestedIncompatibleQosStatus& status) override {
+    logger.info(
+        "a vehicle health writer offers no liveliness within {:.1f} s ({} so far): its "
+        "vehicle's OFFLINE is judged from its samples alone",
+        config.liveliness_lease_s, status.total_count);
   }
 
   /// Runs one model update under the lock, then writes the alerts it returned.

@@ -20,10 +20,11 @@ static_assert(sameValue(AlertKind::kOffline, msg::ALERT_OFFLINE));
 static_assert(sameValue(AlertKind::kSensorFault, msg::ALERT_SENSOR_FAULT));
 static_assert(sameValue(AlertKind::kOutOfMap, msg::ALERT_OUT_OF_MAP));
 
-PoseReport fromWire(const msg::VehiclePose& s, std::uint64_t writer) {
+PoseReport fromWire(const msg::VehiclePose& s, std::uint64_t writer, std::uint64_t endpoint) {
   PoseReport r;
   r.vehicle_id = s.vehicle_id();
   r.writer = writer;
+  r.endpoint = endpoint;
   r.stamp_ns = s.stamp_ns();
   r.seq = s.seq();
   r.p_map_imu = s.position();
@@ -34,10 +35,11 @@ PoseReport fromWire(const msg::VehiclePose& s, std::uint64_t writer) {
   return r;
 }
 
-HealthReport fromWire(const msg::VehicleHealth& s, std::uint64_t writer) {
+HealthReport fromWire(const msg::VehicleHealth& s, std::uint64_t writer, std::uint64_t endpoint) {
   HealthReport r;
   r.vehicle_id = s.vehicle_id();
   r.writer = writer;
+  r.endpoint = endpoint;
   r.stamp_ns = s.stamp_ns();
   r.seq = s.seq();
   r.state = static_cast<int>(s.state());
@@ -116,12 +118,27 @@ msg::FleetStatus toWire(const FleetSnapshot& s, const std::string& monitor_id) {
   return m;
 }
 
-std::uint64_t writerId(const std::uint8_t (&guid_prefix)[12]) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (std::uint8_t byte : guid_prefix) {
+namespace {
+
+/// FNV-1a over `bytes`, continuing from `hash`.
+template <std::size_t N>
+std::uint64_t fnv1a(const std::uint8_t (&bytes)[N], std::uint64_t hash = 1469598103934665603ull) {
+  for (std::uint8_t byte : bytes) {
     hash ^= byte;
     hash *= 1099511628211ull;
   }
+  return hash;
+}
+
+}  // namespace
+
+std::uint64_t writerId(const std::uint8_t (&guid_prefix)[12]) {
+  const std::uint64_t hash = fnv1a(guid_prefix);
+  return hash == 0 ? 1 : hash;
+}
+
+std::uint64_t endpointId(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  const std::uint64_t hash = fnv1a(guid.entityId.value, fnv1a(guid.guidPrefix.value));
   return hash == 0 ? 1 : hash;
 }
 

@@ -1,7 +1,8 @@
-// The fleet monitor's core: fed pose and health reports and manifests, each stamped with the
-// monitor's clock by the caller (so tests inject time), it keeps every vehicle's track and every
-// tile's evidence, runs the rules, and returns the alert transitions (raised and cleared) each
-// input caused. No DDS, no HTTP, no threads: the caller serialises calls.
+// The fleet monitor's core: fed pose and health reports, manifests and the vehicles' DDS
+// liveliness, each stamped with the monitor's clock by the caller (so tests inject time), it keeps
+// every vehicle's track and every tile's evidence, runs the rules, and returns the alert
+// transitions (raised and cleared) each input caused. No DDS, no HTTP, no threads: the caller
+// serialises calls.
 #pragma once
 
 #include <map>
@@ -54,6 +55,9 @@ class FleetModel {
   std::vector<Alert> onPose(const PoseReport& pose, StampNs now_ns);
   std::vector<Alert> onHealth(const HealthReport& health, StampNs now_ns);
   std::vector<Alert> onManifest(const MapTiles& tiles, StampNs now_ns);
+  /// A DDS writer's liveliness changed (it may come before the writer's first sample). A vehicle
+  /// whose pose or health writer is alive is OFFLINE only after offline.alive_hold_s of silence.
+  std::vector<Alert> onLiveliness(const LivelinessReport& change, StampNs now_ns);
   /// Time-driven rules (OFFLINE), forgetting, restored alerts; call at 10 Hz or more.
   std::vector<Alert> tick(StampNs now_ns);
 

@@ -1,10 +1,10 @@
-// The fleet-monitor role (duloc-monitor): reads every vehicle's VehiclePose and VehicleHealth
-// and the map manifest over DDS, feeds the FleetModel (stamped with the wall clock), writes a
-// FleetAlert per alert id on every raise and clear and a FleetStatus at 1 Hz, and logs the
-// fleet's state every ~10 s. Given a MonitorStore, it restores the alerts kept there at start
-// and records alerts, fleet events and pose tracks to it through a StoreWriter. run() blocks
-// until stop(); snapshot() and history() may be called from any thread (the dashboard's HTTP
-// server does).
+// The fleet-monitor role (duloc-monitor): reads every vehicle's VehiclePose and VehicleHealth,
+// the health writers' DDS liveliness and the map manifest over DDS, feeds the FleetModel (stamped
+// with the wall clock), writes a FleetAlert per alert id on every raise and clear and a
+// FleetStatus at 1 Hz, and logs the fleet's state every ~10 s. Given a MonitorStore, it restores
+// the alerts kept there at start and records alerts, fleet events and pose tracks to it through a
+// StoreWriter. run() blocks until stop(); snapshot() and history() may be called from any thread
+// (the dashboard's HTTP server does).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 #include "duloc/monitor/fleet_model.hpp"
 #include "duloc/monitor/monitor_store.hpp"
 #include "duloc/monitor/store_writer.hpp"
+#include "duloc/wire/fleet_qos.hpp"
 #include "duloc/wire/map_participant.hpp"
 
 namespace duloc::monitor {
@@ -22,8 +23,11 @@ namespace duloc::monitor {
 struct FleetMonitorConfig {
   wire::MapParticipantConfig participant;  ///< domain, name, profiles file
   FleetModelParams model;
-  std::string monitor_id;        ///< empty: "<participant name>-<pid>"
-  double tick_hz = 20.0;         ///< [Hz] OFFLINE checks (1 s limit: raised within 50 ms of it)
+  std::string monitor_id;  ///< empty: "<participant name>-<pid>"
+  double tick_hz = 20.0;   ///< [Hz] OFFLINE checks (1 s limit: raised within 50 ms of it)
+  /// [s] lease the liveliness reader requests of the vehicles' health writers: how soon a lapse is
+  /// seen; at least the writers' wire::kVehicleLeaseS, or they do not match it.
+  double liveliness_lease_s = wire::kVehicleLeaseS;
   double status_hz = 1.0;        ///< [Hz] FleetStatus rate
   double log_interval_s = 10.0;  ///< [s] fleet state log line; 0: never
   StoreWriterParams store;       ///< with a store: flush and retention

@@ -22,6 +22,7 @@ struct HealthPoint {
 struct VehicleView {
   std::string vehicle_id;
   bool online = false;
+  WriterLiveliness liveliness = WriterLiveliness::kUnknown;  ///< of its DDS writers
   bool has_pose = false;
   bool has_health = false;
   VehicleState state = VehicleState::kInitializing;

@@ -31,8 +31,12 @@ const char* modeName(int mode);
 
 struct PoseReport {
   std::string vehicle_id;
-  std::uint64_t writer = 0;  ///< identifies the publishing DDS writer (hash of its GUID)
-  StampNs stamp_ns = 0;      ///< sensor clock of the pose
+  /// The publishing participant (hash of the writer's GUID prefix: the same for a vehicle's pose
+  /// and health writers), 0 when unknown: tells two vehicles using one id apart.
+  std::uint64_t writer = 0;
+  /// The DDS writer itself (hash of its whole GUID), 0 when unknown: liveliness is per writer.
+  std::uint64_t endpoint = 0;
+  StampNs stamp_ns = 0;  ///< sensor clock of the pose
   std::uint64_t seq = 0;
   std::array<double, 3> p_map_imu{};                    ///< [m]
   std::array<double, 4> q_map_imu{0.0, 0.0, 0.0, 1.0};  ///< (x, y, z, w)
@@ -65,7 +69,8 @@ struct TileEvidence {
 /// The subset of VehicleHealth the rules and the dashboard use.
 struct HealthReport {
   std::string vehicle_id;
-  std::uint64_t writer = 0;
+  std::uint64_t writer = 0;    ///< as PoseReport::writer
+  std::uint64_t endpoint = 0;  ///< as PoseReport::endpoint
   StampNs stamp_ns = 0;
   std::uint64_t seq = 0;
   int state = 0;  ///< HealthState as received
@@ -85,6 +90,23 @@ struct HealthReport {
   std::uint64_t manifest_version = 0;
   std::vector<TileVersionInUse> tiles_in_use;
   std::vector<TileEvidence> change_evidence;
+};
+
+/// What DDS says of a vehicle's writer: its liveliness, asserted by the agent's heartbeat thread
+/// apart from the estimator, so a busy vehicle is told from a dead one.
+enum class WriterLiveliness {
+  kUnknown,  ///< never reported (a writer that offers no liveliness, or not matched yet)
+  kAlive,    ///< asserted within its lease
+  kLost,     ///< its lease ran out, or the writer went away
+};
+
+/// "alive", "lost", "unknown".
+const char* toString(WriterLiveliness liveliness);
+
+/// A change of one DDS writer's liveliness.
+struct LivelinessReport {
+  std::uint64_t endpoint = 0;  ///< as PoseReport::endpoint
+  bool alive = false;          ///< false: its lease ran out, or it went away
 };
 
 struct MapTile {
