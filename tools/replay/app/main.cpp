@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--start-timeout", o.start_timeout_s, "[s] for each agent's start tiles")
       ->capture_default_str();
+  app.add_option("--agent-stagger", o.agent_stagger_s,
+                 "[s] between two agents' starts (0: all at once)")
+      ->capture_default_str();
   app.add_flag("--check", o.check, "exit 1 unless the run met its accuracy and alert checks");
   app.add_option("--log-level", o.log_level, "debug, info, warn or error")->capture_default_str();
   o.source_dir = DULOC_SOURCE_DIR;

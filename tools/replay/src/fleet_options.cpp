@@ -27,6 +27,8 @@ void FleetOptions::validate() const {
   require(http_port >= 0 && http_port <= 65535, "--http must be a port 0..65535");
   require(std::isfinite(rate) && rate > 0.0 && rate <= 20.0, "--rate must be within (0, 20]");
   require(start_timeout_s > 0.0, "--start-timeout must be > 0 s");
+  require(std::isfinite(agent_stagger_s) && agent_stagger_s >= 0.0 && agent_stagger_s <= 10.0,
+          "--agent-stagger must be within 0..10 s");
 }
 
 }  // namespace duloc::replay

@@ -171,24 +171,36 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
   record.dashboard = fmt::format("http://{}:{}/", o.bind, port);
   FleetListener listener(domain, tools.profiles(), o.rate, logger);
   logger.info("DDS domain {}; live dashboard: {}", domain, record.dashboard);
-  for (int v = 1; v <= o.vehicles; ++v) {
-    const std::string id = vehicleName(v);
-    fs::create_directories(fs::path(o.out_dir) / id);
-    fleet.agents.emplace_back(
-        id, std::make_unique<process::ChildProcess>(id, agentCommand(o, plan, tools, id, domain),
-                                                    (logs / (id + ".log")).string()));
-  }
+  for (int v = 1; v <= o.vehicles; ++v)
+    fs::create_directories(fs::path(o.out_dir) / vehicleName(v));
   const auto start = Clock::now();
+  const auto stagger =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.agent_stagger_s));
+  // Started one by one below, --agent-stagger apart: each agent's sensor clock starts with it,
+  // which the report follows (alerts go onto each vehicle's own sensor time) and the monitor does
+  // not take for silence (it measures how far each other vehicle's own stamps moved).
+  const auto startDueAgents = [&] {
+    while (static_cast<int>(fleet.agents.size()) < o.vehicles &&
+           Clock::now() >= start + stagger * static_cast<int>(fleet.agents.size())) {
+      const std::string id = vehicleName(static_cast<int>(fleet.agents.size()) + 1);
+      fleet.agents.emplace_back(
+          id, std::make_unique<process::ChildProcess>(id, agentCommand(o, plan, tools, id, domain),
+                                                      (logs / (id + ".log")).string()));
+    }
+  };
   const std::optional<Fault> restart = plan.serverRestart();
   bool server_down = false;
   Clock::time_point restart_at{};  // when the stopped server comes back
   bool restarted = false;
   double last_progress = -1e9;
-  const double timeout_s = o.duration_s / o.rate + o.start_timeout_s + 120.0;
+  const double timeout_s =
+      o.duration_s / o.rate + o.start_timeout_s + 120.0 + o.agent_stagger_s * o.vehicles;
   while (true) {
+    if (!stop) startDueAgents();
     std::size_t running = 0;
     for (auto& [id, agent] : fleet.agents) running += agent && agent->running() ? 1 : 0;
-    if (running == 0) break;
+    const bool all_started = static_cast<int>(fleet.agents.size()) == o.vehicles;
+    if (running == 0 && all_started) break;
     if (stop) {
       record.interrupted = true;
       logger.warn("stopping the fleet");
@@ -228,7 +240,7 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
           wall, sim_s, o.duration_s, wall > 0.0 ? sim_s / wall : 0.0, listener.vehiclesUp(),
           o.vehicles, running, raised);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(std::chrono::milliseconds(all_started ? 100 : 20));
   }
   stopAll(fleet);
   record.wall_s = secondsSince(start);

@@ -29,6 +29,9 @@ struct FleetOptions {
   std::string source_dir;  ///< the source tree (plots, dashboard, profiles); empty: built-in path
   std::string python = "/usr/bin/python3";  ///< runs the report plots
   double start_timeout_s = 60.0;            ///< [s] for the agents' manifest and start tiles
+  /// [s] of wall time between two agents' starts: flattens the start-up burst (bag opening,
+  /// tiles, first sweeps) that stalled every agent at once when all started together; 0: at once.
+  double agent_stagger_s = 0.5;
   bool check = false;  ///< exit code reflects the run's accuracy and alert checks
   std::string log_level = "info";
 
