@@ -56,6 +56,11 @@ for fault in s["faults"]:
     result = ("flagged " + fault["expected_alert"] + f" after {fault['delay_s']:.1f} s") if fault["detected"] else \
         ("not flagged" if fault["expected_alert"] else "no alert expected")
     print(f"demo: fault {fault['fault']}: {result}")
+gaps = s.get("pose_gaps", {})
+if gaps:
+    worst = max(gaps, key=lambda v: gaps[v]["max_s"])
+    print(f"demo: longest silence between two poses of a vehicle {gaps[worst]['max_s']:.2f} s ({worst}); "
+          f"{sum(g['over_1s'] for g in gaps.values())} silences over 1 s in all")
 failed = [c["name"] for c in s["checks"] if not c["passed"]]
 print("demo: every check passed" if not failed else "demo: FAILED checks: " + "; ".join(failed))
 PY

@@ -82,6 +82,11 @@ struct FleetListener::Impl : public dds::DataReaderListener {
         t.clock.emplace_back(now, pose.stamp_ns());
       }
       if (t.poses == 0) t.first_arrival_ns = now;
+      if (t.poses > 0) {
+        const std::int64_t gap = now - t.last_arrival_ns;
+        t.max_gap_ns = std::max(t.max_gap_ns, gap);
+        if (gap > 1'000'000'000) ++t.gaps_over_1s;
+      }
       ++t.poses;
       t.pose_bytes += bytes;
       t.last_arrival_ns = now;

@@ -233,9 +233,11 @@ json processSection(const FleetRunRecord& record) {
     }
   }
   std::uint64_t poses = 0, bytes = 0;
+  json gaps = json::object();
   for (const auto& [id, t] : record.traffic) {
     poses += t.poses;
     bytes += t.pose_bytes;
+    gaps[id] = {{"max_s", 1e-9 * static_cast<double>(t.max_gap_ns)}, {"over_1s", t.gaps_over_1s}};
   }
   const double wall = std::max(record.wall_s, 1e-9);
   return {{"processes", processes},
@@ -246,7 +248,8 @@ json processSection(const FleetRunRecord& record) {
           {"rtf", record.sim_s / wall},
           {"dds_pose_samples", poses},
           {"dds_pose_bytes", bytes},
-          {"dds_pose_kbps", 8.0 * static_cast<double>(bytes) / wall / 1000.0}};
+          {"dds_pose_kbps", 8.0 * static_cast<double>(bytes) / wall / 1000.0},
+          {"pose_gaps", gaps}};
 }
 
 }  // namespace

@@ -33,6 +33,10 @@ struct VehicleTraffic {
   std::int64_t first_arrival_ns = 0;  ///< wall clock
   std::int64_t last_arrival_ns = 0;
   std::int64_t last_stamp_ns = 0;  ///< sensor clock of the newest pose
+  /// Longest wall time between two consecutive pose arrivals, and how many exceeded 1 s (the
+  /// monitor's OFFLINE limit): the stalls a busy host put on the vehicle's publishing.
+  std::int64_t max_gap_ns = 0;
+  std::uint64_t gaps_over_1s = 0;
   /// (arrival wall ns, sensor stamp ns) of every 5th pose: the vehicle's clock mapping, which
   /// follows the replay as it is (an agent that falls behind included).
   std::vector<std::pair<std::int64_t, std::int64_t>> clock;
