@@ -32,7 +32,8 @@ class DashboardServerTest : public ::testing::Test {
     model_.onManifest(manifest, clock_.now_ns);
     model_.onPose(healthyPose("IGV01", 1, 10.0, 10.0), clock_.advance(0.05));
     model_.onPose(healthyPose("IGV02", 1, 60.0, 10.0), clock_.now_ns);
-    model_.tick(clock_.advance(2.0));  // both OFFLINE
+    // Both OFFLINE: the whole fleet is silent, so OFFLINE waits the fleet hold (1 s + 2 s).
+    model_.tick(clock_.advance(3.5));
     DashboardConfig config;
     config.port = 0;
     config.static_dir = static_dir_.string();
