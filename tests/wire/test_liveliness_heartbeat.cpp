@@ -1,13 +1,15 @@
 // The vehicle's liveliness on DDS: a VehiclePublisher's writers kept alive by the heartbeat alone
 // (no sample written), judged by a reader with the monitor's liveliness QoS, and lost within a
 // lease once the heartbeat stops while another vehicle's goes on; a reader that requests no
-// liveliness (a third party's defaults) matches the same writers. One UDP-only participant: no
-// shared-memory files are left.
+// liveliness (a third party's defaults) matches the same writers, and is told nothing of it; a
+// reader requesting AUTOMATIC liveliness takes one vehicle's assertions for the other's. One
+// UDP-only participant: no shared-memory files are left.
 #include <duloc/wire/gen/fleetPubSubTypes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -41,7 +43,13 @@ class LivelinessRecorder final : public dds::DataReaderListener {
     alive_ = s.alive_count;
     not_alive_ = s.not_alive_count;
     changed_at_ = Clock::now();
+    ++changes_;
     cv_.notify_all();
+  }
+  /// {alive, not alive, changes so far}.
+  std::array<int, 3> now() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return {alive_, not_alive_, changes_};
   }
   /// Waits up to `timeout` for `alive` writers alive and `not_alive` lost; the time of the change
   /// that made it so, or nothing.
@@ -58,6 +66,7 @@ class LivelinessRecorder final : public dds::DataReaderListener {
   std::condition_variable cv_;
   int alive_ = 0;
   int not_alive_ = 0;
+  int changes_ = 0;
   Clock::time_point changed_at_;
 };
 #pragma GCC diagnostic pop
@@ -97,7 +106,16 @@ TEST_F(LivelinessHeartbeatTest, KeepsTheWritersAliveWithoutSamplesAndLapsesOneLe
             nullptr);
   dds::DataReaderQos third_party = dds::DATAREADER_QOS_DEFAULT;  // requests no liveliness
   third_party.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;
-  ASSERT_NE(subscriber_->create_datareader(topic_, third_party), nullptr);
+  LivelinessRecorder untold;
+  ASSERT_NE(subscriber_->create_datareader(topic_, third_party, &untold,
+                                           dds::StatusMask::liveliness_changed()),
+            nullptr);
+  dds::DataReaderQos automatic = vehicleLivelinessReaderQos();
+  automatic.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  LivelinessRecorder automatic_recorder;
+  ASSERT_NE(subscriber_->create_datareader(topic_, automatic, &automatic_recorder,
+                                           dds::StatusMask::liveliness_changed()),
+            nullptr);
   LivelinessHeartbeat heartbeat(publisher);
   LivelinessHeartbeat others(other);
   ASSERT_TRUE(recorder.waitFor(2, 0, std::chrono::milliseconds(10000)));
@@ -105,7 +123,7 @@ TEST_F(LivelinessHeartbeatTest, KeepsTheWritersAliveWithoutSamplesAndLapsesOneLe
   EXPECT_FALSE(recorder.waitFor(1, 1, std::chrono::milliseconds(3000)));
   EXPECT_GE(heartbeat.assertions(), 10u);
   EXPECT_EQ(heartbeat.failures(), 0u);
-  EXPECT_EQ(publisher.healthReaders(), 2) << "the third party's reader matches too";
+  EXPECT_EQ(publisher.healthReaders(), 3) << "the third party's reader matches too";
   // IGV07's heartbeat stops: its writer lapses within a lease, although IGV08's goes on.
   const auto stopped = Clock::now();
   heartbeat.stop();
@@ -114,6 +132,12 @@ TEST_F(LivelinessHeartbeatTest, KeepsTheWritersAliveWithoutSamplesAndLapsesOneLe
   const double after_s = std::chrono::duration<double>(*lost - stopped).count();
   EXPECT_LE(after_s, kVehicleLeaseS + 0.3);
   heartbeat.stop();  // idempotent
+  // What this Fast DDS (2.9) does, and why the monitor's reader is MANUAL_BY_TOPIC: a reader that
+  // requests no lease is told nothing; one requesting AUTOMATIC counts IGV08's assertions for
+  // IGV07 too, and still holds both alive.
+  EXPECT_FALSE(automatic_recorder.waitFor(1, 1, std::chrono::milliseconds(1500)));
+  EXPECT_EQ(automatic_recorder.now()[0], 2);
+  EXPECT_EQ(untold.now()[2], 0);
 }
 
 TEST(HeartbeatParams, APeriodNotInsideTheLeaseIsRejected) {
