@@ -2,9 +2,10 @@
 # A small fleet end to end (4 agents, 60 s, yard) with every fault kind: duloc-fleet --check must
 # pass (per-vehicle ATE bounds, every injected fault flagged, no false alarm on the healthy
 # vehicle), the report files must exist and hold the figures the evaluator computes from the raw
-# files, and no process or shared-memory file of the run may be left. On the ideal world (--realism
-# ideal): the per-vehicle ATE bounds and the drift timing are the fleet's checks of an estimator that
-# meets them there; on the realistic world the estimator does not yet (docs/BENCHMARKS.md).
+# files, the agents must have started 0.5 s apart, and no process or shared-memory file of the run
+# may be left. On the ideal world (--realism ideal): the per-vehicle ATE bounds and the drift timing
+# are the fleet's checks of an estimator that meets them there; on the realistic world the
+# estimator does not yet (docs/BENCHMARKS.md).
 set -euo pipefail
 bin=$1
 cache=$2
@@ -23,7 +24,7 @@ set +e
   2> "$work/fleet.log"
 code=$?
 set -e
-grep -E "scheduled fault|alert raised|report:|fleet: wall" "$work/fleet.log" | tail -40
+grep -E "scheduled fault|alert raised|agent IGV|report:|fleet: wall" "$work/fleet.log" | tail -40
 if [ "$code" -ne 0 ]; then
   echo "duloc-fleet exited $code"; tail -30 "$work/fleet.log"
   python3 -c "import json,sys; [print(c) for c in json.load(open(sys.argv[1]))['checks'] if not c['passed']]" \
@@ -47,10 +48,19 @@ for f in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
 done
 
 python3 - "$work" <<'PY'
-import json, sys
+import datetime, json, re, sys
 work = sys.argv[1]
 s = json.load(open(f"{work}/run/report/summary.json"))
 failures = []
+# The agents start --agent-stagger (0.5 s) apart, on a schedule from the first one (each logged
+# once spawned: a fork's time of leeway).
+starts = [datetime.datetime.fromisoformat(m.group(1)) for m in
+          re.finditer(r"^(\S+)Z I duloc-fleet: agent IGV\d+ started", open(f"{work}/fleet.log").read(), re.M)]
+if len(starts) != 4:
+    failures.append(f"{len(starts)} agent starts logged, not 4")
+for k, t in enumerate(starts):
+    if (t - starts[0]).total_seconds() < 0.5 * k - 0.1:
+        failures.append(f"agent {k + 1} started {(t - starts[0]).total_seconds():.2f} s after the first")
 for v in s["vehicles"]:
     e = json.load(open(f"{work}/eval_{v['vehicle']}.json"))
     for key in ("ate_mean_m", "ate_max_m", "lateral_max_m", "longitudinal_max_m", "availability", "poses"):

@@ -186,6 +186,7 @@ FleetRunRecord runFleet(const FleetOptions& o, const FaultPlan& plan, const Tool
       fleet.agents.emplace_back(
           id, std::make_unique<process::ChildProcess>(id, agentCommand(o, plan, tools, id, domain),
                                                       (logs / (id + ".log")).string()));
+      logger.info("agent {} started ({} of {})", id, fleet.agents.size(), o.vehicles);
     }
   };
   const std::optional<Fault> restart = plan.serverRestart();
