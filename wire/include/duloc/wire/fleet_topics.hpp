@@ -7,9 +7,10 @@
 //   duloc/fleet/vehicle_pose    VehiclePose     RELIABLE, VOLATILE, KEEP_LAST 4 (readers may be
 //                                               BEST_EFFORT); 20 Hz per vehicle
 //   duloc/fleet/vehicle_health  VehicleHealth   RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per vehicle;
-//   1 Hz duloc/fleet/alerts          FleetAlert      RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per
-//   alert_id
-//                                               (the monitor writes)
+//                                               1 Hz
+//     (both writers: liveliness MANUAL_BY_TOPIC, 1 s lease, kept by the agent's heartbeat)
+//   duloc/fleet/alerts          FleetAlert      RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 per
+//                                               alert_id (the monitor writes)
 //   duloc/fleet/status          FleetStatus     RELIABLE, VOLATILE, KEEP_LAST 1 (the monitor, 1 Hz)
 //   rt/duloc/<vehicle>/odom     nav_msgs::msg::dds_::Odometry_  ROS 2 default: RELIABLE, VOLATILE,
 //                                               KEEP_LAST 10; 20 Hz
