@@ -6,6 +6,7 @@
 
 #include "duloc/monitor/report_check.hpp"
 #include "fleet_recorder.hpp"
+#include "liveliness_book.hpp"
 #include "param_check.hpp"
 #include "restored_alerts.hpp"
 #include "vehicle_track.hpp"
@@ -38,6 +39,7 @@ struct FleetModel::Impl {
   AlertBook book;
   detail::FleetRecorder recorder;
   detail::RestoredAlerts restored;
+  detail::LivelinessBook liveliness;
   ModelCounters counters;
   std::map<std::string, StampNs> last_logged;
   StampNs last_tick_ns = 0;
@@ -60,6 +62,18 @@ struct FleetModel::Impl {
 
   /// Whether OFFLINE is held at this tick: the monitor itself stalled within after_s.
   bool holdOffline(StampNs now_ns);
+
+  /// [s] how far the other vehicles' sensor time moved since `track`'s last report: the most any
+  /// of them moved by its own stamps (their clocks may be offset: started apart, replayed behind).
+  /// Only asked of a vehicle silent for after_s.
+  double fleetLag(const VehicleTrack& track) const {
+    double lag_s = 0.0;
+    for (const auto& [id, other] : vehicles) {
+      if (&other == &track) continue;
+      lag_s = std::max(lag_s, other.offline.advanceSince(track.offline.lastReportNs()));
+    }
+    return lag_s;
+  }
 
   void malformed(const std::string& kind, const std::string& reason, const std::string& id,
                  StampNs now_ns) {
@@ -126,9 +140,11 @@ struct FleetModel::Impl {
     return true;
   }
 
-  /// A report of the track's vehicle: OFFLINE cleared (an ONLINE event), restored alerts settled.
-  void onReport(std::vector<Alert>& out, VehicleTrack& track, StampNs now_ns) {
-    const auto outcome = track.offline.onReport(now_ns);
+  /// A report of the track's vehicle (a pose or a health, stamped `stamp_ns`): OFFLINE cleared (an
+  /// ONLINE event), restored alerts settled.
+  void onReport(std::vector<Alert>& out, VehicleTrack& track, StampNs now_ns, StampNs stamp_ns,
+                bool is_pose) {
+    const auto outcome = track.offline.onReport(now_ns, stamp_ns, is_pose);
     if (emit(out, AlertKind::kOffline, track.id, "", outcome, now_ns)) {
       recorder.event(FleetEventKind::kOnline, track.id, outcome.message, now_ns);
     }
@@ -166,10 +182,12 @@ struct FleetModel::Impl {
     }
     logger.info("vehicle {} forgotten (silent for {:.0f} s)", id, params.forget_after_s);
     recorder.event(FleetEventKind::kForgotten, id, "silent for a long time", now_ns);
+    const auto it = vehicles.find(id);
+    if (it != vehicles.end()) liveliness.forget(it->second);
     vehicles.erase(id);
   }
 
-  VehicleView view(const VehicleTrack& t, StampNs now_ns) const;
+  VehicleView view(const VehicleTrack& t) const;
 };
 
 FleetModel::FleetModel(const FleetModelParams& params, const Logger& logger)
@@ -186,7 +204,8 @@ std::vector<Alert> FleetModel::onPose(const PoseReport& pose, StampNs now_ns) {
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->onReport(out, track, now_ns);
+  impl_->liveliness.link(track.pose_endpoint, pose.endpoint);
+  impl_->onReport(out, track, now_ns, pose.stamp_ns, true);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onPose(pose, now_ns), now_ns);
   impl_->emit(out, AlertKind::kOutOfMap, id, "",
               track.out_of_map.onPose(pose, impl_->coverage, now_ns), now_ns);
@@ -206,7 +225,8 @@ std::vector<Alert> FleetModel::onHealth(const HealthReport& health, StampNs now_
   if (admitted == nullptr) return out;
   auto& track = *admitted;
   const auto& id = track.id;
-  impl_->onReport(out, track, now_ns);
+  impl_->liveliness.link(track.health_endpoint, health.endpoint);
+  impl_->onReport(out, track, now_ns, health.stamp_ns, false);
   impl_->emit(out, AlertKind::kDrift, id, "", track.drift.onHealth(health, now_ns), now_ns);
   impl_->emit(out, AlertKind::kSensorFault, id, "", track.sensor_fault.onHealth(health, now_ns),
               now_ns);
@@ -250,6 +270,15 @@ std::vector<Alert> FleetModel::onManifest(const MapTiles& manifest, StampNs now_
   return out;
 }
 
+std::vector<Alert> FleetModel::onLiveliness(const LivelinessReport& change, StampNs) {
+  // No alert here: the rule reads the new liveliness at the next tick.
+  if (const auto moved = impl_->liveliness.onChange(change, impl_->vehicles)) {
+    impl_->logger.info("vehicle {}: DDS liveliness {}", moved->vehicle_id,
+                       toString(moved->liveliness));
+  }
+  return {};
+}
+
 bool FleetModel::Impl::holdOffline(StampNs now_ns) {
   const StampNs gap = last_tick_ns == 0 ? 0 : now_ns - last_tick_ns;
   last_tick_ns = now_ns;
@@ -268,8 +297,11 @@ std::vector<Alert> FleetModel::tick(StampNs now_ns) {
   std::vector<Alert> out;
   std::vector<std::string> forgotten;
   const bool hold = impl_->holdOffline(now_ns);
+  const double after_s = impl_->params.offline.after_s;
   for (auto& [id, track] : impl_->vehicles) {
-    const auto offline = hold ? RuleOutcome{} : track.offline.tick(now_ns);
+    const double lag_s = track.offline.silentS(now_ns) > after_s ? impl_->fleetLag(track) : 0.0;
+    const auto offline =
+        hold ? RuleOutcome{} : track.offline.tick(now_ns, lag_s, impl_->liveliness.of(track));
     if (impl_->emit(out, AlertKind::kOffline, id, "", offline, now_ns)) {
       impl_->recorder.event(FleetEventKind::kOffline, id, offline.message, now_ns);
     }
@@ -297,10 +329,11 @@ const ModelCounters& FleetModel::counters() const { return impl_->counters; }
 const CoverageArea& FleetModel::coverage() const { return impl_->coverage; }
 const AlertBook& FleetModel::alerts() const { return impl_->book; }
 
-VehicleView FleetModel::Impl::view(const VehicleTrack& t, StampNs now_ns) const {
+VehicleView FleetModel::Impl::view(const VehicleTrack& t) const {
   VehicleView v;
   v.vehicle_id = t.id;
-  v.online = t.offline.online(now_ns);
+  v.online = t.offline.online();
+  v.liveliness = liveliness.of(t);
   v.last_pose_ns = t.last_pose_ns;
   v.last_health_ns = t.last_health_ns;
   v.last_report_ns = t.offline.lastReportNs();
@@ -339,7 +372,7 @@ FleetSnapshot FleetModel::snapshot(StampNs now_ns) const {
   s.counters = impl_->counters;
   std::map<std::string, int> outdated_users;
   for (const auto& [id, track] : impl_->vehicles) {
-    VehicleView v = impl_->view(track, now_ns);
+    VehicleView v = impl_->view(track);
     for (const auto& alert : s.active_alerts) {
       if (alert.vehicle_id == id) v.alerts.push_back(alert.kind);
       if (alert.vehicle_id == id && alert.kind == AlertKind::kMapStale) {

@@ -1,8 +1,8 @@
-// The writers of one vehicle on the fleet topics: VehiclePose, VehicleHealth and the ROS 2
-// odometry on rt/duloc/<vehicle_id>/odom, on a participant the caller owns (the agent shares its
-// map-service participant). Pose and health are written in the vehicle's partition
-// (vehiclePartition()), the odometry in the default partition. Deletes its entities, never the
-// participant, in its destructor.
+// The writers of one vehicle on the fleet topics: VehiclePose, VehicleHealth (both offering
+// MANUAL_BY_TOPIC liveliness, fleet_qos.hpp) and the ROS 2 odometry on rt/duloc/<vehicle_id>/odom,
+// on a participant the caller owns (the agent shares its map-service participant). Pose and health
+// are written in the vehicle's partition (vehiclePartition()), the odometry in the default
+// partition. Deletes its entities, never the participant, in its destructor.
 #pragma once
 
 #include <duloc/wire/gen/fleet.h>
@@ -42,6 +42,9 @@ class VehiclePublisher {
   bool publish(msg::VehiclePose& pose);
   bool publish(msg::VehicleHealth& health);
   bool publish(nav_msgs::msg::Odometry& odometry);
+  /// Asserts the pose and health writers' liveliness without a sample (thread-safe beside
+  /// publish()); false when DDS refused it.
+  bool assertLiveliness();
 
   /// Readers currently matched per topic.
   int poseReaders() const { return listener_.pose_readers; }
