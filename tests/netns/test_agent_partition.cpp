@@ -100,7 +100,9 @@ TEST_F(AgentPartition, CutOffFor30sItKeepsLocalizingAndTheMonitorRaisesOfflineTh
   const double cleared_after_s =
       1e-3 * static_cast<double>(cleared["cleared_ms"].get<std::int64_t>() - restore_ms);
   EXPECT_GE(raised_after_s, 0.9) << "the monitor's 1 s limit, less the last pose's age at the cut";
-  EXPECT_LE(raised_after_s, 3.0);
+  // The only vehicle: when it goes silent the whole fleet does, so OFFLINE waits the fleet hold
+  // (offline after_s 1 s + fleet_hold_s 2 s), plus the monitor's tick and the last pose's age.
+  EXPECT_LE(raised_after_s, 3.5);
   EXPECT_GE(cleared_after_s, 0.0);
   EXPECT_LE(cleared_after_s, 5.0);
 

@@ -26,6 +26,7 @@
 #include "duloc/wire/fleet_topics.hpp"
 #include "duloc/wire/liveliness_heartbeat.hpp"
 #include "duloc/wire/vehicle_publisher.hpp"
+#include "map_service_support.hpp"
 
 namespace duloc::wire {
 namespace {
@@ -78,9 +79,10 @@ class LivelinessHeartbeatTest : public ::testing::Test {
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports.push_back(
         std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
-    participant_ = factory()->create_participant(10 + static_cast<int>(::getpid() % 220), qos);
+    participant_ = factory()->create_participant(map_service::testing::testDomain(), qos);
     ASSERT_NE(participant_, nullptr);
-    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    subscriber_ =
+        participant_->create_subscriber(anyVehicleSubscriberQos());  // every vehicle's partition
     topic_ = fleetTopic(participant_, kVehicleHealthTopic, new msg::VehicleHealthPubSubType());
   }
   void TearDown() override {
